@@ -1,0 +1,475 @@
+/*
+ * isotune.h — public C API of libisotune.
+ *
+ * isotune models a helicopter as two rigid bodies (upper body R: rotor and
+ * transmission; lower body F: fuselage) joined by isolator elements (springs,
+ * antiresonant bars such as Kaman's DAVI and Boeing's IRIS, dual-frequency
+ * bars), and computes the steady-state response, the natural frequencies and
+ * the effectivity of the isolation.
+ *
+ * Conventions
+ *   - SI units everywhere in this API: kg, m, s, N, rad, rad/s. Conversion to
+ *     and from the units of a spec file happens only in the iso_spec module.
+ *   - Body axes: x forward, y right, z up; rotations roll (about x), pitch
+ *     (about y), yaw (about z). Directions are indexed ISO_X..ISO_YAW.
+ *   - Generalized coordinates q = [u_R(3) w_R(3) u_F(3) w_F(3) z3_1 ...]:
+ *     translation and small rotation of each body at its own cg, then one
+ *     relative coordinate per dual-frequency bar.
+ *   - Matrices are dense, column-major, n x n with leading dimension n.
+ *   - Handles are opaque: iso_x_create() / iso_x_destroy(); destroy accepts
+ *     NULL. A function that fails returns an iso_status other than ISO_OK and
+ *     leaves an explanation in the handle's message buffer (iso_x_message()).
+ *   - The library never prints, never aborts and keeps no global state: every
+ *     handle may be used from its own thread.
+ */
+#ifndef ISOTUNE_H
+#define ISOTUNE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define ISOTUNE_VERSION_STRING "0.1.0"
+#define ISOTUNE_SPEC_VERSION 1
+
+/* ------------------------------------------------------------------------ */
+/* Status                                                                    */
+/* ------------------------------------------------------------------------ */
+
+/** "Could not run" codes. A computation that ran returns ISO_OK and reports
+ *  how it ended in its result struct. */
+typedef enum {
+    ISO_OK = 0,
+    ISO_ERR_NOMEM,       /**< allocation failed */
+    ISO_ERR_IO,          /**< a file could not be read or written */
+    ISO_ERR_SYNTAX,      /**< the YAML is malformed */
+    ISO_ERR_SPEC,        /**< the spec is well-formed YAML but invalid */
+    ISO_ERR_INVALID,     /**< an invalid argument to an API function */
+    ISO_ERR_SINGULAR,    /**< the model cannot be solved (mechanism, singular matrix) */
+    ISO_ERR_LAPACK,      /**< LAPACK reported a failure */
+    ISO_ERR_UNSUPPORTED, /**< the request is valid but not supported for this model */
+    ISO_STATUS_COUNT
+} iso_status;
+
+/** Static, one-line description of a status code. Never NULL. */
+const char *iso_status_string(iso_status status);
+
+/** Library version, e.g. "0.1.0". */
+const char *iso_version(void);
+
+/* ------------------------------------------------------------------------ */
+/* Directions                                                                */
+/* ------------------------------------------------------------------------ */
+
+enum { ISO_X = 0, ISO_Y, ISO_Z, ISO_ROLL, ISO_PITCH, ISO_YAW, ISO_NDIR };
+
+/** "x", "y", "z", "roll", "pitch", "yaw"; "?" out of range. */
+const char *iso_direction_name(int direction);
+
+/* ------------------------------------------------------------------------ */
+/* Model definition (plain data)                                             */
+/* ------------------------------------------------------------------------ */
+
+/** A rigid body. */
+typedef struct {
+    double mass;       /**< kg, > 0 */
+    double inertia[9]; /**< kg m^2 about the body's own cg, column-major 3x3,
+                            symmetric positive definite */
+    double cg[3];      /**< m, in the datum frame */
+} iso_body;
+
+typedef enum {
+    ISO_ELEMENT_SPRING = 0, /**< conventional spring between the bodies */
+    ISO_ELEMENT_BAR,        /**< antiresonant bar with its spring (DAVI, IRIS) */
+    ISO_ELEMENT_DUAL_BAR    /**< bar carrying a second mass M3 on a spring K3 */
+} iso_element_kind;
+
+#define ISO_NAME_MAX 64
+
+/**
+ * One isolator element acting along a unit direction e at a point P.
+ * Its input side a = G(P - c_R, e) q_R is on the upper body, its output side
+ * b = G(P - c_F, e) q_F on the lower body, with G(p, e) = [e^T, (p x e)^T].
+ */
+typedef struct {
+    iso_element_kind kind;
+    char name[ISO_NAME_MAX]; /**< for messages and reports */
+    double point[3];         /**< P, m, datum frame */
+    double dir[3];           /**< e, any non-zero vector; normalised on build */
+    double k;                /**< spring rate K, N/m, > 0 */
+    double c;                /**< viscous damping C, N s/m, >= 0 */
+    double eta;              /**< structural loss factor, K(1 + i eta), >= 0 */
+    /* Bars (ISO_ELEMENT_BAR, ISO_ELEMENT_DUAL_BAR) */
+    double mass;             /**< tuning mass M, kg (ignored if tune_omega > 0) */
+    double rho;              /**< R/r, from the input pivot; rho(rho-1) + j > 0 */
+    double j;                /**< I0 / (M r^2), >= 0 */
+    double tune_omega;       /**< rad/s; > 0: M is derived from the tuning rule
+                                  omega_A^2 = K / (M [rho(rho-1) + j]) */
+    int shares_mass_with;    /**< -1, or the index of an earlier element whose
+                                  tuning mass this one shares (the lateral bar
+                                  of a 1968 two-dimensional DAVI): the mass
+                                  counts once in the isolator weight */
+    /* Dual-frequency bar (ISO_ELEMENT_DUAL_BAR) */
+    double m3;               /**< second mass M3, kg, > 0 */
+    double k3;               /**< its spring K3, N/m, > 0 */
+    double lambda;           /**< l/r, where M3 sits on the bar */
+    double c3, eta3;         /**< damping of K3: N s/m, loss factor */
+} iso_element;
+
+/** Defaults for an element: a spring along z at the origin, no damping,
+ *  shares_mass_with = -1. */
+void iso_element_default(iso_element *element, iso_element_kind kind);
+
+/** Everything the model needs. The arrays are copied by iso_model_build(). */
+typedef struct {
+    iso_body upper;          /**< body R */
+    iso_body lower;          /**< body F */
+    iso_body reference;      /**< the unisolated aircraft (free rigid body) */
+    double hub[3];           /**< m, datum frame: point of excitation on R */
+    double response_point[3];/**< m, datum frame: where effectivity is read */
+    size_t n_elements;
+    const iso_element *elements;
+} iso_model_def;
+
+/* ------------------------------------------------------------------------ */
+/* Model (opaque): assembled M, K, C                                         */
+/* ------------------------------------------------------------------------ */
+
+typedef struct iso_model iso_model;
+
+/** New empty model; NULL only when out of memory. */
+iso_model *iso_model_create(void);
+void iso_model_destroy(iso_model *model);
+/** Last error message of this model ("" if none). Owned by the model. */
+const char *iso_model_message(const iso_model *model);
+
+/**
+ * Validate def and assemble
+ *   M = blkdiag(M_R, M_F) + sum_i A_i^T Mbar_i A_i,
+ *   K = sum_i k_i A_i^T [1 -1; -1 1] A_i,   C likewise with c_i,
+ *   K_I = sum_i eta_i k_i A_i^T [1 -1; -1 1] A_i (structural damping),
+ * the unit hub load vectors and the response rows. Replaces any earlier
+ * definition. Errors: ISO_ERR_INVALID (with the offending field named in the
+ * message), ISO_ERR_NOMEM.
+ */
+iso_status iso_model_build(iso_model *model, const iso_model_def *def);
+
+/** Number of generalized coordinates (12 + number of dual bars); 0 before a
+ *  successful build. */
+size_t iso_model_ndof(const iso_model *model);
+/** Assembled matrices, column-major ndof x ndof, owned by the model. */
+const double *iso_model_mass_matrix(const iso_model *model);      /* M   */
+const double *iso_model_stiffness_matrix(const iso_model *model); /* K   */
+const double *iso_model_damping_matrix(const iso_model *model);   /* C   */
+const double *iso_model_loss_matrix(const iso_model *model);      /* K_I */
+/** Elements as built (normalised directions, derived tuning masses). */
+size_t iso_model_n_elements(const iso_model *model);
+const iso_element *iso_model_element(const iso_model *model, size_t i);
+/** 1 if the model has any damping (C or K_I non-zero). */
+int iso_model_is_damped(const iso_model *model);
+
+/**
+ * Unit hub load vector f (length ndof) for a unit hub force along axis
+ * (ISO_X..ISO_Z) or a unit hub moment about it (axis ISO_ROLL..ISO_YAW).
+ * Returns NULL for an invalid axis.
+ */
+const double *iso_model_hub_load(const iso_model *model, int axis);
+
+/**
+ * Row c_d (length ndof) whose product with q is the lower body's motion at
+ * the response point in direction d: translations (m) of the point for
+ * ISO_X..ISO_Z, rotations (rad) for ISO_ROLL..ISO_YAW.
+ */
+const double *iso_model_response_row(const iso_model *model, int direction);
+
+/**
+ * The unisolated reference: a free rigid body with the reference mass and
+ * inertia, the same hub load, read at the response point:
+ *   q_rigid = -(omega^2 M_S)^{-1} f_S,
+ * For a generalized hub load (F, Mo) (N, N m) this gives the compliance h
+ * (length 6, per direction) such that the rigid response at omega is
+ * -h / omega^2. Errors: ISO_ERR_INVALID before a build.
+ */
+iso_status iso_model_rigid_compliance(const iso_model *model, const double force[3],
+                                      const double moment[3], double h[ISO_NDIR]);
+
+/** Tuning mass M of bar element i after build (kg; 0 for springs). */
+double iso_model_bar_mass(const iso_model *model, size_t i);
+
+/**
+ * Notch (antiresonance) frequencies of element i, rad/s: one for a bar,
+ *   omega_A^2 = K / (M [rho(rho-1) + j]),
+ * two for a dual bar (roots of M3 mu s^2 - [K M3 + K3 (mu + M3 lambda(lambda-1))] s + K K3 = 0,
+ * mu = M [rho(rho-1) + j]), none for a spring. Writes up to 2 values to out
+ * and returns how many.
+ */
+int iso_model_notches(const iso_model *model, size_t i, double out[2]);
+
+/** Total isolator (tuning) mass, kg: each bar's M once (shared masses counted
+ *  once), plus M3 for dual bars. */
+double iso_model_isolator_mass(const iso_model *model);
+
+/** Total vertical spring rate sum_i k_i e_iz^2, N/m. */
+double iso_model_vertical_rate(const iso_model *model);
+
+/* ------------------------------------------------------------------------ */
+/* Analysis settings                                                         */
+/* ------------------------------------------------------------------------ */
+
+typedef enum { ISO_METHOD_DIRECT = 0, ISO_METHOD_MODAL = 1 } iso_method;
+
+typedef struct {
+    /** An eigenvalue lambda <= rigid_mode_tol * lambda_max is a rigid-body
+     *  (zero-frequency) mode. Default 1e-9. */
+    double rigid_mode_tol;
+    /** The modal method is used only when Phi^T C Phi and Phi^T K_I Phi are
+     *  diagonal to this relative tolerance (proportional damping). Default
+     *  1e-9. */
+    double proportional_tol;
+    /** A direction is "not excited" when its rigid response is below this
+     *  fraction of the largest (rotations scaled by the radius of gyration).
+     *  Default 1e-12. */
+    double excitation_tol;
+    /** Effectivities above this are reported as infinite (a notch exactly on
+     *  the frequency). Default 1e12. */
+    double effectivity_max;
+} iso_analysis_settings;
+
+void iso_analysis_settings_default(iso_analysis_settings *settings);
+/** ISO_OK or ISO_ERR_INVALID with the bad field named in msg (msg may be
+ *  NULL; msg_size bytes at most, NUL-terminated). */
+iso_status iso_analysis_settings_validate(const iso_analysis_settings *settings,
+                                          char *msg, size_t msg_size);
+
+/* ------------------------------------------------------------------------ */
+/* Load cases                                                                */
+/* ------------------------------------------------------------------------ */
+
+typedef enum {
+    /** The 1968 convention: one unit hub force at a time in its own
+     *  direction: Fx for x and pitch, Fy for y, roll and yaw, Fz for z. */
+    ISO_EXCITATION_UNIT_HUB_FORCES = 0,
+    /** One combined complex hub load for every direction. */
+    ISO_EXCITATION_HUB_LOAD = 1
+} iso_excitation_kind;
+
+typedef struct {
+    iso_excitation_kind kind;
+    double force_re[3], force_im[3];   /**< N (ISO_EXCITATION_HUB_LOAD) */
+    double moment_re[3], moment_im[3]; /**< N m */
+} iso_excitation;
+
+/* ------------------------------------------------------------------------ */
+/* Solver (opaque): modes, frequency response, effectivity                  */
+/* ------------------------------------------------------------------------ */
+
+typedef struct iso_solver iso_solver;
+
+/**
+ * Creates a solver for a built model (which must outlive it): allocates all
+ * workspace, solves the generalized eigenproblem K v = omega^2 M v (LAPACK
+ * dsygv) and prepares the modal method when the damping allows it.
+ * On failure returns NULL and, if status is non-NULL, the reason; msg (may
+ * be NULL) receives the explanation. ISO_ERR_SINGULAR: the model has a
+ * mechanism (more than six zero-frequency modes) or M is not positive
+ * definite; ISO_ERR_LAPACK; ISO_ERR_INVALID; ISO_ERR_NOMEM.
+ */
+iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_settings *settings,
+                              const iso_excitation *excitation, iso_status *status,
+                              char *msg, size_t msg_size);
+void iso_solver_destroy(iso_solver *solver);
+const char *iso_solver_message(const iso_solver *solver);
+
+/** Number of modes (= ndof) and of rigid-body modes (6 for a valid model). */
+size_t iso_solver_n_modes(const iso_solver *solver);
+size_t iso_solver_n_rigid(const iso_solver *solver);
+/** Eigenvalue omega_r^2 (rad^2/s^2) of mode r, ascending; rigid modes are
+ *  returned as computed (near zero). */
+double iso_solver_eigenvalue(const iso_solver *solver, size_t r);
+/** Mass-normalised mode shape r (length ndof, Phi^T M Phi = I). */
+const double *iso_solver_mode_shape(const iso_solver *solver, size_t r);
+/** Dominant direction of mode r (ISO_X..ISO_YAW) by kinetic energy summed
+ *  over both bodies; fractions (may be NULL) receives the six energy
+ *  fractions. Dual-bar coordinates are not counted. */
+int iso_solver_mode_dominant(const iso_solver *solver, size_t r, double fractions[ISO_NDIR]);
+/** 1 if the modal method is available (undamped or proportionally damped). */
+int iso_solver_has_modal(const iso_solver *solver);
+
+/**
+ * Steady-state response to the generalized load f (length ndof, complex as
+ * interleaved re/im pairs, N and N m) at omega (rad/s, > 0):
+ *   (K + i omega C + i K_I - omega^2 M) q = f.
+ * q (length ndof, interleaved complex) receives the response.
+ * Direct: LU factorisation (LAPACK dgesv when undamped, zgesv otherwise).
+ * Modal: q = sum_r phi_r phi_r^T f / (omega_r^2 - omega^2 + i(omega c_r + k_r)).
+ * Errors: ISO_ERR_SINGULAR (omega on a resonance of an undamped model),
+ * ISO_ERR_UNSUPPORTED (modal method not available), ISO_ERR_INVALID.
+ * No allocation.
+ */
+iso_status iso_solver_response(iso_solver *solver, iso_method method, double omega,
+                               const double *f, double *q);
+
+/** Effectivity of each direction at omega (rad/s) under the solver's
+ *  excitation. E[d] is |rigid response| / |isolated lower-body response|;
+ *  it is 0 with excited[d] = 0 when the direction is not excited, and
+ *  INFINITY when it exceeds effectivity_max. excited may be NULL.
+ *  No allocation. */
+iso_status iso_solver_effectivity(iso_solver *solver, iso_method method, double omega,
+                                  double E[ISO_NDIR], int excited[ISO_NDIR]);
+
+/** Effectivity at n frequencies omega[0..n-1] (rad/s, > 0) into E (n x 6,
+ *  row k = frequency k). Stops at the first failing point; *n_done (may be
+ *  NULL) receives how many rows were written. No allocation. */
+iso_status iso_solver_sweep(iso_solver *solver, iso_method method, size_t n,
+                            const double *omega, double *E, size_t *n_done);
+
+/* ------------------------------------------------------------------------ */
+/* Solution (a value): everything `isotune solve` reports                    */
+/* ------------------------------------------------------------------------ */
+
+#define ISO_MAX_HARMONICS 16
+#define ISO_LABEL_MAX 24
+
+typedef struct {
+    char label[ISO_LABEL_MAX]; /**< "1/rev", "N/rev", "2N/rev", "8/rev", "28 Hz" */
+    double omega;              /**< rad/s */
+} iso_harmonic;
+
+/** Rotor and what to report. */
+typedef struct {
+    int blades;                /**< N >= 1 */
+    double rotor_omega;        /**< rad/s, > 0 */
+    double speed_range[2];     /**< rad/s; 0 0 if not given */
+    double gravity;            /**< m/s^2, > 0 */
+    size_t n_harmonics;
+    iso_harmonic harmonics[ISO_MAX_HARMONICS];
+    iso_excitation excitation;
+} iso_case;
+
+/** Fill the default harmonics (1/rev, N/rev, 2N/rev, 3N/rev, 4N/rev) from
+ *  blades and rotor_omega. */
+void iso_case_default_harmonics(iso_case *c);
+
+typedef struct {
+    char name[ISO_NAME_MAX];
+    iso_element_kind kind;
+    double mass;               /**< kg tuning mass (0 for springs) */
+    int n_notches;
+    double notch_hz[2];
+} iso_element_result;
+
+typedef struct {
+    size_t ndof;
+    size_t n_rigid;               /**< 6 */
+    size_t n_elastic;             /**< ndof - 6 */
+    double *frequency_hz;         /**< n_elastic, ascending */
+    int *dominant;                /**< n_elastic, ISO_X..ISO_YAW */
+    double *energy_fraction;      /**< n_elastic x 6, row-major per mode */
+    size_t n_harmonics;
+    iso_harmonic harmonics[ISO_MAX_HARMONICS];
+    /** effectivity[h][d]; INFINITY at an exact notch; 0 with excited = 0
+     *  where the direction is not excited. */
+    double effectivity[ISO_MAX_HARMONICS][ISO_NDIR];
+    int excited[ISO_MAX_HARMONICS][ISO_NDIR];
+    double static_deflection_m;   /**< m_F g / sum k_i e_iz^2 */
+    double isolator_mass_kg;
+    double isolator_weight_n;     /**< isolator mass * g */
+    double gross_weight_n;        /**< reference mass * g */
+    double isolator_weight_fraction; /**< isolator weight / gross weight */
+    double vertical_rate_n_per_m;
+    size_t n_elements;
+    iso_element_result *elements; /**< per element */
+    size_t n_notches;
+    double *notch_hz;             /**< all notch frequencies, ascending, distinct */
+    int modal_available;
+} iso_solution;
+
+/**
+ * Full analysis of a built model: modes, effectivity at every harmonic of
+ * the case, static deflection, weights, notches. out is overwritten (call
+ * iso_solution_free() on it afterwards, also after a failure). msg (may be
+ * NULL) receives the reason of a failure.
+ */
+iso_status iso_solve(const iso_model *model, const iso_case *c,
+                     const iso_analysis_settings *settings, iso_solution *out,
+                     char *msg, size_t msg_size);
+void iso_solution_free(iso_solution *s);
+
+/* ------------------------------------------------------------------------ */
+/* Spec files (YAML)                                                         */
+/* ------------------------------------------------------------------------ */
+
+typedef enum { ISO_UNITS_IMPERIAL = 0, ISO_UNITS_SI = 1 } iso_unit_system;
+
+typedef struct {
+    size_t max_nodes;    /**< YAML nodes, aliases expanded; default 1,000,000 */
+    size_t max_elements; /**< isolator elements after repetition; default 100,000 */
+} iso_spec_settings;
+
+void iso_spec_settings_default(iso_spec_settings *settings);
+
+/** Where a spec error is. */
+typedef struct {
+    char file[256];
+    int line, column;    /**< 1-based; 0 if unknown */
+    char key[128];       /**< key path, e.g. "isolators[0].K" ("" if none) */
+} iso_spec_location;
+
+typedef struct iso_spec iso_spec;
+
+iso_spec *iso_spec_create(void);
+void iso_spec_destroy(iso_spec *spec);
+
+/**
+ * Read and validate a spec. Errors: ISO_ERR_IO, ISO_ERR_SYNTAX, ISO_ERR_SPEC,
+ * ISO_ERR_NOMEM; then iso_spec_message() is "file:line:col: key: what was
+ * expected" and iso_spec_location() gives the parts. settings may be NULL.
+ */
+iso_status iso_spec_load_file(iso_spec *spec, const char *path, const iso_spec_settings *settings);
+/** The same from memory; name is used in messages (e.g. "<stdin>"). */
+iso_status iso_spec_load_string(iso_spec *spec, const char *text, size_t len,
+                                const char *name, const iso_spec_settings *settings);
+
+const char *iso_spec_message(const iso_spec *spec);
+const iso_spec_location *iso_spec_location_of_error(const iso_spec *spec);
+
+/** After a successful load: the model definition (owned by the spec). */
+const iso_model_def *iso_spec_model_def(const iso_spec *spec);
+/** After a successful load: rotor, harmonics, excitation, gravity. */
+const iso_case *iso_spec_case(const iso_spec *spec);
+const char *iso_spec_name(const iso_spec *spec);
+iso_unit_system iso_spec_units(const iso_spec *spec);
+
+/* ------------------------------------------------------------------------ */
+/* Units                                                                     */
+/* ------------------------------------------------------------------------ */
+
+/** Physical dimension as exponents of mass, length and time. */
+typedef struct { int m, l, t; } iso_dimension;
+
+/**
+ * Parse a quantity such as "383985.5 lbf/ft", "28 Hz" or "0.1296 slug" to SI.
+ * A bare number is multiplied by bare_factor. Frequencies are angular:
+ * "1 Hz" is 2 pi rad/s. Returns ISO_OK, or ISO_ERR_SPEC with msg explaining
+ * (unknown unit, wrong dimension, not a number, not finite).
+ */
+iso_status iso_units_parse(const char *text, iso_dimension expected, double bare_factor,
+                           double *si_value, char *msg, size_t msg_size);
+
+/* ------------------------------------------------------------------------ */
+/* Reports                                                                   */
+/* ------------------------------------------------------------------------ */
+
+/** Write a solution as JSON (SI, unit in each key's name) to out.
+ *  spec may be NULL (no name). ISO_ERR_IO on a write error. */
+iso_status iso_report_solution_json(FILE *out, const iso_spec *spec, const iso_solution *s);
+/** Human-readable report in the spec's units (imperial or SI). */
+iso_status iso_report_solution_text(FILE *out, const iso_spec *spec, const iso_solution *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* ISOTUNE_H */

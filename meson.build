@@ -1,0 +1,50 @@
+project('isotune', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0.0',
+  default_options : ['c_std=c11', 'warning_level=2', 'buildtype=release', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
+
+m_dep = cc.find_library('m', required : true)
+lapack_dep = dependency('lapack', required : false)
+if not lapack_dep.found()
+  lapack_dep = cc.find_library('lapack', required : true)
+endif
+yaml_dep = dependency('yaml-0.1')
+json_dep = dependency('json-c')
+
+inc = include_directories('include')
+
+lib_src = files(
+  'src/util.c',
+  'src/units.c',
+  'src/model.c',
+  'src/solver.c',
+  'src/solve.c',
+  'src/yamltree.c',
+  'src/spec.c',
+  'src/report.c',
+)
+
+libisotune = library('isotune', lib_src,
+  include_directories : inc,
+  dependencies : [m_dep, lapack_dep, yaml_dep, json_dep],
+  version : meson.project_version(),
+  install : true)
+
+isotune_dep = declare_dependency(link_with : libisotune, include_directories : inc,
+  dependencies : [m_dep])
+
+install_headers('include/isotune.h')
+pkg = import('pkgconfig')
+pkg.generate(libisotune, description : 'Helicopter rotor-isolation design and tuning',
+  name : 'isotune')
+
+cli_src = files('src/cli/main.c', 'src/cli/bench.c')
+isotune_exe = executable('isotune', cli_src,
+  dependencies : [isotune_dep, json_dep],
+  install : true)
+
+subdir('tests')

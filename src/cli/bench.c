@@ -1,0 +1,92 @@
+/* isotune bench: microseconds per sweep point, direct and modal. Timing is
+ * reported, never asserted (see README, "Speed"). */
+#include "cli.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Best of `reps` timings of one sweep of n points, seconds. */
+static double time_sweep(iso_solver *sv, iso_method m, size_t n, const double *w, double *E,
+                         int reps)
+{
+    double best = INFINITY;
+    for (int r = 0; r < reps; r++) {
+        double t0 = now();
+        if (iso_solver_sweep(sv, m, n, w, E, NULL) != ISO_OK) return NAN;
+        double t = now() - t0;
+        if (t < best) best = t;
+    }
+    return best;
+}
+
+int cli_bench(int argc, char **argv)
+{
+    const char *path = "problems/kaman1968/case01.yaml";
+    if (argc >= 1 && argv[0][0] != '-') path = argv[0];
+    iso_spec *spec;
+    iso_model *model;
+    int rc = cli_load(path, &spec, &model);
+    if (rc) return rc;
+    iso_status st;
+    char msg[512];
+    iso_solver *sv = iso_solver_create(model, NULL, &iso_spec_case(spec)->excitation, &st, msg,
+                                       sizeof msg);
+    if (!sv) {
+        fprintf(stderr, "isotune bench: %s\n", msg);
+        return cli_exit_code(st);
+    }
+    const size_t sizes[2] = {1000, 100000};
+    size_t nmax = sizes[1];
+    double *w = malloc(nmax * sizeof *w), *E = malloc(nmax * ISO_NDIR * sizeof *E);
+    if (!w || !E) return EXIT_OUTPUT;
+    printf("isotune bench: %s (%zu DOF, six directions per point, one core)\n", path,
+           iso_model_ndof(model));
+    printf("%-8s %9s %14s\n", "method", "points", "us_per_point");
+    for (int mi = 0; mi < 2; mi++) {
+        iso_method m = mi == 0 ? ISO_METHOD_DIRECT : ISO_METHOD_MODAL;
+        if (m == ISO_METHOD_MODAL && !iso_solver_has_modal(sv)) continue;
+        for (int si = 0; si < 2; si++) {
+            size_t n = sizes[si];
+            /* 1 to 100 Hz, avoiding exact resonances by the irrational step. */
+            for (size_t k = 0; k < n; k++)
+                w[k] = 2 * 3.14159265358979323846 * (1.0 + 99.0 * ((double)k + 0.5) / (double)n);
+            double t = time_sweep(sv, m, n, w, E, si == 0 ? 200 : 5);
+            printf("%-8s %9zu %14.4f\n", m == ISO_METHOD_DIRECT ? "direct" : "modal", n,
+                   1e6 * t / (double)n);
+        }
+    }
+    /* The CSV formatting that `isotune sweep` does, on the last sweep's data. */
+    double t0 = now();
+    FILE *devnull = fopen("/dev/null", "w");
+    if (devnull) {
+        char line[512];
+        for (size_t k = 0; k < nmax; k++) {
+            char *p = line;
+            p += cli_fmt_double(p, w[k]);
+            for (int d = 0; d < ISO_NDIR; d++) {
+                *p++ = ',';
+                p += cli_fmt_double(p, E[k * ISO_NDIR + d]);
+            }
+            *p++ = '\n';
+            fwrite(line, 1, (size_t)(p - line), devnull);
+        }
+        fclose(devnull);
+        printf("csv_format %zu points: %.4f s\n", nmax, now() - t0);
+    }
+    free(w);
+    free(E);
+    iso_solver_destroy(sv);
+    iso_model_destroy(model);
+    iso_spec_destroy(spec);
+    return EXIT_OK;
+}

@@ -1,0 +1,83 @@
+/* Private declarations shared by the library's modules. */
+#ifndef ISO_INTERNAL_H
+#define ISO_INTERNAL_H
+
+#include "isotune.h"
+
+#include <stdarg.h>
+
+#define ISO_MSG_MAX 1024
+#define ISO_BODY_DOF 6
+#define ISO_PI 3.14159265358979323846
+
+/* printf into a bounded buffer (no-op when buf is NULL). */
+void iso_fmt(char *buf, size_t size, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+void iso_vfmt(char *buf, size_t size, const char *fmt, va_list ap);
+
+/* Vector helpers (3-vectors). */
+void iso_cross(const double a[3], const double b[3], double out[3]);
+double iso_dot3(const double a[3], const double b[3]);
+
+/* G(p, e) = [e^T, (p x e)^T]: motion along e of the point at offset p from
+ * a body's cg, as a row over that body's 6 DOF. */
+void iso_G(const double p[3], const double e[3], double row[6]);
+
+/* Cholesky test: 1 if the symmetric 3x3 column-major matrix is positive
+ * definite. */
+int iso_spd3(const double a[9]);
+
+/* Combine two bodies into one rigid body (mass, cg, inertia about the
+ * combined cg by the parallel-axis theorem). */
+void iso_body_combine(const iso_body *a, const iso_body *b, iso_body *out);
+
+/* Parallel axis: inertia of a point mass m at offset d, added to I. */
+void iso_parallel_axis_add(double I[9], double m, const double d[3]);
+
+struct iso_model {
+    char msg[ISO_MSG_MAX];
+    size_t n;            /* ndof */
+    size_t n_el;
+    iso_element *el;     /* as built */
+    size_t *dual_dof;    /* per element: index of its z3 DOF, or 0 */
+    double *M, *K, *C, *KI;   /* n x n column-major */
+    double *hub_load;    /* 6 x n: unit hub forces/moments */
+    double *resp_row;    /* 6 x n: response rows */
+    iso_model_def def;   /* copy (elements pointer = el) */
+    int damped;
+    /* Unisolated reference: 6x6 mass matrix inverse at its cg. */
+    double Ms_inv[36];
+};
+
+struct iso_solver {
+    char msg[ISO_MSG_MAX];
+    const iso_model *model;
+    iso_analysis_settings set;
+    iso_excitation exc;
+    size_t n;
+    size_t n_rigid;
+    double *lambda;      /* eigenvalues, ascending */
+    double *Phi;         /* mass-normalised modes, column-major n x n */
+    double *modal_c;     /* diag of Phi^T C Phi */
+    double *modal_k;     /* diag of Phi^T K_I Phi */
+    int has_modal;
+    /* Load cases: nload complex load vectors (interleaved), and which load
+     * drives each direction. */
+    int nload;
+    double *load;        /* nload x n complex interleaved (2n doubles each) */
+    int load_of_dir[ISO_NDIR];
+    double rigid_h[ISO_NDIR]; /* |rigid compliance| per direction (x omega^-2) */
+    int excited[ISO_NDIR];
+    /* Modal coefficients: for direction d and mode r, (c_d . phi_r)(phi_r . f_load(d)),
+     * complex interleaved: ISO_NDIR x n x 2. */
+    double *modal_coef;
+    /* Direct workspace */
+    double *A;           /* real n x n, or complex n x n (2 n^2 doubles) */
+    double *B;           /* right-hand sides: nload x n complex */
+    int *ipiv;
+};
+
+#endif

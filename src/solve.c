@@ -1,0 +1,123 @@
+/* iso_solve: the whole steady-state analysis of one design, as a value. */
+#include "internal.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void iso_case_default_harmonics(iso_case *c)
+{
+    static const struct {
+        const char *label;
+        int per_rev_of_n; /* multiple of N; 0 means 1/rev */
+    } h[] = {{"1/rev", 0}, {"N/rev", 1}, {"2N/rev", 2}, {"3N/rev", 3}, {"4N/rev", 4}};
+    c->n_harmonics = 5;
+    for (size_t i = 0; i < 5; i++) {
+        iso_fmt(c->harmonics[i].label, sizeof c->harmonics[i].label, "%s", h[i].label);
+        double mult = h[i].per_rev_of_n == 0 ? 1.0 : (double)(h[i].per_rev_of_n * c->blades);
+        c->harmonics[i].omega = mult * c->rotor_omega;
+    }
+}
+
+void iso_solution_free(iso_solution *s)
+{
+    if (!s) return;
+    free(s->frequency_hz);
+    free(s->dominant);
+    free(s->energy_fraction);
+    free(s->elements);
+    free(s->notch_hz);
+    memset(s, 0, sizeof *s);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+iso_status iso_solve(const iso_model *model, const iso_case *c,
+                     const iso_analysis_settings *settings, iso_solution *out, char *msg,
+                     size_t ms)
+{
+    if (!out) return ISO_ERR_INVALID;
+    memset(out, 0, sizeof *out);
+    if (!model || !c || model->n == 0) {
+        iso_fmt(msg, ms, "iso_solve needs a built model and a case");
+        return ISO_ERR_INVALID;
+    }
+    if (!(c->gravity > 0) || !isfinite(c->gravity) || c->n_harmonics > ISO_MAX_HARMONICS) {
+        iso_fmt(msg, ms, "case: gravity must be positive and at most %d harmonics",
+                ISO_MAX_HARMONICS);
+        return ISO_ERR_INVALID;
+    }
+    iso_status st = ISO_OK;
+    iso_solver *sv = iso_solver_create(model, settings, &c->excitation, &st, msg, ms);
+    if (!sv) return st;
+    size_t n = model->n, ne = n - sv->n_rigid;
+    out->ndof = n;
+    out->n_rigid = sv->n_rigid;
+    out->n_elastic = ne;
+    out->modal_available = sv->has_modal;
+    out->frequency_hz = malloc((ne ? ne : 1) * sizeof *out->frequency_hz);
+    out->dominant = malloc((ne ? ne : 1) * sizeof *out->dominant);
+    out->energy_fraction = malloc((ne ? ne : 1) * ISO_NDIR * sizeof *out->energy_fraction);
+    out->n_elements = model->n_el;
+    out->elements = calloc(model->n_el, sizeof *out->elements);
+    out->notch_hz = malloc((2 * model->n_el + 1) * sizeof *out->notch_hz);
+    if (!out->frequency_hz || !out->dominant || !out->energy_fraction || !out->elements ||
+        !out->notch_hz) {
+        iso_solver_destroy(sv);
+        iso_fmt(msg, ms, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
+    for (size_t r = 0; r < ne; r++) {
+        size_t k = sv->n_rigid + r;
+        out->frequency_hz[r] = sqrt(fmax(sv->lambda[k], 0.0)) / (2 * ISO_PI);
+        out->dominant[r] = iso_solver_mode_dominant(sv, k, out->energy_fraction + r * ISO_NDIR);
+    }
+    out->n_harmonics = c->n_harmonics;
+    for (size_t h = 0; h < c->n_harmonics; h++) {
+        out->harmonics[h] = c->harmonics[h];
+        st = iso_solver_effectivity(sv, ISO_METHOD_DIRECT, c->harmonics[h].omega,
+                                    out->effectivity[h], out->excited[h]);
+        if (st != ISO_OK) {
+            iso_fmt(msg, ms, "harmonic %s: %s", c->harmonics[h].label, sv->msg);
+            iso_solver_destroy(sv);
+            return st;
+        }
+    }
+    iso_solver_destroy(sv);
+
+    /* Static deflection: weight below the springs over the total vertical rate. */
+    out->vertical_rate_n_per_m = iso_model_vertical_rate(model);
+    out->static_deflection_m = out->vertical_rate_n_per_m > 0
+                                   ? model->def.lower.mass * c->gravity / out->vertical_rate_n_per_m
+                                   : INFINITY;
+    out->isolator_mass_kg = iso_model_isolator_mass(model);
+    out->isolator_weight_n = out->isolator_mass_kg * c->gravity;
+    out->gross_weight_n = model->def.reference.mass * c->gravity;
+    out->isolator_weight_fraction = out->isolator_weight_n / out->gross_weight_n;
+    size_t nn = 0;
+    for (size_t i = 0; i < model->n_el; i++) {
+        iso_element_result *er = &out->elements[i];
+        const iso_element *e = &model->el[i];
+        iso_fmt(er->name, sizeof er->name, "%s", e->name);
+        er->kind = e->kind;
+        er->mass = iso_model_bar_mass(model, i);
+        double w[2];
+        er->n_notches = iso_model_notches(model, i, w);
+        for (int k = 0; k < er->n_notches; k++) {
+            er->notch_hz[k] = w[k] / (2 * ISO_PI);
+            out->notch_hz[nn++] = er->notch_hz[k];
+        }
+    }
+    /* Distinct notches (identical isolators share one), ascending. */
+    qsort(out->notch_hz, nn, sizeof *out->notch_hz, cmp_double);
+    size_t k = 0;
+    for (size_t i = 0; i < nn; i++)
+        if (k == 0 || fabs(out->notch_hz[i] - out->notch_hz[k - 1]) > 1e-9 * out->notch_hz[i])
+            out->notch_hz[k++] = out->notch_hz[i];
+    out->n_notches = k;
+    return ISO_OK;
+}

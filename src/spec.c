@@ -1,0 +1,851 @@
+/* iso_spec: YAML spec (docs/spec.md) -> validated model definition and case,
+ * SI inside. Every error names file:line:col, the key path and what was
+ * expected. */
+#include "internal.h"
+#include "yamltree.h"
+
+#include <errno.h>
+#include <math.h>
+#include <setjmp.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct iso_spec {
+    char msg[ISO_MSG_MAX];
+    iso_spec_location loc;
+    char name[256];
+    iso_unit_system units;
+    iso_model_def def;
+    iso_element *el;
+    size_t n_el, cap_el;
+    iso_case cas;
+    int loaded;
+};
+
+void iso_spec_settings_default(iso_spec_settings *s)
+{
+    s->max_nodes = 1000000;
+    s->max_elements = 100000;
+}
+
+iso_spec *iso_spec_create(void) { return calloc(1, sizeof(iso_spec)); }
+
+static void spec_reset(iso_spec *s)
+{
+    free(s->el);
+    s->el = NULL;
+    s->n_el = s->cap_el = 0;
+    s->loaded = 0;
+    memset(&s->def, 0, sizeof s->def);
+    memset(&s->cas, 0, sizeof s->cas);
+    memset(&s->loc, 0, sizeof s->loc);
+    s->msg[0] = 0;
+    s->name[0] = 0;
+}
+
+void iso_spec_destroy(iso_spec *s)
+{
+    if (!s) return;
+    spec_reset(s);
+    free(s);
+}
+
+const char *iso_spec_message(const iso_spec *s) { return s ? s->msg : ""; }
+const iso_spec_location *iso_spec_location_of_error(const iso_spec *s) { return s ? &s->loc : NULL; }
+const iso_model_def *iso_spec_model_def(const iso_spec *s) { return s && s->loaded ? &s->def : NULL; }
+const iso_case *iso_spec_case(const iso_spec *s) { return s && s->loaded ? &s->cas : NULL; }
+const char *iso_spec_name(const iso_spec *s) { return s ? s->name : ""; }
+iso_unit_system iso_spec_units(const iso_spec *s) { return s ? s->units : ISO_UNITS_SI; }
+
+/* ------------------------------------------------------------------------ */
+/* Parser context and error exits                                            */
+
+typedef struct {
+    iso_spec *sp;
+    const char *file;
+    const iso_spec_settings *set;
+    jmp_buf jb;
+    iso_status st;
+    char path[128];
+    double len_f, mass_f; /* SI value of one bare length / mass unit */
+    double gravity;
+    double cg_upper[3], cg_lower[3], cg_aircraft[3];
+} ctx;
+
+#define DIM(m_, l_, t_) ((iso_dimension){(m_), (l_), (t_)})
+static const iso_dimension D_NONE = {0, 0, 0}, D_MASS = {1, 0, 0}, D_LEN = {0, 1, 0},
+                           D_FORCE = {1, 1, -2}, D_STIFF = {1, 0, -2}, D_DAMP = {1, 0, -1},
+                           D_INERTIA = {1, 2, 0}, D_FREQ = {0, 0, -1}, D_ACC = {0, 1, -2},
+                           D_MOMENT = {1, 2, -2};
+
+static void fail_at(ctx *c, const ynode *n, iso_status st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5), noreturn))
+#endif
+    ;
+
+static void fail_at(ctx *c, const ynode *n, iso_status st, const char *fmt, ...)
+{
+    char what[ISO_MSG_MAX / 2];
+    va_list ap;
+    va_start(ap, fmt);
+    iso_vfmt(what, sizeof what, fmt, ap);
+    va_end(ap);
+    iso_spec_location *L = &c->sp->loc;
+    iso_fmt(L->file, sizeof L->file, "%s", c->file);
+    L->line = n ? n->line : 0;
+    L->column = n ? n->col : 0;
+    iso_fmt(L->key, sizeof L->key, "%s", c->path);
+    if (c->path[0])
+        iso_fmt(c->sp->msg, sizeof c->sp->msg, "%s:%d:%d: %s: %s", c->file, L->line, L->column,
+                c->path, what);
+    else
+        iso_fmt(c->sp->msg, sizeof c->sp->msg, "%s:%d:%d: %s", c->file, L->line, L->column, what);
+    c->st = st;
+    longjmp(c->jb, 1);
+}
+
+#define FAIL(c, n, ...) fail_at((c), (n), ISO_ERR_SPEC, __VA_ARGS__)
+
+/* Key path: push returns the old length, pop restores it. */
+static size_t path_push(ctx *c, const char *key)
+{
+    size_t old = strlen(c->path);
+    if (old == 0)
+        iso_fmt(c->path, sizeof c->path, "%s", key);
+    else
+        iso_fmt(c->path + old, sizeof c->path - old, ".%s", key);
+    return old;
+}
+
+static size_t path_index(ctx *c, size_t i)
+{
+    size_t old = strlen(c->path);
+    iso_fmt(c->path + old, sizeof c->path - old, "[%zu]", i);
+    return old;
+}
+
+static void path_pop(ctx *c, size_t old) { c->path[old] = 0; }
+
+static const char *type_name(const ynode *n)
+{
+    return n->type == YN_SCALAR ? "a scalar" : n->type == YN_SEQ ? "a list" : "a mapping";
+}
+
+static void need_map(ctx *c, const ynode *n, const char *what)
+{
+    if (n->type != YN_MAP) FAIL(c, n, "expected %s (a mapping), got %s", what, type_name(n));
+    for (size_t i = 0; i < n->n; i++) {
+        const ynode *k = n->items[2 * i];
+        if (k->type != YN_SCALAR) FAIL(c, k, "mapping keys must be plain names");
+        for (size_t j = 0; j < i; j++)
+            if (strcmp(n->items[2 * j]->str, k->str) == 0)
+                FAIL(c, k, "duplicate key \"%s\"", k->str);
+    }
+}
+
+/* Any key of map not consumed by ymap_get is unknown. allowed lists the keys. */
+static void finish_map(ctx *c, ynode *map, const char *allowed)
+{
+    for (size_t i = 0; i < map->n; i++)
+        if (!map->used[i]) {
+            const ynode *k = map->items[2 * i];
+            size_t old = path_push(c, k->str);
+            FAIL(c, k, "unknown key \"%s\" (expected one of: %s)", k->str, allowed);
+            path_pop(c, old);
+        }
+}
+
+static ynode *req(ctx *c, ynode *map, const char *key)
+{
+    ynode *v = ymap_get(map, key);
+    if (!v) {
+        size_t old = path_push(c, key);
+        FAIL(c, map, "missing required key \"%s\"", key);
+        path_pop(c, old);
+    }
+    return v;
+}
+
+static const char *scalar(ctx *c, const ynode *n, const char *what)
+{
+    if (n->type != YN_SCALAR) FAIL(c, n, "expected %s, got %s", what, type_name(n));
+    return n->str;
+}
+
+/* Bare-number factor of the spec's unit system for dimension d. */
+static double bare(const ctx *c, iso_dimension d)
+{
+    double time_f = 1.0;
+    /* Consistent systems: force = mass * length / time^2 (slug ft/s^2 = lbf). */
+    return pow(c->mass_f, d.m) * pow(c->len_f, d.l) * pow(time_f, d.t);
+}
+
+static double quantity_f(ctx *c, const ynode *n, iso_dimension d, double bare_factor)
+{
+    const char *s = scalar(c, n, "a number");
+    char m[256];
+    double v;
+    if (n->len == 0) FAIL(c, n, "expected a number, got an empty value");
+    if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) FAIL(c, n, "%s", m);
+    return v;
+}
+
+static double quantity(ctx *c, const ynode *n, iso_dimension d)
+{
+    return quantity_f(c, n, d, bare(c, d));
+}
+
+static double positive(ctx *c, const ynode *n, iso_dimension d)
+{
+    double v = quantity(c, n, d);
+    if (!(v > 0)) FAIL(c, n, "must be positive (got %s)", n->str);
+    return v;
+}
+
+static double nonneg(ctx *c, const ynode *n, iso_dimension d)
+{
+    double v = quantity(c, n, d);
+    if (!(v >= 0)) FAIL(c, n, "must not be negative (got %s)", n->str);
+    return v;
+}
+
+static long integer(ctx *c, const ynode *n, long lo, long hi)
+{
+    const char *s = scalar(c, n, "an integer");
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || errno) FAIL(c, n, "expected an integer, got \"%s\"", s);
+    if (v < lo || v > hi) FAIL(c, n, "must be between %ld and %ld (got %ld)", lo, hi, v);
+    return v;
+}
+
+/* Optional value with a key: path handling around a getter. */
+#define WITH_KEY(c, key, stmt)                                                                    \
+    do {                                                                                          \
+        size_t old_ = path_push((c), (key));                                                      \
+        stmt;                                                                                     \
+        path_pop((c), old_);                                                                      \
+    } while (0)
+
+static void vec3(ctx *c, const ynode *n, iso_dimension d, double out[3])
+{
+    if (n->type != YN_SEQ || n->n != 3)
+        FAIL(c, n, "expected a list of 3 numbers [x, y, z], got %s%s", type_name(n),
+             n->type == YN_SEQ ? " of another length" : "");
+    for (int i = 0; i < 3; i++) {
+        size_t old = path_index(c, (size_t)i);
+        out[i] = quantity(c, n->items[i], d);
+        path_pop(c, old);
+    }
+}
+
+typedef enum { FR_DATUM, FR_AIRCRAFT, FR_UPPER, FR_LOWER } frame;
+
+static frame parse_frame(ctx *c, const ynode *n)
+{
+    const char *s = scalar(c, n, "a frame name");
+    if (!strcmp(s, "datum")) return FR_DATUM;
+    if (!strcmp(s, "aircraft_cg")) return FR_AIRCRAFT;
+    if (!strcmp(s, "upper_cg")) return FR_UPPER;
+    if (!strcmp(s, "lower_cg")) return FR_LOWER;
+    FAIL(c, n, "expected datum, aircraft_cg, upper_cg or lower_cg, got \"%s\"", s);
+}
+
+static void frame_origin(const ctx *c, frame f, double o[3])
+{
+    const double *src = f == FR_AIRCRAFT ? c->cg_aircraft : f == FR_UPPER ? c->cg_upper
+                        : f == FR_LOWER  ? c->cg_lower
+                                         : NULL;
+    for (int i = 0; i < 3; i++) o[i] = src ? src[i] : 0.0;
+}
+
+/* A point: [x, y, z] in frame fr, or {relative_to: F, at: [x, y, z]}. */
+static void point(ctx *c, ynode *n, frame fr, double out[3])
+{
+    if (n->type == YN_MAP) {
+        need_map(c, n, "a point");
+        ynode *rt = ymap_get(n, "relative_to");
+        if (rt) WITH_KEY(c, "relative_to", fr = parse_frame(c, rt));
+        ynode *at = req(c, n, "at");
+        WITH_KEY(c, "at", vec3(c, at, D_LEN, out));
+        finish_map(c, n, "relative_to, at");
+    } else
+        vec3(c, n, D_LEN, out);
+    double o[3];
+    frame_origin(c, fr, o);
+    for (int i = 0; i < 3; i++) out[i] += o[i];
+}
+
+/* ------------------------------------------------------------------------ */
+/* Frequencies: "N/rev", "2N/rev", "4/rev", "28 Hz", bare = bare_f          */
+
+static double rev_frequency(ctx *c, const ynode *n, double bare_f, char *label, size_t lsz)
+{
+    const char *s = scalar(c, n, "a frequency (e.g. N/rev, 4/rev, \"28 Hz\")");
+    size_t L = strlen(s);
+    double omega = 0;
+    if (L >= 4 && strcmp(s + L - 4, "/rev") == 0) {
+        char head[64];
+        if (L - 4 >= sizeof head) FAIL(c, n, "bad harmonic \"%s\"", s);
+        memcpy(head, s, L - 4);
+        head[L - 4] = 0;
+        double mult = 1;
+        size_t hl = strlen(head);
+        int per_n = hl > 0 && head[hl - 1] == 'N';
+        if (per_n) head[--hl] = 0;
+        if (hl > 0) {
+            char *end;
+            mult = strtod(head, &end);
+            if (*end || !(mult > 0) || !isfinite(mult))
+                FAIL(c, n, "bad harmonic \"%s\" (expected 1/rev, N/rev, 2N/rev, 8/rev, ...)", s);
+        }
+        if (per_n) mult *= c->sp->cas.blades;
+        omega = mult * c->sp->cas.rotor_omega;
+    } else {
+        omega = quantity_f(c, n, D_FREQ, bare_f);
+    }
+    if (!(omega > 0)) FAIL(c, n, "frequency must be positive (got \"%s\")", s);
+    if (label) iso_fmt(label, lsz, "%s", s);
+    return omega;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Bodies                                                                   */
+
+static void body(ctx *c, ynode *n, iso_body *b, int need_cg, const char *what)
+{
+    need_map(c, n, what);
+    memset(b, 0, sizeof *b);
+    ynode *m = ymap_get(n, "mass"), *w = ymap_get(n, "weight");
+    if (m && w) FAIL(c, n, "give mass or weight, not both");
+    if (!m && !w) FAIL(c, n, "missing required key \"mass\" (or \"weight\")");
+    if (m) WITH_KEY(c, "mass", b->mass = positive(c, m, D_MASS));
+    if (w) WITH_KEY(c, "weight", b->mass = positive(c, w, D_FORCE) / c->gravity);
+    ynode *in = req(c, n, "inertia");
+    {
+        size_t old = path_push(c, "inertia");
+        need_map(c, in, "an inertia {xx, yy, zz, xy, xz, yz}");
+        static const char *const keys[6] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+        static const int idx[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+        for (int k = 0; k < 6; k++) {
+            ynode *v = k < 3 ? req(c, in, keys[k]) : ymap_get(in, keys[k]);
+            if (!v) continue;
+            double x;
+            WITH_KEY(c, keys[k], x = quantity(c, v, D_INERTIA));
+            if (k < 3 && !(x > 0)) {
+                size_t o2 = path_push(c, keys[k]);
+                FAIL(c, v, "moment of inertia must be positive (got %s)", v->str);
+                path_pop(c, o2);
+            }
+            b->inertia[idx[k][0] + 3 * idx[k][1]] = x;
+            b->inertia[idx[k][1] + 3 * idx[k][0]] = x;
+        }
+        finish_map(c, in, "xx, yy, zz, xy, xz, yz");
+        if (!iso_spd3(b->inertia)) FAIL(c, in, "inertia matrix is not positive definite");
+        path_pop(c, old);
+    }
+    ynode *cg = ymap_get(n, "cg");
+    if (cg)
+        WITH_KEY(c, "cg", point(c, cg, FR_DATUM, b->cg));
+    else if (need_cg)
+        FAIL(c, n, "missing required key \"cg\"");
+    finish_map(c, n, "mass, weight, inertia, cg");
+}
+
+/* ------------------------------------------------------------------------ */
+/* Isolators                                                                */
+
+static iso_element *new_element(ctx *c, const ynode *where)
+{
+    iso_spec *s = c->sp;
+    if (s->n_el >= c->set->max_elements)
+        FAIL(c, where, "more than %zu isolator elements (max_elements)", c->set->max_elements);
+    if (s->n_el == s->cap_el) {
+        size_t nc = s->cap_el ? 2 * s->cap_el : 16;
+        iso_element *ne = realloc(s->el, nc * sizeof *ne);
+        if (!ne) fail_at(c, where, ISO_ERR_NOMEM, "out of memory");
+        s->el = ne;
+        s->cap_el = nc;
+    }
+    return &s->el[s->n_el++];
+}
+
+static void direction(ctx *c, ynode *n, double e[3])
+{
+    if (n->type == YN_SCALAR) {
+        const char *s = n->str;
+        e[0] = e[1] = e[2] = 0;
+        if (!strcmp(s, "x")) e[0] = 1;
+        else if (!strcmp(s, "y")) e[1] = 1;
+        else if (!strcmp(s, "z")) e[2] = 1;
+        else FAIL(c, n, "expected x, y, z or a vector [ex, ey, ez], got \"%s\"", s);
+        return;
+    }
+    vec3(c, n, D_NONE, e);
+    if (!(iso_dot3(e, e) > 0)) FAIL(c, n, "direction must be a non-zero vector");
+}
+
+typedef struct {
+    double k, cdamp, eta, rho, j, mass, tune, kx, cx, etax, m3, k3, lambda, c3, eta3;
+    double dir[3];
+    int has_dir;
+} iso_params;
+
+static double opt_q(ctx *c, ynode *item, const char *key, iso_dimension d, int must_pos,
+                    double dflt)
+{
+    ynode *v = ymap_get(item, key);
+    if (!v) return dflt;
+    double x;
+    WITH_KEY(c, key, x = must_pos ? positive(c, v, d) : nonneg(c, v, d));
+    return x;
+}
+
+static double req_pos(ctx *c, ynode *item, const char *key, iso_dimension d)
+{
+    ynode *v = req(c, item, key);
+    double x;
+    WITH_KEY(c, key, x = positive(c, v, d));
+    return x;
+}
+
+/* Bar parameters: rho, j | I0 + r, and one of mass / weight / tune. */
+static void bar_params(ctx *c, ynode *item, iso_params *p, int allow_tune)
+{
+    ynode *rho = req(c, item, "rho");
+    WITH_KEY(c, "rho", p->rho = quantity(c, rho, D_NONE));
+    ynode *j = ymap_get(item, "j"), *i0 = ymap_get(item, "I0"), *r = ymap_get(item, "r");
+    if (j && i0) FAIL(c, item, "give j or I0, not both");
+    ynode *m = ymap_get(item, "mass"), *w = ymap_get(item, "weight"), *t = ymap_get(item, "tune");
+    int count = (m != NULL) + (w != NULL) + (t != NULL);
+    if (count != 1)
+        FAIL(c, item, "give exactly one of mass, weight%s", allow_tune ? " or tune" : "");
+    if (m) WITH_KEY(c, "mass", p->mass = positive(c, m, D_MASS));
+    if (w) WITH_KEY(c, "weight", p->mass = positive(c, w, D_FORCE) / c->gravity);
+    if (t) {
+        if (!allow_tune) FAIL(c, t, "tune is not available for this element");
+        WITH_KEY(c, "tune", p->tune = rev_frequency(c, t, 2 * ISO_PI, NULL, 0));
+    }
+    if (j) WITH_KEY(c, "j", p->j = nonneg(c, j, D_NONE));
+    else if (i0) {
+        if (!r) FAIL(c, item, "I0 needs the pivot spacing r");
+        if (t) FAIL(c, item, "with tune: give j (I0 depends on the tuned mass)");
+        double I0, rr;
+        WITH_KEY(c, "I0", I0 = nonneg(c, i0, D_INERTIA));
+        WITH_KEY(c, "r", rr = positive(c, r, D_LEN));
+        p->j = I0 / (p->mass * rr * rr);
+    } else
+        FAIL(c, item, "missing required key \"j\" (or \"I0\" with \"r\")");
+    if (r && !i0) WITH_KEY(c, "r", (void)positive(c, r, D_LEN));
+    double f = p->rho * (p->rho - 1) + p->j;
+    if (!(f > 0))
+        FAIL(c, rho, "rho(rho-1) + j must be positive for an antiresonance (rho=%g, j=%g)", p->rho,
+             p->j);
+}
+
+static void add_elem(ctx *c, const ynode *where, iso_element_kind kind, const char *name,
+                     const double P[3], const double dir[3], const iso_params *p, double k,
+                     double cd, double eta, int shares)
+{
+    iso_element *e = new_element(c, where);
+    iso_element_default(e, kind);
+    iso_fmt(e->name, sizeof e->name, "%s", name);
+    memcpy(e->point, P, sizeof e->point);
+    memcpy(e->dir, dir, sizeof e->dir);
+    e->k = k;
+    e->c = cd;
+    e->eta = eta;
+    if (kind != ISO_ELEMENT_SPRING) {
+        e->rho = p->rho;
+        e->j = p->j;
+        e->mass = p->mass;
+        e->tune_omega = p->tune;
+        e->shares_mass_with = shares;
+        if (kind == ISO_ELEMENT_DUAL_BAR) {
+            e->m3 = p->m3;
+            e->k3 = p->k3;
+            e->lambda = p->lambda;
+            e->c3 = p->c3;
+            e->eta3 = p->eta3;
+        }
+    }
+}
+
+static void isolator_item(ctx *c, ynode *item, size_t index)
+{
+    need_map(c, item, "an isolator");
+    ynode *tn = req(c, item, "type");
+    const char *type;
+    WITH_KEY(c, "type", type = scalar(c, tn, "an isolator type"));
+    int is_spring = !strcmp(type, "spring"), is_bar = !strcmp(type, "bar"),
+        is_davi = !strcmp(type, "davi2d"), is_dual = !strcmp(type, "dual_bar");
+    if (!is_spring && !is_bar && !is_davi && !is_dual)
+        WITH_KEY(c, "type",
+                 FAIL(c, tn, "expected spring, bar, davi2d or dual_bar, got \"%s\"", type));
+    char base[48];
+    ynode *nm = ymap_get(item, "name");
+    if (nm)
+        WITH_KEY(c, "name", iso_fmt(base, sizeof base, "%s", scalar(c, nm, "a name")));
+    else
+        iso_fmt(base, sizeof base, "%s%zu", type, index + 1);
+    frame fr = FR_DATUM;
+    ynode *rt = ymap_get(item, "relative_to");
+    if (rt) WITH_KEY(c, "relative_to", fr = parse_frame(c, rt));
+
+    iso_params p;
+    memset(&p, 0, sizeof p);
+    p.k = req_pos(c, item, "K", D_STIFF);
+    p.cdamp = opt_q(c, item, "C", D_DAMP, 0, 0);
+    p.eta = opt_q(c, item, "eta", D_NONE, 0, 0);
+    if (!is_davi) {
+        ynode *d = req(c, item, "dir");
+        WITH_KEY(c, "dir", direction(c, d, p.dir));
+    }
+    if (!is_spring) bar_params(c, item, &p, !is_dual);
+    if (is_davi) {
+        p.kx = req_pos(c, item, "Kx", D_STIFF);
+        p.cx = opt_q(c, item, "Cx", D_DAMP, 0, 0);
+        p.etax = opt_q(c, item, "eta_x", D_NONE, 0, 0);
+    }
+    if (is_dual) {
+        ynode *m3 = ymap_get(item, "M3"), *w3 = ymap_get(item, "weight3");
+        if ((m3 != NULL) == (w3 != NULL)) FAIL(c, item, "give exactly one of M3 or weight3");
+        if (m3) WITH_KEY(c, "M3", p.m3 = positive(c, m3, D_MASS));
+        if (w3) WITH_KEY(c, "weight3", p.m3 = positive(c, w3, D_FORCE) / c->gravity);
+        p.k3 = req_pos(c, item, "K3", D_STIFF);
+        ynode *lam = req(c, item, "lambda");
+        WITH_KEY(c, "lambda", p.lambda = quantity(c, lam, D_NONE));
+        p.c3 = opt_q(c, item, "C3", D_DAMP, 0, 0);
+        p.eta3 = opt_q(c, item, "eta3", D_NONE, 0, 0);
+    }
+
+    /* at: one point or a list of points (the element repeats). */
+    ynode *at = req(c, item, "at");
+    size_t npts = 1;
+    int list = at->type == YN_SEQ && at->n > 0 && at->items[0]->type != YN_SCALAR;
+    if (list) npts = at->n;
+    for (size_t k = 0; k < npts; k++) {
+        double P[3];
+        size_t old = path_push(c, "at");
+        if (list) {
+            size_t o2 = path_index(c, k);
+            point(c, at->items[k], fr, P);
+            path_pop(c, o2);
+        } else
+            point(c, at, fr, P);
+        path_pop(c, old);
+        char name[ISO_NAME_MAX];
+        if (list)
+            iso_fmt(name, sizeof name, "%s-%zu", base, k + 1);
+        else
+            iso_fmt(name, sizeof name, "%s", base);
+        if (is_davi) {
+            static const double ez[3] = {0, 0, 1}, ey[3] = {0, 1, 0}, ex[3] = {1, 0, 0};
+            char sub[ISO_NAME_MAX];
+            size_t vert = c->sp->n_el;
+            iso_fmt(sub, sizeof sub, "%.50s vert", name);
+            add_elem(c, item, ISO_ELEMENT_BAR, sub, P, ez, &p, p.k, p.cdamp, p.eta, -1);
+            iso_fmt(sub, sizeof sub, "%.50s lat", name);
+            add_elem(c, item, ISO_ELEMENT_BAR, sub, P, ey, &p, p.k, p.cdamp, p.eta, (int)vert);
+            iso_fmt(sub, sizeof sub, "%.50s long", name);
+            add_elem(c, item, ISO_ELEMENT_SPRING, sub, P, ex, &p, p.kx, p.cx, p.etax, -1);
+        } else {
+            iso_element_kind kind = is_spring ? ISO_ELEMENT_SPRING
+                                    : is_bar  ? ISO_ELEMENT_BAR
+                                              : ISO_ELEMENT_DUAL_BAR;
+            add_elem(c, item, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, -1);
+        }
+    }
+    if (is_spring) finish_map(c, item, "type, name, at, relative_to, dir, K, C, eta");
+    else if (is_bar)
+        finish_map(c, item,
+                   "type, name, at, relative_to, dir, K, C, eta, rho, j, I0, r, mass, weight, tune");
+    else if (is_davi)
+        finish_map(c, item,
+                   "type, name, at, relative_to, K, C, eta, Kx, Cx, eta_x, rho, j, I0, r, mass, "
+                   "weight, tune");
+    else
+        finish_map(c, item,
+                   "type, name, at, relative_to, dir, K, C, eta, rho, j, I0, r, mass, weight, M3, "
+                   "weight3, K3, lambda, C3, eta3");
+}
+
+/* ------------------------------------------------------------------------ */
+/* Excitation                                                               */
+
+static void complex_q(ctx *c, ynode *n, iso_dimension d, double *re, double *im)
+{
+    if (n->type == YN_SEQ) {
+        if (n->n != 2) FAIL(c, n, "a complex amplitude is [re, im]");
+        *re = quantity(c, n->items[0], d);
+        *im = quantity(c, n->items[1], d);
+    } else {
+        *re = quantity(c, n, d);
+        *im = 0;
+    }
+}
+
+static void excitation(ctx *c, ynode *n, iso_excitation *x)
+{
+    memset(x, 0, sizeof *x);
+    if (n->type == YN_SCALAR) {
+        if (strcmp(n->str, "unit_hub_forces") != 0)
+            FAIL(c, n, "expected unit_hub_forces or {force: [...], moment: [...]}, got \"%s\"",
+                 n->str);
+        x->kind = ISO_EXCITATION_UNIT_HUB_FORCES;
+        return;
+    }
+    need_map(c, n, "an excitation");
+    x->kind = ISO_EXCITATION_HUB_LOAD;
+    const char *keys[2] = {"force", "moment"};
+    iso_dimension dims[2] = {D_FORCE, D_MOMENT};
+    double *re[2] = {x->force_re, x->moment_re}, *im[2] = {x->force_im, x->moment_im};
+    int any = 0;
+    for (int w = 0; w < 2; w++) {
+        ynode *v = ymap_get(n, keys[w]);
+        if (!v) continue;
+        size_t old = path_push(c, keys[w]);
+        if (v->type != YN_SEQ || v->n != 3) FAIL(c, v, "expected a list of 3 components");
+        for (int i = 0; i < 3; i++) {
+            size_t o2 = path_index(c, (size_t)i);
+            complex_q(c, v->items[i], dims[w], &re[w][i], &im[w][i]);
+            if (re[w][i] != 0 || im[w][i] != 0) any = 1;
+            path_pop(c, o2);
+        }
+        path_pop(c, old);
+    }
+    finish_map(c, n, "force, moment");
+    if (!any) FAIL(c, n, "the hub load is zero");
+}
+
+/* ------------------------------------------------------------------------ */
+
+static void parse_root(ctx *c, ynode *root)
+{
+    iso_spec *s = c->sp;
+    need_map(c, root, "a spec (a mapping at the top level)");
+    ynode *ver = req(c, root, "isotune");
+    WITH_KEY(c, "isotune", (void)integer(c, ver, ISOTUNE_SPEC_VERSION, ISOTUNE_SPEC_VERSION));
+    ynode *v;
+    if ((v = ymap_get(root, "name"))) WITH_KEY(c, "name", iso_fmt(s->name, sizeof s->name, "%s", scalar(c, v, "a name")));
+    if ((v = ymap_get(root, "description"))) WITH_KEY(c, "description", (void)scalar(c, v, "text"));
+    s->units = ISO_UNITS_IMPERIAL;
+    if ((v = ymap_get(root, "units"))) {
+        size_t old = path_push(c, "units");
+        const char *u = scalar(c, v, "imperial or si");
+        if (!strcmp(u, "imperial")) s->units = ISO_UNITS_IMPERIAL;
+        else if (!strcmp(u, "si")) s->units = ISO_UNITS_SI;
+        else FAIL(c, v, "expected imperial or si, got \"%s\"", u);
+        path_pop(c, old);
+    }
+    c->len_f = s->units == ISO_UNITS_SI ? 1.0 : 0.3048;
+    c->mass_f = s->units == ISO_UNITS_SI ? 1.0 : 4.4482216152605 / 0.3048;
+    c->gravity = 9.80665;
+    if ((v = ymap_get(root, "gravity"))) WITH_KEY(c, "gravity", c->gravity = positive(c, v, D_ACC));
+    s->cas.gravity = c->gravity;
+
+    /* rotor */
+    ynode *rot = req(c, root, "rotor");
+    {
+        size_t old = path_push(c, "rotor");
+        need_map(c, rot, "a rotor {blades, speed}");
+        ynode *b = req(c, rot, "blades");
+        WITH_KEY(c, "blades", s->cas.blades = (int)integer(c, b, 1, 64));
+        ynode *sp = req(c, rot, "speed");
+        WITH_KEY(c, "speed", s->cas.rotor_omega = quantity_f(c, sp, D_FREQ, 2 * ISO_PI / 60));
+        if (!(s->cas.rotor_omega > 0)) WITH_KEY(c, "speed", FAIL(c, sp, "must be positive"));
+        if ((v = ymap_get(rot, "speed_range"))) {
+            size_t o2 = path_push(c, "speed_range");
+            if (v->type != YN_SEQ || v->n != 2) FAIL(c, v, "expected [low, high]");
+            for (int i = 0; i < 2; i++)
+                s->cas.speed_range[i] = quantity_f(c, v->items[i], D_FREQ, 2 * ISO_PI / 60);
+            if (!(s->cas.speed_range[0] > 0) || !(s->cas.speed_range[1] >= s->cas.speed_range[0]))
+                FAIL(c, v, "expected 0 < low <= high");
+            path_pop(c, o2);
+        }
+        finish_map(c, rot, "blades, speed, speed_range");
+        path_pop(c, old);
+    }
+
+    /* harmonics */
+    if ((v = ymap_get(root, "harmonics"))) {
+        size_t old = path_push(c, "harmonics");
+        if (v->type != YN_SEQ || v->n == 0) FAIL(c, v, "expected a non-empty list of harmonics");
+        if (v->n > ISO_MAX_HARMONICS) FAIL(c, v, "at most %d harmonics", ISO_MAX_HARMONICS);
+        s->cas.n_harmonics = v->n;
+        for (size_t i = 0; i < v->n; i++) {
+            size_t o2 = path_index(c, i);
+            iso_harmonic *h = &s->cas.harmonics[i];
+            h->omega = rev_frequency(c, v->items[i], 2 * ISO_PI, h->label, sizeof h->label);
+            path_pop(c, o2);
+        }
+        path_pop(c, old);
+    } else
+        iso_case_default_harmonics(&s->cas);
+
+    /* bodies */
+    ynode *air = ymap_get(root, "aircraft"), *up = ymap_get(root, "upper"),
+          *lo = ymap_get(root, "lower");
+    if (!up) FAIL(c, root, "missing required key \"upper\" (the upper body)");
+    if (air && lo) FAIL(c, lo, "give aircraft + upper (lower derived) or upper + lower, not all three");
+    if (!air && !lo) FAIL(c, root, "missing \"aircraft\" (or \"lower\"): the lower body is undetermined");
+    iso_model_def *d = &s->def;
+    if (air) {
+        WITH_KEY(c, "aircraft", body(c, air, &d->reference, 0, "the aircraft"));
+        memcpy(c->cg_aircraft, d->reference.cg, sizeof c->cg_aircraft);
+        WITH_KEY(c, "upper", body(c, up, &d->upper, 1, "the upper body"));
+        /* 1968 appendix: m_F = m_S - m_R; m_S c_S = m_R c_R + m_F c_F;
+         * I_F = I_S - [I_R + pa(m_R, c_R - c_S)] - pa(m_F, c_F - c_S). */
+        iso_body *S = &d->reference, *R = &d->upper, *F = &d->lower;
+        F->mass = S->mass - R->mass;
+        if (!(F->mass > 0))
+            WITH_KEY(c, "upper.mass", FAIL(c, up, "the upper body is heavier than the aircraft "
+                                                  "(derived lower-body mass %g kg)", F->mass));
+        double dR[3], dF[3];
+        for (int i = 0; i < 3; i++) {
+            F->cg[i] = (S->mass * S->cg[i] - R->mass * R->cg[i]) / F->mass;
+            dR[i] = R->cg[i] - S->cg[i];
+            dF[i] = F->cg[i] - S->cg[i];
+        }
+        double pa[9] = {0};
+        for (int i = 0; i < 9; i++) F->inertia[i] = S->inertia[i] - R->inertia[i];
+        iso_parallel_axis_add(pa, R->mass, dR);
+        iso_parallel_axis_add(pa, F->mass, dF);
+        for (int i = 0; i < 9; i++) F->inertia[i] -= pa[i];
+        if (!iso_spd3(F->inertia))
+            WITH_KEY(c, "aircraft.inertia",
+                     FAIL(c, air, "the derived lower-body inertia (aircraft minus upper body, "
+                                  "parallel axes) is not positive definite: xx=%g yy=%g zz=%g kg m^2",
+                          F->inertia[0], F->inertia[4], F->inertia[8]));
+    } else {
+        WITH_KEY(c, "upper", body(c, up, &d->upper, 1, "the upper body"));
+        WITH_KEY(c, "lower", body(c, lo, &d->lower, 1, "the lower body"));
+        iso_body_combine(&d->upper, &d->lower, &d->reference);
+        memcpy(c->cg_aircraft, d->reference.cg, sizeof c->cg_aircraft);
+    }
+    memcpy(c->cg_upper, d->upper.cg, sizeof c->cg_upper);
+    memcpy(c->cg_lower, d->lower.cg, sizeof c->cg_lower);
+
+    ynode *hub = req(c, root, "hub");
+    WITH_KEY(c, "hub", point(c, hub, FR_DATUM, d->hub));
+    memcpy(d->response_point, d->reference.cg, sizeof d->response_point);
+    if ((v = ymap_get(root, "response_point")))
+        WITH_KEY(c, "response_point", point(c, v, FR_DATUM, d->response_point));
+    s->cas.excitation.kind = ISO_EXCITATION_UNIT_HUB_FORCES;
+    if ((v = ymap_get(root, "excitation")))
+        WITH_KEY(c, "excitation", excitation(c, v, &s->cas.excitation));
+
+    ynode *iso = req(c, root, "isolators");
+    {
+        size_t old = path_push(c, "isolators");
+        if (iso->type != YN_SEQ) FAIL(c, iso, "expected a list of isolators, got %s", type_name(iso));
+        if (iso->n == 0) FAIL(c, iso, "at least one isolator is needed");
+        for (size_t i = 0; i < iso->n; i++) {
+            size_t o2 = path_index(c, i);
+            isolator_item(c, iso->items[i], i);
+            path_pop(c, o2);
+        }
+        path_pop(c, old);
+    }
+    finish_map(c, root,
+               "isotune, name, description, units, gravity, rotor, harmonics, aircraft, upper, "
+               "lower, hub, response_point, excitation, isolators");
+    d->n_elements = s->n_el;
+    d->elements = s->el;
+}
+
+iso_status iso_spec_load_string(iso_spec *s, const char *text, size_t len, const char *name,
+                                const iso_spec_settings *settings)
+{
+    if (!s) return ISO_ERR_INVALID;
+    spec_reset(s);
+    iso_spec_settings def;
+    if (!settings) {
+        iso_spec_settings_default(&def);
+        settings = &def;
+    }
+    if (!name) name = "<string>";
+    iso_fmt(s->loc.file, sizeof s->loc.file, "%s", name);
+    if (!text) {
+        iso_fmt(s->msg, sizeof s->msg, "%s: no text", name);
+        return ISO_ERR_INVALID;
+    }
+    ydoc doc;
+    char m[512];
+    int line, col;
+    int rc = ydoc_parse(&doc, text, len, settings->max_nodes, m, sizeof m, &line, &col);
+    if (rc) {
+        s->loc.line = line;
+        s->loc.column = col;
+        iso_fmt(s->msg, sizeof s->msg, "%s:%d:%d: %s", name, line, col, m);
+        return rc == 1 ? ISO_ERR_SYNTAX : rc == 3 ? ISO_ERR_NOMEM : ISO_ERR_SPEC;
+    }
+    ctx *c = calloc(1, sizeof *c);
+    if (!c) {
+        ydoc_free(&doc);
+        return ISO_ERR_NOMEM;
+    }
+    c->sp = s;
+    c->file = name;
+    c->set = settings;
+    c->st = ISO_OK;
+    if (setjmp(c->jb) == 0) {
+        parse_root(c, doc.root);
+    }
+    iso_status st = c->st;
+    free(c);
+    ydoc_free(&doc);
+    if (st != ISO_OK) {
+        char keep[ISO_MSG_MAX];
+        iso_spec_location loc = s->loc;
+        memcpy(keep, s->msg, sizeof keep);
+        spec_reset(s);
+        memcpy(s->msg, keep, sizeof keep);
+        s->loc = loc;
+        return st;
+    }
+    s->loaded = 1;
+    return ISO_OK;
+}
+
+iso_status iso_spec_load_file(iso_spec *s, const char *path, const iso_spec_settings *settings)
+{
+    if (!s || !path) return ISO_ERR_INVALID;
+    spec_reset(s);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        iso_fmt(s->msg, sizeof s->msg, "%s: cannot open: %s", path, strerror(errno));
+        iso_fmt(s->loc.file, sizeof s->loc.file, "%s", path);
+        return ISO_ERR_IO;
+    }
+    size_t cap = 1 << 16, len = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        if (len == cap) {
+            char *nb = cap > ((size_t)1 << 30) ? NULL : realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0) break;
+    }
+    int err = ferror(f);
+    fclose(f);
+    if (!buf || err) {
+        free(buf);
+        iso_fmt(s->msg, sizeof s->msg, "%s: cannot read the file%s", path,
+                buf ? "" : " (out of memory or larger than 1 GiB)");
+        return ISO_ERR_IO;
+    }
+    iso_status st = iso_spec_load_string(s, buf, len, path, settings);
+    free(buf);
+    return st;
+}

@@ -1,0 +1,202 @@
+/* Quantities with units ("383985.5 lbf/ft") to SI values. */
+#include "internal.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *name;
+    double factor; /* SI value of one unit */
+    int m, l, t;
+} unit_def;
+
+/* lbf = 0.45359237 kg x 9.80665 m/s^2 exactly; slug = lbf s^2 / ft. */
+#define LBF 4.4482216152605
+#define FT 0.3048
+
+static const unit_def units[] = {
+    {"kg", 1.0, 1, 0, 0},
+    {"slug", LBF / FT, 1, 0, 0},
+    {"lbm", 0.45359237, 1, 0, 0},
+    {"m", 1.0, 0, 1, 0},
+    {"cm", 0.01, 0, 1, 0},
+    {"mm", 0.001, 0, 1, 0},
+    {"ft", FT, 0, 1, 0},
+    {"in", 0.0254, 0, 1, 0},
+    {"s", 1.0, 0, 0, 1},
+    {"ms", 1e-3, 0, 0, 1},
+    {"min", 60.0, 0, 0, 1},
+    {"N", 1.0, 1, 1, -2},
+    {"kN", 1e3, 1, 1, -2},
+    {"lbf", LBF, 1, 1, -2},
+    {"lb", LBF, 1, 1, -2},
+    {"kip", 1e3 * LBF, 1, 1, -2},
+    {"Hz", 2 * ISO_PI, 0, 0, -1},
+    {"cps", 2 * ISO_PI, 0, 0, -1},
+    {"rpm", 2 * ISO_PI / 60.0, 0, 0, -1},
+    {"rad", 1.0, 0, 0, 0},
+};
+
+static const char *dim_name(iso_dimension d)
+{
+    static const struct {
+        int m, l, t;
+        const char *name;
+    } names[] = {
+        {0, 0, 0, "a plain number"},         {1, 0, 0, "a mass"},
+        {0, 1, 0, "a length"},               {0, 0, 1, "a time"},
+        {1, 1, -2, "a force"},               {1, 0, -2, "a stiffness (force/length)"},
+        {1, 0, -1, "a damping rate (force*time/length)"},
+        {1, 2, 0, "an inertia (mass*length^2)"},
+        {0, 0, -1, "a frequency"},           {0, 1, -2, "an acceleration"},
+        {1, 2, -2, "a moment (force*length)"},
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (names[i].m == d.m && names[i].l == d.l && names[i].t == d.t) return names[i].name;
+    return "a quantity of another dimension";
+}
+
+/* Parse one unit term at *p (name plus optional exponent); advance *p. */
+static int parse_term(const char **p, int sign, double *factor, iso_dimension *dim, char *msg,
+                      size_t ms)
+{
+    const char *s = *p;
+    size_t len = 0;
+    while (isalpha((unsigned char)s[len])) len++;
+    if (len == 0) {
+        iso_fmt(msg, ms, "unit expected at \"%s\"", s);
+        return 0;
+    }
+    const unit_def *u = NULL;
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+        if (strlen(units[i].name) == len && strncmp(units[i].name, s, len) == 0) u = &units[i];
+    if (!u) {
+        iso_fmt(msg, ms,
+                "unknown unit \"%.*s\" (known: kg slug lbm m cm mm ft in s ms min N kN lbf lb kip "
+                "Hz cps rpm rad)",
+                (int)len, s);
+        return 0;
+    }
+    s += len;
+    int ex = 1;
+    if (*s == '^') {
+        s++;
+        int neg = 0;
+        if (*s == '-') {
+            neg = 1;
+            s++;
+        }
+        if (!isdigit((unsigned char)*s)) {
+            iso_fmt(msg, ms, "exponent expected after '^'");
+            return 0;
+        }
+        ex = (int)strtol(s, (char **)&s, 10);
+        if (ex > 9) {
+            iso_fmt(msg, ms, "unit exponent %d is too large", ex);
+            return 0;
+        }
+        if (neg) ex = -ex;
+    } else if (isdigit((unsigned char)*s)) {
+        ex = *s - '0';
+        s++;
+    } else if ((unsigned char)s[0] == 0xC2 && ((unsigned char)s[1] == 0xB2 || (unsigned char)s[1] == 0xB3)) {
+        ex = (unsigned char)s[1] == 0xB2 ? 2 : 3;
+        s += 2;
+    }
+    ex *= sign;
+    *factor *= pow(u->factor, ex);
+    dim->m += u->m * ex;
+    dim->l += u->l * ex;
+    dim->t += u->t * ex;
+    *p = s;
+    return 1;
+}
+
+static int parse_unit(const char *s, double *factor, iso_dimension *dim, char *msg, size_t ms)
+{
+    *factor = 1.0;
+    dim->m = dim->l = dim->t = 0;
+    int sign = 1, any = 0;
+    for (;;) {
+        while (*s == ' ' || *s == '*' || *s == '\t') s++;
+        if ((unsigned char)s[0] == 0xC2 && (unsigned char)s[1] == 0xB7) { /* middle dot */
+            s += 2;
+            continue;
+        }
+        if (*s == 0) break;
+        if (*s == '/') {
+            if (sign < 0) {
+                iso_fmt(msg, ms, "only one '/' is allowed in a unit");
+                return 0;
+            }
+            sign = -1;
+            s++;
+            continue;
+        }
+        if (!parse_term(&s, sign, factor, dim, msg, ms)) return 0;
+        any = 1;
+    }
+    if (!any) {
+        iso_fmt(msg, ms, "empty unit");
+        return 0;
+    }
+    return 1;
+}
+
+iso_status iso_units_parse(const char *text, iso_dimension expected, double bare, double *si,
+                           char *msg, size_t ms)
+{
+    if (!text || !si) {
+        iso_fmt(msg, ms, "no value");
+        return ISO_ERR_SPEC;
+    }
+    const char *s = text;
+    while (*s == ' ' || *s == '\t') s++;
+    /* Only plain decimal numbers: strtod would also take hex, "inf" and "nan". */
+    const char *q = s;
+    if (*q == '+' || *q == '-') q++;
+    if (!isdigit((unsigned char)*q) && !(*q == '.' && isdigit((unsigned char)q[1]))) {
+        iso_fmt(msg, ms, "expected a number%s, got \"%s\"",
+                expected.m || expected.l || expected.t ? " with an optional unit" : "", text);
+        return ISO_ERR_SPEC;
+    }
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || (end > s + 1 && (end[-1] == 'x' || end[-1] == 'X'))) {
+        iso_fmt(msg, ms, "expected a number, got \"%s\"", text);
+        return ISO_ERR_SPEC;
+    }
+    for (const char *c = s; c < end; c++)
+        if (*c == 'x' || *c == 'X' || *c == 'p' || *c == 'P') {
+            iso_fmt(msg, ms, "expected a decimal number, got \"%s\"", text);
+            return ISO_ERR_SPEC;
+        }
+    if (!isfinite(v)) {
+        iso_fmt(msg, ms, "number \"%s\" is out of range", text);
+        return ISO_ERR_SPEC;
+    }
+    while (*end == ' ' || *end == '\t') end++;
+    if (*end == 0) {
+        *si = v * bare;
+        return ISO_OK;
+    }
+    double f;
+    iso_dimension d;
+    char sub[256];
+    if (!parse_unit(end, &f, &d, sub, sizeof sub)) {
+        iso_fmt(msg, ms, "%s in \"%s\"", sub, text);
+        return ISO_ERR_SPEC;
+    }
+    if (d.m != expected.m || d.l != expected.l || d.t != expected.t) {
+        iso_fmt(msg, ms, "expected %s, got %s (\"%s\")", dim_name(expected), dim_name(d), text);
+        return ISO_ERR_SPEC;
+    }
+    *si = v * f;
+    if (!isfinite(*si)) {
+        iso_fmt(msg, ms, "value \"%s\" is out of range", text);
+        return ISO_ERR_SPEC;
+    }
+    return ISO_OK;
+}

@@ -1,0 +1,263 @@
+/* YAML event stream -> node tree with marks (see yamltree.h). */
+#include "yamltree.h"
+#include "internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+static ynode *node_new(ydoc *d, yn_type t, const yaml_mark_t *mk)
+{
+    if (d->n_all == d->cap_all) {
+        size_t nc = d->cap_all ? 2 * d->cap_all : 64;
+        ynode **na = realloc(d->all, nc * sizeof *na);
+        if (!na) return NULL;
+        d->all = na;
+        d->cap_all = nc;
+    }
+    ynode *n = calloc(1, sizeof *n);
+    if (!n) return NULL;
+    n->type = t;
+    n->line = (int)mk->line + 1;
+    n->col = (int)mk->column + 1;
+    n->weight = 1;
+    d->all[d->n_all++] = n;
+    return n;
+}
+
+/* Append child as the next item slot (for maps: key, value, key, ...). The
+ * slot count is kept in cap's companion n while building: n counts slots. */
+static int push_slot(ynode *parent, ynode *child)
+{
+    if (parent->n == parent->cap) {
+        size_t nc = parent->cap ? 2 * parent->cap : 8;
+        ynode **ni = realloc(parent->items, nc * sizeof *ni);
+        if (!ni) return 0;
+        parent->items = ni;
+        parent->cap = nc;
+    }
+    parent->items[parent->n++] = child;
+    return 1;
+}
+
+static char *dupstr(const char *s, size_t len)
+{
+    char *r = malloc(len + 1);
+    if (!r) return NULL;
+    memcpy(r, s, len);
+    r[len] = 0;
+    return r;
+}
+
+#define MAX_DEPTH 256
+
+int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *msg, size_t ms,
+               int *line, int *col)
+{
+    memset(doc, 0, sizeof *doc);
+    *line = *col = 0;
+    yaml_parser_t p;
+    if (!yaml_parser_initialize(&p)) {
+        iso_fmt(msg, ms, "out of memory");
+        return 3;
+    }
+    yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
+    ynode *stack[MAX_DEPTH];
+    int depth = 0, ndocs = 0, rc = 0, done = 0;
+    /* Anchors: (name, node) pairs, registered when the node is complete so an
+     * alias can never point into its own unfinished subtree (no cycles). */
+    struct anc {
+        char *name;
+        ynode *node;
+    } *anchors = NULL;
+    size_t n_anc = 0, cap_anc = 0;
+    size_t total = 0;
+
+    while (!done) {
+        yaml_event_t ev;
+        if (!yaml_parser_parse(&p, &ev)) {
+            *line = (int)p.problem_mark.line + 1;
+            *col = (int)p.problem_mark.column + 1;
+            iso_fmt(msg, ms, "YAML syntax error: %s%s%s", p.problem ? p.problem : "malformed",
+                    p.context ? " " : "", p.context ? p.context : "");
+            rc = 1;
+            break;
+        }
+        ynode *made = NULL;    /* a finished node to attach to the parent */
+        const char *anchor = NULL;
+        switch (ev.type) {
+        case YAML_STREAM_END_EVENT:
+            done = 1;
+            break;
+        case YAML_DOCUMENT_START_EVENT:
+            if (++ndocs > 1) {
+                *line = (int)ev.start_mark.line + 1;
+                *col = (int)ev.start_mark.column + 1;
+                iso_fmt(msg, ms, "a spec is one YAML document; found a second one");
+                rc = 2;
+            }
+            break;
+        case YAML_SCALAR_EVENT: {
+            made = node_new(doc, YN_SCALAR, &ev.start_mark);
+            if (!made || !(made->str = dupstr((const char *)ev.data.scalar.value,
+                                              ev.data.scalar.length))) {
+                rc = 3;
+                break;
+            }
+            made->len = ev.data.scalar.length;
+            made->plain = ev.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+            anchor = (const char *)ev.data.scalar.anchor;
+            break;
+        }
+        case YAML_SEQUENCE_START_EVENT:
+        case YAML_MAPPING_START_EVENT: {
+            if (depth >= MAX_DEPTH) {
+                *line = (int)ev.start_mark.line + 1;
+                *col = (int)ev.start_mark.column + 1;
+                iso_fmt(msg, ms, "nesting deeper than %d levels", MAX_DEPTH);
+                rc = 2;
+                break;
+            }
+            ynode *c = node_new(doc, ev.type == YAML_SEQUENCE_START_EVENT ? YN_SEQ : YN_MAP,
+                                &ev.start_mark);
+            if (!c) {
+                rc = 3;
+                break;
+            }
+            const yaml_char_t *a = ev.type == YAML_SEQUENCE_START_EVENT
+                                       ? ev.data.sequence_start.anchor
+                                       : ev.data.mapping_start.anchor;
+            if (a && !(c->anchor = dupstr((const char *)a, strlen((const char *)a)))) {
+                rc = 3;
+                break;
+            }
+            stack[depth++] = c;
+            break;
+        }
+        case YAML_SEQUENCE_END_EVENT:
+        case YAML_MAPPING_END_EVENT: {
+            made = stack[--depth];
+            if (made->type == YN_MAP) {
+                made->n /= 2; /* slots -> pairs */
+                made->used = calloc(made->n ? made->n : 1, 1);
+                if (!made->used) rc = 3;
+            }
+            anchor = made->anchor;
+            break;
+        }
+        case YAML_ALIAS_EVENT: {
+            const char *nm = (const char *)ev.data.alias.anchor;
+            ynode *target = NULL;
+            for (size_t i = n_anc; i-- > 0;)
+                if (strcmp(anchors[i].name, nm) == 0) {
+                    target = anchors[i].node;
+                    break;
+                }
+            if (!target) {
+                *line = (int)ev.start_mark.line + 1;
+                *col = (int)ev.start_mark.column + 1;
+                iso_fmt(msg, ms, "alias *%s refers to no complete anchored node", nm);
+                rc = 2;
+                break;
+            }
+            made = target;
+            break;
+        }
+        default:
+            break;
+        }
+        if (rc == 0 && made) {
+            if (anchor && ev.type != YAML_ALIAS_EVENT) {
+                if (n_anc == cap_anc) {
+                    size_t nc = cap_anc ? 2 * cap_anc : 16;
+                    struct anc *na = realloc(anchors, nc * sizeof *na);
+                    if (!na) rc = 3;
+                    else {
+                        anchors = na;
+                        cap_anc = nc;
+                    }
+                }
+                if (rc == 0) {
+                    anchors[n_anc].name = dupstr(anchor, strlen(anchor));
+                    anchors[n_anc].node = made;
+                    if (!anchors[n_anc].name) rc = 3;
+                    else n_anc++;
+                }
+            }
+            if (rc == 0) {
+                if (depth == 0) {
+                    doc->root = made;
+                    total = made->weight;
+                } else {
+                    ynode *par = stack[depth - 1];
+                    if (!push_slot(par, made)) rc = 3;
+                    par->weight += made->weight;
+                    if (par->weight > max_nodes) {
+                        *line = (int)ev.start_mark.line + 1;
+                        *col = (int)ev.start_mark.column + 1;
+                        iso_fmt(msg, ms,
+                                "document too large: more than %zu nodes with aliases "
+                                "expanded (alias bomb or huge list?)",
+                                max_nodes);
+                        rc = 2;
+                    }
+                }
+            }
+        }
+        if (rc == 0 && doc->n_all > max_nodes) {
+            *line = (int)ev.start_mark.line + 1;
+            *col = (int)ev.start_mark.column + 1;
+            iso_fmt(msg, ms, "document too large: more than %zu nodes", max_nodes);
+            rc = 2;
+        }
+        yaml_event_delete(&ev);
+        if (rc) break;
+    }
+    (void)total;
+    yaml_parser_delete(&p);
+    for (size_t i = 0; i < n_anc; i++) free(anchors[i].name);
+    free(anchors);
+    /* Unwind open containers: their slot counts were never halved. */
+    while (rc && depth > 0) {
+        ynode *c = stack[--depth];
+        if (c->type == YN_MAP) c->n = 0;
+    }
+    if (rc == 3) iso_fmt(msg, ms, "out of memory reading YAML");
+    if (rc == 0 && !doc->root) {
+        iso_fmt(msg, ms, "the spec is empty (no YAML document)");
+        *line = 1;
+        *col = 1;
+        rc = 2;
+    }
+    if (rc) {
+        ydoc_free(doc);
+        doc->root = NULL;
+    }
+    return rc;
+}
+
+void ydoc_free(ydoc *doc)
+{
+    for (size_t i = 0; i < doc->n_all; i++) {
+        free(doc->all[i]->str);
+        free(doc->all[i]->items);
+        free(doc->all[i]->used);
+        free(doc->all[i]->anchor);
+        free(doc->all[i]);
+    }
+    free(doc->all);
+    memset(doc, 0, sizeof *doc);
+}
+
+ynode *ymap_get(ynode *map, const char *key)
+{
+    if (!map || map->type != YN_MAP) return NULL;
+    for (size_t i = 0; i < map->n; i++) {
+        ynode *k = map->items[2 * i];
+        if (k->type == YN_SCALAR && strcmp(k->str, key) == 0) {
+            map->used[i] = 1;
+            return map->items[2 * i + 1];
+        }
+    }
+    return NULL;
+}

@@ -1,0 +1,42 @@
+/* A YAML document as a tree of nodes that keep their source marks, built from
+ * libyaml's event stream. Aliases point at their anchored node (no copies);
+ * every node's "weight" counts its subtree with aliases expanded, so an
+ * alias bomb is refused before anything walks it. */
+#ifndef ISO_YAMLTREE_H
+#define ISO_YAMLTREE_H
+
+#include <stddef.h>
+
+typedef enum { YN_SCALAR, YN_SEQ, YN_MAP } yn_type;
+
+typedef struct ynode {
+    yn_type type;
+    int line, col;          /* 1-based */
+    char *str;              /* scalar text (NUL-terminated) */
+    size_t len;
+    int plain;              /* scalar was unquoted */
+    size_t n;               /* seq: items; map: pairs */
+    size_t cap;
+    struct ynode **items;   /* seq: n items; map: 2n (key, value) */
+    unsigned char *used;    /* map: one flag per pair */
+    size_t weight;          /* nodes in the subtree, aliases expanded */
+    char *anchor;
+} ynode;
+
+typedef struct {
+    ynode *root;
+    ynode **all;            /* every node, for freeing */
+    size_t n_all, cap_all;
+} ydoc;
+
+/* Parse text. Returns 0 on success; otherwise 1 (syntax), 2 (structure:
+ * empty, several documents, unknown alias, too large) or 3 (no memory), with
+ * msg, *line and *col set. */
+int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *msg, size_t ms,
+               int *line, int *col);
+void ydoc_free(ydoc *doc);
+
+/* Map lookup by key (marks the pair used); NULL if absent. */
+ynode *ymap_get(ynode *map, const char *key);
+
+#endif

@@ -1,0 +1,1 @@
+# Tests: one program per module; see README "Tests".

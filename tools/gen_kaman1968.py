@@ -1,0 +1,332 @@
+#!/usr/bin/env python3
+"""Generate the 38 isotune problem files of the 1968 Kaman DAVI study.
+
+Reads  tests/data/kaman1968/inputs.csv   (units as published: lb, ft, slug, s)
+Writes problems/kaman1968/case01.yaml ... case38.yaml   (isotune spec v1,
+       docs/spec.md, "1968 form": aircraft + upper, imperial units)
+
+Usage (from anywhere; paths are relative to the repository root):
+    python3 tools/gen_kaman1968.py           # (re)write all files
+    python3 tools/gen_kaman1968.py --check   # exit 1 if any file would change
+
+Standard library only. Output is deterministic: numbers are copied from the
+CSV text where possible, and derived numbers (per-isolator rates, the upper
+cg, the compound speed range) are computed in exact decimal arithmetic, so no
+binary float noise appears in the files.
+"""
+
+import argparse
+import csv
+import os
+import sys
+from decimal import Decimal
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CSV_PATH = os.path.join(ROOT, "tests", "data", "kaman1968", "inputs.csv")
+OUT_DIR = os.path.join(ROOT, "problems", "kaman1968")
+CSV_REL = "tests/data/kaman1968/inputs.csv"
+
+COMMENT_COL = 43  # column of trailing comments, as in docs/spec.md's example
+
+CODES = {
+    "HS": "helicopter, steady state",
+    "CS": "compound helicopter, steady state",
+    "HT": "helicopter, transient",
+    "CT": "compound helicopter, transient",
+}
+UPPER = {
+    "RT": "rotor + transmission",
+    "RET": "rotor + engine + transmission",
+}
+COMPOUND = ("CS", "CT")
+TRANSIENT = ("HT", "CT")
+SPEED_RANGE_LOW = Decimal("0.85")
+
+# Fields the file needs (bar_mass_rule decides whether the weight is needed).
+REQUIRED = [
+    "gross_weight_lb", "blades", "rotor_rpm",
+    "m_S_slug", "m_R_slug",
+    "I_Sx_slugft2", "I_Sy_slugft2", "I_Sz_slugft2",
+    "I_Rx_slugft2", "I_Ry_slugft2", "I_Rz_slugft2",
+    "hub_x_sys_ft", "hub_y_sys_ft", "hub_z_sys_ft",
+    "hub_x_upper_ft", "hub_y_upper_ft", "hub_z_upper_ft",
+    "n_isolators", "iso_x_ft", "iso_y_ft", "iso_z_ft",
+    "R_over_r", "I0_over_Mr2", "K_vertlat_total_lbft", "K_long_total_lbft",
+]
+
+
+class GenError(Exception):
+    pass
+
+
+def num(s):
+    """Format a Decimal (or a CSV number string) without float noise."""
+    d = Decimal(s) if isinstance(s, str) else s
+    if d == 0:
+        return "0"  # also folds -0
+    t = format(d.normalize(), "f")
+    if "." in t:
+        t = t.rstrip("0").rstrip(".")
+    return t
+
+
+def csvnum(s):
+    """A CSV number as written, validated; '-0' style values are folded."""
+    Decimal(s)  # raises on garbage
+    s = s.strip()
+    return "0" if Decimal(s) == 0 else s
+
+
+def pad(code, comment):
+    if not comment:
+        return code
+    width = max(COMMENT_COL, len(code) + 2)
+    return code.ljust(width) + "# " + comment
+
+
+def load_rows():
+    with open(CSV_PATH, newline="", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for k in list(r):
+            r[k] = (r[k] or "").strip()
+    cases = [int(r["case"]) for r in rows]
+    if cases != list(range(1, len(rows) + 1)):
+        raise GenError("inputs.csv: cases are not numbered 1..%d in order" % len(rows))
+    return rows
+
+
+def fallback_case(rows, row, field):
+    """The nearest analogous case with `field` filled in: same code, upper
+    body and gross weight, nearest blade count (ties: the lower case)."""
+    b = int(row["blades"])
+    cands = [r for r in rows
+             if r is not row and r[field]
+             and r["code"] == row["code"]
+             and r["upper_body"] == row["upper_body"]
+             and r["gross_weight_lb"] == row["gross_weight_lb"]]
+    if not cands:
+        raise GenError("case %s: %s is empty and no analogous case has it"
+                       % (row["case"], field))
+    cands.sort(key=lambda r: (abs(int(r["blades"]) - b), int(r["case"])))
+    return cands[0]
+
+
+def resolve(rows, row):
+    """Return (values, assumed): values has every required field filled;
+    assumed maps field -> case number the value was borrowed from."""
+    vals = dict(row)
+    assumed = {}
+    needed = list(REQUIRED)
+    if row["bar_mass_rule"] == "printed weight":
+        needed.append("davi_weight_total_lb")
+    elif row["bar_mass_rule"] != "exact tuning at N/rev":
+        raise GenError("case %s: unknown bar_mass_rule %r"
+                       % (row["case"], row["bar_mass_rule"]))
+    for field in needed:
+        if not vals[field]:
+            src = fallback_case(rows, row, field)
+            vals[field] = src[field]
+            assumed[field] = int(src["case"])
+    return vals, assumed
+
+
+def split_list(s, n, what, case):
+    items = [x.strip() for x in s.split(";")]
+    if len(items) != n:
+        raise GenError("case %s: %s has %d entries, n_isolators is %d"
+                       % (case, what, len(items), n))
+    return [csvnum(x) for x in items]
+
+
+def validation_warnings(notes):
+    out = []
+    for part in notes:
+        if "INCOMPLETE" in part:
+            out.append("INCOMPLETE inputs (the scan does not determine them)")
+        if "known poor match" in part:
+            out.append("known poor match with the published results")
+    seen = []
+    for w in out:
+        if w not in seen:
+            seen.append(w)
+    return seen
+
+
+def render(rows, row):
+    case = int(row["case"])
+    code = row["code"]
+    upper = row["upper_body"]
+    if code not in CODES:
+        raise GenError("case %d: unknown code %r" % (case, code))
+    if upper not in UPPER:
+        raise GenError("case %d: unknown upper_body %r" % (case, upper))
+    v, assumed = resolve(rows, row)
+
+    n = int(v["n_isolators"])
+    if n < 1:
+        raise GenError("case %d: n_isolators must be >= 1" % case)
+    gw = csvnum(v["gross_weight_lb"])
+    blades = int(v["blades"])
+    rpm = csvnum(v["rotor_rpm"])
+    notes = [p.strip() for p in row["notes"].split(" | ")] if row["notes"] else []
+
+    L = []
+    # ---- header --------------------------------------------------------
+    L.append("# Kaman 1968 DAVI study, case %d" % case)
+    L.append("# Source: USAAVLABS TR 68-46, \"Passive Helicopter Rotor Isolation Using")
+    L.append("#   the Kaman Dynamic Antiresonant Vibration Isolator (DAVI)\",")
+    L.append("#   E. P. Schuett, Kaman Aircraft, December 1968; Table II and Appendix.")
+    L.append("# Case %d: %s (%s)" % (case, code, CODES[code]))
+    L.append("# Upper body: %s (%s)" % (upper, UPPER[upper]))
+    L.append("# Gross weight: %s lb" % gw)
+    if notes:
+        L.append("# Notes (inputs.csv):")
+        for p in notes:
+            L.append("#   " + p)
+    for w in validation_warnings(notes):
+        L.append("# NOT FOR VALIDATION: " + w + ".")
+    for field in sorted(assumed):
+        L.append("# ASSUMED: %s is empty in inputs.csv; case %d's value is used"
+                 " so the file solves." % (field, assumed[field]))
+    if code in TRANSIENT:
+        L.append("# Transient case: the transient analysis is a later capability;"
+                 " this file")
+        L.append("#   describes only the steady-state model.")
+    L.append("# Generated by tools/gen_kaman1968.py from %s; do not edit by hand."
+             % CSV_REL)
+    L.append("")
+
+    # ---- top level -----------------------------------------------------
+    L.append("isotune: 1")
+    L.append('name: "Kaman 1968 case %d (%s, %s, %s lb)"' % (case, code, upper, gw))
+    L.append("units: imperial")
+    L.append('gravity: "32.2 ft/s^2"')
+    if code in COMPOUND:
+        low = num(Decimal(rpm) * SPEED_RANGE_LOW)
+        L.append('rotor: {blades: %d, speed: "%s rpm", speed_range: ["%s rpm", "%s rpm"]}'
+                 % (blades, rpm, low, rpm))
+    else:
+        L.append('rotor: {blades: %d, speed: "%s rpm"}' % (blades, rpm))
+
+    # ---- bodies --------------------------------------------------------
+    L.append("aircraft:")
+    L.append('  mass: "%s slug"' % csvnum(v["m_S_slug"]))
+    L.append(pad("  inertia: {xx: %s, yy: %s, zz: %s}"
+                 % tuple(csvnum(v["I_S%s_slugft2" % a]) for a in "xyz"),
+                 "slug ft^2 about the aircraft cg"))
+    L.append("upper:")
+    L.append('  mass: "%s slug"' % csvnum(v["m_R_slug"]))
+    L.append("  inertia: {xx: %s, yy: %s, zz: %s}"
+             % tuple(csvnum(v["I_R%s_slugft2" % a]) for a in "xyz"))
+    cg = [num(Decimal(v["hub_%s_sys_ft" % a]) - Decimal(v["hub_%s_upper_ft" % a]))
+          for a in "xyz"]
+    L.append(pad("  cg: [%s]" % ", ".join(cg), "ft from the aircraft cg"))
+    hub = [csvnum(v["hub_%s_sys_ft" % a]) for a in "xyz"]
+    L.append("hub: [%s]" % ", ".join(hub))
+
+    # ---- isolators -----------------------------------------------------
+    xs = split_list(v["iso_x_ft"], n, "iso_x_ft", case)
+    ys = split_list(v["iso_y_ft"], n, "iso_y_ft", case)
+    zs = split_list(v["iso_z_ft"], n, "iso_z_ft", case)
+    pts = ", ".join("[%s, %s, %s]" % p for p in zip(xs, ys, zs))
+
+    k_tot = csvnum(v["K_vertlat_total_lbft"])
+    kx_tot = csvnum(v["K_long_total_lbft"])
+    k_each = num(Decimal(k_tot) / n)
+    kx_each = num(Decimal(kx_tot) / n)
+
+    L.append("isolators:")
+    L.append("  - type: davi2d")
+    L.append("    name: DAVI")
+    L.append("    relative_to: upper_cg")
+    L.append("    at: [%s]" % pts)
+    if "K_vertlat_total_lbft" in assumed:
+        src = assumed["K_vertlat_total_lbft"]
+        L.append("    # ASSUMED: k_total unreadable in the report; case %d's value"
+                 " used so the file solves. Do not validate." % src)
+        L.append(pad('    K: "%s lbf/ft"' % k_each,
+                     "ASSUMED: each, vertical and lateral; case %d's total %s lbf/ft over %d"
+                     % (src, k_tot, n)))
+    else:
+        L.append(pad('    K: "%s lbf/ft"' % k_each,
+                     "each, vertical and lateral; total %s lbf/ft over %d" % (k_tot, n)))
+    if "K_long_total_lbft" in assumed:
+        src = assumed["K_long_total_lbft"]
+        L.append("    # ASSUMED: kx_total empty in inputs.csv; case %d's value"
+                 " used so the file solves. Do not validate." % src)
+        L.append(pad('    Kx: "%s lbf/ft"' % kx_each,
+                     "ASSUMED: each, longitudinal; case %d's total %s lbf/ft over %d"
+                     % (src, kx_tot, n)))
+    else:
+        L.append(pad('    Kx: "%s lbf/ft"' % kx_each,
+                     "each, longitudinal; total %s lbf/ft over %d" % (kx_tot, n)))
+    for key, field in (("rho", "R_over_r"), ("j", "I0_over_Mr2")):
+        if field in assumed:
+            L.append("    # ASSUMED: %s empty in inputs.csv; case %d's value used"
+                     " so the file solves. Do not validate." % (field, assumed[field]))
+        L.append("    %s: %s" % (key, csvnum(v[field])))
+
+    w_printed = row["davi_weight_total_lb"]
+    if row["bar_mass_rule"] == "printed weight":
+        w_tot = csvnum(v["davi_weight_total_lb"])
+        w_each = num(Decimal(w_tot) / n)
+        if "davi_weight_total_lb" in assumed:
+            src = assumed["davi_weight_total_lb"]
+            L.append("    # ASSUMED: printed weight empty in inputs.csv; case %d's value"
+                     " used so the file solves. Do not validate." % src)
+            L.append(pad('    weight: "%s lbf"' % w_each,
+                         "ASSUMED: case %d's printed total %s lb over %d" % (src, w_tot, n)))
+        else:
+            L.append(pad('    weight: "%s lbf"' % w_each,
+                         "printed total %s lb over %d" % (w_tot, n)))
+    else:
+        if w_printed:
+            c = ("exact tuning at N/rev; the printed total %s lb does not close"
+                 " the tuning rule" % csvnum(w_printed))
+        else:
+            c = "exact tuning at N/rev; no printed total weight in inputs.csv"
+        L.append(pad("    tune: N/rev", c))
+    return "\n".join(L) + "\n"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true",
+                    help="exit 1 if any generated file differs from the one on disk")
+    args = ap.parse_args(argv)
+    try:
+        rows = load_rows()
+        outputs = [("case%02d.yaml" % int(r["case"]), render(rows, r)) for r in rows]
+    except (GenError, ArithmeticError, ValueError, KeyError) as e:
+        print("gen_kaman1968: error: %s" % e, file=sys.stderr)
+        return 2
+
+    if args.check:
+        stale = []
+        for fname, text in outputs:
+            path = os.path.join(OUT_DIR, fname)
+            try:
+                with open(path, encoding="utf-8", newline="") as f:
+                    same = f.read() == text
+            except FileNotFoundError:
+                same = False
+            if not same:
+                stale.append(fname)
+        if stale:
+            print("gen_kaman1968: %d file(s) out of date in problems/kaman1968: %s"
+                  % (len(stale), " ".join(stale)), file=sys.stderr)
+            print("gen_kaman1968: run: python3 tools/gen_kaman1968.py", file=sys.stderr)
+            return 1
+        return 0
+
+    os.makedirs(OUT_DIR, exist_ok=True)
+    for fname, text in outputs:
+        with open(os.path.join(OUT_DIR, fname), "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+    print("gen_kaman1968: wrote %d files to problems/kaman1968" % len(outputs))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
