@@ -70,6 +70,8 @@ typedef struct {
     double len_f, mass_f; /* SI value of one bare length / mass unit */
     double gravity;
     double cg_upper[3], cg_lower[3], cg_aircraft[3];
+    int pa_diagonal; /* aircraft.parallel_axis: diagonal */
+    int in_aircraft; /* parsing the aircraft body (parallel_axis allowed) */
 } ctx;
 
 #define DIM(m_, l_, t_) ((iso_dimension){(m_), (l_), (t_)})
@@ -351,7 +353,7 @@ static void body(ctx *c, ynode *n, iso_body *b, int need_cg, const char *what)
         WITH_KEY(c, "cg", point(c, cg, FR_DATUM, b->cg));
     else if (need_cg)
         FAIL(c, n, "missing required key \"cg\"");
-    finish_map(c, n, "mass, weight, inertia, cg");
+    finish_map(c, n, c->in_aircraft ? "mass, weight, inertia, cg, parallel_axis" : "mass, weight, inertia, cg");
 }
 
 /* ------------------------------------------------------------------------ */
@@ -693,7 +695,19 @@ static void parse_root(ctx *c, ynode *root)
     if (!air && !lo) FAIL(c, root, "missing \"aircraft\" (or \"lower\"): the lower body is undetermined");
     iso_model_def *d = &s->def;
     if (air) {
+        if (air->type == YN_MAP) {
+            ynode *pa = ymap_get(air, "parallel_axis");
+            if (pa) {
+                size_t o2 = path_push(c, "aircraft.parallel_axis");
+                const char *t = scalar(c, pa, "full or diagonal");
+                if (!strcmp(t, "diagonal")) c->pa_diagonal = 1;
+                else if (strcmp(t, "full")) FAIL(c, pa, "expected full or diagonal, got \"%s\"", t);
+                path_pop(c, o2);
+            }
+        }
+        c->in_aircraft = 1;
         WITH_KEY(c, "aircraft", body(c, air, &d->reference, 0, "the aircraft"));
+        c->in_aircraft = 0;
         memcpy(c->cg_aircraft, d->reference.cg, sizeof c->cg_aircraft);
         WITH_KEY(c, "upper", body(c, up, &d->upper, 1, "the upper body"));
         /* 1968 appendix: m_F = m_S - m_R; m_S c_S = m_R c_R + m_F c_F;
@@ -713,6 +727,9 @@ static void parse_root(ctx *c, ynode *root)
         for (int i = 0; i < 9; i++) F->inertia[i] = S->inertia[i] - R->inertia[i];
         iso_parallel_axis_add(pa, R->mass, dR);
         iso_parallel_axis_add(pa, F->mass, dF);
+        /* parallel_axis: diagonal drops the products of inertia that the cg
+         * offsets create (the 1968 program's convention). */
+        if (c->pa_diagonal) pa[1] = pa[2] = pa[3] = pa[5] = pa[6] = pa[7] = 0;
         for (int i = 0; i < 9; i++) F->inertia[i] -= pa[i];
         if (!iso_spd3(F->inertia))
             WITH_KEY(c, "aircraft.inertia",

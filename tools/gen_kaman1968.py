@@ -215,6 +215,8 @@ def render(rows, row):
     L.append(pad("  inertia: {xx: %s, yy: %s, zz: %s}"
                  % tuple(csvnum(v["I_S%s_slugft2" % a]) for a in "xyz"),
                  "slug ft^2 about the aircraft cg"))
+    L.append(pad("  parallel_axis: diagonal",
+                 "the 1968 program: no products of inertia from cg offsets"))
     L.append("upper:")
     L.append('  mass: "%s slug"' % csvnum(v["m_R_slug"]))
     L.append("  inertia: {xx: %s, yy: %s, zz: %s}"

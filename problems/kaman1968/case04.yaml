@@ -15,6 +15,7 @@ rotor: {blades: 2, speed: "297 rpm"}
 aircraft:
   mass: "201.86 slug"
   inertia: {xx: 1478.8, yy: 5534.8, zz: 5196.8}  # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "40.37 slug"
   inertia: {xx: 37.6, yy: 38.03, zz: 1.37}

@@ -15,6 +15,7 @@ rotor: {blades: 4, speed: "413 rpm"}
 aircraft:
   mass: "62.11 slug"
   inertia: {xx: 140, yy: 524, zz: 492}     # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "15.34 slug"
   inertia: {xx: 3.4, yy: 7.72, zz: 5.92}

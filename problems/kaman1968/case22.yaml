@@ -15,6 +15,7 @@ rotor: {blades: 5, speed: "262 rpm"}
 aircraft:
   mass: "310.55 slug"
   inertia: {xx: 3500, yy: 13100, zz: 12300}  # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "76.71 slug"
   inertia: {xx: 85, yy: 193, zz: 148}

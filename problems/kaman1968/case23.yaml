@@ -15,6 +15,7 @@ rotor: {blades: 6, speed: "177 rpm"}
 aircraft:
   mass: "1242.2 slug"
   inertia: {xx: 56000, yy: 209600, zz: 196800}  # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "306.82 slug"
   inertia: {xx: 1360, yy: 3088, zz: 2368}

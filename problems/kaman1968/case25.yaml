@@ -19,6 +19,7 @@ rotor: {blades: 6, speed: "136 rpm"}
 aircraft:
   mass: "3105.5 slug"
   inertia: {xx: 350000, yy: 1310000, zz: 1230000}  # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "767.1 slug"
   inertia: {xx: 8500, yy: 19300, zz: 14800}

@@ -17,6 +17,7 @@ rotor: {blades: 5, speed: "210 rpm", speed_range: ["178.5 rpm", "210 rpm"]}
 aircraft:
   mass: "621.1 slug"
   inertia: {xx: 34680, yy: 73840, zz: 72000}  # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "124.7 slug"
   inertia: {xx: 297, yy: 307, zz: 39}

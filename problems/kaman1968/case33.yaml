@@ -19,6 +19,7 @@ rotor: {blades: 2, speed: "413 rpm"}
 aircraft:
   mass: "62.11 slug"
   inertia: {xx: 140, yy: 524, zz: 492}     # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
 upper:
   mass: "12.42 slug"
   inertia: {xx: 3.56, yy: 3.6, zz: 0.13}

@@ -1,0 +1,22 @@
+/* Minimal test harness: observed vs expected on failure, and a closing
+ * "N passed, N failed" line. */
+#ifndef ISO_TESTUTIL_H
+#define ISO_TESTUTIL_H
+
+#include <stddef.h>
+
+extern int tu_pass, tu_fail;
+extern const char *tu_srcroot;
+
+/* Record a check; prints "FAIL: what" with details when !ok. */
+int tu_check(int ok, const char *what, ...);
+/* |obs - exp| <= rel * |exp| (+ abs); prints both values on failure. */
+int tu_close(double obs, double exp, double rel, double abs, const char *what, ...);
+/* Init from argv (argv[1] = source root); returns 0 */
+void tu_init(int argc, char **argv);
+/* Print the summary line; returns the process exit code. */
+int tu_done(void);
+/* srcroot-relative path into a static buffer (one at a time). */
+const char *tu_path(const char *rel);
+
+#endif
