@@ -1,0 +1,380 @@
+/* iso_solver: two methods that must agree (direct LU vs modal sum, 1e-9),
+ * analytic identities (six zero rigid-body modes, reciprocity of the
+ * receptance, the IRIS transmissibility closed form to 1e-12, a vanishing
+ * fuselage response at exact tuning to 1e-10) and limits (rigid connection:
+ * E -> 1). */
+#include "isotune.h"
+#include "testutil.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+static double g_worst_q, g_worst_e; /* over all problems, printed at the end */
+
+static double norm_c(const double *q, size_t n)
+{
+    double s = 0;
+    for (size_t i = 0; i < 2 * n; i++) s += q[i] * q[i];
+    return sqrt(s);
+}
+
+static int load_model(const char *rel, iso_spec **sp, iso_model **m)
+{
+    *sp = iso_spec_create();
+    *m = iso_model_create();
+    return tu_check(iso_spec_load_file(*sp, tu_path(rel), NULL) == ISO_OK, "%s: %s", rel,
+                    iso_spec_message(*sp)) &&
+           tu_check(iso_model_build(*m, iso_spec_model_def(*sp)) == ISO_OK, "%s: %s", rel,
+                    iso_model_message(*m));
+}
+
+/* Direct vs modal on one problem: full responses to the three unit hub
+ * forces and the effectivities, 200 log-spaced points 0.5-300 Hz. */
+static void direct_vs_modal(const char *rel)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_model(rel, &sp, &m)) goto out;
+    iso_status st;
+    char msg[256];
+    iso_solver *s = iso_solver_create(m, NULL, NULL, &st, msg, sizeof msg);
+    if (!tu_check(s != NULL, "%s: solver: %s", rel, msg)) goto out;
+    size_t n = iso_model_ndof(m);
+    tu_check(iso_solver_n_rigid(s) == 6, "%s: six zero-frequency rigid-body modes (%zu)", rel,
+             iso_solver_n_rigid(s));
+    double lmax = iso_solver_eigenvalue(s, n - 1);
+    for (size_t r = 0; r < 6; r++)
+        tu_check(fabs(iso_solver_eigenvalue(s, r)) <= 1e-10 * lmax, "%s: rigid eigenvalue %zu",
+                 rel, r);
+    tu_check(iso_solver_has_modal(s), "%s: undamped model has the modal method", rel);
+    double *f = calloc(2 * n, sizeof *f), *qd = malloc(2 * n * sizeof *qd),
+           *qm = malloc(2 * n * sizeof *qm);
+    double worst_q = 0, worst_e = 0;
+    for (int k = 0; k < 200; k++) {
+        double w = 2 * PI * 0.5 * pow(600.0, (k + 0.37) / 200.0);
+        for (int ax = 0; ax < 3; ax++) {
+            const double *h = iso_model_hub_load(m, ax);
+            for (size_t i = 0; i < n; i++) f[2 * i] = h[i];
+            if (iso_solver_response(s, ISO_METHOD_DIRECT, w, f, qd) != ISO_OK ||
+                iso_solver_response(s, ISO_METHOD_MODAL, w, f, qm) != ISO_OK)
+                continue;
+            for (size_t i = 0; i < 2 * n; i++) qm[i] -= qd[i];
+            worst_q = fmax(worst_q, norm_c(qm, n) / norm_c(qd, n));
+        }
+        double Ed[6], Em[6];
+        iso_solver_effectivity(s, ISO_METHOD_DIRECT, w, Ed, NULL);
+        iso_solver_effectivity(s, ISO_METHOD_MODAL, w, Em, NULL);
+        for (int d = 0; d < 6; d++)
+            if (Ed[d] > 0 && Ed[d] < 1e6) worst_e = fmax(worst_e, fabs(Em[d] - Ed[d]) / Ed[d]);
+    }
+    g_worst_q = fmax(g_worst_q, worst_q);
+    g_worst_e = fmax(g_worst_e, worst_e);
+    tu_check(worst_q <= 1e-9, "%s: direct vs modal response, worst relative %.3g", rel, worst_q);
+    tu_check(worst_e <= 1e-9, "%s: direct vs modal effectivity, worst relative %.3g", rel, worst_e);
+    /* Harmonics too (the reported values). */
+    const iso_case *c = iso_spec_case(sp);
+    for (size_t h = 0; h < c->n_harmonics; h++) {
+        double Ed[6], Em[6];
+        iso_solver_effectivity(s, ISO_METHOD_DIRECT, c->harmonics[h].omega, Ed, NULL);
+        iso_solver_effectivity(s, ISO_METHOD_MODAL, c->harmonics[h].omega, Em, NULL);
+        for (int d = 0; d < 6; d++)
+            if (Ed[d] > 0 && isfinite(Ed[d]))
+                tu_close(Em[d], Ed[d], 1e-9 * fmax(1.0, Ed[d] / 1e3), 0,
+                         "%s: modal vs direct E_%s(%s)", rel, iso_direction_name(d),
+                         c->harmonics[h].label);
+    }
+    free(f);
+    free(qd);
+    free(qm);
+    iso_solver_destroy(s);
+out:
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+/* Receptance H = A(omega)^{-1} is symmetric: q_i from a unit load on j equals
+ * q_j from a unit load on i (also damped: A is complex symmetric). */
+static void reciprocity(iso_model *m, const char *what)
+{
+    iso_status st;
+    iso_solver *s = iso_solver_create(m, NULL, NULL, &st, NULL, 0);
+    if (!tu_check(s != NULL, "%s: solver", what)) return;
+    size_t n = iso_model_ndof(m);
+    double *H = malloc(2 * n * n * sizeof *H), *f = calloc(2 * n, sizeof *f);
+    double w = 2 * PI * 17.3;
+    for (size_t j = 0; j < n; j++) {
+        memset(f, 0, 2 * n * sizeof *f);
+        f[2 * j] = 1;
+        iso_solver_response(s, ISO_METHOD_DIRECT, w, f, H + 2 * n * j);
+    }
+    double worst = 0, big = 0;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) {
+            double complex hij = H[2 * (i + n * j)] + I * H[2 * (i + n * j) + 1];
+            double complex hji = H[2 * (j + n * i)] + I * H[2 * (j + n * i) + 1];
+            worst = fmax(worst, cabs(hij - hji));
+            big = fmax(big, cabs(hij));
+        }
+    tu_check(worst <= 1e-12 * big, "%s: reciprocity H_ij = H_ji (%.3g relative)", what, worst / big);
+    free(H);
+    free(f);
+    iso_solver_destroy(s);
+}
+
+/* One-axis rig: upper mass M1 and lower mass M2 on the z axis joined only by a
+ * vertical bar; horizontal springs hold the other five directions without
+ * touching z. */
+static void rig(iso_model_def *d, iso_element el[7], double M1, double M2, double K, double eta,
+                double MB, double rho, double j)
+{
+    memset(d, 0, sizeof *d);
+    iso_body up = {M1, {10, 0, 0, 0, 10, 0, 0, 0, 10}, {0, 0, 1}};
+    iso_body lo = {M2, {50, 0, 0, 0, 50, 0, 0, 0, 50}, {0, 0, 0}};
+    d->upper = up;
+    d->lower = lo;
+    d->reference.mass = M1 + M2;
+    d->reference.inertia[0] = d->reference.inertia[4] = d->reference.inertia[8] = 100;
+    d->hub[2] = 1;
+    iso_element_default(&el[0], ISO_ELEMENT_BAR);
+    el[0].point[2] = 0.5;
+    el[0].k = K;
+    el[0].eta = eta;
+    el[0].mass = MB;
+    el[0].rho = rho;
+    el[0].j = j;
+    /* x springs at y = +-1 (yaw) and z = 0.5 +- 1 (pitch); y springs at z = 0.5 +- 1 (roll). */
+    const double pts[6][3] = {{0, 1, 0.5}, {0, -1, 0.5}, {0, 0, 1.5}, {0, 0, -0.5}, {0, 0, 1.5}, {0, 0, -0.5}};
+    for (int i = 1; i < 7; i++) {
+        iso_element_default(&el[i], ISO_ELEMENT_SPRING);
+        memcpy(el[i].point, pts[i - 1], sizeof pts[0]);
+        el[i].dir[2] = 0;
+        el[i].dir[i <= 4 ? 0 : 1] = 1;
+        el[i].k = 3e5;
+    }
+    d->n_elements = 7;
+    d->elements = el;
+}
+
+static void iris_tr(double eta)
+{
+    /* DESIGN.md: TR = (K - w^2 mu) / (K - w^2 (M2 + M_B (rho^2 + j))) with
+     * mu = M_B [rho(rho - 1) + j]; point mass (j = 0) is the paper's form.
+     * Structural damping: K -> K (1 + i eta). */
+    const double M1 = 700 / 2.2046226, M2 = 2500 / 2.2046226, K = 45000 * 175.126835;
+    const double js[2] = {0, 1.5};
+    for (int t = 0; t < 2; t++) {
+        double MB = 8.0, rho = -5.0, j = js[t];
+        iso_model_def d;
+        iso_element el[7];
+        rig(&d, el, M1, M2, K, eta, MB, rho, j);
+        iso_model *m = iso_model_create();
+        tu_check(iso_model_build(m, &d) == ISO_OK, "rig builds: %s", iso_model_message(m));
+        iso_status st;
+        iso_solver *s = iso_solver_create(m, NULL, NULL, &st, NULL, 0);
+        size_t n = iso_model_ndof(m);
+        double *f = calloc(2 * n, sizeof *f), *q = malloc(2 * n * sizeof *q);
+        const double *hz = iso_model_hub_load(m, ISO_Z);
+        for (size_t i = 0; i < n; i++) f[2 * i] = hz[i];
+        double worst = 0;
+        double mu = MB * (rho * (rho - 1) + j);
+        for (int k = 0; k < 400; k++) {
+            double w = 2 * PI * (1.0 + 99.0 * (k + 0.5) / 400.0);
+            if (iso_solver_response(s, ISO_METHOD_DIRECT, w, f, q) != ISO_OK) continue;
+            double complex a = q[2 * 2] + I * q[2 * 2 + 1];   /* upper z */
+            double complex b = q[2 * 8] + I * q[2 * 8 + 1];   /* lower z */
+            double complex Kc = K * (1 + I * eta);
+            double complex tr = (Kc - w * w * mu) / (Kc - w * w * (M2 + MB * (rho * rho + j)));
+            worst = fmax(worst, cabs(b / a - tr) / fmax(cabs(tr), 1e-3));
+        }
+        tu_check(worst <= 1e-12, "IRIS TR closed form (j=%g, eta=%g): worst %.3g", j, eta, worst);
+        /* Notch: TR minimal at omega_A^2 = K / mu; exactly 0 when undamped, and with
+         * damping TR(omega_A) = i eta K / (K(1 + i eta) - omega_A^2 (M2 + M_B(rho^2 + j))). */
+        double wa = sqrt(K / mu);
+        iso_solver_response(s, ISO_METHOD_DIRECT, wa, f, q);
+        double complex a = q[4] + I * q[5], b = q[16] + I * q[17];
+        double complex tr0 = I * eta * K / (K * (1 + I * eta) - wa * wa * (M2 + MB * (rho * rho + j)));
+        tu_check(cabs(b / a - tr0) <= 1e-10 * fmax(cabs(tr0), 1.0),
+                 "TR at the notch (eta=%g): %.3g vs %.3g", eta, cabs(b / a), cabs(tr0));
+        if (eta == 0) reciprocity(m, "one-axis rig");
+        free(f);
+        free(q);
+        iso_solver_destroy(s);
+        iso_model_destroy(m);
+    }
+}
+
+/* Case 1 tuned exactly at N/rev: under Fz the fuselage does not move. */
+static void exact_tuning(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_model("problems/kaman1968/case01.yaml", &sp, &m)) return;
+    const iso_model_def *d0 = iso_spec_model_def(sp);
+    const iso_case *c = iso_spec_case(sp);
+    double wN = c->blades * c->rotor_omega;
+    iso_element *el = malloc(d0->n_elements * sizeof *el);
+    memcpy(el, d0->elements, d0->n_elements * sizeof *el);
+    for (size_t i = 0; i < d0->n_elements; i++)
+        if (el[i].kind == ISO_ELEMENT_BAR) el[i].tune_omega = wN;
+    iso_model_def d = *d0;
+    d.elements = el;
+    iso_model *mt = iso_model_create();
+    tu_check(iso_model_build(mt, &d) == ISO_OK, "tuned case 1 builds");
+    iso_status st;
+    iso_solver *s = iso_solver_create(mt, NULL, NULL, &st, NULL, 0);
+    size_t n = iso_model_ndof(mt);
+    double *f = calloc(2 * n, sizeof *f), *q = malloc(2 * n * sizeof *q);
+    const double *hz = iso_model_hub_load(mt, ISO_Z);
+    for (size_t i = 0; i < n; i++) f[2 * i] = hz[i];
+    iso_solver_response(s, ISO_METHOD_DIRECT, wN, f, q);
+    double up = 0, lo = 0;
+    for (int i = 0; i < 6; i++) {
+        up = fmax(up, hypot(q[2 * i], q[2 * i + 1]));
+        lo = fmax(lo, hypot(q[2 * (6 + i)], q[2 * (6 + i) + 1]));
+    }
+    tu_check(lo <= 1e-10 * up, "exact tuning: fuselage motion / transmission motion = %.3g", lo / up);
+    double E[6];
+    int ex[6];
+    iso_solver_effectivity(s, ISO_METHOD_DIRECT, wN, E, ex);
+    tu_check(isinf(E[ISO_Z]), "exact tuning: E_z(N/rev) reported infinite (%g)", E[ISO_Z]);
+    tu_check(!ex[ISO_YAW] && E[ISO_YAW] == 0, "yaw is not excited by centred hub forces");
+    free(f);
+    free(q);
+    free(el);
+    iso_solver_destroy(s);
+    iso_model_destroy(mt);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+/* Damping: proportional (C = alpha K) keeps the modal method, and it agrees
+ * with the direct solve; non-proportional damping refuses the modal method. */
+static void damping(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_model("problems/kaman1968/case04.yaml", &sp, &m)) return;
+    const iso_model_def *d0 = iso_spec_model_def(sp);
+    iso_element *el = malloc(d0->n_elements * sizeof *el);
+    iso_model_def d = *d0;
+    d.elements = el;
+    for (int variant = 0; variant < 3; variant++) {
+        memcpy(el, d0->elements, d0->n_elements * sizeof *el);
+        for (size_t i = 0; i < d0->n_elements; i++) {
+            if (variant == 0) el[i].c = 2e-4 * el[i].k;   /* C = alpha K */
+            if (variant == 1) el[i].eta = 0.03;           /* uniform loss factor */
+            if (variant == 2 && i == 0) el[i].c = 500;    /* one damper only */
+        }
+        iso_model *md = iso_model_create();
+        iso_model_build(md, &d);
+        iso_status st;
+        iso_solver *s = iso_solver_create(md, NULL, NULL, &st, NULL, 0);
+        if (!tu_check(s != NULL, "damped solver %d", variant)) continue;
+        if (variant < 2) {
+            tu_check(iso_solver_has_modal(s), "proportional damping %d keeps the modal method", variant);
+            double worst = 0;
+            for (int k = 0; k < 100; k++) {
+                double w = 2 * PI * (0.5 + k * 0.77);
+                double Ed[6], Em[6];
+                iso_solver_effectivity(s, ISO_METHOD_DIRECT, w, Ed, NULL);
+                iso_solver_effectivity(s, ISO_METHOD_MODAL, w, Em, NULL);
+                for (int dd = 0; dd < 6; dd++)
+                    if (Ed[dd] > 0) worst = fmax(worst, fabs(Em[dd] - Ed[dd]) / Ed[dd]);
+            }
+            tu_check(worst <= 1e-9, "damped %d: modal vs direct worst %.3g", variant, worst);
+            /* Damping makes the notch finite. */
+            double wN = iso_spec_case(sp)->blades * iso_spec_case(sp)->rotor_omega;
+            double E[6], Eu[6];
+            iso_solver_effectivity(s, ISO_METHOD_DIRECT, wN, E, NULL);
+            iso_solver *su = iso_solver_create(m, NULL, NULL, &st, NULL, 0);
+            iso_solver_effectivity(su, ISO_METHOD_DIRECT, wN, Eu, NULL);
+            tu_check(isfinite(E[ISO_Z]) && E[ISO_Z] < Eu[ISO_Z],
+                     "damping %d lowers the notch depth: E_z(N/rev) %.4g < undamped %.4g", variant,
+                     E[ISO_Z], Eu[ISO_Z]);
+            iso_solver_destroy(su);
+            reciprocity(md, variant ? "structural damping" : "viscous damping");
+        } else {
+            tu_check(!iso_solver_has_modal(s), "non-proportional damping: no modal method");
+            double E[6];
+            tu_check(iso_solver_effectivity(s, ISO_METHOD_MODAL, 10.0, E, NULL) == ISO_ERR_UNSUPPORTED,
+                     "modal on non-proportional damping is unsupported");
+            tu_check(iso_solver_effectivity(s, ISO_METHOD_DIRECT, 10.0, E, NULL) == ISO_OK,
+                     "direct works with any damping");
+        }
+        iso_solver_destroy(s);
+        iso_model_destroy(md);
+    }
+    free(el);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+/* Limit: springs only, very stiff: the two bodies move as the reference body,
+ * E -> 1 in every excited direction well below the isolation modes. */
+static void rigid_limit(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_model("problems/kaman1968/case01.yaml", &sp, &m)) return;
+    const iso_model_def *d0 = iso_spec_model_def(sp);
+    iso_element *el = malloc(d0->n_elements * sizeof *el);
+    memcpy(el, d0->elements, d0->n_elements * sizeof *el);
+    for (size_t i = 0; i < d0->n_elements; i++) {
+        el[i].kind = ISO_ELEMENT_SPRING;
+        el[i].k = 1e13;
+    }
+    iso_model_def d = *d0;
+    d.elements = el;
+    iso_model *mr = iso_model_create();
+    iso_model_build(mr, &d);
+    iso_status st;
+    iso_solver *s = iso_solver_create(mr, NULL, NULL, &st, NULL, 0);
+    double E[6];
+    int ex[6];
+    iso_solver_effectivity(s, ISO_METHOD_DIRECT, 2 * PI * 1.0, E, ex);
+    for (int k = 0; k < 6; k++)
+        if (ex[k]) tu_close(E[k], 1.0, 1e-6, 0, "rigid limit E_%s", iso_direction_name(k));
+    /* A singular frequency: exactly on an undamped resonance is refused, not NaN. */
+    double lam = iso_solver_eigenvalue(s, 6);
+    iso_status st2 = iso_solver_effectivity(s, ISO_METHOD_DIRECT, sqrt(lam), E, NULL);
+    tu_check(st2 == ISO_OK || st2 == ISO_ERR_SINGULAR, "on a resonance: ok or singular");
+    if (st2 == ISO_OK)
+        for (int k = 0; k < 6; k++) tu_check(!isnan(E[k]), "no NaN on a resonance");
+    tu_check(iso_solver_effectivity(s, ISO_METHOD_DIRECT, 0.0, E, NULL) == ISO_ERR_INVALID,
+             "omega = 0 is refused");
+    iso_solver_destroy(s);
+    iso_model_destroy(mr);
+    free(el);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+int main(int argc, char **argv)
+{
+    tu_init(argc, argv);
+    char rel[64];
+    for (int k = 1; k <= 38; k++) {
+        snprintf(rel, sizeof rel, "problems/kaman1968/case%02d.yaml", k);
+        direct_vs_modal(rel);
+    }
+    {
+        iso_spec *sp;
+        iso_model *m;
+        if (load_model("problems/kaman1968/case23.yaml", &sp, &m)) reciprocity(m, "case 23");
+        iso_model_destroy(m);
+        iso_spec_destroy(sp);
+    }
+    iris_tr(0.0);
+    iris_tr(0.04);
+    exact_tuning();
+    damping();
+    rigid_limit();
+    iso_solver_destroy(NULL);
+    printf("direct vs modal over 38 problems x 200 points: worst response %.3g, worst "
+           "effectivity %.3g (relative)\n", g_worst_q, g_worst_e);
+    return tu_done();
+}

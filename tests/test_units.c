@@ -1,0 +1,86 @@
+/* iso_units_parse: conversions to SI, dimension checks, malformed input.
+ * Reference factors: NIST SP 811 (ft = 0.3048 m, in = 0.0254 m,
+ * lbf = 4.4482216152605 N exactly, slug = lbf s^2/ft). Tolerance 1e-15. */
+#include "isotune.h"
+#include "testutil.h"
+
+#include <math.h>
+#include <string.h>
+
+#define LBF 4.4482216152605
+#define FT 0.3048
+#define SLUG (LBF / FT)
+#define PI 3.14159265358979323846
+
+static const iso_dimension MASS = {1, 0, 0}, LEN = {0, 1, 0}, STIFF = {1, 0, -2},
+                           FREQ = {0, 0, -1}, INERTIA = {1, 2, 0}, ACC = {0, 1, -2},
+                           DAMP = {1, 0, -1}, FORCE = {1, 1, -2}, NONE = {0, 0, 0};
+
+static void ok(const char *text, iso_dimension d, double bare, double expect)
+{
+    double v = NAN;
+    char msg[256] = "";
+    iso_status st = iso_units_parse(text, d, bare, &v, msg, sizeof msg);
+    if (tu_check(st == ISO_OK, "\"%s\" parses (%s)", text, msg))
+        tu_close(v, expect, 1e-15, 0, "\"%s\" in SI", text);
+}
+
+static void bad(const char *text, iso_dimension d, const char *needle)
+{
+    double v = 0;
+    char msg[256] = "";
+    iso_status st = iso_units_parse(text, d, 1.0, &v, msg, sizeof msg);
+    tu_check(st == ISO_ERR_SPEC, "\"%s\" is refused (status %d)", text, (int)st);
+    tu_check(strstr(msg, needle) != NULL, "\"%s\": message \"%s\" contains \"%s\"", text, msg,
+             needle);
+}
+
+int main(int argc, char **argv)
+{
+    tu_init(argc, argv);
+    ok("383985.5 lbf/ft", STIFF, 1, 383985.5 * LBF / FT);
+    ok("45000 lbf/in", STIFF, 1, 45000 * LBF / 0.0254);
+    ok("1.2e5 N/m", STIFF, 1, 1.2e5);
+    ok("0.1296 slug", MASS, 1, 0.1296 * SLUG);
+    ok("2.5 kg", MASS, 1, 2.5);
+    ok("1 lbm", MASS, 1, 0.45359237);
+    ok("2.0 ft", LEN, 1, 2 * FT);
+    ok("30 mm", LEN, 1, 0.03);
+    ok("28 Hz", FREQ, 1, 2 * PI * 28);
+    ok("28 cps", FREQ, 1, 2 * PI * 28);
+    ok("413 rpm", FREQ, 1, 413 * 2 * PI / 60);
+    ok("100 rad/s", FREQ, 1, 100);
+    ok("524 slug ft^2", INERTIA, 1, 524 * SLUG * FT * FT);
+    ok("524 slug*ft2", INERTIA, 1, 524 * SLUG * FT * FT);
+    ok("524 slug\xc2\xb7" "ft\xc2\xb2", INERTIA, 1, 524 * SLUG * FT * FT);
+    ok("10 kg m^2", INERTIA, 1, 10);
+    ok("32.2 ft/s^2", ACC, 1, 32.2 * FT);
+    ok("9.80665 m/s^2", ACC, 1, 9.80665);
+    ok("12 lbf*s/ft", DAMP, 1, 12 * LBF / FT);
+    ok("2000 lb", FORCE, 1, 2000 * LBF);
+    ok("3 kip", FORCE, 1, 3000 * LBF);
+    ok("-8", NONE, 1, -8);
+    ok("  16.333  ", NONE, 1, 16.333);
+    /* Bare numbers take the caller's factor (the spec's unit system). */
+    ok("2", LEN, FT, 2 * FT);
+    ok(".5", LEN, 1, 0.5);
+    /* Round trip ft -> m -> ft is exact to rounding. */
+    {
+        double v;
+        iso_units_parse("95996.375 lbf/ft", STIFF, 1, &v, NULL, 0);
+        tu_close(v / (LBF / FT), 95996.375, 1e-15, 0, "lbf/ft round trip");
+    }
+    bad("12 ft", STIFF, "expected a stiffness (force/length), got a length");
+    bad("3 lbf/ft", MASS, "expected a mass");
+    bad("12 furlong", LEN, "unknown unit \"furlong\"");
+    bad("nan", LEN, "expected a number");
+    bad("inf", LEN, "expected a number");
+    bad("1e999", LEN, "out of range");
+    bad("0x10", NONE, "decimal");
+    bad("", NONE, "expected a number");
+    bad("lbf", FORCE, "expected a number");
+    bad("12 lbf/ft/s", DAMP, "only one '/'");
+    bad("12 ft^", LEN, "exponent expected");
+    bad("1 ft^99", LEN, "too large");
+    return tu_done();
+}
