@@ -54,18 +54,20 @@ static FILE *md;
 /* Summary counters for the markdown table: per table, rows and worst residual. */
 typedef struct {
     const char *name;
+    const char *unit; /* of the residual column */
     int rows, passed;
     double worst;
     char worst_what[128];
 } tally;
-static tally T[8] = {{"reference_values.csv (independent implementation)", 0, 0, 0, ""},
-                     {"Table X natural frequencies", 0, 0, 0, ""},
-                     {"Table XI effectivity 1/rev", 0, 0, 0, ""},
-                     {"Tables XII-XV effectivity N..4N/rev", 0, 0, 0, ""},
-                     {"Table II static deflection", 0, 0, 0, ""},
-                     {"Table II DAVI weight (tuning rule)", 0, 0, 0, ""},
-                     {"Table II % of gross weight", 0, 0, 0, ""},
-                     {"Compound cases: notch inside 85-100 % rpm", 0, 0, 0, ""}};
+static tally T[8] = {
+    {"reference_values.csv (independent implementation)", "relative", 0, 0, 0, ""},
+    {"Table X natural frequencies", "relative", 0, 0, 0, ""},
+    {"Table XI effectivity 1/rev", "absolute", 0, 0, 0, ""},
+    {"Tables XII-XV effectivity N..4N/rev", "absolute; N/rev rows with notes: factor 2", 0, 0, 0, ""},
+    {"Table II static deflection", "in", 0, 0, 0, ""},
+    {"Table II DAVI weight (tuning rule)", "relative", 0, 0, 0, ""},
+    {"Table II % of gross weight", "percentage points", 0, 0, 0, ""},
+    {"Compound cases: notch inside 85-100 % rpm", "notch / N/rev, largest", 0, 0, 0, ""}};
 
 static void tally_add(int t, int ok, double resid, const char *what)
 {
@@ -481,10 +483,11 @@ static void check_table2(void)
 static void write_summary(void)
 {
     if (!md) return;
-    fprintf(md, "\n### Summary\n\n| check | rows | passed | worst residual |\n|---|---|---|---|\n");
+    fprintf(md, "\n### Summary\n\n| check | rows | passed | largest residual | residual unit |\n"
+                "|---|---|---|---|---|\n");
     for (int t = 0; t < 8; t++)
-        fprintf(md, "| %s | %d | %d | %.3g (%s) |\n", T[t].name, T[t].rows, T[t].passed, T[t].worst,
-                T[t].worst_what);
+        fprintf(md, "| %s | %d | %d | %.3g (%s) | %s |\n", T[t].name, T[t].rows, T[t].passed,
+                T[t].worst, T[t].worst_what, T[t].unit);
 }
 
 int main(int argc, char **argv)
