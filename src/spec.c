@@ -108,6 +108,8 @@ static void fail_at(ctx *c, const ynode *n, iso_status st, const char *fmt, ...)
 }
 
 #define FAIL(c, n, ...) fail_at((c), (n), ISO_ERR_SPEC, __VA_ARGS__)
+/* Fail naming key (appended to the current path) at node n. */
+#define FAILK(c, n, key, ...) (path_push((c), (key)), FAIL((c), (n), __VA_ARGS__))
 
 /* Key path: push returns the old length, pop restores it. */
 static size_t path_push(ctx *c, const char *key)
@@ -136,13 +138,14 @@ static const char *type_name(const ynode *n)
 
 static void need_map(ctx *c, const ynode *n, const char *what)
 {
-    if (n->type != YN_MAP) FAIL(c, n, "expected %s (a mapping), got %s", what, type_name(n));
+    if (n->type != YN_MAP) FAIL(c, n, "expected %s, got %s", what, type_name(n));
     for (size_t i = 0; i < n->n; i++) {
         const ynode *k = n->items[2 * i];
         if (k->type != YN_SCALAR) FAIL(c, k, "mapping keys must be plain names");
         for (size_t j = 0; j < i; j++)
             if (strcmp(n->items[2 * j]->str, k->str) == 0)
-                FAIL(c, k, "duplicate key \"%s\"", k->str);
+                FAILK(c, k, k->str, "duplicate key \"%s\" (first at line %d)", k->str,
+                      n->items[2 * j]->line);
     }
 }
 
@@ -234,8 +237,11 @@ static long integer(ctx *c, const ynode *n, long lo, long hi)
 static void vec3(ctx *c, const ynode *n, iso_dimension d, double out[3])
 {
     if (n->type != YN_SEQ || n->n != 3)
-        FAIL(c, n, "expected a list of 3 numbers [x, y, z], got %s%s", type_name(n),
-             n->type == YN_SEQ ? " of another length" : "");
+    {
+        if (n->type == YN_SEQ)
+            FAIL(c, n, "expected a list of 3 numbers [x, y, z], got a list of %zu", n->n);
+        FAIL(c, n, "expected a list of 3 numbers [x, y, z], got %s", type_name(n));
+    }
     for (int i = 0; i < 3; i++) {
         size_t old = path_index(c, (size_t)i);
         out[i] = quantity(c, n->items[i], d);
@@ -321,8 +327,8 @@ static void body(ctx *c, ynode *n, iso_body *b, int need_cg, const char *what)
     need_map(c, n, what);
     memset(b, 0, sizeof *b);
     ynode *m = ymap_get(n, "mass"), *w = ymap_get(n, "weight");
-    if (m && w) FAIL(c, n, "give mass or weight, not both");
-    if (!m && !w) FAIL(c, n, "missing required key \"mass\" (or \"weight\")");
+    if (m && w) FAILK(c, w, "weight", "give mass or weight, not both");
+    if (!m && !w) FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
     if (m) WITH_KEY(c, "mass", b->mass = positive(c, m, D_MASS));
     if (w) WITH_KEY(c, "weight", b->mass = positive(c, w, D_FORCE) / c->gravity);
     ynode *in = req(c, n, "inertia");
@@ -352,7 +358,7 @@ static void body(ctx *c, ynode *n, iso_body *b, int need_cg, const char *what)
     if (cg)
         WITH_KEY(c, "cg", point(c, cg, FR_DATUM, b->cg));
     else if (need_cg)
-        FAIL(c, n, "missing required key \"cg\"");
+        FAILK(c, n, "cg", "missing required key \"cg\"");
     finish_map(c, n, c->in_aircraft ? "mass, weight, inertia, cg, parallel_axis" : "mass, weight, inertia, cg");
 }
 
@@ -419,32 +425,34 @@ static void bar_params(ctx *c, ynode *item, iso_params *p, int allow_tune)
     ynode *rho = req(c, item, "rho");
     WITH_KEY(c, "rho", p->rho = quantity(c, rho, D_NONE));
     ynode *j = ymap_get(item, "j"), *i0 = ymap_get(item, "I0"), *r = ymap_get(item, "r");
-    if (j && i0) FAIL(c, item, "give j or I0, not both");
+    if (j && i0) FAILK(c, i0, "I0", "give j or I0, not both");
     ynode *m = ymap_get(item, "mass"), *w = ymap_get(item, "weight"), *t = ymap_get(item, "tune");
     int count = (m != NULL) + (w != NULL) + (t != NULL);
     if (count != 1)
-        FAIL(c, item, "give exactly one of mass, weight%s", allow_tune ? " or tune" : "");
+        FAILK(c, count ? (m ? m : w) : item, count ? (m ? "mass" : "weight") : "mass",
+              "give exactly one of mass, weight%s", allow_tune ? " or tune" : "");
     if (m) WITH_KEY(c, "mass", p->mass = positive(c, m, D_MASS));
     if (w) WITH_KEY(c, "weight", p->mass = positive(c, w, D_FORCE) / c->gravity);
     if (t) {
-        if (!allow_tune) FAIL(c, t, "tune is not available for this element");
+        if (!allow_tune)
+            FAILK(c, t, "tune", "tune is not available here (a dual bar is tuned by its notches)");
         WITH_KEY(c, "tune", p->tune = rev_frequency(c, t, 2 * ISO_PI, NULL, 0));
     }
     if (j) WITH_KEY(c, "j", p->j = nonneg(c, j, D_NONE));
     else if (i0) {
-        if (!r) FAIL(c, item, "I0 needs the pivot spacing r");
-        if (t) FAIL(c, item, "with tune: give j (I0 depends on the tuned mass)");
+        if (!r) FAILK(c, item, "r", "missing required key \"r\": I0 needs the pivot spacing r");
+        if (t) FAILK(c, i0, "I0", "with tune: give j (I0 depends on the tuned mass)");
         double I0, rr;
         WITH_KEY(c, "I0", I0 = nonneg(c, i0, D_INERTIA));
         WITH_KEY(c, "r", rr = positive(c, r, D_LEN));
         p->j = I0 / (p->mass * rr * rr);
     } else
-        FAIL(c, item, "missing required key \"j\" (or \"I0\" with \"r\")");
+        FAILK(c, item, "j", "missing required key \"j\" (or \"I0\" with \"r\")");
     if (r && !i0) WITH_KEY(c, "r", (void)positive(c, r, D_LEN));
     double f = p->rho * (p->rho - 1) + p->j;
     if (!(f > 0))
-        FAIL(c, rho, "rho(rho-1) + j must be positive for an antiresonance (rho=%g, j=%g)", p->rho,
-             p->j);
+        FAILK(c, rho, "rho", "rho(rho-1) + j must be positive for an antiresonance (rho=%g, j=%g)",
+              p->rho, p->j);
 }
 
 static void add_elem(ctx *c, const ynode *where, iso_element_kind kind, const char *name,
@@ -513,7 +521,8 @@ static void isolator_item(ctx *c, ynode *item, size_t index)
     }
     if (is_dual) {
         ynode *m3 = ymap_get(item, "M3"), *w3 = ymap_get(item, "weight3");
-        if ((m3 != NULL) == (w3 != NULL)) FAIL(c, item, "give exactly one of M3 or weight3");
+        if ((m3 != NULL) == (w3 != NULL))
+            FAILK(c, m3 ? w3 : item, m3 ? "weight3" : "M3", "give exactly one of M3 or weight3");
         if (m3) WITH_KEY(c, "M3", p.m3 = positive(c, m3, D_MASS));
         if (w3) WITH_KEY(c, "weight3", p.m3 = positive(c, w3, D_FORCE) / c->gravity);
         p.k3 = req_pos(c, item, "K3", D_STIFF);
@@ -627,9 +636,17 @@ static void excitation(ctx *c, ynode *n, iso_excitation *x)
 static void parse_root(ctx *c, ynode *root)
 {
     iso_spec *s = c->sp;
-    need_map(c, root, "a spec (a mapping at the top level)");
+    if (root->type == YN_SCALAR && root->plain && root->len == 0)
+        FAIL(c, root, "the spec is empty (no keys)");
+    need_map(c, root, "a mapping of keys at the top level");
     ynode *ver = req(c, root, "isotune");
-    WITH_KEY(c, "isotune", (void)integer(c, ver, ISOTUNE_SPEC_VERSION, ISOTUNE_SPEC_VERSION));
+    {
+        long vv;
+        WITH_KEY(c, "isotune", vv = integer(c, ver, 0, 1000000));
+        if (vv != ISOTUNE_SPEC_VERSION)
+            FAILK(c, ver, "isotune", "unsupported spec version %ld (this isotune reads version %d)",
+                  vv, ISOTUNE_SPEC_VERSION);
+    }
     ynode *v;
     if ((v = ymap_get(root, "name"))) WITH_KEY(c, "name", iso_fmt(s->name, sizeof s->name, "%s", scalar(c, v, "a name")));
     if ((v = ymap_get(root, "description"))) WITH_KEY(c, "description", (void)scalar(c, v, "text"));
@@ -657,7 +674,8 @@ static void parse_root(ctx *c, ynode *root)
         WITH_KEY(c, "blades", s->cas.blades = (int)integer(c, b, 1, 64));
         ynode *sp = req(c, rot, "speed");
         WITH_KEY(c, "speed", s->cas.rotor_omega = quantity_f(c, sp, D_FREQ, 2 * ISO_PI / 60));
-        if (!(s->cas.rotor_omega > 0)) WITH_KEY(c, "speed", FAIL(c, sp, "must be positive"));
+        if (!(s->cas.rotor_omega > 0))
+            WITH_KEY(c, "speed", FAIL(c, sp, "must be positive (got %s)", sp->str));
         if ((v = ymap_get(rot, "speed_range"))) {
             size_t o2 = path_push(c, "speed_range");
             if (v->type != YN_SEQ || v->n != 2) FAIL(c, v, "expected [low, high]");
@@ -690,9 +708,12 @@ static void parse_root(ctx *c, ynode *root)
     /* bodies */
     ynode *air = ymap_get(root, "aircraft"), *up = ymap_get(root, "upper"),
           *lo = ymap_get(root, "lower");
-    if (!up) FAIL(c, root, "missing required key \"upper\" (the upper body)");
-    if (air && lo) FAIL(c, lo, "give aircraft + upper (lower derived) or upper + lower, not all three");
-    if (!air && !lo) FAIL(c, root, "missing \"aircraft\" (or \"lower\"): the lower body is undetermined");
+    if (!up) FAILK(c, root, "upper", "missing required key \"upper\" (the upper body)");
+    if (air && lo)
+        FAILK(c, lo, "lower", "give aircraft + upper (lower derived) or upper + lower, not all three");
+    if (!air && !lo)
+        FAILK(c, root, "aircraft",
+              "missing \"aircraft\" (or \"lower\"): the lower body is undetermined");
     iso_model_def *d = &s->def;
     if (air) {
         if (air->type == YN_MAP) {
@@ -714,9 +735,13 @@ static void parse_root(ctx *c, ynode *root)
          * I_F = I_S - [I_R + pa(m_R, c_R - c_S)] - pa(m_F, c_F - c_S). */
         iso_body *S = &d->reference, *R = &d->upper, *F = &d->lower;
         F->mass = S->mass - R->mass;
-        if (!(F->mass > 0))
-            WITH_KEY(c, "upper.mass", FAIL(c, up, "the upper body is heavier than the aircraft "
-                                                  "(derived lower-body mass %g kg)", F->mass));
+        if (!(F->mass > 0)) {
+            ynode *um = ymap_get(up, "mass");
+            const char *uk = um ? "upper.mass" : "upper.weight";
+            FAILK(c, um ? um : ymap_get(up, "weight"), uk,
+                  "the upper body (%g kg) is not lighter than the aircraft (%g kg)", R->mass,
+                  S->mass);
+        }
         double dR[3], dF[3];
         for (int i = 0; i < 3; i++) {
             F->cg[i] = (S->mass * S->cg[i] - R->mass * R->cg[i]) / F->mass;
@@ -733,7 +758,7 @@ static void parse_root(ctx *c, ynode *root)
         for (int i = 0; i < 9; i++) F->inertia[i] -= pa[i];
         if (!iso_spd3(F->inertia))
             WITH_KEY(c, "aircraft.inertia",
-                     FAIL(c, air, "the derived lower-body inertia (aircraft minus upper body, "
+                     FAIL(c, ymap_get(air, "inertia"), "the derived lower-body inertia (aircraft minus upper body, "
                                   "parallel axes) is not positive definite: xx=%g yy=%g zz=%g kg m^2",
                           F->inertia[0], F->inertia[4], F->inertia[8]));
     } else {

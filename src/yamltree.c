@@ -51,6 +51,39 @@ static char *dupstr(const char *s, size_t len)
 
 #define MAX_DEPTH 256
 
+/* Is there, within the five lines before line `before` (0-based), a line with
+ * an odd number of double quotes outside comments? Sets *line, *col (1-based)
+ * to its last quote. */
+static int unclosed_quote_before(const char *text, size_t len, size_t before, int *line, int *col)
+{
+    size_t ln = 0, i = 0;
+    int found = 0;
+    while (i < len && ln <= before) {
+        size_t start = i;
+        int quotes = 0, last = -1, in_single = 0;
+        for (; i < len && text[i] != '\n'; i++) {
+            char ch = text[i];
+            if (ch == '#' && !(quotes & 1) && !in_single && (i == start || text[i - 1] == ' ')) {
+                while (i < len && text[i] != '\n') i++;
+                break;
+            }
+            if (ch == '\'' && !(quotes & 1)) in_single = !in_single;
+            if (ch == '"' && !in_single && (i == start || text[i - 1] != '\\')) {
+                quotes++;
+                last = (int)(i - start);
+            }
+        }
+        if (ln < before && ln + 5 >= before && (quotes & 1)) {
+            *line = (int)ln + 1;
+            *col = last + 1;
+            found = 1;
+        }
+        i++;
+        ln++;
+    }
+    return found;
+}
+
 int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *msg, size_t ms,
                int *line, int *col)
 {
@@ -76,10 +109,30 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
     while (!done) {
         yaml_event_t ev;
         if (!yaml_parser_parse(&p, &ev)) {
-            *line = (int)p.problem_mark.line + 1;
-            *col = (int)p.problem_mark.column + 1;
-            iso_fmt(msg, ms, "YAML syntax error: %s%s%s", p.problem ? p.problem : "malformed",
-                    p.context ? " " : "", p.context ? p.context : "");
+            int pl = (int)p.problem_mark.line + 1, pc = (int)p.problem_mark.column + 1;
+            const char *prob = p.problem ? p.problem : "malformed YAML";
+            size_t at = p.problem_mark.index;
+            *line = pl;
+            *col = pc;
+            if (at < len && text[at] == '\t') {
+                iso_fmt(msg, ms, "YAML syntax error: a tab character; YAML indents with spaces only");
+            } else if (p.context && (strstr(p.context, "flow") || strstr(p.context, "quoted")) &&
+                       p.context_mark.line < p.problem_mark.line) {
+                /* An unclosed bracket or quote: point where it opened, which is what
+                 * the writer has to fix; the scanner only notices lines later. */
+                *line = (int)p.context_mark.line + 1;
+                *col = (int)p.context_mark.column + 1;
+                iso_fmt(msg, ms, "YAML syntax error: %s here is never closed (%s; noticed at %d:%d)",
+                        strstr(p.context, "quoted") ? "the quote" : "the bracket", prob, pl, pc);
+            } else if (unclosed_quote_before(text, len, p.problem_mark.line, line, col)) {
+                /* A double-quoted scalar may span lines, so libyaml only trips
+                 * over what follows the missing quote. */
+                iso_fmt(msg, ms, "YAML syntax error: this quote is never closed on its line (%s; "
+                        "noticed at %d:%d)", prob, pl, pc);
+            } else {
+                iso_fmt(msg, ms, "YAML syntax error: %s%s%s", prob, p.context ? " " : "",
+                        p.context ? p.context : "");
+            }
             rc = 1;
             break;
         }

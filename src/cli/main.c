@@ -94,8 +94,13 @@ int cli_fmt_double(char *buf, double v)
         *p++ = '-';
         v = -v;
     }
+    /* Exact powers of ten up to 1e22 avoid pow() for the usual magnitudes. */
+    static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
     int e = (int)floor(log10(v));
-    double scaled = v * pow(10.0, 8 - e);
+    int sh = 8 - e;
+    double scaled = (sh >= 0 && sh <= 22) ? v * p10[sh] : (sh < 0 && sh >= -22) ? v / p10[-sh] : v * pow(10.0, sh);
     unsigned long long m = (unsigned long long)llround(scaled);
     if (m >= 1000000000ULL) {
         m = (m + 5) / 10;

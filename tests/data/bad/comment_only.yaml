@@ -1,0 +1,8 @@
+# expect-status: ISO_ERR_SPEC
+# expect-exit: 2
+# expect-where: 1:1
+# expect-key:
+# expect-message: empty
+# defect: only comments
+# isotune: 1
+# rotor: {blades: 2}

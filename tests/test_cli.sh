@@ -1,0 +1,237 @@
+#!/usr/bin/env bash
+# test_cli.sh ISOTUNE SRCROOT: the isotune command line.
+#
+# - every tests/data/bad/*.yaml: `isotune solve` exits with its expect-exit,
+#   stderr contains its expect-message and, unless expect-where is 0:0, the
+#   "file:line:col: " prefix;
+# - solve / modes / sweep / check on problems/kaman1968/case01.yaml: exit 0,
+#   text, JSON (checked with python3 when available) and CSV output;
+# - bad command lines exit 1, a missing or empty file exits 2.
+# Ends with "N passed, N failed"; exits 1 if anything failed.
+set -u
+
+if [ $# -lt 2 ]; then
+    echo "usage: $0 ISOTUNE SRCROOT" >&2
+    exit 2
+fi
+BIN=$1
+SRC=$2
+CASE01="$SRC/problems/kaman1968/case01.yaml"
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-cli.XXXXXX") || exit 2
+trap 'rm -rf "$TMP"' EXIT
+
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() {
+    fail=$((fail + 1))
+    printf 'FAIL: %s\n' "$*"
+}
+# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
+check() {
+    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
+}
+
+# run ARGS...: sets rc, out (stdout), err (stderr)
+run() {
+    "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
+    rc=$?
+    out=$(cat "$TMP/out")
+    err=$(cat "$TMP/err")
+}
+
+header() { sed -n "s/^# expect-$1:[[:space:]]*//p" "$2" | head -n 1 | sed 's/[[:space:]]*$//'; }
+
+have_python=0
+if command -v python3 >/dev/null 2>&1; then have_python=1; fi
+
+# py SCRIPT FILE: run a python check on a JSON file; prints its complaint.
+py() {
+    python3 - "$2" <<EOF
+import json, sys
+try:
+    d = json.load(open(sys.argv[1]))
+except Exception as e:
+    print("not valid JSON: %s" % e)
+    sys.exit(1)
+$1
+EOF
+}
+
+# ------------------------------------------------------------------------
+# Bad specs
+
+nbad=0
+for f in "$SRC"/tests/data/bad/*.yaml; do
+    [ -e "$f" ] || continue
+    nbad=$((nbad + 1))
+    name=$(basename "$f")
+    want_exit=$(header exit "$f")
+    want_where=$(header where "$f")
+    want_msg=$(header message "$f")
+    issue=$(sed -n 's/^# parser-issue:[[:space:]]*//p' "$f" | head -n 1)
+    before=$fail
+    if [ -z "$want_exit" ] || [ -z "$want_where" ] || [ -z "$want_msg" ]; then
+        bad "$name: incomplete expect-* header"
+        continue
+    fi
+    run solve "$f"
+    [ "$rc" = "$want_exit" ]
+    check "$name: exit code" $? "$rc (stderr: $err)" "$want_exit"
+    # The message without the file name (which may itself contain words).
+    rest=${err//"$f"/}
+    [[ $rest == *"$want_msg"* ]]
+    check "$name: stderr message" $? "\"$err\"" "to contain \"$want_msg\""
+    if [ "$want_where" != "0:0" ]; then
+        [[ $err == *"$f:$want_where: "* ]]
+        check "$name: location prefix" $? "\"$err\"" "to contain \"$f:$want_where: \""
+    else
+        [[ $err != *"$f:"[0-9]* ]]
+        check "$name: no location" $? "\"$err\"" "no \"$f:LINE:COL\" prefix"
+    fi
+    if [ $fail -ne $before ] && [ -n "$issue" ]; then
+        printf '  known parser issue (%s): %s\n' "$name" "$issue"
+    fi
+done
+[ $nbad -ge 30 ]
+check "number of bad specs" $? "$nbad" "at least 30"
+
+# ------------------------------------------------------------------------
+# solve
+
+run solve "$CASE01"
+check "solve case01: exit code" "$rc" "$rc (stderr: $err)" 0
+[[ $out == *"Natural frequencies"* ]]
+check "solve case01: text report" $? "\"${out:0:200}...\"" "\"Natural frequencies\""
+
+run solve "$CASE01" --json
+check "solve --json: exit code" "$rc" "$rc (stderr: $err)" 0
+if [ $have_python -eq 1 ]; then
+    printf '%s\n' "$out" >"$TMP/solve.json"
+    msg=$(py '
+need = ["natural_frequencies_hz", "modes", "effectivity", "static_deflection_m",
+        "isolator_weight_n", "isolator_weight_fraction", "notch_frequencies_hz"]
+bad = [k for k in need if k not in d]
+if bad: print("missing keys %s" % bad); sys.exit(1)
+if not isinstance(d["natural_frequencies_hz"], list) or len(d["natural_frequencies_hz"]) != 6:
+    print("natural_frequencies_hz is not a list of 6: %r" % (d["natural_frequencies_hz"],)); sys.exit(1)
+if not isinstance(d["modes"], list) or len(d["modes"]) != 6:
+    print("modes is not a list of 6"); sys.exit(1)
+E = d["effectivity"]
+for h in ["1/rev", "N/rev", "2N/rev", "3N/rev", "4N/rev"]:
+    if h not in E: print("effectivity has no %s (has %s)" % (h, list(E))); sys.exit(1)
+    miss = [x for x in ["x", "y", "z", "roll", "pitch", "yaw"] if x not in E[h]]
+    if miss: print("effectivity[%s] lacks %s" % (h, miss)); sys.exit(1)
+for k in ["static_deflection_m", "isolator_weight_n", "isolator_weight_fraction"]:
+    if not isinstance(d[k], (int, float)) or not d[k] > 0:
+        print("%s is not a positive number: %r" % (k, d[k])); sys.exit(1)
+if not isinstance(d["notch_frequencies_hz"], list) or not d["notch_frequencies_hz"]:
+    print("notch_frequencies_hz is not a non-empty list"); sys.exit(1)
+' "$TMP/solve.json")
+    check "solve --json: content" $? "$msg" "valid JSON with the report keys"
+else
+    echo "SKIP: python3 not found; JSON content not checked"
+fi
+
+# ------------------------------------------------------------------------
+# modes
+
+run modes "$CASE01" --json
+check "modes --json: exit code" "$rc" "$rc (stderr: $err)" 0
+if [ $have_python -eq 1 ]; then
+    printf '%s\n' "$out" >"$TMP/modes.json"
+    msg=$(py '
+if len(d.get("modes", [])) != 6: print("%d modes" % len(d.get("modes", []))); sys.exit(1)
+if len(d.get("natural_frequencies_hz", [])) != 6: print("natural_frequencies_hz not 6"); sys.exit(1)
+' "$TMP/modes.json")
+    check "modes --json: 6 modes" $? "$msg" "valid JSON with 6 modes"
+fi
+run modes "$CASE01"
+check "modes (text): exit code" "$rc" "$rc (stderr: $err)" 0
+
+# ------------------------------------------------------------------------
+# sweep
+
+run sweep "$CASE01" --from 1 --to 100 --points 50 --csv
+check "sweep --csv: exit code" "$rc" "$rc (stderr: $err)" 0
+nlines=$(wc -l <"$TMP/out" | tr -d ' ')
+[ "$nlines" = 51 ]
+check "sweep --csv: line count" $? "$nlines" 51
+first=$(head -n 1 "$TMP/out")
+[ "$first" = "frequency_hz,E_x,E_y,E_z,E_roll,E_pitch,E_yaw" ]
+check "sweep --csv: header" $? "\"$first\"" "\"frequency_hz,E_x,E_y,E_z,E_roll,E_pitch,E_yaw\""
+second=$(sed -n 2p "$TMP/out")
+last=$(tail -n 1 "$TMP/out")
+[[ $second == 1,* && $last == 100,* ]]
+check "sweep --csv: first and last frequency" $? "\"$second\" ... \"$last\"" "rows starting 1, and 100,"
+nf=$(awk -F, 'NF != 7 { n++ } END { print n + 0 }' "$TMP/out")
+[ "$nf" = 0 ]
+check "sweep --csv: 7 fields per line" $? "$nf lines with another field count" 0
+
+run sweep "$CASE01" --from 1 --to 100 --points 50 --json
+check "sweep --json: exit code" "$rc" "$rc (stderr: $err)" 0
+if [ $have_python -eq 1 ]; then
+    printf '%s\n' "$out" >"$TMP/sweep.json"
+    msg=$(py '
+if len(d.get("frequency_hz", [])) != 50: print("frequency_hz has %d entries" % len(d.get("frequency_hz", []))); sys.exit(1)
+E = d.get("effectivity", {})
+for x in ["x", "y", "z", "roll", "pitch", "yaw"]:
+    if len(E.get(x, [])) != 50: print("effectivity.%s has %d entries" % (x, len(E.get(x, [])))); sys.exit(1)
+' "$TMP/sweep.json")
+    check "sweep --json: content" $? "$msg" "valid JSON with 50 points per direction"
+fi
+
+# ------------------------------------------------------------------------
+# check, version
+
+run check "$CASE01"
+check "check case01: exit code" "$rc" "$rc (stderr: $err)" 0
+run version
+[ "$rc" = 0 ] && [[ $out == isotune* ]]
+check "version" $? "$rc \"$out\"" "0 \"isotune ...\""
+
+# ------------------------------------------------------------------------
+# Bad command lines: exit 1
+
+usage_case() {
+    local what=$1
+    shift
+    run "$@"
+    [ "$rc" = 1 ]
+    check "$what: exit code" $? "$rc (stderr: $err)" 1
+    [ -n "$err" ]
+    check "$what: says why on stderr" $? "empty stderr" "a message"
+}
+usage_case "no command"
+usage_case "unknown command" frobnicate "$CASE01"
+usage_case "unknown option" solve "$CASE01" --frobnicate
+usage_case "sweep without --points" sweep "$CASE01" --from 1 --to 100
+usage_case "sweep --from 0" sweep "$CASE01" --from 0 --to 100 --points 10
+usage_case "sweep --points 0" sweep "$CASE01" --from 1 --to 100 --points 0
+usage_case "sweep --to < --from" sweep "$CASE01" --from 10 --to 1 --points 10
+usage_case "sweep --csv --json" sweep "$CASE01" --from 1 --to 10 --points 5 --csv --json
+usage_case "sweep --method bogus" sweep "$CASE01" --from 1 --to 10 --points 5 --method bogus
+usage_case "solve without SPEC" solve
+usage_case "option missing its value" sweep "$CASE01" --from 1 --to 10 --points
+
+# ------------------------------------------------------------------------
+# Unreadable input: exit 2
+
+missing="$SRC/tests/data/bad/no-such-file.yaml"
+run solve "$missing"
+[ "$rc" = 2 ]
+check "missing file: exit code" $? "$rc (stderr: $err)" 2
+[[ $err == *"$missing: cannot open"* ]]
+check "missing file: message" $? "\"$err\"" "\"$missing: cannot open\""
+
+: >"$TMP/empty.yaml"
+run solve "$TMP/empty.yaml"
+[ "$rc" = 2 ] && [[ $err == *"empty"* ]]
+check "empty file: exit code and message" $? "$rc \"$err\"" "2 and \"empty\""
+
+run check "$SRC/tests/data/bad/missing_rotor.yaml"
+[ "$rc" = 2 ]
+check "check on a bad spec: exit code" $? "$rc (stderr: $err)" 2
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
