@@ -75,7 +75,10 @@ static void tally_add(int t, int ok, double resid, const char *what)
     T[t].passed += ok;
     if (fabs(resid) > fabs(T[t].worst)) {
         T[t].worst = resid;
-        snprintf(T[t].worst_what, sizeof T[t].worst_what, "%s", what);
+        size_t L = strlen(what);
+        if (L >= sizeof T[t].worst_what) L = sizeof T[t].worst_what - 1;
+        memcpy(T[t].worst_what, what, L);
+        T[t].worst_what[L] = 0;
     }
 }
 
