@@ -99,7 +99,7 @@ static void load_inputs(void)
         if (k < 1 || k > NCASES) continue;
         kcase *c = &C[k];
         snprintf(c->notes, sizeof c->notes, "%s", r.f[cn]);
-        snprintf(c->rule, sizeof c->rule, "%s", r.f[cr]);
+        snprintf(c->rule, sizeof c->rule, "%.63s", r.f[cr]);
         c->n_iso = atoi(r.f[cniso]);
         c->blades = atoi(r.f[cb]);
         c->rpm = atof(r.f[crpm]);
