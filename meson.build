@@ -26,6 +26,8 @@ lib_src = files(
   'src/yamltree.c',
   'src/spec.c',
   'src/report.c',
+  'src/bench.c',
+  'src/published.c',
 )
 
 libisotune = library('isotune', lib_src,
@@ -42,7 +44,7 @@ pkg = import('pkgconfig')
 pkg.generate(libisotune, description : 'Helicopter rotor-isolation design and tuning',
   name : 'isotune')
 
-cli_src = files('src/cli/main.c', 'src/cli/bench.c')
+cli_src = files('src/cli/main.c', 'src/cli/bench.c', 'src/cli/tr.c')
 isotune_exe = executable('isotune', cli_src,
   dependencies : [isotune_dep, json_dep],
   install : true)

@@ -117,7 +117,29 @@ typedef struct {
     double k3;               /**< its spring K3, N/m, > 0 */
     double lambda;           /**< l/r, where M3 sits on the bar */
     double c3, eta3;         /**< damping of K3: N s/m, loss factor */
+    /** Dual bar tuned by its two notches (rad/s, 0 < tune_omega <=
+     *  tune_omega2): with m3 > 0 given, M and K3 are derived; with m3 = 0 and
+     *  k3 > 0 given, M and M3 are derived (iso_dual_bar_tune). */
+    double tune_omega2;
+    /** Which root pairs with the bar: 0 (default) puts the bar's own notch
+     *  K/mu on the lower target and the absorber's K3/M3 on the upper. */
+    int absorber_below;
 } iso_element;
+
+/**
+ * Closed-form tuning of a dual-frequency bar to notches w1 <= w2 (rad/s).
+ * With s = omega^2, S = s1 + s2, P = s1 s2, c = lambda(lambda - 1),
+ * a = K/mu (mu = M [rho(rho-1) + j]) and p = K3/M3, the notch quadratic
+ * M3 mu s^2 - [K M3 + K3 (mu + M3 c)] s + K K3 = 0 has roots s1, s2 iff
+ *   a p = P   and   a + p + c M3 p / mu = S.
+ * Given M3 (m3 > 0): a and p are the roots of x^2 - (S - c M3 P / K) x + P = 0.
+ * Given K3 (m3 = 0, k3 > 0): (1 + c K3 / K) a^2 - S a + P = 0, p = P / a.
+ * On success writes the bar mass M (kg), M3 (kg) and K3 (N/m) and returns
+ * ISO_OK; ISO_ERR_INVALID with the reason in msg when the targets are
+ * unreachable (no real positive pair), naming the limit that binds.
+ */
+iso_status iso_dual_bar_tune(const iso_element *e, double w1, double w2, double *mass, double *m3,
+                             double *k3, char *msg, size_t msg_size);
 
 /** Defaults for an element: a spring along z at the origin, no damping,
  *  shares_mass_with = -1. */
@@ -236,6 +258,10 @@ typedef struct {
     /** Effectivities above this are reported as infinite (a notch exactly on
      *  the frequency). Default 1e12. */
     double effectivity_max;
+    /** iso_solve also computes each distinct notch's transmissibility figures
+     *  (TR at the notch, bucket width at TR = 0.1) across the first bar that
+     *  has it. Default 1. */
+    int tr_figures;
 } iso_analysis_settings;
 
 void iso_analysis_settings_default(iso_analysis_settings *settings);
@@ -384,6 +410,10 @@ typedef struct {
     iso_element_result *elements; /**< per element */
     size_t n_notches;
     double *notch_hz;             /**< all notch frequencies, ascending, distinct */
+    /** Per distinct notch (NAN where not computed or not existing): |TR| at the
+     *  notch and the bucket at TR = 0.1 across the first bar with that notch,
+     *  under a unit hub force along the bar's axis. */
+    double *tr_at_notch, *bucket_width_fraction, *bucket_lo_hz, *bucket_hi_hz;
     int modal_available;
 } iso_solution;
 
@@ -397,6 +427,79 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
                      const iso_analysis_settings *settings, iso_solution *out,
                      char *msg, size_t msg_size);
 void iso_solution_free(iso_solution *s);
+
+/* ------------------------------------------------------------------------ */
+/* Transmissibility (bench analysis of one isolator)                        */
+/* ------------------------------------------------------------------------ */
+
+/** A bench rig: one isolator unit on one axis between the transmission-side
+ *  mass M1 (driven) and the airframe-side mass M2 (free). */
+typedef struct {
+    double input_mass;   /**< M1, kg, > 0 */
+    double output_mass;  /**< M2, kg, > 0 */
+    iso_element unit;    /**< spring, bar or dual bar; point and dir unused */
+} iso_bench_def;
+
+/** Settings of the notch/bucket analysis. */
+typedef struct {
+    double tr_level;      /**< bucket edge level, default 0.1 */
+    double search_ratio;  /**< edges are sought within [f_n / r, f_n r] and not
+                               past the geometric mid-point to another notch;
+                               default 1.5 */
+    double step_ratio;    /**< marching step of the edge search, default 1.0005 */
+    double rel_tol;       /**< edge frequency tolerance (relative), default 1e-12 */
+} iso_tr_settings;
+
+void iso_tr_settings_default(iso_tr_settings *s);
+iso_status iso_tr_settings_validate(const iso_tr_settings *s, char *msg, size_t msg_size);
+
+#define ISO_TR_MAX_RES 32
+
+/** What a bench engineer reads off a TR plot. NAN marks a figure that does
+ *  not exist (a bucket edge outside the search range, an infinite peak). */
+typedef struct {
+    int n_notches;
+    double notch_hz[2];             /**< closed-form (undamped) notches, ascending */
+    double tr_at_notch[2];          /**< |TR| there (0 undamped, finite damped) */
+    double bucket_lo_hz[2], bucket_hi_hz[2]; /**< where |TR| = tr_level */
+    double bucket_width_fraction[2];/**< (hi - lo) / notch; 0 if |TR(notch)| > level */
+    size_t n_resonances;
+    double resonance_hz[ISO_TR_MAX_RES];   /**< bench: TR poles (input held);
+                                                aircraft element: elastic modes */
+    double tr_at_resonance[ISO_TR_MAX_RES];/**< NAN if infinite (undamped) */
+} iso_tr_result;
+
+typedef struct iso_tr iso_tr;
+
+/** New transmissibility evaluator; NULL only when out of memory. */
+iso_tr *iso_tr_create(void);
+void iso_tr_destroy(iso_tr *tr);
+const char *iso_tr_message(const iso_tr *tr);
+
+/** Set up a bench rig: TR(omega) = b / a, with a the input-side motion and
+ *  b the free output mass's motion. The unit is validated and tuned (copied).
+ *  Errors: ISO_ERR_INVALID. */
+iso_status iso_tr_setup_bench(iso_tr *tr, const iso_bench_def *def);
+
+/** Set up element `element` of a built aircraft model (which must outlive
+ *  tr): TR = b / a across that element under a unit hub force along
+ *  load_axis (ISO_X..ISO_Z, or -1 for the axis nearest the element's
+ *  direction). Errors: ISO_ERR_INVALID, ISO_ERR_SINGULAR, ISO_ERR_NOMEM. */
+iso_status iso_tr_setup_element(iso_tr *tr, const iso_model *model, size_t element,
+                                int load_axis);
+
+/** The unit as prepared (tuned masses filled in), or NULL before setup. */
+const iso_element *iso_tr_unit(const iso_tr *tr);
+
+/** Complex TR at omega (rad/s > 0): tr[0] = Re, tr[1] = Im. No allocation. */
+iso_status iso_tr_eval(iso_tr *tr, double omega, double out[2]);
+
+/** TR at n frequencies into out (2n doubles, re/im). No allocation. */
+iso_status iso_tr_sweep(iso_tr *tr, size_t n, const double *omega, double *out);
+
+/** Notches, TR at each, bucket edges and widths, resonances. settings may be
+ *  NULL (defaults). */
+iso_status iso_tr_analyze(iso_tr *tr, const iso_tr_settings *settings, iso_tr_result *out);
 
 /* ------------------------------------------------------------------------ */
 /* Spec files (YAML)                                                         */
@@ -442,6 +545,40 @@ const iso_model_def *iso_spec_model_def(const iso_spec *spec);
 const iso_case *iso_spec_case(const iso_spec *spec);
 const char *iso_spec_name(const iso_spec *spec);
 iso_unit_system iso_spec_units(const iso_spec *spec);
+
+/** After a successful load of a bench spec (top-level `bench:`): the rig,
+ *  else NULL. A bench spec has no model definition. */
+const iso_bench_def *iso_spec_bench(const iso_spec *spec);
+
+typedef enum { ISO_PUB_VALUE = 0, ISO_PUB_MIN, ISO_PUB_MAX } iso_published_kind;
+
+/** A published figure a spec states about itself (`published:` list), so a
+ *  problem file carries what it must reproduce. */
+typedef struct {
+    char figure[32];           /**< tr_at_notch, bucket_width_fraction, tr_at, effectivity */
+    char element[ISO_NAME_MAX];/**< aircraft specs: element for TR figures ("" = first bar) */
+    int notch;                 /**< 1 or 2 (tr_at_notch, bucket_width_fraction) */
+    double at_omega;           /**< rad/s (tr_at, effectivity) */
+    char at_label[ISO_LABEL_MAX];
+    int direction;             /**< effectivity: ISO_X..ISO_YAW */
+    iso_published_kind kind;   /**< value +- tolerance, or a bound */
+    double value, tolerance;
+    char source[200];
+    int line;                  /**< where the entry is in the spec */
+} iso_published;
+
+size_t iso_spec_n_published(const iso_spec *spec);
+const iso_published *iso_spec_published(const iso_spec *spec, size_t i);
+
+/**
+ * Evaluate a published figure for the loaded spec: model is the built model
+ * of an aircraft spec, or NULL for a bench spec. *observed receives the
+ * computed figure, *pass whether it meets the statement. Errors as the
+ * analyses they run.
+ */
+iso_status iso_published_evaluate(const iso_spec *spec, const iso_model *model,
+                                  const iso_published *p, double *observed, int *pass, char *msg,
+                                  size_t msg_size);
 
 /* ------------------------------------------------------------------------ */
 /* Units                                                                     */

@@ -37,6 +37,13 @@ void iso_body_combine(const iso_body *a, const iso_body *b, iso_body *out);
 /* Parallel axis: inertia of a point mass m at offset d, added to I. */
 void iso_parallel_axis_add(double I[9], double m, const double d[3]);
 
+/* Validate one element, normalise its direction and derive tuned masses
+ * (bar tuning rule, dual-bar notch targets). i is used in messages. */
+iso_status iso_element_prepare(iso_element *e, size_t i, char *msg, size_t msg_size);
+
+/* Notches (rad/s) of a prepared element; returns how many (0-2). */
+int iso_element_notches(const iso_element *e, double out[2]);
+
 struct iso_model {
     char msg[ISO_MSG_MAX];
     size_t n;            /* ndof */

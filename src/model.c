@@ -79,28 +79,28 @@ static iso_status check_body(iso_model *m, const iso_body *b, const char *what)
 /* mu = M [rho(rho - 1) + j]: the bar's effective antiresonant mass. */
 static double bar_factor(const iso_element *e) { return e->rho * (e->rho - 1.0) + e->j; }
 
-static iso_status check_element(iso_model *m, iso_element *e, size_t i)
+iso_status iso_element_prepare(iso_element *e, size_t i, char *msg, size_t ms)
 {
     const char *nm = e->name[0] ? e->name : "(unnamed)";
     double dn = sqrt(iso_dot3(e->dir, e->dir));
     if (!finite3(e->point)) {
-        iso_fmt(m->msg, sizeof m->msg, "element %zu (%s): point must be finite", i, nm);
+        iso_fmt(msg, ms, "element %zu (%s): point must be finite", i, nm);
         return ISO_ERR_INVALID;
     }
     if (!(dn > 0) || !isfinite(dn)) {
-        iso_fmt(m->msg, sizeof m->msg, "element %zu (%s): direction must be a non-zero vector",
+        iso_fmt(msg, ms, "element %zu (%s): direction must be a non-zero vector",
                 i, nm);
         return ISO_ERR_INVALID;
     }
     for (int k = 0; k < 3; k++) e->dir[k] /= dn;
     if (!(e->k > 0) || !isfinite(e->k)) {
-        iso_fmt(m->msg, sizeof m->msg,
+        iso_fmt(msg, ms,
                 "element %zu (%s): spring rate K must be positive and finite (got %g N/m)", i,
                 nm, e->k);
         return ISO_ERR_INVALID;
     }
     if (!(e->c >= 0) || !isfinite(e->c) || !(e->eta >= 0) || !isfinite(e->eta)) {
-        iso_fmt(m->msg, sizeof m->msg, "element %zu (%s): damping C and eta must be >= 0", i, nm);
+        iso_fmt(msg, ms, "element %zu (%s): damping C and eta must be >= 0", i, nm);
         return ISO_ERR_INVALID;
     }
     if (e->kind == ISO_ELEMENT_SPRING) {
@@ -108,46 +108,38 @@ static iso_status check_element(iso_model *m, iso_element *e, size_t i)
         return ISO_OK;
     }
     if (e->kind != ISO_ELEMENT_BAR && e->kind != ISO_ELEMENT_DUAL_BAR) {
-        iso_fmt(m->msg, sizeof m->msg, "element %zu (%s): unknown kind %d", i, nm, (int)e->kind);
+        iso_fmt(msg, ms, "element %zu (%s): unknown kind %d", i, nm, (int)e->kind);
         return ISO_ERR_INVALID;
     }
     if (!isfinite(e->rho) || !isfinite(e->j) || !(e->j >= 0)) {
-        iso_fmt(m->msg, sizeof m->msg, "element %zu (%s): rho must be finite and j >= 0", i, nm);
+        iso_fmt(msg, ms, "element %zu (%s): rho must be finite and j >= 0", i, nm);
         return ISO_ERR_INVALID;
     }
     double f = bar_factor(e);
     if (!(f > 0)) {
-        iso_fmt(m->msg, sizeof m->msg,
+        iso_fmt(msg, ms,
                 "element %zu (%s): rho(rho-1) + j must be positive for an antiresonance "
                 "(rho=%g, j=%g gives %g)",
                 i, nm, e->rho, e->j, f);
         return ISO_ERR_INVALID;
     }
-    if (e->tune_omega > 0 && isfinite(e->tune_omega)) {
-        if (e->kind == ISO_ELEMENT_DUAL_BAR) {
-            iso_fmt(m->msg, sizeof m->msg,
-                    "element %zu (%s): a dual bar needs its masses given (tune by notch targets "
-                    "in the spec)",
-                    i, nm);
+    if (e->kind == ISO_ELEMENT_DUAL_BAR && (e->tune_omega != 0 || e->tune_omega2 != 0)) {
+        char why[ISO_MSG_MAX / 2];
+        if (iso_dual_bar_tune(e, e->tune_omega, e->tune_omega2, &e->mass, &e->m3, &e->k3, why,
+                              sizeof why) != ISO_OK) {
+            iso_fmt(msg, ms, "element %zu (%s): %s", i, nm, why);
             return ISO_ERR_INVALID;
         }
+    } else if (e->tune_omega > 0 && isfinite(e->tune_omega)) {
         /* Tuning rule: omega_A^2 = K / (M [rho(rho-1) + j])  =>  M = K / (omega_A^2 f). */
         e->mass = e->k / (e->tune_omega * e->tune_omega * f);
     } else if (e->tune_omega != 0) {
-        iso_fmt(m->msg, sizeof m->msg, "element %zu (%s): tuning frequency must be positive", i,
+        iso_fmt(msg, ms, "element %zu (%s): tuning frequency must be positive", i,
                 nm);
         return ISO_ERR_INVALID;
     }
-    if (e->shares_mass_with >= 0) {
-        if ((size_t)e->shares_mass_with >= i ||
-            m->el[e->shares_mass_with].kind == ISO_ELEMENT_SPRING) {
-            iso_fmt(m->msg, sizeof m->msg,
-                    "element %zu (%s): shares_mass_with must name an earlier bar", i, nm);
-            return ISO_ERR_INVALID;
-        }
-    }
     if (!(e->mass > 0) || !isfinite(e->mass)) {
-        iso_fmt(m->msg, sizeof m->msg,
+        iso_fmt(msg, ms,
                 "element %zu (%s): bar tuning mass must be positive and finite (got %g kg)", i,
                 nm, e->mass);
         return ISO_ERR_INVALID;
@@ -156,10 +148,27 @@ static iso_status check_element(iso_model *m, iso_element *e, size_t i)
         if (!(e->m3 > 0) || !isfinite(e->m3) || !(e->k3 > 0) || !isfinite(e->k3) ||
             !isfinite(e->lambda) || !(e->c3 >= 0) || !isfinite(e->c3) || !(e->eta3 >= 0) ||
             !isfinite(e->eta3)) {
-            iso_fmt(m->msg, sizeof m->msg,
+            iso_fmt(msg, ms,
                     "element %zu (%s): dual bar needs M3 > 0, K3 > 0, finite lambda, C3 and "
                     "eta3 >= 0",
                     i, nm);
+            return ISO_ERR_INVALID;
+        }
+    }
+    return ISO_OK;
+}
+
+static iso_status check_element(iso_model *m, iso_element *e, size_t i)
+{
+    const char *nm = e->name[0] ? e->name : "(unnamed)";
+    iso_status st = iso_element_prepare(e, i, m->msg, sizeof m->msg);
+    if (st != ISO_OK) return st;
+    if (e->kind == ISO_ELEMENT_SPRING) return ISO_OK;
+    if (e->shares_mass_with >= 0) {
+        if ((size_t)e->shares_mass_with >= i ||
+            m->el[e->shares_mass_with].kind == ISO_ELEMENT_SPRING) {
+            iso_fmt(m->msg, sizeof m->msg,
+                    "element %zu (%s): shares_mass_with must name an earlier bar", i, nm);
             return ISO_ERR_INVALID;
         }
     }
@@ -389,7 +398,11 @@ double iso_model_bar_mass(const iso_model *m, size_t i)
 int iso_model_notches(const iso_model *m, size_t i, double out[2])
 {
     if (!m || i >= m->n_el) return 0;
-    const iso_element *e = &m->el[i];
+    return iso_element_notches(&m->el[i], out);
+}
+
+int iso_element_notches(const iso_element *e, double out[2])
+{
     if (e->kind == ISO_ELEMENT_SPRING) return 0;
     double mu = e->mass * bar_factor(e);
     if (e->kind == ISO_ELEMENT_BAR) {
@@ -432,4 +445,77 @@ double iso_model_vertical_rate(const iso_model *m)
     double s = 0;
     for (size_t i = 0; i < m->n_el; i++) s += m->el[i].k * m->el[i].dir[2] * m->el[i].dir[2];
     return s;
+}
+
+iso_status iso_dual_bar_tune(const iso_element *e, double w1, double w2, double *mass, double *m3,
+                             double *k3, char *msg, size_t ms)
+{
+    if (!e || !mass || !m3 || !k3) return ISO_ERR_INVALID;
+    double f = bar_factor(e);
+    if (!(w1 > 0) || !(w2 >= w1) || !isfinite(w2)) {
+        iso_fmt(msg, ms, "dual-bar notch targets must satisfy 0 < first <= second");
+        return ISO_ERR_INVALID;
+    }
+    if (!(f > 0) || !(e->k > 0)) {
+        iso_fmt(msg, ms, "dual bar needs K > 0 and rho(rho-1) + j > 0");
+        return ISO_ERR_INVALID;
+    }
+    double s1 = w1 * w1, s2 = w2 * w2, S = s1 + s2, P = s1 * s2;
+    double c = e->lambda * (e->lambda - 1.0), K = e->k;
+    double a, p; /* a = K/mu (the bar's own notch^2), p = K3/M3 (the absorber's) */
+    const double hz = 1.0 / (2 * ISO_PI);
+    if (e->m3 > 0) {
+        /* x^2 - B x + P = 0 with B = S - c M3 P / K; real roots need B >= 2 sqrt(P). */
+        double B = S - c * e->m3 * P / K;
+        double disc = B * B - 4 * P;
+        if (!(B > 0) || disc < -1e-12 * B * B) {
+            double m3max = c > 0 ? (S - 2 * sqrt(P)) * K / (c * P) : INFINITY;
+            iso_fmt(msg, ms,
+                    "dual-bar notches at %.6g Hz and %.6g Hz are unreachable with M3 = %g kg, "
+                    "lambda = %g, K = %g N/m: M3 lambda(lambda-1) is too large (for these "
+                    "targets M3 must be below %.6g kg, or move M3 so lambda(lambda-1) is smaller)",
+                    w1 * hz, w2 * hz, e->m3, e->lambda, K, m3max);
+            return ISO_ERR_INVALID;
+        }
+        double sq = sqrt(disc > 0 ? disc : 0);
+        double q = 0.5 * (B + sq); /* larger root; the smaller is P / q (no cancellation) */
+        double lo = P / q, hi = q;
+        a = e->absorber_below ? hi : lo;
+        p = e->absorber_below ? lo : hi;
+        *m3 = e->m3;
+        *k3 = p * e->m3;
+    } else if (e->k3 > 0) {
+        /* (1 + c K3/K) a^2 - S a + P = 0. */
+        double A = 1 + c * e->k3 / K;
+        double disc = S * S - 4 * A * P;
+        if (!(A > 0) || disc < -1e-12 * S * S) {
+            iso_fmt(msg, ms,
+                    "dual-bar notches at %.6g Hz and %.6g Hz are unreachable with K3 = %g N/m, "
+                    "lambda = %g, K = %g N/m: c K3 / K = %g is too large (it must be at most "
+                    "(s1 - s2)^2 / (4 s1 s2) = %.6g)",
+                    w1 * hz, w2 * hz, e->k3, e->lambda, K, c * e->k3 / K,
+                    (s1 - s2) * (s1 - s2) / (4 * P));
+            return ISO_ERR_INVALID;
+        }
+        double sq = sqrt(disc > 0 ? disc : 0);
+        double q = 0.5 * (S + sq);
+        double r1 = P / q, r2 = q / A; /* roots of A a^2 - S a + P: r1 r2 = P / A */
+        double alo = fmin(r1, r2), ahi = fmax(r1, r2);
+        /* The absorber above means p = P/a > a, i.e. a < sqrt(P). */
+        a = e->absorber_below ? ahi : alo;
+        p = P / a;
+        *k3 = e->k3;
+        *m3 = e->k3 / p;
+    } else {
+        iso_fmt(msg, ms, "a dual bar tuned by its notches needs M3 (or weight3) or K3 given");
+        return ISO_ERR_INVALID;
+    }
+    if (!(a > 0) || !(p > 0) || !isfinite(a) || !isfinite(p)) {
+        iso_fmt(msg, ms, "dual-bar notches at %.6g Hz and %.6g Hz are unreachable (no positive "
+                "bar and absorber frequencies)", w1 * hz, w2 * hz);
+        return ISO_ERR_INVALID;
+    }
+    /* mu = K / a, M = mu / f */
+    *mass = K / (a * f);
+    return ISO_OK;
 }

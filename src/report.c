@@ -68,6 +68,13 @@ static json_object *solution_json(const iso_spec *spec, const iso_solution *s)
     json_object *nh = json_object_new_array();
     for (size_t i = 0; i < s->n_notches; i++) json_object_array_add(nh, jnum(s->notch_hz[i]));
     json_object_object_add(o, "notch_frequencies_hz", nh);
+    const char *trk[4] = {"tr_at_notch", "bucket_width_fraction", "bucket_lo_hz", "bucket_hi_hz"};
+    const double *trv[4] = {s->tr_at_notch, s->bucket_width_fraction, s->bucket_lo_hz, s->bucket_hi_hz};
+    for (int w = 0; w < 4; w++) {
+        json_object *a = json_object_new_array();
+        for (size_t i = 0; i < s->n_notches; i++) json_object_array_add(a, trv[w] ? jnum(trv[w][i]) : NULL);
+        json_object_object_add(o, trk[w], a);
+    }
     json_object *els = json_object_new_array();
     for (size_t i = 0; i < s->n_elements; i++) {
         const iso_element_result *er = &s->elements[i];
@@ -163,5 +170,13 @@ iso_status iso_report_solution_text(FILE *out, const iso_spec *spec, const iso_s
     fprintf(out, "Notch frequencies     ");
     for (size_t i = 0; i < s->n_notches; i++) fprintf(out, " %.6g Hz", s->notch_hz[i]);
     fprintf(out, "%s\n", s->n_notches ? "" : " none");
+    for (size_t i = 0; i < s->n_notches && s->tr_at_notch; i++) {
+        fprintf(out, "  notch %.6g Hz: TR %.4g", s->notch_hz[i], s->tr_at_notch[i]);
+        if (isfinite(s->bucket_width_fraction[i]))
+            fprintf(out, ", bucket at TR 0.1: %.2f %% (%.5g to %.5g Hz)\n",
+                    100 * s->bucket_width_fraction[i], s->bucket_lo_hz[i], s->bucket_hi_hz[i]);
+        else
+            fprintf(out, ", bucket at TR 0.1: edge outside the search range\n");
+    }
     return ferror(out) ? ISO_ERR_IO : ISO_OK;
 }

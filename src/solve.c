@@ -27,6 +27,7 @@ void iso_solution_free(iso_solution *s)
     free(s->energy_fraction);
     free(s->elements);
     free(s->notch_hz);
+    free(s->tr_at_notch);
     memset(s, 0, sizeof *s);
 }
 
@@ -65,8 +66,9 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
     out->n_elements = model->n_el;
     out->elements = calloc(model->n_el, sizeof *out->elements);
     out->notch_hz = malloc((2 * model->n_el + 1) * sizeof *out->notch_hz);
+    out->tr_at_notch = malloc(4 * (2 * model->n_el + 1) * sizeof *out->tr_at_notch);
     if (!out->frequency_hz || !out->dominant || !out->energy_fraction || !out->elements ||
-        !out->notch_hz) {
+        !out->notch_hz || !out->tr_at_notch) {
         iso_solver_destroy(sv);
         iso_fmt(msg, ms, "out of memory");
         return ISO_ERR_NOMEM;
@@ -119,5 +121,38 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
         if (k == 0 || fabs(out->notch_hz[i] - out->notch_hz[k - 1]) > 1e-9 * out->notch_hz[i])
             out->notch_hz[k++] = out->notch_hz[i];
     out->n_notches = k;
+    double *t = out->tr_at_notch;
+    out->bucket_width_fraction = t + k;
+    out->bucket_lo_hz = t + 2 * k;
+    out->bucket_hi_hz = t + 3 * k;
+    for (size_t i = 0; i < 4 * k; i++) t[i] = NAN;
+    iso_analysis_settings def;
+    if (!settings) iso_analysis_settings_default(&def);
+    if (settings ? settings->tr_figures : def.tr_figures) {
+        iso_tr *tr = iso_tr_create();
+        for (size_t q = 0; tr && q < k; q++) {
+            /* The first bar with this notch stands for the identical ones. */
+            for (size_t i = 0; i < model->n_el; i++) {
+                const iso_element_result *er = &out->elements[i];
+                int has = 0, which = 0;
+                for (int w = 0; w < er->n_notches; w++)
+                    if (fabs(er->notch_hz[w] - out->notch_hz[q]) <= 1e-9 * out->notch_hz[q]) {
+                        has = 1;
+                        which = w;
+                    }
+                if (!has) continue;
+                iso_tr_result r;
+                if (iso_tr_setup_element(tr, model, i, -1) == ISO_OK &&
+                    iso_tr_analyze(tr, NULL, &r) == ISO_OK && which < r.n_notches) {
+                    out->tr_at_notch[q] = r.tr_at_notch[which];
+                    out->bucket_width_fraction[q] = r.bucket_width_fraction[which];
+                    out->bucket_lo_hz[q] = r.bucket_lo_hz[which];
+                    out->bucket_hi_hz[q] = r.bucket_hi_hz[which];
+                }
+                break;
+            }
+        }
+        iso_tr_destroy(tr);
+    }
     return ISO_OK;
 }

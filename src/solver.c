@@ -13,6 +13,7 @@ void iso_analysis_settings_default(iso_analysis_settings *s)
     s->proportional_tol = 1e-9;
     s->excitation_tol = 1e-12;
     s->effectivity_max = 1e12;
+    s->tr_figures = 1;
 }
 
 iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *msg, size_t ms)

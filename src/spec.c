@@ -20,6 +20,10 @@ struct iso_spec {
     size_t n_el, cap_el;
     iso_case cas;
     int loaded;
+    int is_bench;
+    iso_bench_def bench;
+    iso_published *pub;
+    size_t n_pub;
 };
 
 void iso_spec_settings_default(iso_spec_settings *s)
@@ -32,6 +36,11 @@ iso_spec *iso_spec_create(void) { return calloc(1, sizeof(iso_spec)); }
 
 static void spec_reset(iso_spec *s)
 {
+    free(s->pub);
+    s->pub = NULL;
+    s->n_pub = 0;
+    s->is_bench = 0;
+    memset(&s->bench, 0, sizeof s->bench);
     free(s->el);
     s->el = NULL;
     s->n_el = s->cap_el = 0;
@@ -52,7 +61,19 @@ void iso_spec_destroy(iso_spec *s)
 
 const char *iso_spec_message(const iso_spec *s) { return s ? s->msg : ""; }
 const iso_spec_location *iso_spec_location_of_error(const iso_spec *s) { return s ? &s->loc : NULL; }
-const iso_model_def *iso_spec_model_def(const iso_spec *s) { return s && s->loaded ? &s->def : NULL; }
+const iso_model_def *iso_spec_model_def(const iso_spec *s)
+{
+    return s && s->loaded && !s->is_bench ? &s->def : NULL;
+}
+const iso_bench_def *iso_spec_bench(const iso_spec *s)
+{
+    return s && s->loaded && s->is_bench ? &s->bench : NULL;
+}
+size_t iso_spec_n_published(const iso_spec *s) { return s && s->loaded ? s->n_pub : 0; }
+const iso_published *iso_spec_published(const iso_spec *s, size_t i)
+{
+    return s && s->loaded && i < s->n_pub ? &s->pub[i] : NULL;
+}
 const iso_case *iso_spec_case(const iso_spec *s) { return s && s->loaded ? &s->cas : NULL; }
 const char *iso_spec_name(const iso_spec *s) { return s ? s->name : ""; }
 iso_unit_system iso_spec_units(const iso_spec *s) { return s ? s->units : ISO_UNITS_SI; }
@@ -396,7 +417,8 @@ static void direction(ctx *c, ynode *n, double e[3])
 }
 
 typedef struct {
-    double k, cdamp, eta, rho, j, mass, tune, kx, cx, etax, m3, k3, lambda, c3, eta3;
+    double k, cdamp, eta, rho, j, mass, tune, tune2, kx, cx, etax, m3, k3, lambda, c3, eta3;
+    int absorber_below;
     double dir[3];
     int has_dir;
 } iso_params;
@@ -420,15 +442,21 @@ static double req_pos(ctx *c, ynode *item, const char *key, iso_dimension d)
 }
 
 /* Bar parameters: rho, j | I0 + r, and one of mass / weight / tune. */
-static void bar_params(ctx *c, ynode *item, iso_params *p, int allow_tune)
+/* mass_mode: 1 = one of mass, weight, tune; 0 = mass or weight; 2 = none
+ * (derived from the dual bar's notch targets). */
+static void bar_params(ctx *c, ynode *item, iso_params *p, int mass_mode)
 {
+    int allow_tune = mass_mode == 1;
     ynode *rho = req(c, item, "rho");
     WITH_KEY(c, "rho", p->rho = quantity(c, rho, D_NONE));
     ynode *j = ymap_get(item, "j"), *i0 = ymap_get(item, "I0"), *r = ymap_get(item, "r");
     if (j && i0) FAILK(c, i0, "I0", "give j or I0, not both");
     ynode *m = ymap_get(item, "mass"), *w = ymap_get(item, "weight"), *t = ymap_get(item, "tune");
     int count = (m != NULL) + (w != NULL) + (t != NULL);
-    if (count != 1)
+    if (mass_mode == 2 && count > 0)
+        FAILK(c, m ? m : w ? w : t, m ? "mass" : w ? "weight" : "tune",
+              "with notches: the bar mass is derived from the notch targets; do not give it");
+    if (mass_mode != 2 && count != 1)
         FAILK(c, count ? (m ? m : w) : item, count ? (m ? "mass" : "weight") : "mass",
               "give exactly one of mass, weight%s", allow_tune ? " or tune" : "");
     if (m) WITH_KEY(c, "mass", p->mass = positive(c, m, D_MASS));
@@ -441,7 +469,8 @@ static void bar_params(ctx *c, ynode *item, iso_params *p, int allow_tune)
     if (j) WITH_KEY(c, "j", p->j = nonneg(c, j, D_NONE));
     else if (i0) {
         if (!r) FAILK(c, item, "r", "missing required key \"r\": I0 needs the pivot spacing r");
-        if (t) FAILK(c, i0, "I0", "with tune: give j (I0 depends on the tuned mass)");
+        if (t || mass_mode == 2)
+            FAILK(c, i0, "I0", "with a tuned mass give j (I0 depends on the tuned mass)");
         double I0, rr;
         WITH_KEY(c, "I0", I0 = nonneg(c, i0, D_INERTIA));
         WITH_KEY(c, "r", rr = positive(c, r, D_LEN));
@@ -474,6 +503,8 @@ static void add_elem(ctx *c, const ynode *where, iso_element_kind kind, const ch
         e->tune_omega = p->tune;
         e->shares_mass_with = shares;
         if (kind == ISO_ELEMENT_DUAL_BAR) {
+            e->tune_omega2 = p->tune2;
+            e->absorber_below = p->absorber_below;
             e->m3 = p->m3;
             e->k3 = p->k3;
             e->lambda = p->lambda;
@@ -483,9 +514,9 @@ static void add_elem(ctx *c, const ynode *where, iso_element_kind kind, const ch
     }
 }
 
-static void isolator_item(ctx *c, ynode *item, size_t index)
+static void isolator_item(ctx *c, ynode *item, size_t index, int bench)
 {
-    need_map(c, item, "an isolator");
+    need_map(c, item, bench ? "an isolator unit" : "an isolator");
     ynode *tn = req(c, item, "type");
     const char *type;
     WITH_KEY(c, "type", type = scalar(c, tn, "an isolator type"));
@@ -494,6 +525,8 @@ static void isolator_item(ctx *c, ynode *item, size_t index)
     if (!is_spring && !is_bar && !is_davi && !is_dual)
         WITH_KEY(c, "type",
                  FAIL(c, tn, "expected spring, bar, davi2d or dual_bar, got \"%s\"", type));
+    if (bench && is_davi)
+        WITH_KEY(c, "type", FAIL(c, tn, "a bench unit acts on one axis: spring, bar or dual_bar"));
     char base[48];
     ynode *nm = ymap_get(item, "name");
     if (nm)
@@ -501,7 +534,7 @@ static void isolator_item(ctx *c, ynode *item, size_t index)
     else
         iso_fmt(base, sizeof base, "%s%zu", type, index + 1);
     frame fr = FR_DATUM;
-    ynode *rt = ymap_get(item, "relative_to");
+    ynode *rt = bench ? NULL : ymap_get(item, "relative_to");
     if (rt) WITH_KEY(c, "relative_to", fr = parse_frame(c, rt));
 
     iso_params p;
@@ -509,29 +542,66 @@ static void isolator_item(ctx *c, ynode *item, size_t index)
     p.k = req_pos(c, item, "K", D_STIFF);
     p.cdamp = opt_q(c, item, "C", D_DAMP, 0, 0);
     p.eta = opt_q(c, item, "eta", D_NONE, 0, 0);
-    if (!is_davi) {
+    if (bench) {
+        p.dir[2] = 1;
+    } else if (!is_davi) {
         ynode *d = req(c, item, "dir");
         WITH_KEY(c, "dir", direction(c, d, p.dir));
     }
-    if (!is_spring) bar_params(c, item, &p, !is_dual);
+    ynode *notches = is_dual ? ymap_get(item, "notches") : NULL;
+    if (!is_spring) bar_params(c, item, &p, is_dual ? (notches ? 2 : 0) : 1);
     if (is_davi) {
         p.kx = req_pos(c, item, "Kx", D_STIFF);
         p.cx = opt_q(c, item, "Cx", D_DAMP, 0, 0);
         p.etax = opt_q(c, item, "eta_x", D_NONE, 0, 0);
     }
     if (is_dual) {
-        ynode *m3 = ymap_get(item, "M3"), *w3 = ymap_get(item, "weight3");
-        if ((m3 != NULL) == (w3 != NULL))
-            FAILK(c, m3 ? w3 : item, m3 ? "weight3" : "M3", "give exactly one of M3 or weight3");
+        ynode *m3 = ymap_get(item, "M3"), *w3 = ymap_get(item, "weight3"), *k3 = ymap_get(item, "K3");
+        if (m3 && w3) FAILK(c, w3, "weight3", "give M3 or weight3, not both");
         if (m3) WITH_KEY(c, "M3", p.m3 = positive(c, m3, D_MASS));
         if (w3) WITH_KEY(c, "weight3", p.m3 = positive(c, w3, D_FORCE) / c->gravity);
-        p.k3 = req_pos(c, item, "K3", D_STIFF);
+        if (k3) WITH_KEY(c, "K3", p.k3 = positive(c, k3, D_STIFF));
+        if (notches) {
+            /* Tuned by targets: give exactly one of M3 (weight3) and K3. */
+            size_t old = path_push(c, "notches");
+            if (notches->type != YN_SEQ || notches->n != 2)
+                FAIL(c, notches, "expected two notch frequencies [low, high], e.g. [4/rev, 8/rev]");
+            p.tune = rev_frequency(c, notches->items[0], 2 * ISO_PI, NULL, 0);
+            p.tune2 = rev_frequency(c, notches->items[1], 2 * ISO_PI, NULL, 0);
+            if (!(p.tune2 >= p.tune)) FAIL(c, notches, "the notches must be in ascending order");
+            path_pop(c, old);
+            if ((p.m3 > 0) == (k3 != NULL))
+                FAILK(c, k3 ? k3 : item, k3 ? "K3" : "M3",
+                      "with notches give exactly one of M3 (or weight3) and K3; the other is derived");
+            ynode *ab = ymap_get(item, "absorber");
+            if (ab) {
+                size_t o2 = path_push(c, "absorber");
+                const char *t = scalar(c, ab, "above or below");
+                if (!strcmp(t, "below")) p.absorber_below = 1;
+                else if (strcmp(t, "above")) FAIL(c, ab, "expected above or below, got \"%s\"", t);
+                path_pop(c, o2);
+            }
+        } else {
+            if (!(p.m3 > 0)) FAILK(c, item, "M3", "missing required key \"M3\" (or \"weight3\", or \"notches\")");
+            if (!k3) FAILK(c, item, "K3", "missing required key \"K3\"");
+        }
         ynode *lam = req(c, item, "lambda");
         WITH_KEY(c, "lambda", p.lambda = quantity(c, lam, D_NONE));
         p.c3 = opt_q(c, item, "C3", D_DAMP, 0, 0);
         p.eta3 = opt_q(c, item, "eta3", D_NONE, 0, 0);
     }
 
+    if (bench) {
+        static const double origin[3] = {0, 0, 0};
+        iso_element_kind kind = is_spring ? ISO_ELEMENT_SPRING : is_bar ? ISO_ELEMENT_BAR
+                                                                        : ISO_ELEMENT_DUAL_BAR;
+        add_elem(c, item, kind, base, origin, p.dir, &p, p.k, p.cdamp, p.eta, -1);
+        finish_map(c, item, is_spring ? "type, name, K, C, eta"
+                            : is_bar  ? "type, name, K, C, eta, rho, j, I0, r, mass, weight, tune"
+                                      : "type, name, K, C, eta, rho, j, I0, r, mass, weight, M3, "
+                                        "weight3, K3, lambda, C3, eta3, notches, absorber");
+        return;
+    }
     /* at: one point or a list of points (the element repeats). */
     ynode *at = req(c, item, "at");
     size_t npts = 1;
@@ -580,7 +650,7 @@ static void isolator_item(ctx *c, ynode *item, size_t index)
     else
         finish_map(c, item,
                    "type, name, at, relative_to, dir, K, C, eta, rho, j, I0, r, mass, weight, M3, "
-                   "weight3, K3, lambda, C3, eta3");
+                   "weight3, K3, lambda, C3, eta3, notches, absorber");
 }
 
 /* ------------------------------------------------------------------------ */
@@ -632,6 +702,97 @@ static void excitation(ctx *c, ynode *n, iso_excitation *x)
 }
 
 /* ------------------------------------------------------------------------ */
+
+static void body_mass(ctx *c, ynode *n, double *mass, const char *what)
+{
+    need_map(c, n, what);
+    ynode *m = ymap_get(n, "mass"), *w = ymap_get(n, "weight");
+    if (m && w) FAILK(c, w, "weight", "give mass or weight, not both");
+    if (!m && !w) FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
+    if (m) WITH_KEY(c, "mass", *mass = positive(c, m, D_MASS));
+    if (w) WITH_KEY(c, "weight", *mass = positive(c, w, D_FORCE) / c->gravity);
+    finish_map(c, n, "mass, weight");
+}
+
+static void parse_bench(ctx *c, ynode *b)
+{
+    iso_spec *s = c->sp;
+    need_map(c, b, "a bench rig {input, output, unit}");
+    ynode *in = req(c, b, "input"), *out = req(c, b, "output"), *unit = req(c, b, "unit");
+    WITH_KEY(c, "input", body_mass(c, in, &s->bench.input_mass, "the input (transmission) mass"));
+    WITH_KEY(c, "output", body_mass(c, out, &s->bench.output_mass, "the output (airframe) mass"));
+    WITH_KEY(c, "unit", isolator_item(c, unit, 0, 1));
+    finish_map(c, b, "input, output, unit");
+    s->bench.unit = s->el[0];
+    s->is_bench = 1;
+}
+
+static void parse_published(ctx *c, ynode *list)
+{
+    iso_spec *s = c->sp;
+    if (list->type != YN_SEQ) FAIL(c, list, "expected a list of published figures");
+    s->pub = calloc(list->n ? list->n : 1, sizeof *s->pub);
+    if (!s->pub) fail_at(c, list, ISO_ERR_NOMEM, "out of memory");
+    for (size_t i = 0; i < list->n; i++) {
+        size_t old = path_index(c, i);
+        ynode *it = list->items[i];
+        need_map(c, it, "a published figure {figure, value, tolerance | min | max}");
+        iso_published *p = &s->pub[s->n_pub++];
+        p->line = it->line;
+        p->notch = 1;
+        ynode *f = req(c, it, "figure");
+        const char *fig;
+        WITH_KEY(c, "figure", fig = scalar(c, f, "a figure name"));
+        static const char *const figs[] = {"tr_at_notch", "bucket_width_fraction", "tr_at",
+                                           "effectivity"};
+        int known = 0;
+        for (size_t k = 0; k < 4; k++) known |= !strcmp(fig, figs[k]);
+        if (!known)
+            FAILK(c, f, "figure", "expected tr_at_notch, bucket_width_fraction, tr_at or "
+                                  "effectivity, got \"%s\"", fig);
+        iso_fmt(p->figure, sizeof p->figure, "%s", fig);
+        ynode *v;
+        if ((v = ymap_get(it, "element")))
+            WITH_KEY(c, "element", iso_fmt(p->element, sizeof p->element, "%s", scalar(c, v, "an element name")));
+        if ((v = ymap_get(it, "notch"))) WITH_KEY(c, "notch", p->notch = (int)integer(c, v, 1, 2));
+        if ((v = ymap_get(it, "at")))
+            WITH_KEY(c, "at", p->at_omega = rev_frequency(c, v, 2 * ISO_PI, p->at_label, sizeof p->at_label));
+        if ((v = ymap_get(it, "direction"))) {
+            size_t o2 = path_push(c, "direction");
+            const char *d = scalar(c, v, "a direction");
+            p->direction = -1;
+            for (int k = 0; k < ISO_NDIR; k++)
+                if (!strcmp(d, iso_direction_name(k))) p->direction = k;
+            if (p->direction < 0) FAIL(c, v, "expected x, y, z, roll, pitch or yaw, got \"%s\"", d);
+            path_pop(c, o2);
+        }
+        if ((!strcmp(fig, "tr_at") || !strcmp(fig, "effectivity")) && !(p->at_omega > 0))
+            FAILK(c, it, "at", "missing required key \"at\" (a frequency, e.g. 8/rev)");
+        if (!strcmp(fig, "effectivity") && !ymap_get(it, "direction"))
+            FAILK(c, it, "direction", "missing required key \"direction\"");
+        ynode *val = ymap_get(it, "value"), *mn = ymap_get(it, "min"), *mx = ymap_get(it, "max");
+        if ((val != NULL) + (mn != NULL) + (mx != NULL) != 1)
+            FAILK(c, it, "value", "give exactly one of value (with tolerance), min or max");
+        if (val) {
+            p->kind = ISO_PUB_VALUE;
+            WITH_KEY(c, "value", p->value = quantity(c, val, D_NONE));
+            ynode *tol = req(c, it, "tolerance");
+            WITH_KEY(c, "tolerance", p->tolerance = positive(c, tol, D_NONE));
+        }
+        if (mn) {
+            p->kind = ISO_PUB_MIN;
+            WITH_KEY(c, "min", p->value = quantity(c, mn, D_NONE));
+        }
+        if (mx) {
+            p->kind = ISO_PUB_MAX;
+            WITH_KEY(c, "max", p->value = quantity(c, mx, D_NONE));
+        }
+        if ((v = ymap_get(it, "source")))
+            WITH_KEY(c, "source", iso_fmt(p->source, sizeof p->source, "%s", scalar(c, v, "text")));
+        finish_map(c, it, "figure, element, notch, at, direction, value, tolerance, min, max, source");
+        path_pop(c, old);
+    }
+}
 
 static void parse_root(ctx *c, ynode *root)
 {
@@ -704,6 +865,23 @@ static void parse_root(ctx *c, ynode *root)
         path_pop(c, old);
     } else
         iso_case_default_harmonics(&s->cas);
+
+    ynode *bench = ymap_get(root, "bench");
+    if (bench) {
+        static const char *const not_bench[] = {"aircraft", "upper", "lower", "hub",
+                                                "response_point", "excitation", "isolators"};
+        for (size_t k = 0; k < sizeof not_bench / sizeof not_bench[0]; k++) {
+            ynode *x = ymap_get(root, not_bench[k]);
+            if (x)
+                FAILK(c, x, not_bench[k], "a bench spec describes one unit between two masses; "
+                                          "\"%s\" belongs to an aircraft spec", not_bench[k]);
+        }
+        WITH_KEY(c, "bench", parse_bench(c, bench));
+        if ((v = ymap_get(root, "published"))) WITH_KEY(c, "published", parse_published(c, v));
+        finish_map(c, root, "isotune, name, description, units, gravity, rotor, harmonics, bench, "
+                            "published");
+        return;
+    }
 
     /* bodies */
     ynode *air = ymap_get(root, "aircraft"), *up = ymap_get(root, "upper"),
@@ -786,14 +964,15 @@ static void parse_root(ctx *c, ynode *root)
         if (iso->n == 0) FAIL(c, iso, "at least one isolator is needed");
         for (size_t i = 0; i < iso->n; i++) {
             size_t o2 = path_index(c, i);
-            isolator_item(c, iso->items[i], i);
+            isolator_item(c, iso->items[i], i, 0);
             path_pop(c, o2);
         }
         path_pop(c, old);
     }
+    if ((v = ymap_get(root, "published"))) WITH_KEY(c, "published", parse_published(c, v));
     finish_map(c, root,
                "isotune, name, description, units, gravity, rotor, harmonics, aircraft, upper, "
-               "lower, hub, response_point, excitation, isolators");
+               "lower, hub, response_point, excitation, isolators, bench, published");
     d->n_elements = s->n_el;
     d->elements = s->el;
 }

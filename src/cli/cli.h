@@ -4,6 +4,8 @@
 
 #include "isotune.h"
 
+#include <stdio.h>
+
 /* Exit codes (documented in README, "Exit codes"). */
 enum {
     EXIT_OK = 0,
@@ -25,5 +27,12 @@ int cli_load(const char *path, iso_spec **spec, iso_model **model);
 int cli_fmt_double(char *buf, double v);
 
 int cli_bench(int argc, char **argv);
+int cli_transmissibility(int argc, char **argv);
+/* solve on a bench spec */
+int cli_report_bench(const iso_spec *spec, int json);
+/* Published figures: text to out and/or entries appended to a json-c array
+ * (either may be NULL); returns how many do not hold. */
+struct json_object;
+int cli_published(const iso_spec *spec, const iso_model *model, FILE *out, struct json_object *arr);
 
 #endif

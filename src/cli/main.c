@@ -22,7 +22,11 @@ static void usage(FILE *f)
             "  sweep SPEC --from HZ --to HZ --points N [--log] [--csv|--json]\n"
             "             [--method direct|modal] [-o FILE]\n"
             "                                 effectivity per direction against frequency\n"
-            "  bench [SPEC] [--points N]      timing of the frequency sweep (us per point)\n"
+            "  transmissibility SPEC --from HZ --to HZ --points N [--log] [--csv|--json]\n"
+            "             [--element NAME] [--load x|y|z] [-o FILE]\n"
+            "                                 TR across a bench unit or an aircraft isolator: notches,\n"
+            "                                 TR at each, bucket width at TR 0.1, resonances\n"
+            "  bench [SPEC]                   timing of the frequency sweep (us per point)\n"
             "  check SPEC                     validate a spec only\n"
             "  version                        print the version\n"
             "\n"
@@ -62,6 +66,11 @@ int cli_load(const char *path, iso_spec **specp, iso_model **modelp)
         iso_spec_destroy(spec);
         iso_model_destroy(model);
         return cli_exit_code(st);
+    }
+    if (iso_spec_bench(spec)) { /* a bench rig has no two-body model */
+        iso_model_destroy(model);
+        *specp = spec;
+        return EXIT_OK;
     }
     st = iso_model_build(model, iso_spec_model_def(spec));
     if (st != ISO_OK) {
@@ -221,6 +230,13 @@ static int cmd_solve(int argc, char **argv, int modes_only)
     iso_model *model;
     int rc = cli_load(path, &spec, &model);
     if (rc) return rc;
+    if (iso_spec_bench(spec)) {
+        rc = modes_only ? (fprintf(stderr, "isotune modes: %s is a bench rig; use solve or "
+                                           "transmissibility\n", path), EXIT_USAGE)
+                        : cli_report_bench(spec, json);
+        iso_spec_destroy(spec);
+        return rc;
+    }
     iso_solution sol;
     char msg[1024];
     iso_status st = iso_solve(model, iso_spec_case(spec), NULL, &sol, msg, sizeof msg);
@@ -261,10 +277,29 @@ static int cmd_solve(int argc, char **argv, int modes_only)
                 printf("\n");
             }
         }
+    } else if (json) {
+        /* The library's JSON, with the spec's published-figure checks added. */
+        char *buf = NULL;
+        size_t len = 0;
+        FILE *mem = open_memstream(&buf, &len);
+        st = mem ? iso_report_solution_json(mem, spec, &sol) : ISO_ERR_NOMEM;
+        if (mem) fclose(mem);
+        json_object *o = st == ISO_OK ? json_tokener_parse(buf) : NULL;
+        free(buf);
+        if (!o) rc = EXIT_OUTPUT;
+        else {
+            json_object *pa = json_object_new_array();
+            cli_published(spec, model, NULL, pa);
+            json_object_object_add(o, "published", pa);
+            if (puts(json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_SPACED |
+                                                           JSON_C_TO_STRING_NOSLASHESCAPE)) < 0)
+                rc = EXIT_OUTPUT;
+            json_object_put(o);
+        }
     } else {
-        st = json ? iso_report_solution_json(stdout, spec, &sol)
-                  : iso_report_solution_text(stdout, spec, &sol);
+        st = iso_report_solution_text(stdout, spec, &sol);
         if (st != ISO_OK) rc = EXIT_OUTPUT;
+        cli_published(spec, model, stdout, NULL);
     }
     iso_solution_free(&sol);
     iso_model_destroy(model);
@@ -433,6 +468,8 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench")) return cli_bench(argc - 2, argv + 2);
     if (!strcmp(cmd, "check")) return cmd_check(argc - 2, argv + 2);
+    if (!strcmp(cmd, "transmissibility") || !strcmp(cmd, "tr"))
+        return cli_transmissibility(argc - 2, argv + 2);
     if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {
         printf("isotune %s\n", iso_version());
         return EXIT_OK;

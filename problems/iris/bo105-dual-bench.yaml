@@ -1,0 +1,48 @@
+# BO-105 IRIS bench rig with a dual-frequency unit: the single-frequency bar
+# of bo105-bench.yaml carrying a second mass M3 on a spring K3, tuned to notch
+# both 4/rev and 8/rev of 424 rpm (28.27 and 56.53 Hz).
+# Source: Boeing Vertol, IRIS for the BO-105 and YUH-61A, 1976. Published:
+# with the dual bar the 4/rev bucket is 12 % at TR 0.1 and the isolation at
+# 8/rev is better than 10:1 (TR < 0.1).
+#
+# ASSUMED (not in the paper): the rig and main unit of bo105-bench.yaml
+# (K 59,210 lb/in, R/r -4, j 0, eta 0.0354); M3 = 12 lb at lambda = l/r = 3
+# (beyond the output pivot) with a loss factor 0.01 on K3. The bar mass and K3
+# follow in closed form from the notch quadratic
+#   M3 mu s^2 - [K M3 + K3 (mu + M3 lambda(lambda-1))] s + K K3 = 0
+# with roots at the two targets (iso_dual_bar_tune). M3 and lambda were chosen
+# by a scan so that the damped 4/rev bucket is 12 %; the same scan shows that
+# M3 at a pivot (lambda 0 or 1) gives no second notch at all (M3 then does not
+# couple into the output), and lambda < 0 narrows the 4/rev bucket.
+isotune: 1
+name: "BO-105 IRIS bench rig, dual-frequency unit tuned to 4/rev and 8/rev"
+units: imperial
+gravity: "32.2 ft/s^2"
+rotor: {blades: 4, speed: "424 rpm"}
+bench:
+  input: {weight: "280 lbf"}       # ASSUMED, as bo105-bench.yaml
+  output: {weight: "1000 lbf"}     # ASSUMED, as bo105-bench.yaml
+  unit:
+    type: dual_bar
+    K: "59210 lbf/in"              # ASSUMED, as bo105-bench.yaml
+    rho: -4
+    j: 0
+    eta: 0.0354
+    lambda: 3                      # ASSUMED: M3 beyond the output pivot
+    weight3: "12 lbf"              # ASSUMED
+    eta3: 0.01                     # ASSUMED
+    notches: [4/rev, 8/rev]        # bar mass and K3 derived
+published:
+  - figure: bucket_width_fraction
+    notch: 1
+    value: 0.12
+    tolerance: 0.003
+    source: "Boeing Vertol 1976: dual-frequency bar, 4/rev bucket 12 % at TR 0.1"
+  - figure: tr_at_notch
+    notch: 2
+    max: 0.1
+    source: "Boeing Vertol 1976: better than 10:1 isolation at 8/rev"
+  - figure: tr_at
+    at: 8/rev
+    max: 0.1
+    source: "Boeing Vertol 1976: better than 10:1 isolation at 8/rev"
