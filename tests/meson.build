@@ -10,6 +10,7 @@ tests = {
   'solver' : 'test_solver.c',
   'spec' : 'test_spec.c',
   'kaman1968' : 'test_kaman1968.c',
+  'bench' : 'test_bench.c',
 }
 foreach name, src : tests
   exe = executable('test_' + name, src,

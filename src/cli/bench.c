@@ -29,6 +29,46 @@ static double time_sweep(iso_solver *sv, iso_method m, size_t n, const double *w
     return best;
 }
 
+/* Transmissibility: a 10,000-point sweep plus both notches and buckets. */
+static int bench_tr(const char *path)
+{
+    iso_spec *spec;
+    iso_model *model;
+    int rc = cli_load(path, &spec, &model);
+    if (rc) return rc;
+    iso_tr *tr = iso_tr_create();
+    iso_status st = iso_spec_bench(spec) ? iso_tr_setup_bench(tr, iso_spec_bench(spec))
+                                         : iso_tr_setup_element(tr, model, 0, -1);
+    if (st != ISO_OK) {
+        fprintf(stderr, "isotune bench: %s\n", iso_tr_message(tr));
+        return cli_exit_code(st);
+    }
+    const size_t n = 10000;
+    double *w = malloc(n * sizeof *w), *v = malloc(2 * n * sizeof *v);
+    if (!w || !v) return EXIT_OUTPUT;
+    for (size_t k = 0; k < n; k++) w[k] = 2 * 3.14159265358979323846 * (10.0 + 90.0 * (double)k / (double)(n - 1));
+    double best = INFINITY, best_an = INFINITY;
+    iso_tr_result r;
+    for (int rep = 0; rep < 20; rep++) {
+        double t0 = now();
+        iso_tr_sweep(tr, n, w, v);
+        double t1 = now();
+        iso_tr_analyze(tr, NULL, &r);
+        double t2 = now();
+        if (t2 - t0 < best) best = t2 - t0;
+        if (t2 - t1 < best_an) best_an = t2 - t1;
+    }
+    printf("transmissibility %s: %zu-point sweep + %d notches and buckets: %.3f ms "
+           "(analysis alone %.3f ms)\n",
+           path, n, r.n_notches, 1e3 * best, 1e3 * best_an);
+    free(w);
+    free(v);
+    iso_tr_destroy(tr);
+    iso_model_destroy(model);
+    iso_spec_destroy(spec);
+    return EXIT_OK;
+}
+
 int cli_bench(int argc, char **argv)
 {
     const char *path = "problems/kaman1968/case01.yaml";
@@ -88,5 +128,5 @@ int cli_bench(int argc, char **argv)
     iso_solver_destroy(sv);
     iso_model_destroy(model);
     iso_spec_destroy(spec);
-    return EXIT_OK;
+    return bench_tr(argc > 1 && argv[1][0] != '-' ? argv[1] : "problems/iris/bo105-dual-bench.yaml");
 }
