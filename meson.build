@@ -50,3 +50,4 @@ isotune_exe = executable('isotune', cli_src,
   install : true)
 
 subdir('tests')
+subdir('examples')

@@ -21,7 +21,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
 #define INCH 0.0254         /* m */
 #define LBF 4.4482216152605 /* N */
 
@@ -69,7 +68,8 @@ static void aircraft(const iso_spec *spec)
         double obs = NAN;
         int pass = 0;
         st = iso_published_evaluate(spec, model, p, &obs, &pass, msg, sizeof msg);
-        printf("  published %-22s %.6g +- %.3g, computed %.6g\n", p->figure, p->value, p->tolerance, obs);
+        printf("  published %-22s %s %.6g, computed %.6g\n", p->figure,
+               p->kind == ISO_PUB_MIN ? ">=" : p->kind == ISO_PUB_MAX ? "<=" : "=", p->value, obs);
         step(st == ISO_OK && pass, "published figure", st == ISO_OK ? p->source : msg);
     }
 done:
@@ -110,7 +110,8 @@ static void bench(const iso_spec *spec, const iso_bench_def *rig)
         char msg[1024] = "";
         /* model NULL: a bench spec's figures are evaluated on its rig. */
         st = iso_published_evaluate(spec, NULL, p, &obs, &pass, msg, sizeof msg);
-        printf("  published %-22s %.6g +- %.3g, computed %.6g\n", p->figure, p->value, p->tolerance, obs);
+        printf("  published %-22s %s %.6g, computed %.6g\n", p->figure,
+               p->kind == ISO_PUB_MIN ? ">=" : p->kind == ISO_PUB_MAX ? "<=" : "=", p->value, obs);
         step(st == ISO_OK && pass, "published figure", st == ISO_OK ? p->source : msg);
     }
 done:

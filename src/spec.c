@@ -589,6 +589,23 @@ static void isolator_item(ctx *c, ynode *item, size_t index, int bench)
         WITH_KEY(c, "lambda", p.lambda = quantity(c, lam, D_NONE));
         p.c3 = opt_q(c, item, "C3", D_DAMP, 0, 0);
         p.eta3 = opt_q(c, item, "eta3", D_NONE, 0, 0);
+        if (notches) {
+            /* Reachability of the targets is a property of the input: say so here,
+             * with the location, rather than at model build. */
+            iso_element t;
+            iso_element_default(&t, ISO_ELEMENT_DUAL_BAR);
+            t.k = p.k;
+            t.rho = p.rho;
+            t.j = p.j;
+            t.lambda = p.lambda;
+            t.m3 = p.m3;
+            t.k3 = p.m3 > 0 ? 0 : p.k3;
+            t.absorber_below = p.absorber_below;
+            double M, m3, k3;
+            char why[512];
+            if (iso_dual_bar_tune(&t, p.tune, p.tune2, &M, &m3, &k3, why, sizeof why) != ISO_OK)
+                FAILK(c, notches, "notches", "%s", why);
+        }
     }
 
     if (bench) {

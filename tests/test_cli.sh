@@ -233,5 +233,51 @@ run check "$SRC/tests/data/bad/missing_rotor.yaml"
 [ "$rc" = 2 ]
 check "check on a bad spec: exit code" $? "$rc (stderr: $err)" 2
 
+# ------------------------------------------------------------------------
+# transmissibility: bench rigs and aircraft elements
+
+DUAL="$SRC/problems/iris/bo105-dual-bench.yaml"
+run transmissibility "$DUAL" --from 10 --to 80 --points 200 --csv
+check "transmissibility --csv: exit code" "$rc" "$rc (stderr: $err)" 0
+first=$(head -n 1 "$TMP/out")
+[ "$first" = "frequency_hz,tr,phase_deg" ]
+check "transmissibility --csv: header" $? "\"$first\"" "\"frequency_hz,tr,phase_deg\""
+nlines=$(wc -l <"$TMP/out")
+[ "$nlines" -eq 201 ]
+check "transmissibility --csv: line count" $? "$nlines" 201
+
+run transmissibility "$DUAL" --from 10 --to 80 --points 50 --json
+check "transmissibility --json: exit code" "$rc" "$rc (stderr: $err)" 0
+if [ $have_python = 1 ]; then
+    msg=$(py '
+need = ["notch_frequencies_hz", "tr_at_notch", "bucket_width_fraction", "bucket_edges_hz",
+        "resonance_frequencies_hz", "frequency_hz", "tr", "phase_deg"]
+missing = [k for k in need if k not in d]
+if missing: print("missing keys", missing); sys.exit(1)
+n = d["notch_frequencies_hz"]
+if len(n) != 2 or not (28.2 < n[0] < 28.3 and 56.5 < n[1] < 56.6):
+    print("notches", n); sys.exit(1)
+if not (0.11 < d["bucket_width_fraction"][0] < 0.13): print("bucket", d["bucket_width_fraction"]); sys.exit(1)
+if len(d["tr"]) != 50: print("sweep length", len(d["tr"])); sys.exit(1)
+' "$TMP/out")
+    check "transmissibility --json: keys and figures" $? "\"$msg\"" "all keys, notches 28.27/56.53 Hz, bucket ~12 %"
+fi
+
+run solve "$DUAL"
+[ "$rc" = 0 ] && [[ $out == *"bucket at TR 0.1"* ]] && [[ $out == *"Published figures"* ]] && [[ $out != *"DIFFERS"* ]]
+check "solve on a bench spec: report and published figures" $? "$rc \"${out:0:120}...\"" "0, buckets, published figures all ok"
+
+run transmissibility "$SRC/problems/iris/yuh61a.yaml" --from 5 --to 40 --points 100 --element vertical-2
+[ "$rc" = 0 ] && [[ $out == *"vertical-2"* ]] && [[ $out == *"notch 1"* ]]
+check "transmissibility on an aircraft element" $? "$rc \"${out:0:120}...\"" "0 and the notch of vertical-2"
+
+usage_case "transmissibility: unknown element" transmissibility "$SRC/problems/iris/yuh61a.yaml" --from 5 --to 40 --points 10 --element nosuch
+usage_case "transmissibility: bad --load" transmissibility "$DUAL" --from 5 --to 40 --points 10 --load w
+usage_case "transmissibility: no --points" transmissibility "$DUAL" --from 5 --to 40
+
+run modes "$DUAL"
+[ "$rc" = 1 ]
+check "modes on a bench spec: usage exit" $? "$rc" 1
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -135,16 +135,22 @@ int cli_report_bench(const iso_spec *spec, int json)
             rc = EXIT_OUTPUT;
         json_object_put(o);
     } else {
-        printf("%s\n\nBench rig: one unit between %.6g kg (input) and %.6g kg (output)\n",
-               iso_spec_name(spec), b->input_mass, b->output_mass);
+        /* In the spec's units: imperial shows weights (lb, at the spec's g) and lb/in. */
+        int imp = iso_spec_units(spec) == ISO_UNITS_IMPERIAL;
+        double g = iso_spec_case(spec)->gravity;
+        double mf = imp ? g / 4.4482216152605 : 1.0, kf = imp ? 0.0254 / 4.4482216152605 : 1.0;
+        const char *mu = imp ? "lb" : "kg", *ku = imp ? "lb/in" : "N/m";
+        printf("%s\n\nBench rig: one unit between %.6g %s (input) and %.6g %s (output)\n",
+               iso_spec_name(spec), b->input_mass * mf, mu, b->output_mass * mf, mu);
         const iso_element *u = iso_tr_unit(tr);
         if (u->kind != ISO_ELEMENT_SPRING)
-            printf("Unit: K %.6g N/m, bar mass %.6g kg, R/r %g, j %g, eta %g", u->k, u->mass, u->rho,
-                   u->j, u->eta);
+            printf("Unit: K %.6g %s, bar %.6g %s, R/r %g, j %g, eta %g", u->k * kf, ku, u->mass * mf,
+                   mu, u->rho, u->j, u->eta);
         else
-            printf("Unit: spring K %.6g N/m, eta %g", u->k, u->eta);
+            printf("Unit: spring K %.6g %s, eta %g", u->k * kf, ku, u->eta);
         if (u->kind == ISO_ELEMENT_DUAL_BAR)
-            printf("; M3 %.6g kg on K3 %.6g N/m at lambda %g", u->m3, u->k3, u->lambda);
+            printf("; M3 %.6g %s on K3 %.6g %s at lambda %g", u->m3 * mf, mu, u->k3 * kf, ku,
+                   u->lambda);
         printf("\nTransmissibility TR = output motion / input motion\n");
         cli_tr_text(stdout, &r);
         cli_published(spec, NULL, stdout, NULL);
