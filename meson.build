@@ -14,6 +14,8 @@ if not lapack_dep.found()
 endif
 yaml_dep = dependency('yaml-0.1')
 json_dep = dependency('json-c')
+nlopt_dep = dependency('nlopt')
+ipopt_dep = dependency('ipopt')
 
 inc = include_directories('include')
 
@@ -28,11 +30,14 @@ lib_src = files(
   'src/report.c',
   'src/bench.c',
   'src/published.c',
+  'src/problem.c',
+  'src/objective.c',
+  'src/optimize.c',
 )
 
 libisotune = library('isotune', lib_src,
   include_directories : inc,
-  dependencies : [m_dep, lapack_dep, yaml_dep, json_dep],
+  dependencies : [m_dep, lapack_dep, yaml_dep, json_dep, nlopt_dep, ipopt_dep],
   version : meson.project_version(),
   install : true)
 
@@ -44,7 +49,8 @@ pkg = import('pkgconfig')
 pkg.generate(libisotune, description : 'Helicopter rotor-isolation design and tuning',
   name : 'isotune')
 
-cli_src = files('src/cli/main.c', 'src/cli/bench.c', 'src/cli/tr.c')
+cli_src = files('src/cli/main.c', 'src/cli/bench.c', 'src/cli/tr.c',
+  'src/cli/optimize.c')
 isotune_exe = executable('isotune', cli_src,
   dependencies : [isotune_dep, json_dep],
   install : true)

@@ -60,6 +60,9 @@ const char *iso_status_string(iso_status status);
 /** Library version, e.g. "0.1.0". */
 const char *iso_version(void);
 
+/** A loaded spec file (see "Spec files" below). */
+typedef struct iso_spec iso_spec;
+
 /* ------------------------------------------------------------------------ */
 /* Directions                                                                */
 /* ------------------------------------------------------------------------ */
@@ -500,6 +503,144 @@ iso_status iso_tr_sweep(iso_tr *tr, size_t n, const double *omega, double *out);
 /** Notches, TR at each, bucket edges and widths, resonances. settings may be
  *  NULL (defaults). */
 iso_status iso_tr_analyze(iso_tr *tr, const iso_tr_settings *settings, iso_tr_result *out);
+
+/* ------------------------------------------------------------------------ */
+/* Design problems (opaque): variables, objective, constraints, gradients   */
+/* ------------------------------------------------------------------------ */
+
+/**
+ * A design problem in the form every optimizer sees:
+ *   minimise f(x)  subject to  g_i(x) <= 0 (i < m),  lo <= x <= hi,
+ * with x the n scaled design variables. A problem comes from a spec's
+ * `design:`, `objective:` and `constraints:` sections (iso_problem_setup),
+ * or from user callbacks (iso_problem_setup_callback).
+ */
+typedef struct iso_problem iso_problem;
+
+/** f at x, and when grad/g/jac are non-NULL: grad f (n), g (m), and the
+ *  Jacobian of g (m x n, row-major: jac[i*n + k] = d g_i / d x_k).
+ *  Return 0 on success, nonzero if x cannot be evaluated. */
+typedef int (*iso_problem_fn)(void *user, const double *x, double *f, double *grad, double *g,
+                              double *jac);
+
+iso_problem *iso_problem_create(void);
+void iso_problem_destroy(iso_problem *p);
+const char *iso_problem_message(const iso_problem *p);
+
+/** Build the problem of a loaded spec that has a `design:` section. The spec
+ *  must outlive the problem. Errors: ISO_ERR_SPEC (with file:line:col),
+ *  ISO_ERR_INVALID, ISO_ERR_NOMEM. */
+iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec);
+
+/** A problem from callbacks: names may be NULL ("x0", "g0", ...); lo, hi, x0
+ *  are copied. */
+iso_status iso_problem_setup_callback(iso_problem *p, size_t n, size_t m, const double *lo,
+                                      const double *hi, const double *x0, iso_problem_fn fn,
+                                      void *user);
+
+size_t iso_problem_n_vars(const iso_problem *p);
+size_t iso_problem_n_constraints(const iso_problem *p);
+const char *iso_problem_var_name(const iso_problem *p, size_t k);
+const char *iso_problem_constraint_name(const iso_problem *p, size_t i);
+/** Scaled bounds and start (the spec's own design), n values each. */
+void iso_problem_bounds(const iso_problem *p, double *lo, double *hi);
+void iso_problem_start(const iso_problem *p, double *x0);
+
+/** Evaluate (see iso_problem_fn). Counts evaluations. No allocation for
+ *  spec problems after setup. Errors: ISO_ERR_SINGULAR (a design the model
+ *  cannot solve), ISO_ERR_INVALID. */
+iso_status iso_problem_eval(iso_problem *p, const double *x, double *f, double *grad, double *g,
+                            double *jac);
+size_t iso_problem_evaluations(const iso_problem *p);
+
+/** For spec problems: the unscaled SI value of variable k at scaled x_k, and
+ *  each constraint's limit and value in its own units (for reports). */
+double iso_problem_var_value(const iso_problem *p, size_t k, double x_k);
+const char *iso_problem_var_unit(const iso_problem *p, size_t k);
+/** SI value of one display unit of variable k (e.g. 0.3048 for ft). */
+double iso_problem_var_unit_factor(const iso_problem *p, size_t k);
+/** Constraint i at constraint values g: its value and limit in report units
+ *  (the spec's: in or mm, lbf or N, Hz; effectivity plain) and whether the
+ *  limit is a lower one. The scaled g_i is value/limit - 1 for upper limits,
+ *  ln(limit/value) for effectivities and 1 - (value/limit)^2 for frequencies. */
+void iso_problem_constraint_report(const iso_problem *p, size_t i, const double *g, double *value,
+                                   double *limit, int *is_lower_limit);
+
+/** Write the spec's model with design x applied, as a tuned spec that
+ *  `isotune solve` accepts (YAML, in the spec's own units; the design
+ *  sections are not repeated). */
+iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out);
+
+/** After iso_problem_eval (spec problems): the model built for the last
+ *  evaluated x (owned by the problem; valid until the next evaluation), and
+ *  the objective in SI (sum of weight x term: N for a weight, m for a
+ *  deflection, -ln E for an effectivity). NULL / NAN for callback problems. */
+const iso_model *iso_problem_model(const iso_problem *p);
+double iso_problem_objective_si(const iso_problem *p);
+
+
+/* ------------------------------------------------------------------------ */
+/* Optimizers: NLopt and Ipopt, certified results                            */
+/* ------------------------------------------------------------------------ */
+
+typedef struct {
+    /** "ipopt", or "nlopt:LD_MMA", "nlopt:LD_SLSQP", "nlopt:LN_COBYLA",
+     *  "nlopt:GN_ISRES", "nlopt:GN_DIRECT_L" (polished locally),
+     *  "nlopt:AUGLAG" (with a local LD_SLSQP), "nlopt:MLSL" (multistart,
+     *  local LD_SLSQP). Default "nlopt:LD_SLSQP". */
+    char algorithm[32];
+    char local_algorithm[32]; /**< polish / inner solver, default "nlopt:LD_SLSQP" */
+    double xtol_rel;          /**< default 1e-8 */
+    double ftol_rel;          /**< default 1e-10 */
+    double constraint_tol;    /**< feasibility tolerance on g (scaled), default 1e-8 */
+    int max_evaluations;      /**< default 2000 (global: 20000) */
+    double max_seconds;       /**< default 60 */
+    unsigned seed;            /**< for stochastic algorithms, default 1 */
+    int population;           /**< GN_ISRES / MLSL population, 0 = NLopt default */
+    FILE *log;                /**< progress lines (one per iteration), or NULL */
+    int verbose;              /**< Ipopt print level 5 into log when set */
+} iso_opt_settings;
+
+void iso_opt_settings_default(iso_opt_settings *s);
+iso_status iso_opt_settings_validate(const iso_opt_settings *s, char *msg, size_t msg_size);
+
+/** How a run ended (it ran: this is not a status). */
+typedef enum {
+    ISO_OPT_OPTIMAL = 0, /**< feasible and the optimizer reports convergence */
+    ISO_OPT_FEASIBLE,    /**< feasible, but stopped on a limit or without a proof */
+    ISO_OPT_INFEASIBLE,  /**< no feasible point found */
+    ISO_OPT_FAILED       /**< the optimizer failed (reason says why) */
+} iso_opt_outcome;
+
+const char *iso_opt_outcome_name(iso_opt_outcome o); /* "optimal", ... */
+
+typedef struct {
+    iso_opt_outcome outcome;
+    char reason[256];         /**< the optimizer's own return code and text */
+    char algorithm[32];
+    size_t n, m;
+    double f;                 /**< objective at x (re-evaluated) */
+    double *x;                /**< n: the best feasible point seen (or the least
+                                   infeasible when none is feasible) */
+    double *g;                /**< m: constraints at x */
+    double *multipliers;      /**< m: Ipopt's multipliers (NAN for NLopt) */
+    double max_violation;     /**< max(0, g_i) at x */
+    size_t evaluations;
+    double seconds;
+} iso_opt_result;
+
+/** Run the optimizer from the problem's start. out must be freed with
+ *  iso_opt_result_free (also after a failure). The result is certified:
+ *  re-evaluated after return, the best feasible point seen is kept, and
+ *  "converged but infeasible" is reported as infeasible. ISO_OK whenever it
+ *  ran; other statuses only when it could not run (unknown algorithm,
+ *  library error, no memory). */
+iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *out,
+                        char *msg, size_t msg_size);
+void iso_opt_result_free(iso_opt_result *r);
+
+/** The spec's `optimizer:` section over iso_opt_settings_default(). */
+void iso_spec_optimizer_settings(const iso_spec *spec, iso_opt_settings *out);
 
 /* ------------------------------------------------------------------------ */
 /* Spec files (YAML)                                                         */

@@ -41,6 +41,10 @@ void iso_parallel_axis_add(double I[9], double m, const double d[3]);
  * (bar tuning rule, dual-bar notch targets). i is used in messages. */
 iso_status iso_element_prepare(iso_element *e, size_t i, char *msg, size_t msg_size);
 
+/* Recompute modes and modal data of a solver after its model was rebuilt in
+ * place with the same number of DOF (no allocation). */
+iso_status iso_solver_refresh(iso_solver *s);
+
 /* Notches (rad/s) of a prepared element; returns how many (0-2). */
 int iso_element_notches(const iso_element *e, double out[2]);
 
@@ -53,6 +57,7 @@ struct iso_model {
     double *M, *K, *C, *KI;   /* n x n column-major */
     double *hub_load;    /* 6 x n: unit hub forces/moments */
     double *resp_row;    /* 6 x n: response rows */
+    double *scratch;     /* 3 n: assembly rows */
     iso_model_def def;   /* copy (elements pointer = el) */
     int damped;
     /* Unisolated reference: 6x6 mass matrix inverse at its cg. */
@@ -83,6 +88,8 @@ struct iso_solver {
     double *modal_coef;
     /* Direct workspace */
     double *A;           /* real n x n, or complex n x n (2 n^2 doubles) */
+    double *work, *Mc;   /* dsygv workspace (lwork) and a copy of M */
+    int lwork;
     double *B;           /* right-hand sides: nload x n complex */
     int *ipiv;
 };

@@ -29,6 +29,8 @@ static void model_clear(iso_model *m)
     free(m->KI);
     free(m->hub_load);
     free(m->resp_row);
+    free(m->scratch);
+    m->scratch = NULL;
     m->el = NULL;
     m->dual_dof = NULL;
     m->M = m->K = m->C = m->KI = m->hub_load = m->resp_row = NULL;
@@ -189,11 +191,17 @@ iso_status iso_model_build(iso_model *m, const iso_model_def *def)
 {
     if (!m) return ISO_ERR_INVALID;
     m->msg[0] = 0;
-    model_clear(m);
     if (!def || (def->n_elements > 0 && !def->elements)) {
+        model_clear(m);
         iso_fmt(m->msg, sizeof m->msg, "model definition is NULL");
         return ISO_ERR_INVALID;
     }
+    /* The same shape as the last build (an optimizer's next design): reuse every
+     * buffer, so rebuilding allocates nothing. */
+    size_t n_dual = 0;
+    for (size_t i = 0; i < def->n_elements; i++) n_dual += def->elements[i].kind == ISO_ELEMENT_DUAL_BAR;
+    int reuse = m->el && m->n_el == def->n_elements && m->n == 2 * ISO_BODY_DOF + n_dual;
+    if (!reuse) model_clear(m);
     iso_status st;
     if ((st = check_body(m, &def->upper, "upper body")) != ISO_OK) return st;
     if ((st = check_body(m, &def->lower, "lower body")) != ISO_OK) return st;
@@ -209,31 +217,40 @@ iso_status iso_model_build(iso_model *m, const iso_model_def *def)
         return ISO_ERR_SINGULAR;
     }
     size_t ne = def->n_elements;
-    m->el = malloc(ne * sizeof *m->el);
-    m->dual_dof = calloc(ne, sizeof *m->dual_dof);
-    if (!m->el || !m->dual_dof) goto nomem;
+    size_t n = 2 * ISO_BODY_DOF + n_dual;
+    if (!reuse) {
+        m->el = malloc(ne * sizeof *m->el);
+        m->dual_dof = calloc(ne, sizeof *m->dual_dof);
+        m->M = calloc(n * n, sizeof *m->M);
+        m->K = calloc(n * n, sizeof *m->K);
+        m->C = calloc(n * n, sizeof *m->C);
+        m->KI = calloc(n * n, sizeof *m->KI);
+        m->hub_load = calloc(ISO_NDIR * n, sizeof *m->hub_load);
+        m->resp_row = calloc(ISO_NDIR * n, sizeof *m->resp_row);
+        m->scratch = calloc(3 * n, sizeof *m->scratch);
+        if (!m->el || !m->dual_dof || !m->M || !m->K || !m->C || !m->KI || !m->hub_load ||
+            !m->resp_row || !m->scratch)
+            goto nomem;
+    } else {
+        memset(m->M, 0, n * n * sizeof *m->M);
+        memset(m->K, 0, n * n * sizeof *m->K);
+        memset(m->C, 0, n * n * sizeof *m->C);
+        memset(m->KI, 0, n * n * sizeof *m->KI);
+        memset(m->hub_load, 0, ISO_NDIR * n * sizeof *m->hub_load);
+        memset(m->resp_row, 0, ISO_NDIR * n * sizeof *m->resp_row);
+    }
     memcpy(m->el, def->elements, ne * sizeof *m->el);
     m->n_el = ne;
-    size_t n = 2 * ISO_BODY_DOF;
+    size_t nd = 2 * ISO_BODY_DOF;
     for (size_t i = 0; i < ne; i++) {
         if ((st = check_element(m, &m->el[i], i)) != ISO_OK) {
             model_clear(m);
             return st;
         }
-        if (m->el[i].kind == ISO_ELEMENT_DUAL_BAR) m->dual_dof[i] = n++;
+        m->dual_dof[i] = m->el[i].kind == ISO_ELEMENT_DUAL_BAR ? nd++ : 0;
     }
     m->n = n;
-    m->M = calloc(n * n, sizeof *m->M);
-    m->K = calloc(n * n, sizeof *m->K);
-    m->C = calloc(n * n, sizeof *m->C);
-    m->KI = calloc(n * n, sizeof *m->KI);
-    m->hub_load = calloc(ISO_NDIR * n, sizeof *m->hub_load);
-    m->resp_row = calloc(ISO_NDIR * n, sizeof *m->resp_row);
-    double *ga = calloc(3 * n, sizeof *ga);
-    if (!m->M || !m->K || !m->C || !m->KI || !m->hub_load || !m->resp_row || !ga) {
-        free(ga);
-        goto nomem;
-    }
+    double *ga = m->scratch;
     double *gb = ga + n, *t = ga + 2 * n;
     m->def = *def;
     m->def.elements = m->el;
@@ -328,7 +345,6 @@ iso_status iso_model_build(iso_model *m, const iso_model_def *def)
     for (int i = 0; i < 3; i++) m->Ms_inv[i + 6 * i] = 1.0 / def->reference.mass;
     for (int c = 0; c < 3; c++)
         for (int r = 0; r < 3; r++) m->Ms_inv[(3 + r) + 6 * (3 + c)] = inv[r + 3 * c];
-    free(ga);
     return ISO_OK;
 nomem:
     model_clear(m);

@@ -50,6 +50,8 @@ void iso_solver_destroy(iso_solver *s)
     free(s->A);
     free(s->B);
     free(s->ipiv);
+    free(s->work);
+    free(s->Mc);
     free(s);
 }
 
@@ -127,25 +129,36 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
     s->A = malloc(2 * n * n * sizeof *s->A);
     s->B = malloc((size_t)(s->nload + 1) * 2 * n * sizeof *s->B);
     s->ipiv = malloc(n * sizeof *s->ipiv);
-    int lwork = (int)(64 * n);
-    double *work = malloc((size_t)lwork * sizeof *work);
-    double *Mc = malloc(n * n * sizeof *Mc);
+    s->lwork = (int)(64 * n);
+    s->work = malloc((size_t)s->lwork * sizeof *s->work);
+    s->Mc = malloc(n * n * sizeof *s->Mc);
     if (!s->lambda || !s->Phi || !s->load || !s->modal_coef || !s->A || !s->B || !s->ipiv ||
-        !work || !Mc || !s->modal_c || !s->modal_k) {
-        free(work);
-        free(Mc);
+        !s->work || !s->Mc || !s->modal_c || !s->modal_k) {
         iso_fmt(s->msg, sizeof s->msg, "out of memory");
         solver_fail(s, ISO_ERR_NOMEM, status, msg, ms);
         return NULL;
     }
+    iso_status st = iso_solver_refresh(s);
+    if (st != ISO_OK) {
+        solver_fail(s, st, status, msg, ms);
+        return NULL;
+    }
+    return s;
+}
 
+iso_status iso_solver_refresh(iso_solver *s)
+{
+    const iso_model *model = s->model;
+    size_t n = s->n;
+    if (model->n != n) {
+        iso_fmt(s->msg, sizeof s->msg, "the model's size changed: create a new solver");
+        return ISO_ERR_INVALID;
+    }
     /* Generalized symmetric eigenproblem K v = lambda M v, Phi^T M Phi = I. */
     memcpy(s->Phi, model->K, n * n * sizeof *s->Phi);
-    memcpy(Mc, model->M, n * n * sizeof *Mc);
+    memcpy(s->Mc, model->M, n * n * sizeof *s->Mc);
     int itype = 1, ni = (int)n, info = 0;
-    dsygv_(&itype, "V", "U", &ni, s->Phi, &ni, Mc, &ni, s->lambda, work, &lwork, &info);
-    free(work);
-    free(Mc);
+    dsygv_(&itype, "V", "U", &ni, s->Phi, &ni, s->Mc, &ni, s->lambda, s->work, &s->lwork, &info);
     if (info != 0) {
         iso_status st = ISO_ERR_LAPACK;
         if (info > ni) {
@@ -154,14 +167,12 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
             st = ISO_ERR_SINGULAR;
         } else
             iso_fmt(s->msg, sizeof s->msg, "dsygv failed to converge (info %d)", info);
-        solver_fail(s, st, status, msg, ms);
-        return NULL;
+        return st;
     }
     double lmax = fabs(s->lambda[n - 1]);
     if (!(lmax > 0) || !isfinite(lmax)) {
         iso_fmt(s->msg, sizeof s->msg, "the stiffness matrix is zero or not finite");
-        solver_fail(s, ISO_ERR_SINGULAR, status, msg, ms);
-        return NULL;
+        return ISO_ERR_SINGULAR;
     }
     size_t nr = 0;
     while (nr < n && fabs(s->lambda[nr]) <= s->set.rigid_mode_tol * lmax) nr++;
@@ -181,8 +192,7 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
                     "found %zu zero-frequency modes, expected the six rigid-body modes "
                     "(rigid_mode_tol %g too small?)",
                     nr, s->set.rigid_mode_tol);
-        solver_fail(s, ISO_ERR_SINGULAR, status, msg, ms);
-        return NULL;
+        return ISO_ERR_SINGULAR;
     }
 
     /* Modal damping: usable only when Phi^T C Phi and Phi^T K_I Phi are diagonal. */
@@ -190,12 +200,7 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
     if (model->damped) {
         const double *mats[2] = {model->C, model->KI};
         double *diag[2] = {s->modal_c, s->modal_k};
-        double *tmp = malloc(n * sizeof *tmp);
-        if (!tmp) {
-            iso_fmt(s->msg, sizeof s->msg, "out of memory");
-            solver_fail(s, ISO_ERR_NOMEM, status, msg, ms);
-            return NULL;
-        }
+        double *tmp = s->Mc; /* free after dsygv */
         for (int w = 0; w < 2; w++) {
             double big = 0, off = 0;
             for (size_t r = 0; r < n; r++) {
@@ -217,10 +222,10 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
             }
             if (off > s->set.proportional_tol * big) s->has_modal = 0;
         }
-        free(tmp);
     }
 
     /* Load vectors (complex interleaved) and the load that drives each direction. */
+    memset(s->load, 0, (size_t)s->nload * 2 * n * sizeof *s->load);
     double h[ISO_NDIR], hi[ISO_NDIR];
     double hre[ISO_NDIR][ISO_NDIR];
     memset(hre, 0, sizeof hre);
@@ -280,7 +285,7 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
             s->modal_coef[((size_t)d * n + r) * 2 + 1] = cp * pfi;
         }
     }
-    return s;
+    return ISO_OK;
 }
 
 size_t iso_solver_n_modes(const iso_solver *s) { return s ? s->n : 0; }

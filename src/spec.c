@@ -1,8 +1,11 @@
 /* iso_spec: YAML spec (docs/spec.md) -> validated model definition and case,
  * SI inside. Every error names file:line:col, the key path and what was
  * expected. */
+#include "design.h"
 #include "internal.h"
 #include "yamltree.h"
+
+#include <fnmatch.h>
 
 #include <errno.h>
 #include <math.h>
@@ -24,6 +27,9 @@ struct iso_spec {
     iso_bench_def bench;
     iso_published *pub;
     size_t n_pub;
+    design_desc design;
+    int aircraft_form, pa_diagonal;
+    iso_body aircraft;
 };
 
 void iso_spec_settings_default(iso_spec_settings *s)
@@ -34,8 +40,19 @@ void iso_spec_settings_default(iso_spec_settings *s)
 
 iso_spec *iso_spec_create(void) { return calloc(1, sizeof(iso_spec)); }
 
+static void design_free(design_desc *d)
+{
+    for (size_t i = 0; i < d->n_vars; i++) free(d->vars[i].el);
+    free(d->vars);
+    free(d->obj);
+    free(d->con);
+    memset(d, 0, sizeof *d);
+}
+
 static void spec_reset(iso_spec *s)
 {
+    design_free(&s->design);
+    s->aircraft_form = s->pa_diagonal = 0;
     free(s->pub);
     s->pub = NULL;
     s->n_pub = 0;
@@ -70,6 +87,26 @@ const iso_bench_def *iso_spec_bench(const iso_spec *s)
     return s && s->loaded && s->is_bench ? &s->bench : NULL;
 }
 size_t iso_spec_n_published(const iso_spec *s) { return s && s->loaded ? s->n_pub : 0; }
+
+const design_desc *iso_spec_design(const iso_spec *s)
+{
+    return s && s->loaded && s->design.present ? &s->design : NULL;
+}
+
+void iso_spec_optimizer_settings(const iso_spec *s, iso_opt_settings *out)
+{
+    if (!out) return;
+    if (s && s->loaded && s->design.present) *out = s->design.opt;
+    else iso_opt_settings_default(out);
+}
+
+int iso_spec_aircraft_form(const iso_spec *s, iso_body *aircraft, int *pa_diagonal)
+{
+    if (!s || !s->loaded || !s->aircraft_form) return 0;
+    if (aircraft) *aircraft = s->aircraft;
+    if (pa_diagonal) *pa_diagonal = s->pa_diagonal;
+    return 1;
+}
 const iso_published *iso_spec_published(const iso_spec *s, size_t i)
 {
     return s && s->loaded && i < s->n_pub ? &s->pub[i] : NULL;
@@ -550,6 +587,16 @@ static void isolator_item(ctx *c, ynode *item, size_t index, int bench)
     }
     ynode *notches = is_dual ? ymap_get(item, "notches") : NULL;
     if (!is_spring) bar_params(c, item, &p, is_dual ? (notches ? 2 : 0) : 1);
+    int shares = -1;
+    ynode *sh = is_bar ? ymap_get(item, "shares_mass_with") : NULL;
+    if (sh) {
+        size_t o2 = path_push(c, "shares_mass_with");
+        const char *nm2 = scalar(c, sh, "the name of an earlier bar");
+        for (size_t e = 0; e < c->sp->n_el; e++)
+            if (!strcmp(c->sp->el[e].name, nm2) && c->sp->el[e].kind != ISO_ELEMENT_SPRING) shares = (int)e;
+        if (shares < 0) FAIL(c, sh, "no earlier bar is named \"%s\"", nm2);
+        path_pop(c, o2);
+    }
     if (is_davi) {
         p.kx = req_pos(c, item, "Kx", D_STIFF);
         p.cx = opt_q(c, item, "Cx", D_DAMP, 0, 0);
@@ -653,13 +700,14 @@ static void isolator_item(ctx *c, ynode *item, size_t index, int bench)
             iso_element_kind kind = is_spring ? ISO_ELEMENT_SPRING
                                     : is_bar  ? ISO_ELEMENT_BAR
                                               : ISO_ELEMENT_DUAL_BAR;
-            add_elem(c, item, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, -1);
+            add_elem(c, item, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, shares);
         }
     }
     if (is_spring) finish_map(c, item, "type, name, at, relative_to, dir, K, C, eta");
     else if (is_bar)
         finish_map(c, item,
-                   "type, name, at, relative_to, dir, K, C, eta, rho, j, I0, r, mass, weight, tune");
+                   "type, name, at, relative_to, dir, K, C, eta, rho, j, I0, r, mass, weight, tune, "
+                   "shares_mass_with");
     else if (is_davi)
         finish_map(c, item,
                    "type, name, at, relative_to, K, C, eta, Kx, Cx, eta_x, rho, j, I0, r, mass, "
@@ -811,6 +859,409 @@ static void parse_published(ctx *c, ynode *list)
     }
 }
 
+/* ------------------------------------------------------------------------ */
+/* Design problem: design / objective / constraints / optimizer             */
+
+static const struct {
+    const char *name;
+    dv_field f;
+    iso_dimension d;
+} dv_fields[] = {
+    {"K", DV_K, {1, 0, -2}},   {"C", DV_C, {1, 0, -1}}, {"eta", DV_ETA, {0, 0, 0}},
+    {"rho", DV_RHO, {0, 0, 0}}, {"j", DV_J, {0, 0, 0}}, {"mass", DV_MASS, {1, 0, 0}},
+    {"tune", DV_TUNE, {0, 0, -1}}, {"x", DV_X, {0, 1, 0}}, {"y", DV_Y, {0, 1, 0}},
+    {"z", DV_Z, {0, 1, 0}},
+};
+
+/* Display unit of a design variable in the spec's system. */
+static void dv_unit(const ctx *c, dv_field f, char *unit, double *factor)
+{
+    int imp = c->sp->units == ISO_UNITS_IMPERIAL;
+    const char *u = "";
+    double k = 1;
+    switch (f) {
+    case DV_K: u = imp ? "lbf/ft" : "N/m"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
+    case DV_C: u = imp ? "lbf*s/ft" : "N*s/m"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
+    case DV_MASS: u = imp ? "slug" : "kg"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
+    case DV_TUNE: u = "Hz"; k = 2 * ISO_PI; break;
+    case DV_X: case DV_Y: case DV_Z: u = imp ? "ft" : "m"; k = imp ? 0.3048 : 1; break;
+    default: break;
+    }
+    iso_fmt(unit, 16, "%s", u);
+    *factor = k;
+}
+
+/* Current value of field f of element e (SI; coordinates raw). */
+static double el_field(const iso_element *e, dv_field f)
+{
+    switch (f) {
+    case DV_K: return e->k;
+    case DV_C: return e->c;
+    case DV_ETA: return e->eta;
+    case DV_RHO: return e->rho;
+    case DV_J: return e->j;
+    case DV_MASS: return e->mass;
+    case DV_TUNE: return e->tune_omega;
+    case DV_X: return e->point[0];
+    case DV_Y: return e->point[1];
+    case DV_Z: return e->point[2];
+    default: return NAN;
+    }
+}
+
+static void design_variable(ctx *c, ynode *it, design_var *v)
+{
+    iso_spec *s = c->sp;
+    need_map(c, it, "a design variable {name, field, elements, bounds | range}");
+    v->line = it->line;
+    ynode *nm = req(c, it, "name");
+    WITH_KEY(c, "name", iso_fmt(v->name, sizeof v->name, "%s", scalar(c, nm, "a name")));
+    ynode *fn = req(c, it, "field");
+    const char *f;
+    WITH_KEY(c, "field", f = scalar(c, fn, "a field name"));
+    int fi = -1;
+    for (size_t k = 0; k < sizeof dv_fields / sizeof dv_fields[0]; k++)
+        if (!strcmp(f, dv_fields[k].name)) fi = (int)k;
+    if (fi < 0) FAILK(c, fn, "field", "expected K, C, eta, rho, j, mass, tune, x, y or z, got \"%s\"", f);
+    v->field = dv_fields[fi].f;
+    iso_dimension dim = dv_fields[fi].d;
+    dv_unit(c, v->field, v->unit, &v->unit_factor);
+
+    /* elements: one glob or a list of globs on element names */
+    ynode *en = req(c, it, "elements");
+    {
+        size_t old = path_push(c, "elements");
+        size_t np = en->type == YN_SEQ ? en->n : 1;
+        if (en->type == YN_MAP || np == 0) FAIL(c, en, "expected a name pattern or a list of them");
+        v->el = calloc(s->n_el ? s->n_el : 1, sizeof *v->el);
+        if (!v->el) fail_at(c, en, ISO_ERR_NOMEM, "out of memory");
+        for (size_t e = 0; e < s->n_el; e++)
+            for (size_t k = 0; k < np; k++) {
+                const char *pat = scalar(c, en->type == YN_SEQ ? en->items[k] : en, "a name pattern");
+                if (fnmatch(pat, s->el[e].name, 0) == 0) {
+                    v->el[v->n_el++] = e;
+                    break;
+                }
+            }
+        if (v->n_el == 0) FAIL(c, en, "no isolator element matches (names look like \"%s\")", s->n_el ? s->el[0].name : "");
+        path_pop(c, old);
+    }
+    ynode *x;
+    if ((x = ymap_get(it, "total"))) {
+        size_t old = path_push(c, "total");
+        const char *t = scalar(c, x, "true or false");
+        v->total = !strcmp(t, "true");
+        if (!v->total && strcmp(t, "false")) FAIL(c, x, "expected true or false");
+        if (v->total && v->field != DV_K && v->field != DV_C) FAIL(c, x, "total applies to K and C only");
+        path_pop(c, old);
+    }
+    if ((x = ymap_get(it, "mirror"))) {
+        size_t old = path_push(c, "mirror");
+        const char *t = scalar(c, x, "true or false");
+        v->mirror = !strcmp(t, "true");
+        if (!v->mirror && strcmp(t, "false")) FAIL(c, x, "expected true or false");
+        if (v->mirror && v->field < DV_X) FAIL(c, x, "mirror applies to x, y and z only");
+        path_pop(c, old);
+    }
+    if ((x = ymap_get(it, "relative_to"))) {
+        frame fr;
+        WITH_KEY(c, "relative_to", fr = parse_frame(c, x));
+        if (v->field < DV_X) FAILK(c, x, "relative_to", "relative_to applies to x, y and z only");
+        double o[3];
+        frame_origin(c, fr, o);
+        v->origin = o[v->field - DV_X];
+    }
+    if ((x = ymap_get(it, "j"))) {
+        size_t old = path_push(c, "j");
+        if (v->field != DV_RHO || strcmp(scalar(c, x, "uniform"), "uniform"))
+            FAIL(c, x, "j: uniform links j = (1 - rho)^2/3 to a rho variable");
+        v->j_uniform = 1;
+        path_pop(c, old);
+    }
+    if ((x = ymap_get(it, "scale"))) {
+        size_t old = path_push(c, "scale");
+        const char *t = scalar(c, x, "linear or log");
+        if (!strcmp(t, "log")) v->log_scale = 1;
+        else if (strcmp(t, "linear")) FAIL(c, x, "expected linear or log");
+        path_pop(c, old);
+    }
+    /* Start value: every selected element must agree (a linked variable). */
+    for (size_t k = 0; k < v->n_el; k++) {
+        const iso_element *e = &s->el[v->el[k]];
+        if ((v->field == DV_RHO || v->field == DV_J || v->field == DV_MASS || v->field == DV_TUNE) &&
+            e->kind == ISO_ELEMENT_SPRING)
+            FAILK(c, en, "elements", "\"%s\" is a spring: %s applies to bars", e->name, f);
+        if (v->field == DV_TUNE && !(e->tune_omega > 0))
+            FAILK(c, en, "elements", "\"%s\" is not tuned (give it tune:) so it has no tuning target", e->name);
+        if (v->field == DV_MASS && e->tune_omega > 0)
+            FAILK(c, en, "elements", "\"%s\" is tuned: its mass follows the tuning rule; design its tune target", e->name);
+        double val = el_field(e, v->field);
+        if (v->field >= DV_X) {
+            val -= v->origin;
+            if (v->mirror) val = fabs(val);
+        }
+        if (v->total) val *= (double)v->n_el;
+        if (k == 0) v->v0 = val;
+        else if (fabs(val - v->v0) > 1e-9 * fmax(fabs(val), fabs(v->v0)) + 1e-12)
+            FAILK(c, en, "elements", "the selected elements start with different %s (%g and %g): a "
+                  "linked variable needs one start value", f, v->v0, val);
+    }
+    ynode *b = ymap_get(it, "bounds"), *r = ymap_get(it, "range");
+    if ((b != NULL) == (r != NULL)) FAILK(c, it, "bounds", "give bounds [lo, hi] or range [factor_lo, factor_hi]");
+    {
+        ynode *bn = b ? b : r;
+        size_t old = path_push(c, b ? "bounds" : "range");
+        if (bn->type != YN_SEQ || bn->n != 2) FAIL(c, bn, "expected [low, high]");
+        double fb = v->field == DV_TUNE ? 2 * ISO_PI : bare(c, dim);
+        double lo = b ? quantity_f(c, bn->items[0], dim, fb) : quantity(c, bn->items[0], D_NONE);
+        double hi = b ? quantity_f(c, bn->items[1], dim, fb) : quantity(c, bn->items[1], D_NONE);
+        if (b && v->field >= DV_X && v->mirror) { /* bounds are on |coordinate| */ }
+        if (r) {
+            if (!(lo > 0) || !(hi >= lo)) FAIL(c, bn, "range factors must satisfy 0 < low <= high");
+            double a = lo * v->v0, bb = hi * v->v0;
+            lo = fmin(a, bb);
+            hi = fmax(a, bb);
+        }
+        if (!(hi >= lo)) FAIL(c, bn, "expected low <= high");
+        if (!(v->v0 >= lo - 1e-12 * fabs(lo)) || !(v->v0 <= hi + 1e-12 * fabs(hi)))
+            FAIL(c, bn, "the start value %g %s lies outside [%g, %g]", v->v0 / v->unit_factor, v->unit,
+                 lo / v->unit_factor, hi / v->unit_factor);
+        v->v0 = fmin(fmax(v->v0, lo), hi);
+        if (v->log_scale && !(lo > 0)) FAIL(c, bn, "scale: log needs positive bounds");
+        v->lo = lo;
+        v->hi = hi;
+        path_pop(c, old);
+    }
+    finish_map(c, it, "name, field, elements, bounds, range, total, mirror, relative_to, j, scale");
+}
+
+static int parse_dir_name(const char *d)
+{
+    for (int k = 0; k < ISO_NDIR; k++)
+        if (!strcmp(d, iso_direction_name(k))) return k;
+    return -1;
+}
+
+static design_item *grow_items(ctx *c, design_item **arr, size_t *n, size_t *cap, const ynode *at)
+{
+    if (*n == *cap) {
+        size_t nc = *cap ? 2 * *cap : 16;
+        design_item *na = realloc(*arr, nc * sizeof *na);
+        if (!na) fail_at(c, at, ISO_ERR_NOMEM, "out of memory");
+        *arr = na;
+        *cap = nc;
+    }
+    design_item *it = &(*arr)[(*n)++];
+    memset(it, 0, sizeof *it);
+    it->line = at->line;
+    return it;
+}
+
+/* Constraints: a list of {quantity, ...} items; effectivity items expand per
+ * harmonic and direction. */
+static void design_constraints(ctx *c, ynode *list, design_desc *d)
+{
+    if (list->type != YN_SEQ) FAIL(c, list, "expected a list of constraints");
+    size_t cap = 0;
+    for (size_t i = 0; i < list->n; i++) {
+        size_t old = path_index(c, i);
+        ynode *it = list->items[i];
+        need_map(c, it, "a constraint {quantity, min | max, ...}");
+        ynode *qn = req(c, it, "quantity");
+        const char *q;
+        WITH_KEY(c, "quantity", q = scalar(c, qn, "a quantity"));
+        ynode *mn = ymap_get(it, "min"), *mx = ymap_get(it, "max");
+        if ((mn != NULL) == (mx != NULL)) FAILK(c, it, "min", "give min or max");
+        ynode *lim = mn ? mn : mx;
+        const char *limkey = mn ? "min" : "max";
+        if (!strcmp(q, "effectivity")) {
+            if (!mn) FAILK(c, mx, "max", "effectivity constraints are lower bounds (min)");
+            double L;
+            WITH_KEY(c, "min", L = positive(c, mn, D_NONE));
+            ynode *at = req(c, it, "at"), *ds = req(c, it, "directions");
+            size_t na = at->type == YN_SEQ ? at->n : 1, nd = ds->type == YN_SEQ ? ds->n : 1;
+            for (size_t a = 0; a < na; a++)
+                for (size_t k = 0; k < nd; k++) {
+                    design_item *ci = grow_items(c, &d->con, &d->n_con, &cap, it);
+                    ci->q = DQ_EFFECTIVITY;
+                    ci->limit = L;
+                    ci->is_min = 1;
+                    size_t o2 = path_push(c, "at");
+                    ci->omega = rev_frequency(c, at->type == YN_SEQ ? at->items[a] : at, 2 * ISO_PI,
+                                              ci->label, sizeof ci->label);
+                    path_pop(c, o2);
+                    o2 = path_push(c, "directions");
+                    ynode *dn = ds->type == YN_SEQ ? ds->items[k] : ds;
+                    ci->dir = parse_dir_name(scalar(c, dn, "a direction"));
+                    if (ci->dir < 0) FAIL(c, dn, "expected x, y, z, roll, pitch or yaw");
+                    path_pop(c, o2);
+                }
+            finish_map(c, it, "quantity, at, directions, min");
+        } else {
+            design_item *ci = grow_items(c, &d->con, &d->n_con, &cap, it);
+            ci->is_min = mn != NULL;
+            if (!strcmp(q, "static_deflection")) {
+                ci->q = DQ_DEFLECTION;
+                WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_LEN));
+            } else if (!strcmp(q, "isolator_weight")) {
+                ci->q = DQ_WEIGHT;
+                WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_FORCE));
+            } else if (!strcmp(q, "natural_frequencies")) {
+                ci->q = DQ_FREQUENCY;
+                if (!mn) FAILK(c, mx, "max", "natural_frequencies takes min: a ratio to `of`");
+                double ratio;
+                WITH_KEY(c, "min", ratio = positive(c, mn, D_NONE));
+                ynode *of = req(c, it, "of");
+                double w;
+                WITH_KEY(c, "of", w = rev_frequency(c, of, 2 * ISO_PI, ci->label, sizeof ci->label));
+                ci->limit = ratio * w; /* rad/s */
+                ci->omega = w;
+            } else if (!strcmp(q, "bar_length")) {
+                ci->q = DQ_BAR_LENGTH;
+                WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_LEN));
+                if (!(d->pivot_spacing > 0)) FAILK(c, it, "quantity", "bar_length needs design.pivot_spacing");
+            } else if (!strcmp(q, "stroke")) {
+                ci->q = DQ_STROKE;
+                WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_LEN));
+                ynode *lf = req(c, it, "load_factor");
+                WITH_KEY(c, "load_factor", ci->load_factor = positive(c, lf, D_NONE));
+            } else
+                FAILK(c, qn, "quantity", "expected effectivity, static_deflection, isolator_weight, "
+                      "natural_frequencies, bar_length or stroke, got \"%s\"", q);
+            if (ci->is_min && ci->q != DQ_FREQUENCY)
+                FAILK(c, mn, "min", "%s constraints are upper bounds (max)", q);
+            finish_map(c, it, "quantity, min, max, of, load_factor");
+        }
+        path_pop(c, old);
+    }
+}
+
+static void objective_term(ctx *c, ynode *it, design_desc *d, size_t *cap)
+{
+    design_item *o = grow_items(c, &d->obj, &d->n_obj, cap, it);
+    o->weight = 1;
+    const char *q;
+    int maximize = 0;
+    if (it->type == YN_SCALAR) {
+        q = it->str;
+    } else {
+        need_map(c, it, "an objective term {minimize | maximize: quantity, weight, ...}");
+        ynode *mn = ymap_get(it, "minimize"), *mx = ymap_get(it, "maximize");
+        if ((mn != NULL) == (mx != NULL)) FAILK(c, it, "minimize", "give minimize or maximize");
+        maximize = mx != NULL;
+        WITH_KEY(c, mx ? "maximize" : "minimize", q = scalar(c, mx ? mx : mn, "a quantity"));
+        ynode *w;
+        if ((w = ymap_get(it, "weight"))) WITH_KEY(c, "weight", o->weight = positive(c, w, D_NONE));
+        ynode *at = ymap_get(it, "at"), *dn = ymap_get(it, "direction");
+        if (at) WITH_KEY(c, "at", o->omega = rev_frequency(c, at, 2 * ISO_PI, o->label, sizeof o->label));
+        if (dn) {
+            size_t old = path_push(c, "direction");
+            o->dir = parse_dir_name(scalar(c, dn, "a direction"));
+            if (o->dir < 0) FAIL(c, dn, "expected x, y, z, roll, pitch or yaw");
+            path_pop(c, old);
+        }
+        ynode *band = ymap_get(it, "speed_band");
+        if (band) {
+            size_t old = path_push(c, "speed_band");
+            if (band->type != YN_SEQ || band->n != 2) FAIL(c, band, "expected [low, high] fractions of the rotor speed");
+            o->band[0] = quantity(c, band->items[0], D_NONE);
+            o->band[1] = quantity(c, band->items[1], D_NONE);
+            if (!(o->band[0] > 0) || !(o->band[1] >= o->band[0])) FAIL(c, band, "expected 0 < low <= high");
+            path_pop(c, old);
+        }
+        ynode *pts = ymap_get(it, "points");
+        o->band_points = 7;
+        if (pts) WITH_KEY(c, "points", o->band_points = (int)integer(c, pts, 2, 200));
+        finish_map(c, it, "minimize, maximize, weight, at, direction, speed_band, points");
+    }
+    if (!strcmp(q, "isolator_weight")) o->q = DQ_WEIGHT;
+    else if (!strcmp(q, "static_deflection")) o->q = DQ_DEFLECTION;
+    else if (!strcmp(q, "effectivity")) o->q = DQ_EFFECTIVITY;
+    else if (!strcmp(q, "min_effectivity")) o->q = DQ_MIN_EFFECTIVITY;
+    else FAIL(c, it, "expected isolator_weight, static_deflection, effectivity or min_effectivity, got \"%s\"", q);
+    int want_max = o->q == DQ_EFFECTIVITY || o->q == DQ_MIN_EFFECTIVITY;
+    if (want_max != maximize)
+        FAIL(c, it, "%s is to be %s", q, want_max ? "maximized" : "minimized");
+    if (want_max && (!(o->omega > 0) || !ymap_get(it, "direction")))
+        FAIL(c, it, "%s needs at: (a harmonic) and direction:", q);
+    if (o->q == DQ_MIN_EFFECTIVITY && !(o->band[1] > 0))
+        FAIL(c, it, "min_effectivity needs speed_band: [low, high]");
+}
+
+static void optimizer_section(ctx *c, ynode *n, iso_opt_settings *o)
+{
+    need_map(c, n, "optimizer settings");
+    ynode *v;
+    if ((v = ymap_get(n, "algorithm")))
+        WITH_KEY(c, "algorithm", iso_fmt(o->algorithm, sizeof o->algorithm, "%s", scalar(c, v, "an algorithm")));
+    if ((v = ymap_get(n, "local_algorithm")))
+        WITH_KEY(c, "local_algorithm", iso_fmt(o->local_algorithm, sizeof o->local_algorithm, "%s", scalar(c, v, "an algorithm")));
+    if ((v = ymap_get(n, "xtol_rel"))) WITH_KEY(c, "xtol_rel", o->xtol_rel = positive(c, v, D_NONE));
+    if ((v = ymap_get(n, "ftol_rel"))) WITH_KEY(c, "ftol_rel", o->ftol_rel = positive(c, v, D_NONE));
+    if ((v = ymap_get(n, "constraint_tol"))) WITH_KEY(c, "constraint_tol", o->constraint_tol = positive(c, v, D_NONE));
+    if ((v = ymap_get(n, "max_evaluations"))) WITH_KEY(c, "max_evaluations", o->max_evaluations = (int)integer(c, v, 1, 100000000));
+    if ((v = ymap_get(n, "max_seconds"))) WITH_KEY(c, "max_seconds", o->max_seconds = positive(c, v, D_NONE));
+    if ((v = ymap_get(n, "seed"))) WITH_KEY(c, "seed", o->seed = (unsigned)integer(c, v, 0, 4294967295L));
+    if ((v = ymap_get(n, "population"))) WITH_KEY(c, "population", o->population = (int)integer(c, v, 0, 1000000));
+    finish_map(c, n, "algorithm, local_algorithm, xtol_rel, ftol_rel, constraint_tol, max_evaluations, "
+                     "max_seconds, seed, population");
+    char m[256];
+    if (iso_opt_settings_validate(o, m, sizeof m) != ISO_OK) FAIL(c, n, "%s", m);
+}
+
+static void parse_design(ctx *c, ynode *root, ynode *dn)
+{
+    design_desc *d = &c->sp->design;
+    d->present = 1;
+    d->line = dn->line;
+    iso_opt_settings_default(&d->opt);
+    {
+        size_t old = path_push(c, "design");
+        need_map(c, dn, "a design section {variables, pivot_spacing, structure_weight_per_length}");
+        ynode *v;
+        if ((v = ymap_get(dn, "pivot_spacing"))) WITH_KEY(c, "pivot_spacing", d->pivot_spacing = positive(c, v, D_LEN));
+        if ((v = ymap_get(dn, "structure_weight_per_length")))
+            WITH_KEY(c, "structure_weight_per_length", d->structure_weight = nonneg(c, v, (iso_dimension){1, 0, -2}));
+        if (d->structure_weight > 0 && !(d->pivot_spacing > 0))
+            FAILK(c, dn, "pivot_spacing", "structure_weight_per_length needs pivot_spacing (the bar's length scales with r)");
+        ynode *vars = req(c, dn, "variables");
+        size_t o2 = path_push(c, "variables");
+        if (vars->type != YN_SEQ || vars->n == 0) FAIL(c, vars, "expected a non-empty list of variables");
+        d->vars = calloc(vars->n, sizeof *d->vars);
+        if (!d->vars) fail_at(c, vars, ISO_ERR_NOMEM, "out of memory");
+        for (size_t i = 0; i < vars->n; i++) {
+            size_t o3 = path_index(c, i);
+            design_variable(c, vars->items[i], &d->vars[i]);
+            d->n_vars++;
+            for (size_t k = 0; k < i; k++)
+                if (!strcmp(d->vars[k].name, d->vars[i].name))
+                    FAIL(c, vars->items[i], "duplicate variable name \"%s\"", d->vars[i].name);
+            path_pop(c, o3);
+        }
+        path_pop(c, o2);
+        finish_map(c, dn, "variables, pivot_spacing, structure_weight_per_length");
+        path_pop(c, old);
+    }
+    ynode *ob = req(c, root, "objective");
+    {
+        size_t old = path_push(c, "objective"), cap = 0;
+        if (ob->type == YN_SEQ) {
+            if (ob->n == 0) FAIL(c, ob, "expected at least one objective term");
+            for (size_t i = 0; i < ob->n; i++) {
+                size_t o2 = path_index(c, i);
+                objective_term(c, ob->items[i], d, &cap);
+                path_pop(c, o2);
+            }
+        } else
+            objective_term(c, ob, d, &cap);
+        path_pop(c, old);
+    }
+    ynode *cn = ymap_get(root, "constraints");
+    if (cn) WITH_KEY(c, "constraints", design_constraints(c, cn, d));
+    ynode *op = ymap_get(root, "optimizer");
+    if (op) WITH_KEY(c, "optimizer", optimizer_section(c, op, &d->opt));
+}
+
 static void parse_root(ctx *c, ynode *root)
 {
     iso_spec *s = c->sp;
@@ -924,6 +1375,9 @@ static void parse_root(ctx *c, ynode *root)
         c->in_aircraft = 1;
         WITH_KEY(c, "aircraft", body(c, air, &d->reference, 0, "the aircraft"));
         c->in_aircraft = 0;
+        s->aircraft_form = 1;
+        s->aircraft = d->reference;
+        s->pa_diagonal = c->pa_diagonal;
         memcpy(c->cg_aircraft, d->reference.cg, sizeof c->cg_aircraft);
         WITH_KEY(c, "upper", body(c, up, &d->upper, 1, "the upper body"));
         /* 1968 appendix: m_F = m_S - m_R; m_S c_S = m_R c_R + m_F c_F;
@@ -987,9 +1441,18 @@ static void parse_root(ctx *c, ynode *root)
         path_pop(c, old);
     }
     if ((v = ymap_get(root, "published"))) WITH_KEY(c, "published", parse_published(c, v));
+    ynode *dsn = ymap_get(root, "design");
+    if (dsn) parse_design(c, root, dsn);
+    else {
+        static const char *const needs[] = {"objective", "constraints", "optimizer"};
+        for (size_t k = 0; k < 3; k++)
+            if ((v = ymap_get(root, needs[k])))
+                FAILK(c, v, needs[k], "%s needs a design: section (the variables)", needs[k]);
+    }
     finish_map(c, root,
                "isotune, name, description, units, gravity, rotor, harmonics, aircraft, upper, "
-               "lower, hub, response_point, excitation, isolators, bench, published");
+               "lower, hub, response_point, excitation, isolators, bench, published, design, "
+               "objective, constraints, optimizer");
     d->n_elements = s->n_el;
     d->elements = s->el;
 }

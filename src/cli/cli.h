@@ -28,6 +28,7 @@ int cli_fmt_double(char *buf, double v);
 
 int cli_bench(int argc, char **argv);
 int cli_transmissibility(int argc, char **argv);
+int cli_optimize(int argc, char **argv);
 /* solve on a bench spec */
 int cli_report_bench(const iso_spec *spec, int json);
 /* Published figures: text to out and/or entries appended to a json-c array

@@ -26,6 +26,10 @@ static void usage(FILE *f)
             "             [--element NAME] [--load x|y|z] [-o FILE]\n"
             "                                 TR across a bench unit or an aircraft isolator: notches,\n"
             "                                 TR at each, bucket width at TR 0.1, resonances\n"
+            "  optimize SPEC [--algorithm ipopt|nlopt:LD_SLSQP|nlopt:LD_MMA|nlopt:LN_COBYLA|\n"
+            "             nlopt:GN_ISRES|nlopt:GN_DIRECT_L|nlopt:AUGLAG|nlopt:MLSL] [--out TUNED.yaml]\n"
+            "             [--json] [--max-evaluations N] [--seed N]\n"
+            "                                 tune the design: variables, objective, constraints\n"
             "  bench [SPEC]                   timing of the frequency sweep (us per point)\n"
             "  check SPEC                     validate a spec only\n"
             "  version                        print the version\n"
@@ -468,6 +472,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 2, argv + 2);
     if (!strcmp(cmd, "bench")) return cli_bench(argc - 2, argv + 2);
     if (!strcmp(cmd, "check")) return cmd_check(argc - 2, argv + 2);
+    if (!strcmp(cmd, "optimize")) return cli_optimize(argc - 2, argv + 2);
     if (!strcmp(cmd, "transmissibility") || !strcmp(cmd, "tr"))
         return cli_transmissibility(argc - 2, argv + 2);
     if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {

@@ -1,0 +1,72 @@
+/* Private: a spec's design problem as parsed (spec.c) for objective.c. All
+ * values SI; element selections resolved to indices. */
+#ifndef ISO_DESIGN_H
+#define ISO_DESIGN_H
+
+#include "internal.h"
+
+typedef enum {
+    DV_K = 0, DV_C, DV_ETA, DV_RHO, DV_J, DV_MASS, DV_TUNE, DV_X, DV_Y, DV_Z, DV_COUNT
+} dv_field;
+
+typedef struct {
+    char name[64];
+    dv_field field;
+    size_t n_el;
+    size_t *el;          /* selected element indices (owned) */
+    int total;           /* K, C: the variable is the sum over the selection */
+    int mirror;          /* coordinates: each element keeps the sign of its start */
+    double origin;       /* coordinates: the frame origin's coordinate (relative_to) */
+    int j_uniform;       /* rho: j = (1 - rho)^2 / 3 follows (uniform bar) */
+    int log_scale;       /* x = ln(v/lo)/ln(hi/lo) instead of (v - lo)/(hi - lo) */
+    double lo, hi, v0;   /* SI */
+    char unit[16];       /* display unit */
+    double unit_factor;  /* SI value of one display unit */
+    int line;
+} design_var;
+
+typedef enum {
+    DQ_WEIGHT = 0,       /* isolator weight, N */
+    DQ_DEFLECTION,       /* static deflection, m */
+    DQ_EFFECTIVITY,      /* at omega, direction (log in constraints/objective) */
+    DQ_FREQUENCY,        /* elastic natural frequencies vs a limit (all modes) */
+    DQ_NOTCH_ERROR,      /* |f_notch - f_target| / f_target of the first bar */
+    DQ_BAR_LENGTH,       /* (1 + |rho|) r of every selected bar, m */
+    DQ_STROKE,           /* |1 - rho| n delta of every bar, m */
+    DQ_MIN_EFFECTIVITY   /* objective: min E over a speed band (smooth: -log sum exp) */
+} design_qty;
+
+typedef struct {
+    design_qty q;
+    double omega;        /* rad/s (effectivity) */
+    char label[ISO_LABEL_MAX];
+    int dir;             /* effectivity direction */
+    double limit;        /* SI; effectivity: plain number; frequency: ratio x omega_ref */
+    int is_min;          /* limit is a lower bound */
+    double load_factor;  /* stroke */
+    double band[2];      /* speed band fractions of the rotor speed (min effectivity) */
+    int band_points;
+    double weight;       /* objective weight (sign: + minimise) */
+    int line;
+} design_item;
+
+typedef struct {
+    int present;
+    size_t n_vars;
+    design_var *vars;
+    size_t n_obj;
+    design_item *obj;
+    size_t n_con;
+    design_item *con;
+    double pivot_spacing;        /* r for bars without their own (m), 0 = none */
+    double structure_weight;     /* bar structural weight per length (N/m), 0 = none */
+    iso_opt_settings opt;        /* the spec's optimizer: section over the defaults */
+    int line;
+} design_desc;
+
+/* spec.c: the design description of a loaded spec (NULL if none) */
+const design_desc *iso_spec_design(const iso_spec *spec);
+/* spec.c: the original body definitions (for writing tuned specs) */
+int iso_spec_aircraft_form(const iso_spec *spec, iso_body *aircraft, int *pa_diagonal);
+
+#endif

@@ -1,0 +1,985 @@
+/* Spec design problems: design variables -> model -> objective and
+ * constraints, with exact gradients from the same factorisation.
+ *
+ * Effectivity. With A(w) = K + i w C + i K_I - w^2 M, q = A^{-1} f_L and the
+ * output o = c_d^T q, E = (|h_d| / w^2) / |o|. A is complex symmetric, so the
+ * adjoint l = A^{-1} c_d gives, for any design parameter p,
+ *     do/dp = -l^T (dA/dp) q,     d ln E / dp = -Re(conj(o) do/dp) / |o|^2.
+ * dA/dp is a sum of element terms: an element with rows a = ga.q, b = gb.q,
+ * t = ga - gb and u = (1 - rho) ga + rho gb contributes
+ *     K_e = k(1 + i eta) t t^T + i w c t t^T,   M_e = M (u u^T + j t t^T),
+ * and its parameters (k, c, eta, M, rho, j, point P) move with the design.
+ * G(P - c, e) = [e, (P - c) x e] gives dt/dP = [0, dP x e | 0, -(dP x e)].
+ *
+ * Natural frequencies (K v = lambda M v, v^T M v = 1):
+ *     d lambda_r / dp = v_r^T (dK/dp - lambda_r dM/dp) v_r,
+ * the same element terms with l = q = v_r (undamped K).
+ * Bars tuned to a target keep M = K / (w_t^2 [rho(rho-1) + j]), so every
+ * design change moves M with it (exact tuning by construction). */
+#include "design.h"
+#include "lapack.h"
+#include "problem.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define LBF 4.4482216152605
+#define FT 0.3048
+
+typedef struct {
+    double dk, dc, deta, dM, drho, dj, dP[3];
+} dpar;
+
+typedef struct {
+    double omega;
+    int need_load[3];
+    int need_dir[ISO_NDIR];
+} harm;
+
+struct iso_objective {
+    const iso_spec *spec;
+    const design_desc *d;
+    const iso_case *cas;
+    iso_model_def def;
+    iso_element *el0, *el; /* spec's elements, working copy */
+    size_t ne, nv, n;      /* elements, variables, DOF */
+    iso_model *model;
+    iso_solver *solver;    /* modes (frequency constraints) */
+    int need_modes;
+    dpar *tan;             /* nv x ne */
+    double *v, *dvdx;      /* SI values, dv/dx */
+    /* Frequencies needing a factorisation (effectivity items), deduplicated. */
+    size_t nh;
+    harm *h;
+    double *A, *Q, *L, *ga; /* complex n x n; 3 loads x 2n; 6 dirs x 2n; 2 x n rows */
+    int *ipiv;
+    double rig_h[3][ISO_NDIR]; /* |rigid compliance| per load axis and direction */
+    /* Scalar functions: objective terms then constraints; value and gradient (nv). */
+    size_t nf;
+    double *fv, *fg;
+    double *obj_scale;      /* per objective term */
+    size_t *con_first;      /* first scalar constraint of each constraint item */
+    size_t *con_item;       /* item of each scalar constraint */
+    int *con_index;         /* mode or bar index within its item */
+    size_t *bar_idx;        /* counted bars */
+    size_t n_bars;
+    double m_lower, gravity;
+};
+
+/* ------------------------------------------------------------------------ */
+
+static void obj_free(iso_objective *o)
+{
+    if (!o) return;
+    free(o->el0);
+    free(o->el);
+    iso_model_destroy(o->model);
+    iso_solver_destroy(o->solver);
+    free(o->tan);
+    free(o->v);
+    free(o->h);
+    free(o->A);
+    free(o->ipiv);
+    free(o->fv);
+    free(o->obj_scale);
+    free(o->con_first);
+    free(o->con_item);
+    free(o->con_index);
+    free(o->bar_idx);
+    free(o);
+}
+
+void iso_objective_clear(iso_problem *p)
+{
+    obj_free(p->obj);
+    p->obj = NULL;
+}
+
+static double sgn(double x) { return x < 0 ? -1.0 : 1.0; }
+
+/* v from scaled x, and dv/dx. */
+static void unscale(const design_var *dv, double x, double *v, double *dvdx)
+{
+    if (dv->log_scale) {
+        double r = log(dv->hi / dv->lo);
+        *v = dv->lo * exp(x * r);
+        *dvdx = *v * r;
+    } else {
+        *v = dv->lo + x * (dv->hi - dv->lo);
+        *dvdx = dv->hi - dv->lo;
+    }
+}
+
+static double scale_of(const design_var *dv, double v)
+{
+    if (dv->hi == dv->lo) return 0;
+    if (dv->log_scale) return log(v / dv->lo) / log(dv->hi / dv->lo);
+    return (v - dv->lo) / (dv->hi - dv->lo);
+}
+
+/* Apply design values to the working elements (from the spec's elements). */
+static void apply(iso_objective *o)
+{
+    memcpy(o->el, o->el0, o->ne * sizeof *o->el);
+    for (size_t k = 0; k < o->nv; k++) {
+        const design_var *dv = &o->d->vars[k];
+        double v = o->v[k];
+        for (size_t s = 0; s < dv->n_el; s++) {
+            iso_element *e = &o->el[dv->el[s]];
+            const iso_element *e0 = &o->el0[dv->el[s]];
+            double per = dv->total ? v / (double)dv->n_el : v;
+            switch (dv->field) {
+            case DV_K: e->k = per; break;
+            case DV_C: e->c = per; break;
+            case DV_ETA: e->eta = v; break;
+            case DV_RHO:
+                e->rho = v;
+                if (dv->j_uniform) e->j = (1 - v) * (1 - v) / 3;
+                break;
+            case DV_J: e->j = v; break;
+            case DV_MASS: e->mass = v; break;
+            case DV_TUNE: e->tune_omega = v; break;
+            case DV_X: case DV_Y: case DV_Z: {
+                int a = (int)(dv->field - DV_X);
+                double s0 = dv->mirror ? sgn(e0->point[a] - dv->origin) : 1.0;
+                e->point[a] = dv->origin + s0 * v;
+                break;
+            }
+            default: break;
+            }
+        }
+    }
+}
+
+/* d(element parameters)/dv_k for every element (after the model is built:
+ * tuned masses follow M = K / (w_t^2 f), f = rho(rho - 1) + j). */
+static void tangents(iso_objective *o)
+{
+    memset(o->tan, 0, o->nv * o->ne * sizeof *o->tan);
+    for (size_t k = 0; k < o->nv; k++) {
+        const design_var *dv = &o->d->vars[k];
+        for (size_t s = 0; s < dv->n_el; s++) {
+            size_t ei = dv->el[s];
+            const iso_element *e = iso_model_element(o->model, ei);
+            const iso_element *e0 = &o->el0[ei];
+            dpar *t = &o->tan[k * o->ne + ei];
+            int tuned = e->kind == ISO_ELEMENT_BAR && e->tune_omega > 0;
+            double f = e->rho * (e->rho - 1) + e->j;
+            switch (dv->field) {
+            case DV_K:
+                t->dk = dv->total ? 1.0 / (double)dv->n_el : 1.0;
+                if (tuned) t->dM = t->dk * e->mass / e->k;
+                break;
+            case DV_C: t->dc = dv->total ? 1.0 / (double)dv->n_el : 1.0; break;
+            case DV_ETA: t->deta = 1; break;
+            case DV_RHO:
+                t->drho = 1;
+                t->dj = dv->j_uniform ? -2 * (1 - e->rho) / 3 : 0;
+                if (tuned) t->dM = -e->mass * (2 * e->rho - 1 + t->dj) / f;
+                break;
+            case DV_J:
+                t->dj = 1;
+                if (tuned) t->dM = -e->mass / f;
+                break;
+            case DV_MASS: t->dM = 1; break;
+            case DV_TUNE: t->dM = -2 * e->mass / e->tune_omega; break;
+            case DV_X: case DV_Y: case DV_Z: {
+                int a = (int)(dv->field - DV_X);
+                t->dP[a] = dv->mirror ? sgn(e0->point[a] - dv->origin) : 1.0;
+                break;
+            }
+            default: break;
+            }
+        }
+    }
+}
+
+/* Rows ga (upper slots) and gb (lower slots) of element e, length n each. */
+static void rows(const iso_objective *o, const iso_element *e, double *ga, double *gb)
+{
+    size_t n = o->n;
+    memset(ga, 0, 2 * n * sizeof *ga);
+    double pR[3], pF[3];
+    for (int k = 0; k < 3; k++) {
+        pR[k] = e->point[k] - o->def.upper.cg[k];
+        pF[k] = e->point[k] - o->def.lower.cg[k];
+    }
+    iso_G(pR, e->dir, ga);
+    iso_G(pF, e->dir, gb + ISO_BODY_DOF);
+}
+
+static double complex cdot(const double *r, const double *z, size_t n)
+{
+    double re = 0, im = 0;
+    for (size_t i = 0; i < n; i++) {
+        re += r[i] * z[2 * i];
+        im += r[i] * z[2 * i + 1];
+    }
+    return re + im * _Complex_I;
+}
+
+/* l^T (dA/dv_k) q summed over elements, for every k, at frequency^2 w2 and
+ * frequency w (w = 0, stiffness undamped: the eigenvalue form). l, q complex
+ * interleaved (length n). out: nv complex values. */
+static void dA_form(iso_objective *o, const double *l, const double *q, double w, double w2,
+                    int undamped, double complex *out)
+{
+    size_t n = o->n;
+    for (size_t k = 0; k < o->nv; k++) out[k] = 0;
+    double *ga = o->ga, *gb = o->ga + n;
+    for (size_t ei = 0; ei < o->ne; ei++) {
+        int touched = 0;
+        for (size_t k = 0; k < o->nv && !touched; k++) {
+            const dpar *t = &o->tan[k * o->ne + ei];
+            touched = t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 ||
+                      t->dj != 0 || t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0;
+        }
+        if (!touched) continue;
+        const iso_element *e = iso_model_element(o->model, ei);
+        rows(o, e, ga, gb);
+        /* a-side and b-side projections of l and q */
+        double complex la = cdot(ga, l, n), lb = cdot(gb, l, n), qa = cdot(ga, q, n),
+                       qb = cdot(gb, q, n);
+        double complex lt = la - lb, qt = qa - qb;
+        double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
+        double complex lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
+        double complex kc = undamped ? e->k : e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
+        /* A point move dP turns (P - c) x e by dP x e on both bodies' rotation
+         * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. */
+        for (size_t k = 0; k < o->nv; k++) {
+            const dpar *t = &o->tan[k * o->ne + ei];
+            double complex ldt = 0, qdt = 0, ldga = 0, qdga = 0, ldgb = 0, qdgb = 0;
+            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
+                double r[3];
+                iso_cross(t->dP, e->dir, r);
+                for (int a = 0; a < 3; a++) {
+                    double complex lR = l[2 * (3 + a)] + _Complex_I * l[2 * (3 + a) + 1];
+                    double complex lF = l[2 * (9 + a)] + _Complex_I * l[2 * (9 + a) + 1];
+                    double complex qR = q[2 * (3 + a)] + _Complex_I * q[2 * (3 + a) + 1];
+                    double complex qF = q[2 * (9 + a)] + _Complex_I * q[2 * (9 + a) + 1];
+                    ldga += r[a] * lR;
+                    ldgb += r[a] * lF;
+                    qdga += r[a] * qR;
+                    qdgb += r[a] * qF;
+                }
+                ldt = ldga - ldgb;
+                qdt = qdga - qdgb;
+            }
+            /* du = (1 - rho) dga + rho dgb + drho (gb - ga) */
+            double complex ldu = (1 - rho) * ldga + rho * ldgb - t->drho * lt;
+            double complex qdu = (1 - rho) * qdga + rho * qdgb - t->drho * qt;
+            double complex dkc = undamped ? t->dk
+                                          : t->dk * (1 + _Complex_I * e->eta) +
+                                                _Complex_I * e->k * t->deta +
+                                                _Complex_I * w * t->dc;
+            double complex dK = dkc * lt * qt + kc * (ldt * qt + lt * qdt);
+            double complex dMf = 0;
+            if (e->kind != ISO_ELEMENT_SPRING)
+                dMf = t->dM * (lu * qu + j * lt * qt) +
+                      M * (ldu * qu + lu * qdu + t->dj * lt * qt + j * (ldt * qt + lt * qdt));
+            out[k] += dK - w2 * dMf;
+        }
+    }
+}
+
+/* Factor A(w) (complex) and solve the needed loads and adjoints. */
+static iso_status factor_solve(iso_objective *o, const harm *h)
+{
+    const iso_model *m = o->model;
+    size_t n = o->n, nn = n * n;
+    int ni = (int)n, info = 0, one = 1;
+    double w = h->omega, w2 = w * w;
+    for (size_t i = 0; i < nn; i++) {
+        o->A[2 * i] = m->K[i] - w2 * m->M[i];
+        o->A[2 * i + 1] = w * m->C[i] + m->KI[i];
+    }
+    zgetrf_(&ni, &ni, o->A, &ni, o->ipiv, &info);
+    if (info != 0) return ISO_ERR_SINGULAR;
+    for (int l = 0; l < 3; l++) {
+        if (!h->need_load[l]) continue;
+        double *q = o->Q + (size_t)l * 2 * n;
+        const double *f = iso_model_hub_load(m, l);
+        for (size_t i = 0; i < n; i++) {
+            q[2 * i] = f[i];
+            q[2 * i + 1] = 0;
+        }
+        zgetrs_("N", &ni, &one, o->A, &ni, o->ipiv, q, &ni, &info);
+    }
+    for (int d = 0; d < ISO_NDIR; d++) {
+        if (!h->need_dir[d]) continue;
+        double *l = o->L + (size_t)d * 2 * n;
+        const double *c = iso_model_response_row(m, d);
+        for (size_t i = 0; i < n; i++) {
+            l[2 * i] = c[i];
+            l[2 * i + 1] = 0;
+        }
+        /* A symmetric: A^T l = c is A l = c. */
+        zgetrs_("N", &ni, &one, o->A, &ni, o->ipiv, l, &ni, &info);
+    }
+    return ISO_OK;
+}
+
+static const int load_of_dir[ISO_NDIR] = {0, 1, 2, 1, 0, 1};
+
+/* ln E and d lnE/dv at harmonic h, direction d (after factor_solve). */
+static void log_effectivity(iso_objective *o, const harm *h, int d, double *lnE, double *grad,
+                            double complex *work)
+{
+    size_t n = o->n;
+    int L = load_of_dir[d];
+    const double *q = o->Q + (size_t)L * 2 * n, *l = o->L + (size_t)d * 2 * n;
+    double complex out = cdot(iso_model_response_row(o->model, d), q, n);
+    double mag2 = creal(out) * creal(out) + cimag(out) * cimag(out);
+    double w2 = h->omega * h->omega;
+    *lnE = log(o->rig_h[L][d] / w2) - 0.5 * log(mag2);
+    if (!grad) return;
+    dA_form(o, l, q, h->omega, w2, 0, work);
+    for (size_t k = 0; k < o->nv; k++) {
+        double complex dout = -work[k];
+        /* d ln E = -Re(conj(o) do) / |o|^2, then dv/dx */
+        grad[k] = -creal(conj(out) * dout) / mag2 * o->dvdx[k];
+    }
+}
+
+static size_t harm_index(iso_objective *o, double omega)
+{
+    for (size_t i = 0; i < o->nh; i++)
+        if (fabs(o->h[i].omega - omega) <= 1e-12 * omega) return i;
+    return (size_t)-1;
+}
+
+/* ------------------------------------------------------------------------ */
+
+static const char *disp_len(const iso_spec *s, double v, double *out)
+{
+    int imp = iso_spec_units(s) == ISO_UNITS_IMPERIAL;
+    *out = imp ? v / 0.0254 : v * 1000;
+    return imp ? "in" : "mm";
+}
+
+iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
+{
+    if (!p) return ISO_ERR_INVALID;
+    iso_objective_clear(p);
+    free(p->lo);
+    free(p->vname);
+    free(p->cname);
+    p->lo = p->hi = p->x0 = NULL;
+    p->vname = NULL;
+    p->cname = NULL;
+    p->mode = PROBLEM_NONE;
+    p->evals = 0;
+    p->msg[0] = 0;
+    const design_desc *d = iso_spec_design(spec);
+    if (!d) {
+        iso_fmt(p->msg, sizeof p->msg, "%s: the spec has no design: section",
+                spec ? iso_spec_location_of_error(spec)->file : "(null)");
+        return ISO_ERR_INVALID;
+    }
+    iso_objective *o = calloc(1, sizeof *o);
+    if (!o) return ISO_ERR_NOMEM;
+    p->obj = o;
+    o->spec = spec;
+    o->d = d;
+    o->cas = iso_spec_case(spec);
+    o->def = *iso_spec_model_def(spec);
+    o->ne = o->def.n_elements;
+    o->nv = d->n_vars;
+    o->gravity = o->cas->gravity;
+    o->m_lower = o->def.lower.mass;
+    for (size_t k = 0; k < o->nv; k++)
+        for (size_t s = 0; s < d->vars[k].n_el; s++)
+            if (o->def.elements[d->vars[k].el[s]].kind == ISO_ELEMENT_DUAL_BAR) {
+                iso_fmt(p->msg, sizeof p->msg,
+                        "design variable %s: dual bars are not yet designable (their exact "
+                        "gradients are not implemented)", d->vars[k].name);
+                goto fail_invalid;
+            }
+    o->el0 = malloc(o->ne * sizeof *o->el0);
+    o->el = malloc(o->ne * sizeof *o->el);
+    o->tan = calloc(o->nv * o->ne, sizeof *o->tan);
+    o->v = calloc(2 * o->nv, sizeof *o->v);
+    o->bar_idx = calloc(o->ne, sizeof *o->bar_idx);
+    o->model = iso_model_create();
+    if (!o->el0 || !o->el || !o->tan || !o->v || !o->bar_idx || !o->model) goto fail_nomem;
+    o->dvdx = o->v + o->nv;
+    memcpy(o->el0, o->def.elements, o->ne * sizeof *o->el0);
+    o->def.elements = o->el;
+    for (size_t e = 0; e < o->ne; e++)
+        if (o->el0[e].kind != ISO_ELEMENT_SPRING && o->el0[e].shares_mass_with < 0)
+            o->bar_idx[o->n_bars++] = e;
+    /* Start: the spec's design. */
+    for (size_t k = 0; k < o->nv; k++) {
+        o->v[k] = d->vars[k].v0;
+        o->dvdx[k] = 1;
+    }
+    apply(o);
+    iso_status st = iso_model_build(o->model, &o->def);
+    if (st != ISO_OK) {
+        iso_fmt(p->msg, sizeof p->msg, "the start design does not build: %s", iso_model_message(o->model));
+        goto fail_st;
+    }
+    o->n = iso_model_ndof(o->model);
+    size_t n = o->n;
+    /* Rigid compliance magnitudes per load axis (unit hub forces). */
+    for (int L = 0; L < 3; L++) {
+        double F[3] = {0, 0, 0}, Mo[3] = {0, 0, 0}, h[ISO_NDIR];
+        F[L] = 1;
+        iso_model_rigid_compliance(o->model, F, Mo, h);
+        for (int dd = 0; dd < ISO_NDIR; dd++) o->rig_h[L][dd] = fabs(h[dd]);
+    }
+    if (o->cas->excitation.kind != ISO_EXCITATION_UNIT_HUB_FORCES) {
+        iso_fmt(p->msg, sizeof p->msg, "design problems use the unit hub forces excitation");
+        goto fail_invalid;
+    }
+    /* Count scalar functions: objective terms (1 each), constraints (expanded). */
+    size_t n_el_modes = n - ISO_BODY_DOF;
+    size_t m = 0;
+    o->con_first = calloc(d->n_con + 1, sizeof *o->con_first);
+    if (!o->con_first) goto fail_nomem;
+    for (size_t i = 0; i < d->n_con; i++) {
+        o->con_first[i] = m;
+        const design_item *c = &d->con[i];
+        m += c->q == DQ_FREQUENCY ? n_el_modes
+             : (c->q == DQ_BAR_LENGTH || c->q == DQ_STROKE) ? o->n_bars
+                                                            : 1;
+        if (c->q == DQ_FREQUENCY) o->need_modes = 1;
+        if ((c->q == DQ_BAR_LENGTH || c->q == DQ_STROKE) && o->n_bars == 0) {
+            iso_fmt(p->msg, sizeof p->msg, "constraint line %d: the model has no bars", c->line);
+            goto fail_invalid;
+        }
+    }
+    o->con_first[d->n_con] = m;
+    o->con_item = calloc(m ? m : 1, sizeof *o->con_item);
+    o->con_index = calloc(m ? m : 1, sizeof *o->con_index);
+    o->nf = d->n_obj + m;
+    o->fv = calloc(o->nf * (1 + o->nv), sizeof *o->fv);
+    o->obj_scale = calloc(d->n_obj ? d->n_obj : 1, sizeof *o->obj_scale);
+    if (!o->con_item || !o->con_index || !o->fv || !o->obj_scale) goto fail_nomem;
+    o->fg = o->fv + o->nf;
+    for (size_t i = 0; i < d->n_con; i++)
+        for (size_t s = o->con_first[i]; s < o->con_first[i + 1]; s++) {
+            o->con_item[s] = i;
+            o->con_index[s] = (int)(s - o->con_first[i]);
+        }
+    /* Harmonics to factor: every effectivity item, and the band points. */
+    size_t cap = 0;
+    for (size_t i = 0; i < d->n_obj; i++)
+        cap += d->obj[i].q == DQ_MIN_EFFECTIVITY ? (size_t)d->obj[i].band_points : 1;
+    cap += d->n_con;
+    o->h = calloc(cap ? cap : 1, sizeof *o->h);
+    if (!o->h) goto fail_nomem;
+    for (size_t pass = 0; pass < 2; pass++) {
+        size_t ni = pass ? d->n_con : d->n_obj;
+        for (size_t i = 0; i < ni; i++) {
+            const design_item *it = pass ? &d->con[i] : &d->obj[i];
+            int npt = it->q == DQ_MIN_EFFECTIVITY ? it->band_points : it->q == DQ_EFFECTIVITY ? 1 : 0;
+            for (int k = 0; k < npt; k++) {
+                double w = it->omega;
+                if (it->q == DQ_MIN_EFFECTIVITY)
+                    w *= it->band[0] + (it->band[1] - it->band[0]) * k / (double)(npt - 1);
+                size_t hi = harm_index(o, w);
+                if (hi == (size_t)-1) {
+                    hi = o->nh++;
+                    o->h[hi].omega = w;
+                }
+                o->h[hi].need_load[load_of_dir[it->dir]] = 1;
+                o->h[hi].need_dir[it->dir] = 1;
+            }
+        }
+    }
+    o->A = malloc((2 * n * n + 2 * 3 * n + 2 * ISO_NDIR * n + 2 * n + 2 * o->nv) * sizeof *o->A);
+    o->ipiv = malloc(n * sizeof *o->ipiv);
+    if (!o->A || !o->ipiv) goto fail_nomem;
+    o->Q = o->A + 2 * n * n;
+    o->L = o->Q + 2 * 3 * n;
+    o->ga = o->L + 2 * ISO_NDIR * n;
+    if (o->need_modes) {
+        o->solver = iso_solver_create(o->model, NULL, NULL, &st, p->msg, sizeof p->msg);
+        if (!o->solver) goto fail_st;
+    }
+    /* The problem's face: names, bounds, start. */
+    if ((st = iso_problem_alloc(p, o->nv, m)) != ISO_OK) goto fail_st;
+    for (size_t k = 0; k < o->nv; k++) {
+        const design_var *dv = &d->vars[k];
+        iso_fmt(p->vname[k], sizeof p->vname[k], "%s", dv->name);
+        p->lo[k] = 0;
+        p->hi[k] = dv->hi > dv->lo ? 1 : 0;
+        p->x0[k] = scale_of(dv, dv->v0);
+    }
+    int imp = iso_spec_units(spec) == ISO_UNITS_IMPERIAL;
+    for (size_t s = 0; s < m; s++) {
+        const design_item *c = &d->con[o->con_item[s]];
+        double dl;
+        const char *u;
+        switch (c->q) {
+        case DQ_EFFECTIVITY:
+            iso_fmt(p->cname[s], sizeof p->cname[s], "E_%s(%s) >= %g", iso_direction_name(c->dir), c->label, c->limit);
+            break;
+        case DQ_DEFLECTION:
+            u = disp_len(spec, c->limit, &dl);
+            iso_fmt(p->cname[s], sizeof p->cname[s], "static_deflection <= %g %s", dl, u);
+            break;
+        case DQ_WEIGHT:
+            iso_fmt(p->cname[s], sizeof p->cname[s], "isolator_weight <= %g %s", imp ? c->limit / LBF : c->limit, imp ? "lbf" : "N");
+            break;
+        case DQ_FREQUENCY:
+            iso_fmt(p->cname[s], sizeof p->cname[s], "mode %d >= %g x %s (%.4g Hz)", o->con_index[s] + 1,
+                    c->limit / c->omega, c->label, c->limit / (2 * ISO_PI));
+            break;
+        case DQ_BAR_LENGTH:
+            u = disp_len(spec, c->limit, &dl);
+            iso_fmt(p->cname[s], sizeof p->cname[s], "bar length %s <= %g %s",
+                    o->el0[o->bar_idx[o->con_index[s]]].name, dl, u);
+            break;
+        case DQ_STROKE:
+            u = disp_len(spec, c->limit, &dl);
+            iso_fmt(p->cname[s], sizeof p->cname[s], "stroke at %g g %s <= %g %s", c->load_factor,
+                    o->el0[o->bar_idx[o->con_index[s]]].name, dl, u);
+            break;
+        default: break;
+        }
+    }
+    p->mode = PROBLEM_SPEC;
+    /* Objective scales: each term's size at the start (log terms: 1). */
+    for (size_t i = 0; i < d->n_obj; i++) o->obj_scale[i] = 1;
+    double f0;
+    st = iso_objective_eval(p, p->x0, &f0, NULL, NULL, NULL);
+    p->evals = 0;
+    if (st != ISO_OK) {
+        iso_fmt(p->msg + strlen(p->msg), sizeof p->msg - strlen(p->msg), " (at the start design)");
+        p->mode = PROBLEM_NONE;
+        return st;
+    }
+    for (size_t i = 0; i < d->n_obj; i++) {
+        design_qty q = d->obj[i].q;
+        if (q == DQ_WEIGHT || q == DQ_DEFLECTION) o->obj_scale[i] = fabs(o->fv[i]) > 0 ? fabs(o->fv[i]) : 1;
+    }
+    return ISO_OK;
+fail_nomem:
+    iso_fmt(p->msg, sizeof p->msg, "out of memory");
+    iso_objective_clear(p);
+    return ISO_ERR_NOMEM;
+fail_invalid:
+    iso_objective_clear(p);
+    return ISO_ERR_INVALID;
+fail_st:
+    iso_objective_clear(p);
+    return st;
+}
+
+/* Structural bar length of a bar: from the mass to the farther pivot. */
+static double bar_length(double r, double rho, double *dldrho)
+{
+    if (rho < 0) {
+        *dldrho = -r;
+        return r * (1 - rho);
+    }
+    if (rho > 1) {
+        *dldrho = r;
+        return r * rho;
+    }
+    *dldrho = 0;
+    return r;
+}
+
+iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double *grad, double *g,
+                              double *jac)
+{
+    iso_objective *o = p->obj;
+    const design_desc *d = o->d;
+    size_t nv = o->nv, n;
+    int want_grad = grad != NULL || jac != NULL;
+    for (size_t k = 0; k < nv; k++) {
+        double xk = fmin(fmax(x[k], 0.0), 1.0);
+        unscale(&d->vars[k], xk, &o->v[k], &o->dvdx[k]);
+    }
+    apply(o);
+    iso_status st = iso_model_build(o->model, &o->def);
+    if (st != ISO_OK) {
+        iso_fmt(p->msg, sizeof p->msg, "design does not build: %s", iso_model_message(o->model));
+        return st;
+    }
+    n = o->n;
+    if (want_grad) tangents(o);
+    /* Per-harmonic factorisations, then effectivity items read from them. */
+    memset(o->fg, 0, o->nf * nv * sizeof *o->fg);
+    /* Static deflection and weight (closed forms). */
+    double Kv = 0;
+    for (size_t e = 0; e < o->ne; e++) {
+        const iso_element *el = iso_model_element(o->model, e);
+        Kv += el->k * el->dir[2] * el->dir[2];
+    }
+    double delta = o->m_lower * o->gravity / Kv;
+    double W = o->gravity * iso_model_isolator_mass(o->model);
+    double ddelta[64], dW[64];
+    for (size_t k = 0; k < nv && k < 64; k++) {
+        double s = 0, sw = 0;
+        for (size_t e = 0; e < o->ne; e++) {
+            const iso_element *el = iso_model_element(o->model, e);
+            const dpar *t = &o->tan[k * o->ne + e];
+            s += t->dk * el->dir[2] * el->dir[2];
+            if (el->kind != ISO_ELEMENT_SPRING && el->shares_mass_with < 0) sw += t->dM;
+        }
+        ddelta[k] = -delta / Kv * s * o->dvdx[k];
+        dW[k] = o->gravity * sw * o->dvdx[k];
+    }
+    if (nv > 64 && want_grad) {
+        iso_fmt(p->msg, sizeof p->msg, "at most 64 design variables");
+        return ISO_ERR_INVALID;
+    }
+    /* Structural bar weight: w' r (1 + |rho|) per counted bar. */
+    if (d->structure_weight > 0) {
+        for (size_t b = 0; b < o->n_bars; b++) {
+            const iso_element *el = iso_model_element(o->model, o->bar_idx[b]);
+            double dl;
+            W += d->structure_weight * bar_length(d->pivot_spacing, el->rho, &dl);
+            for (size_t k = 0; k < nv; k++)
+                dW[k] += d->structure_weight * dl * o->tan[k * o->ne + o->bar_idx[b]].drho * o->dvdx[k];
+        }
+    }
+    /* Effectivities: factor each needed harmonic once. */
+    for (size_t hi = 0; hi < o->nh; hi++) {
+        if ((st = factor_solve(o, &o->h[hi])) != ISO_OK) {
+            iso_fmt(p->msg, sizeof p->msg, "A(omega) is singular at %.6g Hz for this design",
+                    o->h[hi].omega / (2 * ISO_PI));
+            return st;
+        }
+        /* Objective terms and constraints that use this harmonic. */
+        for (size_t i = 0; i < d->n_obj; i++) {
+            const design_item *it = &d->obj[i];
+            if (it->q == DQ_EFFECTIVITY && harm_index(o, it->omega) == hi) {
+                double le;
+                log_effectivity(o, &o->h[hi], it->dir, &le, want_grad ? o->fg + i * nv : NULL,
+                                (double complex *)(o->ga + 2 * n));
+                o->fv[i] = -le; /* maximise E: minimise -ln E */
+                if (want_grad)
+                    for (size_t k = 0; k < nv; k++) o->fg[i * nv + k] = -o->fg[i * nv + k];
+            }
+        }
+        for (size_t s = 0; s < p->m; s++) {
+            const design_item *c = &d->con[o->con_item[s]];
+            if (c->q != DQ_EFFECTIVITY || harm_index(o, c->omega) != hi) continue;
+            double le;
+            size_t fi = d->n_obj + s;
+            log_effectivity(o, &o->h[hi], c->dir, &le, want_grad ? o->fg + fi * nv : NULL,
+                            (double complex *)(o->ga + 2 * n));
+            /* g = ln E_min - ln E <= 0 */
+            o->fv[fi] = log(c->limit) - le;
+            if (want_grad)
+                for (size_t k = 0; k < nv; k++) o->fg[fi * nv + k] = -o->fg[fi * nv + k];
+        }
+    }
+    /* Soft-min effectivity over a speed band: -(1/b) ln sum exp(-b ln E_j),
+     * minimised as its negative (b = 20: within ln(points)/20 of the true min). */
+    for (size_t i = 0; i < d->n_obj; i++) {
+        const design_item *it = &d->obj[i];
+        if (it->q != DQ_MIN_EFFECTIVITY) continue;
+        const double b = 20;
+        double le[200], gl[200][64], mn = INFINITY;
+        int np = it->band_points;
+        for (int kp = 0; kp < np; kp++) {
+            double w = it->omega * (it->band[0] + (it->band[1] - it->band[0]) * kp / (double)(np - 1));
+            harm hh = o->h[harm_index(o, w)];
+            if ((st = factor_solve(o, &hh)) != ISO_OK) return st;
+            log_effectivity(o, &hh, it->dir, &le[kp], want_grad ? gl[kp] : NULL,
+                            (double complex *)(o->ga + 2 * n));
+            if (le[kp] < mn) mn = le[kp];
+        }
+        double sum = 0;
+        for (int kp = 0; kp < np; kp++) sum += exp(-b * (le[kp] - mn));
+        double softmin = mn - log(sum) / b;
+        o->fv[i] = -softmin;
+        if (want_grad)
+            for (size_t k = 0; k < nv; k++) {
+                double gk = 0;
+                for (int kp = 0; kp < np; kp++) gk += exp(-b * (le[kp] - mn)) / sum * gl[kp][k];
+                o->fg[i * nv + k] = -gk;
+            }
+    }
+    /* Modes for frequency constraints. */
+    if (o->need_modes) {
+        if ((st = iso_solver_refresh(o->solver)) != ISO_OK) {
+            iso_fmt(p->msg, sizeof p->msg, "modes: %s", iso_solver_message(o->solver));
+            return st;
+        }
+    }
+    for (size_t s = 0; s < p->m; s++) {
+        const design_item *c = &d->con[o->con_item[s]];
+        size_t fi = d->n_obj + s;
+        double *gr = o->fg + fi * nv;
+        switch (c->q) {
+        case DQ_DEFLECTION:
+            o->fv[fi] = delta / c->limit - 1;
+            for (size_t k = 0; k < nv; k++) gr[k] = ddelta[k] / c->limit;
+            break;
+        case DQ_WEIGHT:
+            o->fv[fi] = W / c->limit - 1;
+            for (size_t k = 0; k < nv; k++) gr[k] = dW[k] / c->limit;
+            break;
+        case DQ_FREQUENCY: {
+            size_t r = ISO_BODY_DOF + (size_t)o->con_index[s];
+            double lam = iso_solver_eigenvalue(o->solver, r), lim2 = c->limit * c->limit;
+            o->fv[fi] = 1 - lam / lim2;
+            if (want_grad) {
+                const double *phi = iso_solver_mode_shape(o->solver, r);
+                double *pc = o->Q; /* complex copy of phi */
+                for (size_t i = 0; i < n; i++) {
+                    pc[2 * i] = phi[i];
+                    pc[2 * i + 1] = 0;
+                }
+                double complex out[64];
+                /* d lambda = phi^T (dK - lambda dM) phi: the A form at w^2 = lambda. */
+                dA_form(o, pc, pc, 0, lam, 1, out);
+                for (size_t k = 0; k < nv; k++) gr[k] = -creal(out[k]) / lim2 * o->dvdx[k];
+            }
+            break;
+        }
+        case DQ_BAR_LENGTH: {
+            const iso_element *el = iso_model_element(o->model, o->bar_idx[o->con_index[s]]);
+            double dl, L = bar_length(d->pivot_spacing, el->rho, &dl);
+            o->fv[fi] = L / c->limit - 1;
+            for (size_t k = 0; k < nv; k++)
+                gr[k] = dl * o->tan[k * o->ne + o->bar_idx[o->con_index[s]]].drho * o->dvdx[k] / c->limit;
+            break;
+        }
+        case DQ_STROKE: {
+            /* The tuning mass moves (1 - rho) a + rho b: relative to the airframe
+             * (1 - rho)(a - b), so |1 - rho| n delta at a load factor n. */
+            size_t e = o->bar_idx[o->con_index[s]];
+            const iso_element *el = iso_model_element(o->model, e);
+            double a1 = fabs(1 - el->rho), S = a1 * c->load_factor * delta;
+            o->fv[fi] = S / c->limit - 1;
+            for (size_t k = 0; k < nv; k++) {
+                double da1 = -sgn(1 - el->rho) * o->tan[k * o->ne + e].drho * o->dvdx[k];
+                gr[k] = c->load_factor * (da1 * delta + a1 * ddelta[k]) / c->limit;
+            }
+            break;
+        }
+        default: break;
+        }
+    }
+    /* Objective: sum of weighted, scaled terms. */
+    double fs = 0;
+    if (grad) memset(grad, 0, nv * sizeof *grad);
+    for (size_t i = 0; i < d->n_obj; i++) {
+        const design_item *it = &d->obj[i];
+        double val = o->fv[i];
+        const double *gr = o->fg + i * nv;
+        if (it->q == DQ_WEIGHT) {
+            val = W;
+            o->fv[i] = W;
+            gr = dW;
+        } else if (it->q == DQ_DEFLECTION) {
+            val = delta;
+            o->fv[i] = delta;
+            gr = ddelta;
+        }
+        fs += it->weight * val / o->obj_scale[i];
+        if (grad)
+            for (size_t k = 0; k < nv; k++) grad[k] += it->weight * gr[k] / o->obj_scale[i];
+    }
+    *f = fs;
+    if (g)
+        for (size_t s = 0; s < p->m; s++) g[s] = o->fv[d->n_obj + s];
+    if (jac)
+        for (size_t s = 0; s < p->m; s++)
+            memcpy(jac + s * nv, o->fg + (d->n_obj + s) * nv, nv * sizeof *jac);
+    return ISO_OK;
+}
+
+double iso_objective_var_value(const iso_problem *p, size_t k, double xk)
+{
+    double v, dv;
+    unscale(&p->obj->d->vars[k], fmin(fmax(xk, 0.0), 1.0), &v, &dv);
+    return v;
+}
+
+const char *iso_objective_var_unit(const iso_problem *p, size_t k)
+{
+    return p->obj->d->vars[k].unit;
+}
+
+double iso_problem_var_unit_factor(const iso_problem *p, size_t k)
+{
+    if (!p || k >= p->n || p->mode != PROBLEM_SPEC) return 1;
+    return p->obj->d->vars[k].unit_factor;
+}
+
+void iso_objective_constraint_report(const iso_problem *p, size_t s, const double *g, double *value,
+                                     double *limit, int *is_lower)
+{
+    const iso_objective *o = p->obj;
+    const design_item *c = &o->d->con[o->con_item[s]];
+    double gi = g[s], v = NAN, L = c->limit;
+    int lower = 0;
+    /* Report units: the spec's (in or mm for lengths, lbf or N, Hz). */
+    int imp = iso_spec_units(o->spec) == ISO_UNITS_IMPERIAL;
+    double len = imp ? 0.0254 : 0.001, force = imp ? LBF : 1;
+    switch (c->q) {
+    case DQ_EFFECTIVITY: v = c->limit * exp(-gi); lower = 1; break;
+    case DQ_FREQUENCY: v = c->limit * sqrt(fmax(1 - gi, 0)) / (2 * ISO_PI); L = c->limit / (2 * ISO_PI); lower = 1; break;
+    case DQ_WEIGHT: v = c->limit * (1 + gi) / force; L = c->limit / force; break;
+    default: v = c->limit * (1 + gi) / len; L = c->limit / len; break;
+    }
+    if (value) *value = v;
+    if (limit) *limit = L;
+    if (is_lower) *is_lower = lower;
+}
+
+const iso_model *iso_problem_model(const iso_problem *p)
+{
+    return p && p->mode == PROBLEM_SPEC ? p->obj->model : NULL;
+}
+
+double iso_problem_objective_si(const iso_problem *p)
+{
+    if (!p || p->mode != PROBLEM_SPEC) return NAN;
+    const iso_objective *o = p->obj;
+    double v = 0;
+    for (size_t i = 0; i < o->d->n_obj; i++) v += o->d->obj[i].weight * o->fv[i];
+    return v;
+}
+
+/* Writing a tuned spec: every quantity with its unit, in the spec's system,
+ * %.17g so that reading it back gives the same bits of SI (to rounding of
+ * one conversion). */
+typedef struct {
+    int imp;
+    double L, M, F; /* SI value of one length, mass, force unit */
+    const char *l, *m, *f;
+} wunits;
+
+static void wq(FILE *o, double v, const char *unit) { fprintf(o, "\"%.17g %s\"", v, unit); }
+
+static void wvec(FILE *o, const double *v, double f)
+{
+    fprintf(o, "[%.17g, %.17g, %.17g]", v[0] / f, v[1] / f, v[2] / f);
+}
+
+static void wbody(FILE *o, const wunits *u, const char *key, const iso_body *b, int cg, int pa)
+{
+    const double I2 = u->M * u->L * u->L;
+    fprintf(o, "%s:\n  mass: ", key);
+    wq(o, b->mass / u->M, u->m);
+    fprintf(o, "\n  inertia: {xx: %.17g, yy: %.17g, zz: %.17g, xy: %.17g, xz: %.17g, yz: %.17g}\n",
+            b->inertia[0] / I2, b->inertia[4] / I2, b->inertia[8] / I2, b->inertia[3] / I2,
+            b->inertia[6] / I2, b->inertia[7] / I2);
+    if (cg) {
+        fprintf(o, "  cg: ");
+        wvec(o, b->cg, u->L);
+        fprintf(o, "\n");
+    }
+    if (pa) fprintf(o, "  parallel_axis: diagonal\n");
+}
+
+iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
+{
+    if (!p || !x || !out) return ISO_ERR_INVALID;
+    if (p->mode != PROBLEM_SPEC) {
+        iso_fmt(p->msg, sizeof p->msg, "only spec problems can be written as specs");
+        return ISO_ERR_INVALID;
+    }
+    double f;
+    iso_status st = iso_problem_eval(p, x, &f, NULL, NULL, NULL);
+    if (st != ISO_OK) return st;
+    iso_objective *o = p->obj;
+    const iso_spec *sp = o->spec;
+    const iso_case *c = o->cas;
+    wunits u;
+    u.imp = iso_spec_units(sp) == ISO_UNITS_IMPERIAL;
+    u.L = u.imp ? FT : 1;
+    u.F = u.imp ? LBF : 1;
+    u.M = u.imp ? LBF / FT : 1;
+    u.l = u.imp ? "ft" : "m";
+    u.m = u.imp ? "slug" : "kg";
+    u.f = u.imp ? "lbf" : "N";
+    const double Kf = u.F / u.L, Cf = u.F / u.L;
+    const char *ku = u.imp ? "lbf/ft" : "N/m", *cu = u.imp ? "lbf*s/ft" : "N*s/m";
+    fprintf(out, "# Tuned by isotune optimize from \"%s\".\n", iso_spec_name(sp));
+    fprintf(out, "# The design variables are applied; the design, objective and constraints\n"
+                 "# sections of the source are not repeated. Values are written with 17\n"
+                 "# digits so that `isotune solve` reproduces the optimizer's numbers.\n");
+    for (size_t k = 0; k < o->nv; k++)
+        fprintf(out, "#   %s = %.10g %s\n", o->d->vars[k].name, o->v[k] / o->d->vars[k].unit_factor,
+                o->d->vars[k].unit);
+    fprintf(out, "isotune: 1\nname: \"%s (tuned)\"\nunits: %s\ngravity: ", iso_spec_name(sp),
+            u.imp ? "imperial" : "si");
+    wq(out, c->gravity / u.L, u.imp ? "ft/s^2" : "m/s^2");
+    fprintf(out, "\nrotor: {blades: %d, speed: \"%.17g rpm\"", c->blades, c->rotor_omega * 60 / (2 * ISO_PI));
+    if (c->speed_range[1] > 0)
+        fprintf(out, ", speed_range: [\"%.17g rpm\", \"%.17g rpm\"]", c->speed_range[0] * 60 / (2 * ISO_PI),
+                c->speed_range[1] * 60 / (2 * ISO_PI));
+    fprintf(out, "}\nharmonics: [");
+    for (size_t h = 0; h < c->n_harmonics; h++)
+        fprintf(out, "%s\"%s\"", h ? ", " : "", c->harmonics[h].label);
+    fprintf(out, "]\n");
+    iso_body air;
+    int pa = 0;
+    if (iso_spec_aircraft_form(sp, &air, &pa)) {
+        wbody(out, &u, "aircraft", &air, 1, pa);
+        wbody(out, &u, "upper", &o->def.upper, 1, 0);
+    } else {
+        wbody(out, &u, "upper", &o->def.upper, 1, 0);
+        wbody(out, &u, "lower", &o->def.lower, 1, 0);
+    }
+    fprintf(out, "hub: ");
+    wvec(out, o->def.hub, u.L);
+    fprintf(out, "\nresponse_point: ");
+    wvec(out, o->def.response_point, u.L);
+    fprintf(out, "\nisolators:\n");
+    const iso_model *m = o->model;
+    for (size_t e = 0; e < o->ne; e++) {
+        const iso_element *el = iso_model_element(m, e);
+        const iso_element *w = &o->el[e]; /* as designed (tune targets, not derived masses) */
+        const char *type = el->kind == ISO_ELEMENT_SPRING ? "spring" : el->kind == ISO_ELEMENT_BAR ? "bar" : "dual_bar";
+        fprintf(out, "  - type: %s\n    name: \"%s\"\n    dir: [%.17g, %.17g, %.17g]\n    at: ", type,
+                el->name, el->dir[0], el->dir[1], el->dir[2]);
+        wvec(out, el->point, u.L);
+        fprintf(out, "\n    K: ");
+        wq(out, el->k / Kf, ku);
+        if (el->c > 0) {
+            fprintf(out, "\n    C: ");
+            wq(out, el->c / Cf, cu);
+        }
+        if (el->eta > 0) fprintf(out, "\n    eta: %.17g", el->eta);
+        if (el->kind != ISO_ELEMENT_SPRING) {
+            fprintf(out, "\n    rho: %.17g\n    j: %.17g", el->rho, el->j);
+            if (el->kind == ISO_ELEMENT_DUAL_BAR && w->tune_omega2 > 0) {
+                fprintf(out, "\n    notches: [\"%.17g Hz\", \"%.17g Hz\"]\n    M3: ",
+                        w->tune_omega / (2 * ISO_PI), w->tune_omega2 / (2 * ISO_PI));
+                wq(out, el->m3 / u.M, u.m);
+                if (w->absorber_below) fprintf(out, "\n    absorber: below");
+            } else if (w->tune_omega > 0) {
+                fprintf(out, "\n    tune: \"%.17g Hz\"", w->tune_omega / (2 * ISO_PI));
+            } else {
+                fprintf(out, "\n    mass: ");
+                wq(out, el->mass / u.M, u.m);
+            }
+            if (el->kind == ISO_ELEMENT_DUAL_BAR) {
+                fprintf(out, "\n    lambda: %.17g", el->lambda);
+                if (!(w->tune_omega2 > 0)) {
+                    fprintf(out, "\n    M3: ");
+                    wq(out, el->m3 / u.M, u.m);
+                    fprintf(out, "\n    K3: ");
+                    wq(out, el->k3 / Kf, ku);
+                }
+                if (el->c3 > 0) {
+                    fprintf(out, "\n    C3: ");
+                    wq(out, el->c3 / Cf, cu);
+                }
+                if (el->eta3 > 0) fprintf(out, "\n    eta3: %.17g", el->eta3);
+            }
+            if (el->shares_mass_with >= 0)
+                fprintf(out, "\n    shares_mass_with: \"%s\"", iso_model_element(m, (size_t)el->shares_mass_with)->name);
+        }
+        fprintf(out, "\n");
+    }
+    if (ferror(out)) {
+        iso_fmt(p->msg, sizeof p->msg, "write error");
+        return ISO_ERR_IO;
+    }
+    return ISO_OK;
+}

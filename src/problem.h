@@ -1,0 +1,36 @@
+/* Private: the iso_problem struct, shared by problem.c (generic face),
+ * objective.c (spec problems: physics and exact gradients) and optimize.c. */
+#ifndef ISO_PROBLEM_H
+#define ISO_PROBLEM_H
+
+#include "internal.h"
+
+enum { PROBLEM_NONE = 0, PROBLEM_CALLBACK, PROBLEM_SPEC };
+
+typedef struct iso_objective iso_objective; /* objective.c */
+
+struct iso_problem {
+    char msg[ISO_MSG_MAX];
+    int mode;
+    size_t n, m;
+    double *lo, *hi, *x0;    /* scaled */
+    char (*vname)[64];
+    char (*cname)[96];
+    iso_problem_fn fn;       /* PROBLEM_CALLBACK */
+    void *user;
+    size_t evals;
+    iso_objective *obj;      /* PROBLEM_SPEC */
+};
+
+iso_status iso_problem_alloc(iso_problem *p, size_t n, size_t m);
+
+/* objective.c */
+void iso_objective_clear(iso_problem *p);
+iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double *grad, double *g,
+                              double *jac);
+double iso_objective_var_value(const iso_problem *p, size_t k, double xk);
+const char *iso_objective_var_unit(const iso_problem *p, size_t k);
+void iso_objective_constraint_report(const iso_problem *p, size_t i, const double *g,
+                                     double *value, double *limit, int *is_lower);
+
+#endif
