@@ -291,8 +291,13 @@ static int ctx_eval(opt_ctx *c, const double *x, int deriv)
     int d = deriv || c->want_deriv;
     memcpy(c->cx, x, n * sizeof *x);
     double f = NAN;
-    iso_status st = iso_problem_eval(c->p, c->cx, &f, d ? c->cgrad : NULL, m ? c->cg : NULL,
-                                     d && m ? c->cjac : NULL);
+    int x_ok = 1;
+    for (size_t k = 0; k < n; k++) x_ok = x_ok && isfinite(x[k]);
+    /* An optimizer that broke down (SLSQP inside AUGLAG on an infeasible
+     * problem does) may propose NaN: never pass that to the problem. */
+    iso_status st = x_ok ? iso_problem_eval(c->p, c->cx, &f, d ? c->cgrad : NULL,
+                                            m ? c->cg : NULL, d && m ? c->cjac : NULL)
+                         : ISO_ERR_INVALID;
     int ok = st == ISO_OK && !isnan(f);
     for (size_t i = 0; ok && i < m; i++) ok = !isnan(c->cg[i]);
     if (ok && d) {
@@ -308,7 +313,9 @@ static int ctx_eval(opt_ctx *c, const double *x, int deriv)
     } else {
         if (c->n_fail++ == 0)
             iso_fmt(c->fail_msg, sizeof c->fail_msg, "%s",
-                    st != ISO_OK ? iso_problem_message(c->p) : "not a number");
+                    !x_ok          ? "the optimizer proposed a point that is not finite"
+                    : st != ISO_OK ? iso_problem_message(c->p)
+                                   : "the problem returned a value that is not a number");
         c->cf = HUGE_VAL;
         for (size_t i = 0; i < m; i++) c->cg[i] = HUGE_VAL;
         memset(c->cgrad, 0, n * sizeof *c->cgrad);
@@ -481,6 +488,16 @@ static int local_deriv(const iso_opt_settings *s)
     return alg_table[alg_lookup(s->local_algorithm, sizeof s->local_algorithm)].deriv;
 }
 
+/* NLopt 2.7.1's COBYLA applies ftol_rel to the best f of successive trust
+ * radii, and a radius stage that merely re-finds its best point (a few ulps
+ * apart) passes any ftol_rel: on a convex QP it stopped 1.7e-4 from the
+ * optimum after 40 evaluations. COBYLA therefore stops on xtol_rel (its final
+ * trust radius) and the limits only. */
+static double cobyla_ftol(nlopt_algorithm alg, const iso_opt_settings *s)
+{
+    return alg == NLOPT_LN_COBYLA ? 0.0 : s->ftol_rel;
+}
+
 /* One nlopt_optimize run from x (updated in place). Returns NLopt's code;
  * errmsg receives NLopt's own message, if any. */
 static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase *ph,
@@ -503,7 +520,7 @@ static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase
     NL_TRY(nlopt_set_min_objective(opt, nl_objective, c));
     if (ph->constrained && m > 0) NL_TRY(nlopt_add_inequality_mconstraint(opt, m, nl_constraints, c, tol));
     NL_TRY(nlopt_set_xtol_rel(opt, s->xtol_rel));
-    NL_TRY(nlopt_set_ftol_rel(opt, s->ftol_rel));
+    NL_TRY(nlopt_set_ftol_rel(opt, cobyla_ftol(ph->alg, s)));
     NL_TRY(nlopt_set_maxeval(opt, ph->maxeval));
     NL_TRY(nlopt_set_maxtime(opt, ph->maxtime));
     if (s->population > 0 && (ph->alg == NLOPT_GN_ISRES || ph->alg == NLOPT_G_MLSL_LDS))
@@ -514,7 +531,7 @@ static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase
             r = NLOPT_OUT_OF_MEMORY;
         else {
             NL_TRY(nlopt_set_xtol_rel(loc, s->xtol_rel));
-            NL_TRY(nlopt_set_ftol_rel(loc, s->ftol_rel));
+            NL_TRY(nlopt_set_ftol_rel(loc, cobyla_ftol(ph->local, s)));
             NL_TRY(nlopt_set_local_optimizer(opt, loc)); /* copies loc */
             nlopt_destroy(loc);
         }
@@ -612,6 +629,8 @@ static rc_class run_nlopt(opt_ctx *c, const iso_opt_settings *s, alg_id id, int 
             fprintf(c->log, "# %s global phase on f + %g sum max(0,g)^2, up to %d evaluations\n",
                     s->algorithm, OPT_PENALTY_RHO, ph.maxeval);
         r = nl_run(c, s, &ph, tol, x, errmsg, sizeof errmsg);
+        if (id == ALG_MLSL && r < 0 && r != NLOPT_INVALID_ARGS && !errmsg[0])
+            iso_fmt(errmsg, sizeof errmsg, "MLSL ends at its first failed local search");
         phase_reason(reason, rsize, "global: ", r, errmsg);
         nlopt_code_name(r, &text, &cls);
         if (cls == RC_ERROR) return cls;

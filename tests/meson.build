@@ -11,6 +11,7 @@ tests = {
   'spec' : 'test_spec.c',
   'kaman1968' : 'test_kaman1968.c',
   'bench' : 'test_bench.c',
+  'objective' : 'test_objective.c',
   'optimize' : 'test_optimize.c',
 }
 foreach name, src : tests

@@ -365,7 +365,7 @@ def render_tune(rows, row, variant):
         r, w, lmax, smax = tune_scale(row["gross_weight_lb"])
         L.append('  - {quantity: bar_length, max: "%s ft"}' % lmax)
         L.append('  - {quantity: stroke, load_factor: 3, max: "%s in"}' % smax)
-    L.append("optimizer: {algorithm: \"nlopt:LD_SLSQP\", xtol_rel: 1e-10, ftol_rel: 1e-12}")
+    L.append("optimizer: {algorithm: \"nlopt:LD_SLSQP\", xtol_rel: 1e-10, ftol_rel: 1e-12, constraint_tol: 1e-6}")
     return "\n".join(L) + "\n"
 
 

@@ -54,4 +54,4 @@ constraints:                               # the 1968 criteria
   - {quantity: natural_frequencies, min: 1.05, of: 1/rev}
   - {quantity: bar_length, max: "3.7 ft"}
   - {quantity: stroke, load_factor: 3, max: "3.7 in"}
-optimizer: {algorithm: "nlopt:LD_SLSQP", xtol_rel: 1e-10, ftol_rel: 1e-12}
+optimizer: {algorithm: "nlopt:LD_SLSQP", xtol_rel: 1e-10, ftol_rel: 1e-12, constraint_tol: 1e-6}

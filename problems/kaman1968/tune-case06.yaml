@@ -50,4 +50,4 @@ constraints:                               # the 1968 criteria
   - {quantity: effectivity, at: [N/rev], directions: [pitch, x], min: 1.0}
   - {quantity: effectivity, at: [2N/rev, 3N/rev, 4N/rev], directions: [pitch, x, z, y, roll], min: 1.0}
   - {quantity: natural_frequencies, min: 1.05, of: 1/rev}
-optimizer: {algorithm: "nlopt:LD_SLSQP", xtol_rel: 1e-10, ftol_rel: 1e-12}
+optimizer: {algorithm: "nlopt:LD_SLSQP", xtol_rel: 1e-10, ftol_rel: 1e-12, constraint_tol: 1e-6}

@@ -1,0 +1,350 @@
+/* Design problems from specs (objective.c) and the tuning problems.
+ *  - Exact gradients vs fourth-order central finite differences, on every
+ *    problem file with a design: section, at the start and at an interior
+ *    point: relative error <= 1e-6 of each row's largest entry.
+ *  - tune-caseNN: Ipopt, SLSQP and MMA agree on the optimum weight within
+ *    0.5 %; every result is feasible when its tuned spec is written, read
+ *    back and solved; the weight read back equals the optimizer's.
+ *  - Published anchor (Table IX): at R/r = -4 case 6's weight falls as 1/delta,
+ *    91.602 lb at 0.050 in and 45.800 lb at 0.100 in (0.1 %: the 1968 bars
+ *    sit 0.005-0.06 % off exact tuning).
+ *  - Which 1968 designs violate the criteria (case 1: E_y(1/rev) = 0.89).
+ *  - An infeasible problem is reported as infeasible by every algorithm.
+ *  - Envelope variants: the optimum R/r is interior where the file says so.
+ *  - Determinism: the same spec gives the same bits. */
+#include "isotune.h"
+#include "testutil.h"
+
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define LBF 4.4482216152605
+
+static char *read_file(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = malloc((size_t)n + 1);
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    if (b) b[n] = 0;
+    fclose(f);
+    return b;
+}
+
+/* Replace the first occurrence of a by b in s (returns a new string). */
+static char *replace(const char *s, const char *a, const char *b)
+{
+    const char *p = strstr(s, a);
+    if (!p) return NULL;
+    size_t la = strlen(a), lb = strlen(b), ls = strlen(s);
+    char *r = malloc(ls - la + lb + 1);
+    memcpy(r, s, (size_t)(p - s));
+    memcpy(r + (p - s), b, lb);
+    strcpy(r + (p - s) + lb, p + la);
+    return r;
+}
+
+typedef struct {
+    iso_spec *spec;
+    iso_model *model;
+    iso_problem *p;
+} loaded;
+
+static int load_text(const char *text, const char *name, loaded *L)
+{
+    L->spec = iso_spec_create();
+    L->model = iso_model_create();
+    L->p = iso_problem_create();
+    if (!tu_check(iso_spec_load_string(L->spec, text, strlen(text), name, NULL) == ISO_OK, "%s: %s",
+                  name, iso_spec_message(L->spec)))
+        return 0;
+    return tu_check(iso_problem_setup(L->p, L->spec) == ISO_OK, "%s: setup: %s", name,
+                    iso_problem_message(L->p));
+}
+
+static int load_path(const char *rel, loaded *L)
+{
+    char *t = read_file(tu_path(rel));
+    if (!tu_check(t != NULL, "read %s", rel)) return 0;
+    int ok = load_text(t, rel, L);
+    free(t);
+    return ok;
+}
+
+static void unload(loaded *L)
+{
+    iso_problem_destroy(L->p);
+    iso_model_destroy(L->model);
+    iso_spec_destroy(L->spec);
+}
+
+static double worst_grad;
+
+static void gradient_check(const char *rel)
+{
+    loaded L;
+    if (!load_path(rel, &L)) {
+        unload(&L);
+        return;
+    }
+    size_t n = iso_problem_n_vars(L.p), m = iso_problem_n_constraints(L.p);
+    double *x = malloc(n * sizeof *x), *gr = malloc(n * sizeof *gr), *g = malloc((m + 1) * sizeof *g),
+           *jac = malloc((m * n + 1) * sizeof *jac), *gp[4], fp[4];
+    for (int k = 0; k < 4; k++) gp[k] = malloc((m + 1) * sizeof *gp[k]);
+    for (int pt = 0; pt < 2; pt++) {
+        iso_problem_start(L.p, x);
+        if (pt == 1)
+            for (size_t k = 0; k < n; k++) x[k] = 0.25 + 0.5 * (double)(k + 1) / (double)(n + 2);
+        /* A start on a bound (x in [0, 1]) would clip the stencil: step inside. */
+        for (size_t k = 0; k < n; k++) x[k] = fmin(fmax(x[k], 3e-4), 1 - 3e-4);
+        double f;
+        if (!tu_check(iso_problem_eval(L.p, x, &f, gr, g, jac) == ISO_OK, "%s: eval: %s", rel,
+                      iso_problem_message(L.p)))
+            break;
+        double worst = 0;
+        for (size_t k = 0; k < n; k++) {
+            const double h = 1e-4, off[4] = {-2, -1, 1, 2};
+            double xs = x[k];
+            for (int s = 0; s < 4; s++) {
+                x[k] = xs + off[s] * h;
+                iso_problem_eval(L.p, x, &fp[s], NULL, gp[s], NULL);
+            }
+            x[k] = xs;
+            /* (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h */
+            double fd = (fp[0] - 8 * fp[1] + 8 * fp[2] - fp[3]) / (12 * h);
+            worst = fmax(worst, fabs(fd - gr[k]) / fmax(fabs(gr[k]), 1e-3));
+            for (size_t i = 0; i < m; i++) {
+                double rs = 0;
+                for (size_t kk = 0; kk < n; kk++) rs = fmax(rs, fabs(jac[i * n + kk]));
+                double fdg = (gp[0][i] - 8 * gp[1][i] + 8 * gp[2][i] - gp[3][i]) / (12 * h);
+                double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6);
+                if (e > 1e-6)
+                    printf("  %s point %d: d[%s]/d[%s]: exact %.10g, fd %.10g\n", rel, pt,
+                           iso_problem_constraint_name(L.p, i), iso_problem_var_name(L.p, k),
+                           jac[i * n + k], fdg);
+                worst = fmax(worst, e);
+            }
+        }
+        worst_grad = fmax(worst_grad, worst);
+        tu_check(worst <= 1e-6, "%s point %d: gradients vs finite differences, worst %.3g", rel, pt, worst);
+    }
+    for (int k = 0; k < 4; k++) free(gp[k]);
+    free(x);
+    free(gr);
+    free(g);
+    free(jac);
+    unload(&L);
+}
+
+/* Optimise; return the weight (lbf) or NAN. Checks the tuned spec re-solves
+ * feasibly to the same weight. */
+static double run(const char *text, const char *name, const char *alg, iso_opt_outcome *outcome,
+                  double *rho, int recheck)
+{
+    loaded L;
+    double W = NAN;
+    if (!load_text(text, name, &L)) {
+        unload(&L);
+        return NAN;
+    }
+    iso_opt_settings s;
+    iso_spec_optimizer_settings(L.spec, &s);
+    snprintf(s.algorithm, sizeof s.algorithm, "%s", alg);
+    iso_opt_result r;
+    char msg[512];
+    iso_status st = iso_optimize(L.p, &s, &r, msg, sizeof msg);
+    if (!tu_check(st == ISO_OK, "%s %s: %s", name, alg, msg)) goto out;
+    *outcome = r.outcome;
+    double f;
+    iso_problem_eval(L.p, r.x, &f, NULL, NULL, NULL);
+    W = iso_problem_objective_si(L.p) / LBF;
+    /* The bars alone (an envelope problem also counts their structure). */
+    double Wbars = iso_model_isolator_mass(iso_problem_model(L.p)) * iso_spec_case(L.spec)->gravity / LBF;
+    if (rho) {
+        *rho = NAN;
+        for (size_t k = 0; k < iso_problem_n_vars(L.p); k++)
+            if (!strcmp(iso_problem_var_name(L.p, k), "R_over_r")) *rho = iso_problem_var_value(L.p, k, r.x[k]);
+    }
+    if (recheck && r.outcome <= ISO_OPT_FEASIBLE) {
+        /* Write the tuned spec, read it back, solve: the constraints hold. */
+        char *buf = NULL;
+        size_t len = 0;
+        FILE *mem = open_memstream(&buf, &len);
+        tu_check(iso_problem_write_spec(L.p, r.x, mem) == ISO_OK, "%s: write tuned spec", name);
+        fclose(mem);
+        iso_spec *t = iso_spec_create();
+        iso_model *tm = iso_model_create();
+        iso_solution sol;
+        memset(&sol, 0, sizeof sol);
+        if (tu_check(iso_spec_load_string(t, buf, len, "tuned", NULL) == ISO_OK, "%s: tuned spec loads: %s",
+                     name, iso_spec_message(t)) &&
+            tu_check(iso_model_build(tm, iso_spec_model_def(t)) == ISO_OK, "tuned builds") &&
+            tu_check(iso_solve(tm, iso_spec_case(t), NULL, &sol, NULL, 0) == ISO_OK, "tuned solves")) {
+            tu_close(sol.isolator_weight_n / LBF, Wbars, 1e-9, 0, "%s %s: tuned spec's bar weight", name, alg);
+            tu_check(sol.static_deflection_m <= 0.10 * 0.0254 * (1 + 1e-6), "%s: deflection %.6g in", name,
+                     sol.static_deflection_m / 0.0254);
+            for (size_t k = 0; k < sol.n_elastic; k++)
+                tu_check(sol.frequency_hz[k] >= 1.05 * sol.harmonics[0].omega / (2 * 3.14159265358979) * (1 - 1e-6),
+                         "%s: mode %zu above 1.05 x 1/rev", name, k + 1);
+            static const int five[5] = {ISO_PITCH, ISO_X, ISO_Z, ISO_Y, ISO_ROLL};
+            for (int d = 0; d < 5; d++) {
+                tu_check(sol.effectivity[0][five[d]] >= 0.9 * (1 - 1e-6), "%s: E_%s(1/rev) = %.6g >= 0.9", name,
+                         iso_direction_name(five[d]), sol.effectivity[0][five[d]]);
+                for (int h = 2; h < 5; h++)
+                    tu_check(sol.effectivity[h][five[d]] >= 1 - 1e-6, "%s: E_%s(%s) >= 1", name,
+                             iso_direction_name(five[d]), sol.harmonics[h].label);
+            }
+            tu_check(sol.effectivity[1][ISO_PITCH] >= 1 - 1e-6 && sol.effectivity[1][ISO_X] >= 1 - 1e-6,
+                     "%s: E(N/rev) >= 1 in pitch and x", name);
+        }
+        iso_solution_free(&sol);
+        iso_model_destroy(tm);
+        iso_spec_destroy(t);
+        free(buf);
+    }
+    iso_opt_result_free(&r);
+out:
+    unload(&L);
+    return W;
+}
+
+static void tuning_problems(void)
+{
+    static const int cases[5] = {1, 4, 6, 8, 12};
+    static const char *const variants[3] = {"", "-fixed-rho", "-envelope"};
+    static const char *const algs[3] = {"nlopt:LD_SLSQP", "ipopt", "nlopt:LD_MMA"};
+    printf("%-32s %12s %12s %12s  R/r\n", "problem", algs[0], algs[1], algs[2]);
+    for (int c = 0; c < 5; c++)
+        for (int v = 0; v < 3; v++) {
+            char rel[96];
+            snprintf(rel, sizeof rel, "problems/kaman1968/tune-case%02d%s.yaml", cases[c], variants[v]);
+            char *text = read_file(tu_path(rel));
+            if (!tu_check(text != NULL, "read %s", rel)) continue;
+            double W[3], rho = NAN;
+            for (int a = 0; a < 3; a++) {
+                iso_opt_outcome oc = ISO_OPT_FAILED;
+                W[a] = run(text, rel, algs[a], &oc, a == 0 ? &rho : NULL, a < 2);
+                tu_check(oc == ISO_OPT_OPTIMAL || oc == ISO_OPT_FEASIBLE, "%s %s: outcome %s", rel, algs[a],
+                         iso_opt_outcome_name(oc));
+            }
+            printf("%-32s %12.5f %12.5f %12.5f  %.4f\n", rel + 19, W[0], W[1], W[2], rho);
+            for (int a = 1; a < 3; a++)
+                tu_close(W[a], W[0], 0.005, 0, "%s: %s vs %s optimum weight", rel, algs[a], algs[0]);
+            if (v == 2 && cases[c] >= 6)
+                tu_check(rho > -12 * 0.99 && rho < -2 * 1.01, "%s: interior optimum R/r = %.4f", rel, rho);
+            /* Published anchor, Table IX: case 6 at R/r = -4. */
+            if (cases[c] == 6 && v == 1) {
+                tu_close(W[0], 45.800, 0.001, 0, "case 6, R/r -4, delta 0.10 in: Table IX weight (lb)");
+                char *t5 = replace(text, "max: \"0.10 in\"", "max: \"0.050 in\"");
+                iso_opt_outcome oc;
+                double W5 = run(t5, "tune-case06-fixed-rho at 0.050 in", algs[0], &oc, NULL, 0);
+                tu_close(W5, 91.602, 0.001, 0, "case 6, R/r -4, delta 0.050 in: Table IX weight (lb)");
+                tu_close(W5 / W[0], 2.0, 1e-6, 0, "weight falls as 1/delta");
+                free(t5);
+            }
+            free(text);
+        }
+}
+
+/* The 1968 designs themselves against the criteria (the start of each
+ * tune problem is the 1968 design, exactly tuned). */
+static void designs_1968(void)
+{
+    static const int cases[5] = {1, 4, 6, 8, 12};
+    for (int c = 0; c < 5; c++) {
+        char rel[96];
+        snprintf(rel, sizeof rel, "problems/kaman1968/tune-case%02d.yaml", cases[c]);
+        loaded L;
+        if (!load_path(rel, &L)) {
+            unload(&L);
+            continue;
+        }
+        size_t n = iso_problem_n_vars(L.p), m = iso_problem_n_constraints(L.p);
+        double *x = malloc(n * sizeof *x), *g = malloc(m * sizeof *g), f;
+        iso_problem_start(L.p, x);
+        iso_problem_eval(L.p, x, &f, NULL, g, NULL);
+        int bad = 0;
+        for (size_t i = 0; i < m; i++)
+            if (g[i] > 1e-9) {
+                double v, lim;
+                int lo;
+                iso_problem_constraint_report(L.p, i, g, &v, &lim, &lo);
+                printf("  1968 case %d violates %s: %.4g\n", cases[c], iso_problem_constraint_name(L.p, i), v);
+                bad++;
+                if (cases[c] == 1 && strstr(iso_problem_constraint_name(L.p, i), "E_y(1/rev)"))
+                    tu_close(v, 0.89, 0, 0.005, "case 1: E_y(1/rev) as Table XI prints (.89)");
+            }
+        if (cases[c] == 1) tu_check(bad > 0, "case 1's 1968 design is infeasible (E_y(1/rev) < 0.90)");
+        if (!bad) printf("  1968 case %d meets every criterion\n", cases[c]);
+        free(x);
+        free(g);
+        unload(&L);
+    }
+}
+
+static void infeasible(void)
+{
+    char *text = read_file(tu_path("problems/kaman1968/tune-case01.yaml"));
+    if (!text) return;
+    /* A bar weight below any reachable one. */
+    char *t = replace(text, "  - {quantity: static_deflection, max: \"0.10 in\"}",
+                      "  - {quantity: static_deflection, max: \"0.10 in\"}\n"
+                      "  - {quantity: isolator_weight, max: \"0.5 lbf\"}");
+    static const char *const algs[4] = {"nlopt:LD_SLSQP", "ipopt", "nlopt:LD_MMA", "nlopt:LN_COBYLA"};
+    for (int a = 0; a < 4; a++) {
+        iso_opt_outcome oc = ISO_OPT_OPTIMAL;
+        run(t, "infeasible tune-case01", algs[a], &oc, NULL, 0);
+        tu_check(oc == ISO_OPT_INFEASIBLE, "%s reports the infeasible problem as infeasible (%s)", algs[a],
+                 iso_opt_outcome_name(oc));
+    }
+    free(t);
+    free(text);
+}
+
+static void determinism(void)
+{
+    char *text = read_file(tu_path("problems/kaman1968/tune-case04.yaml"));
+    if (!text) return;
+    iso_opt_outcome o1, o2;
+    double a = run(text, "tune-case04 #1", "nlopt:LD_SLSQP", &o1, NULL, 0);
+    double b = run(text, "tune-case04 #2", "nlopt:LD_SLSQP", &o2, NULL, 0);
+    tu_check(a == b && o1 == o2, "same spec, same bits (%.17g vs %.17g)", a, b);
+    free(text);
+}
+
+int main(int argc, char **argv)
+{
+    tu_init(argc, argv);
+    DIR *d = opendir(tu_path("problems/kaman1968"));
+    int files = 0;
+    if (tu_check(d != NULL, "problems/kaman1968")) {
+        struct dirent *e;
+        char names[64][64];
+        int nn = 0;
+        while ((e = readdir(d)) && nn < 64)
+            if (!strncmp(e->d_name, "tune-", 5)) snprintf(names[nn++], 64, "%.60s", e->d_name);
+        closedir(d);
+        for (int i = 0; i < nn; i++) {
+            char rel[128];
+            snprintf(rel, sizeof rel, "problems/kaman1968/%.64s", names[i]);
+            gradient_check(rel);
+            files++;
+        }
+    }
+    tu_check(files >= 15, "gradient check on every design problem (%d files)", files);
+    printf("gradients vs finite differences on %d files: worst relative %.3g\n", files, worst_grad);
+    designs_1968();
+    tuning_problems();
+    infeasible();
+    determinism();
+    return tu_done();
+}
