@@ -291,6 +291,40 @@ static iso_status factor_solve(iso_objective *o, const harm *h)
     size_t n = o->n, nn = n * n;
     int ni = (int)n, info = 0, one = 1;
     double w = h->omega, w2 = w * w;
+    if (!iso_model_is_damped(m)) {
+        /* Undamped: real LU (a quarter of the complex work); right-hand sides
+         * solved as real columns, then widened to the complex layout. */
+        double *A = o->A, *R = o->A + nn;
+        for (size_t i = 0; i < nn; i++) A[i] = m->K[i] - w2 * m->M[i];
+        dgetrf_(&ni, &ni, A, &ni, o->ipiv, &info);
+        if (info != 0) return ISO_ERR_SINGULAR;
+        int nr = 0;
+        for (int l = 0; l < 3; l++)
+            if (h->need_load[l]) memcpy(R + (size_t)(nr++) * n, iso_model_hub_load(m, l), n * sizeof *R);
+        for (int d = 0; d < ISO_NDIR; d++)
+            if (h->need_dir[d]) memcpy(R + (size_t)(nr++) * n, iso_model_response_row(m, d), n * sizeof *R);
+        dgetrs_("N", &ni, &nr, A, &ni, o->ipiv, R, &ni, &info);
+        nr = 0;
+        for (int l = 0; l < 3; l++) {
+            if (!h->need_load[l]) continue;
+            double *q = o->Q + (size_t)l * 2 * n;
+            const double *r = R + (size_t)(nr++) * n;
+            for (size_t i = 0; i < n; i++) {
+                q[2 * i] = r[i];
+                q[2 * i + 1] = 0;
+            }
+        }
+        for (int d = 0; d < ISO_NDIR; d++) {
+            if (!h->need_dir[d]) continue;
+            double *l = o->L + (size_t)d * 2 * n;
+            const double *r = R + (size_t)(nr++) * n;
+            for (size_t i = 0; i < n; i++) {
+                l[2 * i] = r[i];
+                l[2 * i + 1] = 0;
+            }
+        }
+        return info == 0 ? ISO_OK : ISO_ERR_LAPACK;
+    }
     for (size_t i = 0; i < nn; i++) {
         o->A[2 * i] = m->K[i] - w2 * m->M[i];
         o->A[2 * i + 1] = w * m->C[i] + m->KI[i];

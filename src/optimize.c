@@ -150,7 +150,8 @@ iso_status iso_opt_settings_validate(const iso_opt_settings *s, char *msg, size_
     int li = alg_lookup(s->local_algorithm, sizeof s->local_algorithm);
     if (li < 0 || !alg_table[li].local_ok) {
         alg_list(list, sizeof list, 1);
-        iso_fmt(msg, ms, "local_algorithm \"%.*s\" is not a constrained local NLopt method (use %s)",
+        iso_fmt(msg, ms,
+                "local_algorithm \"%.*s\" is not a constrained local NLopt method (use %s)",
                 (int)sizeof s->local_algorithm, s->local_algorithm, list);
         return ISO_ERR_INVALID;
     }
@@ -357,7 +358,8 @@ static const char *nlopt_code_name(nlopt_result r, const char **text, rc_class *
     case NLOPT_FAILURE: *text = "generic failure"; *cls = RC_STOPPED; return "NLOPT_FAILURE";
     case NLOPT_INVALID_ARGS:
         *text = "invalid arguments"; *cls = RC_ERROR; return "NLOPT_INVALID_ARGS";
-    case NLOPT_OUT_OF_MEMORY: *text = "out of memory"; *cls = RC_ERROR; return "NLOPT_OUT_OF_MEMORY";
+    case NLOPT_OUT_OF_MEMORY:
+        *text = "out of memory"; *cls = RC_ERROR; return "NLOPT_OUT_OF_MEMORY";
     case NLOPT_ROUNDOFF_LIMITED:
         *text = "roundoff errors limited progress"; *cls = RC_BROKE;
         return "NLOPT_ROUNDOFF_LIMITED";
@@ -444,12 +446,12 @@ static double nl_objective(unsigned n, const double *x, double *grad, void *data
     ctx_eval(c, x, grad != NULL);
     double f = c->cf;
     if (grad) memcpy(grad, c->cgrad, n * sizeof *grad);
-    if (c->penalized) {
+    if (c->penalized && c->ok) { /* a failed point already has f = HUGE_VAL */
         for (size_t i = 0; i < c->m; i++) {
             double v = c->cg[i] > 0 ? c->cg[i] : 0;
             if (v == 0) continue;
             f += OPT_PENALTY_RHO * v * v;
-            if (grad)
+            if (grad && isfinite(v))
                 for (size_t k = 0; k < n; k++)
                     grad[k] += 2 * OPT_PENALTY_RHO * v * c->cjac[i * n + k];
         }
@@ -518,7 +520,8 @@ static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase
     NL_TRY(nlopt_set_lower_bounds(opt, c->lo));
     NL_TRY(nlopt_set_upper_bounds(opt, c->hi));
     NL_TRY(nlopt_set_min_objective(opt, nl_objective, c));
-    if (ph->constrained && m > 0) NL_TRY(nlopt_add_inequality_mconstraint(opt, m, nl_constraints, c, tol));
+    if (ph->constrained && m > 0)
+        NL_TRY(nlopt_add_inequality_mconstraint(opt, m, nl_constraints, c, tol));
     NL_TRY(nlopt_set_xtol_rel(opt, s->xtol_rel));
     NL_TRY(nlopt_set_ftol_rel(opt, cobyla_ftol(ph->alg, s)));
     NL_TRY(nlopt_set_maxeval(opt, ph->maxeval));
@@ -634,6 +637,8 @@ static rc_class run_nlopt(opt_ctx *c, const iso_opt_settings *s, alg_id id, int 
         phase_reason(reason, rsize, "global: ", r, errmsg);
         nlopt_code_name(r, &text, &cls);
         if (cls == RC_ERROR) return cls;
+        if (!in_bounds(c, x)) /* not a point (NaN): polish from the incumbent instead */
+            memcpy(x, c->have_feas ? c->feas_x : c->any_x, c->n * sizeof *x);
         int used = (int)(iso_problem_evaluations(c->p) - e0);
         nl_phase po = {0};
         po.alg = local_nl(s);
@@ -799,6 +804,11 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
     IP_STR("print_user_options", "no");
     IP_STR("option_file_name", "");
     IP_STR("hessian_approximation", "limited-memory");
+    /* Measured on the 1968 tuning problems (12-30 iterations): the time is
+     * MUMPS 5.5's fixed cost per solve (dmumps_compute_memory_save's string
+     * compares, ~60 % of all instructions under callgrind), not the number
+     * of solves: monotone mu took 2-200x more iterations and the probing
+     * oracle was no faster. Adaptive mu with the default oracle stays. */
     IP_STR("mu_strategy", "adaptive");
     IP_NUM("nlp_lower_bound_inf", -1e19);
     IP_NUM("nlp_upper_bound_inf", 1e19);
@@ -957,7 +967,7 @@ iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_op
      * local method: the cache serves it). */
     iso_problem_start(p, x);
     for (size_t k = 0; k < n; k++) x[k] = fmin(fmax(x[k], c.lo[k]), c.hi[k]);
-    c.want_deriv = alg_table[ai].deriv;
+    c.want_deriv = id == ALG_AUGLAG || id == ALG_MLSL ? local_deriv(&set) : alg_table[ai].deriv;
     ctx_eval(&c, x, 0);
 
     char reason[sizeof out->reason];
@@ -1021,7 +1031,8 @@ iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_op
                    "; no feasible point found (least max violation %.3g)", out->max_violation);
     if (evaluated && feasible && !optimizer_point)
         reason_add(out->reason, sizeof out->reason,
-                   "; reported the best feasible point seen, not the optimizer's final point");
+                   "; reported the best feasible point seen, not the optimizer's final point%s",
+                   id == ALG_IPOPT ? " (the multipliers are at Ipopt's final point)" : "");
     if (c.n_fail)
         reason_add(out->reason, sizeof out->reason, "; %zu evaluation(s) failed (first: %s)",
                    c.n_fail, c.fail_msg);

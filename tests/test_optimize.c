@@ -1,2 +1,636 @@
+/* iso_optimize on callback problems with known answers: a convex QP with one
+ * active linear constraint (analytic optimum and KKT multiplier), a
+ * constrained Rosenbrock (optimum from the 1-D stationarity condition on the
+ * circle, 40 digits), an infeasible problem, COBYLA's best-point rule against
+ * every point it evaluated, determinism under a seed, invalid settings, and
+ * Ipopt's silence on stdout. */
+#include "isotune.h"
 #include "testutil.h"
-int main(int argc, char **argv) { tu_init(argc, argv); return tu_done(); }
+
+#include <fcntl.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static const char *const ALGS[] = {"ipopt",           "nlopt:LD_MMA",      "nlopt:LD_SLSQP",
+                                   "nlopt:LN_COBYLA", "nlopt:GN_ISRES",    "nlopt:GN_DIRECT_L",
+                                   "nlopt:AUGLAG",    "nlopt:MLSL"};
+#define N_ALGS (sizeof ALGS / sizeof ALGS[0])
+
+static int is_stochastic(const char *a)
+{
+    return strcmp(a, "nlopt:GN_ISRES") == 0 || strcmp(a, "nlopt:MLSL") == 0;
+}
+
+/* GN_ISRES has no local polish (the header polishes GN_DIRECT_L and, through
+ * its local searches and the polish, MLSL): an evolution strategy alone gets
+ * within 2e-5 .. 5e-3 of the QP optimum in 20000 evaluations, depending on
+ * the seed. */
+static double x_tol(const char *a)
+{
+    if (strcmp(a, "nlopt:GN_ISRES") == 0) return 1e-2;
+    if (strcmp(a, "nlopt:GN_DIRECT_L") == 0 || strcmp(a, "nlopt:MLSL") == 0) return 1e-4;
+    return 1e-5;
+}
+
+/* Every call of a callback, for the cache and best-point checks. */
+#define REC_MAX 40000
+typedef struct {
+    size_t n_calls, n_grad;
+    size_t n_rec;
+    double x[REC_MAX][2], f[REC_MAX], g[REC_MAX][2];
+    int fail_above;   /* evaluation fails when x0 > 4 */
+} recorder;
+
+static recorder rec;
+
+static void record(const double *x, double f, const double *g, size_t m, int grad)
+{
+    rec.n_calls++;
+    if (grad) rec.n_grad++;
+    if (rec.n_rec < REC_MAX) {
+        memcpy(rec.x[rec.n_rec], x, 2 * sizeof *x);
+        rec.f[rec.n_rec] = f;
+        for (size_t i = 0; i < m; i++) rec.g[rec.n_rec][i] = g ? g[i] : NAN;
+        rec.n_rec++;
+    }
+}
+
+static void rec_reset(void) { memset(&rec, 0, sizeof rec); }
+
+/* 1. min (x-2)^2 + (y-1)^2  s.t.  x + y - 2 <= 0 (active), y - 3 <= 0.
+ *    Optimum (1.5, 0.5), f = 0.5, multipliers (1, 0). */
+static int qp_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user;
+    if (rec.fail_above && x[0] > 4) return 1;
+    *f = (x[0] - 2) * (x[0] - 2) + (x[1] - 1) * (x[1] - 1);
+    if (grad) {
+        grad[0] = 2 * (x[0] - 2);
+        grad[1] = 2 * (x[1] - 1);
+    }
+    if (g) {
+        g[0] = x[0] + x[1] - 2;
+        g[1] = x[1] - 3;
+    }
+    if (jac) {
+        jac[0] = 1, jac[1] = 1;
+        jac[2] = 0, jac[3] = 1;
+    }
+    record(x, *f, g, 2, grad != NULL);
+    return 0;
+}
+
+/* 2. min 100 (y - x^2)^2 + (1 - x)^2  s.t.  x^2 + y^2 - 1.5 <= 0. The
+ *    unconstrained optimum (1, 1) is outside; on the circle r = sqrt(1.5),
+ *    d/dt f(r cos t, r sin t) = 0 gives (mpmath, 40 digits)
+ *    x = 0.90723396051108914335, y = 0.82275545631455009201,
+ *    f = 0.0086156506599084395828, multiplier 0.038650948789914378733. */
+static const double ROS_X = 0.90723396051108914335, ROS_Y = 0.82275545631455009201;
+static const double ROS_F = 0.0086156506599084395828, ROS_LAMBDA = 0.038650948789914378733;
+
+static int ros_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user;
+    double a = x[1] - x[0] * x[0], b = 1 - x[0];
+    *f = 100 * a * a + b * b;
+    if (grad) {
+        grad[0] = -400 * a * x[0] - 2 * b;
+        grad[1] = 200 * a;
+    }
+    if (g) g[0] = x[0] * x[0] + x[1] * x[1] - 1.5;
+    if (jac) {
+        jac[0] = 2 * x[0];
+        jac[1] = 2 * x[1];
+    }
+    record(x, *f, g, 1, grad != NULL);
+    return 0;
+}
+
+/* 3. x - 1 <= 0 and 2 - x <= 0: no feasible point; max(g) >= 0.5 everywhere. */
+static int infeas_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user;
+    *f = (x[0] - 1.5) * (x[0] - 1.5) + x[1] * x[1];
+    if (grad) {
+        grad[0] = 2 * (x[0] - 1.5);
+        grad[1] = 2 * x[1];
+    }
+    if (g) {
+        g[0] = x[0] - 1;
+        g[1] = 2 - x[0];
+    }
+    if (jac) {
+        jac[0] = 1, jac[1] = 0;
+        jac[2] = -1, jac[3] = 0;
+    }
+    record(x, *f, g, 2, grad != NULL);
+    return 0;
+}
+
+/* Unconstrained (m = 0): min (x-1)^2 + (y+2)^2. */
+static int free_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user, (void)g, (void)jac;
+    *f = (x[0] - 1) * (x[0] - 1) + (x[1] + 2) * (x[1] + 2);
+    if (grad) {
+        grad[0] = 2 * (x[0] - 1);
+        grad[1] = 2 * (x[1] + 2);
+    }
+    record(x, *f, NULL, 0, grad != NULL);
+    return 0;
+}
+
+static const double LO[2] = {-5, -5}, HI[2] = {5, 5};
+
+static iso_problem *make(iso_problem_fn fn, size_t m, double x0a, double x0b)
+{
+    double x0[2] = {x0a, x0b};
+    iso_problem *p = iso_problem_create();
+    iso_status st = iso_problem_setup_callback(p, 2, m, LO, HI, x0, fn, NULL);
+    tu_check(st == ISO_OK, "problem setup: %s", iso_problem_message(p));
+    return p;
+}
+
+static iso_status run(iso_problem *p, const char *alg, const iso_opt_settings *base,
+                      iso_opt_result *r)
+{
+    iso_opt_settings s;
+    if (base)
+        s = *base;
+    else
+        iso_opt_settings_default(&s);
+    snprintf(s.algorithm, sizeof s.algorithm, "%s", alg);
+    char msg[512];
+    iso_status st = iso_optimize(p, &s, r, msg, sizeof msg);
+    tu_check(st == ISO_OK, "%s: iso_optimize status %s: %s", alg, iso_status_string(st), msg);
+    return st;
+}
+
+static double dist2(const double *x, double a, double b)
+{
+    return fmax(fabs(x[0] - a), fabs(x[1] - b));
+}
+
+/* Consecutive calls of the callback at the same x: the cache must prevent
+ * them (the start, the optimizer's own point and the final re-evaluation
+ * are the only repeats allowed, and only non-consecutive). */
+static size_t consecutive_repeats(void)
+{
+    size_t k = 0;
+    for (size_t i = 1; i + 1 < rec.n_rec && i < REC_MAX; i++) /* last one is the re-evaluation */
+        if (memcmp(rec.x[i], rec.x[i - 1], sizeof rec.x[i]) == 0) k++;
+    return k;
+}
+
+static void test_qp(void)
+{
+    printf("problem 1 (convex QP, optimum (1.5, 0.5)):\n");
+    for (size_t a = 0; a < N_ALGS; a++) {
+        const char *alg = ALGS[a];
+        iso_problem *p = make(qp_fn, 2, 0, 0);
+        iso_opt_result r;
+        rec_reset();
+        if (run(p, alg, NULL, &r) == ISO_OK) {
+            double err = dist2(r.x, 1.5, 0.5);
+            printf("  %-18s %-9s evals %6zu  |x - x*| %.2e  f - f* % .2e  max_violation %.1e  "
+                   "%.3f s\n",
+                   alg, iso_opt_outcome_name(r.outcome), r.evaluations, err, r.f - 0.5,
+                   r.max_violation, r.seconds);
+            if (is_stochastic(alg))
+                tu_check(r.outcome == ISO_OPT_OPTIMAL || r.outcome == ISO_OPT_FEASIBLE,
+                         "QP %s: outcome %s (%s)", alg, iso_opt_outcome_name(r.outcome), r.reason);
+            else
+                tu_check(r.outcome == ISO_OPT_OPTIMAL, "QP %s: outcome %s (%s)", alg,
+                         iso_opt_outcome_name(r.outcome), r.reason);
+            tu_close(r.x[0], 1.5, 0, x_tol(alg), "QP %s: x", alg);
+            tu_close(r.x[1], 0.5, 0, x_tol(alg), "QP %s: y", alg);
+            tu_check(r.max_violation <= 1e-8 && r.g[0] <= 1e-8 && r.g[1] < 0,
+                     "QP %s: reported feasible (g %.3g %.3g)", alg, r.g[0], r.g[1]);
+            tu_check(r.n == 2 && r.m == 2 && strcmp(r.algorithm, alg) == 0,
+                     "QP %s: result n, m, algorithm", alg);
+            /* f and g are those of x (re-evaluated) */
+            double fx = (r.x[0] - 2) * (r.x[0] - 2) + (r.x[1] - 1) * (r.x[1] - 1);
+            tu_check(r.f == fx && r.g[0] == r.x[0] + r.x[1] - 2, "QP %s: f, g re-evaluated at x",
+                     alg);
+            tu_check(r.evaluations == rec.n_calls && r.evaluations == iso_problem_evaluations(p),
+                     "QP %s: evaluations %zu = callback calls %zu", alg, r.evaluations,
+                     rec.n_calls);
+            tu_check(consecutive_repeats() == 0, "QP %s: cache: %zu consecutive repeated points",
+                     alg, consecutive_repeats());
+            tu_check(r.reason[0] != 0, "QP %s: reason given", alg);
+            if (strcmp(alg, "ipopt") == 0) {
+                /* 7. KKT: grad f + lambda grad g = 0 at (1.5, 0.5): lambda = (1, 0). */
+                tu_close(r.multipliers[0], 1.0, 0, 1e-5, "QP ipopt: multiplier of x + y <= 2");
+                tu_close(r.multipliers[1], 0.0, 0, 1e-5, "QP ipopt: multiplier of y <= 3");
+            } else
+                tu_check(isnan(r.multipliers[0]) && isnan(r.multipliers[1]),
+                         "QP %s: NLopt multipliers are NAN", alg);
+            if (strcmp(alg, "nlopt:LN_COBYLA") == 0 || strcmp(alg, "nlopt:GN_ISRES") == 0)
+                tu_check(rec.n_grad == 0, "QP %s: derivative-free, yet %zu gradient requests",
+                         alg, rec.n_grad);
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+}
+
+static void test_rosenbrock(void)
+{
+    printf("problem 2 (constrained Rosenbrock, optimum (%.9f, %.9f)):\n", ROS_X, ROS_Y);
+    double xi[2] = {NAN, NAN}, xs[2] = {NAN, NAN};
+    for (size_t a = 0; a < N_ALGS; a++) {
+        const char *alg = ALGS[a];
+        iso_problem *p = make(ros_fn, 1, 0.5, 0);
+        iso_opt_result r;
+        rec_reset();
+        if (run(p, alg, NULL, &r) == ISO_OK) {
+            double err = dist2(r.x, ROS_X, ROS_Y);
+            printf("  %-18s %-9s evals %6zu  |x - x*| %.2e  f - f* % .2e  max_violation %.1e\n",
+                   alg, iso_opt_outcome_name(r.outcome), r.evaluations, err, r.f - ROS_F,
+                   r.max_violation);
+            int tight = strcmp(alg, "ipopt") == 0 || strcmp(alg, "nlopt:LD_SLSQP") == 0;
+            double tol = tight ? 1e-6 : x_tol(alg);
+            tu_close(r.x[0], ROS_X, 0, tol, "Rosenbrock %s: x", alg);
+            tu_close(r.x[1], ROS_Y, 0, tol, "Rosenbrock %s: y", alg);
+            tu_check(r.max_violation <= 1e-8, "Rosenbrock %s: feasible (%.3g)", alg,
+                     r.max_violation);
+            tu_check(r.outcome == ISO_OPT_OPTIMAL ||
+                         (is_stochastic(alg) && r.outcome == ISO_OPT_FEASIBLE),
+                     "Rosenbrock %s: outcome %s (%s)", alg, iso_opt_outcome_name(r.outcome),
+                     r.reason);
+            if (strcmp(alg, "ipopt") == 0) {
+                memcpy(xi, r.x, sizeof xi);
+                tu_close(r.multipliers[0], ROS_LAMBDA, 0, 1e-5, "Rosenbrock ipopt: multiplier");
+            }
+            if (strcmp(alg, "nlopt:LD_SLSQP") == 0) memcpy(xs, r.x, sizeof xs);
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+    tu_close(xi[0], xs[0], 0, 1e-6, "Rosenbrock: ipopt and SLSQP agree in x");
+    tu_close(xi[1], xs[1], 0, 1e-6, "Rosenbrock: ipopt and SLSQP agree in y");
+}
+
+static void test_infeasible(void)
+{
+    printf("problem 3 (infeasible):\n");
+    for (size_t a = 0; a < N_ALGS; a++) {
+        const char *alg = ALGS[a];
+        iso_problem *p = make(infeas_fn, 2, 0, 0);
+        iso_opt_settings s;
+        iso_opt_settings_default(&s);
+        if (strcmp(alg, "nlopt:MLSL") == 0) s.max_evaluations = 4000; /* keep it quick */
+        iso_opt_result r;
+        rec_reset();
+        if (run(p, alg, &s, &r) == ISO_OK) {
+            printf("  %-18s %-9s evals %6zu  max_violation %.3g  %s\n", alg,
+                   iso_opt_outcome_name(r.outcome), r.evaluations, r.max_violation, r.reason);
+            tu_check(r.outcome == ISO_OPT_INFEASIBLE, "infeasible %s: outcome %s (%s)", alg,
+                     iso_opt_outcome_name(r.outcome), r.reason);
+            tu_check(r.outcome != ISO_OPT_OPTIMAL, "infeasible %s: never optimal", alg);
+            tu_check(r.max_violation >= 0.5 - 1e-9, "infeasible %s: max_violation %.3g", alg,
+                     r.max_violation);
+            tu_check(strstr(r.reason, "infeasible") || strstr(r.reason, "no feasible"),
+                     "infeasible %s: the reason says so: %s", alg, r.reason);
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+}
+
+/* 4. The reported x is the best feasible point among every point COBYLA
+ *    evaluated, also when it stops early. */
+static void test_cobyla_best_point(void)
+{
+    const int budgets[] = {8, 12, 16, 20, 25, 30, 40, 50, 60, 80, 120, 2000};
+    int differs = 0;
+    for (size_t b = 0; b < sizeof budgets / sizeof budgets[0]; b++) {
+        iso_problem *p = make(ros_fn, 1, 0.5, 0);
+        iso_opt_settings s;
+        iso_opt_settings_default(&s);
+        s.max_evaluations = budgets[b];
+        iso_opt_result r;
+        rec_reset();
+        if (run(p, "nlopt:LN_COBYLA", &s, &r) == ISO_OK) {
+            /* all but the last record (the certification re-evaluation) */
+            size_t nb = rec.n_rec - 1, best = SIZE_MAX;
+            for (size_t i = 0; i < nb; i++) {
+                if (!(rec.g[i][0] <= s.constraint_tol)) continue;
+                if (best == SIZE_MAX || rec.f[i] < rec.f[best]) best = i;
+            }
+            if (tu_check(best != SIZE_MAX, "COBYLA %d: a feasible point was evaluated",
+                         budgets[b])) {
+                tu_check(memcmp(r.x, rec.x[best], sizeof rec.x[best]) == 0 && r.f == rec.f[best],
+                         "COBYLA %d evaluations: reported x (%.9g, %.9g) f %.12g is the best "
+                         "feasible evaluated, (%.9g, %.9g) f %.12g",
+                         budgets[b], r.x[0], r.x[1], r.f, rec.x[best][0], rec.x[best][1],
+                         rec.f[best]);
+                tu_check(memcmp(rec.x[rec.n_rec - 1], r.x, sizeof r.x[0] * 2) == 0,
+                         "COBYLA %d: the last evaluation re-evaluates the reported point",
+                         budgets[b]);
+                tu_check(r.outcome != ISO_OPT_INFEASIBLE, "COBYLA %d: outcome %s", budgets[b],
+                         iso_opt_outcome_name(r.outcome));
+                if (budgets[b] < 2000)
+                    tu_check(r.outcome == ISO_OPT_FEASIBLE,
+                             "COBYLA %d: stopped on the budget: feasible, not optimal (%s)",
+                             budgets[b], r.reason);
+                /* The record before the re-evaluation is NLopt's returned point. */
+                if (memcmp(rec.x[nb - 1], r.x, sizeof r.x[0] * 2) != 0) differs++;
+            }
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+    printf("COBYLA: returned point was not the best feasible one in %d of %zu runs\n", differs,
+           sizeof budgets / sizeof budgets[0]);
+    tu_check(differs > 0, "COBYLA: the best-point rule made a difference in some run");
+}
+
+/* 5. Same seed, same result, bit for bit; another stochastic run in between
+ *    must not change it (NLopt's seed is process-wide). */
+static void test_determinism(void)
+{
+    double x1[2], x2[2], x3[2];
+    double f1 = NAN, f2 = NAN;
+    size_t e1 = 0, e2 = 0;
+    iso_opt_settings s;
+    iso_opt_settings_default(&s);
+    for (int k = 0; k < 3; k++) {
+        iso_problem *p = make(qp_fn, 2, 0, 0);
+        iso_opt_result r;
+        rec_reset();
+        s.seed = k == 1 ? 8u : 7u;
+        if (run(p, "nlopt:GN_ISRES", &s, &r) == ISO_OK) {
+            double *dst = k == 0 ? x1 : k == 1 ? x3 : x2;
+            memcpy(dst, r.x, 2 * sizeof *dst);
+            if (k == 0) f1 = r.f, e1 = r.evaluations;
+            if (k == 2) f2 = r.f, e2 = r.evaluations;
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+    tu_check(memcmp(x1, x2, sizeof x1) == 0 && f1 == f2 && e1 == e2,
+             "GN_ISRES seed 7 twice: bit-identical (%.17g %.17g vs %.17g %.17g)", x1[0], x1[1],
+             x2[0], x2[1]);
+    printf("GN_ISRES seed 7: (%.12f, %.12f); seed 8: (%.12f, %.12f)%s\n", x1[0], x1[1], x3[0],
+           x3[1], memcmp(x1, x3, sizeof x1) ? "" : " (identical)");
+    /* MLSL and DIRECT-L + polish: deterministic too */
+    const char *det[] = {"nlopt:GN_DIRECT_L", "nlopt:MLSL"};
+    for (size_t a = 0; a < 2; a++) {
+        double xa[2][2] = {{0, 0}, {1, 1}};
+        for (int k = 0; k < 2; k++) {
+            iso_problem *p = make(ros_fn, 1, 0.5, 0);
+            iso_opt_settings t;
+            iso_opt_settings_default(&t);
+            t.max_evaluations = 3000;
+            iso_opt_result r;
+            if (run(p, det[a], &t, &r) == ISO_OK) memcpy(xa[k], r.x, sizeof xa[k]);
+            iso_opt_result_free(&r);
+            iso_problem_destroy(p);
+        }
+        tu_check(memcmp(xa[0], xa[1], sizeof xa[0]) == 0, "%s twice: bit-identical", det[a]);
+    }
+}
+
+/* 6. Invalid settings and arguments: a status other than ISO_OK, a message,
+ *    no crash, a result that can be freed. */
+static void expect_invalid(iso_problem *p, const iso_opt_settings *s, const char *what)
+{
+    iso_opt_result r;
+    char msg[512] = "";
+    iso_status st = iso_optimize(p, s, &r, msg, sizeof msg);
+    tu_check(st != ISO_OK, "%s: rejected (got %s)", what, iso_status_string(st));
+    tu_check(msg[0] != 0, "%s: with a message", what);
+    iso_opt_result_free(&r);
+}
+
+static void test_invalid(void)
+{
+    iso_problem *p = make(qp_fn, 2, 0, 0);
+    iso_opt_settings d, s;
+    iso_opt_settings_default(&d);
+    char msg[512];
+    tu_check(iso_opt_settings_validate(&d, msg, sizeof msg) == ISO_OK, "defaults validate: %s",
+             msg);
+    tu_check(strcmp(d.algorithm, "nlopt:LD_SLSQP") == 0 &&
+                 strcmp(d.local_algorithm, "nlopt:LD_SLSQP") == 0 && d.xtol_rel == 1e-8 &&
+                 d.ftol_rel == 1e-10 && d.constraint_tol == 1e-8 && d.max_evaluations == 2000 &&
+                 d.max_seconds == 60 && d.seed == 1 && d.population == 0 && d.log == NULL &&
+                 d.verbose == 0,
+             "defaults as documented");
+    tu_check(iso_opt_settings_validate(NULL, msg, sizeof msg) == ISO_ERR_INVALID, "NULL settings");
+
+    s = d;
+    snprintf(s.algorithm, sizeof s.algorithm, "nlopt:NOPE");
+    expect_invalid(p, &s, "unknown NLopt algorithm");
+    tu_check(iso_opt_settings_validate(&s, msg, sizeof msg) == ISO_ERR_INVALID &&
+                 strstr(msg, "nlopt:NOPE"),
+             "validate names the unknown algorithm: %s", msg);
+    s = d;
+    snprintf(s.algorithm, sizeof s.algorithm, "snopt");
+    expect_invalid(p, &s, "unknown optimizer");
+    s = d;
+    s.algorithm[0] = 0;
+    expect_invalid(p, &s, "empty algorithm");
+    s = d;
+    memset(s.algorithm, 'A', sizeof s.algorithm); /* not NUL-terminated */
+    expect_invalid(p, &s, "unterminated algorithm");
+    s = d;
+    snprintf(s.local_algorithm, sizeof s.local_algorithm, "nlopt:GN_ISRES");
+    expect_invalid(p, &s, "global local_algorithm");
+    s = d;
+    s.xtol_rel = -1;
+    expect_invalid(p, &s, "xtol_rel < 0");
+    s = d;
+    s.ftol_rel = NAN;
+    expect_invalid(p, &s, "ftol_rel NaN");
+    s = d;
+    s.constraint_tol = 0;
+    expect_invalid(p, &s, "constraint_tol 0");
+    s = d;
+    s.max_evaluations = 0;
+    expect_invalid(p, &s, "max_evaluations 0");
+    s = d;
+    s.max_seconds = 0;
+    expect_invalid(p, &s, "max_seconds 0");
+    s = d;
+    s.population = -3;
+    expect_invalid(p, &s, "population < 0");
+
+    expect_invalid(NULL, &d, "NULL problem");
+    iso_problem *unset = iso_problem_create();
+    expect_invalid(unset, &d, "problem not set up");
+    iso_problem_destroy(unset);
+    tu_check(iso_optimize(p, &d, NULL, msg, sizeof msg) == ISO_ERR_INVALID, "NULL result");
+
+    /* settings NULL = defaults; msg NULL is fine */
+    iso_opt_result r;
+    tu_check(iso_optimize(p, NULL, &r, NULL, 0) == ISO_OK && r.outcome == ISO_OPT_OPTIMAL,
+             "NULL settings run the defaults");
+    iso_opt_result_free(&r);
+    iso_opt_result_free(&r); /* twice: pointers were reset */
+    iso_opt_result z;
+    memset(&z, 0, sizeof z);
+    iso_opt_result_free(&z);
+    iso_opt_result_free(NULL);
+
+    tu_check(strcmp(iso_opt_outcome_name(ISO_OPT_OPTIMAL), "optimal") == 0 &&
+                 strcmp(iso_opt_outcome_name(ISO_OPT_FEASIBLE), "feasible") == 0 &&
+                 strcmp(iso_opt_outcome_name(ISO_OPT_INFEASIBLE), "infeasible") == 0 &&
+                 strcmp(iso_opt_outcome_name(ISO_OPT_FAILED), "failed") == 0,
+             "outcome names");
+    iso_problem_destroy(p);
+}
+
+/* Evaluations that fail (x0 > 4) are skipped, not fatal; m = 0 works. */
+static void test_failures_and_unconstrained(void)
+{
+    const char *algs[] = {"ipopt", "nlopt:LD_SLSQP", "nlopt:GN_DIRECT_L"};
+    for (size_t a = 0; a < 3; a++) {
+        iso_problem *p = make(qp_fn, 2, 0, 0);
+        iso_opt_result r;
+        rec_reset();
+        rec.fail_above = 1;
+        if (run(p, algs[a], NULL, &r) == ISO_OK) {
+            tu_check(r.outcome == ISO_OPT_OPTIMAL, "failing region, %s: outcome %s (%s)", algs[a],
+                     iso_opt_outcome_name(r.outcome), r.reason);
+            tu_close(dist2(r.x, 1.5, 0.5), 0, 0, 1e-4, "failing region, %s: x", algs[a]);
+            if (strcmp(algs[a], "nlopt:GN_DIRECT_L") == 0)
+                tu_check(strstr(r.reason, "failed") != NULL,
+                         "failing region, DIRECT samples x0 > 4 and says so: %s", r.reason);
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+    rec_reset();
+    for (size_t a = 0; a < N_ALGS; a++) {
+        iso_problem *p = make(free_fn, 0, 0, 0);
+        iso_opt_result r;
+        if (run(p, ALGS[a], NULL, &r) == ISO_OK) {
+            tu_check(r.outcome == ISO_OPT_OPTIMAL ||
+                         (is_stochastic(ALGS[a]) && r.outcome == ISO_OPT_FEASIBLE),
+                     "m = 0, %s: outcome %s (%s)", ALGS[a], iso_opt_outcome_name(r.outcome),
+                     r.reason);
+            tu_close(dist2(r.x, 1, -2), 0, 0, x_tol(ALGS[a]), "m = 0, %s: x", ALGS[a]);
+            tu_check(r.m == 0 && r.max_violation == 0, "m = 0, %s: no violation", ALGS[a]);
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+}
+
+static char *slurp(FILE *f)
+{
+    fflush(f);
+    long len = ftell(f);
+    if (len < 0) return NULL;
+    char *s = calloc((size_t)len + 1, 1);
+    rewind(f);
+    if (s && fread(s, 1, (size_t)len, f) != (size_t)len) s[0] = 0;
+    return s;
+}
+
+/* 8. Nothing on stdout, at file-descriptor level (Ipopt's C++ journal and
+ *    MUMPS's Fortran units included); progress goes to settings.log. An
+ *    ipopt.opt in the working directory is not read. */
+static void test_quiet(void)
+{
+    char dir[] = "/tmp/isotune-opt-XXXXXX";
+    char cwd[4096];
+    if (!tu_check(mkdtemp(dir) != NULL && getcwd(cwd, sizeof cwd) != NULL, "temporary directory"))
+        return;
+    char path[4200];
+    snprintf(path, sizeof path, "%s/stdout.txt", dir);
+    int fd = open(path, O_CREAT | O_RDWR | O_TRUNC, 0600);
+    FILE *log_q = tmpfile(), *log_v = tmpfile(), *log_n = tmpfile();
+    if (!tu_check(fd >= 0 && log_q && log_v && log_n, "temporary files")) return;
+    /* a hostile option file where Ipopt would look for it */
+    int chdir_ok = chdir(dir) == 0;
+    FILE *opt = fopen("ipopt.opt", "w");
+    if (opt) {
+        fputs("max_iter 1\nprint_level 12\noutput_file ipopt_out.txt\n", opt);
+        fclose(opt);
+    }
+
+    fflush(stdout);
+    int saved = dup(1);
+    dup2(fd, 1);
+
+    iso_opt_result r[6];
+    iso_status st[6];
+    iso_opt_settings s;
+    iso_opt_settings_default(&s);
+    const char *alg[6] = {"ipopt", "ipopt", "ipopt", "nlopt:LD_SLSQP", "nlopt:LN_COBYLA",
+                          "nlopt:GN_DIRECT_L"};
+    for (int k = 0; k < 6; k++) {
+        iso_problem *p = k == 2 ? make(infeas_fn, 2, 0, 0) : make(qp_fn, 2, 0, 0);
+        snprintf(s.algorithm, sizeof s.algorithm, "%s", alg[k]);
+        s.log = k == 0 ? NULL : k == 1 ? log_v : k == 2 ? log_q : log_n;
+        s.verbose = k == 1;
+        char msg[512];
+        st[k] = iso_optimize(p, &s, &r[k], msg, sizeof msg);
+        iso_problem_destroy(p);
+    }
+
+    fflush(stdout);
+    dup2(saved, 1);
+    close(saved);
+
+    struct stat sb;
+    tu_check(fstat(fd, &sb) == 0 && sb.st_size == 0, "stdout stays empty (%lld bytes)",
+             (long long)sb.st_size);
+    if (sb.st_size > 0) {
+        char buf[400] = "";
+        ssize_t got = pread(fd, buf, sizeof buf - 1, 0);
+        if (got > 0) buf[got] = 0;
+        printf("stdout had: %s\n", buf);
+    }
+    close(fd);
+    for (int k = 0; k < 6; k++)
+        tu_check(st[k] == ISO_OK, "quiet run %d (%s): status %s", k, alg[k],
+                 iso_status_string(st[k]));
+    tu_check(st[0] == ISO_OK && r[0].outcome == ISO_OPT_OPTIMAL && r[0].evaluations > 3 &&
+                 dist2(r[0].x, 1.5, 0.5) < 1e-6,
+             "./ipopt.opt (max_iter 1) is ignored: %s", r[0].reason);
+    tu_check(access("ipopt_out.txt", F_OK) != 0, "no ipopt_out.txt written");
+    tu_check(st[2] == ISO_OK && r[2].outcome == ISO_OPT_INFEASIBLE, "quiet infeasible ipopt");
+    char *tv = slurp(log_v), *tq = slurp(log_q), *tn = slurp(log_n);
+    tu_check(tv && strstr(tv, "iter ") && strstr(tv, "EXIT:"),
+             "verbose: Ipopt's own output (print level 5) and our lines in the log");
+    tu_check(tq && strstr(tq, "iter ") && strstr(tq, "max(g)") && !strstr(tq, "EXIT:"),
+             "log without verbose: progress lines only");
+    tu_check(tn && strstr(tn, "iter ") && strstr(tn, "evals") && strstr(tn, "LD_SLSQP") &&
+                 strstr(tn, "LN_COBYLA") && strstr(tn, "polish"),
+             "NLopt progress lines");
+    free(tv);
+    free(tq);
+    free(tn);
+    fclose(log_v);
+    fclose(log_q);
+    fclose(log_n);
+    for (int k = 0; k < 6; k++) iso_opt_result_free(&r[k]);
+    unlink("ipopt.opt");
+    unlink("ipopt_out.txt");
+    unlink(path);
+    if (chdir_ok && chdir(cwd) != 0) tu_check(0, "chdir back");
+    rmdir(dir);
+}
+
+int main(int argc, char **argv)
+{
+    tu_init(argc, argv);
+    test_qp();
+    test_rosenbrock();
+    test_infeasible();
+    test_cobyla_best_point();
+    test_determinism();
+    test_invalid();
+    test_failures_and_unconstrained();
+    test_quiet();
+    return tu_done();
+}

@@ -69,6 +69,66 @@ static int bench_tr(const char *path)
     return EXIT_OK;
 }
 
+/* Optimizer: cost of one evaluation with and without all gradients, and a
+ * full tuning per algorithm (in process; `hyperfine` measures whole runs). */
+static int bench_opt(const char *path)
+{
+    iso_spec *spec;
+    iso_model *model;
+    int rc = cli_load(path, &spec, &model);
+    if (rc) return rc;
+    iso_problem *p = iso_problem_create();
+    if (iso_problem_setup(p, spec) != ISO_OK) {
+        fprintf(stderr, "isotune bench: %s\n", iso_problem_message(p));
+        return EXIT_INPUT;
+    }
+    size_t n = iso_problem_n_vars(p), m = iso_problem_n_constraints(p);
+    double *x = malloc(n * sizeof *x), *gr = malloc(n * sizeof *gr), *g = malloc(m * sizeof *g),
+           *jac = malloc(m * n * sizeof *jac), f;
+    iso_problem_start(p, x);
+    const int reps = 2000;
+    double best0 = INFINITY, best1 = INFINITY;
+    for (int rep = 0; rep < 5; rep++) {
+        double t0 = now();
+        for (int k = 0; k < reps; k++) iso_problem_eval(p, x, &f, NULL, g, NULL);
+        double t1 = now();
+        for (int k = 0; k < reps; k++) iso_problem_eval(p, x, &f, gr, g, jac);
+        double t2 = now();
+        if (t1 - t0 < best0) best0 = t1 - t0;
+        if (t2 - t1 < best1) best1 = t2 - t1;
+    }
+    printf("optimizer %s: %zu variables, %zu constraints\n", path, n, m);
+    printf("  one evaluation: %.2f us without gradients, %.2f us with all gradients (ratio %.2f)\n",
+           1e6 * best0 / reps, 1e6 * best1 / reps, best1 / best0);
+    static const char *const algs[] = {"nlopt:LD_SLSQP", "nlopt:LD_MMA", "ipopt", "nlopt:LN_COBYLA",
+                                       "nlopt:GN_DIRECT_L", "nlopt:GN_ISRES", "nlopt:AUGLAG", "nlopt:MLSL"};
+    for (size_t a = 0; a < sizeof algs / sizeof algs[0]; a++) {
+        iso_opt_settings s;
+        iso_spec_optimizer_settings(spec, &s);
+        snprintf(s.algorithm, sizeof s.algorithm, "%s", algs[a]);
+        iso_opt_result r;
+        char msg[256];
+        double t0 = now();
+        iso_status st = iso_optimize(p, &s, &r, msg, sizeof msg);
+        double t = now() - t0;
+        if (st == ISO_OK) {
+            iso_problem_eval(p, r.x, &f, NULL, NULL, NULL);
+            printf("  %-18s %-10s objective %.8g  %6zu evaluations  %9.3f ms\n", algs[a],
+                   iso_opt_outcome_name(r.outcome), iso_problem_objective_si(p), r.evaluations, 1e3 * t);
+        } else
+            printf("  %-18s could not run: %s\n", algs[a], msg);
+        iso_opt_result_free(&r);
+    }
+    free(x);
+    free(gr);
+    free(g);
+    free(jac);
+    iso_problem_destroy(p);
+    iso_model_destroy(model);
+    iso_spec_destroy(spec);
+    return EXIT_OK;
+}
+
 int cli_bench(int argc, char **argv)
 {
     const char *path = "problems/kaman1968/case01.yaml";
@@ -128,5 +188,7 @@ int cli_bench(int argc, char **argv)
     iso_solver_destroy(sv);
     iso_model_destroy(model);
     iso_spec_destroy(spec);
-    return bench_tr(argc > 1 && argv[1][0] != '-' ? argv[1] : "problems/iris/bo105-dual-bench.yaml");
+    rc = bench_tr(argc > 1 && argv[1][0] != '-' ? argv[1] : "problems/iris/bo105-dual-bench.yaml");
+    if (rc) return rc;
+    return bench_opt(argc > 2 && argv[2][0] != '-' ? argv[2] : "problems/kaman1968/tune-case01.yaml");
 }
