@@ -6,8 +6,11 @@
 #include "internal.h"
 
 typedef enum {
-    DV_K = 0, DV_C, DV_ETA, DV_RHO, DV_J, DV_MASS, DV_TUNE, DV_X, DV_Y, DV_Z, DV_COUNT
+    DV_K = 0, DV_C, DV_ETA, DV_RHO, DV_J, DV_MASS, DV_TUNE, DV_X, DV_Y, DV_Z, DV_LAMBDA, DV_M3,
+    DV_ETA3, DV_COUNT
 } dv_field;
+
+#define DV_IS_COORD(f) ((f) == DV_X || (f) == DV_Y || (f) == DV_Z)
 
 typedef struct {
     char name[64];
@@ -33,7 +36,9 @@ typedef enum {
     DQ_NOTCH_ERROR,      /* |f_notch - f_target| / f_target of the first bar */
     DQ_BAR_LENGTH,       /* (1 + |rho|) r of every selected bar, m */
     DQ_STROKE,           /* |1 - rho| n delta of every bar, m */
-    DQ_MIN_EFFECTIVITY   /* objective: min E over a speed band (smooth: -log sum exp) */
+    DQ_MIN_EFFECTIVITY,  /* objective: min E over a speed band (smooth: -log sum exp) */
+    DQ_BUCKET,           /* bench: bucket width fraction at TR 0.1 (notch, or 0 = all) */
+    DQ_TR_NOTCH          /* bench: |TR| at a notch (notch, or 0 = all) */
 } design_qty;
 
 typedef struct {
@@ -46,6 +51,7 @@ typedef struct {
     double load_factor;  /* stroke */
     double band[2];      /* speed band fractions of the rotor speed (min effectivity) */
     int band_points;
+    int notch;           /* bench figures: 1, 2, or 0 for every notch */
     double weight;       /* objective weight (sign: + minimise) */
     int line;
 } design_item;

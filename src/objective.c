@@ -66,6 +66,12 @@ struct iso_objective {
     size_t *bar_idx;        /* counted bars */
     size_t n_bars;
     double m_lower, gravity;
+    /* Bench problems (iso_spec_bench): the rig, its TR evaluator. */
+    int bench_mode;
+    iso_bench_def bench;
+    iso_tr *tr;
+    int n_notch;
+    int reach_con;         /* index of the dual-bar reachability constraint, or -1 */
 };
 
 /* ------------------------------------------------------------------------ */
@@ -77,6 +83,7 @@ static void obj_free(iso_objective *o)
     free(o->el);
     iso_model_destroy(o->model);
     iso_solver_destroy(o->solver);
+    iso_tr_destroy(o->tr);
     free(o->tan);
     free(o->v);
     free(o->h);
@@ -141,6 +148,9 @@ static void apply(iso_objective *o)
             case DV_J: e->j = v; break;
             case DV_MASS: e->mass = v; break;
             case DV_TUNE: e->tune_omega = v; break;
+            case DV_LAMBDA: e->lambda = v; break;
+            case DV_M3: e->m3 = v; break;
+            case DV_ETA3: e->eta3 = v; break;
             case DV_X: case DV_Y: case DV_Z: {
                 int a = (int)(dv->field - DV_X);
                 double s0 = dv->mirror ? sgn(e0->point[a] - dv->origin) : 1.0;
@@ -384,6 +394,332 @@ static size_t harm_index(iso_objective *o, double omega)
     return (size_t)-1;
 }
 
+
+/* ------------------------------------------------------------------------ */
+/* Bench problems: TR with forward-mode derivatives.                        */
+
+typedef struct {
+    double dk, dc, deta, dM, drho, dj, dlam, dm3, dk3, dc3, deta3;
+} dparb;
+
+typedef struct {
+    double complex v, d;
+} dcx;
+
+static dcx dmul(dcx a, dcx b) { return (dcx){a.v * b.v, a.d * b.v + a.v * b.d}; }
+static dcx ddiv(dcx a, dcx b) { return (dcx){a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
+static dcx dadd(dcx a, dcx b) { return (dcx){a.v + b.v, a.d + b.d}; }
+static dcx dsub(dcx a, dcx b) { return (dcx){a.v - b.v, a.d - b.d}; }
+static dcx dre(double v, double d) { return (dcx){v, d}; }
+
+/* TR of the rig (bench.c's bench_tr) and its derivative along (dt, dw). */
+static dcx tr_dual(const iso_bench_def *b, const iso_element *u, double w, const dparb *dt, double dw)
+{
+    const double complex J = _Complex_I;
+    dcx W2 = dre(w * w, 2 * w * dw);
+    dcx kc = {u->k * (1 + J * u->eta) + J * w * u->c,
+              dt->dk * (1 + J * u->eta) + J * u->k * dt->deta + J * (dw * u->c + w * dt->dc)};
+    double Mb = u->kind == ISO_ELEMENT_SPRING ? 0 : u->mass, rho = u->rho, j = u->j;
+    dcx m_ba = dre(Mb * (rho * (1 - rho) - j), dt->dM * (rho * (1 - rho) - j) + Mb * ((1 - 2 * rho) * dt->drho - dt->dj));
+    dcx m_bb = dre(b->output_mass + Mb * (rho * rho + j), dt->dM * (rho * rho + j) + Mb * (2 * rho * dt->drho + dt->dj));
+    dcx A_ba = dsub(dre(0, 0), dadd(kc, dmul(W2, m_ba)));
+    dcx A_bb = dsub(kc, dmul(W2, m_bb));
+    if (u->kind != ISO_ELEMENT_DUAL_BAR) return ddiv(dsub(dre(0, 0), A_ba), A_bb);
+    double lam = u->lambda, M3 = u->m3;
+    dcx t1 = dre(M3 * lam * (1 - lam), dt->dm3 * lam * (1 - lam) + M3 * (1 - 2 * lam) * dt->dlam);
+    dcx t2 = dre(M3 * lam * lam, dt->dm3 * lam * lam + M3 * 2 * lam * dt->dlam);
+    A_ba = dsub(A_ba, dmul(W2, t1));
+    A_bb = dsub(A_bb, dmul(W2, t2));
+    dcx A_bz = dsub(dre(0, 0), dmul(W2, dre(M3 * lam, dt->dm3 * lam + M3 * dt->dlam)));
+    dcx A_za = dsub(dre(0, 0), dmul(W2, dre(M3 * (1 - lam), dt->dm3 * (1 - lam) - M3 * dt->dlam)));
+    dcx k3c = {u->k3 * (1 + J * u->eta3) + J * w * u->c3,
+               dt->dk3 * (1 + J * u->eta3) + J * u->k3 * dt->deta3 + J * (dw * u->c3 + w * dt->dc3)};
+    dcx A_zz = dsub(k3c, dmul(W2, dre(M3, dt->dm3)));
+    dcx num = dadd(dsub(dre(0, 0), dmul(A_ba, A_zz)), dmul(A_bz, A_za));
+    dcx den = dsub(dmul(A_bb, A_zz), dmul(A_bz, A_bz));
+    return ddiv(num, den);
+}
+
+/* d|TR|/dp (along dt, omega fixed) and d|TR|/domega at omega. */
+static void tr_partials(const iso_objective *o, const iso_element *u, double w, const dparb *dt,
+                        double *dp, double *dwp)
+{
+    static const dparb zero;
+    dcx a = tr_dual(&o->bench, u, w, dt, 0), b = tr_dual(&o->bench, u, w, &zero, 1);
+    double mag = cabs(a.v);
+    *dp = creal(conj(a.v) * a.d) / mag;
+    *dwp = creal(conj(b.v) * b.d) / mag;
+}
+
+/* Derivatives of the prepared unit's parameters along design variable k:
+ * the direct field, then the tuned masses. A tuned bar keeps
+ * M = K / (w_t^2 f); a dual bar tuned by its notches with M3 given keeps the
+ * closed form of iso_dual_bar_tune: with B = S - c M3 P / K, the bar's own
+ * notch^2 a is the lower (or upper) root of x^2 - B x + P, p = P / a,
+ * K3 = p M3, M = K / (a f). */
+static void bench_tangent(const iso_objective *o, size_t k, const iso_element *u, dparb *t)
+{
+    const design_var *dv = &o->d->vars[k];
+    memset(t, 0, sizeof *t);
+    switch (dv->field) {
+    case DV_K: t->dk = 1; break;
+    case DV_C: t->dc = 1; break;
+    case DV_ETA: t->deta = 1; break;
+    case DV_RHO:
+        t->drho = 1;
+        t->dj = dv->j_uniform ? -2 * (1 - u->rho) / 3 : 0;
+        break;
+    case DV_J: t->dj = 1; break;
+    case DV_MASS: t->dM = 1; break;
+    case DV_LAMBDA: t->dlam = 1; break;
+    case DV_M3: t->dm3 = 1; break;
+    case DV_ETA3: t->deta3 = 1; break;
+    default: break;
+    }
+    if (u->kind == ISO_ELEMENT_SPRING) return;
+    double f = u->rho * (u->rho - 1) + u->j, df = (2 * u->rho - 1) * t->drho + t->dj;
+    if (u->kind == ISO_ELEMENT_BAR && u->tune_omega > 0) {
+        t->dM = u->mass * (t->dk / u->k - df / f);
+        return;
+    }
+    if (u->kind == ISO_ELEMENT_DUAL_BAR && u->tune_omega2 > 0) {
+        double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;
+        double S = s1 + s2, P = s1 * s2, lam = u->lambda, c = lam * (lam - 1), dc = (2 * lam - 1) * t->dlam;
+        double K = u->k, M3 = u->m3;
+        double B = S - c * M3 * P / K;
+        double dB = -P * (dc * M3 / K + c * t->dm3 / K - c * M3 * t->dk / (K * K));
+        double sq = sqrt(fmax(B * B - 4 * P, 0));
+        double lo = 0.5 * (B - sq), hi = 0.5 * (B + sq);
+        double dlo = 0.5 * dB * (1 - B / sq), dhi = 0.5 * dB * (1 + B / sq);
+        double a = u->absorber_below ? hi : lo, da = u->absorber_below ? dhi : dlo;
+        double p = P / a, dp = -P * da / (a * a);
+        t->dk3 = dp * M3 + p * t->dm3;
+        t->dM = u->mass * (t->dk / K - da / a - df / f);
+    }
+}
+
+static iso_status bench_eval(iso_problem *p, const double *x, double *f, double *grad, double *g,
+                             double *jac)
+{
+    iso_objective *o = p->obj;
+    const design_desc *d = o->d;
+    size_t nv = o->nv;
+    for (size_t k = 0; k < nv; k++) unscale(&d->vars[k], fmin(fmax(x[k], 0.0), 1.0), &o->v[k], &o->dvdx[k]);
+    apply(o);
+    iso_bench_def b = o->bench;
+    b.unit = o->el[0];
+    iso_status st = iso_tr_setup_bench(o->tr, &b);
+    if (st != ISO_OK) {
+        iso_fmt(p->msg, sizeof p->msg, "design does not build: %s", iso_tr_message(o->tr));
+        return st;
+    }
+    o->bench.output_mass = b.output_mass;
+    const iso_element *u = iso_tr_unit(o->tr);
+    iso_tr_result r;
+    if ((st = iso_tr_analyze(o->tr, NULL, &r)) != ISO_OK) {
+        iso_fmt(p->msg, sizeof p->msg, "%s", iso_tr_message(o->tr));
+        return st;
+    }
+    if (r.n_notches != o->n_notch) {
+        iso_fmt(p->msg, sizeof p->msg, "the design has %d notches, the start %d", r.n_notches, o->n_notch);
+        return ISO_ERR_SINGULAR;
+    }
+    double W = o->gravity * (u->mass + (u->kind == ISO_ELEMENT_DUAL_BAR ? u->m3 : 0));
+    dparb t[64];
+    for (size_t k = 0; k < nv && k < 64; k++) bench_tangent(o, k, u, &t[k]);
+    /* Figures per notch: bucket width and TR at the notch, with gradients. */
+    double bw[2], dbw[2][64], trn[2], dtrn[2][64];
+    for (int q = 0; q < r.n_notches; q++) {
+        double wn = r.notch_hz[q] * 2 * ISO_PI, lo = r.bucket_lo_hz[q] * 2 * ISO_PI, hi = r.bucket_hi_hz[q] * 2 * ISO_PI;
+        bw[q] = r.bucket_width_fraction[q];
+        trn[q] = r.tr_at_notch[q];
+        for (size_t k = 0; k < nv; k++) {
+            double dp, dw;
+            tr_partials(o, u, wn, &t[k], &dp, &dw);
+            dtrn[q][k] = dp * o->dvdx[k];
+            dbw[q][k] = 0;
+            if (isfinite(bw[q]) && bw[q] > 0) {
+                /* Edge: |TR(w_e, p)| = level, so dw_e/dp = -(d|TR|/dp) / (d|TR|/dw). */
+                double dpl, dwl, dph, dwh;
+                tr_partials(o, u, lo, &t[k], &dpl, &dwl);
+                tr_partials(o, u, hi, &t[k], &dph, &dwh);
+                dbw[q][k] = (-dph / dwh + dpl / dwl) / wn * o->dvdx[k];
+            }
+        }
+        if (!isfinite(bw[q])) {
+            iso_fmt(p->msg, sizeof p->msg, "notch %d's bucket edge lies outside the search range", q + 1);
+            return ISO_ERR_SINGULAR;
+        }
+    }
+    double dW[64];
+    for (size_t k = 0; k < nv; k++) dW[k] = o->gravity * (t[k].dM + t[k].dm3) * o->dvdx[k];
+    /* Reachability of the dual bar's targets: D = 1 - 4 P / B^2 >= margin keeps
+     * the bar's own notch and the absorber's frequency apart (at D = 0 they
+     * coincide at sqrt(s1 s2) and the tuning derivatives are unbounded). */
+    double D = 1, dD[64] = {0};
+    if (o->reach_con >= 0) {
+        double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;
+        double S = s1 + s2, P = s1 * s2, lam = u->lambda, c = lam * (lam - 1), K = u->k, M3 = u->m3;
+        double B = S - c * M3 * P / K;
+        D = 1 - 4 * P / (B * B);
+        for (size_t k = 0; k < nv; k++) {
+            double dc = (2 * lam - 1) * t[k].dlam;
+            double dB = -P * (dc * M3 / K + c * t[k].dm3 / K - c * M3 * t[k].dk / (K * K));
+            dD[k] = 8 * P / (B * B * B) * dB * o->dvdx[k];
+        }
+    }
+    /* Objective terms. */
+    double fs = 0;
+    if (grad) memset(grad, 0, nv * sizeof *grad);
+    for (size_t i = 0; i < d->n_obj; i++) {
+        const design_item *it = &d->obj[i];
+        double val = 0, gr[64] = {0};
+        for (int q = 0; q < r.n_notches; q++) {
+            if (it->notch && it->notch != q + 1) continue;
+            if (it->q == DQ_BUCKET) {
+                val -= bw[q]; /* maximise */
+                for (size_t k = 0; k < nv; k++) gr[k] -= dbw[q][k];
+            } else if (it->q == DQ_TR_NOTCH) {
+                val += trn[q];
+                for (size_t k = 0; k < nv; k++) gr[k] += dtrn[q][k];
+            }
+        }
+        if (it->q == DQ_WEIGHT) {
+            val = W;
+            memcpy(gr, dW, nv * sizeof *gr);
+        }
+        o->fv[i] = val;
+        fs += it->weight * val / o->obj_scale[i];
+        if (grad)
+            for (size_t k = 0; k < nv; k++) grad[k] += it->weight * gr[k] / o->obj_scale[i];
+    }
+    *f = fs;
+    for (size_t s = 0; s < p->m; s++) {
+        const design_item *c = &d->con[o->con_item[s]];
+        int q = o->con_index[s];
+        double val, *gr = o->fg + (d->n_obj + s) * nv;
+        if ((int)s == o->reach_con) {
+            const double margin = 0.02;
+            val = 1 - D / margin;
+            for (size_t k = 0; k < nv; k++) gr[k] = -dD[k] / margin;
+        } else if (c->q == DQ_WEIGHT) {
+            val = W / c->limit - 1;
+            for (size_t k = 0; k < nv; k++) gr[k] = dW[k] / c->limit;
+        } else if (c->q == DQ_BUCKET) {
+            val = 1 - bw[q] / c->limit;
+            for (size_t k = 0; k < nv; k++) gr[k] = -dbw[q][k] / c->limit;
+        } else {
+            val = trn[q] / c->limit - 1;
+            for (size_t k = 0; k < nv; k++) gr[k] = dtrn[q][k] / c->limit;
+        }
+        o->fv[d->n_obj + s] = val;
+        if (g) g[s] = val;
+        if (jac) memcpy(jac + s * nv, gr, nv * sizeof *jac);
+    }
+    return ISO_OK;
+}
+
+static iso_status bench_setup(iso_problem *p, iso_objective *o)
+{
+    const design_desc *d = o->d;
+    o->bench_mode = 1;
+    o->bench = *iso_spec_bench(o->spec);
+    o->ne = 1;
+    o->nv = d->n_vars;
+    o->gravity = o->cas->gravity;
+    o->el0 = malloc(sizeof *o->el0);
+    o->el = malloc(sizeof *o->el);
+    o->v = calloc(2 * o->nv, sizeof *o->v);
+    o->tr = iso_tr_create();
+    if (!o->el0 || !o->el || !o->v || !o->tr) return ISO_ERR_NOMEM;
+    o->dvdx = o->v + o->nv;
+    o->el0[0] = o->bench.unit;
+    const iso_element *e = &o->el0[0];
+    if (o->nv > 64) {
+        iso_fmt(p->msg, sizeof p->msg, "at most 64 design variables");
+        return ISO_ERR_INVALID;
+    }
+    int tuned = (e->kind == ISO_ELEMENT_BAR && e->tune_omega > 0) ||
+                (e->kind == ISO_ELEMENT_DUAL_BAR && e->tune_omega2 > 0 && e->m3 > 0);
+    if (!tuned) {
+        iso_fmt(p->msg, sizeof p->msg, "a bench design problem needs its unit tuned (tune: for a bar, "
+                "notches: with M3 for a dual bar), so the notches stay on their targets");
+        return ISO_ERR_INVALID;
+    }
+    for (size_t k = 0; k < o->nv; k++) {
+        dv_field fld = d->vars[k].field;
+        if (DV_IS_COORD(fld) || fld == DV_TUNE || fld == DV_MASS) {
+            iso_fmt(p->msg, sizeof p->msg, "design variable %s: a bench unit's %s is not a design field",
+                    d->vars[k].name, fld == DV_TUNE ? "tuning target" : fld == DV_MASS ? "mass (it is tuned)" : "position");
+            return ISO_ERR_INVALID;
+        }
+    }
+    o->n_notch = e->kind == ISO_ELEMENT_DUAL_BAR ? 2 : 1;
+    size_t m = 0;
+    o->con_first = calloc(d->n_con + 1, sizeof *o->con_first);
+    if (!o->con_first) return ISO_ERR_NOMEM;
+    for (size_t i = 0; i < d->n_con; i++) {
+        o->con_first[i] = m;
+        const design_item *c = &d->con[i];
+        if (c->q != DQ_WEIGHT && c->q != DQ_BUCKET && c->q != DQ_TR_NOTCH) {
+            iso_fmt(p->msg, sizeof p->msg, "constraint line %d: not a figure of a bench rig", c->line);
+            return ISO_ERR_INVALID;
+        }
+        if (c->notch > o->n_notch) {
+            iso_fmt(p->msg, sizeof p->msg, "constraint line %d: the unit has %d notch(es)", c->line, o->n_notch);
+            return ISO_ERR_INVALID;
+        }
+        m += c->q == DQ_WEIGHT ? 1 : c->notch ? 1 : (size_t)o->n_notch;
+    }
+    o->con_first[d->n_con] = m;
+    o->reach_con = -1;
+    if (e->kind == ISO_ELEMENT_DUAL_BAR) o->reach_con = (int)m++; /* automatic, last */
+    o->con_item = calloc(m ? m : 1, sizeof *o->con_item);
+    o->con_index = calloc(m ? m : 1, sizeof *o->con_index);
+    o->nf = d->n_obj + m;
+    o->fv = calloc(o->nf * (1 + o->nv), sizeof *o->fv);
+    o->obj_scale = calloc(d->n_obj ? d->n_obj : 1, sizeof *o->obj_scale);
+    if (!o->con_item || !o->con_index || !o->fv || !o->obj_scale) return ISO_ERR_NOMEM;
+    o->fg = o->fv + o->nf;
+    for (size_t i = 0; i < d->n_con; i++)
+        for (size_t s = o->con_first[i]; s < o->con_first[i + 1]; s++) {
+            o->con_item[s] = i;
+            o->con_index[s] = d->con[i].notch ? d->con[i].notch - 1 : (int)(s - o->con_first[i]);
+        }
+    iso_status st = iso_problem_alloc(p, o->nv, m);
+    if (st != ISO_OK) return st;
+    int imp = iso_spec_units(o->spec) == ISO_UNITS_IMPERIAL;
+    for (size_t k = 0; k < o->nv; k++) {
+        const design_var *dv = &d->vars[k];
+        iso_fmt(p->vname[k], sizeof p->vname[k], "%s", dv->name);
+        p->lo[k] = 0;
+        p->hi[k] = dv->hi > dv->lo ? 1 : 0;
+        p->x0[k] = scale_of(dv, dv->v0);
+    }
+    for (size_t s = 0; s < m; s++) {
+        if ((int)s == o->reach_con) {
+            iso_fmt(p->cname[s], sizeof p->cname[s], "dual-bar targets reachable: 1 - 4 s1 s2 / B^2 >= 0.02");
+            continue;
+        }
+        const design_item *c = &d->con[o->con_item[s]];
+        if (c->q == DQ_WEIGHT)
+            iso_fmt(p->cname[s], sizeof p->cname[s], "isolator_weight <= %g %s", imp ? c->limit / LBF : c->limit, imp ? "lbf" : "N");
+        else
+            iso_fmt(p->cname[s], sizeof p->cname[s], "%s notch %d %s %g", c->q == DQ_BUCKET ? "bucket_width" : "tr_at",
+                    o->con_index[s] + 1, c->q == DQ_BUCKET ? ">=" : "<=", c->limit);
+    }
+    p->mode = PROBLEM_SPEC;
+    for (size_t i = 0; i < d->n_obj; i++) o->obj_scale[i] = 1;
+    double f0;
+    st = bench_eval(p, p->x0, &f0, NULL, NULL, NULL);
+    if (st != ISO_OK) {
+        p->mode = PROBLEM_NONE;
+        return st;
+    }
+    for (size_t i = 0; i < d->n_obj; i++) o->obj_scale[i] = fabs(o->fv[i]) > 0 ? fabs(o->fv[i]) : 1;
+    return ISO_OK;
+}
+
 /* ------------------------------------------------------------------------ */
 
 static const char *disp_len(const iso_spec *s, double v, double *out)
@@ -418,6 +754,15 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
     o->spec = spec;
     o->d = d;
     o->cas = iso_spec_case(spec);
+    if (iso_spec_bench(spec)) {
+        iso_status bs = bench_setup(p, o);
+        if (bs != ISO_OK) {
+            if (bs == ISO_ERR_NOMEM) iso_fmt(p->msg, sizeof p->msg, "out of memory");
+            iso_objective_clear(p);
+        }
+        p->evals = 0;
+        return bs;
+    }
     o->def = *iso_spec_model_def(spec);
     o->ne = o->def.n_elements;
     o->nv = d->n_vars;
@@ -623,6 +968,7 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
                               double *jac)
 {
     iso_objective *o = p->obj;
+    if (o->bench_mode) return bench_eval(p, x, f, grad, g, jac);
     const design_desc *d = o->d;
     size_t nv = o->nv, n;
     int want_grad = grad != NULL || jac != NULL;
@@ -846,6 +1192,12 @@ void iso_objective_constraint_report(const iso_problem *p, size_t s, const doubl
                                      double *limit, int *is_lower)
 {
     const iso_objective *o = p->obj;
+    if (o->bench_mode && (int)s == o->reach_con) {
+        if (value) *value = 0.02 * (1 - g[s]);
+        if (limit) *limit = 0.02;
+        if (is_lower) *is_lower = 1;
+        return;
+    }
     const design_item *c = &o->d->con[o->con_item[s]];
     double gi = g[s], v = NAN, L = c->limit;
     int lower = 0;
@@ -856,6 +1208,8 @@ void iso_objective_constraint_report(const iso_problem *p, size_t s, const doubl
     case DQ_EFFECTIVITY: v = c->limit * exp(-gi); lower = 1; break;
     case DQ_FREQUENCY: v = c->limit * sqrt(fmax(1 - gi, 0)) / (2 * ISO_PI); L = c->limit / (2 * ISO_PI); lower = 1; break;
     case DQ_WEIGHT: v = c->limit * (1 + gi) / force; L = c->limit / force; break;
+    case DQ_BUCKET: v = c->limit * (1 - gi); lower = 1; break;
+    case DQ_TR_NOTCH: v = c->limit * (1 + gi); break;
     default: v = c->limit * (1 + gi) / len; L = c->limit / len; break;
     }
     if (value) *value = v;
@@ -909,6 +1263,41 @@ static void wbody(FILE *o, const wunits *u, const char *key, const iso_body *b, 
     if (pa) fprintf(o, "  parallel_axis: diagonal\n");
 }
 
+/* A tuned bench rig: the unit as designed (its tuning targets kept). */
+static iso_status bench_write(iso_problem *p, FILE *out)
+{
+    iso_objective *o = p->obj;
+    const iso_spec *sp = o->spec;
+    const iso_case *c = o->cas;
+    const iso_element *w = &o->el[0];
+    int imp = iso_spec_units(sp) == ISO_UNITS_IMPERIAL;
+    double Kf = imp ? LBF / FT : 1, Mf = imp ? LBF / FT : 1;
+    const char *ku = imp ? "lbf/ft" : "N/m", *mu = imp ? "slug" : "kg";
+    fprintf(out, "# Tuned by isotune optimize from \"%s\" (design sections not repeated).\n", iso_spec_name(sp));
+    for (size_t k = 0; k < o->nv; k++)
+        fprintf(out, "#   %s = %.10g %s\n", o->d->vars[k].name, o->v[k] / o->d->vars[k].unit_factor,
+                o->d->vars[k].unit);
+    fprintf(out, "isotune: 1\nname: \"%s (tuned)\"\nunits: %s\ngravity: \"%.17g %s\"\n", iso_spec_name(sp),
+            imp ? "imperial" : "si", c->gravity / (imp ? FT : 1), imp ? "ft/s^2" : "m/s^2");
+    fprintf(out, "rotor: {blades: %d, speed: \"%.17g rpm\"}\n", c->blades, c->rotor_omega * 60 / (2 * ISO_PI));
+    fprintf(out, "bench:\n  input: {mass: \"%.17g %s\"}\n  output: {mass: \"%.17g %s\"}\n  unit:\n",
+            o->bench.input_mass / Mf, mu, o->bench.output_mass / Mf, mu);
+    fprintf(out, "    type: %s\n    K: \"%.17g %s\"\n", w->kind == ISO_ELEMENT_SPRING ? "spring" : w->kind == ISO_ELEMENT_BAR ? "bar" : "dual_bar",
+            w->k / Kf, ku);
+    if (w->c > 0) fprintf(out, "    C: \"%.17g %s\"\n", w->c / Kf, imp ? "lbf*s/ft" : "N*s/m");
+    if (w->eta > 0) fprintf(out, "    eta: %.17g\n", w->eta);
+    if (w->kind != ISO_ELEMENT_SPRING) fprintf(out, "    rho: %.17g\n    j: %.17g\n", w->rho, w->j);
+    if (w->kind == ISO_ELEMENT_BAR) fprintf(out, "    tune: \"%.17g Hz\"\n", w->tune_omega / (2 * ISO_PI));
+    if (w->kind == ISO_ELEMENT_DUAL_BAR) {
+        fprintf(out, "    lambda: %.17g\n    M3: \"%.17g %s\"\n    notches: [\"%.17g Hz\", \"%.17g Hz\"]\n",
+                w->lambda, w->m3 / Mf, mu, w->tune_omega / (2 * ISO_PI), w->tune_omega2 / (2 * ISO_PI));
+        if (w->absorber_below) fprintf(out, "    absorber: below\n");
+        if (w->eta3 > 0) fprintf(out, "    eta3: %.17g\n", w->eta3);
+        if (w->c3 > 0) fprintf(out, "    C3: \"%.17g %s\"\n", w->c3 / Kf, imp ? "lbf*s/ft" : "N*s/m");
+    }
+    return ferror(out) ? ISO_ERR_IO : ISO_OK;
+}
+
 iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
 {
     if (!p || !x || !out) return ISO_ERR_INVALID;
@@ -922,6 +1311,7 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     iso_objective *o = p->obj;
     const iso_spec *sp = o->spec;
     const iso_case *c = o->cas;
+    if (o->bench_mode) return bench_write(p, out);
     wunits u;
     u.imp = iso_spec_units(sp) == ISO_UNITS_IMPERIAL;
     u.L = u.imp ? FT : 1;

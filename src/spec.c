@@ -870,7 +870,8 @@ static const struct {
     {"K", DV_K, {1, 0, -2}},   {"C", DV_C, {1, 0, -1}}, {"eta", DV_ETA, {0, 0, 0}},
     {"rho", DV_RHO, {0, 0, 0}}, {"j", DV_J, {0, 0, 0}}, {"mass", DV_MASS, {1, 0, 0}},
     {"tune", DV_TUNE, {0, 0, -1}}, {"x", DV_X, {0, 1, 0}}, {"y", DV_Y, {0, 1, 0}},
-    {"z", DV_Z, {0, 1, 0}},
+    {"z", DV_Z, {0, 1, 0}},     {"lambda", DV_LAMBDA, {0, 0, 0}}, {"M3", DV_M3, {1, 0, 0}},
+    {"eta3", DV_ETA3, {0, 0, 0}},
 };
 
 /* Display unit of a design variable in the spec's system. */
@@ -882,7 +883,7 @@ static void dv_unit(const ctx *c, dv_field f, char *unit, double *factor)
     switch (f) {
     case DV_K: u = imp ? "lbf/ft" : "N/m"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
     case DV_C: u = imp ? "lbf*s/ft" : "N*s/m"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
-    case DV_MASS: u = imp ? "slug" : "kg"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
+    case DV_MASS: case DV_M3: u = imp ? "slug" : "kg"; k = imp ? 4.4482216152605 / 0.3048 : 1; break;
     case DV_TUNE: u = "Hz"; k = 2 * ISO_PI; break;
     case DV_X: case DV_Y: case DV_Z: u = imp ? "ft" : "m"; k = imp ? 0.3048 : 1; break;
     default: break;
@@ -905,6 +906,9 @@ static double el_field(const iso_element *e, dv_field f)
     case DV_X: return e->point[0];
     case DV_Y: return e->point[1];
     case DV_Z: return e->point[2];
+    case DV_LAMBDA: return e->lambda;
+    case DV_M3: return e->m3;
+    case DV_ETA3: return e->eta3;
     default: return NAN;
     }
 }
@@ -922,7 +926,8 @@ static void design_variable(ctx *c, ynode *it, design_var *v)
     int fi = -1;
     for (size_t k = 0; k < sizeof dv_fields / sizeof dv_fields[0]; k++)
         if (!strcmp(f, dv_fields[k].name)) fi = (int)k;
-    if (fi < 0) FAILK(c, fn, "field", "expected K, C, eta, rho, j, mass, tune, x, y or z, got \"%s\"", f);
+    if (fi < 0)
+        FAILK(c, fn, "field", "expected K, C, eta, rho, j, mass, tune, x, y, z, lambda, M3 or eta3, got \"%s\"", f);
     v->field = dv_fields[fi].f;
     iso_dimension dim = dv_fields[fi].d;
     dv_unit(c, v->field, v->unit, &v->unit_factor);
@@ -960,13 +965,13 @@ static void design_variable(ctx *c, ynode *it, design_var *v)
         const char *t = scalar(c, x, "true or false");
         v->mirror = !strcmp(t, "true");
         if (!v->mirror && strcmp(t, "false")) FAIL(c, x, "expected true or false");
-        if (v->mirror && v->field < DV_X) FAIL(c, x, "mirror applies to x, y and z only");
+        if (v->mirror && !DV_IS_COORD(v->field)) FAIL(c, x, "mirror applies to x, y and z only");
         path_pop(c, old);
     }
     if ((x = ymap_get(it, "relative_to"))) {
         frame fr;
         WITH_KEY(c, "relative_to", fr = parse_frame(c, x));
-        if (v->field < DV_X) FAILK(c, x, "relative_to", "relative_to applies to x, y and z only");
+        if (!DV_IS_COORD(v->field)) FAILK(c, x, "relative_to", "relative_to applies to x, y and z only");
         double o[3];
         frame_origin(c, fr, o);
         v->origin = o[v->field - DV_X];
@@ -991,12 +996,17 @@ static void design_variable(ctx *c, ynode *it, design_var *v)
         if ((v->field == DV_RHO || v->field == DV_J || v->field == DV_MASS || v->field == DV_TUNE) &&
             e->kind == ISO_ELEMENT_SPRING)
             FAILK(c, en, "elements", "\"%s\" is a spring: %s applies to bars", e->name, f);
+        if ((v->field == DV_LAMBDA || v->field == DV_M3 || v->field == DV_ETA3) &&
+            e->kind != ISO_ELEMENT_DUAL_BAR)
+            FAILK(c, en, "elements", "\"%s\" is not a dual bar: %s applies to dual bars", e->name, f);
+        if (v->field == DV_M3 && e->tune_omega2 > 0 && !(e->m3 > 0))
+            FAILK(c, en, "elements", "\"%s\" derives M3 from its notches (K3 given): design K3's bar instead", e->name);
         if (v->field == DV_TUNE && !(e->tune_omega > 0))
             FAILK(c, en, "elements", "\"%s\" is not tuned (give it tune:) so it has no tuning target", e->name);
         if (v->field == DV_MASS && e->tune_omega > 0)
             FAILK(c, en, "elements", "\"%s\" is tuned: its mass follows the tuning rule; design its tune target", e->name);
         double val = el_field(e, v->field);
-        if (v->field >= DV_X) {
+        if (DV_IS_COORD(v->field)) {
             val -= v->origin;
             if (v->mirror) val = fabs(val);
         }
@@ -1015,7 +1025,7 @@ static void design_variable(ctx *c, ynode *it, design_var *v)
         double fb = v->field == DV_TUNE ? 2 * ISO_PI : bare(c, dim);
         double lo = b ? quantity_f(c, bn->items[0], dim, fb) : quantity(c, bn->items[0], D_NONE);
         double hi = b ? quantity_f(c, bn->items[1], dim, fb) : quantity(c, bn->items[1], D_NONE);
-        if (b && v->field >= DV_X && v->mirror) { /* bounds are on |coordinate| */ }
+        if (b && DV_IS_COORD(v->field) && v->mirror) { /* bounds are on |coordinate| */ }
         if (r) {
             if (!(lo > 0) || !(hi >= lo)) FAIL(c, bn, "range factors must satisfy 0 < low <= high");
             double a = lo * v->v0, bb = hi * v->v0;
@@ -1116,6 +1126,15 @@ static void design_constraints(ctx *c, ynode *list, design_desc *d)
                 WITH_KEY(c, "of", w = rev_frequency(c, of, 2 * ISO_PI, ci->label, sizeof ci->label));
                 ci->limit = ratio * w; /* rad/s */
                 ci->omega = w;
+            } else if (!strcmp(q, "bucket_width") || !strcmp(q, "tr_at_notch")) {
+                ci->q = q[0] == 'b' ? DQ_BUCKET : DQ_TR_NOTCH;
+                if (!c->sp->is_bench) FAILK(c, qn, "quantity", "%s constraints belong to bench specs", q);
+                WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_NONE));
+                ynode *nt = ymap_get(it, "notch");
+                if (nt) WITH_KEY(c, "notch", ci->notch = (int)integer(c, nt, 1, 2));
+                if ((ci->q == DQ_BUCKET) != (mn != NULL))
+                    FAILK(c, lim, limkey, "%s constraints are %s bounds", q, ci->q == DQ_BUCKET ? "lower (min)" : "upper (max)");
+                ci->is_min = ci->q == DQ_BUCKET;
             } else if (!strcmp(q, "bar_length")) {
                 ci->q = DQ_BAR_LENGTH;
                 WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_LEN));
@@ -1127,10 +1146,10 @@ static void design_constraints(ctx *c, ynode *list, design_desc *d)
                 WITH_KEY(c, "load_factor", ci->load_factor = positive(c, lf, D_NONE));
             } else
                 FAILK(c, qn, "quantity", "expected effectivity, static_deflection, isolator_weight, "
-                      "natural_frequencies, bar_length or stroke, got \"%s\"", q);
-            if (ci->is_min && ci->q != DQ_FREQUENCY)
+                      "natural_frequencies, bar_length, stroke, bucket_width or tr_at_notch, got \"%s\"", q);
+            if (ci->is_min && ci->q != DQ_FREQUENCY && ci->q != DQ_BUCKET)
                 FAILK(c, mn, "min", "%s constraints are upper bounds (max)", q);
-            finish_map(c, it, "quantity, min, max, of, load_factor");
+            finish_map(c, it, "quantity, min, max, of, load_factor, notch");
         }
         path_pop(c, old);
     }
@@ -1172,17 +1191,27 @@ static void objective_term(ctx *c, ynode *it, design_desc *d, size_t *cap)
         ynode *pts = ymap_get(it, "points");
         o->band_points = 7;
         if (pts) WITH_KEY(c, "points", o->band_points = (int)integer(c, pts, 2, 200));
-        finish_map(c, it, "minimize, maximize, weight, at, direction, speed_band, points");
+        finish_map(c, it, "minimize, maximize, weight, at, direction, speed_band, points, notch");
+    }
+    if (it->type == YN_MAP) {
+        ynode *nt = ymap_get(it, "notch");
+        if (nt) WITH_KEY(c, "notch", o->notch = (int)integer(c, nt, 1, 2));
     }
     if (!strcmp(q, "isolator_weight")) o->q = DQ_WEIGHT;
+    else if (!strcmp(q, "bucket_width")) o->q = DQ_BUCKET;
+    else if (!strcmp(q, "tr_at_notch")) o->q = DQ_TR_NOTCH;
     else if (!strcmp(q, "static_deflection")) o->q = DQ_DEFLECTION;
     else if (!strcmp(q, "effectivity")) o->q = DQ_EFFECTIVITY;
     else if (!strcmp(q, "min_effectivity")) o->q = DQ_MIN_EFFECTIVITY;
-    else FAIL(c, it, "expected isolator_weight, static_deflection, effectivity or min_effectivity, got \"%s\"", q);
-    int want_max = o->q == DQ_EFFECTIVITY || o->q == DQ_MIN_EFFECTIVITY;
+    else FAIL(c, it, "expected isolator_weight, static_deflection, effectivity, min_effectivity, "
+                     "bucket_width or tr_at_notch, got \"%s\"", q);
+    int bench = c->sp->is_bench;
+    if (bench != (o->q == DQ_WEIGHT || o->q == DQ_BUCKET || o->q == DQ_TR_NOTCH) && !(o->q == DQ_WEIGHT))
+        FAIL(c, it, "%s is a figure of %s spec", q, bench ? "an aircraft" : "a bench");
+    int want_max = o->q == DQ_EFFECTIVITY || o->q == DQ_MIN_EFFECTIVITY || o->q == DQ_BUCKET;
     if (want_max != maximize)
         FAIL(c, it, "%s is to be %s", q, want_max ? "maximized" : "minimized");
-    if (want_max && (!(o->omega > 0) || !ymap_get(it, "direction")))
+    if (want_max && o->q != DQ_BUCKET && (!(o->omega > 0) || !ymap_get(it, "direction")))
         FAIL(c, it, "%s needs at: (a harmonic) and direction:", q);
     if (o->q == DQ_MIN_EFFECTIVITY && !(o->band[1] > 0))
         FAIL(c, it, "min_effectivity needs speed_band: [low, high]");
@@ -1346,8 +1375,10 @@ static void parse_root(ctx *c, ynode *root)
         }
         WITH_KEY(c, "bench", parse_bench(c, bench));
         if ((v = ymap_get(root, "published"))) WITH_KEY(c, "published", parse_published(c, v));
+        ynode *dsn = ymap_get(root, "design");
+        if (dsn) parse_design(c, root, dsn);
         finish_map(c, root, "isotune, name, description, units, gravity, rotor, harmonics, bench, "
-                            "published");
+                            "published, design, objective, constraints, optimizer");
         return;
     }
 

@@ -310,6 +310,68 @@ static void infeasible(void)
     free(text);
 }
 
+/* The dual-frequency IRIS problem: algorithms agree; the tuned unit keeps its
+ * notches on 4/rev and 8/rev and its figures read back identically. */
+static void dual_iris(void)
+{
+    char *text = read_file(tu_path("problems/iris/bo105-dual-tune.yaml"));
+    if (!tu_check(text != NULL, "read bo105-dual-tune.yaml")) return;
+    static const char *const algs[4] = {"nlopt:LD_SLSQP", "ipopt", "nlopt:LD_MMA", "nlopt:AUGLAG"};
+    double best[4];
+    for (int a = 0; a < 4; a++) {
+        loaded L;
+        best[a] = NAN;
+        if (!load_text(text, "bo105-dual-tune", &L)) {
+            unload(&L);
+            continue;
+        }
+        iso_opt_settings s;
+        iso_spec_optimizer_settings(L.spec, &s);
+        snprintf(s.algorithm, sizeof s.algorithm, "%s", algs[a]);
+        iso_opt_result r;
+        char msg[512];
+        if (tu_check(iso_optimize(L.p, &s, &r, msg, sizeof msg) == ISO_OK, "dual %s: %s", algs[a], msg)) {
+            tu_check(r.outcome <= ISO_OPT_FEASIBLE, "dual %s: %s", algs[a], iso_opt_outcome_name(r.outcome));
+            double f;
+            iso_problem_eval(L.p, r.x, &f, NULL, NULL, NULL);
+            best[a] = -iso_problem_objective_si(L.p);
+            /* Read the tuned rig back: notches on target, buckets as optimised. */
+            char *buf = NULL;
+            size_t len = 0;
+            FILE *mem = open_memstream(&buf, &len);
+            iso_problem_write_spec(L.p, r.x, mem);
+            fclose(mem);
+            iso_spec *t = iso_spec_create();
+            if (tu_check(iso_spec_load_string(t, buf, len, "tuned dual", NULL) == ISO_OK, "tuned dual loads: %s",
+                         iso_spec_message(t))) {
+                iso_tr *tr = iso_tr_create();
+                iso_tr_result res;
+                iso_tr_setup_bench(tr, iso_spec_bench(t));
+                iso_tr_analyze(tr, NULL, &res);
+                double w4 = 2 * 3.14159265358979323846 * 4 * 424 / 60.0;
+                tu_close(res.notch_hz[0] * 2 * 3.14159265358979323846, w4, 1e-12, 0, "tuned dual: 4/rev notch");
+                tu_close(res.notch_hz[1] * 2 * 3.14159265358979323846, 2 * w4, 1e-12, 0, "tuned dual: 8/rev notch");
+                tu_close(res.bucket_width_fraction[0] + res.bucket_width_fraction[1], best[a], 1e-9, 0,
+                         "tuned dual: bucket sum read back");
+                tu_check(res.tr_at_notch[1] <= 0.1 * (1 + 1e-6), "tuned dual: TR(8/rev) <= 0.1");
+                const iso_element *u = iso_tr_unit(tr);
+                tu_check((u->mass + u->m3) * iso_spec_case(t)->gravity / LBF <= 20 * (1 + 1e-6),
+                         "tuned dual: weight <= 20 lb");
+                iso_tr_destroy(tr);
+            }
+            iso_spec_destroy(t);
+            free(buf);
+        }
+        iso_opt_result_free(&r);
+        unload(&L);
+    }
+    printf("dual IRIS: bucket sums %.6f %.6f %.6f %.6f (SLSQP, Ipopt, MMA, AUGLAG)\n", best[0], best[1], best[2],
+           best[3]);
+    for (int a = 1; a < 4; a++) tu_close(best[a], best[1], 0.005, 0, "dual IRIS: %s vs Ipopt", algs[a]);
+    tu_check(best[1] > 0.2, "dual IRIS: buckets widened from 13.8 %% to %.1f %%", 100 * best[1]);
+    free(text);
+}
+
 static void determinism(void)
 {
     char *text = read_file(tu_path("problems/kaman1968/tune-case04.yaml"));
@@ -340,11 +402,14 @@ int main(int argc, char **argv)
             files++;
         }
     }
-    tu_check(files >= 15, "gradient check on every design problem (%d files)", files);
+    gradient_check("problems/iris/bo105-dual-tune.yaml");
+    files++;
+    tu_check(files >= 16, "gradient check on every design problem (%d files)", files);
     printf("gradients vs finite differences on %d files: worst relative %.3g\n", files, worst_grad);
     designs_1968();
     tuning_problems();
     infeasible();
+    dual_iris();
     determinism();
     return tu_done();
 }
