@@ -33,6 +33,7 @@ typedef enum {
     DQ_DEFLECTION,       /* static deflection, m */
     DQ_EFFECTIVITY,      /* at omega, direction (log in constraints/objective) */
     DQ_FREQUENCY,        /* elastic natural frequencies vs a limit (all modes) */
+    DQ_SEPARATION,       /* every elastic mode at least limit x omega from k x omega */
     DQ_NOTCH_ERROR,      /* |f_notch - f_target| / f_target of the first bar */
     DQ_BAR_LENGTH,       /* (1 + |rho|) r of every selected bar, m */
     DQ_STROKE,           /* |1 - rho| n delta of every bar, m */

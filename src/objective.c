@@ -821,10 +821,10 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
     for (size_t i = 0; i < d->n_con; i++) {
         o->con_first[i] = m;
         const design_item *c = &d->con[i];
-        m += c->q == DQ_FREQUENCY ? n_el_modes
+        m += (c->q == DQ_FREQUENCY || c->q == DQ_SEPARATION) ? n_el_modes
              : (c->q == DQ_BAR_LENGTH || c->q == DQ_STROKE) ? o->n_bars
                                                             : 1;
-        if (c->q == DQ_FREQUENCY) o->need_modes = 1;
+        if (c->q == DQ_FREQUENCY || c->q == DQ_SEPARATION) o->need_modes = 1;
         if ((c->q == DQ_BAR_LENGTH || c->q == DQ_STROKE) && o->n_bars == 0) {
             iso_fmt(p->msg, sizeof p->msg, "constraint line %d: the model has no bars", c->line);
             goto fail_invalid;
@@ -907,6 +907,10 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
         case DQ_FREQUENCY:
             iso_fmt(p->cname[s], sizeof p->cname[s], "mode %d >= %g x %s (%.4g Hz)", o->con_index[s] + 1,
                     c->limit / c->omega, c->label, c->limit / (2 * ISO_PI));
+            break;
+        case DQ_SEPARATION:
+            iso_fmt(p->cname[s], sizeof p->cname[s], "mode %d off multiples of %s by >= %g", o->con_index[s] + 1,
+                    c->label, c->limit);
             break;
         case DQ_BAR_LENGTH:
             u = disp_len(spec, c->limit, &dl);
@@ -1117,6 +1121,29 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
             }
             break;
         }
+        case DQ_SEPARATION: {
+            /* d = |f/F - k|, k = the nearest integer (fixed within a half-step,
+             * so the kink lies where the constraint is slack): g = 1 - d/min. */
+            size_t r = ISO_BODY_DOF + (size_t)o->con_index[s];
+            double lam = fmax(iso_solver_eigenvalue(o->solver, r), 0), w = sqrt(lam);
+            double ratio = w / c->omega, k = floor(ratio + 0.5), dist = fabs(ratio - k);
+            o->fv[fi] = 1 - dist / c->limit;
+            if (want_grad) {
+                const double *phi = iso_solver_mode_shape(o->solver, r);
+                double *pc = o->Q;
+                for (size_t i = 0; i < n; i++) {
+                    pc[2 * i] = phi[i];
+                    pc[2 * i + 1] = 0;
+                }
+                double complex out[64];
+                dA_form(o, pc, pc, 0, lam, 1, out);
+                double sg = ratio >= k ? 1.0 : -1.0;
+                /* d ratio = d lambda / (2 w F) */
+                for (size_t kk = 0; kk < nv; kk++)
+                    gr[kk] = -sg * creal(out[kk]) / (2 * w * c->omega) / c->limit * o->dvdx[kk];
+            }
+            break;
+        }
         case DQ_BAR_LENGTH: {
             const iso_element *el = iso_model_element(o->model, o->bar_idx[o->con_index[s]]);
             double dl, L = bar_length(d->pivot_spacing, el->rho, &dl);
@@ -1209,6 +1236,7 @@ void iso_objective_constraint_report(const iso_problem *p, size_t s, const doubl
     case DQ_FREQUENCY: v = c->limit * sqrt(fmax(1 - gi, 0)) / (2 * ISO_PI); L = c->limit / (2 * ISO_PI); lower = 1; break;
     case DQ_WEIGHT: v = c->limit * (1 + gi) / force; L = c->limit / force; break;
     case DQ_BUCKET: v = c->limit * (1 - gi); lower = 1; break;
+    case DQ_SEPARATION: v = c->limit * (1 - gi); lower = 1; break;
     case DQ_TR_NOTCH: v = c->limit * (1 + gi); break;
     default: v = c->limit * (1 + gi) / len; L = c->limit / len; break;
     }

@@ -1034,7 +1034,7 @@ static void design_variable(ctx *c, ynode *it, design_var *v)
         }
         if (!(hi >= lo)) FAIL(c, bn, "expected low <= high");
         if (!(v->v0 >= lo - 1e-12 * fabs(lo)) || !(v->v0 <= hi + 1e-12 * fabs(hi)))
-            FAIL(c, bn, "the start value %g %s lies outside [%g, %g]", v->v0 / v->unit_factor, v->unit,
+            FAIL(c, bn, "the start value %g%s%s lies outside [%g, %g]", v->v0 / v->unit_factor, v->unit[0] ? " " : "", v->unit,
                  lo / v->unit_factor, hi / v->unit_factor);
         v->v0 = fmin(fmax(v->v0, lo), hi);
         if (v->log_scale && !(lo > 0)) FAIL(c, bn, "scale: log needs positive bounds");
@@ -1135,6 +1135,14 @@ static void design_constraints(ctx *c, ynode *list, design_desc *d)
                 if ((ci->q == DQ_BUCKET) != (mn != NULL))
                     FAILK(c, lim, limkey, "%s constraints are %s bounds", q, ci->q == DQ_BUCKET ? "lower (min)" : "upper (max)");
                 ci->is_min = ci->q == DQ_BUCKET;
+            } else if (!strcmp(q, "frequency_separation")) {
+                /* |f/F - k| >= min for every elastic mode, F = `of`, k the nearest integer */
+                ci->q = DQ_SEPARATION;
+                if (!mn) FAILK(c, mx, "max", "frequency_separation takes min: a fraction of `of`");
+                WITH_KEY(c, "min", ci->limit = positive(c, mn, D_NONE));
+                if (!(ci->limit < 0.5)) FAILK(c, mn, "min", "must be below 0.5 (half-way between multiples)");
+                ynode *of = req(c, it, "of");
+                WITH_KEY(c, "of", ci->omega = rev_frequency(c, of, 2 * ISO_PI, ci->label, sizeof ci->label));
             } else if (!strcmp(q, "bar_length")) {
                 ci->q = DQ_BAR_LENGTH;
                 WITH_KEY(c, limkey, ci->limit = positive(c, lim, D_LEN));
@@ -1146,8 +1154,9 @@ static void design_constraints(ctx *c, ynode *list, design_desc *d)
                 WITH_KEY(c, "load_factor", ci->load_factor = positive(c, lf, D_NONE));
             } else
                 FAILK(c, qn, "quantity", "expected effectivity, static_deflection, isolator_weight, "
-                      "natural_frequencies, bar_length, stroke, bucket_width or tr_at_notch, got \"%s\"", q);
-            if (ci->is_min && ci->q != DQ_FREQUENCY && ci->q != DQ_BUCKET)
+                      "natural_frequencies, frequency_separation, bar_length, stroke, bucket_width or "
+                      "tr_at_notch, got \"%s\"", q);
+            if (ci->is_min && ci->q != DQ_FREQUENCY && ci->q != DQ_BUCKET && ci->q != DQ_SEPARATION)
                 FAILK(c, mn, "min", "%s constraints are upper bounds (max)", q);
             finish_map(c, it, "quantity, min, max, of, load_factor, notch");
         }

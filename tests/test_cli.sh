@@ -279,5 +279,51 @@ run modes "$DUAL"
 [ "$rc" = 1 ]
 check "modes on a bench spec: usage exit" $? "$rc" 1
 
+# ------------------------------------------------------------------------
+# optimize
+
+TUNE="$SRC/problems/kaman1968/tune-case04.yaml"
+for alg in nlopt:LD_SLSQP ipopt; do
+    run optimize "$TUNE" --algorithm "$alg" --json --out "$TMP/tuned.yaml"
+    check "optimize $alg --json: exit code" "$rc" "$rc (stderr: $err)" 0
+    if [ $have_python = 1 ]; then
+        msg=$(py '
+need = ["status", "reason", "objective_value", "design", "constraints", "evaluations", "seconds"]
+missing = [k for k in need if k not in d]
+if missing: print("missing keys", missing); sys.exit(1)
+if d["status"] != "optimal": print("status", d["status"]); sys.exit(1)
+c = d["constraints"][0]
+if not all(k in c for k in ("name", "value", "limit", "margin", "active")): print("constraint keys", c); sys.exit(1)
+if not any(c["active"] for c in d["constraints"]): print("no active constraint"); sys.exit(1)
+if abs(d["objective_value"] / 4.4482216152605 - 24.4563) > 0.01: print("weight", d["objective_value"]); sys.exit(1)
+if set(d["design"]) != {"R_over_r", "K", "Kx", "z"}: print("design", d["design"]); sys.exit(1)
+' "$TMP/out")
+        check "optimize $alg --json: keys and optimum (24.456 lb)" $? "\"$msg\"" "status optimal, weight 24.456 lb"
+    fi
+    run solve "$TMP/tuned.yaml" --json
+    check "optimize $alg --out: the tuned spec solves" "$rc" "$rc (stderr: $err)" 0
+    if [ $have_python = 1 ]; then
+        msg=$(py '
+w = d["isolator_weight_n"] / 4.4482216152605
+if abs(w - 24.4563) > 0.01: print("weight", w); sys.exit(1)
+if d["static_deflection_m"] > 0.1 * 0.0254 * (1 + 1e-6): print("deflection", d["static_deflection_m"]); sys.exit(1)
+' "$TMP/out")
+        check "optimize $alg --out: tuned weight and deflection" $? "\"$msg\"" "24.456 lb, <= 0.10 in"
+    fi
+done
+run optimize "$TUNE"
+[ "$rc" = 0 ] && [[ $out == *"design variable"* ]] && [[ $out == *"active"* ]]
+check "optimize (text): before/after table" $? "$rc \"${out:0:100}...\"" "0, a table with active constraints"
+run optimize "$CASE01"
+[ "$rc" = 2 ] && [[ $err == *"no design: section"* ]]
+check "optimize on a spec without design: exit 2" $? "$rc \"$err\"" "2 and a message"
+usage_case "optimize: unknown algorithm" optimize "$TUNE" --algorithm nlopt:NOPE
+usage_case "optimize: no SPEC" optimize
+run optimize "$SRC/problems/iris/bo105-dual-tune.yaml" --json --out "$TMP/dual.yaml"
+check "optimize a bench design: exit code" "$rc" "$rc (stderr: $err)" 0
+run solve "$TMP/dual.yaml"
+[ "$rc" = 0 ] && [[ $out == *"notch 2"* ]]
+check "tuned dual bench solves" $? "$rc \"${out:0:100}\"" "0 and two notches"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
