@@ -15,7 +15,8 @@ endif
 yaml_dep = dependency('yaml-0.1')
 json_dep = dependency('json-c')
 nlopt_dep = dependency('nlopt')
-ipopt_dep = dependency('ipopt')
+ipopt_dep = dependency('ipopt').partial_dependency(compile_args : true)
+dl_dep = cc.find_library('dl', required : false)
 
 inc = include_directories('include')
 
@@ -37,7 +38,7 @@ lib_src = files(
 
 libisotune = library('isotune', lib_src,
   include_directories : inc,
-  dependencies : [m_dep, lapack_dep, yaml_dep, json_dep, nlopt_dep, ipopt_dep],
+  dependencies : [m_dep, lapack_dep, yaml_dep, json_dep, nlopt_dep, ipopt_dep, dl_dep],
   version : meson.project_version(),
   install : true)
 

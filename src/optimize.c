@@ -47,6 +47,7 @@
 
 #include <nlopt.h>
 #include <coin/IpStdCInterface.h>
+#include <dlfcn.h>
 
 #include <limits.h>
 #include <math.h>
@@ -55,6 +56,56 @@
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+
+/* Ipopt is loaded on first use (dlopen), not linked: its dependency chain
+ * (MUMPS, SCOTCH, gfortran, libstdc++) costs about 4 ms at every process
+ * start, which every other command of isotune would pay. The table is
+ * filled once per process; dlopen is thread-safe and the values never
+ * change afterwards, so this is not mutable global state in practice. */
+typedef struct {
+    void *h;
+    IpoptProblem (*create)(Index, Number *, Number *, Index, Number *, Number *, Index, Index,
+                           Index, Eval_F_CB, Eval_G_CB, Eval_Grad_F_CB, Eval_Jac_G_CB, Eval_H_CB);
+    void (*free_problem)(IpoptProblem);
+    Bool (*str)(IpoptProblem, char *, char *);
+    Bool (*num)(IpoptProblem, char *, Number);
+    Bool (*intopt)(IpoptProblem, char *, Int);
+    Bool (*outfile)(IpoptProblem, char *, Int);
+    Bool (*intermediate)(IpoptProblem, Intermediate_CB);
+    enum ApplicationReturnStatus (*solve)(IpoptProblem, Number *, Number *, Number *, Number *,
+                                          Number *, Number *, UserDataPtr);
+} ipopt_api;
+
+static const ipopt_api *ipopt_load(char *msg, size_t ms)
+{
+    static ipopt_api api;
+    if (api.solve) return &api;
+    const char *names[] = {"libipopt.so.1", "libipopt.so", NULL};
+    void *h = NULL;
+    for (int i = 0; names[i] && !h; i++) h = dlopen(names[i], RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        iso_fmt(msg, ms, "Ipopt is not available (dlopen libipopt.so.1: %s)", dlerror());
+        return NULL;
+    }
+    ipopt_api a;
+    *(void **)&a.create = dlsym(h, "CreateIpoptProblem");
+    *(void **)&a.free_problem = dlsym(h, "FreeIpoptProblem");
+    *(void **)&a.str = dlsym(h, "AddIpoptStrOption");
+    *(void **)&a.num = dlsym(h, "AddIpoptNumOption");
+    *(void **)&a.intopt = dlsym(h, "AddIpoptIntOption");
+    *(void **)&a.outfile = dlsym(h, "OpenIpoptOutputFile");
+    *(void **)&a.intermediate = dlsym(h, "SetIntermediateCallback");
+    *(void **)&a.solve = dlsym(h, "IpoptSolve");
+    if (!a.create || !a.free_problem || !a.str || !a.num || !a.intopt || !a.outfile ||
+        !a.intermediate || !a.solve) {
+        iso_fmt(msg, ms, "libipopt lacks a C-interface symbol");
+        dlclose(h);
+        return NULL;
+    }
+    a.h = h;
+    api = a;
+    return &api;
+}
 
 #define OPT_DEFAULT_EVALS 2000
 #define OPT_GLOBAL_EVALS 20000
@@ -761,6 +812,8 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
                             rc_class *cls, char *reason, size_t rsize, char *msg, size_t ms)
 {
     size_t n = c->n, m = c->m;
+    const ipopt_api *ipo = ipopt_load(msg, ms);
+    if (!ipo) return ISO_ERR_UNSUPPORTED;
     if (n > (size_t)INT_MAX || m > (size_t)INT_MAX || (m && n > (size_t)INT_MAX / m)) {
         iso_fmt(msg, ms, "problem too large for Ipopt's int indices (n %zu, m %zu)", n, m);
         return ISO_ERR_UNSUPPORTED;
@@ -781,7 +834,7 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
         gu[i] = 0;
         mg[i] = 0;
     }
-    IpoptProblem ip = CreateIpoptProblem((Index)n, xl, xu, (Index)m, gl, gu, (Index)(m * n), 0, 0,
+    IpoptProblem ip = ipo->create((Index)n, xl, xu, (Index)m, gl, gu, (Index)(m * n), 0, 0,
                                          ip_f, ip_g, ip_grad_f, ip_jac_g, ip_h);
     if (!ip) {
         free(buf);
@@ -794,9 +847,9 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
     double relax = 0.1 * s->constraint_tol < 1e-8 ? 0.1 * s->constraint_tol : 1e-8;
     int ok = 1;
     const char *bad = "";
-#define IP_STR(k, v) (ok = ok && (AddIpoptStrOption(ip, k, v) || ((bad = k), 0)))
-#define IP_NUM(k, v) (ok = ok && (AddIpoptNumOption(ip, k, v) || ((bad = k), 0)))
-#define IP_INT(k, v) (ok = ok && (AddIpoptIntOption(ip, k, v) || ((bad = k), 0)))
+#define IP_STR(k, v) (ok = ok && (ipo->str(ip, k, v) || ((bad = k), 0)))
+#define IP_NUM(k, v) (ok = ok && (ipo->num(ip, k, v) || ((bad = k), 0)))
+#define IP_INT(k, v) (ok = ok && (ipo->intopt(ip, k, v) || ((bad = k), 0)))
     /* Console silent, banner off; ./ipopt.opt is never read (an empty
      * option_file_name skips the file in 3.11). */
     IP_INT("print_level", 0);
@@ -821,12 +874,12 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
 #undef IP_NUM
 #undef IP_INT
     if (!ok) {
-        FreeIpoptProblem(ip);
+        ipo->free_problem(ip);
         free(buf);
         iso_fmt(msg, ms, "Ipopt rejected the option %s", bad);
         return ISO_ERR_UNSUPPORTED;
     }
-    if (c->log) SetIntermediateCallback(ip, ip_iter);
+    if (c->log) ipo->intermediate(ip, ip_iter);
     /* verbose: Ipopt's own print level 5 output, into a temporary file that
      * is unlinked at once and copied into log after the solve (Ipopt's C
      * interface takes a file name, not a FILE *). */
@@ -837,7 +890,7 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
         iso_fmt(path, sizeof path, "%s/isotune-ipopt-XXXXXX", dir && dir[0] ? dir : "/tmp");
         vfd = mkstemp(path);
         if (vfd >= 0) {
-            if (!OpenIpoptOutputFile(ip, path, 5)) {
+            if (!ipo->outfile(ip, path, 5)) {
                 close(vfd);
                 vfd = -1;
             }
@@ -851,9 +904,9 @@ static iso_status run_ipopt(opt_ctx *c, const iso_opt_settings *s, double *x, do
         fprintf(c->log, "# ipopt (limited-memory Hessian), up to %d iterations\n",
                 s->max_evaluations);
     double obj = 0;
-    enum ApplicationReturnStatus st = IpoptSolve(ip, x, m ? gout : NULL, &obj, m ? mg : NULL,
+    enum ApplicationReturnStatus st = ipo->solve(ip, x, m ? gout : NULL, &obj, m ? mg : NULL,
                                                  NULL, NULL, c);
-    FreeIpoptProblem(ip); /* closes Ipopt's output file */
+    ipo->free_problem(ip); /* closes Ipopt's output file */
     if (vfd >= 0) {
         copy_fd_to_log(vfd, c->log);
         close(vfd);
