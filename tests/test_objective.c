@@ -274,7 +274,7 @@ static void designs_1968(void)
         iso_problem_eval(L.p, x, &f, NULL, g, NULL);
         int bad = 0;
         for (size_t i = 0; i < m; i++)
-            if (g[i] > 1e-9) {
+            if (g[i] > 1e-6) { /* the files' constraint_tol */
                 double v, lim;
                 int lo;
                 iso_problem_constraint_report(L.p, i, g, &v, &lim, &lo);
