@@ -1269,8 +1269,8 @@ static void parse_design(ctx *c, ynode *root, ynode *dn)
         if (!d->vars) fail_at(c, vars, ISO_ERR_NOMEM, "out of memory");
         for (size_t i = 0; i < vars->n; i++) {
             size_t o3 = path_index(c, i);
+            d->n_vars++; /* counted first: a failure inside still frees its element list */
             design_variable(c, vars->items[i], &d->vars[i]);
-            d->n_vars++;
             for (size_t k = 0; k < i; k++)
                 if (!strcmp(d->vars[k].name, d->vars[i].name))
                     FAIL(c, vars->items[i], "duplicate variable name \"%s\"", d->vars[i].name);
