@@ -395,6 +395,40 @@ static size_t harm_index(iso_objective *o, double omega)
 }
 
 
+/* The function tables of m scalar constraints (plus the objective terms):
+ * values, gradients, and each constraint's item and index within it (the
+ * notch for bench items that name one). */
+static iso_status alloc_functions(iso_objective *o, size_t m)
+{
+    const design_desc *d = o->d;
+    o->con_item = calloc(m ? m : 1, sizeof *o->con_item);
+    o->con_index = calloc(m ? m : 1, sizeof *o->con_index);
+    o->nf = d->n_obj + m;
+    o->fv = calloc(o->nf * (1 + o->nv), sizeof *o->fv);
+    o->obj_scale = calloc(d->n_obj ? d->n_obj : 1, sizeof *o->obj_scale);
+    if (!o->con_item || !o->con_index || !o->fv || !o->obj_scale) return ISO_ERR_NOMEM;
+    o->fg = o->fv + o->nf;
+    for (size_t i = 0; i < d->n_con; i++)
+        for (size_t s = o->con_first[i]; s < o->con_first[i + 1]; s++) {
+            o->con_item[s] = i;
+            o->con_index[s] = d->con[i].notch ? d->con[i].notch - 1 : (int)(s - o->con_first[i]);
+        }
+    for (size_t i = 0; i < d->n_obj; i++) o->obj_scale[i] = 1;
+    return ISO_OK;
+}
+
+/* The problem's face for the design variables: names, [0, 1] bounds, start. */
+static void fill_vars(iso_problem *p, const iso_objective *o)
+{
+    for (size_t k = 0; k < o->nv; k++) {
+        const design_var *dv = &o->d->vars[k];
+        iso_fmt(p->vname[k], sizeof p->vname[k], "%s", dv->name);
+        p->lo[k] = 0;
+        p->hi[k] = dv->hi > dv->lo ? 1 : 0;
+        p->x0[k] = scale_of(dv, dv->v0);
+    }
+}
+
 /* ------------------------------------------------------------------------ */
 /* Bench problems: TR with forward-mode derivatives.                        */
 
@@ -674,28 +708,11 @@ static iso_status bench_setup(iso_problem *p, iso_objective *o)
     o->con_first[d->n_con] = m;
     o->reach_con = -1;
     if (e->kind == ISO_ELEMENT_DUAL_BAR) o->reach_con = (int)m++; /* automatic, last */
-    o->con_item = calloc(m ? m : 1, sizeof *o->con_item);
-    o->con_index = calloc(m ? m : 1, sizeof *o->con_index);
-    o->nf = d->n_obj + m;
-    o->fv = calloc(o->nf * (1 + o->nv), sizeof *o->fv);
-    o->obj_scale = calloc(d->n_obj ? d->n_obj : 1, sizeof *o->obj_scale);
-    if (!o->con_item || !o->con_index || !o->fv || !o->obj_scale) return ISO_ERR_NOMEM;
-    o->fg = o->fv + o->nf;
-    for (size_t i = 0; i < d->n_con; i++)
-        for (size_t s = o->con_first[i]; s < o->con_first[i + 1]; s++) {
-            o->con_item[s] = i;
-            o->con_index[s] = d->con[i].notch ? d->con[i].notch - 1 : (int)(s - o->con_first[i]);
-        }
-    iso_status st = iso_problem_alloc(p, o->nv, m);
+    iso_status st = alloc_functions(o, m);
+    if (st == ISO_OK) st = iso_problem_alloc(p, o->nv, m);
     if (st != ISO_OK) return st;
     int imp = iso_spec_units(o->spec) == ISO_UNITS_IMPERIAL;
-    for (size_t k = 0; k < o->nv; k++) {
-        const design_var *dv = &d->vars[k];
-        iso_fmt(p->vname[k], sizeof p->vname[k], "%s", dv->name);
-        p->lo[k] = 0;
-        p->hi[k] = dv->hi > dv->lo ? 1 : 0;
-        p->x0[k] = scale_of(dv, dv->v0);
-    }
+    fill_vars(p, o);
     for (size_t s = 0; s < m; s++) {
         if ((int)s == o->reach_con) {
             iso_fmt(p->cname[s], sizeof p->cname[s], "dual-bar targets reachable: 1 - 4 s1 s2 / B^2 >= 0.02");
@@ -709,7 +726,6 @@ static iso_status bench_setup(iso_problem *p, iso_objective *o)
                     o->con_index[s] + 1, c->q == DQ_BUCKET ? ">=" : "<=", c->limit);
     }
     p->mode = PROBLEM_SPEC;
-    for (size_t i = 0; i < d->n_obj; i++) o->obj_scale[i] = 1;
     double f0;
     st = bench_eval(p, p->x0, &f0, NULL, NULL, NULL);
     if (st != ISO_OK) {
@@ -732,15 +748,7 @@ static const char *disp_len(const iso_spec *s, double v, double *out)
 iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
 {
     if (!p) return ISO_ERR_INVALID;
-    iso_objective_clear(p);
-    free(p->lo);
-    free(p->vname);
-    free(p->cname);
-    p->lo = p->hi = p->x0 = NULL;
-    p->vname = NULL;
-    p->cname = NULL;
-    p->mode = PROBLEM_NONE;
-    p->evals = 0;
+    iso_problem_clear(p);
     p->msg[0] = 0;
     const design_desc *d = iso_spec_design(spec);
     if (!d) {
@@ -831,18 +839,7 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
         }
     }
     o->con_first[d->n_con] = m;
-    o->con_item = calloc(m ? m : 1, sizeof *o->con_item);
-    o->con_index = calloc(m ? m : 1, sizeof *o->con_index);
-    o->nf = d->n_obj + m;
-    o->fv = calloc(o->nf * (1 + o->nv), sizeof *o->fv);
-    o->obj_scale = calloc(d->n_obj ? d->n_obj : 1, sizeof *o->obj_scale);
-    if (!o->con_item || !o->con_index || !o->fv || !o->obj_scale) goto fail_nomem;
-    o->fg = o->fv + o->nf;
-    for (size_t i = 0; i < d->n_con; i++)
-        for (size_t s = o->con_first[i]; s < o->con_first[i + 1]; s++) {
-            o->con_item[s] = i;
-            o->con_index[s] = (int)(s - o->con_first[i]);
-        }
+    if (alloc_functions(o, m) != ISO_OK) goto fail_nomem;
     /* Harmonics to factor: every effectivity item, and the band points. */
     size_t cap = 0;
     for (size_t i = 0; i < d->n_obj; i++)
@@ -881,13 +878,7 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
     }
     /* The problem's face: names, bounds, start. */
     if ((st = iso_problem_alloc(p, o->nv, m)) != ISO_OK) goto fail_st;
-    for (size_t k = 0; k < o->nv; k++) {
-        const design_var *dv = &d->vars[k];
-        iso_fmt(p->vname[k], sizeof p->vname[k], "%s", dv->name);
-        p->lo[k] = 0;
-        p->hi[k] = dv->hi > dv->lo ? 1 : 0;
-        p->x0[k] = scale_of(dv, dv->v0);
-    }
+    fill_vars(p, o);
     int imp = iso_spec_units(spec) == ISO_UNITS_IMPERIAL;
     for (size_t s = 0; s < m; s++) {
         const design_item *c = &d->con[o->con_item[s]];
@@ -927,7 +918,6 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
     }
     p->mode = PROBLEM_SPEC;
     /* Objective scales: each term's size at the start (log terms: 1). */
-    for (size_t i = 0; i < d->n_obj; i++) o->obj_scale[i] = 1;
     double f0;
     st = iso_objective_eval(p, p->x0, &f0, NULL, NULL, NULL);
     p->evals = 0;

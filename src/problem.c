@@ -9,7 +9,7 @@
 
 iso_problem *iso_problem_create(void) { return calloc(1, sizeof(iso_problem)); }
 
-static void problem_clear(iso_problem *p)
+void iso_problem_clear(iso_problem *p)
 {
     iso_objective_clear(p);
     free(p->lo);
@@ -28,7 +28,7 @@ static void problem_clear(iso_problem *p)
 void iso_problem_destroy(iso_problem *p)
 {
     if (!p) return;
-    problem_clear(p);
+    iso_problem_clear(p);
     free(p);
 }
 
@@ -55,7 +55,7 @@ iso_status iso_problem_setup_callback(iso_problem *p, size_t n, size_t m, const 
                                       void *user)
 {
     if (!p) return ISO_ERR_INVALID;
-    problem_clear(p);
+    iso_problem_clear(p);
     p->msg[0] = 0;
     if (n == 0 || !lo || !hi || !x0 || !fn) {
         iso_fmt(p->msg, sizeof p->msg, "callback problem needs n > 0, bounds, a start and fn");
@@ -66,7 +66,7 @@ iso_status iso_problem_setup_callback(iso_problem *p, size_t n, size_t m, const 
     for (size_t k = 0; k < n; k++) {
         if (!(lo[k] <= hi[k]) || !(x0[k] >= lo[k]) || !(x0[k] <= hi[k])) {
             iso_fmt(p->msg, sizeof p->msg, "variable %zu: need lo <= x0 <= hi", k);
-            problem_clear(p);
+            iso_problem_clear(p);
             return ISO_ERR_INVALID;
         }
         p->lo[k] = lo[k];

@@ -23,6 +23,8 @@ struct iso_problem {
 };
 
 iso_status iso_problem_alloc(iso_problem *p, size_t n, size_t m);
+/* Free everything of a set-up problem (back to PROBLEM_NONE). */
+void iso_problem_clear(iso_problem *p);
 
 /* objective.c */
 void iso_objective_clear(iso_problem *p);

@@ -328,9 +328,7 @@ static iso_status direct_solve(iso_solver *s, double omega, int nrhs)
         for (size_t i = 0; i < nn; i++) A[i] = m->K[i] - w2 * m->M[i];
         dgetrf_(&ni, &ni, A, &ni, s->ipiv, &info);
         if (info != 0) goto singular;
-        /* De-interleave into 2*nrhs real columns (in place after the complex block). */
-        double *R = s->B + (size_t)nrhs * 2 * n;
-        (void)R;
+        /* De-interleave each complex right-hand side into two real columns. */
         int nr2 = 2 * nrhs;
         double tmp[2 * 64];
         if (n <= 64) {
