@@ -53,6 +53,7 @@ typedef struct {
     double band[2];      /* speed band fractions of the rotor speed (min effectivity) */
     int band_points;
     int notch;           /* bench figures: 1, 2, or 0 for every notch */
+    int element;         /* notch_error: the bar (element index) */
     double weight;       /* objective weight (sign: + minimise) */
     int line;
 } design_item;

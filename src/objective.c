@@ -1173,6 +1173,23 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
             val = delta;
             o->fv[i] = delta;
             gr = ddelta;
+        } else if (it->q == DQ_NOTCH_ERROR) {
+            /* e = (w_n - w_t) / w_t with w_n^2 = K / (M f); minimised as e^2, and
+             * d w_n = w_n / 2 (dK/K - dM/M - df/f). */
+            const iso_element *el = iso_model_element(o->model, (size_t)it->element);
+            double f = el->rho * (el->rho - 1) + el->j, wn = sqrt(el->k / (el->mass * f));
+            double e = (wn - it->omega) / it->omega;
+            val = e * e;
+            o->fv[i] = val;
+            if (grad)
+                for (size_t k = 0; k < nv; k++) {
+                    const dpar *t = &o->tan[k * o->ne + (size_t)it->element];
+                    double df = (2 * el->rho - 1) * t->drho + t->dj;
+                    double dwn = 0.5 * wn * (t->dk / el->k - t->dM / el->mass - df / f);
+                    grad[k] += it->weight * 2 * e * dwn / it->omega * o->dvdx[k] / o->obj_scale[i];
+                }
+            fs += it->weight * val / o->obj_scale[i];
+            continue;
         }
         fs += it->weight * val / o->obj_scale[i];
         if (grad)

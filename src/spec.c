@@ -1197,10 +1197,22 @@ static void objective_term(ctx *c, ynode *it, design_desc *d, size_t *cap)
             if (!(o->band[0] > 0) || !(o->band[1] >= o->band[0])) FAIL(c, band, "expected 0 < low <= high");
             path_pop(c, old);
         }
+        ynode *tg = ymap_get(it, "target");
+        if (tg) WITH_KEY(c, "target", o->omega = rev_frequency(c, tg, 2 * ISO_PI, o->label, sizeof o->label));
+        o->element = -1;
+        ynode *el = ymap_get(it, "element");
+        if (el) {
+            size_t o2 = path_push(c, "element");
+            const char *nm = scalar(c, el, "an element name");
+            for (size_t e = 0; e < c->sp->n_el && o->element < 0; e++)
+                if (!strcmp(c->sp->el[e].name, nm)) o->element = (int)e;
+            if (o->element < 0) FAIL(c, el, "no isolator element is named \"%s\"", nm);
+            path_pop(c, o2);
+        }
         ynode *pts = ymap_get(it, "points");
         o->band_points = 7;
         if (pts) WITH_KEY(c, "points", o->band_points = (int)integer(c, pts, 2, 200));
-        finish_map(c, it, "minimize, maximize, weight, at, direction, speed_band, points, notch");
+        finish_map(c, it, "minimize, maximize, weight, at, direction, speed_band, points, notch, target, element");
     }
     if (it->type == YN_MAP) {
         ynode *nt = ymap_get(it, "notch");
@@ -1210,10 +1222,19 @@ static void objective_term(ctx *c, ynode *it, design_desc *d, size_t *cap)
     else if (!strcmp(q, "bucket_width")) o->q = DQ_BUCKET;
     else if (!strcmp(q, "tr_at_notch")) o->q = DQ_TR_NOTCH;
     else if (!strcmp(q, "static_deflection")) o->q = DQ_DEFLECTION;
+    else if (!strcmp(q, "notch_error")) o->q = DQ_NOTCH_ERROR;
     else if (!strcmp(q, "effectivity")) o->q = DQ_EFFECTIVITY;
     else if (!strcmp(q, "min_effectivity")) o->q = DQ_MIN_EFFECTIVITY;
     else FAIL(c, it, "expected isolator_weight, static_deflection, effectivity, min_effectivity, "
-                     "bucket_width or tr_at_notch, got \"%s\"", q);
+                     "notch_error, bucket_width or tr_at_notch, got \"%s\"", q);
+    if (o->q == DQ_NOTCH_ERROR) {
+        if (it->type != YN_MAP || !(o->omega > 0)) FAIL(c, it, "notch_error needs target: (e.g. N/rev)");
+        if (o->element < 0)
+            for (size_t e = 0; e < c->sp->n_el && o->element < 0; e++)
+                if (c->sp->el[e].kind == ISO_ELEMENT_BAR) o->element = (int)e;
+        if (o->element < 0 || c->sp->el[o->element].kind != ISO_ELEMENT_BAR)
+            FAIL(c, it, "notch_error needs a single-frequency bar (element:)");
+    }
     int bench = c->sp->is_bench;
     if (bench != (o->q == DQ_WEIGHT || o->q == DQ_BUCKET || o->q == DQ_TR_NOTCH) && !(o->q == DQ_WEIGHT))
         FAIL(c, it, "%s is a figure of %s spec", q, bench ? "an aircraft" : "a bench");
