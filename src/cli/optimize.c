@@ -167,7 +167,7 @@ int cli_optimize(int argc, char **argv)
     } else {
         printf("%s\n%s: %s (%s)\n%zu evaluations, %.3f s\n\n", iso_spec_name(spec), r.algorithm, outcome,
                r.reason, r.evaluations, r.seconds);
-        printf("  %-26s %16s %16s\n", "design variable", "start", "optimum");
+        printf("  %-26s %16s %16s  (spec units)\n", "design variable", "start", "optimum");
         for (size_t k = 0; k < n; k++) {
             const char *u = iso_problem_var_unit(p, k);
             double s0 = iso_problem_var_value(p, k, x0[k]), s1 = iso_problem_var_value(p, k, r.x[k]);
@@ -175,7 +175,8 @@ int cli_optimize(int argc, char **argv)
             printf("  %-26s %16.7g %16.7g %s\n", iso_problem_var_name(p, k), s0 / fu, s1 / fu, u);
         }
         double wf = imp ? 4.4482216152605 : 1;
-        printf("\n  %-26s %16.7g %16.7g (scaled; SI %.7g -> %.7g)\n", "objective", f0, r.f, obj0, obj1);
+        printf("\n  %-26s %16.7g %16.7g (scaled: 1 at the start; unscaled %.7g -> %.7g, SI)\n", "objective", f0,
+               r.f, obj0, obj1);
         printf("\n  %-44s %12s %12s %10s\n", "constraint", "value", "limit", "margin");
         for (size_t i = 0; i < m; i++) {
             double v, lim;
@@ -195,13 +196,16 @@ int cli_optimize(int argc, char **argv)
                 printf("  %-8s", after.sol.harmonics[h].label);
                 for (int dd = 0; dd < ISO_NDIR; dd++) {
                     if (!after.sol.excited[h][dd]) continue;
-                    printf("  %s %.3g->%.3g", iso_direction_name(dd), before.sol.effectivity[h][dd],
-                           after.sol.effectivity[h][dd]);
+                    char b0[16], b1[16];
+                    double e0 = before.sol.effectivity[h][dd], e1 = after.sol.effectivity[h][dd];
+                    if (isinf(e0)) snprintf(b0, sizeof b0, "notch"); else snprintf(b0, sizeof b0, "%.3g", e0);
+                    if (isinf(e1)) snprintf(b1, sizeof b1, "notch"); else snprintf(b1, sizeof b1, "%.3g", e1);
+                    printf("  %s %s->%s", iso_direction_name(dd), b0, b1);
                 }
                 printf("\n");
             }
             double df = imp ? 0.0254 : 0.001;
-            printf("\n  static deflection %.4g -> %.4g %s, isolator weight %.5g -> %.5g %s\n",
+            printf("\n  static deflection %.4g -> %.4g %s, tuning-mass weight %.5g -> %.5g %s\n",
                    before.sol.static_deflection_m / df, after.sol.static_deflection_m / df, imp ? "in" : "mm",
                    before.sol.isolator_weight_n / wf, after.sol.isolator_weight_n / wf, imp ? "lbf" : "N");
         }

@@ -41,7 +41,8 @@ json_object *cli_tr_json(const iso_tr_result *r)
     return o;
 }
 
-void cli_tr_text(FILE *out, const iso_tr_result *r)
+/* range_lo/hi (Hz): resonances outside are not listed (0, INFINITY: all). */
+void cli_tr_text(FILE *out, const iso_tr_result *r, double range_lo, double range_hi)
 {
     for (int i = 0; i < r->n_notches; i++) {
         fprintf(out, "  notch %d   %10.4f Hz   TR %.4g (%.1f %% isolation)\n", i + 1, r->notch_hz[i],
@@ -50,11 +51,19 @@ void cli_tr_text(FILE *out, const iso_tr_result *r)
             fprintf(out, "            bucket at TR 0.1: %.2f %% of the notch, %.4f to %.4f Hz\n",
                     100 * r->bucket_width_fraction[i], r->bucket_lo_hz[i], r->bucket_hi_hz[i]);
         else
-            fprintf(out, "            bucket at TR 0.1: an edge lies outside the search range "
-                         "(%.4g to %.4g Hz)\n",
-                    r->bucket_lo_hz[i], r->bucket_hi_hz[i]);
+        {
+            /* An edge not found within the search range (the notch frequency
+             * /1.5 to x1.5, and not past the geometric mid-point to another notch). */
+            char lo[32], hi[32];
+            if (isfinite(r->bucket_lo_hz[i])) snprintf(lo, sizeof lo, "%.4f Hz", r->bucket_lo_hz[i]);
+            else snprintf(lo, sizeof lo, "below the range");
+            if (isfinite(r->bucket_hi_hz[i])) snprintf(hi, sizeof hi, "%.4f Hz", r->bucket_hi_hz[i]);
+            else snprintf(hi, sizeof hi, "above the range");
+            fprintf(out, "            bucket at TR 0.1: open (TR stays under 0.1 from %s to %s)\n", lo, hi);
+        }
     }
     for (size_t i = 0; i < r->n_resonances; i++) {
+        if (r->resonance_hz[i] < range_lo || r->resonance_hz[i] > range_hi) continue;
         fprintf(out, "  resonance %10.4f Hz   TR ", r->resonance_hz[i]);
         if (isfinite(r->tr_at_resonance[i])) fprintf(out, "%.4g\n", r->tr_at_resonance[i]);
         else fprintf(out, "unbounded (undamped)\n");
@@ -152,7 +161,7 @@ int cli_report_bench(const iso_spec *spec, int json)
             printf("; M3 %.6g %s on K3 %.6g %s at lambda %g", u->m3 * mf, mu, u->k3 * kf, ku,
                    u->lambda);
         printf("\nTransmissibility TR = output motion / input motion\n");
-        cli_tr_text(stdout, &r);
+        cli_tr_text(stdout, &r, 0, INFINITY);
         cli_published(spec, NULL, stdout, NULL);
     }
     iso_tr_destroy(tr);
@@ -291,7 +300,7 @@ int cli_transmissibility(int argc, char **argv)
     } else {
         fprintf(out, "%s\nTransmissibility across %s (output / input motion), %zu points %g-%g Hz\n",
                 iso_spec_name(spec), which, n, f0, f1);
-        cli_tr_text(out, &r);
+        cli_tr_text(out, &r, f0, f1);
         double best = INFINITY, at = 0;
         for (size_t k = 0; k < n; k++) {
             double m = hypot(v[2 * k], v[2 * k + 1]);
