@@ -127,7 +127,7 @@ int main(int argc, char **argv)
          * message is "file:line:col: key: what was expected". */
         iso_status st = iso_spec_load_file(spec, path, NULL);
         if (step(st == ISO_OK, "iso_spec_load_file", iso_spec_message(spec))) {
-            printf("%s (%s units)\n", iso_spec_name(spec),
+            printf("%s (spec written in %s units; the library reports SI)\n", iso_spec_name(spec),
                    iso_spec_units(spec) == ISO_UNITS_SI ? "SI" : "imperial");
             const iso_bench_def *rig = iso_spec_bench(spec);
             if (rig) bench(spec, rig);
