@@ -74,6 +74,8 @@ struct iso_objective {
     iso_tr *tr;
     int n_notch;
     int reach_con;         /* index of the dual-bar reachability constraint, or -1 */
+    double *erows;         /* per element: ga (6, upper slots) and gb (6, lower slots) */
+    unsigned char *touched;/* per element: some variable moves it */
 };
 
 /* ------------------------------------------------------------------------ */
@@ -97,6 +99,8 @@ static void obj_free(iso_objective *o)
     free(o->con_item);
     free(o->con_index);
     free(o->bar_idx);
+    free(o->erows);
+    free(o->touched);
     free(o);
 }
 
@@ -208,20 +212,6 @@ static void tangents(iso_objective *o)
     }
 }
 
-/* Rows ga (upper slots) and gb (lower slots) of element e, length n each. */
-static void rows(const iso_objective *o, const iso_element *e, double *ga, double *gb)
-{
-    size_t n = o->n;
-    memset(ga, 0, 2 * n * sizeof *ga);
-    double pR[3], pF[3];
-    for (int k = 0; k < 3; k++) {
-        pR[k] = e->point[k] - o->def.upper.cg[k];
-        pF[k] = e->point[k] - o->def.lower.cg[k];
-    }
-    iso_G(pR, e->dir, ga);
-    iso_G(pF, e->dir, gb + ISO_BODY_DOF);
-}
-
 static double complex cdot(const double *r, const double *z, size_t n)
 {
     double re = 0, im = 0;
@@ -235,25 +225,54 @@ static double complex cdot(const double *r, const double *z, size_t n)
 /* l^T (dA/dv_k) q summed over elements, for every k, at frequency^2 w2 and
  * frequency w (w = 0, stiffness undamped: the eigenvalue form). l, q complex
  * interleaved (length n). out: nv complex values. */
+/* The element rows of the current design, once per evaluation (they change
+ * with the design only): ga over the upper body's 6 DOF, gb over the lower's. */
+static void cache_rows(iso_objective *o)
+{
+    for (size_t ei = 0; ei < o->ne; ei++) {
+        o->touched[ei] = 0;
+        for (size_t k = 0; k < o->nv && !o->touched[ei]; k++) {
+            const dpar *t = &o->tan[k * o->ne + ei];
+            o->touched[ei] = t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 ||
+                             t->dj != 0 || t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0;
+        }
+        if (!o->touched[ei]) continue;
+        const iso_element *e = iso_model_element(o->model, ei);
+        double pR[3], pF[3], *r = o->erows + 12 * ei;
+        for (int k = 0; k < 3; k++) {
+            pR[k] = e->point[k] - o->def.upper.cg[k];
+            pF[k] = e->point[k] - o->def.lower.cg[k];
+        }
+        iso_G(pR, e->dir, r);
+        iso_G(pF, e->dir, r + 6);
+    }
+}
+
+/* r . z over 6 entries of a complex interleaved vector starting at DOF off. */
+static double complex cdot6(const double *r, const double *z, size_t off)
+{
+    double re = 0, im = 0;
+    for (int i = 0; i < 6; i++) {
+        re += r[i] * z[2 * (off + i)];
+        im += r[i] * z[2 * (off + i) + 1];
+    }
+    return re + im * _Complex_I;
+}
+
+/* l^T (dA/dv_k) q summed over elements, for every k, at frequency w and
+ * w2 = w^2 (undamped: the stiffness without damping, the eigenvalue form
+ * with w2 = lambda). l, q complex interleaved (length n). out: nv values. */
 static void dA_form(iso_objective *o, const double *l, const double *q, double w, double w2,
                     int undamped, double complex *out)
 {
-    size_t n = o->n;
     for (size_t k = 0; k < o->nv; k++) out[k] = 0;
-    double *ga = o->ga, *gb = o->ga + n;
     for (size_t ei = 0; ei < o->ne; ei++) {
-        int touched = 0;
-        for (size_t k = 0; k < o->nv && !touched; k++) {
-            const dpar *t = &o->tan[k * o->ne + ei];
-            touched = t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 ||
-                      t->dj != 0 || t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0;
-        }
-        if (!touched) continue;
+        if (!o->touched[ei]) continue;
         const iso_element *e = iso_model_element(o->model, ei);
-        rows(o, e, ga, gb);
+        const double *ga = o->erows + 12 * ei, *gb = ga + 6;
         /* a-side and b-side projections of l and q */
-        double complex la = cdot(ga, l, n), lb = cdot(gb, l, n), qa = cdot(ga, q, n),
-                       qb = cdot(gb, q, n);
+        double complex la = cdot6(ga, l, 0), lb = cdot6(gb, l, ISO_BODY_DOF), qa = cdot6(ga, q, 0),
+                       qb = cdot6(gb, q, ISO_BODY_DOF);
         double complex lt = la - lb, qt = qa - qb;
         double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
         double complex lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
@@ -791,8 +810,11 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
     o->tan = calloc(o->nv * o->ne, sizeof *o->tan);
     o->v = calloc(2 * o->nv, sizeof *o->v);
     o->bar_idx = calloc(o->ne, sizeof *o->bar_idx);
+    o->erows = calloc(12 * (o->ne ? o->ne : 1), sizeof *o->erows);
+    o->touched = calloc(o->ne ? o->ne : 1, 1);
     o->model = iso_model_create();
-    if (!o->el0 || !o->el || !o->tan || !o->v || !o->bar_idx || !o->model) goto fail_nomem;
+    if (!o->el0 || !o->el || !o->tan || !o->v || !o->bar_idx || !o->erows || !o->touched || !o->model)
+        goto fail_nomem;
     o->dvdx = o->v + o->nv;
     memcpy(o->el0, o->def.elements, o->ne * sizeof *o->el0);
     o->def.elements = o->el;
@@ -979,7 +1001,10 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
         return st;
     }
     n = o->n;
-    if (want_grad) tangents(o);
+    if (want_grad) {
+        tangents(o);
+        cache_rows(o);
+    }
     /* Per-harmonic factorisations, then effectivity items read from them. */
     memset(o->fg, 0, o->nf * nv * sizeof *o->fg);
     /* Static deflection and weight (closed forms). */
