@@ -585,7 +585,7 @@ double iso_problem_objective_si(const iso_problem *p);
 
 typedef struct {
     /** "ipopt", or "nlopt:LD_MMA", "nlopt:LD_SLSQP", "nlopt:LN_COBYLA",
-     *  "nlopt:GN_ISRES", "nlopt:GN_DIRECT_L" (polished locally),
+     *  "nlopt:GN_ISRES" and "nlopt:GN_DIRECT_L" (both polished locally),
      *  "nlopt:AUGLAG" (with a local LD_SLSQP), "nlopt:MLSL" (multistart,
      *  local LD_SLSQP). Default "nlopt:LD_SLSQP". */
     char algorithm[32];

@@ -741,7 +741,7 @@ static iso_status bench_setup(iso_problem *p, iso_objective *o)
         }
         const design_item *c = &d->con[o->con_item[s]];
         if (c->q == DQ_WEIGHT)
-            iso_fmt(p->cname[s], sizeof p->cname[s], "isolator_weight <= %g %s", imp ? c->limit / LBF : c->limit, imp ? "lbf" : "N");
+            iso_fmt(p->cname[s], sizeof p->cname[s], "isolator_weight <= %g %s", imp ? c->limit / LBF : c->limit, imp ? "lb" : "N");
         else
             iso_fmt(p->cname[s], sizeof p->cname[s], "%s notch %d %s %g", c->q == DQ_BUCKET ? "bucket_width" : "tr_at",
                     o->con_index[s] + 1, c->q == DQ_BUCKET ? ">=" : "<=", c->limit);
@@ -917,7 +917,7 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
             iso_fmt(p->cname[s], sizeof p->cname[s], "static_deflection <= %g %s", dl, u);
             break;
         case DQ_WEIGHT:
-            iso_fmt(p->cname[s], sizeof p->cname[s], "isolator_weight <= %g %s", imp ? c->limit / LBF : c->limit, imp ? "lbf" : "N");
+            iso_fmt(p->cname[s], sizeof p->cname[s], "isolator_weight <= %g %s", imp ? c->limit / LBF : c->limit, imp ? "lb" : "N");
             break;
         case DQ_FREQUENCY:
             iso_fmt(p->cname[s], sizeof p->cname[s], "mode %d >= %g x %s (%.4g Hz)", o->con_index[s] + 1,

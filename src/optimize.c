@@ -14,8 +14,10 @@
  *     return code: "converged but infeasible" is reported as infeasible.
  *
  * Algorithms
- *   nlopt:LD_MMA, nlopt:LD_SLSQP, nlopt:LN_COBYLA, nlopt:GN_ISRES: one run
- *     with all m constraints as one inequality mconstraint.
+ *   nlopt:LD_MMA, nlopt:LD_SLSQP, nlopt:LN_COBYLA: one run with all m
+ *     constraints as one inequality mconstraint.
+ *   nlopt:GN_ISRES: the same with the constraints, then the constrained
+ *     local_algorithm polishes from its result.
  *   nlopt:GN_DIRECT_L: DIRECT-L takes no constraints, so its global phase
  *     minimises the penalised f + rho sum max(0, g_i)^2 (rho = 1e6 in scaled
  *     units); the constrained local_algorithm then polishes from its result.
@@ -641,11 +643,9 @@ static rc_class run_nlopt(opt_ctx *c, const iso_opt_settings *s, alg_id id, int 
     case ALG_MMA:
     case ALG_SLSQP:
     case ALG_COBYLA:
-    case ALG_ISRES:
         ph.alg = alg_table[ai].nl;
         ph.constrained = 1;
         ph.deriv = alg_table[ai].deriv;
-        if (id == ALG_ISRES) ph.log_every = OPT_GLOBAL_LOG_EVERY;
         if (c->log) fprintf(c->log, "# %s, up to %d evaluations\n", s->algorithm, ph.maxeval);
         r = nl_run(c, s, &ph, tol, x, errmsg, sizeof errmsg);
         phase_reason(reason, rsize, "", r, errmsg);
@@ -663,15 +663,19 @@ static rc_class run_nlopt(opt_ctx *c, const iso_opt_settings *s, alg_id id, int 
         phase_reason(reason, rsize, "", r, errmsg);
         nlopt_code_name(r, &text, &cls);
         return cls;
+    case ALG_ISRES:
     case ALG_DIRECT_L:
     case ALG_MLSL: {
-        /* Global phase on the penalised objective, then the constrained
-         * polish from its result with the rest of the budget. */
+        /* Global phase (ISRES with the constraints themselves, DIRECT-L and
+         * MLSL on the penalised objective), then the constrained polish from
+         * its result with the rest of the budget: ISRES alone lands 2e-5 to
+         * 5e-3 from an optimum depending on the seed. */
         int reserve = maxeval / 10 > 0 ? maxeval / 10 : 1;
         double t0 = now_seconds();
         size_t e0 = iso_problem_evaluations(c->p);
         ph.alg = alg_table[ai].nl;
-        ph.penalized = 1;
+        ph.penalized = id != ALG_ISRES;
+        ph.constrained = id == ALG_ISRES;
         ph.maxeval = maxeval - reserve > 0 ? maxeval - reserve : 1;
         ph.maxtime = 0.9 * s->max_seconds;
         ph.log_every = OPT_GLOBAL_LOG_EVERY;
@@ -679,9 +683,11 @@ static rc_class run_nlopt(opt_ctx *c, const iso_opt_settings *s, alg_id id, int 
             ph.local = local_nl(s);
             ph.deriv = local_deriv(s);
         }
-        if (c->log)
+        if (c->log && ph.penalized)
             fprintf(c->log, "# %s global phase on f + %g sum max(0,g)^2, up to %d evaluations\n",
                     s->algorithm, OPT_PENALTY_RHO, ph.maxeval);
+        else if (c->log)
+            fprintf(c->log, "# %s global phase, up to %d evaluations\n", s->algorithm, ph.maxeval);
         r = nl_run(c, s, &ph, tol, x, errmsg, sizeof errmsg);
         if (id == ALG_MLSL && r < 0 && r != NLOPT_INVALID_ARGS && !errmsg[0])
             iso_fmt(errmsg, sizeof errmsg, "MLSL ends at its first failed local search");

@@ -26,14 +26,14 @@ static int is_stochastic(const char *a)
     return strcmp(a, "nlopt:GN_ISRES") == 0 || strcmp(a, "nlopt:MLSL") == 0;
 }
 
-/* GN_ISRES has no local polish (the header polishes GN_DIRECT_L and, through
- * its local searches and the polish, MLSL): an evolution strategy alone gets
- * within 2e-5 .. 5e-3 of the QP optimum in 20000 evaluations, depending on
- * the seed. */
+/* The global algorithms (GN_ISRES, GN_DIRECT_L, MLSL) end with a local
+ * polish; ISRES alone got within 2e-5 .. 5e-3 of the QP optimum in 20000
+ * evaluations, depending on the seed, and its polish closes that. */
 static double x_tol(const char *a)
 {
-    if (strcmp(a, "nlopt:GN_ISRES") == 0) return 1e-2;
-    if (strcmp(a, "nlopt:GN_DIRECT_L") == 0 || strcmp(a, "nlopt:MLSL") == 0) return 1e-4;
+    if (strcmp(a, "nlopt:GN_ISRES") == 0 || strcmp(a, "nlopt:GN_DIRECT_L") == 0 ||
+        strcmp(a, "nlopt:MLSL") == 0)
+        return 1e-4;
     return 1e-5;
 }
 
@@ -230,7 +230,7 @@ static void test_qp(void)
             } else
                 tu_check(isnan(r.multipliers[0]) && isnan(r.multipliers[1]),
                          "QP %s: NLopt multipliers are NAN", alg);
-            if (strcmp(alg, "nlopt:LN_COBYLA") == 0 || strcmp(alg, "nlopt:GN_ISRES") == 0)
+            if (strcmp(alg, "nlopt:LN_COBYLA") == 0)
                 tu_check(rec.n_grad == 0, "QP %s: derivative-free, yet %zu gradient requests",
                          alg, rec.n_grad);
         }

@@ -267,8 +267,17 @@ static int cmd_solve(int argc, char **argv, int modes_only)
             iso_solver_destroy(sv);
             json_object_object_add(o, "natural_frequencies_hz", nf);
             json_object_object_add(o, "modes", ms);
-            json_object_object_add(o, "dof_order", json_object_new_string(
-                "upper x y z roll pitch yaw, lower x y z roll pitch yaw, then one per dual bar"));
+            /* The coordinates of each shape entry, in order. */
+            json_object *dof = json_object_new_array();
+            for (size_t i = 0; i < n; i++) {
+                char nm[48];
+                if (i < 12)
+                    snprintf(nm, sizeof nm, "%s %s", i < 6 ? "upper" : "lower", iso_direction_name((int)(i % 6)));
+                else
+                    snprintf(nm, sizeof nm, "dual bar z3 #%zu", i - 11);
+                json_object_array_add(dof, json_object_new_string(nm));
+            }
+            json_object_object_add(o, "dof_order", dof);
             if (puts(json_object_to_json_string_ext(o, JSON_C_TO_STRING_PRETTY | JSON_C_TO_STRING_SPACED)) < 0)
                 rc = EXIT_OUTPUT;
             json_object_put(o);
@@ -467,6 +476,11 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
     const char *cmd = argv[1];
+    for (int i = 2; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            usage(stdout);
+            return EXIT_OK;
+        }
     if (!strcmp(cmd, "solve")) return cmd_solve(argc - 2, argv + 2, 0);
     if (!strcmp(cmd, "modes")) return cmd_solve(argc - 2, argv + 2, 1);
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 2, argv + 2);

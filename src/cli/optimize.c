@@ -207,7 +207,7 @@ int cli_optimize(int argc, char **argv)
             double df = imp ? 0.0254 : 0.001;
             printf("\n  static deflection %.4g -> %.4g %s, tuning-mass weight %.5g -> %.5g %s\n",
                    before.sol.static_deflection_m / df, after.sol.static_deflection_m / df, imp ? "in" : "mm",
-                   before.sol.isolator_weight_n / wf, after.sol.isolator_weight_n / wf, imp ? "lbf" : "N");
+                   before.sol.isolator_weight_n / wf, after.sol.isolator_weight_n / wf, imp ? "lb" : "N");
         }
         printf("\n");
     }
