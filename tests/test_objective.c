@@ -372,6 +372,29 @@ static void dual_iris(void)
     free(text);
 }
 
+/* Compound (case 27): the smallest E_z(N/rev) over 85-100 % rpm. SLSQP,
+ * Ipopt and MMA agree and improve on the 1968 design's 3.84 (soft-min). */
+static void compound_band(void)
+{
+    char *text = read_file(tu_path("problems/kaman1968/tune-case27-band.yaml"));
+    if (!tu_check(text != NULL, "read tune-case27-band.yaml")) return;
+    static const char *const algs[3] = {"nlopt:LD_SLSQP", "ipopt", "nlopt:LD_MMA"};
+    double e[3];
+    for (int a = 0; a < 3; a++) {
+        iso_opt_outcome oc = ISO_OPT_FAILED;
+        /* run() returns the objective in SI over LBF: here -softmin(ln E_z). */
+        double v = run(text, "tune-case27-band", algs[a], &oc, NULL, 0);
+        e[a] = exp(-v * LBF);
+        tu_check(oc == ISO_OPT_OPTIMAL, "band %s: %s", algs[a], iso_opt_outcome_name(oc));
+    }
+    printf("compound band: min E_z(N/rev) over 85-100 %% rpm %.4f %.4f %.4f (SLSQP, Ipopt, MMA)\n", e[0], e[1],
+           e[2]);
+    tu_close(e[1], e[0], 0.005, 0, "band: Ipopt vs SLSQP");
+    tu_close(e[2], e[0], 0.005, 0, "band: MMA vs SLSQP");
+    tu_check(e[0] > 3.84, "band: better than the 1968 design's 3.84 (%.4f)", e[0]);
+    free(text);
+}
+
 static void determinism(void)
 {
     char *text = read_file(tu_path("problems/kaman1968/tune-case04.yaml"));
@@ -410,6 +433,7 @@ int main(int argc, char **argv)
     tuning_problems();
     infeasible();
     dual_iris();
+    compound_band();
     determinism();
     return tu_done();
 }
