@@ -152,27 +152,98 @@ iso_status iso_tr_setup_element(iso_tr *t, const iso_model *m, size_t element, i
     return ISO_OK;
 }
 
+typedef struct {
+    double complex v, d;
+} dcx;
+
+/* x y, likewise without __muldc3's inf/NaN recovery. */
+static double complex cmul(double complex x, double complex y)
+{
+    return (creal(x) * creal(y) - cimag(x) * cimag(y)) +
+           (creal(x) * cimag(y) + cimag(x) * creal(y)) * _Complex_I;
+}
+static dcx dmul(dcx a, dcx b) { return (dcx){cmul(a.v, b.v), cmul(a.d, b.v) + cmul(a.v, b.d)}; }
+/* x / y as x conj(y) / |y|^2: C's complex division (__divdc3) also guards
+ * inf and NaN operands, which cost more than the whole rig formula; |y| is a
+ * dynamic stiffness here, never near the overflow range. */
+static double complex cdiv(double complex x, double complex y)
+{
+    double yr = creal(y), yi = cimag(y), q = yr * yr + yi * yi;
+    return ((creal(x) * yr + cimag(x) * yi) + (cimag(x) * yr - creal(x) * yi) * _Complex_I) / q;
+}
+static dcx ddiv(dcx a, dcx b)
+{
+    double complex v = cdiv(a.v, b.v);
+    return (dcx){v, cdiv(a.d - cmul(v, b.d), b.v)};
+}
+static dcx dadd(dcx a, dcx b) { return (dcx){a.v + b.v, a.d + b.d}; }
+static dcx dsub(dcx a, dcx b) { return (dcx){a.v - b.v, a.d - b.d}; }
+static dcx dre(double v, double d) { return (dcx){v, d}; }
+
 /* Bench rig, input motion a = 1 imposed, local coordinates (a, b, z3):
  *   A(omega) = K_loc(1 + i eta) + i omega C_loc - omega^2 M_loc,  M_loc(b,b) += M2,
- *   [A_bb A_bz; A_zb A_zz] [b; z3] = -[A_ba; A_za],  TR = b. */
+ *   [A_bb A_bz; A_zb A_zz] [b; z3] = -[A_ba; A_za],  TR = b,
+ * evaluated in dual numbers: each quantity carries its derivative along
+ * (dt, dw), so one formula gives TR and, for the optimizer, dTR. */
+static dcx tr_dual(const iso_bench_def *b, const iso_element *u, double w, const dparb *dt, double dw)
+{
+    const double complex J = _Complex_I;
+    dcx W2 = dre(w * w, 2 * w * dw);
+    dcx kc = {u->k * (1 + J * u->eta) + J * w * u->c,
+              dt->dk * (1 + J * u->eta) + J * u->k * dt->deta + J * (dw * u->c + w * dt->dc)};
+    double Mb = u->kind == ISO_ELEMENT_SPRING ? 0 : u->mass, rho = u->rho, j = u->j;
+    dcx m_ba = dre(Mb * (rho * (1 - rho) - j), dt->dM * (rho * (1 - rho) - j) + Mb * ((1 - 2 * rho) * dt->drho - dt->dj));
+    dcx m_bb = dre(b->output_mass + Mb * (rho * rho + j), dt->dM * (rho * rho + j) + Mb * (2 * rho * dt->drho + dt->dj));
+    dcx A_ba = dsub(dre(0, 0), dadd(kc, dmul(W2, m_ba)));
+    dcx A_bb = dsub(kc, dmul(W2, m_bb));
+    if (u->kind != ISO_ELEMENT_DUAL_BAR) return ddiv(dsub(dre(0, 0), A_ba), A_bb);
+    double lam = u->lambda, M3 = u->m3;
+    dcx t1 = dre(M3 * lam * (1 - lam), dt->dm3 * lam * (1 - lam) + M3 * (1 - 2 * lam) * dt->dlam);
+    dcx t2 = dre(M3 * lam * lam, dt->dm3 * lam * lam + M3 * 2 * lam * dt->dlam);
+    A_ba = dsub(A_ba, dmul(W2, t1));
+    A_bb = dsub(A_bb, dmul(W2, t2));
+    dcx A_bz = dsub(dre(0, 0), dmul(W2, dre(M3 * lam, dt->dm3 * lam + M3 * dt->dlam)));
+    dcx A_za = dsub(dre(0, 0), dmul(W2, dre(M3 * (1 - lam), dt->dm3 * (1 - lam) - M3 * dt->dlam)));
+    dcx k3c = {u->k3 * (1 + J * u->eta3) + J * w * u->c3,
+               dt->dk3 * (1 + J * u->eta3) + J * u->k3 * dt->deta3 + J * (dw * u->c3 + w * dt->dc3)};
+    dcx A_zz = dsub(k3c, dmul(W2, dre(M3, dt->dm3)));
+    dcx num = dadd(dsub(dre(0, 0), dmul(A_ba, A_zz)), dmul(A_bz, A_za));
+    dcx den = dsub(dmul(A_bb, A_zz), dmul(A_bz, A_bz));
+    return ddiv(num, den);
+}
+
+void iso_bench_tr_dual(const iso_bench_def *b, const iso_element *u, double w, const dparb *dt,
+                       double dw, double out[4])
+{
+    dcx r = tr_dual(b, u, w, dt, dw);
+    out[0] = creal(r.v);
+    out[1] = cimag(r.v);
+    out[2] = creal(r.d);
+    out[3] = cimag(r.d);
+}
+
+/* The same formula as tr_dual, values only: the TR sweep and the bucket-edge
+ * marching are frequency loops, and the dual numbers would double their
+ * cost. tests/test_bench.c checks that the two agree. */
 static double complex bench_tr(const iso_bench_def *d, double w)
 {
     const iso_element *e = &d->unit;
+    const double complex J = _Complex_I;
     double w2 = w * w;
-    double complex k = e->k * (1 + I * e->eta) + I * w * e->c;
+    double complex k = e->k * (1 + J * e->eta) + J * w * e->c;
     double Mb = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass, rho = e->rho, j = e->j;
-    /* Bar block: M [(1-rho)^2 + j, rho(1-rho) - j; rho(1-rho) - j, rho^2 + j] */
     double m_ba = Mb * (rho * (1 - rho) - j), m_bb = d->output_mass + Mb * (rho * rho + j);
     double complex A_ba = -k - w2 * m_ba, A_bb = k - w2 * m_bb;
-    if (e->kind != ISO_ELEMENT_DUAL_BAR) return -A_ba / A_bb;
+    if (e->kind != ISO_ELEMENT_DUAL_BAR) return cdiv(-A_ba, A_bb);
     /* M3 moves (1 - lambda) a + lambda b + z3. */
     double lam = e->lambda, M3 = e->m3;
-    double complex k3 = e->k3 * (1 + I * e->eta3) + I * w * e->c3;
+    double complex k3 = e->k3 * (1 + J * e->eta3) + J * w * e->c3;
     A_ba -= w2 * M3 * lam * (1 - lam);
     A_bb -= w2 * M3 * lam * lam;
-    double complex A_bz = -w2 * M3 * lam, A_za = -w2 * M3 * (1 - lam), A_zz = k3 - w2 * M3;
-    /* Cramer: b = (-A_ba A_zz + A_bz A_za) / (A_bb A_zz - A_bz^2) (A symmetric: A_zb = A_bz). */
-    return (-A_ba * A_zz + A_bz * A_za) / (A_bb * A_zz - A_bz * A_bz);
+    double A_bz = -w2 * M3 * lam, A_za = -w2 * M3 * (1 - lam);
+    double complex A_zz = k3 - w2 * M3;
+    /* Cramer: b = (-A_ba A_zz + A_bz A_za) / (A_bb A_zz - A_bz^2) (A_zb = A_bz). */
+    return cdiv(-cmul(A_ba, A_zz) + A_bz * A_za, cmul(A_bb, A_zz) - A_bz * A_bz);
 }
 
 iso_status iso_tr_eval(iso_tr *t, double w, double out[2])

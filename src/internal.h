@@ -45,6 +45,16 @@ iso_status iso_element_prepare(iso_element *e, size_t i, char *msg, size_t msg_s
  * place with the same number of DOF (no allocation). */
 iso_status iso_solver_refresh(iso_solver *s);
 
+/* Derivatives of a rig unit's parameters along one design direction. */
+typedef struct {
+    double dk, dc, deta, dM, drho, dj, dlam, dm3, dk3, dc3, deta3;
+} dparb;
+
+/* The rig's TR (bench.c, the one implementation) and its derivative along
+ * (dt, dw) at omega w, forward mode: out = [Re TR, Im TR, Re dTR, Im dTR]. */
+void iso_bench_tr_dual(const iso_bench_def *b, const iso_element *u, double w, const dparb *dt,
+                       double dw, double out[4]);
+
 /* Notches (rad/s) of a prepared element; returns how many (0-2). */
 int iso_element_notches(const iso_element *e, double out[2]);
 

@@ -55,7 +55,8 @@ struct iso_objective {
     /* Frequencies needing a factorisation (effectivity items), deduplicated. */
     size_t nh;
     harm *h;
-    double *A, *Q, *L, *ga; /* complex n x n; 3 loads x 2n; 6 dirs x 2n; 2 x n rows */
+    double *A, *Q, *L;     /* complex n x n; 3 loads x 2n; 6 dirs x 2n */
+    double complex *dwork; /* nv: l^T dA q per variable */
     int *ipiv;
     double rig_h[3][ISO_NDIR]; /* |rigid compliance| per load axis and direction */
     /* Scalar functions: objective terms then constraints; value and gradient (nv). */
@@ -75,6 +76,12 @@ struct iso_objective {
     int n_notch;
     int reach_con;         /* index of the dual-bar reachability constraint, or -1 */
     double *erows;         /* per element: ga (6, upper slots) and gb (6, lower slots) */
+    /* Effectivity reads: ln E and its gradient per (harmonic, direction),
+     * slot h * ISO_NDIR + d; each item knows its harmonic (set up once). */
+    double *le, *lg;
+    size_t *obj_h;         /* per objective term: its harmonic, or the first of band_h */
+    size_t *band_h;        /* min_effectivity terms: the harmonic of each band point */
+    size_t *con_h;         /* per scalar constraint: its harmonic (effectivity items) */
     unsigned char *touched;/* per element: some variable moves it */
 };
 
@@ -101,6 +108,8 @@ static void obj_free(iso_objective *o)
     free(o->bar_idx);
     free(o->erows);
     free(o->touched);
+    free(o->le);
+    free(o->obj_h);
     free(o);
 }
 
@@ -315,45 +324,41 @@ static void dA_form(iso_objective *o, const double *l, const double *q, double w
     }
 }
 
-/* Factor A(w) (complex) and solve the needed loads and adjoints. */
+/* Factor A(w) and solve the needed right-hand sides: the unit hub loads
+ * (responses q) and the response rows (adjoints l; A is symmetric, so
+ * A^T l = c is A l = c). */
 static iso_status factor_solve(iso_objective *o, const harm *h)
 {
     const iso_model *m = o->model;
     size_t n = o->n, nn = n * n;
-    int ni = (int)n, info = 0, one = 1;
+    int ni = (int)n, info = 0, one = 1, nr = 0;
     double w = h->omega, w2 = w * w;
+    double *dst[3 + ISO_NDIR];
+    const double *src[3 + ISO_NDIR];
+    for (int l = 0; l < 3; l++)
+        if (h->need_load[l]) {
+            dst[nr] = o->Q + (size_t)l * 2 * n;
+            src[nr++] = iso_model_hub_load(m, l);
+        }
+    for (int d = 0; d < ISO_NDIR; d++)
+        if (h->need_dir[d]) {
+            dst[nr] = o->L + (size_t)d * 2 * n;
+            src[nr++] = iso_model_response_row(m, d);
+        }
     if (!iso_model_is_damped(m)) {
-        /* Undamped: real LU (a quarter of the complex work); right-hand sides
-         * solved as real columns, then widened to the complex layout. */
+        /* Undamped: real LU (a quarter of the complex work), all right-hand
+         * sides in one solve, then widened to the complex layout. */
         double *A = o->A, *R = o->A + nn;
         for (size_t i = 0; i < nn; i++) A[i] = m->K[i] - w2 * m->M[i];
         dgetrf_(&ni, &ni, A, &ni, o->ipiv, &info);
         if (info != 0) return ISO_ERR_SINGULAR;
-        int nr = 0;
-        for (int l = 0; l < 3; l++)
-            if (h->need_load[l]) memcpy(R + (size_t)(nr++) * n, iso_model_hub_load(m, l), n * sizeof *R);
-        for (int d = 0; d < ISO_NDIR; d++)
-            if (h->need_dir[d]) memcpy(R + (size_t)(nr++) * n, iso_model_response_row(m, d), n * sizeof *R);
+        for (int k = 0; k < nr; k++) memcpy(R + (size_t)k * n, src[k], n * sizeof *R);
         dgetrs_("N", &ni, &nr, A, &ni, o->ipiv, R, &ni, &info);
-        nr = 0;
-        for (int l = 0; l < 3; l++) {
-            if (!h->need_load[l]) continue;
-            double *q = o->Q + (size_t)l * 2 * n;
-            const double *r = R + (size_t)(nr++) * n;
+        for (int k = 0; k < nr; k++)
             for (size_t i = 0; i < n; i++) {
-                q[2 * i] = r[i];
-                q[2 * i + 1] = 0;
+                dst[k][2 * i] = R[(size_t)k * n + i];
+                dst[k][2 * i + 1] = 0;
             }
-        }
-        for (int d = 0; d < ISO_NDIR; d++) {
-            if (!h->need_dir[d]) continue;
-            double *l = o->L + (size_t)d * 2 * n;
-            const double *r = R + (size_t)(nr++) * n;
-            for (size_t i = 0; i < n; i++) {
-                l[2 * i] = r[i];
-                l[2 * i + 1] = 0;
-            }
-        }
         return info == 0 ? ISO_OK : ISO_ERR_LAPACK;
     }
     for (size_t i = 0; i < nn; i++) {
@@ -362,28 +367,14 @@ static iso_status factor_solve(iso_objective *o, const harm *h)
     }
     zgetrf_(&ni, &ni, o->A, &ni, o->ipiv, &info);
     if (info != 0) return ISO_ERR_SINGULAR;
-    for (int l = 0; l < 3; l++) {
-        if (!h->need_load[l]) continue;
-        double *q = o->Q + (size_t)l * 2 * n;
-        const double *f = iso_model_hub_load(m, l);
+    for (int k = 0; k < nr && info == 0; k++) {
         for (size_t i = 0; i < n; i++) {
-            q[2 * i] = f[i];
-            q[2 * i + 1] = 0;
+            dst[k][2 * i] = src[k][i];
+            dst[k][2 * i + 1] = 0;
         }
-        zgetrs_("N", &ni, &one, o->A, &ni, o->ipiv, q, &ni, &info);
+        zgetrs_("N", &ni, &one, o->A, &ni, o->ipiv, dst[k], &ni, &info);
     }
-    for (int d = 0; d < ISO_NDIR; d++) {
-        if (!h->need_dir[d]) continue;
-        double *l = o->L + (size_t)d * 2 * n;
-        const double *c = iso_model_response_row(m, d);
-        for (size_t i = 0; i < n; i++) {
-            l[2 * i] = c[i];
-            l[2 * i + 1] = 0;
-        }
-        /* A symmetric: A^T l = c is A l = c. */
-        zgetrs_("N", &ni, &one, o->A, &ni, o->ipiv, l, &ni, &info);
-    }
-    return ISO_OK;
+    return info == 0 ? ISO_OK : ISO_ERR_LAPACK;
 }
 
 static const int load_of_dir[ISO_NDIR] = {0, 1, 2, 1, 0, 1};
@@ -453,57 +444,18 @@ static void fill_vars(iso_problem *p, const iso_objective *o)
 /* ------------------------------------------------------------------------ */
 /* Bench problems: TR with forward-mode derivatives.                        */
 
-typedef struct {
-    double dk, dc, deta, dM, drho, dj, dlam, dm3, dk3, dc3, deta3;
-} dparb;
-
-typedef struct {
-    double complex v, d;
-} dcx;
-
-static dcx dmul(dcx a, dcx b) { return (dcx){a.v * b.v, a.d * b.v + a.v * b.d}; }
-static dcx ddiv(dcx a, dcx b) { return (dcx){a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v)}; }
-static dcx dadd(dcx a, dcx b) { return (dcx){a.v + b.v, a.d + b.d}; }
-static dcx dsub(dcx a, dcx b) { return (dcx){a.v - b.v, a.d - b.d}; }
-static dcx dre(double v, double d) { return (dcx){v, d}; }
-
-/* TR of the rig (bench.c's bench_tr) and its derivative along (dt, dw). */
-static dcx tr_dual(const iso_bench_def *b, const iso_element *u, double w, const dparb *dt, double dw)
-{
-    const double complex J = _Complex_I;
-    dcx W2 = dre(w * w, 2 * w * dw);
-    dcx kc = {u->k * (1 + J * u->eta) + J * w * u->c,
-              dt->dk * (1 + J * u->eta) + J * u->k * dt->deta + J * (dw * u->c + w * dt->dc)};
-    double Mb = u->kind == ISO_ELEMENT_SPRING ? 0 : u->mass, rho = u->rho, j = u->j;
-    dcx m_ba = dre(Mb * (rho * (1 - rho) - j), dt->dM * (rho * (1 - rho) - j) + Mb * ((1 - 2 * rho) * dt->drho - dt->dj));
-    dcx m_bb = dre(b->output_mass + Mb * (rho * rho + j), dt->dM * (rho * rho + j) + Mb * (2 * rho * dt->drho + dt->dj));
-    dcx A_ba = dsub(dre(0, 0), dadd(kc, dmul(W2, m_ba)));
-    dcx A_bb = dsub(kc, dmul(W2, m_bb));
-    if (u->kind != ISO_ELEMENT_DUAL_BAR) return ddiv(dsub(dre(0, 0), A_ba), A_bb);
-    double lam = u->lambda, M3 = u->m3;
-    dcx t1 = dre(M3 * lam * (1 - lam), dt->dm3 * lam * (1 - lam) + M3 * (1 - 2 * lam) * dt->dlam);
-    dcx t2 = dre(M3 * lam * lam, dt->dm3 * lam * lam + M3 * 2 * lam * dt->dlam);
-    A_ba = dsub(A_ba, dmul(W2, t1));
-    A_bb = dsub(A_bb, dmul(W2, t2));
-    dcx A_bz = dsub(dre(0, 0), dmul(W2, dre(M3 * lam, dt->dm3 * lam + M3 * dt->dlam)));
-    dcx A_za = dsub(dre(0, 0), dmul(W2, dre(M3 * (1 - lam), dt->dm3 * (1 - lam) - M3 * dt->dlam)));
-    dcx k3c = {u->k3 * (1 + J * u->eta3) + J * w * u->c3,
-               dt->dk3 * (1 + J * u->eta3) + J * u->k3 * dt->deta3 + J * (dw * u->c3 + w * dt->dc3)};
-    dcx A_zz = dsub(k3c, dmul(W2, dre(M3, dt->dm3)));
-    dcx num = dadd(dsub(dre(0, 0), dmul(A_ba, A_zz)), dmul(A_bz, A_za));
-    dcx den = dsub(dmul(A_bb, A_zz), dmul(A_bz, A_bz));
-    return ddiv(num, den);
-}
-
 /* d|TR|/dp (along dt, omega fixed) and d|TR|/domega at omega. */
 static void tr_partials(const iso_objective *o, const iso_element *u, double w, const dparb *dt,
                         double *dp, double *dwp)
 {
     static const dparb zero;
-    dcx a = tr_dual(&o->bench, u, w, dt, 0), b = tr_dual(&o->bench, u, w, &zero, 1);
-    double mag = cabs(a.v);
-    *dp = creal(conj(a.v) * a.d) / mag;
-    *dwp = creal(conj(b.v) * b.d) / mag;
+    double a[4], b[4];
+    iso_bench_tr_dual(&o->bench, u, w, dt, 0, a);
+    iso_bench_tr_dual(&o->bench, u, w, &zero, 1, b);
+    double mag = hypot(a[0], a[1]);
+    /* d|TR| = Re(conj(TR) dTR) / |TR| */
+    *dp = (a[0] * a[2] + a[1] * a[3]) / mag;
+    *dwp = (b[0] * b[2] + b[1] * b[3]) / mag;
 }
 
 /* Derivatives of the prepared unit's parameters along design variable k:
@@ -890,12 +842,32 @@ iso_status iso_problem_setup(iso_problem *p, const iso_spec *spec)
             }
         }
     }
-    o->A = malloc((2 * n * n + 2 * 3 * n + 2 * ISO_NDIR * n + 2 * n + 2 * o->nv) * sizeof *o->A);
+    /* Each item's harmonic, found once here rather than in every evaluation. */
+    o->le = malloc((o->nh * ISO_NDIR * (1 + o->nv) + 1) * sizeof *o->le);
+    o->obj_h = calloc(d->n_obj + cap + m + 1, sizeof *o->obj_h);
+    if (!o->le || !o->obj_h) goto fail_nomem;
+    o->lg = o->le + o->nh * ISO_NDIR;
+    o->band_h = o->obj_h + d->n_obj;
+    o->con_h = o->band_h + cap;
+    for (size_t i = 0, nb = 0; i < d->n_obj; i++) {
+        const design_item *it = &d->obj[i];
+        if (it->q == DQ_EFFECTIVITY) o->obj_h[i] = harm_index(o, it->omega);
+        if (it->q != DQ_MIN_EFFECTIVITY) continue;
+        o->obj_h[i] = nb;
+        for (int k = 0; k < it->band_points; k++)
+            o->band_h[nb++] = harm_index(o, it->omega * (it->band[0] + (it->band[1] - it->band[0]) * k /
+                                                                      (double)(it->band_points - 1)));
+    }
+    for (size_t s2 = 0; s2 < m; s2++) {
+        const design_item *c = &d->con[o->con_item[s2]];
+        if (c->q == DQ_EFFECTIVITY) o->con_h[s2] = harm_index(o, c->omega);
+    }
+    o->A = malloc((2 * n * n + 2 * 3 * n + 2 * ISO_NDIR * n + 2 * o->nv) * sizeof *o->A);
     o->ipiv = malloc(n * sizeof *o->ipiv);
     if (!o->A || !o->ipiv) goto fail_nomem;
     o->Q = o->A + 2 * n * n;
     o->L = o->Q + 2 * 3 * n;
-    o->ga = o->L + 2 * ISO_NDIR * n;
+    o->dwork = (double complex *)(o->L + 2 * ISO_NDIR * n);
     if (o->need_modes) {
         o->solver = iso_solver_create(o->model, NULL, NULL, &st, p->msg, sizeof p->msg);
         if (!o->solver) goto fail_st;
@@ -1041,64 +1013,58 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
                 dW[k] += d->structure_weight * dl * o->tan[k * o->ne + o->bar_idx[b]].drho * o->dvdx[k];
         }
     }
-    /* Effectivities: factor each needed harmonic once. */
+    /* Effectivities: factor each needed harmonic once and read every needed
+     * direction from it; the items below take their slots. */
     for (size_t hi = 0; hi < o->nh; hi++) {
         if ((st = factor_solve(o, &o->h[hi])) != ISO_OK) {
             iso_fmt(p->msg, sizeof p->msg, "A(omega) is singular at %.6g Hz for this design",
                     o->h[hi].omega / (2 * ISO_PI));
             return st;
         }
-        /* Objective terms and constraints that use this harmonic. */
-        for (size_t i = 0; i < d->n_obj; i++) {
-            const design_item *it = &d->obj[i];
-            if (it->q == DQ_EFFECTIVITY && harm_index(o, it->omega) == hi) {
-                double le;
-                log_effectivity(o, &o->h[hi], it->dir, &le, want_grad ? o->fg + i * nv : NULL,
-                                (double complex *)(o->ga + 2 * n));
-                o->fv[i] = -le; /* maximise E: minimise -ln E */
-                if (want_grad)
-                    for (size_t k = 0; k < nv; k++) o->fg[i * nv + k] = -o->fg[i * nv + k];
-            }
-        }
-        for (size_t s = 0; s < p->m; s++) {
-            const design_item *c = &d->con[o->con_item[s]];
-            if (c->q != DQ_EFFECTIVITY || harm_index(o, c->omega) != hi) continue;
-            double le;
-            size_t fi = d->n_obj + s;
-            log_effectivity(o, &o->h[hi], c->dir, &le, want_grad ? o->fg + fi * nv : NULL,
-                            (double complex *)(o->ga + 2 * n));
-            /* g = ln E_min - ln E <= 0 */
-            o->fv[fi] = log(c->limit) - le;
-            if (want_grad)
-                for (size_t k = 0; k < nv; k++) o->fg[fi * nv + k] = -o->fg[fi * nv + k];
+        for (int dd = 0; dd < ISO_NDIR; dd++) {
+            if (!o->h[hi].need_dir[dd]) continue;
+            size_t slot = hi * ISO_NDIR + (size_t)dd;
+            log_effectivity(o, &o->h[hi], dd, &o->le[slot], want_grad ? o->lg + slot * nv : NULL,
+                            o->dwork);
         }
     }
-    /* Soft-min effectivity over a speed band: -(1/b) ln sum exp(-b ln E_j),
-     * minimised as its negative (b = 20: within ln(points)/20 of the true min). */
     for (size_t i = 0; i < d->n_obj; i++) {
         const design_item *it = &d->obj[i];
-        if (it->q != DQ_MIN_EFFECTIVITY) continue;
-        const double b = 20;
-        double le[200], gl[200][64], mn = INFINITY;
-        int np = it->band_points;
-        for (int kp = 0; kp < np; kp++) {
-            double w = it->omega * (it->band[0] + (it->band[1] - it->band[0]) * kp / (double)(np - 1));
-            harm hh = o->h[harm_index(o, w)];
-            if ((st = factor_solve(o, &hh)) != ISO_OK) return st;
-            log_effectivity(o, &hh, it->dir, &le[kp], want_grad ? gl[kp] : NULL,
-                            (double complex *)(o->ga + 2 * n));
-            if (le[kp] < mn) mn = le[kp];
+        if (it->q == DQ_EFFECTIVITY) {
+            /* maximise E: minimise -ln E */
+            size_t slot = o->obj_h[i] * ISO_NDIR + (size_t)it->dir;
+            o->fv[i] = -o->le[slot];
+            if (want_grad)
+                for (size_t k = 0; k < nv; k++) o->fg[i * nv + k] = -o->lg[slot * nv + k];
+        } else if (it->q == DQ_MIN_EFFECTIVITY) {
+            /* Soft-min over the band: -(1/b) ln sum exp(-b ln E_j), minimised as its
+             * negative (b = 20: within ln(points)/20 of the true min). */
+            const double b = 20;
+            const size_t *bh = o->band_h + o->obj_h[i];
+            int np = it->band_points;
+            double mn = INFINITY, sum = 0;
+            for (int kp = 0; kp < np; kp++) mn = fmin(mn, o->le[bh[kp] * ISO_NDIR + (size_t)it->dir]);
+            for (int kp = 0; kp < np; kp++) sum += exp(-b * (o->le[bh[kp] * ISO_NDIR + (size_t)it->dir] - mn));
+            o->fv[i] = -(mn - log(sum) / b);
+            if (want_grad)
+                for (size_t k = 0; k < nv; k++) {
+                    double gk = 0;
+                    for (int kp = 0; kp < np; kp++) {
+                        size_t slot = bh[kp] * ISO_NDIR + (size_t)it->dir;
+                        gk += exp(-b * (o->le[slot] - mn)) / sum * o->lg[slot * nv + k];
+                    }
+                    o->fg[i * nv + k] = -gk;
+                }
         }
-        double sum = 0;
-        for (int kp = 0; kp < np; kp++) sum += exp(-b * (le[kp] - mn));
-        double softmin = mn - log(sum) / b;
-        o->fv[i] = -softmin;
+    }
+    for (size_t s = 0; s < p->m; s++) {
+        const design_item *c = &d->con[o->con_item[s]];
+        if (c->q != DQ_EFFECTIVITY) continue;
+        size_t fi = d->n_obj + s, slot = o->con_h[s] * ISO_NDIR + (size_t)c->dir;
+        /* g = ln E_min - ln E <= 0 */
+        o->fv[fi] = log(c->limit) - o->le[slot];
         if (want_grad)
-            for (size_t k = 0; k < nv; k++) {
-                double gk = 0;
-                for (int kp = 0; kp < np; kp++) gk += exp(-b * (le[kp] - mn)) / sum * gl[kp][k];
-                o->fg[i * nv + k] = -gk;
-            }
+            for (size_t k = 0; k < nv; k++) o->fg[fi * nv + k] = -o->lg[slot * nv + k];
     }
     /* Modes for frequency constraints. */
     if (o->need_modes) {

@@ -380,15 +380,23 @@ static double rev_frequency(ctx *c, const ynode *n, double bare_f, char *label, 
 /* ------------------------------------------------------------------------ */
 /* Bodies                                                                   */
 
+/* `mass` or `weight` (divided by the spec's gravity) of mapping n, exactly one. */
+static double mass_or_weight(ctx *c, ynode *n)
+{
+    ynode *m = ymap_get(n, "mass"), *w = ymap_get(n, "weight");
+    double v = 0;
+    if (m && w) FAILK(c, w, "weight", "give mass or weight, not both");
+    if (!m && !w) FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
+    if (m) WITH_KEY(c, "mass", v = positive(c, m, D_MASS));
+    if (w) WITH_KEY(c, "weight", v = positive(c, w, D_FORCE) / c->gravity);
+    return v;
+}
+
 static void body(ctx *c, ynode *n, iso_body *b, int need_cg, const char *what)
 {
     need_map(c, n, what);
     memset(b, 0, sizeof *b);
-    ynode *m = ymap_get(n, "mass"), *w = ymap_get(n, "weight");
-    if (m && w) FAILK(c, w, "weight", "give mass or weight, not both");
-    if (!m && !w) FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
-    if (m) WITH_KEY(c, "mass", b->mass = positive(c, m, D_MASS));
-    if (w) WITH_KEY(c, "weight", b->mass = positive(c, w, D_FORCE) / c->gravity);
+    b->mass = mass_or_weight(c, n);
     ynode *in = req(c, n, "inertia");
     {
         size_t old = path_push(c, "inertia");
@@ -771,11 +779,7 @@ static void excitation(ctx *c, ynode *n, iso_excitation *x)
 static void body_mass(ctx *c, ynode *n, double *mass, const char *what)
 {
     need_map(c, n, what);
-    ynode *m = ymap_get(n, "mass"), *w = ymap_get(n, "weight");
-    if (m && w) FAILK(c, w, "weight", "give mass or weight, not both");
-    if (!m && !w) FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
-    if (m) WITH_KEY(c, "mass", *mass = positive(c, m, D_MASS));
-    if (w) WITH_KEY(c, "weight", *mass = positive(c, w, D_FORCE) / c->gravity);
+    *mass = mass_or_weight(c, n);
     finish_map(c, n, "mass, weight");
 }
 

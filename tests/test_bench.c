@@ -7,6 +7,7 @@
  *  - Notches do not move with either mass; bucket edges satisfy |TR| = 0.1 and
  *    the undamped closed form; TR at the notch follows the complex-K form.
  *  - Every problems/iris YAML file solves and meets the figures it states. */
+#include "internal.h"
 #include "isotune.h"
 #include "testutil.h"
 
@@ -52,6 +53,36 @@ static double tr_mag(iso_tr *t, double w)
     return hypot(v[0], v[1]);
 }
 
+/* The optimizer's forward-mode TR (iso_bench_tr_dual) and the sweep's
+ * value-only TR are the same formula written twice: they must agree. */
+static void dual_matches_value(void)
+{
+    static const dparb zero;
+    iso_bench_def d = rig(120, 453.6, 1.03693e7, 0.0354, 14.1, -4, 0.5);
+    d.unit.kind = ISO_ELEMENT_DUAL_BAR;
+    d.unit.m3 = 5.4;
+    d.unit.k3 = 5.9e5;
+    d.unit.lambda = 3;
+    d.unit.eta3 = 0.01;
+    d.unit.c = 40;
+    for (int kind = 0; kind < 3; kind++) {
+        iso_bench_def b = d;
+        if (kind == 1) b.unit.kind = ISO_ELEMENT_BAR;
+        if (kind == 2) b.unit.kind = ISO_ELEMENT_SPRING;
+        iso_tr *t = iso_tr_create();
+        tu_check(iso_tr_setup_bench(t, &b) == ISO_OK, "setup: %s", iso_tr_message(t));
+        double worst = 0;
+        for (int k = 0; k < 500; k++) {
+            double w = 2 * PI * (1 + 0.2 * k), v[2], dv[4];
+            iso_tr_eval(t, w, v);
+            iso_bench_tr_dual(&b, iso_tr_unit(t), w, &zero, 0, dv);
+            worst = fmax(worst, hypot(dv[0] - v[0], dv[1] - v[1]) / fmax(hypot(v[0], v[1]), 1e-12));
+        }
+        tu_check(worst <= 1e-13, "dual TR value = sweep TR (unit kind %d): %.3g", kind, worst);
+        iso_tr_destroy(t);
+    }
+}
+
 static void closed_form(void)
 {
     const double M2 = 2500 * LBF / 9.80665, K = 45000 * LBF / 0.0254;
@@ -81,31 +112,8 @@ static void bench_vs_model(void)
 {
     const double M1 = 320, M2 = 1130, K = 7.9e6, MB = 7.8, rho = -8, eta = 0.02;
     iso_model_def d;
-    memset(&d, 0, sizeof d);
-    iso_body up = {M1, {10, 0, 0, 0, 10, 0, 0, 0, 10}, {0, 0, 1}};
-    iso_body lo = {M2, {50, 0, 0, 0, 50, 0, 0, 0, 50}, {0, 0, 0}};
-    d.upper = up;
-    d.lower = lo;
-    d.reference.mass = M1 + M2;
-    d.reference.inertia[0] = d.reference.inertia[4] = d.reference.inertia[8] = 100;
-    d.hub[2] = 1;
     iso_element el[7];
-    iso_element_default(&el[0], ISO_ELEMENT_BAR);
-    el[0].point[2] = 0.5;
-    el[0].k = K;
-    el[0].eta = eta;
-    el[0].mass = MB;
-    el[0].rho = rho;
-    const double pts[6][3] = {{0, 1, 0.5}, {0, -1, 0.5}, {0, 0, 1.5}, {0, 0, -0.5}, {0, 0, 1.5}, {0, 0, -0.5}};
-    for (int i = 1; i < 7; i++) {
-        iso_element_default(&el[i], ISO_ELEMENT_SPRING);
-        memcpy(el[i].point, pts[i - 1], sizeof pts[0]);
-        el[i].dir[2] = 0;
-        el[i].dir[i <= 4 ? 0 : 1] = 1;
-        el[i].k = 3e5;
-    }
-    d.n_elements = 7;
-    d.elements = el;
+    tu_rig(&d, el, M1, M2, K, eta, MB, rho, 0);
     iso_model *m = iso_model_create();
     tu_check(iso_model_build(m, &d) == ISO_OK, "rig model: %s", iso_model_message(m));
     iso_tr *tm = iso_tr_create(), *tb = iso_tr_create();
@@ -417,6 +425,7 @@ static void problems(void)
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
+    dual_matches_value();
     closed_form();
     bench_vs_model();
     buckets_and_damping();

@@ -126,7 +126,9 @@ static void gradient_check(const char *rel)
                 double rs = 0;
                 for (size_t kk = 0; kk < n; kk++) rs = fmax(rs, fabs(jac[i * n + kk]));
                 double fdg = (gp[0][i] - 8 * gp[1][i] + 8 * gp[2][i] - gp[3][i]) / (12 * h);
-                double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6);
+                /* A row whose exact gradient is zero compares the difference with
+                 * its roundoff, which grows with |g_i| (eps |g_i| / h). */
+                double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6 * fmax(1.0, fabs(g[i])));
                 if (e > 1e-6)
                     printf("  %s point %d: d[%s]/d[%s]: exact %.10g, fd %.10g\n", rel, pt,
                            iso_problem_constraint_name(L.p, i), iso_problem_var_name(L.p, k),
@@ -426,8 +428,9 @@ int main(int argc, char **argv)
         }
     }
     gradient_check("problems/iris/bo105-dual-tune.yaml");
-    files++;
-    tu_check(files >= 16, "gradient check on every design problem (%d files)", files);
+    gradient_check("problems/iris/yuh61a-tune.yaml"); /* damped: the complex path */
+    files += 2;
+    tu_check(files >= 17, "gradient check on every design problem (%d files)", files);
     printf("gradients vs finite differences on %d files: worst relative %.3g\n", files, worst_grad);
     designs_1968();
     tuning_problems();

@@ -125,40 +125,6 @@ static void reciprocity(iso_model *m, const char *what)
     iso_solver_destroy(s);
 }
 
-/* One-axis rig: upper mass M1 and lower mass M2 on the z axis joined only by a
- * vertical bar; horizontal springs hold the other five directions without
- * touching z. */
-static void rig(iso_model_def *d, iso_element el[7], double M1, double M2, double K, double eta,
-                double MB, double rho, double j)
-{
-    memset(d, 0, sizeof *d);
-    iso_body up = {M1, {10, 0, 0, 0, 10, 0, 0, 0, 10}, {0, 0, 1}};
-    iso_body lo = {M2, {50, 0, 0, 0, 50, 0, 0, 0, 50}, {0, 0, 0}};
-    d->upper = up;
-    d->lower = lo;
-    d->reference.mass = M1 + M2;
-    d->reference.inertia[0] = d->reference.inertia[4] = d->reference.inertia[8] = 100;
-    d->hub[2] = 1;
-    iso_element_default(&el[0], ISO_ELEMENT_BAR);
-    el[0].point[2] = 0.5;
-    el[0].k = K;
-    el[0].eta = eta;
-    el[0].mass = MB;
-    el[0].rho = rho;
-    el[0].j = j;
-    /* x springs at y = +-1 (yaw) and z = 0.5 +- 1 (pitch); y springs at z = 0.5 +- 1 (roll). */
-    const double pts[6][3] = {{0, 1, 0.5}, {0, -1, 0.5}, {0, 0, 1.5}, {0, 0, -0.5}, {0, 0, 1.5}, {0, 0, -0.5}};
-    for (int i = 1; i < 7; i++) {
-        iso_element_default(&el[i], ISO_ELEMENT_SPRING);
-        memcpy(el[i].point, pts[i - 1], sizeof pts[0]);
-        el[i].dir[2] = 0;
-        el[i].dir[i <= 4 ? 0 : 1] = 1;
-        el[i].k = 3e5;
-    }
-    d->n_elements = 7;
-    d->elements = el;
-}
-
 static void iris_tr(double eta)
 {
     /* DESIGN.md: TR = (K - w^2 mu) / (K - w^2 (M2 + M_B (rho^2 + j))) with
@@ -170,7 +136,7 @@ static void iris_tr(double eta)
         double MB = 8.0, rho = -5.0, j = js[t];
         iso_model_def d;
         iso_element el[7];
-        rig(&d, el, M1, M2, K, eta, MB, rho, j);
+        tu_rig(&d, el, M1, M2, K, eta, MB, rho, j);
         iso_model *m = iso_model_create();
         tu_check(iso_model_build(m, &d) == ISO_OK, "rig builds: %s", iso_model_message(m));
         iso_status st;

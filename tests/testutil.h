@@ -3,6 +3,8 @@
 #ifndef ISO_TESTUTIL_H
 #define ISO_TESTUTIL_H
 
+#include "isotune.h"
+
 #include <stddef.h>
 
 extern int tu_pass, tu_fail;
@@ -18,5 +20,12 @@ void tu_init(int argc, char **argv);
 int tu_done(void);
 /* srcroot-relative path into a static buffer (one at a time). */
 const char *tu_path(const char *rel);
+
+/* One-axis rig as a two-body model: upper mass M1 and lower mass M2 on the
+ * z axis joined only by a vertical bar (K, eta, M_B, rho, j) at z = 0.5;
+ * horizontal springs hold the other five directions without touching z.
+ * Fills d and el[0..6] (el must outlive d). */
+void tu_rig(iso_model_def *d, iso_element el[7], double M1, double M2, double K, double eta,
+            double MB, double rho, double j);
 
 #endif
