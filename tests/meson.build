@@ -81,3 +81,5 @@ add_test_setup('valgrind',
     '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
     '--track-origins=yes', '--quiet'],
   timeout_multiplier : 20)
+test('readme', find_program('python3'), args : [files('test_readme.py'), isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 120)
