@@ -12,8 +12,9 @@
 #   M3 mu s^2 - [K M3 + K3 (mu + M3 lambda(lambda-1))] s + K K3 = 0
 # with roots at the two targets (iso_dual_bar_tune). M3 and lambda were chosen
 # by a scan so that the damped 4/rev bucket is 12 %; the same scan shows that
-# M3 at a pivot (lambda 0 or 1) gives no second notch at all (M3 then does not
-# couple into the output), and lambda < 0 narrows the 4/rev bucket.
+# lambda < 0 narrows the 4/rev bucket. On this rig M3 at the input pivot
+# (lambda 0) gives no second notch: its zero cancels against the pole of the
+# absorber on the held input. At the output pivot (lambda 1) it is a true zero.
 isotune: 1
 name: "BO-105 IRIS bench rig, dual-frequency unit tuned to 4/rev and 8/rev"
 units: imperial
