@@ -1325,6 +1325,33 @@ typedef struct {
                                       residual (iso_opt_optimum.kkt_residual) is at
                                       most this, else "feasible"; (0, 1), default
                                       1e-6 */
+    /* The interrupt seam. The library installs no signal handler: a caller
+     * that wants Ctrl-C to stop a run cleanly sets a flag in its own handler
+     * and returns it from this callback (the CLI does; src/cli/signals.c). */
+    int (*interrupt)(void *ctx); /**< NULL (default): never interrupted. Else
+                                      called before every evaluation (and by
+                                      multistart between starts); nonzero stops
+                                      the run at once: NLopt by nlopt_force_stop
+                                      (NLOPT_FORCED_STOP), Ipopt at its next
+                                      iteration (the intermediate callback
+                                      returns FALSE: User_Requested_Stop), the
+                                      feasibility phase, the restart, the polish,
+                                      the remaining starts and Pareto points are
+                                      skipped. The result's outcome is then
+                                      ISO_OPT_INTERRUPTED. Must be cheap and
+                                      must not call back into the library; a run
+                                      evaluates nothing more once it returned
+                                      nonzero */
+    void *interrupt_ctx;         /**< passed to interrupt (not owned) */
+    /* Result flags (iso_opt_result.vars, flat directions) */
+    double bound_tol;            /**< a variable is "at" a bound when |x - bound| <=
+                                      bound_tol (hi - lo) (scaled); [0, 1),
+                                      default 1e-6 */
+    double flat_tol;             /**< a direction is flat when its singular value
+                                      of the scaled Jacobian of [objective; active
+                                      constraints] is <= flat_tol times the
+                                      largest (or the Jacobian is all zero);
+                                      [0, 1), default 1e-8 */
 } iso_opt_settings;
 
 void iso_opt_settings_default(iso_opt_settings *s);
@@ -1344,7 +1371,12 @@ typedef enum {
     ISO_OPT_OPTIMAL = 0, /**< feasible and the optimizer reports convergence */
     ISO_OPT_FEASIBLE,    /**< feasible, but stopped on a limit or without a proof */
     ISO_OPT_INFEASIBLE,  /**< no feasible point found */
-    ISO_OPT_FAILED       /**< the optimizer failed (reason says why) */
+    ISO_OPT_FAILED,      /**< the optimizer failed (reason says why) */
+    ISO_OPT_INTERRUPTED  /**< stopped by settings.interrupt (a signal): x is the
+                              best point seen so far, certified (re-evaluated)
+                              as for any other stop: the best feasible point,
+                              or the least infeasible when none was feasible
+                              (max_violation says which) */
 } iso_opt_outcome;
 
 const char *iso_opt_outcome_name(iso_opt_outcome o); /* "optimal", ... */
@@ -1415,7 +1447,32 @@ typedef struct {
                                    when optima differ only along a flat set */
     char stop_rule[96];       /**< why the starts stopped: "no better optimum in the
                                    last k starts" or "multistart_max_starts (N)
-                                   reached" */
+                                   reached" or "interrupted after N starts" */
+    /* Where the reported x lies (iso_optimize and iso_multistart_finish fill
+     * these for a point that evaluates; NULL / 0 otherwise). */
+    int *at_bound;            /**< n: -1 at its lower bound, +1 at its upper (within
+                                   bound_tol of the width), 0 inside or fixed */
+    int *fixed;               /**< n: 1 when lo == hi (the variable is fixed; NLopt
+                                   and Ipopt take lo == hi, and so does multistart) */
+    size_t n_flat;            /**< flat directions at x: along them neither the
+                                   objective nor any active constraint (g_i >=
+                                   -1e-5, scaled) changes */
+    double *flat;             /**< n_flat x n, column-major per direction:
+                                   flat[j n + k] is variable k's weight in direction j,
+                                   a unit vector in range-scaled variables (x_k /
+                                   (hi_k - lo_k)), largest weight positive; 0 for
+                                   fixed and at-bound variables. Found as right
+                                   singular vectors (dgesvd) whose singular value is
+                                   <= flat_tol x the largest of the range-scaled,
+                                   row-normalised Jacobian of [f; active g] stacked at
+                                   x and at x +- 1 % of the range along each
+                                   candidate null direction of J(x) (so that an
+                                   interior minimum, whose gradient is zero, is not
+                                   flat: its gradient changes) */
+    int *flat_whole_range;    /**< n_flat: 1 when direction j is one variable and f
+                                   and the active constraints are the same (f within
+                                   1e-9 relative, g within constraint_tol) at both of
+                                   its bounds: any value in [lo, hi] is optimal */
 } iso_opt_result;
 
 /** Run the optimizer from the problem's start (settings NULL: defaults).
@@ -1578,6 +1635,12 @@ typedef struct {
                                   points, in objectives normalised to [0, 1]
                                   over the front */
     size_t evaluations;        /**< anchors and points */
+    int interrupted;           /**< settings.opt.interrupt stopped the sweep: in an
+                                    anchor (the handle is then not anchored, no
+                                    point ran) or at a point (that point has
+                                    outcome ISO_OPT_INTERRUPTED and ran = 1, the
+                                    later points of its chain and the later
+                                    chains of iso_pareto_run did not run) */
 } iso_pareto_summary;
 
 
@@ -1594,7 +1657,9 @@ const char *iso_pareto_message(const iso_pareto *pa);
  *  why), ISO_ERR_NOMEM. */
 iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p, const iso_pareto_settings *s);
 /** Run the two anchors and fix the limits. ISO_OK when they ran (an anchor
- *  may end infeasible: its outcome is in the summary); ISO_ERR_INVALID when
+ *  may end infeasible: its outcome is in the summary; an interrupted anchor
+ *  returns ISO_OK at once with summary.interrupted set, and nothing else can
+ *  run); ISO_ERR_INVALID when
  *  no range is given and an anchor gave no feasible point (the message says
  *  so: give a range), or the range is empty; errors of iso_optimize. */
 iso_status iso_pareto_anchors(iso_pareto *pa);
@@ -1603,7 +1668,9 @@ size_t iso_pareto_n_chains(const iso_pareto *pa);
 /** Points [*first, *first + *count) of chain c. */
 void iso_pareto_chain_span(const iso_pareto *pa, size_t c, size_t *first, size_t *count);
 /** Run chain c (after iso_pareto_anchors). ISO_OK when it ran (points may be
- *  infeasible); errors of iso_optimize / iso_problem_copy. */
+ *  infeasible; an interrupted point ends the chain there and sets
+ *  summary.interrupted, the points before it stand); errors of iso_optimize
+ *  / iso_problem_copy. */
 iso_status iso_pareto_run_chain(iso_pareto *pa, size_t c);
 /** Chain c's points as text (hexadecimal floats: exact), and back into
  *  another handle set up the same way. Errors: ISO_ERR_IO (write error;
@@ -1612,7 +1679,10 @@ iso_status iso_pareto_chain_write(const iso_pareto *pa, size_t c, FILE *out);
 iso_status iso_pareto_chain_read(iso_pareto *pa, size_t c, FILE *in);
 /** Non-dominance, duplicates, hypervolume and knee over the points that ran. */
 iso_status iso_pareto_finish(iso_pareto *pa);
-/** anchors, every chain in order, finish. */
+/** anchors, every chain in order, finish; an interrupt stops the chains
+ *  (summary.interrupted) and finish runs over the points that ran, the
+ *  interrupted one never on the front (not an optimum). Interrupted in the
+ *  anchors: ISO_OK, no finish. */
 iso_status iso_pareto_run(iso_pareto *pa);
 
 const iso_pareto_point *iso_pareto_point_at(const iso_pareto *pa, size_t i);

@@ -217,7 +217,8 @@ static Bool ip_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
                         "mu %.1e%s\n",
                 (int)iter, obj, c->ok ? opt_max_g(c->cg, c->m) : NAN, opt_ctx_evaluations(c),
                 inf_pr, inf_du, mu, alg_mod ? "  (restoration)" : "");
-    return TRUE;
+    /* FALSE: User_Requested_Stop, the interrupt seam's stop */
+    return c->interrupted ? FALSE : TRUE;
 }
 
 /* Copy what Ipopt wrote into the temporary file fd to log. */
@@ -237,6 +238,11 @@ iso_status opt_ipopt_run(opt_ctx *c, const iso_opt_settings *s, double *x, doubl
 {
     size_t n = c->n, m = c->m;
     const void *tab = NULL;
+    if (c->interrupted) { /* a restart of an interrupted run: nothing to do */
+        *cls = RC_STOPPED;
+        opt_reason_add(reason, rsize, "%sipopt not run: interrupted", reason[0] ? "; " : "");
+        return ISO_OK;
+    }
     if (!opt_ipopt_load(&tab, msg, ms)) return ISO_ERR_UNSUPPORTED;
     const ipopt_api *ipo = tab;
     if (n > (size_t)INT_MAX || m > (size_t)INT_MAX || (m && n > (size_t)INT_MAX / m)) {
@@ -304,7 +310,8 @@ iso_status opt_ipopt_run(opt_ctx *c, const iso_opt_settings *s, double *x, doubl
         iso_fmt(msg, ms, "Ipopt rejected the option %s", bad);
         return ISO_ERR_UNSUPPORTED;
     }
-    if (c->log && !ipo->intermediate(ip, ip_iter))
+    /* The intermediate callback logs and carries the interrupt. */
+    if ((c->log || c->interrupt) && !ipo->intermediate(ip, ip_iter) && c->log)
         fprintf(c->log, "# (Ipopt refused the progress callback: no per-iteration lines)\n");
     /* verbose: Ipopt's own print level 5 output, into a temporary file that
      * is unlinked at once and copied into log after the solve (Ipopt's C

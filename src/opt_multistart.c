@@ -33,6 +33,11 @@
  * when the last multistart_stall_starts starts found no optimum better than
  * the best by more than f_tol max(|f|, |f_best|). The rule looks at results in
  * start order only, so the run is deterministic.
+ *
+ * Interrupted (settings.interrupt): the start in flight stops at once and
+ * the run stops after it; the result is the best optimum of the finished
+ * starts (else the interrupted start's point, if feasible, else the least
+ * infeasible end), re-evaluated, with outcome ISO_OPT_INTERRUPTED.
  */
 #include "optimize_internal.h"
 
@@ -314,6 +319,8 @@ struct iso_multistart {
     size_t n_opt, cap;
     iso_opt_result least; /* the least infeasible start, for the report when none is feasible */
     int have_least;
+    iso_opt_result intr;  /* the interrupted start's result */
+    int interrupted;
     size_t added, best, last_better, evals, unconfirmed, infeasible;
     double f_best, t0;
     int stalled, stopped, finished;
@@ -323,6 +330,7 @@ void iso_multistart_destroy(iso_multistart *ms)
 {
     if (!ms) return;
     iso_opt_result_free(&ms->least);
+    iso_opt_result_free(&ms->intr);
     ms_free(ms->opt, ms->n_opt);
     free(ms->primes);
     free(ms->lo);
@@ -414,6 +422,10 @@ iso_status iso_multistart_run_start(iso_multistart *ms, iso_problem *p, size_t k
     free(x);
     size_t evals = rk->evaluations;
     if (st != ISO_OK) return st;
+    if (rk->outcome == ISO_OPT_INTERRUPTED) {
+        rk->starts = 1;
+        return ISO_OK;
+    }
     int feasible = rk->outcome == ISO_OPT_OPTIMAL || rk->outcome == ISO_OPT_FEASIBLE;
     /* A local method's convergence test is not a proof: SLSQP's ftol stop
      * reported "optimal" at points of tune-case01-layout that a second run
@@ -428,6 +440,15 @@ iso_status iso_multistart_run_start(iso_multistart *ms, iso_problem *p, size_t k
         if (st != ISO_OK) {
             iso_opt_result_free(&r2);
             return st;
+        }
+        if (r2.outcome == ISO_OPT_INTERRUPTED) {
+            /* rk is a finished local run's end, not yet confirmed: the
+             * start as a whole was interrupted */
+            iso_opt_result_free(&r2);
+            rk->outcome = ISO_OPT_INTERRUPTED;
+            rk->starts = 1;
+            rk->evaluations = evals;
+            return ISO_OK;
         }
         int f2 = r2.outcome == ISO_OPT_OPTIMAL || r2.outcome == ISO_OPT_FEASIBLE;
         if (f2 && stays(rk, &r2, lo, hi, n, s)) {
@@ -452,6 +473,30 @@ iso_status iso_multistart_run_start(iso_multistart *ms, iso_problem *p, size_t k
     return ISO_OK;
 }
 
+/* *dst = a copy of rk's point, values and texts (no optima, no flags). */
+static int copy_point(iso_opt_result *dst, const iso_opt_result *rk, size_t n, size_t m)
+{
+    iso_opt_result c = *rk;
+    c.x = malloc(n * sizeof *c.x);
+    c.g = malloc((m ? m : 1) * sizeof *c.g);
+    c.multipliers = malloc((m ? m : 1) * sizeof *c.multipliers);
+    c.optima = NULL;
+    c.n_optima = 0;
+    c.at_bound = c.fixed = c.flat_whole_range = NULL;
+    c.flat = NULL;
+    c.n_flat = 0;
+    if (!c.x || !c.g || !c.multipliers) {
+        iso_opt_result_free(&c);
+        return -1;
+    }
+    memcpy(c.x, rk->x, n * sizeof *c.x);
+    memcpy(c.g, rk->g, (m ? m : 1) * sizeof *c.g);
+    memcpy(c.multipliers, rk->multipliers, (m ? m : 1) * sizeof *c.multipliers);
+    iso_opt_result_free(dst);
+    *dst = c;
+    return 0;
+}
+
 int iso_multistart_add(iso_multistart *ms, const iso_opt_result *rk)
 {
     if (!ms || !rk || ms->stopped || !rk->x || rk->n != ms->n || rk->m != ms->m)
@@ -459,26 +504,20 @@ int iso_multistart_add(iso_multistart *ms, const iso_opt_result *rk)
     const iso_opt_settings *s = &ms->s;
     size_t n = ms->n, m = ms->m, sidx = ms->added;
     ms->evals += rk->evaluations;
+    if (rk->outcome == ISO_OPT_INTERRUPTED) {
+        /* The run stops here; the start counts, its point is kept aside. */
+        if (copy_point(&ms->intr, rk, n, m)) return -1;
+        ms->interrupted = 1;
+        ms->added++;
+        ms->stopped = 1;
+        return 1;
+    }
     if (rk->starts_unconfirmed) ms->unconfirmed++;
     int feasible = rk->outcome == ISO_OPT_OPTIMAL || rk->outcome == ISO_OPT_FEASIBLE;
     if (!feasible) {
         ms->infeasible++;
         if (!ms->have_least || (isfinite(rk->max_violation) && !(ms->least.max_violation <= rk->max_violation))) {
-            iso_opt_result c = *rk;
-            c.x = malloc(n * sizeof *c.x);
-            c.g = malloc((m ? m : 1) * sizeof *c.g);
-            c.multipliers = malloc((m ? m : 1) * sizeof *c.multipliers);
-            c.optima = NULL;
-            c.n_optima = 0;
-            if (!c.x || !c.g || !c.multipliers) {
-                iso_opt_result_free(&c);
-                return -1;
-            }
-            memcpy(c.x, rk->x, n * sizeof *c.x);
-            memcpy(c.g, rk->g, (m ? m : 1) * sizeof *c.g);
-            memcpy(c.multipliers, rk->multipliers, (m ? m : 1) * sizeof *c.multipliers);
-            iso_opt_result_free(&ms->least);
-            ms->least = c;
+            if (copy_point(&ms->least, rk, n, m)) return -1;
             ms->have_least = 1;
         }
     } else {
@@ -558,12 +597,17 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
     }
     ms->finished = 1;
     const iso_opt_settings *s = &ms->s;
+    /* A caller that ran the starts elsewhere and stopped adding them on a
+     * signal: the same flag says so here. */
+    if (s->interrupt && s->interrupt(s->interrupt_ctx)) ms->interrupted = 1;
     size_t n = ms->n, m = ms->m, n_opt = ms->n_opt;
     out->starts = ms->added;
     out->n_optima = n_opt;
     out->starts_infeasible = ms->infeasible;
     out->starts_unconfirmed = ms->unconfirmed;
-    if (ms->stalled)
+    if (ms->interrupted)
+        iso_fmt(out->stop_rule, sizeof out->stop_rule, "interrupted after %zu starts", ms->added);
+    else if (ms->stalled)
         iso_fmt(out->stop_rule, sizeof out->stop_rule, "no better optimum in the last %d starts",
                 s->multistart_stall_starts);
     else
@@ -623,6 +667,11 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
         ms->opt = NULL;
         ms->n_opt = ms->cap = 0;
         ms->stopped = 1;
+    } else if (ms->interrupted && ms->intr.x &&
+               (!ms->have_least || ms->intr.max_violation <= s->constraint_tol ||
+                ms->intr.max_violation < ms->least.max_violation)) {
+        memcpy(out->x, ms->intr.x, n * sizeof *out->x);
+        memcpy(out->multipliers, ms->intr.multipliers, (m ? m : 1) * sizeof *out->multipliers);
     } else if (ms->have_least) {
         memcpy(out->x, ms->least.x, n * sizeof *out->x);
         memcpy(out->multipliers, ms->least.multipliers, (m ? m : 1) * sizeof *out->multipliers);
@@ -636,6 +685,8 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
     out->f = evaluated ? f : NAN;
     out->max_violation = evaluated ? fmax(0, opt_max_g(out->g, m)) : NAN;
     if (!evaluated) out->outcome = ISO_OPT_FAILED;
+    else if (ms->interrupted) out->outcome = ISO_OPT_INTERRUPTED;
+    if (evaluated) opt_result_flags(p, s, out);
     out->evaluations = ms->evals;
     out->seconds = opt_now_seconds() - ms->t0;
     if (n_opt)
@@ -660,6 +711,10 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
                                !(out->optima[0].kkt_residual <= s->multistart_kkt_tol)
                            ? ", the best among them"
                            : "");
+    if (ms->interrupted)
+        opt_reason_add(out->reason, sizeof out->reason, "; interrupted: %s", n_opt ? "the best optimum of the finished starts"
+                       : out->max_violation <= s->constraint_tol ? "the interrupted start's best feasible point"
+                                                                 : "the least infeasible point seen");
     if (!evaluated)
         opt_reason_add(out->reason, sizeof out->reason, "; the reported point cannot be evaluated (%s)",
                        est != ISO_OK ? iso_problem_message(p) : "not a number");
@@ -678,6 +733,8 @@ iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt
     iso_multistart *ms = iso_multistart_create(p, s, &st, buf, sizeof buf);
     int stop = ms ? 0 : -2;
     for (size_t k = 0; stop == 0; k++) {
+        /* interrupted between starts: finish with those added (at least one) */
+        if (k > 0 && s->interrupt && s->interrupt(s->interrupt_ctx)) break;
         iso_opt_result rk;
         char em[sizeof out->reason];
         st = iso_multistart_run_start(ms, p, k, &rk, em, sizeof em);

@@ -100,6 +100,7 @@ static double nl_objective(unsigned n, const double *x, double *grad, void *data
     nl_data *d = data;
     opt_ctx *c = d->c;
     opt_ctx_eval(c, x, grad != NULL);
+    if (c->interrupted) (void)nlopt_force_stop(d->opt);
     if (d->feasibility) {
         /* v = sum_i max(0, g_i + margin)^2,
          * dv/dx_k = sum_i 2 max(0, g_i + margin) dg_i/dx_k. A point that
@@ -143,6 +144,7 @@ static void nl_constraints(unsigned m, double *result, unsigned n, const double 
     nl_data *d = data;
     opt_ctx *c = d->c;
     opt_ctx_eval(c, x, grad != NULL);
+    if (c->interrupted) (void)nlopt_force_stop(d->opt);
     memcpy(result, c->cg, m * sizeof *result);
     /* NLopt's layout is ours: grad[i*n + k] = d g_i / d x_k */
     if (grad) memcpy(grad, c->cjac, (size_t)m * n * sizeof *grad);
@@ -182,6 +184,7 @@ static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase
 {
     unsigned n = (unsigned)c->n, m = (unsigned)c->m;
     errmsg[0] = 0;
+    if (c->interrupted) return NLOPT_FORCED_STOP; /* a later phase of an interrupted run */
     nlopt_opt opt = nlopt_create(ph->alg, n);
     if (!opt) return NLOPT_OUT_OF_MEMORY;
     nl_data d = {c, ph->penalized, s->penalty_rho, ph->feasibility, s->feasibility_margin, opt};
@@ -355,6 +358,7 @@ opt_rc opt_nlopt_run(opt_ctx *c, const iso_opt_settings *s, const opt_alg_info *
             iso_fmt(errmsg, sizeof errmsg, "MLSL ends at its first failed local search");
         phase_reason(reason, rsize, "global: ", r, errmsg);
         if (nl_class(r) == RC_ERROR) return RC_ERROR;
+        if (c->interrupted) return RC_STOPPED; /* no polish */
         if (!opt_in_bounds(c, x)) /* not a point (NaN): polish from the incumbent instead */
             memcpy(x, c->have_feas ? c->feas_x : c->any_x, c->n * sizeof *x);
         int used = (int)(opt_ctx_evaluations(c) - e0);

@@ -83,6 +83,10 @@ void iso_opt_settings_default(iso_opt_settings *s)
     s->multistart_x_tol = 1e-3;
     s->multistart_f_tol = 1e-6;
     s->multistart_kkt_tol = 1e-6;
+    s->interrupt = NULL;
+    s->interrupt_ctx = NULL;
+    s->bound_tol = 1e-6;
+    s->flat_tol = 1e-6;
 }
 
 static const opt_alg_info alg_table[] = {
@@ -155,7 +159,9 @@ iso_status iso_opt_settings_validate(const iso_opt_settings *s, char *msg, size_
              {"feasibility_margin", s->feasibility_margin, UNIT0},
              {"multistart_x_tol", s->multistart_x_tol, UNIT},
              {"multistart_f_tol", s->multistart_f_tol, UNIT},
-             {"multistart_kkt_tol", s->multistart_kkt_tol, UNIT}};
+             {"multistart_kkt_tol", s->multistart_kkt_tol, UNIT},
+             {"bound_tol", s->bound_tol, UNIT0},
+             {"flat_tol", s->flat_tol, UNIT0}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
         double v = f[i].v;
         int bad = !isfinite(v) || v < 0 || (f[i].range != UNIT0 && v == 0) ||
@@ -213,6 +219,7 @@ const char *iso_opt_outcome_name(iso_opt_outcome o)
     case ISO_OPT_FEASIBLE: return "feasible";
     case ISO_OPT_INFEASIBLE: return "infeasible";
     case ISO_OPT_FAILED: return "failed";
+    case ISO_OPT_INTERRUPTED: return "interrupted";
     }
     return "unknown";
 }
@@ -224,6 +231,13 @@ void iso_opt_result_free(iso_opt_result *r)
     free(r->g);
     free(r->multipliers);
     r->x = r->g = r->multipliers = NULL;
+    free(r->at_bound);
+    free(r->fixed);
+    free(r->flat);
+    free(r->flat_whole_range);
+    r->at_bound = r->fixed = r->flat_whole_range = NULL;
+    r->flat = NULL;
+    r->n_flat = 0;
     for (size_t i = 0; r->optima && i < r->n_optima; i++) free(r->optima[i].x);
     free(r->optima);
     r->optima = NULL;
@@ -307,10 +321,17 @@ static void log_line(opt_ctx *c)
 /* Evaluate at x (with derivatives if deriv or the phase wants them), unless
  * x is the cached point. Returns 1 when the values are usable. A point that
  * cannot be evaluated gets f = g_i = HUGE_VAL and zero derivatives, so that
- * the optimizers back away from it. No allocation. */
+ * the optimizers back away from it. No allocation.
+ * Interrupted (settings.interrupt returned nonzero): the point of that check
+ * is still evaluated, then nothing more: the caches stay as they are and the
+ * back end stops at its next callback (nlopt_force_stop, Ipopt's
+ * intermediate callback), so an optimizer that does not look at the stop at
+ * once (a subproblem of AUGLAG or MLSL) costs no further model solves. */
 int opt_ctx_eval(opt_ctx *c, const double *x, int deriv)
 {
     size_t n = c->n, m = c->m;
+    if (c->interrupted) return c->ok;
+    if (c->interrupt && c->interrupt(c->interrupt_ctx)) c->interrupted = 1;
     if (c->valid && (c->has_deriv || !deriv) && memcmp(x, c->cx, n * sizeof *x) == 0)
         return c->ok;
     int d = deriv || c->want_deriv;
@@ -363,7 +384,7 @@ static iso_status ctx_alloc(opt_ctx *c, iso_problem *p)
     size_t n = p->n, m = p->m, m1 = m ? m : 1, mn = m && n ? m * n : 1;
     if (m && n > SIZE_MAX / sizeof(double) / m) return ISO_ERR_NOMEM;
     /* cx, cgrad, feas_x, any_x, lo, hi (n each), cg (m), cjac (m n) */
-    double *b = malloc((6 * n + m1 + mn) * sizeof *b);
+    double *b = calloc(6 * n + m1 + mn, sizeof *b);
     if (!b) return ISO_ERR_NOMEM;
     c->cx = b;
     c->cgrad = b + n;
@@ -416,7 +437,7 @@ static iso_status feasibility_and_restart(const opt_run *run, double *x, const d
     int finite_box = 1, converged = 0;
     for (size_t k = 0; k < n; k++) finite_box = finite_box && isfinite(c->hi[k] - c->lo[k]);
     out->feasibility_phase_used = 1;
-    for (int k = 0; k < 3 && !c->have_feas; k++) {
+    for (int k = 0; k < 3 && !c->have_feas && !c->interrupted; k++) {
         if (k == 1 && memcmp(from[0], x0, n * sizeof *x0) == 0) continue; /* same start */
         if (k == 2 && (!finite_box || set->feasibility_global_evaluations == 0)) break;
         /* Its own budget, so that a run that spent max_evaluations is not
@@ -438,6 +459,7 @@ static iso_status feasibility_and_restart(const opt_run *run, double *x, const d
         return ISO_OK;
     }
     out->feasibility_phase_found = 1;
+    if (c->interrupted) return ISO_OK;
     int left = run->maxeval - (int)opt_ctx_evaluations(c);
     double tleft = set->max_seconds - (opt_now_seconds() - run->t0);
     if (!set->restart_after_phase || left <= 0 || !(tleft > 0)) {
@@ -461,6 +483,213 @@ static iso_status feasibility_and_restart(const opt_run *run, double *x, const d
     c->log_every = 0;
     if (opt_in_bounds(c, x)) opt_ctx_eval(c, x, 0);
     return ISO_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Result flags: bounds, fixed variables, flat directions                    */
+/* ------------------------------------------------------------------------ */
+
+/* LAPACK's SVD (the Fortran symbol, as src/lapack.h declares the others). */
+void dgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a,
+             const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
+             double *work, const int *lwork, int *info);
+
+/* Constraints with g_i >= -OPT_ACTIVE_G (scaled) are active, as in the KKT
+ * check of multistart. */
+#define OPT_ACTIVE_G 1e-5
+/* The stacked Jacobian's sample step, in range-scaled variables. */
+#define OPT_FLAT_STEP 1e-2
+
+/* Rows of the stacked Jacobian at y: row 0 = grad f, row 1 + a = grad g_act[a],
+ * over the free variables F (each column scaled by the variable's width w),
+ * into S (ld rows, column-major) from row r0. 0 when y cannot be evaluated. */
+static int flat_rows(iso_problem *p, const double *y, const size_t *F, const double *w, size_t nf,
+                     const size_t *act, size_t na, double *grad, double *g, double *jac, double *S,
+                     size_t ld, size_t r0)
+{
+    size_t n = iso_problem_n_vars(p), m = iso_problem_n_constraints(p);
+    double f;
+    if (iso_problem_eval(p, y, &f, grad, m ? g : NULL, m ? jac : NULL) != ISO_OK || !isfinite(f)) return 0;
+    for (size_t j = 0; j < nf; j++) {
+        S[r0 + j * ld] = grad[F[j]] * w[j];
+        for (size_t a = 0; a < na; a++) S[r0 + 1 + a + j * ld] = jac[act[a] * n + F[j]] * w[j];
+    }
+    for (size_t q = 0; q < (1 + na) * nf; q++)
+        if (!isfinite(S[r0 + q % (1 + na) + q / (1 + na) * ld])) return 0;
+    return 1;
+}
+
+/* SVD of the nr x nf matrix A (column-major, destroyed): singular values sv
+ * (nf, zero past min(nr, nf)) and VT (nf x nf). 0 on a LAPACK failure or out
+ * of memory. */
+static int svd_vt(double *A, size_t nr, size_t nf, double *sv, double *VT)
+{
+    int M = (int)nr, N = (int)nf, lda = M > 0 ? M : 1, ldu = 1, ldvt = N, lwork = -1, info = 0;
+    double wq, u = 0;
+    dgesvd_("N", "A", &M, &N, A, &lda, sv, &u, &ldu, VT, &ldvt, &wq, &lwork, &info);
+    if (info != 0) return 0;
+    lwork = (int)wq;
+    double *work = malloc((size_t)(lwork > 1 ? lwork : 1) * sizeof *work);
+    if (!work) return 0;
+    dgesvd_("N", "A", &M, &N, A, &lda, sv, &u, &ldu, VT, &ldvt, work, &lwork, &info);
+    free(work);
+    for (size_t j = nr < nf ? nr : nf; j < nf; j++) sv[j] = 0;
+    return info == 0;
+}
+
+/* The flags of a certified x: at_bound, fixed and the flat directions.
+ *
+ * Flat: with J(y) = [grad f; grad g_active](y) over the free variables
+ * (neither fixed nor at a bound), columns scaled by the widths w_k = hi_k -
+ * lo_k, a direction d with J(y) d = 0 for every y near x changes neither f
+ * nor an active constraint. J(x) alone does not tell: at an interior
+ * minimum grad f = 0 and every direction would pass. So the candidates are
+ * the null directions v of J(x) (singular value <= flat_tol sigma_max, or
+ * beyond its rank), and the test is the SVD of
+ *   S = [J(x); J(x + h v_1); J(x - h v_1); ...],   h = 1 % of the range,
+ * each function's rows divided by their largest norm over the samples (a
+ * gradient of 1e16 next to a notch must not hide the others): the right
+ * singular vectors of S with sigma <= flat_tol sigma_max(S) are the flat
+ * directions. Nothing is reported when a sample cannot be evaluated. */
+static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_result *out)
+{
+    size_t n = out->n, m = out->m, m1 = m ? m : 1;
+    if (!out->x || !isfinite(out->f) || n == 0 || n > INT_MAX / 8) return;
+    out->at_bound = calloc(n, sizeof *out->at_bound);
+    out->fixed = calloc(n, sizeof *out->fixed);
+    double *lo = malloc(2 * n * sizeof *lo);
+    if (!out->at_bound || !out->fixed || !lo) {
+        free(out->at_bound);
+        free(out->fixed);
+        out->at_bound = out->fixed = NULL;
+        free(lo);
+        return;
+    }
+    double *hi = lo + n;
+    iso_problem_bounds(p, lo, hi);
+    const double *x = out->x;
+    size_t nf = 0;
+    for (size_t k = 0; k < n; k++) {
+        double w = hi[k] - lo[k];
+        if (lo[k] == hi[k]) {
+            out->fixed[k] = 1;
+            continue;
+        }
+        double tol = isfinite(w) ? set->bound_tol * w : 0;
+        if (x[k] - lo[k] <= tol) out->at_bound[k] = -1;
+        else if (hi[k] - x[k] <= tol) out->at_bound[k] = 1;
+        else if (isfinite(w)) nf++;
+    }
+    if (nf == 0) {
+        free(lo);
+        return;
+    }
+    size_t na = 0;
+    for (size_t i = 0; i < m; i++) na += out->g[i] >= -OPT_ACTIVE_G;
+    size_t r = 1 + na, ld = r * (1 + 2 * nf);
+    /* F, act (index lists); w, grad, g, jac, y, S (ld x nf), A (copy), sv,
+     * VT, V0 (candidates), rowmax */
+    size_t *F = malloc((nf + m1) * sizeof *F);
+    double *wk = malloc((nf + n + m1 + m1 * n + n + 2 * ld * nf + nf + 2 * nf * nf + r) * sizeof *wk);
+    if (!F || !wk) goto done;
+    size_t *act = F + nf;
+    double *w = wk, *grad = w + nf, *g = grad + n, *jac = g + m1, *y = jac + m1 * n, *S = y + n,
+           *A = S + ld * nf, *sv = A + ld * nf, *VT = sv + nf, *V0 = VT + nf * nf, *rowmax = V0 + nf * nf;
+    for (size_t k = 0, j = 0; k < n; k++)
+        if (!out->fixed[k] && !out->at_bound[k] && isfinite(hi[k] - lo[k])) {
+            F[j] = k;
+            w[j++] = hi[k] - lo[k];
+        }
+    for (size_t i = 0, a = 0; i < m; i++)
+        if (out->g[i] >= -OPT_ACTIVE_G) act[a++] = i;
+    memset(S, 0, ld * nf * sizeof *S);
+    if (!flat_rows(p, x, F, w, nf, act, na, grad, g, jac, S, ld, 0)) goto done;
+    /* The candidates: null directions of J(x), rows normalised. */
+    for (size_t i = 0; i < r; i++) {
+        double nr = 0;
+        for (size_t j = 0; j < nf; j++) nr = hypot(nr, S[i + j * ld]);
+        for (size_t j = 0; j < nf; j++) A[i + j * r] = nr > 0 ? S[i + j * ld] / nr : 0;
+    }
+    if (!svd_vt(A, r, nf, sv, VT)) goto done;
+    size_t q = 0;
+    for (size_t j = 0; j < nf; j++)
+        if (!(sv[j] > set->flat_tol * sv[0]) || sv[0] == 0) {
+            for (size_t k = 0; k < nf; k++) V0[q * nf + k] = VT[j + k * nf];
+            q++;
+        }
+    if (q == 0) goto done;
+    size_t rows = r;
+    for (size_t c = 0; c < q; c++)
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+            memcpy(y, x, n * sizeof *y);
+            for (size_t j = 0; j < nf; j++) {
+                size_t k = F[j];
+                y[k] = fmin(fmax(x[k] + sgn * OPT_FLAT_STEP * V0[c * nf + j] * w[j], lo[k]), hi[k]);
+            }
+            if (!flat_rows(p, y, F, w, nf, act, na, grad, g, jac, S, ld, rows)) goto done;
+            rows += r;
+        }
+    /* each function's rows over its largest row norm */
+    for (size_t i = 0; i < r; i++) rowmax[i] = 0;
+    for (size_t rr = 0; rr < rows; rr++) {
+        double nr = 0;
+        for (size_t j = 0; j < nf; j++) nr = hypot(nr, S[rr + j * ld]);
+        rowmax[rr % r] = fmax(rowmax[rr % r], nr);
+    }
+    for (size_t rr = 0; rr < rows; rr++)
+        for (size_t j = 0; j < nf; j++)
+            A[rr + j * rows] = rowmax[rr % r] > 0 ? S[rr + j * ld] / rowmax[rr % r] : 0;
+    if (!svd_vt(A, rows, nf, sv, VT)) goto done;
+    size_t nflat = 0;
+    for (size_t j = 0; j < nf; j++) nflat += !(sv[j] > set->flat_tol * sv[0]) || sv[0] == 0;
+    if (nflat == 0) goto done;
+    out->flat = calloc(nflat * n, sizeof *out->flat);
+    out->flat_whole_range = calloc(nflat, sizeof *out->flat_whole_range);
+    if (!out->flat || !out->flat_whole_range) {
+        free(out->flat);
+        free(out->flat_whole_range);
+        out->flat = NULL;
+        out->flat_whole_range = NULL;
+        goto done;
+    }
+    size_t d = 0;
+    for (size_t j = 0; j < nf; j++) {
+        if (sv[j] > set->flat_tol * sv[0] && sv[0] != 0) continue;
+        double *v = out->flat + d * n, big = 0;
+        size_t kbig = 0;
+        for (size_t c = 0; c < nf; c++) {
+            double e = VT[j + c * nf];
+            if (fabs(e) < 1e-12) e = 0;
+            v[F[c]] = e;
+            if (fabs(e) > fabs(big)) {
+                big = e;
+                kbig = F[c];
+            }
+        }
+        if (big < 0)
+            for (size_t k = 0; k < n; k++) v[k] = -v[k] + 0.0;
+        /* One variable: are both its bounds as good? */
+        if (fabs(big) > 1 - 1e-9) {
+            int whole = 1;
+            for (int side = 0; side < 2 && whole; side++) {
+                double fv;
+                memcpy(y, x, n * sizeof *y);
+                y[kbig] = side ? hi[kbig] : lo[kbig];
+                whole = iso_problem_eval(p, y, &fv, NULL, m ? g : NULL, NULL) == ISO_OK &&
+                        fabs(fv - out->f) <= 1e-9 * fmax(1, fabs(out->f));
+                for (size_t i = 0; whole && i < m; i++)
+                    whole = g[i] <= set->constraint_tol &&
+                            (!(out->g[i] >= -OPT_ACTIVE_G) || fabs(g[i] - out->g[i]) <= set->constraint_tol);
+            }
+            out->flat_whole_range[d] = whole;
+        }
+        d++;
+    }
+    out->n_flat = nflat;
+done:
+    free(F);
+    free(wk);
+    free(lo);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -501,8 +730,15 @@ iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_op
         return ISO_ERR_INVALID;
     }
     if (opt_alg_find(set.algorithm, sizeof set.algorithm)->id == ALG_MULTISTART)
-        return opt_multistart_run(p, &set, out, msg, ms);
-    return opt_run_from(p, &set, NULL, out, msg, ms);
+        return opt_multistart_run(p, &set, out, msg, ms); /* flags: iso_multistart_finish */
+    iso_status st = opt_run_from(p, &set, NULL, out, msg, ms);
+    if (st == ISO_OK) result_flags(p, &set, out);
+    return st;
+}
+
+void opt_result_flags(iso_problem *p, const iso_opt_settings *s, iso_opt_result *out)
+{
+    result_flags(p, s, out);
 }
 
 iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double *x_start,
@@ -543,6 +779,8 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     }
     c.ctol = set.constraint_tol;
     c.log = set.log;
+    c.interrupt = set.interrupt;
+    c.interrupt_ctx = set.interrupt_ctx;
     c.evals0 = iso_problem_evaluations(p);
     int maxeval = set.max_evaluations;
     if (alg->global && maxeval == OPT_DEFAULT_EVALS) maxeval = set.global_max_evaluations;
@@ -580,7 +818,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     /* A local method that ends within stall_evaluations without improving
      * on its start has stalled (SLSQP whose linearised constraints are
      * incompatible at the start ends so): say so, whatever its code says. */
-    if (alg->local_ok && (c.have_feas || c.have_any) &&
+    if (alg->local_ok && !c.interrupted && (c.have_feas || c.have_any) &&
         opt_ctx_evaluations(&c) <= (size_t)set.stall_evaluations &&
         memcmp(c.have_feas ? c.feas_x : c.any_x, x0, n * sizeof *x0) == 0) {
         out->stalled = 1;
@@ -589,7 +827,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     }
 
     /* Never "infeasible" before the feasibility phase has failed. */
-    if (set.feasibility_phase && m > 0 && !c.have_feas && cls != RC_ERROR) {
+    if (set.feasibility_phase && m > 0 && !c.have_feas && cls != RC_ERROR && !c.interrupted) {
         opt_run run = {&c, &set, alg, loc, maxeval, t0, tol};
         st = feasibility_and_restart(&run, x, x0, xf, &cls, out, reason, sizeof reason, err,
                                      sizeof err);
@@ -613,6 +851,8 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     iso_opt_outcome oc;
     if (!evaluated)
         oc = ISO_OPT_FAILED;
+    else if (c.interrupted)
+        oc = ISO_OPT_INTERRUPTED;
     else if (cls == RC_ERROR)
         oc = ISO_OPT_FAILED;
     else if (feasible)
@@ -622,10 +862,17 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     out->outcome = oc;
 
     iso_fmt(out->reason, sizeof out->reason, "%s", reason);
+    if (c.interrupted)
+        opt_reason_add(out->reason, sizeof out->reason,
+                       "; interrupted after %zu evaluations: reported the %s point seen so far",
+                       opt_ctx_evaluations(&c), feasible ? "best feasible" : "least infeasible");
     if (!evaluated)
         opt_reason_add(out->reason, sizeof out->reason,
                        "; the reported point cannot be evaluated (%s)",
                        est != ISO_OK ? iso_problem_message(p) : "not a number");
+    else if (c.interrupted) {
+        /* said above */
+    }
     else if (!feasible && cls == RC_CONVERGED && !out->feasibility_phase_used)
         opt_reason_add(out->reason, sizeof out->reason,
                        "; converged but infeasible: max violation %.3g > constraint_tol %.3g",

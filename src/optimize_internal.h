@@ -67,6 +67,11 @@ typedef struct {
     size_t log_every;  /* 0: no per-evaluation lines (Ipopt logs per iteration) */
     size_t n_points, n_lines;
     size_t evals0;
+    /* the interrupt seam (settings.interrupt): once it returned nonzero,
+     * interrupted stays 1 and nothing more is evaluated */
+    int (*interrupt)(void *ctx);
+    void *interrupt_ctx;
+    int interrupted;
 } opt_ctx;
 
 /* max_i g_i (signed), -INFINITY for m = 0 */
@@ -126,6 +131,11 @@ int opt_ipopt_load(const void **table, char *msg, size_t ms);
  * start). s must be valid. As iso_optimize otherwise. */
 iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double *x_start,
                         iso_opt_result *out, char *msg, size_t ms);
+
+/* optimize.c: the result flags of a certified x (at_bound, fixed, the
+ * flat directions; see iso_opt_result). Leaves them NULL when x does not
+ * evaluate or out of memory. */
+void opt_result_flags(iso_problem *p, const iso_opt_settings *s, iso_opt_result *out);
 
 /* opt_multistart.c: algorithm "multistart" (s valid, out cleared and its
  * algorithm set by iso_optimize). */

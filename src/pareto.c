@@ -282,6 +282,7 @@ iso_status iso_pareto_anchors(iso_pareto *pa)
     double *x0 = pa->xs;
     iso_problem_start(p, x0);
     pa->sum.evaluations = pa->anchor_evals = 0;
+    pa->sum.interrupted = 0;
     /* Anchor k minimises objective k alone with B's limit out of the way. */
     for (int k = 0; k < 2; k++) {
         iso_status st = weights(pa, p, pa->term[k]);
@@ -296,6 +297,14 @@ iso_status iso_pareto_anchors(iso_pareto *pa)
         }
         pa->sum.anchor_outcome[k] = r.outcome;
         pa->anchor_ok[k] = feasible(r.outcome);
+        if (r.outcome == ISO_OPT_INTERRUPTED) {
+            /* No range, no points: the caller sees summary.interrupted. */
+            pa->sum.interrupted = 1;
+            pa->anchor_evals += r.evaluations;
+            pa->sum.evaluations = pa->anchor_evals;
+            iso_opt_result_free(&r);
+            return ISO_OK;
+        }
         pa->anchor_evals += r.evaluations;
         pa->sum.evaluations = pa->anchor_evals;
         memcpy(pa->xa[k], r.x, pa->n * sizeof *r.x);
@@ -406,6 +415,11 @@ iso_status iso_pareto_run_chain(iso_pareto *pa, size_t c)
         iso_opt_result_free(&r);
         if (values_at(pa, q, pt->x, pt->value, &pt->g_limit) != ISO_OK) pt->outcome = ISO_OPT_FAILED;
         pt->ran = 1;
+        if (pt->outcome == ISO_OPT_INTERRUPTED) {
+            /* The points before it stand; it is kept, marked by its outcome. */
+            pa->sum.interrupted = 1;
+            break;
+        }
         /* Warm start: from the last feasible optimum; an infeasible point
          * passes on the start it had. */
         if (feasible(pt->outcome)) memcpy(xs, pt->x, pa->n * sizeof *xs);
@@ -473,13 +487,14 @@ iso_status iso_pareto_chain_read(iso_pareto *pa, size_t c, FILE *in)
         iso_pareto_point *pt = &pa->pt[i];
         size_t idx, ran, oc, ev;
         ok = tok_size(in, &idx) && idx == i && tok_size(in, &ran) && ran <= 1 && tok_size(in, &oc) &&
-             oc <= ISO_OPT_FAILED && tok_size(in, &ev) && tok_double(in, &pt->value[0]) &&
+             oc <= ISO_OPT_INTERRUPTED && tok_size(in, &ev) && tok_double(in, &pt->value[0]) &&
              tok_double(in, &pt->value[1]) && tok_double(in, &pt->g_limit);
         for (size_t k = 0; ok && k < pa->n; k++) ok = tok_double(in, &pt->x[k]);
         if (ok) {
             pt->ran = (int)ran;
             pt->outcome = (iso_opt_outcome)oc;
             pt->evaluations = ev;
+            if (pt->ran && pt->outcome == ISO_OPT_INTERRUPTED) pa->sum.interrupted = 1;
         }
     }
     ok = ok && token(in, magic, sizeof magic) && !strcmp(magic, "end");
@@ -618,7 +633,9 @@ iso_status iso_pareto_run(iso_pareto *pa)
 {
     iso_status st = iso_pareto_anchors(pa);
     if (st != ISO_OK) return st;
-    for (size_t c = 0; c < pa->sum.n_chains && st == ISO_OK; c++) st = iso_pareto_run_chain(pa, c);
+    if (pa->sum.interrupted) return ISO_OK; /* in the anchors: nothing to finish */
+    for (size_t c = 0; c < pa->sum.n_chains && st == ISO_OK && !pa->sum.interrupted; c++)
+        st = iso_pareto_run_chain(pa, c);
     if (st == ISO_OK) st = iso_pareto_finish(pa);
     return st;
 }
