@@ -71,6 +71,7 @@ pkg.generate(libisotune, description : 'Helicopter rotor-isolation design and tu
 cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
   'src/cli/cmd_modes.c', 'src/cli/cmd_sweep.c', 'src/cli/cmd_tr.c', 'src/cli/cmd_check.c',
   'src/cli/cmd_optimize.c', 'src/cli/cmd_bench.c', 'src/cli/cmd_pareto.c', 'src/cli/pool.c',
+  'src/cli/signals.c',
   'src/cli/mpi.c', 'src/cli/cmd_batch.c', 'src/cli/cmd_collect.c')
 cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
 # MPI only for the command (batch, pareto), never for the library.

@@ -348,6 +348,33 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
     }
     ADD(o, "design", d);
     ADD(o, "design_start", d0);
+    /* Where each variable ended (SI value as in design), and the flat
+     * directions (iso_opt_result.flat: weights in range-scaled variables). */
+    json_object *va = ARRN(n);
+    for (size_t k = 0; k < n; k++) {
+        json_object *e = OBJ();
+        ADD(e, "name", STR(iso_problem_var_name(p, k)));
+        ADD(e, "value", NUM(iso_problem_var_value(p, k, r->x[k])));
+        int ab = r->at_bound ? r->at_bound[k] : 0;
+        ADD(e, "at_bound", ab < 0 ? STR("lower") : ab > 0 ? STR("upper") : NULL);
+        ADD(e, "fixed", BOOL(r->fixed && r->fixed[k]));
+        PUSH(va, e);
+    }
+    ADD(o, "variables", va);
+    json_object *fd = ARR();
+    for (size_t j = 0; j < r->n_flat && r->flat; j++) {
+        json_object *dir = ARR();
+        for (size_t k = 0; k < n; k++) {
+            double wgt = r->flat[j * n + k];
+            if (wgt == 0) continue;
+            json_object *e = OBJ();
+            ADD(e, "name", STR(iso_problem_var_name(p, k)));
+            ADD(e, "weight", NUM(wgt));
+            PUSH(dir, e);
+        }
+        PUSH(fd, dir);
+    }
+    ADD(o, "flat_directions", fd);
     json_object *cs = ARR();
     for (size_t i = 0; i < m; i++) {
         double val, lim;
@@ -617,6 +644,9 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
     ADD(o, "isotune_version", STR(iso_version()));
     if (spec && iso_spec_name(spec)[0]) ADD(o, "name", STR(iso_spec_name(spec)));
     ADD(o, "method", STR("epsilon-constraint"));
+    /* interrupted (a signal): the points that ran so far; the one in flight
+     * has status "interrupted" and is never on the front */
+    ADD(o, "status", STR(S->interrupted ? "interrupted" : "complete"));
     json_object *obj = ARR();
     for (int k = 0; k < 2; k++) {
         json_object *q = OBJ();
@@ -697,7 +727,7 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
             ADD(d, key, NUM(iso_problem_var_value(p, k, q->x[k])));
         }
         ADD(e, "design", d);
-        ADD(e, "spec", spec_paths && spec_paths[i] ? STR(spec_paths[i]) : NULL);
+        ADD(e, "spec", spec_paths && spec_paths[i] && q->ran && q->outcome != ISO_OPT_INTERRUPTED ? STR(spec_paths[i]) : NULL);
         PUSH(pts, e);
     }
     ADD(o, "points", pts);

@@ -293,7 +293,43 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
         const char *u = iso_problem_var_unit(p, k);
         double s0 = iso_problem_var_value(p, k, v.x0[k]), s1 = iso_problem_var_value(p, k, r->x[k]);
         double fu = iso_problem_var_unit_factor(p, k);
-        fprintf(out, "  %-26s %16.7g %16.7g %s\n", iso_problem_var_name(p, k), s0 / fu, s1 / fu, u);
+        int ab = r->at_bound ? r->at_bound[k] : 0, fx = r->fixed && r->fixed[k];
+        fprintf(out, "  %-26s %16.7g %16.7g %s%s\n", iso_problem_var_name(p, k), s0 / fu, s1 / fu, u,
+                fx ? "  (fixed: equal bounds)" : ab < 0 ? "  (at lower bound)" : ab > 0 ? "  (at upper bound)" : "");
+    }
+    /* Flat directions: the objective and the active constraints do not
+     * change along them, so the optimum is not unique there. */
+    for (size_t j = 0; j < r->n_flat && r->flat; j++) {
+        const double *w = r->flat + j * n;
+        size_t nz = 0, k1 = 0;
+        for (size_t k = 0; k < n; k++)
+            if (w[k] != 0) {
+                nz++;
+                k1 = k;
+            }
+        if (nz == 1) {
+            double lo[1], hi[1];
+            fprintf(out, "  flat: %s: the objective and the active constraints do not depend on it",
+                    iso_problem_var_name(p, k1));
+            if (r->flat_whole_range && r->flat_whole_range[j] && iso_problem_n_vars(p) > 0) {
+                double *blo = malloc(2 * n * sizeof *blo);
+                if (blo) {
+                    iso_problem_bounds(p, blo, blo + n);
+                    double fu = iso_problem_var_unit_factor(p, k1);
+                    lo[0] = iso_problem_var_value(p, k1, blo[k1]) / fu;
+                    hi[0] = iso_problem_var_value(p, k1, blo[n + k1]) / fu;
+                    free(blo);
+                    fprintf(out, "; any value in [%.7g, %.7g] %s is optimal", fmin(lo[0], hi[0]), fmax(lo[0], hi[0]),
+                            iso_problem_var_unit(p, k1));
+                }
+            }
+            fprintf(out, "\n");
+        } else {
+            fprintf(out, "  flat direction (weights in range-scaled variables):");
+            for (size_t k = 0; k < n; k++)
+                if (w[k] != 0) fprintf(out, " %+.3f %s", w[k], iso_problem_var_name(p, k));
+            fprintf(out, ": the objective and the active constraints do not change along it\n");
+        }
     }
     fprintf(out, "\n  %-26s %16.7g %16.7g (scaled: 1 at the start; unscaled %.7g -> %.7g, SI)\n",
             "objective", v.f0, r->f, v.obj0, v.obj1);
@@ -671,6 +707,9 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
     if (S->n_duplicates) fprintf(out, ", %zu with the limit not active", S->n_duplicates);
     if (S->n_not_feasible) fprintf(out, ", %zu not feasible", S->n_not_feasible);
     fprintf(out, "; %zu evaluations\n", S->evaluations);
+    if (S->interrupted)
+        fprintf(out, "  interrupted: the points computed so far; the point marked interrupted is the best of its run so "
+                     "far, not an optimum, and the points marked not run were not computed\n");
     if (isfinite(S->hypervolume))
         fprintf(out, "  hypervolume %.9g %s x %s against the reference point (%.6g %s, %.6g %s): %s\n",
                 S->hypervolume / (fa * fb), ua, ub, S->reference[0] / fa, ua, S->reference[1] / fb, ub,

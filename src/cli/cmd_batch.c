@@ -401,7 +401,11 @@ static int run_case(size_t t, void *user)
     }
     char err[8192];
     case_path(err, sizeof err, B->dir, c->stem, ".error.json");
-    if (rc != EXIT_OK) {
+    if (rc > EXIT_SIGNAL && rc < EXIT_SIGNAL + 65) {
+        /* The command stopped on the batch's own stop (pareto's chains catch
+         * it): not finished, nothing recorded; the pool sees the worker die
+         * by that signal and a resume computes the case again. */
+    } else if (rc != EXIT_OK) {
         if (write_error(B, c, batch_status_name(rc), rc, msg && *msg ? msg : default_message(rc))) {
             free(msg);
             return EXIT_OUTPUT;

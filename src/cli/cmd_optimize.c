@@ -1,9 +1,11 @@
 /* isotune optimize: tune a design with NLopt or Ipopt, certified. */
 #include "cli.h"
 #include "pool.h"
+#include "signals.h"
 
 #include <errno.h>
 #include <limits.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,7 +34,9 @@ const cli_command cli_optimize_cmd = {
     "tune the design: variables, objective, constraints. --out writes the tuned spec (with\n"
     "      its status in a header comment) only for an optimal or feasible result, unless\n"
     "      --out-always. -j N runs multistart's starts in N worker processes, with the same\n"
-    "      result as -j 1 (other algorithms run in one process)",
+    "      result as -j 1 (other algorithms run in one process). SIGINT/SIGTERM stop the run:\n"
+    "      the best point so far is printed with status interrupted, exit 130/143 (--out only\n"
+    "      with --out-always); a second signal exits at once",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
 /* Multistart over worker processes. Start k's result depends only on the
@@ -66,6 +70,9 @@ static int ms_task(size_t t, void *user)
 {
     ms_job *j = user;
     size_t k = j->k0 + t;
+    /* The pool forwards a stop as SIGTERM: the start stops at its next
+     * evaluation and its (interrupted) result is still written. */
+    cli_signals_begin(CLI_SIG_TASK);
     iso_opt_result r;
     ms_record h;
     memset(&h, 0, sizeof h);
@@ -167,9 +174,16 @@ static iso_status multistart_jobs(iso_problem *p, const iso_opt_settings *set, i
     while (stop == 0 && job.k0 < total) {
         size_t nt = total - job.k0 < batch ? total - job.k0 : batch;
         int sig = cli_pool_run(nt, ms_task, &job, &po, rc);
+        if (sig) {
+            /* A second signal: at once. The first: the starts that finished
+             * (in order, up to the first that did not) make the result. */
+            if (cli_pool_signals() > 1) _exit(EXIT_SIGNAL + sig);
+            cli_signal_note(sig);
+        }
         for (size_t t = 0; t < nt; t++) {
             char path[4096];
-            if (stop == 0 && sig == 0) {
+            if (stop == 0 && sig && rc[t] != 0) stop = 2;
+            if (stop == 0) {
                 iso_opt_result rk;
                 st = rc[t] == 0 ? ms_read(dir, job.k0 + t, &rk, msg, ms) : ISO_ERR_IO;
                 if (rc[t] != 0) snprintf(msg, ms, "start %zu: its worker ended with %d", job.k0 + t, rc[t]);
@@ -188,16 +202,17 @@ static iso_status multistart_jobs(iso_problem *p, const iso_opt_settings *set, i
             ms_path(path, sizeof path, dir, job.k0 + t, 1);
             unlink(path);
         }
-        if (sig) {
-            snprintf(msg, ms, "interrupted by signal %d", sig);
-            st = ISO_ERR_IO;
-            stop = -1;
-        }
+        if (sig && stop >= 0) stop = stop ? stop : 2;
         job.k0 += nt;
     }
     free(rc);
     rmdir(dir);
     if (stop >= 0) st = iso_multistart_finish(h, p, r, msg, ms);
+    if (stop >= 0 && st != ISO_OK && cli_signal_pending()) {
+        snprintf(msg, ms, "interrupted (signal %d) before any start finished: no point to report",
+                 cli_signal_pending());
+        st = ISO_ERR_INVALID;
+    }
     iso_multistart_destroy(h);
     return st;
 }
@@ -246,19 +261,24 @@ int cmd_optimize(int argc, char **argv)
     if (maxev > 0) set.max_evaluations = (int)maxev;
     if (seed >= 0) set.seed = (unsigned)seed;
     if (isatty(STDERR_FILENO)) set.log = stderr;
+    set.interrupt = cli_signals_interrupt;
     if (iso_opt_settings_validate(&set, msg, sizeof msg) != ISO_OK || (alg && strlen(alg) >= sizeof set.algorithm)) {
         rc = cli_usage_error(&cli_optimize_cmd, "%s", alg && strlen(alg) >= sizeof set.algorithm ? "--algorithm: name too long" : msg);
         goto done;
     }
+    /* From here SIGINT/SIGTERM stop the optimizer (signals.h); not in a
+     * batch case, which dies by the signal and is recomputed. */
+    cli_signals_begin(CLI_SIG_TOP);
     if (jobs > 1 && strcmp(set.algorithm, "multistart") == 0)
         st = multistart_jobs(p, &set, &r, msg, sizeof msg);
     else
         st = iso_optimize(p, &set, &r, msg, sizeof msg);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune optimize: %s: %s\n", path, msg);
-        rc = cli_exit_code(st);
+        rc = cli_signal_pending() ? EXIT_SIGNAL + cli_signal_pending() : cli_exit_code(st);
         goto done;
     }
+    int interrupted = r.outcome == ISO_OPT_INTERRUPTED;
     cli_out out;
     if ((rc = cli_out_open(&out, "optimize", NULL))) goto done;
     st = json ? iso_report_optimize_json(out.f, spec, p, &r) : iso_report_optimize_text(out.f, spec, p, &r);
@@ -270,8 +290,14 @@ int cmd_optimize(int argc, char **argv)
         fprintf(stderr, "isotune optimize: %s not written: the result is %s (--out-always writes it anyway)\n",
                 outp, iso_opt_outcome_name(r.outcome));
     }
-    rc = cli_outcome_exit(r.outcome, r.reason);
+    if (interrupted) {
+        fprintf(stderr, "isotune optimize: interrupted by signal %d: the best point so far is reported (%s)\n",
+                cli_signal_pending(), r.reason);
+        rc = EXIT_SIGNAL + (cli_signal_pending() ? cli_signal_pending() : SIGINT);
+    } else
+        rc = cli_outcome_exit(r.outcome, r.reason);
 done:
+    cli_signals_end();
     iso_opt_result_free(&r);
     iso_problem_destroy(p);
     iso_model_destroy(model);

@@ -8,9 +8,11 @@
 #include "cli.h"
 #include "mpi.h"
 #include "pool.h"
+#include "signals.h"
 
 #include <errno.h>
 #include <limits.h>
+#include <signal.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -81,7 +83,11 @@ static int write_spec(iso_pareto *pa, size_t i)
 static int run_chain_task(size_t c, void *user)
 {
     run_ctx *r = user;
+    /* The pool forwards a stop as SIGTERM: the point in flight stops at its
+     * next evaluation and the chain is written up to it. */
+    cli_signals_begin(CLI_SIG_TASK);
     iso_status st = iso_pareto_run_chain(r->pa, c);
+    cli_signals_end();
     if (st != ISO_OK) {
         fprintf(stderr, "isotune pareto: chain %zu: %s\n", c, iso_pareto_message(r->pa));
         return cli_exit_code(st);
@@ -90,6 +96,8 @@ static int run_chain_task(size_t c, void *user)
         size_t first, count;
         iso_pareto_chain_span(r->pa, c, &first, &count);
         for (size_t i = first; i < first + count; i++) {
+            const iso_pareto_point *pt = iso_pareto_point_at(r->pa, i);
+            if (!pt->ran || pt->outcome == ISO_OPT_INTERRUPTED) continue; /* no design to write */
             int rc = write_spec(r->pa, i);
             if (rc) return rc;
         }
@@ -273,9 +281,20 @@ int cmd_pareto(int argc, char **argv)
         rc = cli_usage_error(&cli_pareto_cmd, "%s", msg);
         goto done;
     }
+    /* SIGINT/SIGTERM from here stop the sweep (signals.h): the points done
+     * so far and the one in flight (status interrupted) are printed. */
+    cli_signals_begin(CLI_SIG_TOP);
+    set.opt.interrupt = cli_signals_interrupt;
     if ((st = iso_pareto_setup(pa, p, &set)) != ISO_OK || (st = iso_pareto_anchors(pa)) != ISO_OK) {
         fprintf(stderr, "isotune pareto: %s: %s\n", path, iso_pareto_message(pa));
-        rc = cli_exit_code(st);
+        rc = cli_signal_pending() ? EXIT_SIGNAL + cli_signal_pending() : cli_exit_code(st);
+        goto done;
+    }
+    if (iso_pareto_summary_of(pa)->interrupted || cli_signal_pending()) {
+        int sg = cli_signal_pending() ? cli_signal_pending() : SIGINT;
+        fprintf(stderr, "isotune pareto: %s: interrupted by signal %d during the anchors: no point of the front "
+                        "was computed\n", path, sg);
+        rc = EXIT_SIGNAL + sg;
         goto done;
     }
     n_chains = iso_pareto_n_chains(pa);
@@ -303,14 +322,16 @@ int cmd_pareto(int argc, char **argv)
         goto done;
     }
     if (sig) {
-        fprintf(stderr, "isotune pareto: interrupted (signal %d): no result\n", sig);
-        free(trc);
-        rc = 128 + sig;
-        goto done;
+        /* A second signal: at once. The first: the chains that came back
+         * (finished, or ended at their interrupted point) make the result. */
+        if (cli_pool_signals() > 1) _exit(EXIT_SIGNAL + sig);
+        cli_signal_note(sig);
     }
     /* Every chain back from its file; a chain that could not run stops the
-     * command with its worker's exit code. */
+     * command with its worker's exit code (after a signal, the chains that
+     * did not come back are left out: their points did not run). */
     for (size_t c = 0; c < n_chains && !rc; c++) {
+        if (sig && trc[c] != 0) continue;
         if (trc[c] != 0) {
             fprintf(stderr, "isotune pareto: chain %zu did not finish (%s %d)\n", c,
                     trc[c] > 0 ? "exit code" : "pool status", trc[c]);
@@ -358,7 +379,14 @@ int cmd_pareto(int argc, char **argv)
          : csv ? iso_report_pareto_csv(out.f, pa, cp)
                : iso_report_pareto_text(out.f, spec, pa, cp);
     rc = cli_out_finish(&out, "pareto", st);
+    if (!rc && (sig || iso_pareto_summary_of(pa)->interrupted)) {
+        int sg = sig ? sig : cli_signal_pending() ? cli_signal_pending() : SIGINT;
+        fprintf(stderr, "isotune pareto: interrupted by signal %d: the points computed so far are reported "
+                        "(status interrupted)\n", sg);
+        rc = EXIT_SIGNAL + sg;
+    }
 done:
+    cli_signals_end();
     if (work[0]) remove_work(work, n_chains);
     if (paths)
         for (size_t i = 0; i < iso_pareto_n_points(pa); i++) free(paths[i]);

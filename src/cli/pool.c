@@ -28,6 +28,22 @@ static void on_signal(int sig)
 
 int cli_pool_interrupted(void) { return g_interrupted; }
 int cli_pool_stopping(void) { return g_signal; }
+int cli_pool_in_task(void) { return g_in_task; }
+int cli_pool_signals(void) { return g_count; }
+
+/* A child's end: its task's exit code, or, for a task that stopped on our
+ * SIGTERM/SIGINT and returned 128 + N (a command run as the task: pareto in
+ * a batch case), death by that signal, so that the parent sees a task
+ * killed by the stop (not a failure to record). */
+static void child_exit(int r)
+{
+    fflush(NULL);
+    if (r == 128 + SIGINT || r == 128 + SIGTERM) {
+        signal(r - 128, SIG_DFL);
+        raise(r - 128);
+    }
+    _exit(r < 0 || r > 125 ? 125 : r);
+}
 
 static double now_s(void)
 {
@@ -63,9 +79,7 @@ static int run_forked(size_t task, cli_task_fn fn, void *user, double timeout_s)
         signal(SIGINT, SIG_DFL);
         signal(SIGTERM, SIG_DFL);
         g_in_task = 1;
-        int r = fn(task, user);
-        fflush(NULL);
-        _exit(r < 0 || r > 125 ? 125 : r);
+        child_exit(fn(task, user));
     }
     double t0 = now_s();
     int timed_out = 0;
@@ -205,9 +219,7 @@ int cli_pool_run(size_t n, cli_task_fn fn, void *user, const cli_pool_opts *opts
                     signal(SIGINT, SIG_DFL);
                     signal(SIGTERM, SIG_DFL);
                     g_in_task = 1;
-                    int r = fn(next, user);
-                    fflush(NULL);
-                    _exit(r < 0 || r > 125 ? 125 : r);
+                    child_exit(fn(next, user));
                 }
                 s[k] = (slot){pid, next, now_s(), 0};
                 next++;

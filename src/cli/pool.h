@@ -76,5 +76,12 @@ int cli_pool_interrupted(void);
 /* During cli_pool_run (in a done callback): the signal that is stopping
  * the run, or 0. */
 int cli_pool_stopping(void);
+/* 1 inside a task (a forked worker, or a rank's in-process task). */
+int cli_pool_in_task(void);
+/* Stop signals the last (or current) cli_pool_run received: 2 or more means
+ * the user asked twice (the children got SIGKILL). */
+int cli_pool_signals(void);
+/* A task returning 128 + SIGINT / SIGTERM (it stopped on the signal) makes its
+ * child die by that signal: the parent records it as CLI_TASK_KILLED. */
 
 #endif

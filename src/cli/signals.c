@@ -1,0 +1,58 @@
+/* SIGINT / SIGTERM: a flag for the optimizer's interrupt seam (signals.h). */
+#include "signals.h"
+
+#include "pool.h"
+
+#include <signal.h>
+#include <string.h>
+#include <unistd.h>
+
+static volatile sig_atomic_t g_sig;
+static int g_mode, g_installed;
+static struct sigaction g_old_int, g_old_term;
+
+/* Async-signal-safe: a store, and _exit for the second signal at the top. */
+static void on_signal(int sig)
+{
+    if (g_sig && g_mode == CLI_SIG_TOP) _exit(128 + sig);
+    if (!g_sig) g_sig = sig;
+}
+
+int cli_signals_begin(int mode)
+{
+    g_sig = 0;
+    g_mode = mode;
+    if (mode == CLI_SIG_TOP && cli_pool_in_task()) return 0;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    if (sigaction(SIGINT, &sa, &g_old_int) != 0) return 0;
+    if (sigaction(SIGTERM, &sa, &g_old_term) != 0) {
+        sigaction(SIGINT, &g_old_int, NULL);
+        return 0;
+    }
+    g_installed = 1;
+    return 1;
+}
+
+void cli_signals_end(void)
+{
+    if (!g_installed) return;
+    sigaction(SIGINT, &g_old_int, NULL);
+    sigaction(SIGTERM, &g_old_term, NULL);
+    g_installed = 0;
+}
+
+int cli_signal_pending(void) { return g_sig; }
+
+void cli_signal_note(int sig)
+{
+    if (sig && !g_sig) g_sig = sig;
+}
+
+int cli_signals_interrupt(void *ctx)
+{
+    (void)ctx;
+    return g_sig != 0;
+}
