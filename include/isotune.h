@@ -1448,8 +1448,8 @@ typedef struct {
     char stop_rule[96];       /**< why the starts stopped: "no better optimum in the
                                    last k starts" or "multistart_max_starts (N)
                                    reached" or "interrupted after N starts" */
-    /* Where the reported x lies (iso_optimize and iso_multistart_finish fill
-     * these for a point that evaluates; NULL / 0 otherwise). */
+    /* Where the reported x lies: filled by iso_opt_result_flags (NULL / 0
+     * until then; freed by iso_opt_result_free). */
     int *at_bound;            /**< n: -1 at its lower bound, +1 at its upper (within
                                    bound_tol of the width), 0 inside or fixed */
     int *fixed;               /**< n: 1 when lo == hi (the variable is fixed; NLopt
@@ -1502,6 +1502,16 @@ typedef struct {
 iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *out,
                         char *msg, size_t msg_size);
 void iso_opt_result_free(iso_opt_result *r);
+/** Fill r's at_bound, fixed and flat directions (see iso_opt_result) for r's
+ *  x on p (the problem r came from; settings NULL: defaults; bound_tol,
+ *  flat_tol and constraint_tol are used). Evaluates p at x with derivatives,
+ *  at x +- 1 % of the range along each candidate direction and, for a
+ *  one-variable flat direction, at both of its bounds; those evaluations are
+ *  not in r->evaluations. Leaves p's model at x.
+ *  Errors: ISO_ERR_INVALID (r not p's, x does not evaluate), ISO_ERR_NOMEM
+ *  (the fields stay NULL). A sample that cannot be evaluated or a LAPACK
+ *  failure only leaves n_flat = 0. */
+iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *r);
 
 /* Multistart in steps, for callers that run the starts elsewhere (the CLI's
  * worker processes, -j). iso_optimize with algorithm "multistart" is exactly

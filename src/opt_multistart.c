@@ -686,7 +686,6 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
     out->max_violation = evaluated ? fmax(0, opt_max_g(out->g, m)) : NAN;
     if (!evaluated) out->outcome = ISO_OPT_FAILED;
     else if (ms->interrupted) out->outcome = ISO_OPT_INTERRUPTED;
-    if (evaluated) opt_result_flags(p, s, out);
     out->evaluations = ms->evals;
     out->seconds = opt_now_seconds() - ms->t0;
     if (n_opt)

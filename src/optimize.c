@@ -547,8 +547,9 @@ static int svd_vt(double *A, size_t nr, size_t nf, double *sv, double *VT)
  * the null directions v of J(x) (singular value <= flat_tol sigma_max, or
  * beyond its rank), and the test is the SVD of
  *   S = [J(x); J(x + h v_1); J(x - h v_1); ...],   h = 1 % of the range,
- * each function's rows divided by their largest norm over the samples (a
- * gradient of 1e16 next to a notch must not hide the others): the right
+ * every row divided by its own norm (a gradient of 1e16 next to a notch
+ * must not hide the others; the component of a row along a flat direction
+ * is zero, or roundoff of that row, whatever its size): the right
  * singular vectors of S with sigma <= flat_tol sigma_max(S) are the flat
  * directions. Nothing is reported when a sample cannot be evaluated. */
 static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_result *out)
@@ -588,13 +589,13 @@ static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_re
     for (size_t i = 0; i < m; i++) na += out->g[i] >= -OPT_ACTIVE_G;
     size_t r = 1 + na, ld = r * (1 + 2 * nf);
     /* F, act (index lists); w, grad, g, jac, y, S (ld x nf), A (copy), sv,
-     * VT, V0 (candidates), rowmax */
+     * VT, V0 (candidates), spare */
     size_t *F = malloc((nf + m1) * sizeof *F);
     double *wk = malloc((nf + n + m1 + m1 * n + n + 2 * ld * nf + nf + 2 * nf * nf + r) * sizeof *wk);
     if (!F || !wk) goto done;
     size_t *act = F + nf;
     double *w = wk, *grad = w + nf, *g = grad + n, *jac = g + m1, *y = jac + m1 * n, *S = y + n,
-           *A = S + ld * nf, *sv = A + ld * nf, *VT = sv + nf, *V0 = VT + nf * nf, *rowmax = V0 + nf * nf;
+           *A = S + ld * nf, *sv = A + ld * nf, *VT = sv + nf, *V0 = VT + nf * nf;
     for (size_t k = 0, j = 0; k < n; k++)
         if (!out->fixed[k] && !out->at_bound[k] && isfinite(hi[k] - lo[k])) {
             F[j] = k;
@@ -608,7 +609,7 @@ static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_re
     for (size_t i = 0; i < r; i++) {
         double nr = 0;
         for (size_t j = 0; j < nf; j++) nr = hypot(nr, S[i + j * ld]);
-        for (size_t j = 0; j < nf; j++) A[i + j * r] = nr > 0 ? S[i + j * ld] / nr : 0;
+        for (size_t j = 0; j < nf; j++) A[i + j * r] = nr > 1e-300 ? S[i + j * ld] / nr : 0;
     }
     if (!svd_vt(A, r, nf, sv, VT)) goto done;
     size_t q = 0;
@@ -629,16 +630,12 @@ static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_re
             if (!flat_rows(p, y, F, w, nf, act, na, grad, g, jac, S, ld, rows)) goto done;
             rows += r;
         }
-    /* each function's rows over its largest row norm */
-    for (size_t i = 0; i < r; i++) rowmax[i] = 0;
+    /* every row over its own norm */
     for (size_t rr = 0; rr < rows; rr++) {
         double nr = 0;
         for (size_t j = 0; j < nf; j++) nr = hypot(nr, S[rr + j * ld]);
-        rowmax[rr % r] = fmax(rowmax[rr % r], nr);
+        for (size_t j = 0; j < nf; j++) A[rr + j * rows] = nr > 1e-300 ? S[rr + j * ld] / nr : 0;
     }
-    for (size_t rr = 0; rr < rows; rr++)
-        for (size_t j = 0; j < nf; j++)
-            A[rr + j * rows] = rowmax[rr % r] > 0 ? S[rr + j * ld] / rowmax[rr % r] : 0;
     if (!svd_vt(A, rows, nf, sv, VT)) goto done;
     size_t nflat = 0;
     for (size_t j = 0; j < nf; j++) nflat += !(sv[j] > set->flat_tol * sv[0]) || sv[0] == 0;
@@ -690,6 +687,8 @@ done:
     free(F);
     free(wk);
     free(lo);
+    double fx; /* p's model back at x, as a report expects */
+    (void)iso_problem_eval(p, x, &fx, NULL, NULL, NULL);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -730,15 +729,30 @@ iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_op
         return ISO_ERR_INVALID;
     }
     if (opt_alg_find(set.algorithm, sizeof set.algorithm)->id == ALG_MULTISTART)
-        return opt_multistart_run(p, &set, out, msg, ms); /* flags: iso_multistart_finish */
-    iso_status st = opt_run_from(p, &set, NULL, out, msg, ms);
-    if (st == ISO_OK) result_flags(p, &set, out);
-    return st;
+        return opt_multistart_run(p, &set, out, msg, ms);
+    return opt_run_from(p, &set, NULL, out, msg, ms);
 }
 
-void opt_result_flags(iso_problem *p, const iso_opt_settings *s, iso_opt_result *out)
+iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *r)
 {
-    result_flags(p, s, out);
+    iso_opt_settings set;
+    if (settings)
+        set = *settings;
+    else
+        iso_opt_settings_default(&set);
+    if (!p || !r || !r->x || p->mode == PROBLEM_NONE || r->n != p->n || r->m != p->m)
+        return ISO_ERR_INVALID;
+    char msg[256];
+    if (iso_opt_settings_validate(&set, msg, sizeof msg) != ISO_OK) return ISO_ERR_INVALID;
+    free(r->at_bound);
+    free(r->fixed);
+    free(r->flat);
+    free(r->flat_whole_range);
+    r->at_bound = r->fixed = r->flat_whole_range = NULL;
+    r->flat = NULL;
+    r->n_flat = 0;
+    result_flags(p, &set, r);
+    return r->at_bound && r->fixed ? ISO_OK : isfinite(r->f) ? ISO_ERR_NOMEM : ISO_ERR_INVALID;
 }
 
 iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double *x_start,

@@ -132,11 +132,6 @@ int opt_ipopt_load(const void **table, char *msg, size_t ms);
 iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double *x_start,
                         iso_opt_result *out, char *msg, size_t ms);
 
-/* optimize.c: the result flags of a certified x (at_bound, fixed, the
- * flat directions; see iso_opt_result). Leaves them NULL when x does not
- * evaluate or out of memory. */
-void opt_result_flags(iso_problem *p, const iso_opt_settings *s, iso_opt_result *out);
-
 /* opt_multistart.c: algorithm "multistart" (s valid, out cleared and its
  * algorithm set by iso_optimize). */
 iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt_result *out,

@@ -81,3 +81,10 @@ add_test_setup('valgrind',
     '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
     '--track-origins=yes', '--quiet'],
   timeout_multiplier : 20)
+
+# issue 10: SIGINT / SIGTERM during optimize, pareto and batch (a slowed
+# objective by LD_PRELOAD, so that the signal lands mid-run).
+slow_nlopt = shared_module('slow_nlopt', 'slow_nlopt.c', dependencies : [nlopt_dep, dl_dep])
+test('signals', find_program('test_signals.sh'), args : [isotune_exe.full_path(), srcroot],
+  env : ['SLOW_NLOPT=' + slow_nlopt.full_path()],
+  depends : [isotune_exe, slow_nlopt], timeout : 300, is_parallel : false)

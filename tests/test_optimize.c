@@ -1407,6 +1407,282 @@ static void test_loader_threads(void)
              "a later load returns the same table");
 }
 
+/* ---- The interrupt seam (issue 10) and the result flags (issue 11) ------ */
+
+/* settings.interrupt: nonzero from call `after` on (a signal arriving after
+ * k evaluations); counts its calls. */
+typedef struct {
+    size_t calls, after;
+} intr_ctx;
+
+static int intr_after(void *ctx)
+{
+    intr_ctx *c = ctx;
+    return ++c->calls >= c->after;
+}
+
+static void test_interrupt(void)
+{
+    printf("interrupt seam (settings.interrupt):\n");
+    const char *algs[] = {"ipopt", "nlopt:LD_SLSQP", "nlopt:LD_MMA", "nlopt:LN_COBYLA", "nlopt:GN_ISRES",
+                          "nlopt:GN_DIRECT_L", "nlopt:AUGLAG", "nlopt:MLSL"};
+    int have_ipopt = iso_opt_ipopt_available(NULL, 0);
+    tu_check(have_ipopt, "Ipopt is available for the interrupt test");
+    for (size_t a = 0; a < sizeof algs / sizeof algs[0]; a++) {
+        if (!strcmp(algs[a], "ipopt") && !have_ipopt) continue;
+        /* Rosenbrock on the circle from an infeasible start: the run is far
+         * from done after 6 evaluations. */
+        for (size_t k = 1; k <= 6; k += 5) {
+            iso_problem *p = make(ros_fn, 1, -1.2, 1.0);
+            rec_reset();
+            iso_opt_settings s;
+            iso_opt_settings_default(&s);
+            intr_ctx ic = {0, k};
+            s.interrupt = intr_after;
+            s.interrupt_ctx = &ic;
+            iso_opt_result r;
+            run(p, algs[a], &s, &r);
+            tu_check(r.outcome == ISO_OPT_INTERRUPTED, "%s, interrupt at call %zu: outcome %s", algs[a], k,
+                     iso_opt_outcome_name(r.outcome));
+            tu_check(!strcmp(iso_opt_outcome_name(r.outcome), "interrupted"), "%s: name \"%s\"", algs[a],
+                     iso_opt_outcome_name(r.outcome));
+            tu_check(isfinite(r.f) && isfinite(r.max_violation) && r.x && isfinite(r.x[0]) && isfinite(r.x[1]),
+                     "%s: a finite certified point (f %g, viol %g)", algs[a], r.f, r.max_violation);
+            tu_check(r.x[0] >= LO[0] && r.x[0] <= HI[0] && r.x[1] >= LO[1] && r.x[1] <= HI[1],
+                     "%s: x (%g, %g) in the bounds", algs[a], r.x[0], r.x[1]);
+            /* stopped at once: NLopt after the flagged evaluation (+ the
+             * re-evaluation), Ipopt at its next iteration */
+            size_t lim = !strcmp(algs[a], "ipopt") ? k + 40 : k + 1;
+            tu_check(r.evaluations <= lim, "%s: %zu evaluations after an interrupt at call %zu (<= %zu)", algs[a],
+                     r.evaluations, k, lim);
+            /* certified: re-evaluated, and the best point that was seen */
+            double f, g;
+            iso_problem_eval(p, r.x, &f, NULL, &g, NULL);
+            tu_check(f == r.f && g == r.g[0], "%s: f %.17g = re-evaluated %.17g", algs[a], r.f, f);
+            int any_feas = 0;
+            double best = INFINITY, least = INFINITY;
+            for (size_t i = 0; i + 1 < rec.n_rec; i++) {
+                double v = fmax(0, rec.g[i][0]);
+                if (v <= s.constraint_tol) {
+                    any_feas = 1;
+                    best = fmin(best, rec.f[i]);
+                }
+                least = fmin(least, v);
+            }
+            if (any_feas)
+                tu_check(r.f == best && r.max_violation <= s.constraint_tol,
+                         "%s: the best feasible point seen (f %.17g, best %.17g)", algs[a], r.f, best);
+            else
+                tu_check(r.max_violation == least, "%s: the least infeasible point seen (%.17g vs %.17g)", algs[a],
+                         r.max_violation, least);
+            tu_check(strstr(r.reason, "interrupted") != NULL, "%s: reason says interrupted: %s", algs[a], r.reason);
+            tu_check(!r.feasibility_phase_used || r.feasibility_evaluations <= 1,
+                     "%s: no feasibility phase after the interrupt (%zu evaluations)", algs[a],
+                     r.feasibility_evaluations);
+            iso_opt_result_free(&r);
+            iso_problem_destroy(p);
+        }
+        /* A seam that never fires changes nothing: the same bits. */
+        iso_problem *p = make(ros_fn, 1, -1.2, 1.0);
+        iso_opt_settings s;
+        iso_opt_settings_default(&s);
+        iso_opt_result r0, r1;
+        run(p, algs[a], &s, &r0);
+        intr_ctx ic = {0, (size_t)-1};
+        s.interrupt = intr_after;
+        s.interrupt_ctx = &ic;
+        run(p, algs[a], &s, &r1);
+        tu_check(r0.outcome == r1.outcome && r0.f == r1.f && r0.x[0] == r1.x[0] && r0.x[1] == r1.x[1] &&
+                     r0.evaluations == r1.evaluations,
+                 "%s: a silent seam gives the same result (%s %.17g, %s %.17g)", algs[a],
+                 iso_opt_outcome_name(r0.outcome), r0.f, iso_opt_outcome_name(r1.outcome), r1.f);
+        tu_check(ic.calls > 0, "%s: the seam was asked (%zu times)", algs[a], ic.calls);
+        iso_opt_result_free(&r0);
+        iso_opt_result_free(&r1);
+        iso_problem_destroy(p);
+    }
+    /* multistart: the start in flight stops, the finished starts stand */
+    {
+        iso_problem *p = make(ros_fn, 1, -1.2, 1.0);
+        iso_opt_settings s;
+        iso_opt_settings_default(&s);
+        s.multistart_max_starts = 40;
+        s.multistart_stall_starts = 0;
+        iso_opt_result full;
+        run(p, "multistart", &s, &full);
+        intr_ctx ic = {0, 400};
+        s.interrupt = intr_after;
+        s.interrupt_ctx = &ic;
+        iso_opt_result r;
+        run(p, "multistart", &s, &r);
+        tu_check(r.outcome == ISO_OPT_INTERRUPTED, "multistart: outcome %s", iso_opt_outcome_name(r.outcome));
+        tu_check(r.starts >= 1 && r.starts < full.starts, "multistart: %zu starts before the stop (of %zu)",
+                 r.starts, full.starts);
+        tu_check(strstr(r.stop_rule, "interrupted") != NULL, "multistart: stop rule \"%s\"", r.stop_rule);
+        tu_check(isfinite(r.f) && r.max_violation <= s.constraint_tol && r.n_optima >= 1,
+                 "multistart: a feasible finished optimum is reported (f %g, viol %g, %zu optima)", r.f,
+                 r.max_violation, r.n_optima);
+        tu_check(r.f >= full.f, "multistart: interrupted f %.17g >= the full run's %.17g", r.f, full.f);
+        double f, g;
+        iso_problem_eval(p, r.x, &f, NULL, &g, NULL);
+        tu_check(f == r.f, "multistart: f re-evaluated (%.17g vs %.17g)", r.f, f);
+        iso_opt_result_free(&r);
+        iso_opt_result_free(&full);
+        iso_problem_destroy(p);
+    }
+}
+
+/* 5 variables: f = (x0 - 1)^2 + (x1 - 2)^2 + x3^2 + x4 with x0 + x1 <= 2
+ * (active at the optimum (0.5, 1.5)); x2 has no effect at all, x3 is fixed
+ * (bounds [1, 1]), x4 in [0, 1] ends on its lower bound. */
+static int flags_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user;
+    *f = (x[0] - 1) * (x[0] - 1) + (x[1] - 2) * (x[1] - 2) + x[3] * x[3] + x[4];
+    if (grad) {
+        grad[0] = 2 * (x[0] - 1);
+        grad[1] = 2 * (x[1] - 2);
+        grad[2] = 0;
+        grad[3] = 2 * x[3];
+        grad[4] = 1;
+    }
+    if (g) g[0] = x[0] + x[1] - 2;
+    if (jac) {
+        double j[5] = {1, 1, 0, 0, 0};
+        memcpy(jac, j, sizeof j);
+    }
+    return 0;
+}
+
+/* f = (x0 + x1 - 1)^2 + (x2 - 0.5)^2, unconstrained: flat along (1, -1, 0)
+ * only; the optimum is interior, so grad f = 0 there and every direction
+ * would pass a test on J(x) alone. */
+static int combo_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user, (void)g, (void)jac;
+    double s = x[0] + x[1] - 1;
+    *f = s * s + (x[2] - 0.5) * (x[2] - 0.5);
+    if (grad) {
+        grad[0] = grad[1] = 2 * s;
+        grad[2] = 2 * (x[2] - 0.5);
+    }
+    return 0;
+}
+
+static void test_flags(void)
+{
+    printf("result flags (bounds, fixed, flat directions):\n");
+    const char *algs[] = {"ipopt", "nlopt:LD_SLSQP", "nlopt:LD_MMA", "multistart"};
+    int have_ipopt = iso_opt_ipopt_available(NULL, 0);
+    for (size_t a = 0; a < sizeof algs / sizeof algs[0]; a++) {
+        if (!strcmp(algs[a], "ipopt") && !have_ipopt) continue;
+        double lo[5] = {-5, -5, -5, 1, 0}, hi[5] = {5, 5, 5, 1, 1}, x0[5] = {0, 0, 3, 1, 0.5};
+        iso_problem *p = iso_problem_create();
+        tu_check(iso_problem_setup_callback(p, 5, 1, lo, hi, x0, flags_fn, NULL) == ISO_OK, "setup");
+        iso_opt_settings s;
+        iso_opt_settings_default(&s);
+        s.multistart_max_starts = 8;
+        iso_opt_result r;
+        run(p, algs[a], &s, &r);
+        tu_check(r.at_bound == NULL && r.n_flat == 0, "%s: no flags before iso_opt_result_flags", algs[a]);
+        iso_status st = iso_opt_result_flags(p, &s, &r);
+        tu_check(st == ISO_OK && r.at_bound && r.fixed, "%s: flags computed (%s)", algs[a], iso_status_string(st));
+        if (r.at_bound && r.fixed) {
+            tu_check(r.outcome == ISO_OPT_OPTIMAL && fabs(r.x[0] - 0.5) < 1e-5 && fabs(r.x[1] - 1.5) < 1e-5,
+                     "%s: optimum (0.5, 1.5) (got %s (%.9g, %.9g))", algs[a], iso_opt_outcome_name(r.outcome),
+                     r.x[0], r.x[1]);
+            tu_check(r.fixed[3] == 1 && r.x[3] == 1 && r.at_bound[3] == 0, "%s: x3 fixed at 1 (fixed %d, x %g)",
+                     algs[a], r.fixed[3], r.x[3]);
+            tu_check(r.at_bound[4] == -1 && r.fixed[4] == 0, "%s: x4 at its lower bound (%d, x %g)", algs[a],
+                     r.at_bound[4], r.x[4]);
+            tu_check(r.at_bound[0] == 0 && r.at_bound[1] == 0 && r.at_bound[2] == 0 && !r.fixed[0] && !r.fixed[1] &&
+                         !r.fixed[2],
+                     "%s: x0..x2 inside, not fixed (%d %d %d)", algs[a], r.at_bound[0], r.at_bound[1], r.at_bound[2]);
+            tu_check(r.n_flat == 1, "%s: one flat direction (got %zu)", algs[a], r.n_flat);
+            if (r.n_flat == 1)
+                tu_check(r.flat[2] == 1 && r.flat[0] == 0 && r.flat[1] == 0 && r.flat[3] == 0 && r.flat[4] == 0 &&
+                             r.flat_whole_range[0] == 1,
+                         "%s: it is x2 alone, any value optimal (weights %g %g %g %g %g, whole %d)", algs[a],
+                         r.flat[0], r.flat[1], r.flat[2], r.flat[3], r.flat[4], r.flat_whole_range[0]);
+        }
+        iso_opt_result_free(&r);
+        tu_check(r.at_bound == NULL && r.flat == NULL && r.n_flat == 0, "%s: freed", algs[a]);
+        iso_problem_destroy(p);
+    }
+    /* a combination of variables, at an interior optimum */
+    {
+        double lo[3] = {-2, -2, -2}, hi[3] = {2, 2, 2}, x0[3] = {1, 1, 1};
+        iso_problem *p = iso_problem_create();
+        tu_check(iso_problem_setup_callback(p, 3, 0, lo, hi, x0, combo_fn, NULL) == ISO_OK, "setup");
+        iso_opt_result r;
+        run(p, "nlopt:LD_SLSQP", NULL, &r);
+        iso_opt_result_flags(p, NULL, &r);
+        tu_check(r.n_flat == 1, "combination: one flat direction (got %zu)", r.n_flat);
+        if (r.n_flat == 1) {
+            double w = 1 / sqrt(2.0);
+            tu_check(fabs(fabs(r.flat[0]) - w) < 1e-6 && fabs(fabs(r.flat[1]) - w) < 1e-6 &&
+                         r.flat[0] * r.flat[1] < 0 && fabs(r.flat[2]) < 1e-9 && r.flat_whole_range[0] == 0,
+                     "combination: (1, -1, 0)/sqrt 2 (got %.9g %.9g %.9g, whole %d)", r.flat[0], r.flat[1], r.flat[2],
+                     r.flat_whole_range[0]);
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+    /* problems with a unique optimum report none: the QP (active
+     * constraint), Rosenbrock on the circle, an interior minimum (grad 0) */
+    struct {
+        iso_problem_fn fn;
+        size_t m;
+        const char *name;
+    } none[] = {{qp_fn, 2, "QP"}, {ros_fn, 1, "Rosenbrock"}, {free_fn, 0, "unconstrained"}};
+    for (size_t i = 0; i < 3; i++) {
+        iso_problem *p = make(none[i].fn, none[i].m, 0, 0);
+        iso_opt_result r;
+        run(p, "nlopt:LD_SLSQP", NULL, &r);
+        iso_opt_result_flags(p, NULL, &r);
+        tu_check(r.n_flat == 0 && r.at_bound && r.at_bound[0] == 0 && r.at_bound[1] == 0,
+                 "%s: no flat direction, nothing at a bound (%zu, %d %d)", none[i].name, r.n_flat,
+                 r.at_bound ? r.at_bound[0] : 9, r.at_bound ? r.at_bound[1] : 9);
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+    }
+    /* bundled tuning problems: the UH-60 class design and the YUH-61A IRIS
+     * tuning (whose optima are unique) report none; case 4's optimum is
+     * not unique in Kx and z (the weight and the deflection do not depend
+     * on them), and says so */
+    struct {
+        const char *rel;
+        size_t n_flat;
+        const char *flat_var[2];
+    } bundled[] = {{"problems/uh60class/tune-uh60class.yaml", 0, {NULL, NULL}},
+                   {"problems/iris/yuh61a-tune.yaml", 0, {NULL, NULL}},
+                   {"problems/kaman1968/tune-case04.yaml", 2, {"Kx", "z"}}};
+    for (size_t i = 0; i < 3; i++) {
+        iso_spec *spec;
+        iso_problem *p = load_problem(bundled[i].rel, &spec);
+        if (!p) continue;
+        iso_opt_settings s;
+        iso_spec_optimizer_settings(spec, &s);
+        iso_opt_result r;
+        char msg[512];
+        iso_optimize(p, &s, &r, msg, sizeof msg);
+        iso_opt_result_flags(p, &s, &r);
+        tu_check(r.n_flat == bundled[i].n_flat, "%s: %zu flat directions (expected %zu)", bundled[i].rel, r.n_flat,
+                 bundled[i].n_flat);
+        for (size_t j = 0; j < r.n_flat && j < bundled[i].n_flat; j++) {
+            size_t n = r.n, kk = n;
+            for (size_t k = 0; k < n; k++)
+                if (r.flat[j * n + k] != 0) kk = kk == n ? k : n + 1;
+            tu_check(kk < n && !strcmp(iso_problem_var_name(p, kk), bundled[i].flat_var[j]),
+                     "%s: flat direction %zu is %s alone (got %s)", bundled[i].rel, j, bundled[i].flat_var[j],
+                     kk < n ? iso_problem_var_name(p, kk) : "a combination");
+        }
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+        iso_spec_destroy(spec);
+    }
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1429,5 +1705,7 @@ int main(int argc, char **argv)
     test_multistart_wells();
     test_multistart_bundled();
     test_loader_threads();
+    test_interrupt();
+    test_flags();
     return tu_done();
 }

@@ -279,6 +279,9 @@ int cmd_optimize(int argc, char **argv)
         goto done;
     }
     int interrupted = r.outcome == ISO_OPT_INTERRUPTED;
+    /* The flags of the reported point (bounds, fixed, flat directions);
+     * without them the report simply has none. */
+    if (r.outcome != ISO_OPT_FAILED) (void)iso_opt_result_flags(p, &set, &r);
     cli_out out;
     if ((rc = cli_out_open(&out, "optimize", NULL))) goto done;
     st = json ? iso_report_optimize_json(out.f, spec, p, &r) : iso_report_optimize_text(out.f, spec, p, &r);
