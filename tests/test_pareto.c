@@ -462,6 +462,110 @@ static void spec_section(void)
     iso_spec_destroy(sp);
 }
 
+/* The interrupt seam (issue 10): settings.opt.interrupt fires at call
+ * `after` (counting its calls). In a chain: the points before the stop
+ * stand (the same bits as an uninterrupted sweep), the point in flight is
+ * marked interrupted and kept off the front, the later points do not run;
+ * through the chain's text form the mark survives. In an anchor: nothing
+ * runs, and the run says so. */
+typedef struct {
+    size_t calls, after;
+} intr_ctx;
+
+static int intr_after(void *ctx)
+{
+    intr_ctx *c = ctx;
+    return ++c->calls >= c->after;
+}
+
+static void interrupted(void)
+{
+    const char *rel = "problems/kaman1968/pareto-case06-free.yaml";
+    iso_pareto_settings set = file_settings(rel, NAN, NAN, 11);
+    set.chain = 3;
+    intr_ctx count = {0, (size_t)-1};
+    set.opt.interrupt = intr_after;
+    set.opt.interrupt_ctx = &count;
+    sweep full, cut, anc;
+    if (!open_sweep(&full, rel, &set)) return;
+    tu_check(iso_pareto_run(full.pa) == ISO_OK, "full: %s", iso_pareto_message(full.pa));
+    tu_check(!iso_pareto_summary_of(full.pa)->interrupted, "a silent seam: not interrupted");
+    size_t total = count.calls;
+    /* half-way through the calls: inside a chain */
+    intr_ctx ic = {0, total / 2};
+    set.opt.interrupt_ctx = &ic;
+    if (open_sweep(&cut, rel, &set)) {
+        tu_check(iso_pareto_run(cut.pa) == ISO_OK, "cut: %s", iso_pareto_message(cut.pa));
+        const iso_pareto_summary *S = iso_pareto_summary_of(cut.pa);
+        tu_check(S->interrupted == 1, "cut: summary.interrupted (%d)", S->interrupted);
+        size_t n = iso_problem_n_vars(iso_pareto_problem(cut.pa)), n_int = 0, at = 11, same = 0, ran_before = 0,
+               ran_after = 0;
+        for (size_t i = 0; i < 11; i++) {
+            const iso_pareto_point *p = iso_pareto_point_at(cut.pa, i);
+            if (p->ran && p->outcome == ISO_OPT_INTERRUPTED) {
+                n_int++;
+                at = i;
+            }
+        }
+        tu_check(n_int == 1, "cut: one interrupted point (%zu)", n_int);
+        for (size_t i = 0; i < 11 && at < 11; i++) {
+            const iso_pareto_point *p = iso_pareto_point_at(cut.pa, i), *q = iso_pareto_point_at(full.pa, i);
+            if (i < at) {
+                ran_before += p->ran;
+                same += p->ran && p->outcome == q->outcome && p->value[0] == q->value[0] &&
+                        p->value[1] == q->value[1] && !memcmp(p->x, q->x, n * sizeof *p->x) &&
+                        p->on_front == q->on_front;
+            } else if (i > at) {
+                ran_after += p->ran;
+            }
+        }
+        tu_check(at > 0 && ran_before == at && same == at,
+                 "cut: the %zu points before the interrupted one ran, with the full run's bits (%zu ran, %zu same)", at,
+                 ran_before, same);
+        tu_check(ran_after == 0, "cut: no point after the interrupted one ran (%zu)", ran_after);
+        if (at < 11) {
+            const iso_pareto_point *p = iso_pareto_point_at(cut.pa, at);
+            tu_check(!p->on_front && isfinite(p->value[0]) && isfinite(p->value[1]),
+                     "cut: the interrupted point is off the front, with finite values (%g, %g)", p->value[0],
+                     p->value[1]);
+            /* its chain through the text form keeps the mark */
+            size_t c = at / 3;
+            FILE *f = tmpfile();
+            tu_check(iso_pareto_chain_write(cut.pa, c, f) == ISO_OK, "cut: write chain %zu", c);
+            rewind(f);
+            sweep rd;
+            set.opt.interrupt = NULL;
+            if (open_sweep(&rd, rel, &set)) {
+                tu_check(iso_pareto_anchors(rd.pa) == ISO_OK, "reader anchors");
+                tu_check(iso_pareto_chain_read(rd.pa, c, f) == ISO_OK, "cut: read chain %zu: %s", c,
+                         iso_pareto_message(rd.pa));
+                const iso_pareto_point *r = iso_pareto_point_at(rd.pa, at);
+                tu_check(r->ran && r->outcome == ISO_OPT_INTERRUPTED && iso_pareto_summary_of(rd.pa)->interrupted,
+                         "cut: the chain read back says interrupted (ran %d, %s)", r->ran,
+                         iso_opt_outcome_name(r->outcome));
+            }
+            close_sweep(&rd);
+            set.opt.interrupt = intr_after;
+            fclose(f);
+        }
+    }
+    close_sweep(&cut);
+    /* in the first anchor */
+    intr_ctx ia = {0, 2};
+    set.opt.interrupt_ctx = &ia;
+    if (open_sweep(&anc, rel, &set)) {
+        tu_check(iso_pareto_run(anc.pa) == ISO_OK, "anchor: %s", iso_pareto_message(anc.pa));
+        const iso_pareto_summary *S = iso_pareto_summary_of(anc.pa);
+        size_t ran = 0;
+        for (size_t i = 0; i < 11; i++) ran += iso_pareto_point_at(anc.pa, i)->ran;
+        tu_check(S->interrupted && S->anchor_outcome[0] == ISO_OPT_INTERRUPTED && ran == 0,
+                 "anchor: interrupted, anchor 0 %s, %zu points ran", iso_opt_outcome_name(S->anchor_outcome[0]), ran);
+        tu_check(iso_pareto_run_chain(anc.pa, 0) == ISO_ERR_INVALID, "anchor: no chain can run after it");
+    }
+    close_sweep(&anc);
+    close_sweep(&full);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -475,5 +579,6 @@ int main(int argc, char **argv)
     resolve();
     infeasible_point();
     chains_text();
+    interrupted();
     return tu_done();
 }

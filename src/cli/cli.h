@@ -18,7 +18,7 @@ enum {
     EXIT_INFEASIBLE = 5, /* optimize: no feasible point found */
     EXIT_FAILED = 6,     /* optimize: the optimizer failed */
     EXIT_SOME_FAILED = 7, /* batch: some cases failed (the others are done) */
-    EXIT_SIGNAL = 128     /* batch: stopped by signal S, exit 128 + S (130 SIGINT, 143 SIGTERM) */
+    EXIT_SIGNAL = 128     /* stopped by signal S, exit 128 + S (130 SIGINT, 143 SIGTERM) */
 };
 
 /* The exit-code table of the usage text and README. */

@@ -25,7 +25,9 @@ const char cli_exit_help[] =
     "  5  optimize: infeasible (no feasible point found)\n"
     "  6  optimize: failed (the optimizer broke down)\n"
     "  7  batch: some cases failed (each has DIR/<stem>.error.json; the others are done)\n"
-    "  130, 143  batch: stopped by SIGINT, SIGTERM (128 + signal); a rerun resumes\n";
+    "  130, 143  stopped by SIGINT, SIGTERM (128 + signal). optimize, pareto: the best point\n"
+    "     so far (pareto: the points done so far) printed with status interrupted; batch:\n"
+    "     the finished cases kept, a rerun resumes. A second signal exits at once\n";
 
 /* The one status -> exit code table (README "Exit codes"). */
 int cli_exit_code(iso_status st)
