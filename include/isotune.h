@@ -1491,6 +1491,10 @@ typedef struct {
  *  "multistart" runs that certified local run from each of its starts and
  *  reports the best distinct optimum (fields starts ... stop_rule; evaluations
  *  and seconds are the totals); it is deterministic for a given seed.
+ *  settings.interrupt (the seam for a caller's signal handler) stops any of
+ *  them at the next evaluation: outcome ISO_OPT_INTERRUPTED, x the best point
+ *  seen so far, certified as for any other stop (multistart: the best optimum
+ *  of the finished starts, stop_rule "interrupted after K starts").
  *  ISO_OK whenever it ran; other statuses only when it could not run:
  *  ISO_ERR_INVALID (settings, problem not set up: message names the field;
  *  multistart with an infinite bound),

@@ -88,3 +88,7 @@ slow_nlopt = shared_module('slow_nlopt', 'slow_nlopt.c', dependencies : [nlopt_d
 test('signals', find_program('test_signals.sh'), args : [isotune_exe.full_path(), srcroot],
   env : ['SLOW_NLOPT=' + slow_nlopt.full_path()],
   depends : [isotune_exe, slow_nlopt], timeout : 300, is_parallel : false)
+
+# issue 11: optimize's result flags (bounds, fixed, flat directions), text and JSON.
+test('opt_flags', find_program('test_opt_flags.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 300)
