@@ -3,6 +3,7 @@
 #include "report.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static void fmt_eff(char *buf, size_t n, double E, int excited)
@@ -308,20 +309,16 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
                 k1 = k;
             }
         if (nz == 1) {
-            double lo[1], hi[1];
             fprintf(out, "  flat: %s: the objective and the active constraints do not depend on it",
                     iso_problem_var_name(p, k1));
-            if (r->flat_whole_range && r->flat_whole_range[j] && iso_problem_n_vars(p) > 0) {
-                double *blo = malloc(2 * n * sizeof *blo);
-                if (blo) {
-                    iso_problem_bounds(p, blo, blo + n);
-                    double fu = iso_problem_var_unit_factor(p, k1);
-                    lo[0] = iso_problem_var_value(p, k1, blo[k1]) / fu;
-                    hi[0] = iso_problem_var_value(p, k1, blo[n + k1]) / fu;
-                    free(blo);
-                    fprintf(out, "; any value in [%.7g, %.7g] %s is optimal", fmin(lo[0], hi[0]), fmax(lo[0], hi[0]),
-                            iso_problem_var_unit(p, k1));
-                }
+            double *b = r->flat_whole_range && r->flat_whole_range[j] ? malloc(2 * n * sizeof *b) : NULL;
+            if (b) { /* the variable's bounds, in spec units */
+                iso_problem_bounds(p, b, b + n);
+                double fu = iso_problem_var_unit_factor(p, k1);
+                double lo = iso_problem_var_value(p, k1, b[k1]) / fu, hi = iso_problem_var_value(p, k1, b[n + k1]) / fu;
+                fprintf(out, "; any value in [%.7g, %.7g] %s is optimal", fmin(lo, hi), fmax(lo, hi),
+                        iso_problem_var_unit(p, k1));
+                free(b);
             }
             fprintf(out, "\n");
         } else {
