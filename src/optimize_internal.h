@@ -67,6 +67,11 @@ typedef struct {
     size_t log_every;  /* 0: no per-evaluation lines (Ipopt logs per iteration) */
     size_t n_points, n_lines;
     size_t evals0;
+    /* the interrupt seam (settings.interrupt): once it returned nonzero,
+     * interrupted stays 1 and nothing more is evaluated */
+    int (*interrupt)(void *ctx);
+    void *interrupt_ctx;
+    int interrupted;
 } opt_ctx;
 
 /* max_i g_i (signed), -INFINITY for m = 0 */

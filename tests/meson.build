@@ -83,3 +83,14 @@ add_test_setup('valgrind',
   timeout_multiplier : 20)
 test('readme', find_program('python3'), args : [files('test_readme.py'), isotune_exe.full_path(), srcroot],
   depends : [isotune_exe], timeout : 120)
+
+# issue 10: SIGINT / SIGTERM during optimize, pareto and batch (a slowed
+# objective by LD_PRELOAD, so that the signal lands mid-run).
+slow_nlopt = shared_module('slow_nlopt', 'slow_nlopt.c', dependencies : [nlopt_dep, dl_dep])
+test('signals', find_program('test_signals.sh'), args : [isotune_exe.full_path(), srcroot],
+  env : ['SLOW_NLOPT=' + slow_nlopt.full_path()],
+  depends : [isotune_exe, slow_nlopt], timeout : 300, is_parallel : false)
+
+# issue 11: optimize's result flags (bounds, fixed, flat directions), text and JSON.
+test('opt_flags', find_program('test_opt_flags.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 300)
