@@ -73,6 +73,7 @@ cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
   'src/cli/cmd_optimize.c', 'src/cli/cmd_bench.c', 'src/cli/cmd_pareto.c', 'src/cli/pool.c',
   'src/cli/mpi.c', 'src/cli/cmd_batch.c', 'src/cli/cmd_collect.c')
 cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
+cli_src += files('src/cli/plot.c', 'src/cli/cmd_plot.c') # figures (docs/plots.md)
 # MPI only for the command (batch, pareto), never for the library.
 mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
 cli_args = mpi_dep.found() ? ['-DISOTUNE_HAVE_MPI'] : []

@@ -3,6 +3,7 @@
 #include "batch.h"
 #include "cli.h"
 #include "mpi.h"
+#include "plot.h"
 #include "pool.h"
 
 #include <dirent.h>
@@ -22,7 +23,7 @@
 #pragma weak cmd_pareto
 int cmd_pareto(int argc, char **argv);
 
-static const char *task_name, *outdir, *shard_arg;
+static const char *task_name, *outdir, *shard_arg, *plot;
 static long jobs = 1;
 static double case_timeout;
 static const char *const task_choices[] = {"solve", "optimize", "pareto", NULL};
@@ -32,9 +33,11 @@ static const cli_opt opts[] = {
     {"-j", CLI_INT, &jobs, 1, 1024, 0, NULL, NULL},
     {"--case-timeout", CLI_DOUBLE, &case_timeout, 0, 1e9, 1, NULL, "a time in seconds > 0"},
     {"--shard", CLI_STRING, &shard_arg, 0, 0, 0, NULL, NULL},
+    {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_batch_cmd = {
-    "batch", "SPEC... --task solve|optimize|pareto --out DIR [-j N] [--case-timeout S] [--shard I/N]",
+    "batch", "SPEC... --task solve|optimize|pareto --out DIR [-j N] [--case-timeout S] [--shard I/N]\n"
+             "             [--plot FILE.svg]",
     "run one command over many specs: DIR/<stem>.json is what `isotune TASK SPEC --json`\n"
     "      prints, a failed case writes DIR/<stem>.error.json, DIR/summary.csv has a row per\n"
     "      case; a rerun skips the finished cases. Under mpirun the cases spread over the ranks;\n"
@@ -572,6 +575,7 @@ int cmd_batch(int argc, char **argv)
     int sh = get_shard(&shard_i, &shard_n);
     if (!task_name) rc = cli_usage_error(&cmd, "--task solve|optimize|pareto is required");
     else if (!outdir) rc = cli_usage_error(&cmd, "--out DIR is required");
+    else if (plot && cli_plot_check(&cmd, plot)) rc = EXIT_USAGE;
     else if (sh == -1) rc = cli_usage_error(&cmd, "--shard expects I/N with 0 <= I < N, got '%s'", shard_arg);
     else if (sh == -2)
         rc = cli_usage_error(&cmd, "SLURM_ARRAY_TASK_ID=%s is outside the array (SLURM_ARRAY_TASK_MIN, _COUNT, _STEP)",
@@ -728,6 +732,12 @@ int cmd_batch(int argc, char **argv)
         rc = EXIT_SIGNAL + stop;
     } else if (!rc && n_bad) {
         rc = EXIT_SOME_FAILED;
+    }
+    if (plot && !stop && rc != EXIT_OUTPUT) { /* the summary figure over every case (plot.h) */
+        json_object *rows = json_object_new_array();
+        for (size_t i = 0; rows && i < B.n; i++) json_object_array_add(rows, batch_json_row(&B.cases[i].row, B.mask));
+        int prc = cli_plot_batch(plot, rows);
+        if (prc && !rc) rc = prc;
     }
     free(rcs);
     free_batch(&B);

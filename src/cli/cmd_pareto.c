@@ -6,6 +6,7 @@
  * Chains are fixed by the settings, not by -j, so -j 1 and -j N print the
  * same bytes. */
 #include "cli.h"
+#include "plot.h"
 #include "mpi.h"
 #include "pool.h"
 
@@ -18,7 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static const char *objectives_s, *range_s, *outdir;
+static const char *objectives_s, *range_s, *outdir, *plot;
 static long points = -1, jobs = 1, chain = -1;
 static int json, csv;
 static const cli_opt opts[] = {
@@ -30,11 +31,12 @@ static const cli_opt opts[] = {
     {"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
     {"--csv", CLI_FLAG, &csv, 0, 0, 0, NULL, NULL},
     {"-j", CLI_INT, &jobs, 1, 1024, 0, NULL, NULL},
+    {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_pareto_cmd = {
     "pareto",
     "SPEC [--objectives A,B] [--points N] [--range \"LO:HI\"] [--chain N] [--out DIR]\n"
-    "             [--json|--csv] [-j N]",
+    "             [--json|--csv] [-j N] [--plot FILE.svg]",
     "the Pareto front of two design quantities (default isolator_weight,static_deflection):\n"
     "      minimise A with B <= limit, over N limits (default 21) in LO:HI (values with units,\n"
     "      e.g. \"0.03 in:0.2 in\"; default: from minimising each alone). The spec's\n"
@@ -219,6 +221,7 @@ int cmd_pareto(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_pareto_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
+    if (plot && (rc = cli_plot_check(&cli_pareto_cmd, plot))) return rc;
     if (json && csv) return cli_usage_error(&cli_pareto_cmd, "give --json or --csv, not both");
     iso_spec *spec;
     iso_model *model;
@@ -358,6 +361,7 @@ int cmd_pareto(int argc, char **argv)
          : csv ? iso_report_pareto_csv(out.f, pa, cp)
                : iso_report_pareto_text(out.f, spec, pa, cp);
     rc = cli_out_finish(&out, "pareto", st);
+    if (!rc && plot) rc = cli_plot_pareto(plot, spec, pa);
 done:
     if (work[0]) remove_work(work, n_chains);
     if (paths)

@@ -1,12 +1,15 @@
 /* isotune solve: the full report of an aircraft spec, or of a bench rig. */
 #include "cli.h"
+#include "plot.h"
 
 #include <stdio.h>
 
 static int json;
-static const cli_opt opts[] = {{"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL}};
+static const char *plot;
+static const cli_opt opts[] = {{"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
+    {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL}};
 const cli_command cli_solve_cmd = {
-    "solve", "SPEC [--json]",
+    "solve", "SPEC [--json] [--plot FILE.svg]",
     "natural frequencies, effectivity, static deflection, isolator weight, notches, published\n"
     "      figures (a bench spec: its unit's notches, buckets and resonances)",
     opts, sizeof opts / sizeof opts[0], 1, 1};
@@ -42,11 +45,13 @@ int cmd_solve(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_solve_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
+    if (plot && (rc = cli_plot_check(&cli_solve_cmd, plot))) return rc;
     iso_spec *spec;
     iso_model *model;
     if ((rc = cli_load(path, &spec, &model))) return rc;
     if (iso_spec_bench(spec)) {
-        rc = solve_bench(spec);
+        rc = plot ? cli_usage_error(&cli_solve_cmd, "--plot: a bench rig has no effectivity; use transmissibility --plot")
+                  : solve_bench(spec);
         iso_spec_destroy(spec);
         return rc;
     }
@@ -63,6 +68,7 @@ int cmd_solve(int argc, char **argv)
                       : iso_report_solve_text(out.f, spec, model, &sol);
             rc = cli_out_finish(&out, "solve", st);
         }
+        if (!rc && plot) rc = cli_plot_solve(plot, spec, model, &sol);
     }
     iso_solution_free(&sol);
     iso_model_destroy(model);

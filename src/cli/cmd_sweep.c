@@ -1,5 +1,6 @@
 /* isotune sweep: effectivity per direction against frequency. */
 #include "cli.h"
+#include "plot.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -9,7 +10,7 @@
 static double f0, f1;
 static long npoints;
 static int logsp, csv, json, text;
-static const char *method_name, *opath;
+static const char *method_name, *opath, *plot;
 static const char *const methods[] = {"direct", "modal", NULL};
 static const cli_opt opts[] = {
     {"--from", CLI_DOUBLE, &f0, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
@@ -21,10 +22,11 @@ static const cli_opt opts[] = {
     {"--text", CLI_FLAG, &text, 0, 0, 0, NULL, NULL},
     {"--method", CLI_CHOICE, &method_name, 0, 0, 0, methods, "direct or modal"},
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
+    {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_sweep_cmd = {
     "sweep", "SPEC --from HZ --to HZ --points N [--log] [--csv|--json|--text]\n"
-             "             [--method direct|modal] [-o FILE]",
+             "             [--method direct|modal] [-o FILE] [--plot FILE.svg]",
     "effectivity per direction against frequency (CSV by default)",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
@@ -33,6 +35,7 @@ int cmd_sweep(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_sweep_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
+    if (plot && (rc = cli_plot_check(&cli_sweep_cmd, plot))) return rc;
     if (!f0 || !f1 || !npoints)
         return cli_usage_error(&cli_sweep_cmd, "needs --from, --to and --points");
     if (!(f1 >= f0)) return cli_usage_error(&cli_sweep_cmd, "--to (%g) must not be below --from (%g)", f1, f0);
@@ -80,6 +83,7 @@ int cmd_sweep(int argc, char **argv)
          : text ? iso_report_sweep_text(out.f, spec, method, n, w, E, excited)
                 : iso_report_sweep_csv(out.f, n, w, E, excited);
     rc = cli_out_finish(&out, "sweep", st);
+    if (!rc && plot) rc = cli_plot_sweep(plot, spec, method, n, w, E, excited);
 done:
     free(w);
     free(E);

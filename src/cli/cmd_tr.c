@@ -1,5 +1,6 @@
 /* isotune transmissibility: TR across a bench unit or an aircraft isolator. */
 #include "cli.h"
+#include "plot.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -9,7 +10,7 @@
 static double f0, f1;
 static long npoints;
 static int logsp, csv, json;
-static const char *elname, *load, *opath;
+static const char *elname, *load, *opath, *plot;
 static const char *const axes[] = {"x", "y", "z", NULL};
 static const cli_opt opts[] = {
     {"--from", CLI_DOUBLE, &f0, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
@@ -21,10 +22,12 @@ static const cli_opt opts[] = {
     {"--element", CLI_STRING, &elname, 0, 0, 0, NULL, NULL},
     {"--load", CLI_CHOICE, &load, 0, 0, 0, axes, "x, y or z"},
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
+    {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_tr_cmd = {
     "transmissibility", "SPEC --from HZ --to HZ --points N [--log] [--csv|--json]\n"
-                        "             [--element NAME] [--load x|y|z] [-o FILE]   (alias: tr)",
+                        "             [--element NAME] [--load x|y|z] [-o FILE]\n"
+                        "             [--plot FILE.svg]   (alias: tr)",
     "TR across a bench unit or an aircraft isolator: notches, TR at each, bucket width at\n"
     "      TR 0.1, resonances",
     opts, sizeof opts / sizeof opts[0], 1, 1};
@@ -34,6 +37,7 @@ int cmd_tr(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_tr_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
+    if (plot && (rc = cli_plot_check(&cli_tr_cmd, plot))) return rc;
     if (!f0 || !f1 || !npoints)
         return cli_usage_error(&cli_tr_cmd, "needs --from, --to and --points");
     if (!(f1 >= f0)) return cli_usage_error(&cli_tr_cmd, "--to (%g) must not be below --from (%g)", f1, f0);
@@ -82,6 +86,7 @@ int cmd_tr(int argc, char **argv)
          : csv ? iso_report_tr_csv(out.f, n, w, v)
                : iso_report_tr_text(out.f, spec, which, &r, n, w, v);
     rc = cli_out_finish(&out, "transmissibility", st);
+    if (!rc && plot) rc = cli_plot_tr(plot, spec, which, &r, n, w, v);
 done:
     free(w);
     free(v);

@@ -2,6 +2,7 @@
  * pulse or ramp (docs/transient.md), with the travel check against the
  * spec's allowed travel. */
 #include "cli.h"
+#include "plot.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -9,7 +10,7 @@
 
 static double duration = NAN, load_g = NAN, steps = NAN;
 static int csv, json;
-static const char *input_name, *dofs_name, *method_name, *opath;
+static const char *input_name, *dofs_name, *method_name, *opath, *plot;
 static const char *const inputs[] = {"sin2", "ramp", NULL};
 static const char *const dofs_choices[] = {"all", "z,pitch", NULL};
 static const char *const methods[] = {"auto", "modal", "newmark", NULL};
@@ -23,11 +24,12 @@ static const cli_opt opts[] = {
     {"--csv", CLI_FLAG, &csv, 0, 0, 0, NULL, NULL},
     {"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
+    {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_transient_cmd = {
     "transient", "SPEC --input sin2|ramp --duration S --load-g G [--dofs all|z,pitch]\n"
                  "             [--method auto|modal|newmark] [--steps-per-period N]\n"
-                 "             [--json|--csv] [-o FILE]",
+                 "             [--json|--csv] [-o FILE] [--plot FILE.svg]",
     "isolator deflection and relative pitch under a vertical load-factor pulse (1/2 sin^2)\n"
     "      or ramp on the free aircraft; travel at 0-2 g and +3.0/-0.5 g against the spec's\n"
     "      transient.allowed_travel. Defaults: --dofs z,pitch (the 1968 plane model),\n"
@@ -40,6 +42,7 @@ int cmd_transient(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_transient_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
+    if (plot && (rc = cli_plot_check(&cli_transient_cmd, plot))) return rc;
     if (csv && json) return cli_usage_error(&cli_transient_cmd, "--csv and --json exclude each other");
     if (load_g == 0) return cli_usage_error(&cli_transient_cmd, "--load-g must not be 0");
     iso_spec *spec;
@@ -83,7 +86,7 @@ int cmd_transient(int argc, char **argv)
         iso_spec_destroy(spec);
         return cli_usage_error(&cli_transient_cmd, "the load factor must not be 0");
     }
-    s.histories = json || csv;
+    s.histories = json || csv || plot;
     iso_transient *t = iso_transient_create();
     iso_transient_result r;
     memset(&r, 0, sizeof r);
@@ -105,6 +108,7 @@ int cmd_transient(int argc, char **argv)
          : csv ? iso_report_transient_csv(out.f, model, &r)
                : iso_report_transient_text(out.f, spec, model, &s, &r, travel);
     rc = cli_out_finish(&out, "transient", st);
+    if (!rc && plot) rc = cli_plot_transient(plot, spec, model, &s, &r, travel);
 done:
     iso_transient_result_free(&r);
     iso_transient_destroy(t);
