@@ -81,3 +81,7 @@ add_test_setup('valgrind',
     '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
     '--track-origins=yes', '--quiet'],
   timeout_multiplier : 20)
+
+# issue 11: the figures (gnuplot; skipped with 77 where gnuplot or python3 is missing).
+test('plot', find_program('test_plot.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : isotune_exe, timeout : 300)

@@ -220,28 +220,28 @@ static int fig_open(fig *F, const char *cmd, const char *path, const char *what,
     fprintf(g, "\n");
     switch (F->fmt) {
     case FMT_SVG:
-        fprintf(g, "set terminal svg size 960,600 dynamic background rgb 'white' font 'sans,13' noenhanced\n");
+        fprintf(g, "set terminal svg size 960,600 dynamic background rgb 'white' font 'sans,13'\n");
         break;
     case FMT_PNG:
         fprintf(g, "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-                   "    set terminal pngcairo size 1200,750 background rgb 'white' font 'sans,12' noenhanced\n"
+                   "    set terminal pngcairo size 1200,750 background rgb 'white' font 'sans,12'\n"
                    "} else {\n"
-                   "    set terminal png size 1200,750 background rgb 'white' noenhanced\n}\n");
+                   "    set terminal png size 1200,750 background rgb 'white'\n}\n");
         break;
     default:
         fprintf(g, "if (strstrt(GPVAL_TERMINALS, 'pdfcairo') == 0) {\n"
                    "    print 'this gnuplot has no pdfcairo terminal: draw an .svg or .png instead'\n"
                    "    exit status 3\n}\n"
-                   "set terminal pdfcairo size 8in,5in font 'sans,10' noenhanced\n");
+                   "set terminal pdfcairo size 8in,5in font 'sans,10'\n");
         break;
     }
     fprintf(g, "set output out\nset datafile missing '?'\nset encoding utf8\n"
                "set grid xtics ytics mxtics mytics lc rgb '#dddddd' lw 1 dt 1\n"
-               "set border lw 1.2\nset key opaque box lc rgb '#bbbbbb'\n");
+               "set border lw 1.2\nset key box lc rgb '#bbbbbb'\n");
     if (name) {
         fprintf(g, "set title ");
         gp_str(g, name);
-        fprintf(g, "\n");
+        fprintf(g, " noenhanced\n");
     }
     fprintf(F->dat.f, "# isotune %s: data of %s (blocks separated by two blank lines: gnuplot `index`)\n",
             iso_version(), bg);
@@ -351,7 +351,7 @@ static int mark_harmonics(FILE *g, json_object *harm, double f0, double f1)
         fprintf(g, "set arrow from %.10g, graph 0 to %.10g, graph 1 nohead dt 3 lw 1.5 lc rgb '#555555' back\n", f, f);
         fprintf(g, "set label ");
         gp_str(g, label);
-        fprintf(g, " at %.10g, graph 1 offset 0, char 0.7 center tc rgb '#333333'\n", f);
+        fprintf(g, " at %.10g, graph 1 offset 0, char 0.7 center tc rgb '#333333' noenhanced\n", f);
         n++;
     }
     return n;
@@ -627,7 +627,7 @@ static int draw_pareto(const char *cmd, const char *path, json_object *res, cons
         fig_close(&F, 0);
         return EXIT_INPUT;
     }
-    fprintf(g, "set xlabel '%s'\nset ylabel '%s'\nset key top right\nset offsets graph 0.05, graph 0.05, graph 0.08, "
+    fprintf(g, "set xlabel '%s' noenhanced\nset ylabel '%s' noenhanced\nset key top right\nset offsets graph 0.05, graph 0.05, graph 0.08, "
                "graph 0.08\n", lx, ly);
     fprintf(g, "plot \\\n");
     int first = 1;
@@ -662,7 +662,7 @@ static int draw_transient(const char *cmd, const char *path, json_object *res, c
     char title[512];
     const char *name = jstr(res, "name"), *input = jstr(set, "input");
     snprintf(title, sizeof title, "%s%s%s %+g g", name ? name : "", name ? ": " : "",
-             input && !strcmp(input, "ramp") ? "ramp" : "1/2 sin^2 pulse", jnum(set, "load_g"));
+             input && !strcmp(input, "ramp") ? "ramp" : "1/2 sin\xc2\xb2 pulse" /* UTF-8 superscript 2 */, jnum(set, "load_g"));
     fig F;
     int rc = fig_open(&F, cmd, path, "transient deflection", title);
     if (rc) return rc;
@@ -694,6 +694,7 @@ static int draw_transient(const char *cmd, const char *path, json_object *res, c
         fprintf(g, "%s  dat index %d using 1:%zu with lines lw 2 dt %zu lc rgb '%s' title ", i ? ", \\\n" : "", ix,
                 i + 2, i % 4 + 1, palette[i % N_PALETTE]);
         gp_str(g, nm ? nm : def);
+        fprintf(g, " noenhanced");
     }
     fprintf(g, "\n");
     return fig_close(&F, 1);
@@ -772,7 +773,7 @@ static int draw_batch(const char *cmd, const char *path, json_object *rows, cons
     fprintf(g, "plot \\\n  dat index %d using 1:2 with points pt 7 ps 1.3 lc rgb '#1f77b4' title 'cases'", ix);
     if (used <= 80)
         fprintf(g, ", \\\n  dat index %d using 1:2:3 with labels left offset char 0.9, 0 font ',9' tc rgb '#555555' "
-                   "notitle", ix);
+                   "noenhanced notitle", ix);
     fprintf(g, "\n");
     free(W), free(fr), free(lab);
     return fig_close(&F, 1);

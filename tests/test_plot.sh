@@ -1,0 +1,263 @@
+#!/usr/bin/env bash
+# test_plot.sh ISOTUNE SRCROOT: the figures (docs/plots.md).
+#
+# - --plot with an extension other than .svg/.png/.pdf exits 1 before any
+#   work, on each of solve, sweep, transmissibility, pareto, transient,
+#   batch and plot --out;
+# - without gnuplot on PATH: exit 4 with "gnuplot not found (apt-get install
+#   gnuplot-nox)", the result itself is printed as without --plot, FILE.gp
+#   and FILE.dat are written, no figure;
+# - a gnuplot that fails: exit 4, no figure and no temporary file;
+# - with gnuplot: each figure is valid SVG (tests/svgcheck.py) with the
+#   expected series (titles in order), axis labels and markers (harmonics,
+#   notch, bucket, knee, 1968 Table IX points); the printed result is the
+#   same as without --plot; `gnuplot FILE.gp` started elsewhere draws the
+#   same figure again; .png and .pdf; `isotune plot` on each saved JSON
+#   result, on a batch directory and on collect --json; results it cannot
+#   draw exit 2.
+# Ends with "N passed, N failed"; exits 77 (skipped) after the checks that
+# need no gnuplot when gnuplot or python3 is missing, 1 if anything failed.
+set -u
+
+if [ $# -lt 2 ]; then
+    echo "usage: $0 ISOTUNE SRCROOT" >&2
+    exit 2
+fi
+BIN=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+SRC=$(cd "$2" && pwd)
+CHECK="$SRC/tests/svgcheck.py"
+K68="$SRC/problems/kaman1968"
+CASE01="$K68/case01.yaml"
+TABLE9="$K68/pareto-case06-table9.yaml"
+BENCH="$SRC/problems/iris/bo105-bench.yaml"
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-plot.XXXXXX") || exit 2
+trap 'rm -rf "$TMP"' EXIT
+
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() {
+    fail=$((fail + 1))
+    printf 'FAIL: %s\n' "$*"
+}
+# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
+check() {
+    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
+}
+# run ARGS...: sets rc, out (stdout), err (stderr)
+run() {
+    "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
+    rc=$?
+    out=$(cat "$TMP/out")
+    err=$(cat "$TMP/err")
+}
+TRANS=(transient "$CASE01" --input sin2 --duration 0.2 --load-g 3)
+SWEEP=(sweep "$CASE01" --from 2 --to 40 --points 300 --log)
+TRB=(transmissibility "$BENCH" --from 5 --to 100 --points 400 --log)
+
+# ---- bad extensions: exit 1, nothing computed --------------------------------
+for args in "solve $CASE01" "sweep $CASE01 --from 2 --to 40 --points 3" \
+    "transmissibility $BENCH --from 5 --to 100 --points 3" "pareto $TABLE9" \
+    "transient $CASE01 --input sin2 --duration 0.2 --load-g 3" "batch $CASE01 --task solve --out $TMP/b0"; do
+    for ext in fig.jpg fig fig.svg.txt; do
+        # shellcheck disable=SC2086
+        run $args --plot "$TMP/$ext"
+        [ "$rc" = 1 ] && [[ $err == *".svg, .png or .pdf"* ]] && [ -z "$out" ] && [ ! -e "$TMP/b0" ]
+        check "${args%% *} --plot $ext: exit 1 before any work" $? "$rc (${err:0:120}; stdout ${#out} bytes)" "1, no output"
+    done
+done
+echo '{}' >"$TMP/empty.json"
+run plot "$TMP/empty.json" --out "$TMP/fig.gif"
+[ "$rc" = 1 ] && [[ $err == *".svg, .png or .pdf"* ]]
+check "plot --out fig.gif: exit 1" $? "$rc ($err)" 1
+run solve "$BENCH" --plot "$TMP/b.svg"
+[ "$rc" = 1 ] && [[ $err == *"transmissibility --plot"* ]]
+check "solve --plot on a bench rig: exit 1, says use transmissibility" $? "$rc ($err)" 1
+
+# ---- no gnuplot on PATH: exit 4, the result printed, script and data written --
+mkdir -p "$TMP/nopath"
+"$BIN" solve "$CASE01" >"$TMP/solve.txt" 2>/dev/null
+PATH="$TMP/nopath" "$BIN" solve "$CASE01" --plot "$TMP/ng/s.svg" >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ "$rc" = 4 ] # (the folder does not exist: cannot write)
+check "solve --plot into a missing folder: exit 4" $? "$rc" 4
+mkdir -p "$TMP/ng"
+PATH="$TMP/nopath" "$BIN" solve "$CASE01" --plot "$TMP/ng/s.svg" >"$TMP/out" 2>"$TMP/err"
+rc=$?
+err=$(cat "$TMP/err")
+[ "$rc" = 4 ] && [[ $err == *"gnuplot not found (apt-get install gnuplot-nox)"* ]]
+check "solve --plot without gnuplot: exit 4 with the message" $? "$rc ($err)" "4, gnuplot not found (apt-get install gnuplot-nox)"
+cmp -s "$TMP/out" "$TMP/solve.txt"
+check "solve --plot without gnuplot: the report is still printed in full" $? "$(wc -c <"$TMP/out") bytes" "$(wc -c <"$TMP/solve.txt") bytes"
+[ -s "$TMP/ng/s.gp" ] && [ -s "$TMP/ng/s.dat" ] && [ ! -e "$TMP/ng/s.svg" ]
+check "solve --plot without gnuplot: s.gp and s.dat written, no s.svg" $? "$(ls "$TMP/ng" | tr '\n' ' ')" "s.dat s.gp"
+PATH="$TMP/nopath" "$BIN" "${TRANS[@]}" -o "$TMP/ng/t.txt" --plot "$TMP/ng/t.svg" >/dev/null 2>"$TMP/err"
+rc=$?
+[ "$rc" = 4 ] && [ -s "$TMP/ng/t.txt" ] && [ -s "$TMP/ng/t.dat" ]
+check "transient -o FILE --plot without gnuplot: exit 4, FILE written" $? "$rc" 4
+# a gnuplot that fails: no figure, no temporary file
+mkdir -p "$TMP/badgp" "$TMP/bf"
+printf '#!/bin/sh\necho "gnuplot: broken" >&2\nexit 1\n' >"$TMP/badgp/gnuplot"
+chmod +x "$TMP/badgp/gnuplot"
+PATH="$TMP/badgp:$PATH" "$BIN" "${SWEEP[@]}" --plot "$TMP/bf/w.svg" >/dev/null 2>"$TMP/err"
+rc=$?
+err=$(cat "$TMP/err")
+[ "$rc" = 4 ] && [[ $err == *"gnuplot failed"* ]] && [ "$(ls "$TMP/bf" | tr '\n' ' ')" = "w.dat w.gp " ]
+check "sweep --plot, gnuplot fails: exit 4, no figure, no temporary" $? "$rc, files: $(ls -A "$TMP/bf" | tr '\n' ' ') ($err)" "4, w.dat w.gp"
+
+if ! command -v gnuplot >/dev/null 2>&1 || ! command -v python3 >/dev/null 2>&1; then
+    echo "gnuplot or python3 not found: the figures are not checked (apt-get install gnuplot-nox)"
+    echo "$pass passed, $fail failed"
+    [ $fail -eq 0 ] || exit 1
+    exit 77
+fi
+
+# svg DESCRIPTION FILE CHECKS...: tests/svgcheck.py
+svg() {
+    local d=$1 f=$2
+    shift 2
+    local msg
+    msg=$(python3 "$CHECK" "$f" "$@" 2>&1)
+    check "$d" $? "$msg" "$*"
+}
+
+# ---- the figures of the commands ----------------------------------------------
+cd "$TMP" || exit 2
+run solve "$CASE01" --plot "$TMP/s.svg"
+[ "$rc" = 0 ] && [ -z "$err" ]
+check "solve --plot: exit 0, quiet" $? "$rc ($err)" 0
+cmp -s "$TMP/out" "$TMP/solve.txt"
+check "solve --plot: the report is the same as without --plot" $? "differs" same
+H="--text 1/rev --text N/rev --text 2N/rev --text 3N/rev --text 4N/rev"
+# shellcheck disable=SC2086
+svg "solve figure: five directions and the points at the harmonics, labels, harmonics" "$TMP/s.svg" --series 6 \
+    --titles 'x|y|z|roll|pitch|at the harmonics' --text 'frequency (Hz)' \
+    --text 'effectivity (unisolated / isolated response)' --text 'Kaman 1968 case 1 (HS, RT, 2000 lb)' $H
+# the harmonic points are the report's: N/rev z 317.879 (README case 1)
+grep -q '^13.76666667 317.878527' "$TMP/s.dat"
+check "solve figure data: the N/rev z point is the report's 317.879" $? "$(grep -c '^13.766' "$TMP/s.dat") N/rev rows" "13.76666667 317.878527..."
+# the curve spans 0.1 to 5 N/rev
+first=$(awk '!/^#/ && NF {print $1; exit}' "$TMP/s.dat")
+[ "$first" = "1.376666667" ]
+check "solve figure: the curve starts at 0.1 N/rev" $? "$first" 1.376666667
+# the script draws the same figure again from anywhere
+cp "$TMP/s.svg" "$TMP/s0.svg"
+rm "$TMP/s.svg"
+(cd / && gnuplot "$TMP/s.gp") 2>"$TMP/err"
+cmp -s "$TMP/s.svg" "$TMP/s0.svg"
+check "gnuplot s.gp started in /: the same s.svg beside the script" $? "$(ls "$TMP"/s.svg 2>&1) $(cat "$TMP/err")" "identical"
+grep -q "^# isotune figure: effectivity against frequency (solve)" "$TMP/s.gp" && grep -q "gnuplot s.gp" "$TMP/s.gp"
+check "s.gp: says what it is and how to run it" $? "$(head -2 "$TMP/s.gp")" "# isotune figure: ..."
+
+run "${SWEEP[@]}" --plot "$TMP/w.svg"
+[ "$rc" = 0 ]
+check "sweep --plot: exit 0" $? "$rc ($err)" 0
+svg "sweep figure: one curve per excited direction, the harmonics in range" "$TMP/w.svg" --series 5 \
+    --titles 'x|y|z|roll|pitch' --text 'frequency (Hz)' --text 1/rev --text N/rev --text 2N/rev --no-text 3N/rev
+
+run "${TRB[@]}" --plot "$TMP/tb.svg"
+[ "$rc" = 0 ]
+check "transmissibility --plot (bench): exit 0" $? "$rc ($err)" 0
+svg "bench TR figure: TR and resonances, notch, bucket, TR 0.1" "$TMP/tb.svg" --series 2 --titles 'TR|resonances' \
+    --text 'transmissibility |TR|' --text 'frequency (Hz)' --text 'notch 28.27 Hz' --text 'bucket 11.7 %' \
+    --text 'TR 0.1' --text '19.15 Hz' --no-text N/rev
+grep -q "set object rect from 26.94384475, graph 0 to 30.25098055, graph 1" "$TMP/tb.gp"
+check "bench TR figure: the bucket 26.94 to 30.25 Hz is shaded" $? "$(grep 'object rect' "$TMP/tb.gp")" "26.94384475 to 30.25098055"
+run transmissibility "$CASE01" --element "DAVI-1 vert" --from 3 --to 70 --points 400 --log --plot "$TMP/ta.svg"
+[ "$rc" = 0 ]
+check "transmissibility --plot (aircraft element): exit 0" $? "$rc ($err)" 0
+# shellcheck disable=SC2086
+svg "aircraft TR figure: harmonics, notch, bucket" "$TMP/ta.svg" --series 2 --text 'notch 13.77 Hz' \
+    --text 'bucket 9.1 %' $H
+
+run pareto "$TABLE9" --plot "$TMP/p.svg"
+[ "$rc" = 0 ]
+check "pareto --plot: exit 0" $? "$rc ($err)" 0
+svg "Table IX front: front, the 1968 points, the knee; lb and in" "$TMP/p.svg" --series 3 \
+    --titles 'front|Kaman 1968, Table IX|knee' --text 'static deflection (in)' --text 'isolator weight (lb)' --text knee
+n9=$(awk '/^# index/ {b = /Table IX/} b && !/^#/ && NF' "$TMP/p.dat" | wc -l)
+[ "$n9" = 4 ] && grep -q '^0.05 91.602' "$TMP/p.dat" && grep -q '^0.125 36.64' "$TMP/p.dat"
+check "Table IX points in p.dat: 4, from 0.05 in 91.602 lb to 0.125 in 36.64 lb" $? "$n9" 4
+
+run "${TRANS[@]}" --plot "$TMP/t.svg"
+[ "$rc" = 0 ]
+check "transient --plot: exit 0 (text report)" $? "$rc ($err)" 0
+[[ $out == *"DAVI-1 vert"* ]]
+check "transient --plot: the text report is printed" $? "${out:0:80}" "the report"
+svg "transient figure: one curve per isolator" "$TMP/t.svg" --series 4 \
+    --titles 'DAVI-1 vert|DAVI-2 vert|DAVI-3 vert|DAVI-4 vert' --text 'time (s)' \
+    --text 'isolator deflection (in, + extension)'
+
+run batch "$K68/case01.yaml" "$K68/case04.yaml" "$K68/case08.yaml" --task solve --out "$TMP/b" --plot "$TMP/bt.svg"
+[ "$rc" = 0 ] && [ -s "$TMP/b/summary.csv" ]
+check "batch --plot: exit 0, the summary written" $? "$rc ($err)" 0
+svg "batch figure: the cases, labelled" "$TMP/bt.svg" --series 1 --titles cases --text 'gross weight (lb)' \
+    --text 'isolator weight (% of gross weight)' --text 1 --text 4 --text 8
+
+for ext in png pdf; do
+    run solve "$CASE01" --plot "$TMP/s.$ext"
+    magic=$(head -c 4 "$TMP/s.$ext" | tr -dc 'A-Za-z%')
+    want=$([ $ext = png ] && echo PNG || echo %PDF)
+    [ "$rc" = 0 ] && [ "$magic" = "$want" ]
+    check "solve --plot s.$ext: a $ext file" $? "$rc, magic $magic" "0, $want"
+done
+ls -A "$TMP" | grep -q '\.tmp' && bad "a temporary file was left: $(ls -A "$TMP" | grep '\.tmp')" || ok
+
+# ---- isotune plot on saved results ----------------------------------------------
+"$BIN" solve "$CASE01" --json >"$TMP/r-solve.json"
+run plot "$TMP/r-solve.json"
+[ "$rc" = 0 ] && [ -s "$TMP/r-solve.svg" ] && [ -s "$TMP/r-solve.gp" ]
+check "plot solve.json: exit 0, r-solve.svg beside it" $? "$rc ($err)" 0
+# shellcheck disable=SC2086
+svg "plot solve.json: the points at the harmonics" "$TMP/r-solve.svg" --series 1 --titles 'at the harmonics' $H
+run plot "$TMP/r-solve.json" --spec "$CASE01" --out "$TMP/r-solve2.svg"
+# shellcheck disable=SC2086
+svg "plot solve.json --spec: the curves as well" "$TMP/r-solve2.svg" --series 6 $H
+"$BIN" "${SWEEP[@]}" --json >"$TMP/r-sweep.json"
+run plot "$TMP/r-sweep.json" --out "$TMP/r-sweep.svg"
+svg "plot sweep.json: five curves, no harmonics" "$TMP/r-sweep.svg" --series 5 --no-text N/rev
+run plot "$TMP/r-sweep.json" --spec "$CASE01" --out "$TMP/r-sweep2.svg"
+svg "plot sweep.json --spec: the harmonics" "$TMP/r-sweep2.svg" --series 5 --text N/rev --text 1/rev
+"$BIN" "${TRB[@]}" --json >"$TMP/r-tr.json"
+run plot "$TMP/r-tr.json"
+svg "plot tr.json" "$TMP/r-tr.svg" --series 2 --text 'notch 28.27 Hz'
+"$BIN" pareto "$TABLE9" --json >"$TMP/r-pareto.json"
+run plot "$TMP/r-pareto.json" --units imperial
+svg "plot pareto.json --units imperial: as pareto --plot" "$TMP/r-pareto.svg" --series 3 --text 'static deflection (in)'
+run plot "$TMP/r-pareto.json" --out "$TMP/r-pareto-si.svg"
+svg "plot pareto.json: SI by default" "$TMP/r-pareto-si.svg" --series 3 --text 'static deflection (mm)' \
+    --text 'isolator weight (N)'
+"$BIN" "${TRANS[@]}" --json >"$TMP/r-tran.json"
+run plot "$TMP/r-tran.json" --spec "$CASE01"
+svg "plot transient.json --spec: in" "$TMP/r-tran.svg" --series 4 --text 'isolator deflection (in, + extension)'
+run plot "$TMP/b" --units imperial
+[ "$rc" = 0 ]
+check "plot BATCH_DIR: exit 0" $? "$rc ($err)" 0
+svg "plot BATCH_DIR: DIR/summary.svg" "$TMP/b/summary.svg" --series 1 --text 1 --text 4 --text 8
+"$BIN" collect "$TMP/b" --json >"$TMP/r-collect.json"
+run plot "$TMP/r-collect.json"
+svg "plot collect.json: SI" "$TMP/r-collect.svg" --series 1 --text 'gross weight (N)'
+[ "$(grep -vc '^#' "$TMP/r-collect.dat")" = 3 ] && [ "$(grep -vc '^#' "$TMP/b/summary.dat")" = 3 ]
+check "plot collect.json and BATCH_DIR: the same cases" $? "$(grep -vc '^#' "$TMP/r-collect.dat")" \
+    "3 and 3"
+
+run plot "$TMP/empty.json"
+[ "$rc" = 2 ] && [[ $err == *"no keys it knows"* ]]
+check "plot {}: exit 2" $? "$rc ($err)" 2
+echo "not json" >"$TMP/bad.json"
+run plot "$TMP/bad.json"
+[ "$rc" = 2 ]
+check "plot of a file that is not JSON: exit 2" $? "$rc ($err)" 2
+run plot "$TMP/missing.json"
+[ "$rc" = 2 ]
+check "plot of a missing file: exit 2" $? "$rc ($err)" 2
+echo '{"history": {"time_s": [0, 1]}}' >"$TMP/h.json"
+run plot "$TMP/h.json"
+[ "$rc" = 2 ] && [ ! -e "$TMP/h.gp" ]
+check "plot of a transient without isolators: exit 2, no script" $? "$rc ($err)" 2
+run plot --help
+[ "$rc" = 0 ] && [[ $out == *"usage: isotune plot RESULT.json|BATCH_DIR"* ]]
+check "plot --help" $? "$rc" 0
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
