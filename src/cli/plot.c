@@ -642,7 +642,7 @@ static int draw_pareto(const char *cmd, const char *path, json_object *res, cons
         fprintf(g, "%s  dat index %d using 1:2 with points pt 4 ps 2.2 lw 2 lc rgb '#ff7f0e' title 'Kaman 1968, Table IX'",
                 SEP, it9);
     if (iknee >= 0)
-        fprintf(g, "%s  dat index %d using 1:2 with points pt 6 ps 3 lw 2 lc rgb '#d62728' title 'knee'", SEP, iknee);
+        fprintf(g, "%s  dat index %d using 1:2 with points pt 6 ps 3.6 lw 2 lc rgb '#d62728' title 'knee'", SEP, iknee);
 #undef SEP
     fprintf(g, "\n");
     return fig_close(&F, 1);
@@ -682,7 +682,7 @@ static int draw_transient(const char *cmd, const char *path, json_object *res, c
         fprintf(g, "set arrow from graph 0, first %.10g to graph 1, first %.10g nohead dt 2 lw 1.5 lc rgb '#d62728'\n"
                    "set label 'allowed travel' at graph 0.01, first %.10g offset 0, char 0.6 tc rgb '#d62728'\n",
                 allowed / u->len, allowed / u->len, allowed / u->len);
-    fprintf(g, "set xlabel 'time (s)'\nset ylabel 'isolator deflection (%s, + extension)'\nset key outside right top\n"
+    fprintf(g, "set autoscale xfix\nset xlabel 'time (s)'\nset ylabel 'isolator deflection (%s, + extension)'\nset key outside right top\n"
                "set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#888888' back\n",
             u->len_name);
     fprintf(g, "plot \\\n");
