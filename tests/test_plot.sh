@@ -149,9 +149,10 @@ check "gnuplot s.gp started in /: the same s.svg beside the script" $? "$(ls "$T
 grep -q "^# isotune figure: effectivity against frequency (solve)" "$TMP/s.gp" && grep -q "gnuplot s.gp" "$TMP/s.gp"
 check "s.gp: says what it is and how to run it" $? "$(head -2 "$TMP/s.gp")" "# isotune figure: ..."
 
+"$BIN" "${SWEEP[@]}" >"$TMP/sweep.csv" 2>/dev/null
 run "${SWEEP[@]}" --plot "$TMP/w.svg"
-[ "$rc" = 0 ]
-check "sweep --plot: exit 0" $? "$rc ($err)" 0
+[ "$rc" = 0 ] && cmp -s "$TMP/out" "$TMP/sweep.csv"
+check "sweep --plot: exit 0, the CSV the same as without --plot" $? "$rc ($err)" 0
 svg "sweep figure: one curve per excited direction, the harmonics in range" "$TMP/w.svg" --series 5 \
     --titles 'x|y|z|roll|pitch' --text 'frequency (Hz)' --text 1/rev --text N/rev --text 2N/rev --no-text 3N/rev
 
@@ -179,11 +180,12 @@ n9=$(awk '/^# index/ {b = /Table IX/} b && !/^#/ && NF' "$TMP/p.dat" | wc -l)
 [ "$n9" = 4 ] && grep -q '^0.05 91.602' "$TMP/p.dat" && grep -q '^0.125 36.64' "$TMP/p.dat"
 check "Table IX points in p.dat: 4, from 0.05 in 91.602 lb to 0.125 in 36.64 lb" $? "$n9" 4
 
+"$BIN" "${TRANS[@]}" >"$TMP/tran.txt" 2>/dev/null
 run "${TRANS[@]}" --plot "$TMP/t.svg"
 [ "$rc" = 0 ]
 check "transient --plot: exit 0 (text report)" $? "$rc ($err)" 0
-[[ $out == *"DAVI-1 vert"* ]]
-check "transient --plot: the text report is printed" $? "${out:0:80}" "the report"
+cmp -s "$TMP/out" "$TMP/tran.txt" && [[ $out == *"DAVI-1 vert"* ]]
+check "transient --plot: the text report is the same as without --plot" $? "${out:0:80}" "$(head -c 80 "$TMP/tran.txt")"
 svg "transient figure: one curve per isolator" "$TMP/t.svg" --series 4 \
     --titles 'DAVI-1 vert|DAVI-2 vert|DAVI-3 vert|DAVI-4 vert' --text 'time (s)' \
     --text 'isolator deflection (in, + extension)'

@@ -895,8 +895,11 @@ static json_object *mem_json(memout *m, const char *cmd, iso_status st, int *rc)
     json_object *o = NULL;
     if (st == ISO_OK && !bad && m->buf) o = json_tokener_parse(m->buf);
     free(m->buf);
-    if (!o) *rc = st == ISO_OK && !bad ? EXIT_OUTPUT : cli_output_exit(st == ISO_OK ? ISO_ERR_NOMEM : st);
-    if (!o) fprintf(stderr, "isotune %s: --plot: the result could not be prepared for the figure\n", cmd);
+    if (!o) {
+        *rc = EXIT_OUTPUT;
+        if (st == ISO_ERR_NOMEM || bad) fprintf(stderr, "isotune %s: out of memory\n", cmd);
+        else fprintf(stderr, "isotune %s: --plot: the result could not be prepared for the figure\n", cmd);
+    }
     return o;
 }
 
