@@ -94,3 +94,7 @@ test('signals', find_program('test_signals.sh'), args : [isotune_exe.full_path()
 # issue 11: optimize's result flags (bounds, fixed, flat directions), text and JSON.
 test('opt_flags', find_program('test_opt_flags.sh'), args : [isotune_exe.full_path(), srcroot],
   depends : [isotune_exe], timeout : 300)
+
+# issue 11: the figures (gnuplot; skipped with 77 where gnuplot or python3 is missing).
+test('plot', find_program('test_plot.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : isotune_exe, timeout : 300)
