@@ -52,6 +52,7 @@ lib_src = files(
   'src/opt_multistart.c',
   'src/transient.c',
   'src/pareto.c',
+  'src/newac.c',
 )
 
 libisotune = library('isotune', lib_src,
@@ -73,6 +74,7 @@ cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
   'src/cli/cmd_optimize.c', 'src/cli/cmd_bench.c', 'src/cli/cmd_pareto.c', 'src/cli/pool.c',
   'src/cli/mpi.c', 'src/cli/cmd_batch.c', 'src/cli/cmd_collect.c')
 cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
+cli_src += files('src/cli/cmd_new.c')
 # MPI only for the command (batch, pareto), never for the library.
 mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
 cli_args = mpi_dep.found() ? ['-DISOTUNE_HAVE_MPI'] : []

@@ -1630,6 +1630,140 @@ void iso_pareto_var_key(const iso_pareto *pa, size_t k, char *buf, size_t size);
 iso_status iso_pareto_write_point_spec(iso_pareto *pa, size_t i, FILE *out);
 
 /* ------------------------------------------------------------------------ */
+/* A new aircraft from its gross weight (`isotune new`; docs/new.md)         */
+/* ------------------------------------------------------------------------ */
+
+/* The 1968 Kaman DAVI family (38 cases, tests/data/kaman1968/inputs.csv,
+ * compiled into the library as a table) gives statistical relations
+ * y = c GW^b, GW the gross weight in lb, fitted by least squares of ln y on
+ * ln GW over one point per distinct aircraft (cases that differ only in the
+ * blade count or the isolator design count once). From them and a few
+ * rules (docs/new.md) iso_newac_write_spec writes a complete, commented
+ * starting spec with a design section:
+ *
+ *   iso_newac_settings s;
+ *   iso_newac_settings_default(&s);
+ *   iso_newac_parse_gross_weight("16800 lbf", &s.gross_weight, msg, sizeof msg);
+ *   s.blades = 4;
+ *   if (iso_newac_write_spec(&s, stdout, msg, sizeof msg) != ISO_OK) ...
+ *
+ * No handle: the functions keep no state (the fits are recomputed from the
+ * table on every call; 11 relations over at most 5 points each). */
+
+typedef enum { ISO_NEWAC_RT = 0, ISO_NEWAC_RET = 1 } iso_newac_config;
+
+/** The fitted relations. */
+typedef enum {
+    ISO_NEWAC_ROTOR_RPM = 0,   /**< rotor speed, rpm */
+    ISO_NEWAC_UPPER_WEIGHT,    /**< upper-body weight, lb (per config) */
+    ISO_NEWAC_I_SX,            /**< aircraft inertia about its cg, slug ft^2 */
+    ISO_NEWAC_I_SY,
+    ISO_NEWAC_I_SZ,
+    ISO_NEWAC_I_RX,            /**< upper-body inertia about its cg, slug ft^2 (per config) */
+    ISO_NEWAC_I_RY,
+    ISO_NEWAC_I_RZ,
+    ISO_NEWAC_HUB_Z,           /**< hub height above the aircraft cg, ft */
+    ISO_NEWAC_HUB_ABOVE_UPPER, /**< hub height above the upper-body cg, ft */
+    ISO_NEWAC_ISO_SPACING,     /**< isolator half spacing a (points at +-a, +-a, -a), ft */
+    ISO_NEWAC_N_RELATIONS
+} iso_newac_relation;
+
+/** One relation y = coefficient * GW^exponent (GW in lb, y in `unit`). */
+typedef struct {
+    const char *name;     /**< "rotor speed", static */
+    const char *column;   /**< the inputs.csv column(s) it fits, static */
+    const char *unit;     /**< of y: "rpm", "lb", "slug ft^2", "ft" */
+    double coefficient, exponent;
+    /** rms over the n points of ln(y_i / fit(GW_i)) (divided by n, not
+     *  n - 2); exp(scatter) - 1 is the +-% factor. 0 when n = 1. */
+    double scatter;
+    size_t n;             /**< distinct aircraft in the fit */
+    double gw_min_lb, gw_max_lb; /**< their gross-weight range */
+    /** 1: one aircraft only (the compound family): the exponent is the
+     *  helicopters' and the coefficient puts the line through the point. */
+    int exponent_borrowed;
+} iso_newac_fit;
+
+/** Fit relation r for the upper-body config and the family (compound 0:
+ *  the helicopters, codes HS; 1: the compound, codes CS). Config matters
+ *  only for ISO_NEWAC_UPPER_WEIGHT and ISO_NEWAC_I_R*. ISO_OK, or
+ *  ISO_ERR_INVALID (bad r or config, msg says). msg may be NULL. */
+iso_status iso_newac_fit_relation(iso_newac_relation r, iso_newac_config config, int compound,
+                                  iso_newac_fit *out, char *msg, size_t msg_size);
+/** coefficient * gw_lb^exponent. */
+double iso_newac_fit_eval(const iso_newac_fit *fit, double gw_lb);
+
+typedef struct {
+    double gross_weight;      /**< N, 1 lbf ... 1e9 lbf; no default (0: unset, invalid) */
+    int blades;               /**< 1 ... 100; no default (0: unset, invalid) */
+    double rotor_omega;       /**< rad/s; 0 (default): the family's rpm relation */
+    iso_newac_config config;  /**< upper body: RT (default) or RET */
+    int compound;             /**< 0 (default) helicopter; 1 compound (the 1968 CS cases) */
+    double static_deflection; /**< m, > 0, <= 1 m; default 0.10 in: sets K */
+} iso_newac_settings;
+
+void iso_newac_settings_default(iso_newac_settings *s);
+/** ISO_OK or ISO_ERR_INVALID with the field named in msg (may be NULL). */
+iso_status iso_newac_settings_validate(const iso_newac_settings *s, char *msg, size_t msg_size);
+
+/**
+ * A gross weight from text: a force ("16800 lbf", "74.7 kN", "16800 lb"),
+ * kilogram-force ("7620 kgf", 1 kgf = 9.80665 N), a mass ("7620 kg",
+ * times standard gravity 9.80665 m/s^2), or a bare number in lb (lbf).
+ * *newtons receives the weight in N. ISO_OK, or ISO_ERR_INVALID with msg
+ * saying what was expected (msg may be NULL).
+ */
+iso_status iso_newac_parse_gross_weight(const char *text, double *newtons, char *msg, size_t msg_size);
+
+/** The starting design, SI (what the spec states, before rounding to the
+ *  printed digits). */
+typedef struct {
+    iso_newac_fit fit[ISO_NEWAC_N_RELATIONS]; /**< the relations used */
+    double gross_weight_n;
+    double gravity;            /**< m/s^2: the family's 32.2 ft/s^2 */
+    double rotor_omega;        /**< rad/s (given, or the relation's) */
+    double rotor_omega_fit;    /**< rad/s: the relation's value */
+    int rotor_omega_given;
+    double upper_weight_n, lower_weight_n;
+    double aircraft_inertia[3]; /**< kg m^2, xx yy zz about the aircraft cg */
+    double upper_inertia[3];    /**< kg m^2, about the upper cg */
+    double hub_z;              /**< m above the aircraft cg */
+    double upper_cg_z;         /**< m above the aircraft cg: hub_z - hub above upper */
+    double spacing;            /**< m: the isolators at (+-a, +-a, -a) from the upper cg */
+    double k;                  /**< N/m per DAVI, vertical and lateral: W_F / (4 delta_s) */
+    double kx;                 /**< N/m per DAVI, longitudinal: = k at the start */
+    double rho, j;             /**< R/r (the family's most common) and (1 - rho)^2/3 */
+    int rho_cases;             /**< how many of the 38 cases use rho */
+    double tune_omega;         /**< rad/s: N/rev, or 0.925 N/rev (compound) */
+    double bar_mass;           /**< kg per DAVI: K / (omega_t^2 [rho(rho-1) + j]) */
+    double static_deflection;  /**< m */
+    int extrapolated;          /**< gross weight outside the family's range */
+    /** "" or the warnings, "; "-separated (extrapolation, blade count). */
+    char warning[512];
+} iso_newac_design;
+
+/** Compute the starting design of validated settings. ISO_OK, or
+ *  ISO_ERR_INVALID (settings, msg says). out is overwritten. */
+iso_status iso_newac_design_make(const iso_newac_settings *s, iso_newac_design *out, char *msg,
+                                 size_t msg_size);
+
+/**
+ * Write the commented starting spec (imperial units, the 1968 form) to out:
+ * a header with the settings, the warnings and how each value was made,
+ * each fit (coefficient, exponent, scatter, n) in a comment next to the
+ * value it produced, and a design section (R/r, K, Kx, isolator height;
+ * minimise the bar weight under the 1968 criteria; compound: the 85-100 %
+ * rpm range as conditions). The text is built in memory and written with
+ * one fwrite. Errors: ISO_ERR_INVALID (settings), ISO_ERR_NOMEM ("out of
+ * memory"), ISO_ERR_IO (the write failed). msg may be NULL.
+ */
+iso_status iso_newac_write_spec(const iso_newac_settings *s, FILE *out, char *msg, size_t msg_size);
+/** The same text into *text (malloc'd, NUL-terminated, the caller frees;
+ *  NULL on failure) and its length in *len (may be NULL). */
+iso_status iso_newac_spec_text(const iso_newac_settings *s, char **text, size_t *len, char *msg,
+                               size_t msg_size);
+
+/* ------------------------------------------------------------------------ */
 /* Reports                                                                   */
 /* ------------------------------------------------------------------------ */
 

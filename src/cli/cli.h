@@ -134,6 +134,7 @@ int cmd_damping(int argc, char **argv);
 extern const cli_command cli_transient_cmd, cli_damping_cmd;
 int cmd_batch(int argc, char **argv);
 int cmd_collect(int argc, char **argv);
+int cmd_new(int argc, char **argv); extern const cli_command cli_new_cmd; /* cmd_new.c */
 
 extern const cli_command cli_solve_cmd, cli_modes_cmd, cli_sweep_cmd, cli_tr_cmd, cli_check_cmd,
     cli_optimize_cmd, cli_bench_cmd, cli_batch_cmd, cli_collect_cmd;

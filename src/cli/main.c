@@ -22,6 +22,7 @@ static const struct {
     {"check", NULL, &cli_check_cmd, cmd_check},
     {"batch", NULL, &cli_batch_cmd, cmd_batch},
     {"collect", NULL, &cli_collect_cmd, cmd_collect},
+    {"new", NULL, &cli_new_cmd, cmd_new},
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 
