@@ -303,7 +303,17 @@ iso_status iso_newac_design_make(const iso_newac_settings *s, iso_newac_design *
      * body's weight over the total vertical rate, delta_s = W_F / (4 K). */
     d->static_deflection = s->static_deflection;
     d->k = d->lower_weight_n / (4 * s->static_deflection);
-    d->kx = d->k;
+    /* Kx: the in-plane mounts carry no static load; the longitudinal
+     * relative mode, omega_x^2 = 4 Kx / m_e (m_e = m_R m_F / (m_R + m_F), the
+     * two bodies' relative mass), is put at the geometric mean of the
+     * lowest natural frequency the criteria allow (1.05/rev) and the
+     * highest that still isolates at N/rev (N/rev / sqrt 2). */
+    {
+        double mr = d->upper_weight_n / d->gravity, mf = d->lower_weight_n / d->gravity;
+        double me = mr * mf / (mr + mf);
+        double wx = sqrt(1.05 * s->blades / sqrt(2.0)) * d->rotor_omega;
+        d->kx = me * wx * wx / 4;
+    }
     /* R/r: the family's most common value (its bars are all uniform). */
     int best = 0;
     for (size_t i = 0; i < NEWAC_FAMILY_N; i++) {
@@ -485,7 +495,8 @@ static void write_text(FILE *f, const iso_newac_settings *s, const iso_newac_des
     fprintf(f, "  variables:\n");
     fprintf(f, "    - {name: R_over_r, field: rho, elements: [\"DAVI-* vert\", \"DAVI-* lat\"], bounds: [-12, -2], j: uniform}\n");
     fprintf(f, "    - {name: K, field: K, elements: [\"DAVI-* vert\", \"DAVI-* lat\"], range: [0.2, 5], scale: log}\n");
-    fprintf(f, "    - {name: Kx, field: K, elements: [\"DAVI-* long\"], range: [0.01, 100], scale: log}\n");
+    fprintf(f, "    - {name: Kx, field: K, elements: [\"DAVI-* long\"], bounds: [\"%.6g lbf/ft\", \"%.6g lbf/ft\"], scale: log}\n",
+            0.01 * kl, 100 * kl);
     fprintf(f, "    - {name: z, field: z, elements: [\"DAVI-*\"], relative_to: upper_cg, bounds: [%.6g, 0]}\n", -3 * a);
     fprintf(f, "objective: isolator_weight                 # total bar weight (min)\n");
     fprintf(f, "constraints:                               # the 1968 criteria\n");

@@ -21,6 +21,7 @@ tests = {
   'pareto' : 'test_pareto.c',
   'instability' : 'test_instability.c',
   'robust' : 'test_robust.c',
+  'newac' : 'test_newac.c',
 }
 foreach name, src : tests
   exe = executable('test_' + name, src,
