@@ -1731,7 +1731,9 @@ typedef struct {
     double upper_cg_z;         /**< m above the aircraft cg: hub_z - hub above upper */
     double spacing;            /**< m: the isolators at (+-a, +-a, -a) from the upper cg */
     double k;                  /**< N/m per DAVI, vertical and lateral: W_F / (4 delta_s) */
-    double kx;                 /**< N/m per DAVI, longitudinal: = k at the start */
+    double kx;                 /**< N/m per DAVI, longitudinal: 4 kx = m_e omega_x^2,
+                                    m_e = m_R m_F / (m_R + m_F), omega_x =
+                                    sqrt(1.05 N / sqrt 2) x the rotor speed */
     double rho, j;             /**< R/r (the family's most common) and (1 - rho)^2/3 */
     int rho_cases;             /**< how many of the 38 cases use rho */
     double tune_omega;         /**< rad/s: N/rev, or 0.925 N/rev (compound) */

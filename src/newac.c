@@ -456,9 +456,13 @@ static void write_text(FILE *f, const iso_newac_settings *s, const iso_newac_des
                "  #   W_F = %.6g lbf the lower body's weight (gross - upper), delta_s = %.6g in\n"
                "  #   (the static deflection as isotune reports it)\n",
             wf, d->static_deflection / ISO_IN);
-    fprintf(f, "  # Kx, each, longitudinal: = K at the start (the family's Kx/K spans 0.15 to 52\n"
-               "  #   with no relation to the gross weight); with the lateral springs these are\n"
-               "  #   the in-plane mounts, so no relative motion is left free (isotune check)\n");
+    fprintf(f, "  # Kx, each, longitudinal: 4 Kx = m_e omega_x^2, the bodies' relative x mode\n"
+               "  #   (m_e = m_R m_F / (m_R + m_F)) at sqrt(1.05 x N / sqrt 2) = %.4g per rev, between\n"
+               "  #   the lowest mode the criteria allow and the highest that isolates at N/rev\n"
+               "  #   (the family's Kx/K spans 0.15 to 52 with no relation to the gross weight).\n"
+               "  #   With the lateral springs these are the in-plane mounts: no relative motion\n"
+               "  #   is left free (isotune check)\n",
+            sqrt(1.05 * s->blades / sqrt(2.0)));
     fprintf(f, "  # rho = R/r: %.6g, the family's most common value (%d of its %zu cases);\n"
                "  #   j = (1 - rho)^2 / 3, a uniform bar (as every 1968 bar)\n",
             d->rho, d->rho_cases, (size_t)NEWAC_FAMILY_N);
@@ -485,10 +489,10 @@ static void write_text(FILE *f, const iso_newac_settings *s, const iso_newac_des
     const char *over = s->compound ? ", over: all" : "";
     fprintf(f, "# The tuning problem (docs/spec.md, \"Design problems\"), as the 1968 study posed it:\n"
                "# minimise the bar weight under its criteria. Variables: R/r with a uniform bar,\n"
-               "# K (0.2-5 x the start) and Kx (0.01-100 x) per DAVI, log-scaled, and the common\n"
-               "# isolator height (3 a below the upper cg to level with it).%s\n",
-            s->compound ? " The criteria hold at both ends of the rpm range\n"
-                          "# (two conditions: 100 % and 85 %)." : "");
+               "# K (0.2-5 x the start) and Kx (0.01-100 x K) per DAVI, log-scaled, and the common\n"
+               "# isolator height (3 a below the upper cg to level with it).\n%s",
+            s->compound ? "# The criteria hold at both ends of the rpm range (two conditions: 100 % and 85 %).\n"
+                        : "");
     fprintf(f, "design:\n");
     if (s->compound)
         fprintf(f, "  conditions:\n    - {name: nominal}\n    - {name: rpm85, speed: %.2f}\n", NEWAC_RANGE_LOW);
