@@ -1733,7 +1733,8 @@ typedef struct {
     double k;                  /**< N/m per DAVI, vertical and lateral: W_F / (4 delta_s) */
     double kx;                 /**< N/m per DAVI, longitudinal: 4 kx = m_e omega_x^2,
                                     m_e = m_R m_F / (m_R + m_F), omega_x =
-                                    sqrt(1.05 N / sqrt 2) x the rotor speed */
+                                    sqrt(1.05 N / sqrt 2) x the rotor speed,
+                                    held within 0.02 ... 50 x k */
     double rho, j;             /**< R/r (the family's most common) and (1 - rho)^2/3 */
     int rho_cases;             /**< how many of the 38 cases use rho */
     double tune_omega;         /**< rad/s: N/rev, or 0.925 N/rev (compound) */

@@ -313,6 +313,9 @@ iso_status iso_newac_design_make(const iso_newac_settings *s, iso_newac_design *
         double me = mr * mf / (mr + mf);
         double wx = sqrt(1.05 * s->blades / sqrt(2.0)) * d->rotor_omega;
         d->kx = me * wx * wx / 4;
+        /* inside the design variable's bounds [0.01 K, 100 K] */
+        if (d->kx < 0.02 * d->k) d->kx = 0.02 * d->k;
+        if (d->kx > 50 * d->k) d->kx = 50 * d->k;
     }
     /* R/r: the family's most common value (its bars are all uniform). */
     int best = 0;
@@ -459,7 +462,8 @@ static void write_text(FILE *f, const iso_newac_settings *s, const iso_newac_des
     fprintf(f, "  # Kx, each, longitudinal: 4 Kx = m_e omega_x^2, the bodies' relative x mode\n"
                "  #   (m_e = m_R m_F / (m_R + m_F)) at sqrt(1.05 x N / sqrt 2) = %.4g per rev, between\n"
                "  #   the lowest mode the criteria allow and the highest that isolates at N/rev\n"
-               "  #   (the family's Kx/K spans 0.15 to 52 with no relation to the gross weight).\n"
+               "  #   (held within 0.02-50 x K; the family's Kx/K spans 0.15 to 52 with no\n"
+               "  #   relation to the gross weight).\n"
                "  #   With the lateral springs these are the in-plane mounts: no relative motion\n"
                "  #   is left free (isotune check)\n",
             sqrt(1.05 * s->blades / sqrt(2.0)));

@@ -82,3 +82,11 @@ add_test_setup('valgrind',
     '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
     '--track-origins=yes', '--quiet'],
   timeout_multiplier : 20)
+
+# issue 11: isotune new (docs/new.md), and the generated family table of
+# src/newac.c against its generator.
+test('new', find_program('test_new.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 300)
+test('newac_table', find_program('python3', required : false).found() ?
+  find_program('python3') : find_program('true'),
+  args : [srcroot / 'tools' / 'gen_newac_table.py', '--check'])
