@@ -89,7 +89,12 @@ static size_t relation_sample(iso_newac_relation r, iso_newac_config config, int
 iso_status iso_newac_fit_relation(iso_newac_relation r, iso_newac_config config, int compound,
                                   iso_newac_fit *out, char *msg, size_t msg_size)
 {
-    if (!out || (int)r < 0 || r >= ISO_NEWAC_N_RELATIONS) {
+    if (msg && msg_size) msg[0] = 0;
+    if (!out) {
+        iso_fmt(msg, msg_size, "no fit to fill");
+        return ISO_ERR_INVALID;
+    }
+    if ((int)r < 0 || r >= ISO_NEWAC_N_RELATIONS) {
         iso_fmt(msg, msg_size, "unknown relation %d", (int)r);
         return ISO_ERR_INVALID;
     }
@@ -170,6 +175,7 @@ void iso_newac_settings_default(iso_newac_settings *s)
 
 iso_status iso_newac_settings_validate(const iso_newac_settings *s, char *msg, size_t ms)
 {
+    if (msg && ms) msg[0] = 0;
     if (!s) {
         iso_fmt(msg, ms, "no settings");
         return ISO_ERR_INVALID;
@@ -217,6 +223,7 @@ iso_status iso_newac_parse_gross_weight(const char *text, double *newtons, char 
 {
     static const char expects[] =
         "a gross weight such as \"16800 lbf\", \"7620 kgf\", \"74.7 kN\" or a bare number in lb";
+    if (msg && ms) msg[0] = 0;
     if (!text || !newtons) {
         iso_fmt(msg, ms, "expected %s", expects);
         return ISO_ERR_INVALID;
@@ -521,6 +528,7 @@ iso_status iso_newac_spec_text(const iso_newac_settings *s, char **text, size_t 
 {
     if (text) *text = NULL;
     if (len) *len = 0;
+    if (msg && ms) msg[0] = 0;
     if (!text) {
         iso_fmt(msg, ms, "no text pointer");
         return ISO_ERR_INVALID;
