@@ -21,6 +21,7 @@ tests = {
   'pareto' : 'test_pareto.c',
   'instability' : 'test_instability.c',
   'robust' : 'test_robust.c',
+  'newac' : 'test_newac.c',
 }
 foreach name, src : tests
   exe = executable('test_' + name, src,
@@ -98,3 +99,11 @@ test('opt_flags', find_program('test_opt_flags.sh'), args : [isotune_exe.full_pa
 # issue 11: the figures (gnuplot; skipped with 77 where gnuplot or python3 is missing).
 test('plot', find_program('test_plot.sh'), args : [isotune_exe.full_path(), srcroot],
   depends : isotune_exe, timeout : 300)
+
+# issue 11: isotune new (docs/new.md), and the generated family table of
+# src/newac.c against its generator.
+test('new', find_program('test_new.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 300)
+test('newac_table', find_program('python3', required : false).found() ?
+  find_program('python3') : find_program('true'),
+  args : [srcroot / 'tools' / 'gen_newac_table.py', '--check'])

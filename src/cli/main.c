@@ -23,6 +23,7 @@ static const struct {
     {"batch", NULL, &cli_batch_cmd, cmd_batch},
     {"collect", NULL, &cli_collect_cmd, cmd_collect},
     {"plot", NULL, &cli_plot_cmd, cmd_plot},
+    {"new", NULL, &cli_new_cmd, cmd_new},
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 
