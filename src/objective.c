@@ -104,6 +104,10 @@ struct iso_objective {
     double *agg_s;         /* per objective term: the soft-max scale (0: set at the first evaluation) */
     double *abuf, *aval;   /* max_nc x nv gradients, max_nc values of one term, then nv + 1 (weighted_value) */
     size_t max_nc;
+    /* Mode gradients d lambda / dv (mode_form): n_var x n slots of nv, each
+     * valid for this evaluation once formed (at the lambda it was formed at). */
+    double *mgrad, *mgrad_lam;
+    unsigned char *mgrad_ok;
     /* Per-variable workspaces, sized at setup (nv each; no limit on nv). */
     double *ddelta, *dW;   /* static deflection and weight gradients */
     dparb *btan;           /* bench: the unit's tangents per variable */
@@ -142,6 +146,8 @@ static void obj_free(iso_objective *o)
     free(o->erows);
     free(o->touched);
     free(o->le);
+    free(o->mgrad);
+    free(o->mgrad_ok);
     for (size_t v = 1; v < o->n_var; v++) {
         iso_model_destroy(o->var[v].model);
         iso_solver_destroy(o->var[v].solver);
@@ -409,6 +415,63 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
     }
 }
 
+/* r . z over 6 entries of a real vector with stride s starting at DOF off. */
+static double rdot6(const double *r, const double *z, size_t s, size_t off)
+{
+    double re = 0;
+    for (int i = 0; i < 6; i++) re += r[i] * z[s * (off + i)];
+    return re;
+}
+
+/* dA_form for real l and q (read with strides ls, qs: 2 for the real parts
+ * of complex interleaved vectors, 1 for a mode shape), on an undamped model:
+ * there A(w) = K - w^2 M and its loads are real, so q and l are real and
+ * only Re(l^T dA q) enters ln E and lambda. Every complex product of the
+ * general form has an operand with a zero imaginary part, so its real part
+ * is the real product: the same operations in the same order give the same
+ * bits as Re of dA_form at a quarter of the work, and without the complex
+ * multiplications' NaN checks. out: nv real values. */
+static void dA_form_re(iso_objective *o, const double *erows, const double *l, size_t ls, const double *q,
+                       size_t qs, double w2, double *out)
+{
+    for (size_t k = 0; k < o->nv; k++) out[k] = 0;
+    for (size_t ei = 0; ei < o->ne; ei++) {
+        if (!o->touched[ei]) continue;
+        const iso_element *e = iso_model_element(o->model, ei);
+        const double *ga = erows + 12 * ei, *gb = ga + 6;
+        double la = rdot6(ga, l, ls, 0), lb = rdot6(gb, l, ls, ISO_BODY_DOF), qa = rdot6(ga, q, qs, 0),
+               qb = rdot6(gb, q, qs, ISO_BODY_DOF);
+        double lt = la - lb, qt = qa - qb;
+        double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
+        double lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
+        double kc = e->k;
+        for (size_t k = 0; k < o->nv; k++) {
+            const dpar *t = &o->tan[k * o->ne + ei];
+            double ldt = 0, qdt = 0, ldga = 0, qdga = 0, ldgb = 0, qdgb = 0;
+            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
+                double r[3];
+                iso_cross(t->dP, e->dir, r);
+                for (int a = 0; a < 3; a++) {
+                    ldga += r[a] * l[ls * (3 + a)];
+                    ldgb += r[a] * l[ls * (9 + a)];
+                    qdga += r[a] * q[qs * (3 + a)];
+                    qdgb += r[a] * q[qs * (9 + a)];
+                }
+                ldt = ldga - ldgb;
+                qdt = qdga - qdgb;
+            }
+            double ldu = (1 - rho) * ldga + rho * ldgb - t->drho * lt;
+            double qdu = (1 - rho) * qdga + rho * qdgb - t->drho * qt;
+            double dK = t->dk * lt * qt + kc * (ldt * qt + lt * qdt);
+            double dMf = 0;
+            if (e->kind != ISO_ELEMENT_SPRING)
+                dMf = t->dM * (lu * qu + j * lt * qt) +
+                      M * (ldu * qu + lu * qdu + t->dj * lt * qt + j * (ldt * qt + lt * qdt));
+            out[k] += dK - w2 * dMf;
+        }
+    }
+}
+
 /* Factor A(w) and solve the needed right-hand sides: the unit hub loads
  * (responses q) and the response rows (adjoints l; A is symmetric, so
  * A^T l = c is A l = c). */
@@ -448,6 +511,13 @@ static void log_effectivity(iso_objective *o, const harm *h, int d, double *lnE,
     double w2 = h->omega * h->omega;
     *lnE = log(va->rig_h[L][d] / w2) - 0.5 * log(mag2);
     if (!grad) return;
+    if (o->frf.real) {
+        /* Undamped: q, l and o are real (dA_form_re). */
+        double *wr = (double *)work;
+        dA_form_re(o, va->erows, l, 2, q, 2, w2, wr);
+        for (size_t k = 0; k < o->nv; k++) grad[k] = -(creal(out) * -wr[k]) / mag2 * o->dvdx[k];
+        return;
+    }
     dA_form(o, va->erows, l, q, h->omega, w2, 0, work);
     for (size_t k = 0; k < o->nv; k++) {
         double complex dout = -work[k];
@@ -1121,6 +1191,11 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     o->L = o->Q + 2 * 3 * n;
     o->dwork = (double complex *)(o->L + 2 * ISO_NDIR * n);
     if (o->need_modes) {
+        size_t ns = o->n_var * n;
+        o->mgrad = malloc((ns * (o->nv + 1) + 1) * sizeof *o->mgrad);
+        o->mgrad_ok = calloc(ns, 1);
+        if (!o->mgrad || !o->mgrad_ok) goto fail_nomem;
+        o->mgrad_lam = o->mgrad + ns * o->nv;
         o->solver = iso_solver_create(o->model, NULL, NULL, &st, p->msg, sizeof p->msg);
         if (!o->solver) goto fail_st;
         for (size_t v = 1; v < o->n_var; v++) {
@@ -1240,17 +1315,21 @@ void iso_qv_min_effectivity(iso_objective *o, const qty_slot *s, int index, doub
         }
 }
 
-/* d lambda = phi^T (dK - lambda dM) phi (the A form at w^2 = lambda) of
- * elastic mode r, into o->dwork. */
-static void mode_form(iso_objective *o, int var, size_t r, double lam)
+/* d lambda_r / dv = phi_r^T (dK - lambda dM) phi_r (the A form at w^2 =
+ * lambda, undamped, real) of mode r of variant var, over the SI values.
+ * Formed once per evaluation for each (variant, mode, lambda): the
+ * frequency, separation, travel and instability scalars of every condition
+ * that shares the variant (rotor-speed conditions do) read the same one. */
+static const double *mode_form(iso_objective *o, int var, size_t r, double lam)
 {
+    size_t slot = (size_t)var * o->n + r;
+    double *g = o->mgrad + slot * o->nv;
+    if (o->mgrad_ok[slot] && o->mgrad_lam[slot] == lam) return g;
     const double *phi = iso_solver_mode_shape(o->var[var].solver, r);
-    double *pc = o->Q; /* complex copy of phi */
-    for (size_t i = 0; i < o->n; i++) {
-        pc[2 * i] = phi[i];
-        pc[2 * i + 1] = 0;
-    }
-    dA_form(o, o->var[var].erows, pc, pc, 0, lam, 1, o->dwork);
+    dA_form_re(o, o->var[var].erows, phi, 1, phi, 1, lam, g);
+    o->mgrad_ok[slot] = 1;
+    o->mgrad_lam[slot] = lam;
+    return g;
 }
 
 /* lambda_r = w_r^2 of elastic mode index, over sf^2 under a rotor-speed
@@ -1263,8 +1342,8 @@ void iso_qv_frequency(iso_objective *o, const qty_slot *s, int index, double *v,
     double lam = iso_solver_eigenvalue(o->var[cd->var].solver, r);
     *v = lam / sf2;
     if (!dv) return;
-    mode_form(o, cd->var, r, lam);
-    for (size_t k = 0; k < o->nv; k++) dv[k] = creal(o->dwork[k]) / sf2; /* over SI values */
+    const double *dl = mode_form(o, cd->var, r, lam);
+    for (size_t k = 0; k < o->nv; k++) dv[k] = dl[k] / sf2; /* over SI values */
 }
 
 /* d = |f/F - k|, k the nearest integer (fixed within a half-step, so the
@@ -1278,10 +1357,10 @@ void iso_qv_separation(iso_objective *o, const qty_slot *s, int index, double *v
     double ratio = w / F, k = floor(ratio + 0.5);
     *v = fabs(ratio - k);
     if (!dv) return;
-    mode_form(o, cd->var, r, lam);
+    const double *dl = mode_form(o, cd->var, r, lam);
     double sg = ratio >= k ? 1.0 : -1.0;
     for (size_t kk = 0; kk < o->nv; kk++)
-        dv[kk] = sg * creal(o->dwork[kk]) / (2 * w * F); /* over SI values */
+        dv[kk] = sg * dl[kk] / (2 * w * F); /* over SI values */
 }
 
 /* e^2, e = (w_n - w_t) / w_t with w_n^2 = K / (M f), f = rho(rho - 1) + j:
@@ -1396,7 +1475,7 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
      * a start there; docs/spec.md states the range). */
     *v = r2 < 1 ? d1 * nf : NAN;
     if (!dv) return;
-    mode_form(o, cd->var, best, lam);
+    const double *dl = mode_form(o, cd->var, best, lam);
     for (size_t k = 0; k < o->nv; k++) {
         double dmz = 0, dB = 0, dK = 0;
         for (size_t e = 0; e < o->ne; e++) {
@@ -1409,7 +1488,7 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
             dB += (t->dM * el->rho + el->mass * t->drho) * ez2;
         }
         double dd1 = d1 * (-dmz / mz + dB / B - dK / Kv) * o->dvdx[k];
-        double dlam = creal(o->dwork[k]) * o->dvdx[k], ddaf = -daf * daf * r2 / lam * dlam;
+        double dlam = dl[k] * o->dvdx[k], ddaf = -daf * daf * r2 / lam * dlam;
         dv[k] = dd1 * nf + d1 * it->gust * ddaf;
     }
 }
@@ -1444,8 +1523,8 @@ void iso_qv_instability(iso_objective *o, const qty_slot *s, int index, double *
     double lam = fmax(iso_solver_eigenvalue(va->solver, r), 0), w = sqrt(lam);
     *v = w / Om + it->lag_per_rev - it->range_top;
     if (!dv) return;
-    mode_form(o, cd->var, r, lam);
-    for (size_t k = 0; k < o->nv; k++) dv[k] = creal(o->dwork[k]) / (2 * w * Om); /* over SI values */
+    const double *dl = mode_form(o, cd->var, r, lam);
+    for (size_t k = 0; k < o->nv; k++) dv[k] = dl[k] / (2 * w * Om); /* over SI values */
 }
 
 void iso_qv_bucket(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
@@ -1674,8 +1753,9 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
                             o->dwork);
         }
     }
-    /* Modes for frequency constraints. */
+    /* Modes for frequency constraints (their gradients formed on demand). */
     if (o->need_modes) {
+        memset(o->mgrad_ok, 0, o->n_var * o->n);
         if ((st = iso_solver_refresh(o->solver)) != ISO_OK) {
             iso_fmt(p->msg, sizeof p->msg, "modes: %s", iso_solver_message(o->solver));
             return st;
