@@ -52,6 +52,7 @@ typedef struct {
     double *erows;         /* 12 per element, as objective.erows */
     double rig_h[3][ISO_NDIR];
     double m_lower, delta; /* lower mass (kg); static deflection (m) this evaluation */
+    int modes_used;        /* some item that reads modes takes a condition on it (else they are not solved) */
 } variant;
 
 struct iso_objective {
@@ -98,6 +99,8 @@ struct iso_objective {
     size_t n_cond;
     size_t *cond_h;        /* the harmonic of each (item, condition) pair, from item->h0 */
     unsigned char *touched;/* per element: some variable moves it */
+    size_t *evk, *nevk;    /* per element: the variables that move it (ne x nv), their count */
+    double *dpe;           /* per element and variable: dP x e (ne x nv x 3), for point moves */
     variant *var;          /* n_var model variants, [0] the nominal */
     size_t n_var;
     size_t *con_cond;      /* condition (within its item) of each scalar constraint */
@@ -145,6 +148,8 @@ static void obj_free(iso_objective *o)
     free(o->bar_idx);
     free(o->erows);
     free(o->touched);
+    free(o->evk);
+    free(o->dpe);
     free(o->le);
     free(o->mgrad);
     free(o->mgrad_ok);
@@ -338,6 +343,17 @@ static void cache_rows(iso_objective *o)
                              t->dj != 0 || t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0;
         }
         if (!o->touched[ei]) continue;
+        /* The variables that move this element, and their point moves' dP x e. */
+        const iso_element *el = iso_model_element(o->model, ei);
+        o->nevk[ei] = 0;
+        for (size_t k = 0; k < o->nv; k++) {
+            const dpar *t = &o->tan[k * o->ne + ei];
+            if (!(t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 || t->dj != 0 ||
+                  t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0))
+                continue;
+            o->evk[ei * o->nv + o->nevk[ei]++] = k;
+            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) iso_cross(t->dP, el->dir, o->dpe + 3 * (ei * o->nv + k));
+        }
         double *r = o->erows + 12 * ei;
         iso_element_rows(iso_model_element(o->model, ei), o->def.upper.cg, o->def.lower.cg, r, r + 6);
         /* A variant's lower cg moves the rows on the lower body. */
@@ -445,12 +461,13 @@ static void dA_form_re(iso_objective *o, const double *erows, const double *l, s
         double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
         double lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
         double kc = e->k;
-        for (size_t k = 0; k < o->nv; k++) {
+        /* Only the variables that move the element: the others add zeros. */
+        for (size_t kk = 0; kk < o->nevk[ei]; kk++) {
+            size_t k = o->evk[ei * o->nv + kk];
             const dpar *t = &o->tan[k * o->ne + ei];
             double ldt = 0, qdt = 0, ldga = 0, qdga = 0, ldgb = 0, qdgb = 0;
             if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
-                double r[3];
-                iso_cross(t->dP, e->dir, r);
+                const double *r = o->dpe + 3 * (ei * o->nv + k);
                 for (int a = 0; a < 3; a++) {
                     ldga += r[a] * l[ls * (3 + a)];
                     ldgb += r[a] * l[ls * (9 + a)];
@@ -618,8 +635,18 @@ static iso_status build_conditions(iso_objective *o)
     if (!o->cond || !o->var) return ISO_ERR_NOMEM;
     o->n_var = 1;
     int cvar[ISO_MAX_CONDITIONS];
+    /* Only the conditions that some item takes get a variant: the others
+     * would be built and solved every evaluation for nothing. */
+    unsigned used = 0;
+    for (size_t pass = 0; pass < 2; pass++)
+        for (size_t i = 0, ni = pass ? o->dd.n_con : o->dd.n_obj; i < ni; i++) {
+            const design_item *it = pass ? &o->dd.con[i] : &o->dd.obj[i];
+            if (!(it->qd->keys & QK_BAND)) used |= it->over;
+        }
     for (size_t k = 0; k < o->dd.n_conds; k++) {
         const iso_condition *c = &o->dd.conds[k];
+        cvar[k] = 0;
+        if (!((used >> k) & 1u)) continue;
         size_t v = 0;
         while (v < o->n_var && !same_change(c->lower_mass_change, c->cg_shift, &o->var[v])) v++;
         if (v == o->n_var) {
@@ -668,6 +695,12 @@ static iso_status build_conditions(iso_objective *o)
                 it->nc++;
             }
             if (it->nc > o->max_nc) o->max_nc = it->nc;
+        }
+    for (size_t pass = 0; pass < 2; pass++)
+        for (size_t i = 0, ni = pass ? o->dd.n_con : o->dd.n_obj; i < ni; i++) {
+            const design_item *it = pass ? &o->dd.con[i] : &o->dd.obj[i];
+            if (it->qd->count != QC_MODES && !(it->qd->keys & QK_MODES)) continue;
+            for (size_t c = it->c0; c < it->c0 + it->nc; c++) o->var[o->cond[c].var].modes_used = 1;
         }
     return ISO_OK;
 }
@@ -1059,6 +1092,10 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     o->bar_idx = calloc(o->ne, sizeof *o->bar_idx);
     o->erows = calloc(12 * (o->ne ? o->ne : 1), sizeof *o->erows);
     o->touched = calloc(o->ne ? o->ne : 1, 1);
+    o->evk = calloc((o->ne * o->nv + o->ne) ? o->ne * o->nv + o->ne : 1, sizeof *o->evk);
+    o->dpe = calloc(3 * o->ne * o->nv + 1, sizeof *o->dpe);
+    if (!o->evk || !o->dpe) goto fail_nomem;
+    o->nevk = o->evk + o->ne * o->nv;
     o->model = iso_model_create();
     o->ddelta = calloc(3 * o->nv, sizeof *o->ddelta);
     if (!o->el0 || !o->el || !o->tan || !o->v || !o->bar_idx || !o->erows || !o->touched || !o->model ||
@@ -1756,12 +1793,12 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
     /* Modes for frequency constraints (their gradients formed on demand). */
     if (o->need_modes) {
         memset(o->mgrad_ok, 0, o->n_var * o->n);
-        if ((st = iso_solver_refresh(o->solver)) != ISO_OK) {
+        if (o->var[0].modes_used && (st = iso_solver_refresh(o->solver)) != ISO_OK) {
             iso_fmt(p->msg, sizeof p->msg, "modes: %s", iso_solver_message(o->solver));
             return st;
         }
         for (size_t v = 1; v < o->n_var; v++)
-            if ((st = iso_solver_refresh(o->var[v].solver)) != ISO_OK) {
+            if (o->var[v].modes_used && (st = iso_solver_refresh(o->var[v].solver)) != ISO_OK) {
                 iso_fmt(p->msg, sizeof p->msg, "modes (a condition's variant): %s",
                         iso_solver_message(o->var[v].solver));
                 return st;

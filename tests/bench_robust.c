@@ -32,14 +32,15 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* Constraint items ("  - {quantity: ...}") over all conditions. */
-static char *robust_text(const char *s)
+/* Constraint items ("  - {quantity: ...}") over the conditions `over`
+ * ("all", or one condition's name in brackets). */
+static char *robust_text_over(const char *s, const char *over)
 {
     static const char *conds = "design:\n  conditions:\n    - {name: nominal}\n    - {name: rpm95, speed: 0.95}\n"
                                "    - {name: fuel, lower_mass_fraction: -0.15}\n"
                                "    - {name: aft_cg, cg_shift: [0.3, 0, 0]}\n"
                                "    - {name: payload, lower_mass: \"3 slug\", cg_shift: [-0.2, -0.1, 0]}\n";
-    char *r = malloc(strlen(s) * 2 + strlen(conds) + 1), *w = r;
+    char *r = malloc(strlen(s) * 2 + strlen(conds) + 64 * strlen(over) + 1), *w = r;
     for (const char *p = s; *p;) {
         const char *e = strchr(p, '\n');
         size_t n = e ? (size_t)(e - p) : strlen(p);
@@ -48,7 +49,7 @@ static char *robust_text(const char *s)
         } else if (!strncmp(p, "  - {quantity:", 14) && p[n - 1] == '}') {
             memcpy(w, p, n - 1);
             w += n - 1;
-            w += sprintf(w, ", over: all}\n");
+            w += sprintf(w, ", over: %s}\n", over);
         } else {
             memcpy(w, p, n);
             w += n;
@@ -59,6 +60,8 @@ static char *robust_text(const char *s)
     *w = 0;
     return r;
 }
+
+static char *robust_text(const char *s) { return robust_text_over(s, "all"); }
 
 typedef struct {
     double opt_ms, eval_ms;
@@ -152,11 +155,42 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_robust: the compound problem's conditions changed\n");
         return 1;
     }
-    figures one, five, k1, k5;
+    figures one, five, k1, k5, single[5];
     int rc = bench(t, "tune-case01 (1 condition)", &one) | bench(rt, "tune-case01 (5 conditions)", &five);
     if (!rc)
         printf("robust tuning over 5 conditions / 1 condition: iso_optimize %.2fx (target <= 5x), "
                "per evaluation %.2fx\n", five.opt_ms / one.opt_ms, five.eval_ms / one.eval_ms);
+    /* The same constraints under each condition alone: how much of the ratio
+     * is the path (evaluations) that the conditions' own optima take, and how
+     * much the evaluation (docs/robust.md). The cg-shifted conditions couple
+     * Kx into the active 1/rev constraints and make SLSQP walk a nearly flat
+     * direction, alone as much as together. */
+    static const char *names[5] = {"nominal", "rpm95", "fuel", "aft_cg", "payload"};
+    double sum_ms = 0, max_ms = 0;
+    size_t sum_ev = 0, imax = 0;
+    for (int k = 0; k < 5 && !rc; k++) {
+        char over[32], label[64];
+        snprintf(over, sizeof over, "[%s]", names[k]);
+        snprintf(label, sizeof label, "tune-case01 (%s alone)", names[k]);
+        char *sk = robust_text_over(t, over);
+        rc |= bench(sk, label, &single[k]);
+        free(sk);
+        sum_ms += single[k].opt_ms;
+        sum_ev += single[k].evals;
+        if (single[k].opt_ms > max_ms) {
+            max_ms = single[k].opt_ms;
+            imax = (size_t)k;
+        }
+    }
+    if (!rc) {
+        printf("evaluations: 5 conditions %zu, 1 condition %zu (%.2fx); each condition alone:", five.evals, one.evals,
+               (double)five.evals / (double)one.evals);
+        for (int k = 0; k < 5; k++) printf(" %s %zu", names[k], single[k].evals);
+        printf(" (sum %zu)\n", sum_ev);
+        printf("robust tuning / the costliest one-condition tuning (%s alone): iso_optimize %.2fx, per evaluation "
+               "%.2fx; / the five one-condition tunings together: %.2fx\n",
+               names[imax], five.opt_ms / max_ms, five.eval_ms / single[imax].eval_ms, five.opt_ms / sum_ms);
+    }
     rc |= bench(c1, "case27-compound (1 condition)", &k1) | bench(c5, "case27-compound (5 conditions)", &k5);
     if (!rc)
         printf("compound problem, 5 conditions / 1 condition: iso_optimize %.2fx, per evaluation %.2fx\n",
