@@ -1,7 +1,9 @@
 /* Robust tuning over operating conditions (issue 9) and the travel and
  * instability_margin design quantities.
  *  - One nominal condition (over: all on every item) reproduces the plain
- *    problem bit for bit: f, g, gradients and the SLSQP optimum.
+ *    problem bit for bit: f, g, gradients and the SLSQP optimum; so do five
+ *    declared conditions with every item over the nominal one alone (the
+ *    unused ones build no variant).
  *  - Gradients vs fourth-order central differences (the test_objective
  *    checker) on problems with mass, cg and speed conditions, weighted and
  *    worst-case items, travel and instability_margin.
@@ -140,14 +142,21 @@ static void gradient_check_file(const char *rel)
 
 static int same_bits(const double *a, const double *b, size_t n) { return n == 0 || !memcmp(a, b, n * sizeof *a); }
 
-static void nominal_bit_for_bit(const char *rel)
+/* conds: the design's conditions block; over: what every item is taken
+ * over ("all", or "[nominal]" with other conditions declared but unused:
+ * those build no model variant and change no bit). */
+static void nominal_bit_for_bit_with(const char *rel, const char *conds, const char *over)
 {
     char *t = tu_read_file(tu_path(rel));
     if (!tu_check(t != NULL, "read %s", rel)) return;
-    /* Every constraint and the objective over one nominal condition. */
-    char *a = replace_all(t, "design:\n", "design:\n  conditions:\n    - {name: nominal}\n");
-    char *b = over_all_items(a);
-    char *d = replace_all(b, "objective: isolator_weight ", "objective: {minimize: isolator_weight, over: all} ");
+    /* Every constraint and the objective over the nominal condition. */
+    char *a = replace_all(t, "design:\n", conds);
+    char *b0 = over_all_items(a);
+    char ov[64], obj[128];
+    snprintf(ov, sizeof ov, ", over: %s}", over);
+    snprintf(obj, sizeof obj, "objective: {minimize: isolator_weight, over: %s} ", over);
+    char *b = replace_all(b0, ", over: all}", ov);
+    char *d = replace_all(b, "objective: isolator_weight ", obj);
     loaded P, R;
     int ok = load_text(t, rel, &P) & load_text(d, "nominal-condition variant", &R);
     if (ok) {
@@ -189,8 +198,25 @@ static void nominal_bit_for_bit(const char *rel)
     unload(&R);
     free(t);
     free(a);
+    free(b0);
     free(b);
     free(d);
+}
+
+static void nominal_bit_for_bit(const char *rel)
+{
+    nominal_bit_for_bit_with(rel, "design:\n  conditions:\n    - {name: nominal}\n", "all");
+}
+
+/* Five conditions declared, every item over the nominal one alone. */
+static void unused_conditions_bit_for_bit(const char *rel)
+{
+    nominal_bit_for_bit_with(rel,
+                             "design:\n  conditions:\n    - {name: nominal}\n    - {name: rpm95, speed: 0.95}\n"
+                             "    - {name: fuel, lower_mass_fraction: -0.15}\n"
+                             "    - {name: aft_cg, cg_shift: [0.3, 0, 0]}\n"
+                             "    - {name: payload, lower_mass: \"3 slug\", cg_shift: [-0.2, -0.1, 0]}\n",
+                             "[nominal]");
 }
 
 /* ------------------------------------------------------------------------ */
@@ -672,6 +698,7 @@ int main(int argc, char **argv)
     spec_errors();
     nominal_bit_for_bit("problems/kaman1968/tune-case01.yaml");
     nominal_bit_for_bit("problems/kaman1968/tune-case06.yaml");
+    unused_conditions_bit_for_bit("problems/kaman1968/tune-case01.yaml");
     gradient_check_file("problems/kaman1968/tune-case01-robust.yaml");
     gradient_check_file("problems/kaman1968/tune-case27-compound.yaml");
     mixed_forms();
