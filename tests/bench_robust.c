@@ -7,10 +7,16 @@
  * (tune-case27-compound.yaml) over its rpm100 condition alone and over five
  * (85, 90, 95 % rpm with 10 % less lower mass, a cg shift, 100 %), shows
  * how much the optimizer's path, not the evaluation, sets the ratio.
+ * Then tune-case01's constraints under each of the five conditions alone:
+ * the cg-shifted ones take 21-22 evaluations alone as well (their optimum
+ * walks a nearly flat Kx direction, docs/robust.md), so the robust tuning is
+ * also compared with the costliest one-condition tuning and with the five
+ * together.
  * Prints the least thread CPU time over the repetitions (the machine is
  * shared: CPU time and the minimum are the stable figures) of iso_optimize
- * and of one evaluation with gradients, and the ratios; asserts nothing
- * about time. */
+ * and of one evaluation with gradients, the evaluation counts and the
+ * ratios; asserts nothing about time (instruction counts: callgrind, see
+ * docs/robust.md). */
 #include "isotune.h"
 #include "testutil.h"
 
