@@ -394,13 +394,14 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
         double complex lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
         double complex kc = undamped ? e->k : e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
         /* A point move dP turns (P - c) x e by dP x e on both bodies' rotation
-         * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. */
-        for (size_t k = 0; k < o->nv; k++) {
+         * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. Only
+         * the variables that move the element: the others add zeros. */
+        for (size_t kk = 0; kk < o->nevk[ei]; kk++) {
+            size_t k = o->evk[ei * o->nv + kk];
             const dpar *t = &o->tan[k * o->ne + ei];
             double complex ldt = 0, qdt = 0, ldga = 0, qdga = 0, ldgb = 0, qdgb = 0;
             if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
-                double r[3];
-                iso_cross(t->dP, e->dir, r);
+                const double *r = o->dpe + 3 * (ei * o->nv + k);
                 for (int a = 0; a < 3; a++) {
                     double complex lR = l[2 * (3 + a)] + _Complex_I * l[2 * (3 + a) + 1];
                     double complex lF = l[2 * (9 + a)] + _Complex_I * l[2 * (9 + a) + 1];
