@@ -328,9 +328,6 @@ static double complex cdot(const double *r, const double *z, size_t n)
     return re + im * _Complex_I;
 }
 
-/* l^T (dA/dv_k) q summed over elements, for every k, at frequency^2 w2 and
- * frequency w (w = 0, stiffness undamped: the eigenvalue form). l, q complex
- * interleaved (length n). out: nv complex values. */
 /* The element rows of the current design, once per evaluation (they change
  * with the design only): ga over the upper body's 6 DOF, gb over the lower's. */
 static void cache_rows(iso_objective *o)
@@ -352,7 +349,8 @@ static void cache_rows(iso_objective *o)
                   t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0))
                 continue;
             o->evk[ei * o->nv + o->nevk[ei]++] = k;
-            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) iso_cross(t->dP, el->dir, o->dpe + 3 * (ei * o->nv + k));
+            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0)
+                iso_cross(t->dP, el->dir, o->dpe + 3 * (ei * o->nv + k));
         }
         double *r = o->erows + 12 * ei;
         iso_element_rows(iso_model_element(o->model, ei), o->def.upper.cg, o->def.lower.cg, r, r + 6);
@@ -376,10 +374,10 @@ static double complex cdot6(const double *r, const double *z, size_t off)
 }
 
 /* l^T (dA/dv_k) q summed over elements, for every k, at frequency w and
- * w2 = w^2 (undamped: the stiffness without damping, the eigenvalue form
- * with w2 = lambda). l, q complex interleaved (length n). out: nv values. */
+ * w2 = w^2, on a damped model (undamped ones and the eigenvalue form take
+ * dA_form_re). l, q complex interleaved (length n). out: nv values. */
 static void dA_form(iso_objective *o, const double *erows, const double *l, const double *q, double w, double w2,
-                    int undamped, double complex *out)
+                    double complex *out)
 {
     for (size_t k = 0; k < o->nv; k++) out[k] = 0;
     for (size_t ei = 0; ei < o->ne; ei++) {
@@ -392,7 +390,7 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
         double complex lt = la - lb, qt = qa - qb;
         double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
         double complex lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
-        double complex kc = undamped ? e->k : e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
+        double complex kc = e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
         /* A point move dP turns (P - c) x e by dP x e on both bodies' rotation
          * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. Only
          * the variables that move the element: the others add zeros. */
@@ -418,10 +416,8 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
             /* du = (1 - rho) dga + rho dgb + drho (gb - ga) */
             double complex ldu = (1 - rho) * ldga + rho * ldgb - t->drho * lt;
             double complex qdu = (1 - rho) * qdga + rho * qdgb - t->drho * qt;
-            double complex dkc = undamped ? t->dk
-                                          : t->dk * (1 + _Complex_I * e->eta) +
-                                                _Complex_I * e->k * t->deta +
-                                                _Complex_I * w * t->dc;
+            double complex dkc = t->dk * (1 + _Complex_I * e->eta) + _Complex_I * e->k * t->deta +
+                                 _Complex_I * w * t->dc;
             double complex dK = dkc * lt * qt + kc * (ldt * qt + lt * qdt);
             double complex dMf = 0;
             if (e->kind != ISO_ELEMENT_SPRING)
@@ -536,7 +532,7 @@ static void log_effectivity(iso_objective *o, const harm *h, int d, double *lnE,
         for (size_t k = 0; k < o->nv; k++) grad[k] = -(creal(out) * -wr[k]) / mag2 * o->dvdx[k];
         return;
     }
-    dA_form(o, va->erows, l, q, h->omega, w2, 0, work);
+    dA_form(o, va->erows, l, q, h->omega, w2, work);
     for (size_t k = 0; k < o->nv; k++) {
         double complex dout = -work[k];
         /* d ln E = -Re(conj(o) do) / |o|^2, then dv/dx */
