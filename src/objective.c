@@ -52,6 +52,7 @@ typedef struct {
     double *erows;         /* 12 per element, as objective.erows */
     double rig_h[3][ISO_NDIR];
     double m_lower, delta; /* lower mass (kg); static deflection (m) this evaluation */
+    int modes_used;        /* some item that reads modes takes a condition on it (else they are not solved) */
 } variant;
 
 struct iso_objective {
@@ -98,12 +99,18 @@ struct iso_objective {
     size_t n_cond;
     size_t *cond_h;        /* the harmonic of each (item, condition) pair, from item->h0 */
     unsigned char *touched;/* per element: some variable moves it */
+    size_t *evk, *nevk;    /* per element: the variables that move it (ne x nv), their count */
+    double *dpe;           /* per element and variable: dP x e (ne x nv x 3), for point moves */
     variant *var;          /* n_var model variants, [0] the nominal */
     size_t n_var;
     size_t *con_cond;      /* condition (within its item) of each scalar constraint */
     double *agg_s;         /* per objective term: the soft-max scale (0: set at the first evaluation) */
     double *abuf, *aval;   /* max_nc x nv gradients, max_nc values of one term, then nv + 1 (weighted_value) */
     size_t max_nc;
+    /* Mode gradients d lambda / dv (mode_form): n_var x n slots of nv, each
+     * valid for this evaluation once formed (at the lambda it was formed at). */
+    double *mgrad, *mgrad_lam;
+    unsigned char *mgrad_ok;
     /* Per-variable workspaces, sized at setup (nv each; no limit on nv). */
     double *ddelta, *dW;   /* static deflection and weight gradients */
     dparb *btan;           /* bench: the unit's tangents per variable */
@@ -141,7 +148,11 @@ static void obj_free(iso_objective *o)
     free(o->bar_idx);
     free(o->erows);
     free(o->touched);
+    free(o->evk);
+    free(o->dpe);
     free(o->le);
+    free(o->mgrad);
+    free(o->mgrad_ok);
     for (size_t v = 1; v < o->n_var; v++) {
         iso_model_destroy(o->var[v].model);
         iso_solver_destroy(o->var[v].solver);
@@ -317,9 +328,6 @@ static double complex cdot(const double *r, const double *z, size_t n)
     return re + im * _Complex_I;
 }
 
-/* l^T (dA/dv_k) q summed over elements, for every k, at frequency^2 w2 and
- * frequency w (w = 0, stiffness undamped: the eigenvalue form). l, q complex
- * interleaved (length n). out: nv complex values. */
 /* The element rows of the current design, once per evaluation (they change
  * with the design only): ga over the upper body's 6 DOF, gb over the lower's. */
 static void cache_rows(iso_objective *o)
@@ -332,6 +340,18 @@ static void cache_rows(iso_objective *o)
                              t->dj != 0 || t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0;
         }
         if (!o->touched[ei]) continue;
+        /* The variables that move this element, and their point moves' dP x e. */
+        const iso_element *el = iso_model_element(o->model, ei);
+        o->nevk[ei] = 0;
+        for (size_t k = 0; k < o->nv; k++) {
+            const dpar *t = &o->tan[k * o->ne + ei];
+            if (!(t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 || t->dj != 0 ||
+                  t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0))
+                continue;
+            o->evk[ei * o->nv + o->nevk[ei]++] = k;
+            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0)
+                iso_cross(t->dP, el->dir, o->dpe + 3 * (ei * o->nv + k));
+        }
         double *r = o->erows + 12 * ei;
         iso_element_rows(iso_model_element(o->model, ei), o->def.upper.cg, o->def.lower.cg, r, r + 6);
         /* A variant's lower cg moves the rows on the lower body. */
@@ -354,10 +374,10 @@ static double complex cdot6(const double *r, const double *z, size_t off)
 }
 
 /* l^T (dA/dv_k) q summed over elements, for every k, at frequency w and
- * w2 = w^2 (undamped: the stiffness without damping, the eigenvalue form
- * with w2 = lambda). l, q complex interleaved (length n). out: nv values. */
+ * w2 = w^2, on a damped model (undamped ones and the eigenvalue form take
+ * dA_form_re). l, q complex interleaved (length n). out: nv values. */
 static void dA_form(iso_objective *o, const double *erows, const double *l, const double *q, double w, double w2,
-                    int undamped, double complex *out)
+                    double complex *out)
 {
     for (size_t k = 0; k < o->nv; k++) out[k] = 0;
     for (size_t ei = 0; ei < o->ne; ei++) {
@@ -370,15 +390,16 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
         double complex lt = la - lb, qt = qa - qb;
         double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
         double complex lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
-        double complex kc = undamped ? e->k : e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
+        double complex kc = e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
         /* A point move dP turns (P - c) x e by dP x e on both bodies' rotation
-         * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. */
-        for (size_t k = 0; k < o->nv; k++) {
+         * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. Only
+         * the variables that move the element: the others add zeros. */
+        for (size_t kk = 0; kk < o->nevk[ei]; kk++) {
+            size_t k = o->evk[ei * o->nv + kk];
             const dpar *t = &o->tan[k * o->ne + ei];
             double complex ldt = 0, qdt = 0, ldga = 0, qdga = 0, ldgb = 0, qdgb = 0;
             if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
-                double r[3];
-                iso_cross(t->dP, e->dir, r);
+                const double *r = o->dpe + 3 * (ei * o->nv + k);
                 for (int a = 0; a < 3; a++) {
                     double complex lR = l[2 * (3 + a)] + _Complex_I * l[2 * (3 + a) + 1];
                     double complex lF = l[2 * (9 + a)] + _Complex_I * l[2 * (9 + a) + 1];
@@ -395,12 +416,68 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
             /* du = (1 - rho) dga + rho dgb + drho (gb - ga) */
             double complex ldu = (1 - rho) * ldga + rho * ldgb - t->drho * lt;
             double complex qdu = (1 - rho) * qdga + rho * qdgb - t->drho * qt;
-            double complex dkc = undamped ? t->dk
-                                          : t->dk * (1 + _Complex_I * e->eta) +
-                                                _Complex_I * e->k * t->deta +
-                                                _Complex_I * w * t->dc;
+            double complex dkc = t->dk * (1 + _Complex_I * e->eta) + _Complex_I * e->k * t->deta +
+                                 _Complex_I * w * t->dc;
             double complex dK = dkc * lt * qt + kc * (ldt * qt + lt * qdt);
             double complex dMf = 0;
+            if (e->kind != ISO_ELEMENT_SPRING)
+                dMf = t->dM * (lu * qu + j * lt * qt) +
+                      M * (ldu * qu + lu * qdu + t->dj * lt * qt + j * (ldt * qt + lt * qdt));
+            out[k] += dK - w2 * dMf;
+        }
+    }
+}
+
+/* r . z over 6 entries of a real vector with stride s starting at DOF off. */
+static double rdot6(const double *r, const double *z, size_t s, size_t off)
+{
+    double re = 0;
+    for (int i = 0; i < 6; i++) re += r[i] * z[s * (off + i)];
+    return re;
+}
+
+/* dA_form for real l and q (read with strides ls, qs: 2 for the real parts
+ * of complex interleaved vectors, 1 for a mode shape), on an undamped model:
+ * there A(w) = K - w^2 M and its loads are real, so q and l are real and
+ * only Re(l^T dA q) enters ln E and lambda. Every complex product of the
+ * general form has an operand with a zero imaginary part, so its real part
+ * is the real product: the same operations in the same order give the same
+ * bits as Re of dA_form at a quarter of the work, and without the complex
+ * multiplications' NaN checks. out: nv real values. */
+static void dA_form_re(iso_objective *o, const double *erows, const double *l, size_t ls, const double *q,
+                       size_t qs, double w2, double *out)
+{
+    for (size_t k = 0; k < o->nv; k++) out[k] = 0;
+    for (size_t ei = 0; ei < o->ne; ei++) {
+        if (!o->touched[ei]) continue;
+        const iso_element *e = iso_model_element(o->model, ei);
+        const double *ga = erows + 12 * ei, *gb = ga + 6;
+        double la = rdot6(ga, l, ls, 0), lb = rdot6(gb, l, ls, ISO_BODY_DOF), qa = rdot6(ga, q, qs, 0),
+               qb = rdot6(gb, q, qs, ISO_BODY_DOF);
+        double lt = la - lb, qt = qa - qb;
+        double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
+        double lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
+        double kc = e->k;
+        /* Only the variables that move the element: the others add zeros. */
+        for (size_t kk = 0; kk < o->nevk[ei]; kk++) {
+            size_t k = o->evk[ei * o->nv + kk];
+            const dpar *t = &o->tan[k * o->ne + ei];
+            double ldt = 0, qdt = 0, ldga = 0, qdga = 0, ldgb = 0, qdgb = 0;
+            if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
+                const double *r = o->dpe + 3 * (ei * o->nv + k);
+                for (int a = 0; a < 3; a++) {
+                    ldga += r[a] * l[ls * (3 + a)];
+                    ldgb += r[a] * l[ls * (9 + a)];
+                    qdga += r[a] * q[qs * (3 + a)];
+                    qdgb += r[a] * q[qs * (9 + a)];
+                }
+                ldt = ldga - ldgb;
+                qdt = qdga - qdgb;
+            }
+            double ldu = (1 - rho) * ldga + rho * ldgb - t->drho * lt;
+            double qdu = (1 - rho) * qdga + rho * qdgb - t->drho * qt;
+            double dK = t->dk * lt * qt + kc * (ldt * qt + lt * qdt);
+            double dMf = 0;
             if (e->kind != ISO_ELEMENT_SPRING)
                 dMf = t->dM * (lu * qu + j * lt * qt) +
                       M * (ldu * qu + lu * qdu + t->dj * lt * qt + j * (ldt * qt + lt * qdt));
@@ -448,7 +525,14 @@ static void log_effectivity(iso_objective *o, const harm *h, int d, double *lnE,
     double w2 = h->omega * h->omega;
     *lnE = log(va->rig_h[L][d] / w2) - 0.5 * log(mag2);
     if (!grad) return;
-    dA_form(o, va->erows, l, q, h->omega, w2, 0, work);
+    if (o->frf.real) {
+        /* Undamped: q, l and o are real (dA_form_re). */
+        double *wr = (double *)work;
+        dA_form_re(o, va->erows, l, 2, q, 2, w2, wr);
+        for (size_t k = 0; k < o->nv; k++) grad[k] = -(creal(out) * -wr[k]) / mag2 * o->dvdx[k];
+        return;
+    }
+    dA_form(o, va->erows, l, q, h->omega, w2, work);
     for (size_t k = 0; k < o->nv; k++) {
         double complex dout = -work[k];
         /* d ln E = -Re(conj(o) do) / |o|^2, then dv/dx */
@@ -548,8 +632,18 @@ static iso_status build_conditions(iso_objective *o)
     if (!o->cond || !o->var) return ISO_ERR_NOMEM;
     o->n_var = 1;
     int cvar[ISO_MAX_CONDITIONS];
+    /* Only the conditions that some item takes get a variant: the others
+     * would be built and solved every evaluation for nothing. */
+    unsigned used = 0;
+    for (size_t pass = 0; pass < 2; pass++)
+        for (size_t i = 0, ni = pass ? o->dd.n_con : o->dd.n_obj; i < ni; i++) {
+            const design_item *it = pass ? &o->dd.con[i] : &o->dd.obj[i];
+            if (!(it->qd->keys & QK_BAND)) used |= it->over;
+        }
     for (size_t k = 0; k < o->dd.n_conds; k++) {
         const iso_condition *c = &o->dd.conds[k];
+        cvar[k] = 0;
+        if (!((used >> k) & 1u)) continue;
         size_t v = 0;
         while (v < o->n_var && !same_change(c->lower_mass_change, c->cg_shift, &o->var[v])) v++;
         if (v == o->n_var) {
@@ -598,6 +692,12 @@ static iso_status build_conditions(iso_objective *o)
                 it->nc++;
             }
             if (it->nc > o->max_nc) o->max_nc = it->nc;
+        }
+    for (size_t pass = 0; pass < 2; pass++)
+        for (size_t i = 0, ni = pass ? o->dd.n_con : o->dd.n_obj; i < ni; i++) {
+            const design_item *it = pass ? &o->dd.con[i] : &o->dd.obj[i];
+            if (it->qd->count != QC_MODES && !(it->qd->keys & QK_MODES)) continue;
+            for (size_t c = it->c0; c < it->c0 + it->nc; c++) o->var[o->cond[c].var].modes_used = 1;
         }
     return ISO_OK;
 }
@@ -989,6 +1089,10 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     o->bar_idx = calloc(o->ne, sizeof *o->bar_idx);
     o->erows = calloc(12 * (o->ne ? o->ne : 1), sizeof *o->erows);
     o->touched = calloc(o->ne ? o->ne : 1, 1);
+    o->evk = calloc((o->ne * o->nv + o->ne) ? o->ne * o->nv + o->ne : 1, sizeof *o->evk);
+    o->dpe = calloc(3 * o->ne * o->nv + 1, sizeof *o->dpe);
+    if (!o->evk || !o->dpe) goto fail_nomem;
+    o->nevk = o->evk + o->ne * o->nv;
     o->model = iso_model_create();
     o->ddelta = calloc(3 * o->nv, sizeof *o->ddelta);
     if (!o->el0 || !o->el || !o->tan || !o->v || !o->bar_idx || !o->erows || !o->touched || !o->model ||
@@ -1121,6 +1225,11 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     o->L = o->Q + 2 * 3 * n;
     o->dwork = (double complex *)(o->L + 2 * ISO_NDIR * n);
     if (o->need_modes) {
+        size_t ns = o->n_var * n;
+        o->mgrad = malloc((ns * (o->nv + 1) + 1) * sizeof *o->mgrad);
+        o->mgrad_ok = calloc(ns, 1);
+        if (!o->mgrad || !o->mgrad_ok) goto fail_nomem;
+        o->mgrad_lam = o->mgrad + ns * o->nv;
         o->solver = iso_solver_create(o->model, NULL, NULL, &st, p->msg, sizeof p->msg);
         if (!o->solver) goto fail_st;
         for (size_t v = 1; v < o->n_var; v++) {
@@ -1240,17 +1349,21 @@ void iso_qv_min_effectivity(iso_objective *o, const qty_slot *s, int index, doub
         }
 }
 
-/* d lambda = phi^T (dK - lambda dM) phi (the A form at w^2 = lambda) of
- * elastic mode r, into o->dwork. */
-static void mode_form(iso_objective *o, int var, size_t r, double lam)
+/* d lambda_r / dv = phi_r^T (dK - lambda dM) phi_r (the A form at w^2 =
+ * lambda, undamped, real) of mode r of variant var, over the SI values.
+ * Formed once per evaluation for each (variant, mode, lambda): the
+ * frequency, separation, travel and instability scalars of every condition
+ * that shares the variant (rotor-speed conditions do) read the same one. */
+static const double *mode_form(iso_objective *o, int var, size_t r, double lam)
 {
+    size_t slot = (size_t)var * o->n + r;
+    double *g = o->mgrad + slot * o->nv;
+    if (o->mgrad_ok[slot] && o->mgrad_lam[slot] == lam) return g;
     const double *phi = iso_solver_mode_shape(o->var[var].solver, r);
-    double *pc = o->Q; /* complex copy of phi */
-    for (size_t i = 0; i < o->n; i++) {
-        pc[2 * i] = phi[i];
-        pc[2 * i + 1] = 0;
-    }
-    dA_form(o, o->var[var].erows, pc, pc, 0, lam, 1, o->dwork);
+    dA_form_re(o, o->var[var].erows, phi, 1, phi, 1, lam, g);
+    o->mgrad_ok[slot] = 1;
+    o->mgrad_lam[slot] = lam;
+    return g;
 }
 
 /* lambda_r = w_r^2 of elastic mode index, over sf^2 under a rotor-speed
@@ -1263,8 +1376,8 @@ void iso_qv_frequency(iso_objective *o, const qty_slot *s, int index, double *v,
     double lam = iso_solver_eigenvalue(o->var[cd->var].solver, r);
     *v = lam / sf2;
     if (!dv) return;
-    mode_form(o, cd->var, r, lam);
-    for (size_t k = 0; k < o->nv; k++) dv[k] = creal(o->dwork[k]) / sf2; /* over SI values */
+    const double *dl = mode_form(o, cd->var, r, lam);
+    for (size_t k = 0; k < o->nv; k++) dv[k] = dl[k] / sf2; /* over SI values */
 }
 
 /* d = |f/F - k|, k the nearest integer (fixed within a half-step, so the
@@ -1278,10 +1391,10 @@ void iso_qv_separation(iso_objective *o, const qty_slot *s, int index, double *v
     double ratio = w / F, k = floor(ratio + 0.5);
     *v = fabs(ratio - k);
     if (!dv) return;
-    mode_form(o, cd->var, r, lam);
+    const double *dl = mode_form(o, cd->var, r, lam);
     double sg = ratio >= k ? 1.0 : -1.0;
     for (size_t kk = 0; kk < o->nv; kk++)
-        dv[kk] = sg * creal(o->dwork[kk]) / (2 * w * F); /* over SI values */
+        dv[kk] = sg * dl[kk] / (2 * w * F); /* over SI values */
 }
 
 /* e^2, e = (w_n - w_t) / w_t with w_n^2 = K / (M f), f = rho(rho - 1) + j:
@@ -1396,7 +1509,7 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
      * a start there; docs/spec.md states the range). */
     *v = r2 < 1 ? d1 * nf : NAN;
     if (!dv) return;
-    mode_form(o, cd->var, best, lam);
+    const double *dl = mode_form(o, cd->var, best, lam);
     for (size_t k = 0; k < o->nv; k++) {
         double dmz = 0, dB = 0, dK = 0;
         for (size_t e = 0; e < o->ne; e++) {
@@ -1409,7 +1522,7 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
             dB += (t->dM * el->rho + el->mass * t->drho) * ez2;
         }
         double dd1 = d1 * (-dmz / mz + dB / B - dK / Kv) * o->dvdx[k];
-        double dlam = creal(o->dwork[k]) * o->dvdx[k], ddaf = -daf * daf * r2 / lam * dlam;
+        double dlam = dl[k] * o->dvdx[k], ddaf = -daf * daf * r2 / lam * dlam;
         dv[k] = dd1 * nf + d1 * it->gust * ddaf;
     }
 }
@@ -1444,8 +1557,8 @@ void iso_qv_instability(iso_objective *o, const qty_slot *s, int index, double *
     double lam = fmax(iso_solver_eigenvalue(va->solver, r), 0), w = sqrt(lam);
     *v = w / Om + it->lag_per_rev - it->range_top;
     if (!dv) return;
-    mode_form(o, cd->var, r, lam);
-    for (size_t k = 0; k < o->nv; k++) dv[k] = creal(o->dwork[k]) / (2 * w * Om); /* over SI values */
+    const double *dl = mode_form(o, cd->var, r, lam);
+    for (size_t k = 0; k < o->nv; k++) dv[k] = dl[k] / (2 * w * Om); /* over SI values */
 }
 
 void iso_qv_bucket(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
@@ -1674,14 +1787,15 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
                             o->dwork);
         }
     }
-    /* Modes for frequency constraints. */
+    /* Modes for frequency constraints (their gradients formed on demand). */
     if (o->need_modes) {
-        if ((st = iso_solver_refresh(o->solver)) != ISO_OK) {
+        memset(o->mgrad_ok, 0, o->n_var * o->n);
+        if (o->var[0].modes_used && (st = iso_solver_refresh(o->solver)) != ISO_OK) {
             iso_fmt(p->msg, sizeof p->msg, "modes: %s", iso_solver_message(o->solver));
             return st;
         }
         for (size_t v = 1; v < o->n_var; v++)
-            if ((st = iso_solver_refresh(o->var[v].solver)) != ISO_OK) {
+            if (o->var[v].modes_used && (st = iso_solver_refresh(o->var[v].solver)) != ISO_OK) {
                 iso_fmt(p->msg, sizeof p->msg, "modes (a condition's variant): %s",
                         iso_solver_message(o->var[v].solver));
                 return st;
