@@ -107,3 +107,7 @@ test('new', find_program('test_new.sh'), args : [isotune_exe.full_path(), srcroo
 test('newac_table', find_program('python3', required : false).found() ?
   find_program('python3') : find_program('true'),
   args : [srcroot / 'tools' / 'gen_newac_table.py', '--check'])
+
+# The worked tutorial of examples/tutorial.md, step by step with its checks.
+test('tutorial', find_program('../examples/tutorial.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 300)
