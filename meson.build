@@ -24,6 +24,7 @@ inc = include_directories('include')
 lib_src = files(
   'src/util.c',
   'src/units.c',
+  'src/spec_units.c',
   'src/model.c',
   'src/element.c',
   'src/frf.c',

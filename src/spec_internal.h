@@ -34,6 +34,7 @@ struct iso_spec {
     int has_pareto;              /* study.pareto (spec_study.c) */
     iso_pareto_settings pareto;
     iso_spec_transient transient; /* spec_transient.c */
+    struct spec_units *units_tab; /* what the user wrote (spec_units.c) */
 };
 
 typedef struct {

@@ -6,6 +6,7 @@
  * and spec.c (design). Every error names file:line:col, the key path and what
  * was expected. */
 #include "spec_internal.h"
+#include "spec_units.h"
 
 #include <errno.h>
 #include <math.h>
@@ -24,6 +25,7 @@ iso_spec *iso_spec_create(void) { return iso_calloc(1, sizeof(iso_spec)); }
 
 static void spec_reset(iso_spec *s)
 {
+    spec_units_free(s);
     spec_design_free(&s->design);
     s->aircraft_form = s->pa_diagonal = 0;
     s->has_pareto = 0;
@@ -250,6 +252,7 @@ double spec_quantity_f(spec_ctx *c, const ynode *n, iso_dimension d, double bare
     if (v != 0 && !(fabs(v) >= SPEC_MAG_MIN && fabs(v) <= SPEC_MAG_MAX))
         SPEC_FAIL(c, n, "%s is %g in SI units: out of the range isotune accepts (0, or a magnitude from "
                   "%g to %g)", s, v, SPEC_MAG_MIN, SPEC_MAG_MAX);
+    spec_units_note(c, n, d, bare_factor, v);
     return v;
 }
 
@@ -442,6 +445,7 @@ static void parse_root(spec_ctx *c, ynode *root)
     ynode *v;
     if ((v = spec_get(c, root, T, "name")))
         SPEC_WITH_KEY(c, "name", iso_fmt(s->name, sizeof s->name, "%s", spec_scalar(c, v, "a name")));
+    if (v) spec_units_name(c, v);
     if ((v = spec_get(c, root, T, "description")))
         SPEC_WITH_KEY(c, "description", (void)spec_scalar(c, v, "text"));
     s->units = ISO_UNITS_IMPERIAL;
@@ -546,6 +550,7 @@ iso_status iso_spec_load_string(iso_spec *s, const char *text, size_t len, const
         iso_fmt(s->msg, sizeof s->msg, "out of memory");
         return ISO_ERR_NOMEM;
     }
+    spec_units_begin(s, text, len);
     c->sp = s;
     c->file = name;
     c->set = settings;

@@ -2,9 +2,12 @@
  * spec that `isotune solve` reads (YAML, the spec's own units). */
 #include "design.h"
 #include "problem.h"
+#include "spec_units.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 
@@ -125,6 +128,345 @@ static iso_status bench_write(const iso_design_view *o, FILE *out)
     return ferror(out) ? ISO_ERR_IO : ISO_OK;
 }
 
+/* ---- The tuned spec as the user's own text ------------------------------
+ *
+ * Each value the design changed is replaced where the user wrote it: at its
+ * scalar's place in the source, in the unit written there. Comments,
+ * anchors, the order of keys, lists of points and units stay the user's,
+ * and the node count is the source's (a spec that loaded reloads). A value
+ * that is not one scalar of the source (a derived mass, a bar's default j,
+ * one `at:` list entry that the design moved apart) cannot be written so:
+ * then the full form below is written, and its header says why. The result
+ * is reloaded and compared with the design before it is used. */
+
+typedef struct {
+    char *b;
+    size_t n, cap;
+    int oom;
+} wbuf;
+
+static void wb_put(wbuf *w, const char *s, size_t n)
+{
+    if (w->oom) return;
+    if (w->n + n + 1 > w->cap) {
+        size_t nc = w->cap ? w->cap : 4096;
+        while (nc < w->n + n + 1) nc *= 2;
+        char *nb = realloc(w->b, nc);
+        if (!nb) {
+            w->oom = 1;
+            return;
+        }
+        w->b = nb;
+        w->cap = nc;
+    }
+    memcpy(w->b + w->n, s, n);
+    w->n += n;
+    w->b[w->n] = 0;
+}
+
+typedef struct {
+    size_t off, end; /* bytes of the source replaced */
+    char text[48];
+} repl;
+
+static int repl_cmp(const void *a, const void *b)
+{
+    const repl *x = a, *y = b;
+    return x->off < y->off ? -1 : x->off > y->off;
+}
+
+/* Byte offset of a libyaml mark (1-based line, 1-based column in
+ * characters); lines[] holds each line's first byte. */
+static size_t mark_offset(const spec_units *u, const size_t *lines, size_t nl, int line, int col)
+{
+    if (line < 1 || (size_t)line > nl || col < 1) return (size_t)-1;
+    size_t o = lines[line - 1];
+    for (int k = 1; k < col && o < u->len; k++) {
+        o++;
+        while (o < u->len && ((unsigned char)u->text[o] & 0xC0) == 0x80) o++;
+    }
+    return o;
+}
+
+/* The number's text of a quantity scalar at byte o: [*a, *b). 0 if it is
+ * not a plain decimal there (the mark and the text disagree). */
+static int number_at(const spec_units *u, size_t o, size_t *a, size_t *b)
+{
+    const char *t = u->text;
+    if (o >= u->len) return 0;
+    if (t[o] == '"' || t[o] == '\'') o++;
+    while (o < u->len && (t[o] == ' ' || t[o] == '\t')) o++;
+    size_t q = o;
+    if (q < u->len && (t[q] == '+' || t[q] == '-')) q++;
+    while (q < u->len && ((t[q] >= '0' && t[q] <= '9') || t[q] == '.')) q++;
+    if (q < u->len && (t[q] == 'e' || t[q] == 'E')) {
+        size_t r = q + 1;
+        if (r < u->len && (t[r] == '+' || t[r] == '-')) r++;
+        if (r < u->len && t[r] >= '0' && t[r] <= '9') {
+            while (r < u->len && t[r] >= '0' && t[r] <= '9') r++;
+            q = r;
+        }
+    }
+    if (q == o) return 0;
+    *a = o;
+    *b = q;
+    return 1;
+}
+
+/* The shortest of 15..17 significant digits whose value, times factor,
+ * gives target to 1e-15 relative (15 first: 297 rpm, not
+ * 296.99999999999994). */
+static void fmt_value(char *buf, size_t n, double target, double factor)
+{
+    double v = target / factor;
+    for (int d = 15; d <= 17; d++) {
+        snprintf(buf, n, "%.*g", d, v);
+        double back = strtod(buf, NULL) * factor;
+        if (fabs(back - target) <= 1e-15 * fabs(target)) return;
+    }
+}
+
+/* Element field values the design may change, with the key that reads each. */
+typedef struct {
+    const char *key;
+    int comp;
+    double (*get)(const iso_element *);
+} efield;
+static double ef_k(const iso_element *e) { return e->k; }
+static double ef_c(const iso_element *e) { return e->c; }
+static double ef_eta(const iso_element *e) { return e->eta; }
+static double ef_rho(const iso_element *e) { return e->rho; }
+static double ef_j(const iso_element *e) { return e->j; }
+static double ef_mass(const iso_element *e) { return e->tune_omega > 0 ? 0 : e->mass; }
+static double ef_tune(const iso_element *e) { return e->tune_omega; }
+static double ef_x(const iso_element *e) { return e->point[0]; }
+static double ef_y(const iso_element *e) { return e->point[1]; }
+static double ef_z(const iso_element *e) { return e->point[2]; }
+static double ef_lambda(const iso_element *e) { return e->lambda; }
+static double ef_m3(const iso_element *e) { return e->m3; }
+static double ef_k3(const iso_element *e) { return e->k3; }
+static double ef_c3(const iso_element *e) { return e->c3; }
+static double ef_eta3(const iso_element *e) { return e->eta3; }
+static double ef_tune2(const iso_element *e) { return e->tune_omega2; }
+static const efield efields[] = {
+    {"K", -1, ef_k},         {"C", -1, ef_c},     {"eta", -1, ef_eta},     {"rho", -1, ef_rho},
+    {"j", -1, ef_j},         {"mass", -1, ef_mass}, {"tune", -1, ef_tune}, {"at", 0, ef_x},
+    {"at", 1, ef_y},         {"at", 2, ef_z},     {"lambda", -1, ef_lambda}, {"M3", -1, ef_m3},
+    {"K3", -1, ef_k3},       {"C3", -1, ef_c3},   {"eta3", -1, ef_eta3},   {"notches", -1, ef_tune2},
+};
+#define N_EFIELDS (sizeof efields / sizeof efields[0])
+
+static int same(double a, double b, double scale)
+{
+    return fabs(a - b) <= 1e-12 * fmax(fmax(fabs(a), fabs(b)), scale);
+}
+
+/* The reloaded spec is the design: every element's values to 1e-12. */
+static int reload_matches(const iso_design_view *o, const char *text, size_t len, char *why, size_t wn)
+{
+    iso_spec *b = iso_spec_create();
+    if (!b) {
+        iso_fmt(why, wn, "out of memory");
+        return 0;
+    }
+    int ok = 0;
+    if (iso_spec_load_string(b, text, len, "<tuned>", NULL) != ISO_OK) {
+        iso_fmt(why, wn, "the edited text did not reload (%s)", iso_spec_message(b));
+    } else {
+        const iso_model_def *d = iso_spec_model_def(b);
+        ok = d && d->n_elements == o->ne;
+        for (size_t e = 0; ok && e < o->ne; e++)
+            for (size_t f = 0; ok && f < N_EFIELDS; f++) {
+                double L = efields[f].comp >= 0 ? 1.0 : 0.0;
+                if (!same(efields[f].get(&d->elements[e]), efields[f].get(&o->el[e]), L)) {
+                    iso_fmt(why, wn, "the edited text reloads with %s of \"%s\" different", efields[f].key,
+                            o->el[e].name);
+                    ok = 0;
+                }
+            }
+        if (!d && ok == 0 && !why[0]) iso_fmt(why, wn, "the edited text is not an aircraft spec");
+    }
+    iso_spec_destroy(b);
+    return ok;
+}
+
+/* Copy source text; where the line so far grew by *grow bytes, the run of
+ * spaces before its trailing comment gives them back (at least one space
+ * stays), so that aligned comments stay aligned. A line break resets. */
+static void copy_aligned(wbuf *w, const char *s, size_t n, long *grow)
+{
+    size_t i = 0;
+    while (i < n) {
+        if (s[i] == '\n' || s[i] == '\r') {
+            *grow = 0;
+            wb_put(w, s + i, 1);
+            i++;
+            continue;
+        }
+        if (*grow != 0 && s[i] == ' ') {
+            size_t j = i;
+            while (j < n && s[j] == ' ') j++;
+            if (j < n && s[j] == '#') {
+                long sp = (long)(j - i) - *grow;
+                if (sp < 1) sp = 1;
+                for (long q = 0; q < sp; q++) wb_put(w, " ", 1);
+                *grow = 0;
+                i = j;
+                continue;
+            }
+            wb_put(w, s + i, j - i);
+            i = j;
+            continue;
+        }
+        wb_put(w, s + i, 1);
+        i++;
+    }
+}
+
+/* 1: the user's text with the design's values written to buf; 0: why says
+ * why not (the full form is written instead); -1: out of memory. */
+static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
+{
+    const iso_spec *sp = o->spec;
+    const spec_units *u = spec_units_of(sp);
+    const iso_model_def *def0 = iso_spec_model_def(sp);
+    if (!u || u->lost) {
+        iso_fmt(why, wn, "the source text was not kept (out of memory at load)");
+        return 0;
+    }
+    if (!def0 || def0->n_elements != o->ne) {
+        iso_fmt(why, wn, "the design changes the list of elements");
+        return 0;
+    }
+    /* Lines of the source: libyaml counts "\r\n", "\r" and "\n" as one break. */
+    size_t nl = 1;
+    for (size_t i = 0; i < u->len; i++)
+        if (u->text[i] == '\n' || (u->text[i] == '\r' && (i + 1 >= u->len || u->text[i + 1] != '\n'))) nl++;
+    size_t *lines = malloc(nl * sizeof *lines);
+    double *newv = malloc((u->n ? u->n : 1) * sizeof *newv);
+    repl *rp = NULL;
+    size_t nr = 0, cr = 0;
+    int rc = 1;
+    if (!lines || !newv) {
+        rc = -1;
+        goto out;
+    }
+    lines[0] = 0;
+    nl = 1;
+    for (size_t i = 0; i < u->len; i++)
+        if (u->text[i] == '\n' || (u->text[i] == '\r' && (i + 1 >= u->len || u->text[i + 1] != '\n')))
+            lines[nl++] = i + 1;
+    for (size_t i = 0; i < u->n; i++) newv[i] = NAN;
+    /* Which notes take new values: every changed field of every element. */
+    for (size_t e = 0; e < o->ne && rc == 1; e++) {
+        const iso_element *a = &def0->elements[e], *z = &o->el[e];
+        for (size_t f = 0; f < N_EFIELDS; f++) {
+            double v0 = efields[f].get(a), v1 = efields[f].get(z);
+            if (v0 == v1) continue;
+            const char *key = spec_units_key(u, a, e, efields[f].key);
+            long i = spec_units_find(u, e, key, efields[f].comp);
+            if (i < 0) {
+                iso_fmt(why, wn, "%s of \"%s\" is not one value of the source", efields[f].key, a->name);
+                rc = 0;
+                break;
+            }
+            /* A coordinate is written in the point's own frame: the design
+             * moves it by v1 - v0 from where it was read. */
+            double nv = efields[f].comp >= 0 ? u->notes[i].si + (v1 - v0) : v1;
+            if (isnan(newv[i]))
+                newv[i] = nv;
+            else if (!same(newv[i], nv, efields[f].comp >= 0 ? 1.0 : 0.0)) {
+                iso_fmt(why, wn, "the design gives the elements read from one %s (line %d) different values",
+                        key, u->notes[i].line);
+                rc = 0;
+                break;
+            }
+        }
+    }
+    for (size_t i = 0; i < u->n && rc == 1; i++) {
+        if (isnan(newv[i])) continue;
+        const su_note *t = &u->notes[i];
+        size_t off = mark_offset(u, lines, nl, t->line, t->col), a, b;
+        if (off == (size_t)-1 || !number_at(u, off, &a, &b) || !isfinite(t->factor) || t->factor == 0) {
+            iso_fmt(why, wn, "the value at line %d is not where its mark says", t->line);
+            rc = 0;
+            break;
+        }
+        char num[48];
+        snprintf(num, sizeof num, "%.*s", (int)(b - a < 40 ? b - a : 40), u->text + a);
+        if (!same(strtod(num, NULL) * t->factor, t->si, 0)) {
+            iso_fmt(why, wn, "the value at line %d is not where its mark says", t->line);
+            rc = 0;
+            break;
+        }
+        if (nr == cr) {
+            size_t nc = cr ? 2 * cr : 64;
+            repl *n2 = realloc(rp, nc * sizeof *n2);
+            if (!n2) {
+                rc = -1;
+                break;
+            }
+            rp = n2;
+            cr = nc;
+        }
+        rp[nr].off = a;
+        rp[nr].end = b;
+        fmt_value(rp[nr].text, sizeof rp[nr].text, newv[i], t->factor);
+        nr++;
+    }
+    if (rc != 1) goto out;
+    qsort(rp, nr, sizeof *rp, repl_cmp);
+    /* The name gets " (tuned)" at the end of its scalar. */
+    size_t name_at = (size_t)-1;
+    if (u->name_line) {
+        size_t q = mark_offset(u, lines, nl, u->name_line, u->name_col);
+        const char *t = u->text;
+        if (q < u->len && (t[q] == '"' || t[q] == '\'')) {
+            char qc = t[q++];
+            while (q < u->len && t[q] != qc) q += (qc == '"' && t[q] == '\\') ? 2 : 1;
+            if (q < u->len) name_at = q;
+        } else if (q < u->len && t[q] != '|' && t[q] != '>') {
+            size_t s0 = q;
+            while (q < u->len && t[q] != '\n' && t[q] != '\r' && !(t[q] == '#' && q > s0 && (t[q - 1] == ' ' || t[q - 1] == '\t')))
+                q++;
+            while (q > s0 && (t[q - 1] == ' ' || t[q - 1] == '\t')) q--;
+            if ((size_t)(q - s0) == strlen(iso_spec_name(sp)) && !memcmp(t + s0, iso_spec_name(sp), q - s0))
+                name_at = q;
+        }
+    }
+    size_t pos = 0, k = 0;
+    long grow = 0; /* bytes the line grew by so far: taken from the spaces before its comment */
+    /* A byte-order mark would sit after the header's comments: drop it. */
+    if (u->len >= 3 && !memcmp(u->text, "\xEF\xBB\xBF", 3)) pos = 3;
+    while (pos < u->len || k < nr) {
+        size_t next = k < nr ? rp[k].off : u->len;
+        if (name_at >= pos && name_at < next) {
+            copy_aligned(w, u->text + pos, name_at - pos, &grow);
+            wb_put(w, " (tuned)", 8);
+            grow += 8;
+            pos = name_at;
+        }
+        copy_aligned(w, u->text + pos, next - pos, &grow);
+        if (k == nr) break;
+        wb_put(w, rp[k].text, strlen(rp[k].text));
+        grow += (long)strlen(rp[k].text) - (long)(rp[k].end - rp[k].off);
+        pos = rp[k].end;
+        k++;
+    }
+    if (u->len && u->text[u->len - 1] != '\n') wb_put(w, "\n", 1);
+    if (w->oom) rc = -1;
+    else if (!reload_matches(o, w->b ? w->b : "", w->n, why, wn)) rc = 0;
+out:
+    free(lines);
+    free(newv);
+    free(rp);
+    return rc;
+}
+
+/* The full form: every value of the model, in the unit system's units (the
+ * fallback when the user's text cannot carry the design). */
+static iso_status full_write(iso_problem *p, const iso_design_view *o, FILE *out, const char *why);
+
 iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
 {
     if (!p || !x || !out) return ISO_ERR_INVALID;
@@ -138,9 +480,46 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     iso_design_view view;
     iso_objective_view(p, &view);
     const iso_design_view *o = &view;
+    if (o->bench_mode) return bench_write(o, out);
+    wbuf w = {0};
+    char why[512] = "";
+    int rc = inplace_text(o, &w, why, sizeof why);
+    if (rc < 0) {
+        free(w.b);
+        iso_fmt(p->msg, sizeof p->msg, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
+    if (rc == 0) {
+        free(w.b);
+        return full_write(p, o, out, why);
+    }
+    const iso_spec *sp = o->spec;
+    wfmt(out, "# Tuned by isotune optimize from \"%q\".\n", iso_spec_name(sp));
+    wfmt(out, "# The source as written, with each design variable's value replaced where\n"
+              "# it stands, in the unit written there (comments, units and structure are\n"
+              "# the source's; \" (tuned)\" ends the name). The design section is kept: a\n"
+              "# range: [lo, hi] now scales the tuned values. Design:\n");
+    for (size_t k = 0; k < o->nv; k++) {
+        const char *un = o->d->vars[k].unit;
+        double uf = o->d->vars[k].unit_factor;
+        (void)spec_units_var(sp, k, &un, &uf);
+        char num[48];
+        fmt_value(num, sizeof num, o->v[k], uf);
+        wfmt(out, "#   %q = %s%s%s\n", o->d->vars[k].name, num, un[0] ? " " : "", un);
+    }
+    size_t wr = fwrite(w.b, 1, w.n, out);
+    free(w.b);
+    if (wr != w.n || ferror(out)) {
+        iso_fmt(p->msg, sizeof p->msg, "write error");
+        return ISO_ERR_IO;
+    }
+    return ISO_OK;
+}
+
+static iso_status full_write(iso_problem *p, const iso_design_view *o, FILE *out, const char *why)
+{
     const iso_spec *sp = o->spec;
     const iso_case *c = o->cas;
-    if (o->bench_mode) return bench_write(o, out);
     wunits u;
     u.imp = iso_spec_units(sp) == ISO_UNITS_IMPERIAL;
     u.L = u.imp ? ISO_FT : 1;
@@ -155,6 +534,8 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     wfmt(out, "# The design variables are applied; the design, objective and constraints\n"
                  "# sections of the source are not repeated. Values have 15 significant\n"
                  "# digits: `isotune solve` reproduces the optimizer's numbers to ~1e-15.\n");
+    wfmt(out, "# The full form: the source's comments, units and structure are not kept,\n"
+              "# because %q.\n", why);
     for (size_t k = 0; k < o->nv; k++)
         wfmt(out, "#   %q = %.17g %s\n", o->d->vars[k].name, o->v[k] / o->d->vars[k].unit_factor,
                 o->d->vars[k].unit);
