@@ -365,6 +365,13 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
             if (v0 == v1) continue;
             const char *key = spec_units_key(u, a, e, efields[f].key);
             long i = spec_units_find(u, e, key, efields[f].comp);
+            /* A mass given as a weight: the weight is m g (g the spec's). */
+            int as_weight = 0;
+            if (i < 0 && (!strcmp(key, "mass") || !strcmp(key, "M3"))) {
+                i = spec_units_find(u, e, key[0] == 'm' ? "weight" : "weight3", -1);
+                as_weight = i >= 0;
+            }
+            if (as_weight) v1 *= o->cas->gravity;
             if (i < 0) {
                 iso_fmt(why, wn, "%s of \"%s\" is not one value of the source", efields[f].key, a->name);
                 rc = 0;

@@ -40,9 +40,170 @@ static char *evil_spec(void)
     return s;
 }
 
+/* Occurrences of needle in hay. */
+static size_t count(const char *hay, const char *needle)
+{
+    size_t n = 0;
+    for (const char *q = hay; (q = strstr(q, needle)); q += strlen(needle)) n++;
+    return n;
+}
+
+/* Write text's tuned spec at the scaled point lo + frac (hi - lo), reload it
+ * and compare the reloaded model with the tuned one: the solution to 1e-12.
+ * Returns the tuned text (caller frees) or NULL. */
+static char *tuned_at(const char *label, const char *text, double frac, double tol)
+{
+    iso_spec *sp = iso_spec_create(), *back = iso_spec_create();
+    iso_problem *p = iso_problem_create();
+    iso_model *m1 = iso_model_create();
+    char *out = NULL;
+    size_t len = 0;
+    double *x = NULL, *lo = NULL, *hi = NULL;
+    iso_solution s0, s1;
+    memset(&s0, 0, sizeof s0);
+    memset(&s1, 0, sizeof s1);
+    if (!tu_check(text && iso_spec_load_string(sp, text, strlen(text), label, NULL) == ISO_OK,
+                  "%s loads: %s", label, iso_spec_message(sp)))
+        goto done;
+    if (!tu_check(iso_problem_setup(p, sp) == ISO_OK, "%s: setup: %s", label, iso_problem_message(p)))
+        goto done;
+    size_t n = iso_problem_n_vars(p);
+    x = malloc(n * sizeof *x);
+    lo = malloc(n * sizeof *lo);
+    hi = malloc(n * sizeof *hi);
+    iso_problem_bounds(p, lo, hi);
+    for (size_t k = 0; k < n; k++) x[k] = lo[k] + frac * (hi[k] - lo[k]);
+    FILE *f = open_memstream(&out, &len);
+    iso_status st = iso_problem_write_spec(p, x, f);
+    fclose(f);
+    if (!tu_check(st == ISO_OK, "%s: write: %s", label, iso_status_string(st))) goto done;
+    st = iso_spec_load_string(back, out, len, "<tuned>", NULL);
+    if (!tu_check(st == ISO_OK, "%s: the tuned spec reloads: %s", label, iso_spec_message(back))) goto done;
+    /* The tuned model is the problem's after the write's evaluation at x. */
+    const iso_model *m0 = iso_problem_model(p);
+    if (tu_check(m0 && iso_model_build(m1, iso_spec_model_def(back)) == ISO_OK &&
+                     iso_solve(m0, iso_spec_case(sp), NULL, &s0, NULL, 0) == ISO_OK &&
+                     iso_solve(m1, iso_spec_case(back), NULL, &s1, NULL, 0) == ISO_OK,
+                 "%s: both models build and solve", label)) {
+        /* The elements as built: every value to 1e-12. */
+        size_t ne = iso_model_n_elements(m0), bad = 0;
+        tu_check(iso_model_n_elements(m1) == ne, "%s: %zu elements reloaded, %zu tuned", label,
+                 iso_model_n_elements(m1), ne);
+        for (size_t e = 0; e < ne && e < iso_model_n_elements(m1); e++) {
+            const iso_element *a = iso_model_element(m0, e), *b = iso_model_element(m1, e);
+            double va[] = {a->k, a->c, a->mass, a->rho, a->j, a->point[0], a->point[1], a->point[2]};
+            double vb[] = {b->k, b->c, b->mass, b->rho, b->j, b->point[0], b->point[1], b->point[2]};
+            for (int k = 0; k < 8; k++)
+                if (!(fabs(va[k] - vb[k]) <= 1e-12 * fmax(fabs(va[k]), k >= 5 ? 1.0 : 0.0))) {
+                    if (!bad++)
+                        tu_check(0, "%s: element %zu value %d: %.17g reloaded, %.17g tuned", label, e, k, vb[k], va[k]);
+                }
+        }
+        tu_check(bad == 0, "%s: every element value reloads to 1e-12 (%zu differ)", label, bad);
+        tu_close(s1.static_deflection_m, s0.static_deflection_m, tol, 0, "%s: static deflection", label);
+        tu_close(s1.isolator_weight_n, s0.isolator_weight_n, tol, 0, "%s: isolator weight", label);
+        for (size_t r = 0; r < s0.n_elastic && r < s1.n_elastic; r++)
+            tu_close(s1.frequency_hz[r], s0.frequency_hz[r], tol, 0, "%s: f%zu", label, r + 1);
+        for (size_t h = 0; h < s0.n_harmonics; h++)
+            for (int dd = 0; dd < ISO_NDIR; dd++)
+                if (s0.excited[h][dd] && isfinite(s0.effectivity[h][dd]) && s0.effectivity[h][dd] < 1e6)
+                    tu_close(s1.effectivity[h][dd], s0.effectivity[h][dd], 1e-10, 0, "%s: E %s %s", label,
+                             s0.harmonics[h].label, iso_direction_name(dd));
+    }
+done:
+    iso_solution_free(&s0);
+    iso_solution_free(&s1);
+    free(x);
+    free(lo);
+    free(hi);
+    iso_model_destroy(m1);
+    iso_problem_destroy(p);
+    iso_spec_destroy(back);
+    iso_spec_destroy(sp);
+    return out;
+}
+
+/* The tuned spec is the user's text: comments, the list of points and the
+ * units written stay; only the design's values change, in place. */
+static void inplace_tests(void)
+{
+    char *src = tu_read_file(tu_path("problems/kaman1968/tune-case01.yaml"));
+    char *out = tuned_at("tune-case01", src, 0.37, 1e-12);
+    if (src && out) {
+        const char *body = strstr(out, "\nisotune: 1\n");
+        tu_check(strstr(out, "The full form") == NULL, "tune-case01 is written in place");
+        tu_check(body != NULL, "the tuned spec has the source's body");
+        /* Every comment line of the source survives. */
+        size_t lines = 0, kept = 0;
+        for (const char *l = src; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL) {
+            if (*l != '#') continue;
+            char line[256];
+            size_t k = strcspn(l, "\n");
+            snprintf(line, sizeof line, "%.*s\n", (int)(k < 250 ? k : 250), l);
+            lines++;
+            kept += strstr(out, line) != NULL;
+        }
+        tu_check(lines > 10 && kept == lines, "%zu of %zu comment lines survive", kept, lines);
+        tu_check(body && count(body, "# each, vertical and lateral") == 1, "an end-of-line comment survives");
+        /* The list of points stays one list (not 12 expanded elements). */
+        tu_check(body && count(body, "at: [[") == 1 && count(body, "  - type:") == 1,
+                 "one isolator with its list of points (%zu lists, %zu items)", body ? count(body, "at: [[") : 0,
+                 body ? count(body, "  - type:") : 0);
+        /* The units as written: every "lbf/ft" and "slug" of the source's body. */
+        const char *sbody = strstr(src, "\nisotune: 1\n");
+        tu_check(body && sbody && count(body, " lbf/ft\"") == count(sbody, " lbf/ft\"") &&
+                     count(body, " slug\"") == count(sbody, " slug\""),
+                 "the units stay as written (%zu vs %zu lbf/ft)", body ? count(body, " lbf/ft\"") : 0,
+                 sbody ? count(sbody, " lbf/ft\"") : 0);
+        tu_check(body && strstr(body, "K: \"95996.375 lbf/ft\"") == NULL && count(body, "K: \"") == 1,
+                 "K is replaced in place");
+        tu_check(body && count(body, "(tuned)\"\n") == 1, "the name ends in (tuned)");
+        /* The header lists the design in the units written at each key. */
+        tu_check(strstr(out, "#   K = ") && strstr(strstr(out, "#   K = "), " lbf/ft\n"), "header: K in lbf/ft");
+    }
+    free(out);
+    /* A variable on part of one scalar's elements (K of the vertical bars
+     * only, while the lateral bars share the K: key) cannot be written in
+     * place: the full form, saying why, and it reloads as the same model. */
+    char *part = src ? tu_replace(src, "{name: K, field: K, elements: [\"DAVI-* vert\", \"DAVI-* lat\"]",
+                                  "{name: K, field: K, elements: [\"DAVI-* vert\"]") : NULL;
+    out = tuned_at("vertical K only", part, 0.6, 1e-12);
+    tu_check(out && strstr(out, "The full form") && strstr(out, "different"),
+             "a split scalar falls back to the full form, saying why");
+    free(out);
+    free(part);
+    /* A valid 99,004-element spec: its tuned spec reloads (the full form
+     * would exceed the node limit; issue 10). 33,001 DAVI points of 3
+     * elements each, and one spring. */
+    size_t np = 33001;
+    char *pts = malloc(np * 32 + 64), *q = pts;
+    q += sprintf(q, "at:\n");
+    for (size_t i = 0; i < np; i++)
+        q += sprintf(q, "      - [%g, %g, -1]\n", -1 + 0.001 * (double)(i % 1000), -1 + 0.01 * (double)(i / 1000));
+    q += sprintf(q, "    K:");
+    char *big = src ? tu_replace(src, "at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]\n    K:", pts) : NULL;
+    free(pts);
+    char *big2 = big ? tu_replace(big, "design:\n", "  - {type: spring, name: S, dir: [0, 0, 1], at: [0, 0, 0], K: \"1 lbf/ft\"}\ndesign:\n") : NULL;
+    iso_spec *bs = iso_spec_create();
+    if (tu_check(big2 && iso_spec_load_string(bs, big2, strlen(big2), "<big>", NULL) == ISO_OK, "the big spec loads: %s",
+                 iso_spec_message(bs)))
+        tu_check(iso_spec_model_def(bs)->n_elements == 99004, "the big spec has %zu elements",
+                 iso_spec_model_def(bs)->n_elements);
+    iso_spec_destroy(bs);
+    /* Its solution: 99,004 contributions summed, in the tuned model's order
+     * and the reloaded one's, cancel in the symmetric layout (1e-11 seen). */
+    out = tuned_at("99,004 elements", big2, 0.5, 1e-9);
+    tu_check(out && strstr(out, "The full form") == NULL, "the big spec's tuned spec is written in place");
+    free(out);
+    free(big);
+    free(big2);
+    free(src);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
+    inplace_tests();
     char *text = evil_spec();
     iso_spec *sp = iso_spec_create(), *back = iso_spec_create();
     iso_problem *p = iso_problem_create();
