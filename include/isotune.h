@@ -1689,6 +1689,13 @@ iso_status iso_report_published_text(FILE *out, const iso_spec *spec, const iso_
 iso_status iso_report_modes_json(FILE *out, const iso_solver *solver, const iso_solution *s);
 /** Natural frequencies with their six kinetic-energy fractions. */
 iso_status iso_report_modes_text(FILE *out, const iso_spec *spec, const iso_solution *s);
+/** `isotune modes` text: iso_report_modes_text, then the mode shapes (solver:
+ *  of the solution's model, same ndof), one row per elastic mode over the
+ *  coordinates of q (U./L. upper/lower body, z3#k dual bars), translations in
+ *  the spec's length unit and rotations in rad, each mode scaled so that its
+ *  largest entry is +1. */
+iso_status iso_report_modes_shapes_text(FILE *out, const iso_spec *spec, const iso_solver *solver,
+                                        const iso_solution *s);
 
 /** An effectivity sweep: n frequencies omega (rad/s; written in Hz), E the
  *  n x 6 rows of iso_solver_sweep, excited the six flags of

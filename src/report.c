@@ -1,5 +1,6 @@
 /* Reports: helpers shared by the JSON and the text renderers. */
 #include "report.h"
+#include "spec_units.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -48,11 +49,40 @@ iso_disp_units iso_display_units(const iso_spec *spec)
 {
     iso_disp_units u;
     if (spec && iso_spec_units(spec) == ISO_UNITS_IMPERIAL) {
-        u = (iso_disp_units){"ft", "in", "lb", "slug", "lb/ft",
+        u = (iso_disp_units){"ft", "in", "lb", "slug", "lb/ft", "lb s/ft", "slug ft^2",
                              ISO_FT, ISO_IN, ISO_LBF, ISO_LBF / ISO_FT,
-                             ISO_LBF / ISO_FT};
+                             ISO_LBF / ISO_FT, ISO_LBF / ISO_FT, ISO_SLUG * ISO_FT * ISO_FT};
     } else {
-        u = (iso_disp_units){"m", "mm", "N", "kg", "N/m", 1.0, 0.001, 1.0, 1.0, 1.0};
+        u = (iso_disp_units){"m", "mm", "N", "kg", "N/m", "N s/m", "kg m^2",
+                             1.0, 0.001, 1.0, 1.0, 1.0, 1.0, 1.0};
+    }
+    if (!spec) return u;
+    /* As the user wrote it: the first unit written per kind. */
+    static const su_kind kinds[] = {SU_LEN, SU_DEFL, SU_FORCE, SU_MASS, SU_STIFF, SU_DAMP, SU_INERTIA};
+    const char **names[] = {&u.len, &u.defl, &u.force, &u.mass, &u.stiff, &u.damp, &u.inertia};
+    double *factors[] = {&u.len_f, &u.defl_f, &u.force_f, &u.mass_f, &u.stiff_f, &u.damp_f, &u.inertia_f};
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+        const char *n;
+        double f;
+        if (spec_units_first(spec, kinds[i], &n, &f) && f > 0) {
+            *names[i] = n;
+            *factors[i] = f;
+        }
+    }
+    return u;
+}
+
+const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k, double *factor)
+{
+    const char *u = iso_problem_var_unit(p, k);
+    *factor = iso_problem_var_unit_factor(p, k);
+    const char *w;
+    double f;
+    const design_desc *d = spec ? iso_spec_design(spec) : NULL;
+    /* The problem's variables are the spec's design variables, in order. */
+    if (d && d->n_vars == iso_problem_n_vars(p) && spec_units_var(spec, k, &w, &f) && f > 0) {
+        u = w;
+        *factor = f;
     }
     return u;
 }

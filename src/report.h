@@ -27,12 +27,19 @@ json_object *iso_json_tr_figures(int *oom, const iso_tr_result *r);   /* notches
 json_object *iso_json_published(int *oom, const iso_spec *spec, const iso_model *model); /* model NULL: bench */
 json_object *iso_json_mechanical_instability(int *oom, const iso_solution *s); /* Table XXIII */
 
-/* Display units of a spec's system (text reports). */
+/* Display units of the text reports: per kind, the unit the user first
+ * wrote for that kind in the spec ("lbf/ft", "kN/mm"; a length under
+ * constraints:, objective:, transient: or study: is a deflection), else the
+ * spec's unit system's (imperial: ft, in, lb, slug, lb/ft, lb s/ft,
+ * slug ft^2; SI: m, mm, N, kg, N/m, N s/m, kg m^2). spec NULL: SI. */
 typedef struct {
-    const char *len, *defl, *force, *mass, *stiff;
-    double len_f, defl_f, force_f, mass_f, stiff_f; /* SI value of one display unit */
+    const char *len, *defl, *force, *mass, *stiff, *damp, *inertia;
+    double len_f, defl_f, force_f, mass_f, stiff_f, damp_f, inertia_f; /* SI value of one display unit */
 } iso_disp_units;
 iso_disp_units iso_display_units(const iso_spec *spec);
+/* Design variable k's display unit: the unit written at the key it varies
+ * (its first element's), else the problem's (iso_problem_var_unit). */
+const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k, double *factor);
 
 /* One published figure, evaluated and described: what (e.g. "tr_at_notch
  * (notch 1)"), statement (e.g. "0.05 +- 0.01"). st != ISO_OK: msg says why. */

@@ -1,6 +1,7 @@
 /* Text and CSV renderers of every report: text in the spec's units
  * (imperial or SI), CSV in SI with 9 significant digits. */
 #include "report.h"
+#include "design.h"
 
 #include <math.h>
 #include <string.h>
@@ -126,6 +127,52 @@ iso_status iso_report_modes_text(FILE *out, const iso_spec *spec, const iso_solu
     for (size_t r = 0; r < s->n_elastic; r++) {
         fprintf(out, "  %4zu  %12.5f  %-8s", r + 1, s->frequency_hz[r], iso_direction_name(s->dominant[r]));
         for (int d = 0; d < ISO_NDIR; d++) fprintf(out, " %5.3f", s->energy_fraction[r * ISO_NDIR + d]);
+        fprintf(out, "\n");
+    }
+    return iso_report_status(out);
+}
+
+/* Mode shapes, one row per elastic mode: each coordinate of q (upper and
+ * lower body x y z roll pitch yaw, then any dual-bar z3) with translations
+ * in the spec's length unit and rotations in rad, scaled so that the
+ * largest magnitude is 1 (the sign of the largest is +). */
+iso_status iso_report_modes_shapes_text(FILE *out, const iso_spec *spec, const iso_solver *solver,
+                                        const iso_solution *s)
+{
+    if (!out || !solver || !s) return ISO_ERR_INVALID;
+    size_t n = iso_solver_n_modes(solver);
+    if (n != s->ndof || s->n_rigid + s->n_elastic > n) return ISO_ERR_INVALID;
+    iso_status st = iso_report_modes_text(out, spec, s);
+    if (st != ISO_OK) return st;
+    iso_disp_units u = iso_display_units(spec);
+    fprintf(out, "\n  mode shapes (translations in %s, rotations in rad; each scaled to a largest entry of 1)\n",
+            u.len);
+    fprintf(out, "  %4s ", "mode");
+    for (size_t i = 0; i < n; i++) {
+        char nm[32];
+        if (i < 2 * ISO_BODY_DOF)
+            snprintf(nm, sizeof nm, "%c.%s", i < ISO_BODY_DOF ? 'U' : 'L', iso_direction_name((int)(i % ISO_BODY_DOF)));
+        else
+            snprintf(nm, sizeof nm, "z3#%zu", i - 2 * ISO_BODY_DOF + 1);
+        fprintf(out, " %7s", nm);
+    }
+    fprintf(out, "\n");
+    for (size_t r = 0; r < s->n_elastic; r++) {
+        const double *phi = iso_solver_mode_shape(solver, s->n_rigid + r);
+        double big = 0;
+        for (size_t i = 0; i < n; i++) {
+            int rot = i < 2 * ISO_BODY_DOF && i % ISO_BODY_DOF >= 3;
+            double a = rot ? phi[i] : phi[i] / u.len_f;
+            if (fabs(a) > fabs(big)) big = a;
+        }
+        fprintf(out, "  %4zu ", r + 1);
+        for (size_t i = 0; i < n; i++) {
+            int rot = i < 2 * ISO_BODY_DOF && i % ISO_BODY_DOF >= 3;
+            double a = big != 0 ? (rot ? phi[i] : phi[i] / u.len_f) / big : 0;
+            /* -0.000 would read as a sign where there is none. */
+            if (fabs(a) < 5e-4) fprintf(out, " %7s", "0");
+            else fprintf(out, " %+7.3f", a);
+        }
         fprintf(out, "\n");
     }
     return iso_report_status(out);
@@ -290,13 +337,24 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
             iso_opt_outcome_name(r->outcome), r->reason, r->evaluations, r->seconds);
     fprintf(out, "  %-26s %16s %16s  (spec units)\n", "design variable", "start", "optimum");
     for (size_t k = 0; k < n; k++) {
-        const char *u = iso_problem_var_unit(p, k);
+        double fu;
+        const char *u = iso_display_var_unit(spec, p, k, &fu);
         double s0 = iso_problem_var_value(p, k, v.x0[k]), s1 = iso_problem_var_value(p, k, r->x[k]);
-        double fu = iso_problem_var_unit_factor(p, k);
         fprintf(out, "  %-26s %16.7g %16.7g %s\n", iso_problem_var_name(p, k), s0 / fu, s1 / fu, u);
     }
-    fprintf(out, "\n  %-26s %16.7g %16.7g (scaled: 1 at the start; unscaled %.7g -> %.7g, SI)\n",
-            "objective", v.f0, r->f, v.obj0, v.obj1);
+    /* One weighted term of a length or a force: unscaled in the spec's unit
+     * (the objective is weight x value); else SI (a sum of unlike terms). */
+    const design_desc *dd = iso_spec_design(spec);
+    const iso_disp_units du = iso_display_units(spec);
+    const char *ou = "SI";
+    double of = 1;
+    if (dd && dd->n_obj == 1 && dd->obj[0].qd && dd->obj[0].weight == 1 &&
+        (dd->obj[0].qd->unit == QU_LENGTH || dd->obj[0].qd->unit == QU_FORCE)) {
+        ou = dd->obj[0].qd->unit == QU_LENGTH ? du.defl : du.force;
+        of = dd->obj[0].qd->unit == QU_LENGTH ? du.defl_f : du.force_f;
+    }
+    fprintf(out, "\n  %-26s %16.7g %16.7g (scaled: 1 at the start; unscaled %.7g -> %.7g %s)\n",
+            "objective", v.f0, r->f, v.obj0 / of, v.obj1 / of, ou);
     fprintf(out, "\n  %-44s %12s %12s %10s\n", "constraint", "value", "limit", "margin");
     for (size_t i = 0; i < m; i++) {
         double val, lim;
@@ -354,8 +412,11 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
             double obj = iso_problem_eval(p, q->x, &fq, NULL, NULL, NULL) == ISO_OK ? iso_problem_objective_si(p) : NAN;
             fprintf(out, "  %3zu %-9s %14.7g %12.7g %9.2g %7zu %6zu %6zu", ++row, iso_opt_outcome_name(q->outcome), obj,
                     q->f, q->kkt_residual, e - j, found, first);
-            for (size_t k = 0; k < n; k++)
-                fprintf(out, " %12.6g", iso_problem_var_value(p, k, q->x[k]) / iso_problem_var_unit_factor(p, k));
+            for (size_t k = 0; k < n; k++) {
+                double fu;
+                (void)iso_display_var_unit(spec, p, k, &fu);
+                fprintf(out, " %12.6g", iso_problem_var_value(p, k, q->x[k]) / fu);
+            }
             fprintf(out, "\n");
             j = e;
         }
@@ -526,11 +587,10 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
     iso_disp_units u = iso_display_units(spec);
     double wn = c->blades * c->rotor_omega;
     if (spec && iso_spec_name(spec)[0]) fprintf(out, "%s\n\n", iso_spec_name(spec));
-    fprintf(out, "Damping trade, direction %s: %s applied to %s; notch figure at %.5g Hz, sweep "
+    fprintf(out, "Damping trade, direction %s: %s%s%s applied to %s; notch figure at %.5g Hz, sweep "
                  "%.5g to %.5g Hz (%zu points)\n",
             iso_direction_name(s->direction),
-            s->viscous ? (u.stiff_f == 1.0 ? "viscous C (N s/m)" : "viscous C (lb s/ft)")
-                       : "loss factor eta",
+            s->viscous ? "viscous C (" : "loss factor eta", s->viscous ? u.damp : "", s->viscous ? ")" : "",
             s->all_elements ? "every element" : "every bar",
             (s->omega_notch > 0 ? s->omega_notch : wn) / ISO_HZ,
             s->f_lo_hz > 0 ? s->f_lo_hz : 0.1 * wn / ISO_HZ,
@@ -542,7 +602,7 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
         if (isinf(p[v].effectivity_notch)) snprintf(eb, sizeof eb, "notch");
         else snprintf(eb, sizeof eb, "%.5g", p[v].effectivity_notch);
         /* C is SI inside; shown in the spec's damping unit (force/velocity). */
-        double val = s->viscous ? p[v].value / u.stiff_f : p[v].value;
+        double val = s->viscous ? p[v].value / u.damp_f : p[v].value;
         fprintf(out, "  %12.6g %14s %12.5g %10.5g ", val, eb, p[v].min_effectivity, p[v].min_hz);
         for (size_t k = 0; k < p[v].n_peaks; k++)
             fprintf(out, " %.5g: %.4g", p[v].peak_hz[k], p[v].peak_effectivity[k]);

@@ -27,14 +27,14 @@ int cmd_modes(int argc, char **argv)
     char msg[1024];
     iso_solver *sv = NULL;
     iso_status st = iso_solve(model, iso_spec_case(spec), NULL, &sol, msg, sizeof msg);
-    if (st == ISO_OK && json) sv = iso_solver_create(model, NULL, NULL, &st, msg, sizeof msg);
+    if (st == ISO_OK) sv = iso_solver_create(model, NULL, NULL, &st, msg, sizeof msg);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, msg);
         rc = cli_exit_code(st);
     } else {
         cli_out out;
         if (!(rc = cli_out_open(&out, "modes", NULL))) {
-            st = json ? iso_report_modes_json(out.f, sv, &sol) : iso_report_modes_text(out.f, spec, &sol);
+            st = json ? iso_report_modes_json(out.f, sv, &sol) : iso_report_modes_shapes_text(out.f, spec, sv, &sol);
             rc = cli_out_finish(&out, "modes", st);
         }
     }
