@@ -22,6 +22,8 @@ iso_status iso_json_emit(FILE *out, json_object *o, int oom, int pretty);
 /* Parts of documents shared by several reports (report_json.c). Each sets
  * *oom when a json-c allocation fails. */
 json_object *iso_json_effectivity(int *oom, const iso_solution *s);   /* per harmonic, per direction */
+/* [{harmonic, direction}] where the effectivity is at the cap (a notch). */
+json_object *iso_json_effectivity_notches(int *oom, const iso_solution *s);
 json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solution *s);
 json_object *iso_json_tr_figures(int *oom, const iso_tr_result *r);   /* notches, buckets, resonances */
 json_object *iso_json_published(int *oom, const iso_spec *spec, const iso_model *model); /* model NULL: bench */

@@ -1,7 +1,8 @@
 /* JSON renderers of every report (SI, the unit in each key's name). Numbers
- * go through iso_json_num only; non-finite values are null where the README
- * ("Output") says so: not excited, an exact notch, a figure that does not
- * exist. */
+ * go through iso_json_num only; non-finite values are null where
+ * docs/units.md says so: a direction not excited, a figure that does not
+ * exist. An exact notch is not null: the effectivity cap, flagged
+ * (effectivity_notches, "notch": true). */
 #include "report.h"
 
 #include <math.h>
@@ -53,16 +54,44 @@ static const char *kind_name(iso_element_kind k)
     return k == ISO_ELEMENT_SPRING ? "spring" : k == ISO_ELEMENT_BAR ? "bar" : "dual_bar";
 }
 
+/* The cap of effectivities: a notch (isolated response 0 to the solver's
+ * precision) is reported as this value, flagged in effectivity_notches. */
+static double effectivity_cap(void)
+{
+    iso_analysis_settings a;
+    iso_analysis_settings_default(&a);
+    return a.effectivity_max;
+}
+
+/* null means one thing: the direction is not excited. A notch is the cap
+ * (a number), listed in iso_json_effectivity_notches. */
 json_object *iso_json_effectivity(int *oom, const iso_solution *s)
 {
     json_object *eff = OBJ();
+    const double cap = effectivity_cap();
     for (size_t h = 0; h < s->n_harmonics; h++) {
         json_object *e = OBJ();
-        for (int d = 0; d < ISO_NDIR; d++)
-            ADD(e, iso_direction_name(d), s->excited[h][d] ? NUM(s->effectivity[h][d]) : NULL);
+        for (int d = 0; d < ISO_NDIR; d++) {
+            double E = s->effectivity[h][d];
+            ADD(e, iso_direction_name(d), !s->excited[h][d] ? NULL : NUM(isinf(E) && E > 0 ? cap : E));
+        }
         ADD(eff, s->harmonics[h].label, e);
     }
     return eff;
+}
+
+json_object *iso_json_effectivity_notches(int *oom, const iso_solution *s)
+{
+    json_object *a = ARR();
+    for (size_t h = 0; h < s->n_harmonics; h++)
+        for (int d = 0; d < ISO_NDIR; d++)
+            if (s->excited[h][d] && isinf(s->effectivity[h][d]) && s->effectivity[h][d] > 0) {
+                json_object *e = OBJ();
+                ADD(e, "harmonic", STR(s->harmonics[h].label));
+                ADD(e, "direction", STR(iso_direction_name(d)));
+                PUSH(a, e);
+            }
+    return a;
 }
 
 json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solution *s)
@@ -93,6 +122,7 @@ json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solutio
         ADD(hz, s->harmonics[h].label, NUM(s->harmonics[h].omega / ISO_HZ));
     ADD(o, "harmonics_hz", hz);
     ADD(o, "effectivity", iso_json_effectivity(oom, s));
+    ADD(o, "effectivity_notches", iso_json_effectivity_notches(oom, s));
     ADD(o, "static_deflection_m", NUM(s->static_deflection_m));
     ADD(o, "vertical_rate_n_per_m", NUM(s->vertical_rate_n_per_m));
     ADD(o, "isolator_mass_kg", NUM(s->isolator_mass_kg));
@@ -424,6 +454,7 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         for (size_t k = 0; k < v.after.n_elastic; k++) PUSH(nf, NUM(v.after.frequency_hz[k]));
         ADD(o, "natural_frequencies_hz", nf);
         ADD(o, "effectivity", iso_json_effectivity(oom, &v.after));
+        ADD(o, "effectivity_notches", iso_json_effectivity_notches(oom, &v.after));
         ADD(o, "static_deflection_m", NUM(v.after.static_deflection_m));
         ADD(o, "isolator_weight_n", NUM(v.after.isolator_weight_n));
     }
@@ -566,8 +597,11 @@ iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_ca
     for (size_t v = 0; v < n; v++) {
         json_object *x = OBJ();
         ADD(x, s->viscous ? "c_n_s_per_m" : "loss_factor", NUM(p[v].value));
-        /* null: above effectivity_max (an exact notch of an undamped bar). */
-        ADD(x, "effectivity_notch", NUM(p[v].effectivity_notch));
+        /* An exact notch of an undamped bar (above effectivity_max): the
+         * cap, with "notch": true. */
+        int capped = isinf(p[v].effectivity_notch) && p[v].effectivity_notch > 0;
+        ADD(x, "effectivity_notch", NUM(capped ? effectivity_cap() : p[v].effectivity_notch));
+        ADD(x, "notch", BOOL(capped));
         ADD(x, "min_effectivity", NUM(p[v].min_effectivity));
         ADD(x, "min_hz", NUM(p[v].min_hz));
         json_object *pk = ARR();

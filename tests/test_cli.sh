@@ -842,7 +842,7 @@ if [ "$rc" = 0 ] && [ $have_python = 1 ]; then
 p = d["points"]
 e = []
 if [x["loss_factor"] for x in p] != [0, 0.001, 0.01, 0.05, 0.1]: e.append("values")
-if p[0]["effectivity_notch"] is not None: e.append("undamped tuned bar: E at N/rev %s, expected null (infinite)" % p[0]["effectivity_notch"])
+if p[0]["effectivity_notch"] != 1e12 or p[0]["notch"] is not True or p[1]["notch"] is not False: e.append("undamped tuned bar: E at N/rev %s, notch %s, expected the cap 1e12, notch true (null is only: not excited)" % (p[0]["effectivity_notch"], p[0]["notch"]))
 E = [x["effectivity_notch"] for x in p[1:]]
 if any(b >= a for a, b in zip(E, E[1:])): e.append("E at N/rev not falling with damping: %s" % E)
 if abs(E[0] * 0.001 / (E[1] * 0.01) - 1) > 0.01: e.append("E not ~ 1/eta: %s" % E)

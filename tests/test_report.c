@@ -225,18 +225,25 @@ static void test_solve(void)
     }
     tu_check(ok, "solve JSON: %zu natural frequencies and energy fractions equal iso_solve's bit for bit", s.n_elastic);
     ok = 1;
-    size_t nnull = 0;
+    size_t nnull = 0, ncap = 0;
     for (size_t h = 0; h < s.n_harmonics; h++)
         for (int d = 0; d < ISO_NDIR; d++) {
             json_object *e = key(key(key(o, "effectivity"), s.harmonics[h].label), iso_direction_name(d));
             if (!s.excited[h][d]) {
                 ok = ok && e == NULL;
                 nnull++;
+            } else if (isinf(s.effectivity[h][d])) {
+                /* A notch: the cap, never null (null is "not excited"). */
+                ok = ok && num_is(e, 1e12);
+                ncap++;
             } else
                 ok = ok && num_is(e, s.effectivity[h][d]);
         }
     tu_check(ok, "solve JSON: effectivity of %zu harmonics x 6 directions exact, %zu not excited are null",
              s.n_harmonics, nnull);
+    json_object *en = key(o, "effectivity_notches");
+    tu_check(en && json_object_is_type(en, json_type_array) && json_object_array_length(en) == ncap,
+             "solve JSON: effectivity_notches lists the %zu notches (at the cap 1e12)", ncap);
     tu_check(num_is(key(o, "static_deflection_m"), s.static_deflection_m) &&
                  num_is(key(o, "isolator_weight_n"), s.isolator_weight_n) &&
                  num_is(key(o, "isolator_weight_fraction"), s.isolator_weight_fraction) &&
