@@ -1,5 +1,6 @@
 /* Reports: helpers shared by the JSON and the text renderers. */
 #include "report.h"
+#include "design.h"
 #include "spec_units.h"
 
 #include <math.h>
@@ -85,6 +86,33 @@ const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k,
         *factor = f;
     }
     return u;
+}
+
+const char *iso_report_constraint_unit(const iso_spec *spec, iso_problem *p, size_t i)
+{
+    const iso_quantity *qd = iso_quantity_find(iso_problem_constraint_quantity(p, i));
+    int imp = spec && iso_spec_units(spec) == ISO_UNITS_IMPERIAL;
+    if (!qd) return "";
+    /* quantity.c's report units (iso_quantity_report). */
+    return qd->unit == QU_LENGTH ? (imp ? "in" : "mm")
+           : qd->unit == QU_FORCE ? (imp ? "lbf" : "N")
+           : qd->unit == QU_OMEGA ? "Hz"
+                                  : "";
+}
+
+const char *iso_display_constraint(const iso_spec *spec, iso_problem *p, size_t i, const double *g,
+                                   double *value, double *limit, int *lower)
+{
+    iso_problem_constraint_report(p, i, g, value, limit, lower);
+    const iso_quantity *qd = iso_quantity_find(iso_problem_constraint_quantity(p, i));
+    if (!qd || (qd->unit != QU_LENGTH && qd->unit != QU_FORCE)) return iso_report_constraint_unit(spec, p, i);
+    int imp = spec && iso_spec_units(spec) == ISO_UNITS_IMPERIAL;
+    iso_disp_units u = iso_display_units(spec);
+    double s = qd->unit == QU_LENGTH ? (imp ? ISO_IN : 0.001) : (imp ? ISO_LBF : 1);
+    double f = qd->unit == QU_LENGTH ? u.defl_f : u.force_f;
+    *value *= s / f;
+    *limit *= s / f;
+    return qd->unit == QU_LENGTH ? u.defl : u.force;
 }
 
 void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, iso_pub_row *row)

@@ -42,6 +42,14 @@ iso_disp_units iso_display_units(const iso_spec *spec);
 /* Design variable k's display unit: the unit written at the key it varies
  * (its first element's), else the problem's (iso_problem_var_unit). */
 const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k, double *factor);
+/* Constraint i at g: value and limit in the display units (a length in the
+ * deflection unit, a force in the force unit, frequencies in Hz, plain
+ * numbers plain); returns the unit ("" for plain). */
+const char *iso_display_constraint(const iso_spec *spec, iso_problem *p, size_t i, const double *g,
+                                   double *value, double *limit, int *lower);
+/* The unit of iso_problem_constraint_report's value and limit of constraint
+ * i ("in" or "mm", "lbf" or "N", "Hz", "" for a plain number). */
+const char *iso_report_constraint_unit(const iso_spec *spec, iso_problem *p, size_t i);
 
 /* One published figure, evaluated and described: what (e.g. "tr_at_notch
  * (notch 1)"), statement (e.g. "0.05 +- 0.01"). st != ISO_OK: msg says why. */

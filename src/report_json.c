@@ -3,6 +3,7 @@
  * docs/units.md says so: a direction not excited, a figure that does not
  * exist. An exact notch is not null: the effectivity cap, flagged
  * (effectivity_notches, "notch": true). */
+#include "problem.h"
 #include "report.h"
 
 #include <math.h>
@@ -343,6 +344,34 @@ iso_status iso_report_bench_json(FILE *out, const iso_spec *spec, const iso_tr *
     return iso_json_emit(out, o, oom_, 1);
 }
 
+/* A design variable's JSON key: its name, then its SI unit when it has one
+ * ("K_n_per_m", "z_m", "R_over_r"), the convention of the Pareto report's
+ * design (iso_pareto_var_key) and of every JSON key (docs/units.md). */
+static void var_key(iso_problem *p, size_t k, char *buf, size_t size)
+{
+    iso_design_view v;
+    iso_objective_view(p, &v);
+    static const char *const unit[DV_COUNT] = {
+        [DV_K] = "n_per_m", [DV_C] = "n_s_per_m", [DV_MASS] = "kg", [DV_TUNE] = "rad_per_s",
+        [DV_X] = "m",       [DV_Y] = "m",         [DV_Z] = "m",     [DV_M3] = "kg"};
+    const char *u = v.d && k < v.d->n_vars && v.d->vars[k].field < DV_COUNT ? unit[v.d->vars[k].field] : NULL;
+    if (u) snprintf(buf, size, "%s_%s", iso_problem_var_name(p, k), u);
+    else snprintf(buf, size, "%s", iso_problem_var_name(p, k));
+}
+
+/* The SI unit of objective_value: "N" or "m" for one term of a weight or a
+ * deflection, "" for a plain number (-ln E), "SI" for a weighted sum of
+ * unlike terms (each term in its SI unit). */
+static const char *objective_unit(const iso_spec *spec)
+{
+    const design_desc *d = iso_spec_design(spec);
+    if (!d || !d->n_obj) return "";
+    unsigned u = d->obj[0].qd ? (unsigned)d->obj[0].qd->unit : QU_NONE;
+    for (size_t i = 1; i < d->n_obj; i++)
+        if ((d->obj[i].qd ? (unsigned)d->obj[i].qd->unit : QU_NONE) != u) return "SI";
+    return u == QU_LENGTH ? "m" : u == QU_FORCE ? "N" : u == QU_OMEGA ? "rad/s" : "";
+}
+
 /* Relative margin of a constraint value v against its limit: positive when
  * satisfied. */
 static double margin_of(double v, double lim, int lower)
@@ -371,10 +400,13 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
     ADD(o, "algorithm", STR(r->algorithm));
     ADD(o, "objective_value", NUM(v.obj1));
     ADD(o, "objective_value_start", NUM(v.obj0));
+    ADD(o, "objective_unit", STR(objective_unit(spec)));
     json_object *d = OBJ(), *d0 = OBJ();
     for (size_t k = 0; k < n; k++) {
-        ADD(d, iso_problem_var_name(p, k), NUM(iso_problem_var_value(p, k, r->x[k])));
-        ADD(d0, iso_problem_var_name(p, k), NUM(iso_problem_var_value(p, k, v.x0[k])));
+        char vk[96];
+        var_key(p, k, vk, sizeof vk);
+        ADD(d, vk, NUM(iso_problem_var_value(p, k, r->x[k])));
+        ADD(d0, vk, NUM(iso_problem_var_value(p, k, v.x0[k])));
     }
     ADD(o, "design", d);
     ADD(o, "design_start", d0);
@@ -387,6 +419,9 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         ADD(c, "name", STR(iso_problem_constraint_name(p, i)));
         ADD(c, "value", NUM(val));
         ADD(c, "limit", NUM(lim));
+        /* value and limit are in the report unit named here (the quantity
+         * varies by entry, so the key cannot carry it). */
+        ADD(c, "unit", STR(iso_report_constraint_unit(spec, p, i)));
         ADD(c, "kind", STR(lower ? "min" : "max"));
         ADD(c, "margin", NUM(margin_of(val, lim, lower)));
         ADD(c, "g", NUM(r->g[i]));
@@ -438,8 +473,11 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
             ADD(e, "value_index", INT64((int64_t)q->value_index));
             ADD(e, "kkt_residual", NUM(q->kkt_residual));
             json_object *dq = OBJ();
-            for (size_t k = 0; k < n; k++)
-                ADD(dq, iso_problem_var_name(p, k), NUM(iso_problem_var_value(p, k, q->x[k])));
+            for (size_t k = 0; k < n; k++) {
+                char vk[96];
+                var_key(p, k, vk, sizeof vk);
+                ADD(dq, vk, NUM(iso_problem_var_value(p, k, q->x[k])));
+            }
             ADD(e, "design", dq);
             PUSH(oa, e);
         }

@@ -355,11 +355,13 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
     }
     fprintf(out, "\n  %-26s %16.7g %16.7g (scaled: 1 at the start; unscaled %.7g -> %.7g %s)\n",
             "objective", v.f0, r->f, v.obj0 / of, v.obj1 / of, ou);
-    fprintf(out, "\n  %-44s %12s %12s %10s\n", "constraint", "value", "limit", "margin");
+    const iso_disp_units cu = iso_display_units(spec);
+    fprintf(out, "\n  %-44s %12s %12s %10s  (deflections in %s, forces in %s)\n", "constraint", "value", "limit",
+            "margin", cu.defl, cu.force);
     for (size_t i = 0; i < m; i++) {
         double val, lim;
         int lower;
-        iso_problem_constraint_report(p, i, r->g, &val, &lim, &lower);
+        (void)iso_display_constraint(spec, p, i, r->g, &val, &lim, &lower);
         double margin = lower ? (val - lim) / fabs(lim) : (lim - val) / fabs(lim);
         fprintf(out, "  %-44s %12.6g %12.6g %+9.2f%%%s\n", iso_problem_constraint_name(p, i), val, lim,
                 100 * margin, r->g[i] > -1e-6 ? (r->g[i] > 1e-6 ? "  VIOLATED" : "  active") : "");

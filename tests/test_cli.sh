@@ -304,7 +304,7 @@ c = d["constraints"][0]
 if not all(k in c for k in ("name", "value", "limit", "margin", "active")): print("constraint keys", c); sys.exit(1)
 if not any(c["active"] for c in d["constraints"]): print("no active constraint"); sys.exit(1)
 if abs(d["objective_value"] / 4.4482216152605 - 24.4563) > 0.01: print("weight", d["objective_value"]); sys.exit(1)
-if set(d["design"]) != {"R_over_r", "K", "Kx", "z"}: print("design", d["design"]); sys.exit(1)
+if set(d["design"]) != {"R_over_r", "K_n_per_m", "Kx_n_per_m", "z_m"}: print("design", d["design"]); sys.exit(1)
 ' "$TMP/out")
         check "optimize $alg --json: keys and optimum (24.456 lb)" $? "\"$msg\"" "status optimal, weight 24.456 lb"
     fi

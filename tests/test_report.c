@@ -506,10 +506,18 @@ static void test_optimize(void)
                  json_object_get_int64(key(o, "evaluations")) == (int64_t)r.evaluations,
              "optimize JSON: objective %.17g (start %.17g), violation, seconds, evaluations exact", obj1, obj0);
     int ok = 1;
-    for (size_t k = 0; ok && k < n; k++)
-        ok = num_is(key(key(o, "design"), iso_problem_var_name(p, k)), iso_problem_var_value(p, k, r.x[k])) &&
-             num_is(key(key(o, "design_start"), iso_problem_var_name(p, k)), iso_problem_var_value(p, k, x0[k]));
-    tu_check(ok, "optimize JSON: %zu design variables at the optimum and the start exact", n);
+    /* Keys carry the SI unit: name_<unit> (K_n_per_m, z_m), plain numbers bare. */
+    for (size_t k = 0; ok && k < n; k++) {
+        const char *u = iso_problem_var_unit(p, k);
+        char vk[96];
+        snprintf(vk, sizeof vk, "%s%s", iso_problem_var_name(p, k),
+                 !u[0] ? "" : strchr(u, '*') ? "_n_s_per_m" : strchr(u, '/') ? "_n_per_m" : !strcmp(u, "Hz") ? "_rad_per_s"
+                 : (!strcmp(u, "kg") || !strcmp(u, "slug")) ? "_kg" : "_m");
+        ok = num_is(key(key(o, "design"), vk), iso_problem_var_value(p, k, r.x[k])) &&
+             num_is(key(key(o, "design_start"), vk), iso_problem_var_value(p, k, x0[k]));
+        if (!ok) tu_check(0, "optimize JSON: design key %s", vk);
+    }
+    tu_check(ok, "optimize JSON: %zu design variables at the optimum and the start exact, keys with their units", n);
     ok = json_object_array_length(key(o, "constraints")) == m;
     for (size_t i = 0; ok && i < m; i++) {
         double v, lim;
