@@ -17,6 +17,7 @@ tests = {
   'report' : 'test_report.c',
   'problem' : 'test_problem.c',
   'spec_write' : 'test_spec_write.c',
+  'output_units' : 'test_output_units.c',
   'transient' : 'test_transient.c',
   'pareto' : 'test_pareto.c',
   'instability' : 'test_instability.c',
