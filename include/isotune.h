@@ -1129,8 +1129,12 @@ void iso_problem_constraint_report(const iso_problem *p, size_t i, const double 
                                    double *limit, int *is_lower_limit);
 
 /** Write the spec's model with design x applied, as a tuned spec that
- *  `isotune solve` accepts (YAML, in the spec's own units; the design
- *  sections are not repeated). */
+ *  `isotune solve` accepts: the spec's own text with each changed value
+ *  replaced at its scalar, in the unit written there (comments, lists and
+ *  units kept; the design section kept), checked by reloading it; or, when
+ *  a value is not one scalar of the source, the full form (every element,
+ *  the system's units, the design sections not repeated) with the reason in
+ *  its header (docs/units.md). ISO_ERR_NOMEM, ISO_ERR_IO on failure. */
 iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out);
 
 /** After iso_problem_eval (spec problems): the model built for the last
