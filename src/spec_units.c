@@ -99,6 +99,7 @@ void spec_units_note(spec_ctx *c, const ynode *n, iso_dimension d, double bare, 
     t.factor = bare;
     const char *path = c->path;
     if (!strncmp(path, "isolators[", 10)) t.item = atoi(path + 10);
+    else if (!strncmp(path, "bench.unit.", 11)) t.item = 0; /* a rig's one unit: element 0 */
     const char *dot = strrchr(path, '.');
     const char *key = dot ? dot + 1 : path;
     size_t kl = strcspn(key, "[");

@@ -24,7 +24,8 @@ typedef enum {
 
 #define SU_UNIT_MAX 24
 
-/* One quantity read. item: isolators[item], -1 elsewhere. key: the path's
+/* One quantity read. item: isolators[item] (a bench rig's unit: 0), -1
+ * elsewhere. key: the path's
  * last key ("K", "at", "rho"); comp: the path's last index after it (a
  * point's coordinate), -1 if none. el_base: elements read before it (so an
  * isolator's own keys have its first element, a point's coordinates the

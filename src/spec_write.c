@@ -95,7 +95,7 @@ static void wbody(FILE *o, const wunits *u, const char *key, const iso_body *b, 
 }
 
 /* A tuned bench rig: the unit as designed (its tuning targets kept). */
-static iso_status bench_write(const iso_design_view *o, FILE *out)
+static iso_status bench_write(const iso_design_view *o, FILE *out, const char *why)
 {
     const iso_spec *sp = o->spec;
     const iso_case *c = o->cas;
@@ -104,6 +104,8 @@ static iso_status bench_write(const iso_design_view *o, FILE *out)
     double Kf = imp ? ISO_SLUG : 1, Mf = imp ? ISO_SLUG : 1;
     const char *ku = imp ? "lbf/ft" : "N/m", *mu = imp ? "slug" : "kg";
     wfmt(out, "# Tuned by isotune optimize from \"%q\" (design sections not repeated).\n", iso_spec_name(sp));
+    wfmt(out, "# The full form: the source's comments, units and structure are not kept,\n"
+              "# because %q.\n", why);
     for (size_t k = 0; k < o->nv; k++)
         wfmt(out, "#   %q = %.17g %s\n", o->d->vars[k].name, o->v[k] / o->d->vars[k].unit_factor,
                 o->d->vars[k].unit);
@@ -261,6 +263,15 @@ static int same(double a, double b, double scale)
     return fabs(a - b) <= 1e-12 * fmax(fmax(fabs(a), fabs(b)), scale);
 }
 
+/* A spec's elements as read: the aircraft's, or a bench rig's one unit. */
+static const iso_element *spec_elements(const iso_spec *s, size_t *n)
+{
+    const iso_model_def *d = iso_spec_model_def(s);
+    const iso_bench_def *b = iso_spec_bench(s);
+    *n = d ? d->n_elements : b ? 1 : 0;
+    return d ? d->elements : b ? &b->unit : NULL;
+}
+
 /* The reloaded spec is the design: every element's values to 1e-12. */
 static int reload_matches(const iso_design_view *o, const char *text, size_t len, char *why, size_t wn)
 {
@@ -273,18 +284,20 @@ static int reload_matches(const iso_design_view *o, const char *text, size_t len
     if (iso_spec_load_string(b, text, len, "<tuned>", NULL) != ISO_OK) {
         iso_fmt(why, wn, "the edited text did not reload (%s)", iso_spec_message(b));
     } else {
-        const iso_model_def *d = iso_spec_model_def(b);
-        ok = d && d->n_elements == o->ne;
+        size_t n;
+        const iso_element *el = spec_elements(b, &n);
+        ok = el && n == o->ne;
+        if (!ok) iso_fmt(why, wn, "the edited text reloads with other elements");
         for (size_t e = 0; ok && e < o->ne; e++)
             for (size_t f = 0; ok && f < N_EFIELDS; f++) {
                 double L = efields[f].comp >= 0 ? 1.0 : 0.0;
-                if (!same(efields[f].get(&d->elements[e]), efields[f].get(&o->el[e]), L)) {
+                if (o->bench_mode && efields[f].comp >= 0) continue; /* a rig's unit has no position */
+                if (!same(efields[f].get(&el[e]), efields[f].get(&o->el[e]), L)) {
                     iso_fmt(why, wn, "the edited text reloads with %s of \"%s\" different", efields[f].key,
                             o->el[e].name);
                     ok = 0;
                 }
             }
-        if (!d && ok == 0 && !why[0]) iso_fmt(why, wn, "the edited text is not an aircraft spec");
     }
     iso_spec_destroy(b);
     return ok;
@@ -329,12 +342,13 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
 {
     const iso_spec *sp = o->spec;
     const spec_units *u = spec_units_of(sp);
-    const iso_model_def *def0 = iso_spec_model_def(sp);
+    size_t n0;
+    const iso_element *el0 = spec_elements(sp, &n0);
     if (!u || u->lost) {
         iso_fmt(why, wn, "the source text was not kept (out of memory at load)");
         return 0;
     }
-    if (!def0 || def0->n_elements != o->ne) {
+    if (!el0 || n0 != o->ne) {
         iso_fmt(why, wn, "the design changes the list of elements");
         return 0;
     }
@@ -359,7 +373,7 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
     for (size_t i = 0; i < u->n; i++) newv[i] = NAN;
     /* Which notes take new values: every changed field of every element. */
     for (size_t e = 0; e < o->ne && rc == 1; e++) {
-        const iso_element *a = &def0->elements[e], *z = &o->el[e];
+        const iso_element *a = &el0[e], *z = &o->el[e];
         for (size_t f = 0; f < N_EFIELDS; f++) {
             double v0 = efields[f].get(a), v1 = efields[f].get(z);
             if (v0 == v1) continue;
@@ -487,7 +501,6 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     iso_design_view view;
     iso_objective_view(p, &view);
     const iso_design_view *o = &view;
-    if (o->bench_mode) return bench_write(o, out);
     wbuf w = {0};
     char why[512] = "";
     int rc = inplace_text(o, &w, why, sizeof why);
@@ -498,7 +511,7 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     }
     if (rc == 0) {
         free(w.b);
-        return full_write(p, o, out, why);
+        return o->bench_mode ? bench_write(o, out, why) : full_write(p, o, out, why);
     }
     const iso_spec *sp = o->spec;
     wfmt(out, "# Tuned by isotune optimize from \"%q\".\n", iso_spec_name(sp));

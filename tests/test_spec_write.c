@@ -200,10 +200,54 @@ static void inplace_tests(void)
     free(src);
 }
 
+/* A bench rig's tuned spec is written in place too: the unit's lambda, M3
+ * and R/r reload as the design's, and the file's comments stay. */
+static void bench_inplace(void)
+{
+    char *src = tu_read_file(tu_path("problems/iris/bo105-dual-tune.yaml"));
+    iso_spec *sp = iso_spec_create(), *back = iso_spec_create();
+    iso_problem *p = iso_problem_create();
+    char *out = NULL;
+    size_t len = 0;
+    if (!tu_check(src && iso_spec_load_string(sp, src, strlen(src), "bo105-dual-tune", NULL) == ISO_OK &&
+                      iso_problem_setup(p, sp) == ISO_OK,
+                  "the dual bench problem sets up: %s", iso_problem_message(p)))
+        goto done;
+    size_t n = iso_problem_n_vars(p);
+    double x[16], lo[16], hi[16];
+    if (!tu_check(n <= 16, "%zu variables", n)) goto done;
+    iso_problem_start(p, x);
+    iso_problem_bounds(p, lo, hi);
+    for (size_t k = 0; k < n; k++) x[k] = fmin(fmax(x[k] + 0.02 * (hi[k] - lo[k]), lo[k]), hi[k]);
+    FILE *f = open_memstream(&out, &len);
+    iso_status st = iso_problem_write_spec(p, x, f);
+    fclose(f);
+    if (!tu_check(st == ISO_OK, "bench write: %s (%s)", iso_status_string(st), iso_problem_message(p))) goto done;
+    tu_check(strstr(out, "The full form") == NULL && strstr(out, "# Dual-frequency IRIS tuning problem"),
+             "the bench tuned spec is the source, in place, with its comments");
+    if (!tu_check(iso_spec_load_string(back, out, len, "<tuned bench>", NULL) == ISO_OK, "the bench tuned spec reloads: %s",
+                  iso_spec_message(back)))
+        goto done;
+    const iso_element *u = &iso_spec_bench(back)->unit;
+    for (size_t k = 0; k < n; k++) {
+        const char *nm = iso_problem_var_name(p, k);
+        double v = iso_problem_var_value(p, k, x[k]);
+        double got = !strcmp(nm, "lambda") ? u->lambda : !strcmp(nm, "M3") ? u->m3 : u->rho;
+        tu_close(got, v, 1e-12, 0, "bench reload: %s", nm);
+    }
+done:
+    free(out);
+    free(src);
+    iso_problem_destroy(p);
+    iso_spec_destroy(back);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
     inplace_tests();
+    bench_inplace();
     char *text = evil_spec();
     iso_spec *sp = iso_spec_create(), *back = iso_spec_create();
     iso_problem *p = iso_problem_create();
