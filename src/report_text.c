@@ -2,6 +2,7 @@
  * (imperial or SI), CSV in SI with 9 significant digits. */
 #include "report.h"
 #include "design.h"
+#include "spec_units.h"
 
 #include <math.h>
 #include <string.h>
@@ -296,11 +297,26 @@ iso_status iso_report_bench_text(FILE *out, const iso_spec *spec, const iso_tr *
 {
     const iso_bench_def *b = spec ? iso_spec_bench(spec) : NULL;
     if (!out || !b || !tr || !r || !iso_tr_unit(tr)) return ISO_ERR_INVALID;
-    /* In the spec's units: imperial shows weights (lb, at the spec's g) and lb/in. */
+    /* In the spec's units: imperial shows weights (at the spec's g) and
+     * rates per inch, each in the unit the user wrote for its kind if any
+     * (a rig's figures are quoted as lb and lb/in). */
     int imp = iso_spec_units(spec) == ISO_UNITS_IMPERIAL;
     double g = iso_spec_case(spec)->gravity;
     double mf = imp ? g / ISO_LBF : 1.0, kf = imp ? ISO_IN / ISO_LBF : 1.0;
     const char *mu = imp ? "lb" : "kg", *ku = imp ? "lb/in" : "N/m";
+    const char *wu;
+    double wf;
+    if (spec_units_first(spec, SU_STIFF, &wu, &wf)) {
+        ku = wu;
+        kf = 1 / wf;
+    }
+    if (imp && spec_units_first(spec, SU_FORCE, &wu, &wf)) {
+        mu = wu;
+        mf = g / wf;
+    } else if (!imp && spec_units_first(spec, SU_MASS, &wu, &wf)) {
+        mu = wu;
+        mf = 1 / wf;
+    }
     fprintf(out, "%s\n\nBench rig: one unit between %.6g %s (input) and %.6g %s (output)\n",
             iso_spec_name(spec), b->input_mass * mf, mu, b->output_mass * mf, mu);
     const iso_element *u = iso_tr_unit(tr);
