@@ -110,8 +110,9 @@ void spec_units_note(spec_ctx *c, const ynode *n, iso_dimension d, double bare, 
     size_t ul;
     const char *ut = unit_part(n->str, &ul);
     if (ut) {
+        /* A unit name too long or past the table's 64: the note keeps no
+         * unit (NAN factor), so neither a report nor the writer uses it. */
         t.unit = unit_id(u, ut, ul);
-        if (!t.unit) u->lost = 1;
         char one[SU_UNIT_MAX + 4];
         double f;
         iso_fmt(one, sizeof one, "1 %.*s", (int)ul, ut);

@@ -46,7 +46,7 @@ typedef struct spec_units {
     size_t len;
     su_note *notes;
     size_t n, cap;
-    int lost;              /* a note was lost (out of memory, or too many unit names) */
+    int lost;              /* a note was lost (out of memory) */
     int name_line, name_col; /* the top-level name: scalar (0: none) */
     char units[64][SU_UNIT_MAX];
     size_t n_units;

@@ -196,7 +196,12 @@ static int number_at(const spec_units *u, size_t o, size_t *a, size_t *b)
 {
     const char *t = u->text;
     if (o >= u->len) return 0;
-    if (t[o] == '"' || t[o] == '\'') o++;
+    /* Node properties (an anchor &a, a tag !!str) come before the scalar. */
+    while (o < u->len && (t[o] == '&' || t[o] == '!')) {
+        while (o < u->len && t[o] != ' ' && t[o] != '\t' && t[o] != '\n') o++;
+        while (o < u->len && (t[o] == ' ' || t[o] == '\t')) o++;
+    }
+    if (o < u->len && (t[o] == '"' || t[o] == '\'')) o++;
     while (o < u->len && (t[o] == ' ' || t[o] == '\t')) o++;
     size_t q = o;
     if (q < u->len && (t[q] == '+' || t[q] == '-')) q++;

@@ -82,3 +82,4 @@ add_test_setup('valgrind',
     '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
     '--track-origins=yes', '--quiet'],
   timeout_multiplier : 20)
+test('units_cli', find_program('test_units_cli.sh'), args : [isotune_exe.full_path(), srcroot], depends : [isotune_exe], timeout : 300)
