@@ -238,7 +238,9 @@ typedef struct {
     const char *key;
     int comp;
     double (*get)(const iso_element *);
+    int kinds; /* the element kinds that have it (EK_ bits) */
 } efield;
+enum { EK_SPRING = 1, EK_BAR = 2, EK_DUAL = 4, EK_ALL = 7, EK_BARS = 6 };
 static double ef_k(const iso_element *e) { return e->k; }
 static double ef_c(const iso_element *e) { return e->c; }
 static double ef_eta(const iso_element *e) { return e->eta; }
@@ -256,11 +258,19 @@ static double ef_c3(const iso_element *e) { return e->c3; }
 static double ef_eta3(const iso_element *e) { return e->eta3; }
 static double ef_tune2(const iso_element *e) { return e->tune_omega2; }
 static const efield efields[] = {
-    {"K", -1, ef_k},         {"C", -1, ef_c},     {"eta", -1, ef_eta},     {"rho", -1, ef_rho},
-    {"j", -1, ef_j},         {"mass", -1, ef_mass}, {"tune", -1, ef_tune}, {"at", 0, ef_x},
-    {"at", 1, ef_y},         {"at", 2, ef_z},     {"lambda", -1, ef_lambda}, {"M3", -1, ef_m3},
-    {"K3", -1, ef_k3},       {"C3", -1, ef_c3},   {"eta3", -1, ef_eta3},   {"notches", -1, ef_tune2},
+    {"K", -1, ef_k, EK_ALL},          {"C", -1, ef_c, EK_ALL},         {"eta", -1, ef_eta, EK_ALL},
+    {"at", 0, ef_x, EK_ALL},          {"at", 1, ef_y, EK_ALL},         {"at", 2, ef_z, EK_ALL},
+    {"rho", -1, ef_rho, EK_BARS},     {"j", -1, ef_j, EK_BARS},        {"mass", -1, ef_mass, EK_BARS},
+    {"tune", -1, ef_tune, EK_BARS},   {"lambda", -1, ef_lambda, EK_DUAL}, {"M3", -1, ef_m3, EK_DUAL},
+    {"K3", -1, ef_k3, EK_DUAL},       {"C3", -1, ef_c3, EK_DUAL},      {"eta3", -1, ef_eta3, EK_DUAL},
+    /* The second notch: one key holds both targets, so it is never one
+     * scalar to replace (not a design field today). */
+    {"", -1, ef_tune2, EK_DUAL},
 };
+static int ek(const iso_element *e)
+{
+    return e->kind == ISO_ELEMENT_SPRING ? EK_SPRING : e->kind == ISO_ELEMENT_BAR ? EK_BAR : EK_DUAL;
+}
 #define N_EFIELDS (sizeof efields / sizeof efields[0])
 
 static int same(double a, double b, double scale)
@@ -297,6 +307,7 @@ static int reload_matches(const iso_design_view *o, const char *text, size_t len
             for (size_t f = 0; ok && f < N_EFIELDS; f++) {
                 double L = efields[f].comp >= 0 ? 1.0 : 0.0;
                 if (o->bench_mode && efields[f].comp >= 0) continue; /* a rig's unit has no position */
+                if (!(efields[f].kinds & ek(&o->el[e]))) continue;
                 if (!same(efields[f].get(&el[e]), efields[f].get(&o->el[e]), L)) {
                     iso_fmt(why, wn, "the edited text reloads with %s of \"%s\" different", efields[f].key,
                             o->el[e].name);
@@ -363,10 +374,11 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
         if (u->text[i] == '\n' || (u->text[i] == '\r' && (i + 1 >= u->len || u->text[i + 1] != '\n'))) nl++;
     size_t *lines = malloc(nl * sizeof *lines);
     double *newv = malloc((u->n ? u->n : 1) * sizeof *newv);
+    unsigned char *chg = calloc(u->n ? u->n : 1, 1);
     repl *rp = NULL;
     size_t nr = 0, cr = 0;
     int rc = 1;
-    if (!lines || !newv) {
+    if (!lines || !newv || !chg) {
         rc = -1;
         goto out;
     }
@@ -376,12 +388,17 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
         if (u->text[i] == '\n' || (u->text[i] == '\r' && (i + 1 >= u->len || u->text[i + 1] != '\n')))
             lines[nl++] = i + 1;
     for (size_t i = 0; i < u->n; i++) newv[i] = NAN;
-    /* Which notes take new values: every changed field of every element. */
+    /* Which notes take new values: every changed field of every element.
+     * The unchanged ones are looked up too: an element that keeps a value
+     * read from a scalar the design changes (K of the lateral bars when only
+     * the vertical ones vary) is a conflict, found here. */
     for (size_t e = 0; e < o->ne && rc == 1; e++) {
         const iso_element *a = &el0[e], *z = &o->el[e];
         for (size_t f = 0; f < N_EFIELDS; f++) {
+            if (!(efields[f].kinds & ek(a))) continue;
             double v0 = efields[f].get(a), v1 = efields[f].get(z);
-            if (v0 == v1) continue;
+            int changed = v0 != v1;
+            if (!efields[f].key[0] && !changed) continue;
             const char *key = spec_units_key(u, a, e, efields[f].key);
             long i = spec_units_find(u, e, key, efields[f].comp);
             /* A mass given as a weight: the weight is m g (g the spec's). */
@@ -391,26 +408,28 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
                 as_weight = i >= 0;
             }
             if (as_weight) v1 *= o->cas->gravity;
+            if (i < 0 && !changed) continue;
             if (i < 0) {
                 iso_fmt(why, wn, "%s of \"%s\" is not one value of the source", efields[f].key, a->name);
                 rc = 0;
                 break;
             }
+            if (changed) chg[i] = 1;
             /* A coordinate is written in the point's own frame: the design
              * moves it by v1 - v0 from where it was read. */
             double nv = efields[f].comp >= 0 ? u->notes[i].si + (v1 - v0) : v1;
             if (isnan(newv[i]))
                 newv[i] = nv;
             else if (!same(newv[i], nv, efields[f].comp >= 0 ? 1.0 : 0.0)) {
-                iso_fmt(why, wn, "the design gives the elements read from one %s (line %d) different values",
-                        key, u->notes[i].line);
+                iso_fmt(why, wn, "the design gives the elements read from one %s (line %d) different values "
+                        "(\"%s\" among them)", key, u->notes[i].line, a->name);
                 rc = 0;
                 break;
             }
         }
     }
     for (size_t i = 0; i < u->n && rc == 1; i++) {
-        if (isnan(newv[i])) continue;
+        if (!chg[i]) continue;
         const su_note *t = &u->notes[i];
         size_t off = mark_offset(u, lines, nl, t->line, t->col), a, b;
         if (off == (size_t)-1 || !number_at(u, off, &a, &b) || !isfinite(t->factor) || t->factor == 0) {
@@ -485,6 +504,7 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
 out:
     free(lines);
     free(newv);
+    free(chg);
     free(rp);
     return rc;
 }

@@ -168,7 +168,7 @@ static void inplace_tests(void)
     char *part = src ? tu_replace(src, "{name: K, field: K, elements: [\"DAVI-* vert\", \"DAVI-* lat\"]",
                                   "{name: K, field: K, elements: [\"DAVI-* vert\"]") : NULL;
     out = tuned_at("vertical K only", part, 0.6, 1e-12);
-    tu_check(out && strstr(out, "The full form") && strstr(out, "different"),
+    tu_check(out && strstr(out, "The full form") && strstr(out, "different values (\\\"DAVI-1 lat\\\" among them)"),
              "a split scalar falls back to the full form, saying why");
     free(out);
     free(part);
