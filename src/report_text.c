@@ -411,8 +411,8 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
          * first; the JSON lists every optimum), with the design of its best
          * optimum in spec units and the objective unscaled (SI) and scaled. */
         fprintf(out, "\n  best of %zu starts: %zu distinct optima, %zu distinct values, %zu starts "
-                     "infeasible; stopped: %s\n",
-                r->starts, r->n_optima, r->n_values, r->starts_infeasible, r->stop_rule);
+                     "infeasible; stopped: %s; objective in %s\n",
+                r->starts, r->n_optima, r->n_values, r->starts_infeasible, r->stop_rule, ou);
         fprintf(out, "  %3s %-9s %14s %12s %9s %7s %6s %6s", "#", "status", "objective", "scaled", "KKT res", "optima",
                 "found", "first");
         for (size_t k = 0; k < n; k++) fprintf(out, " %12.12s", iso_problem_var_name(p, k));
@@ -428,7 +428,7 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
             }
             double fq;
             double obj = iso_problem_eval(p, q->x, &fq, NULL, NULL, NULL) == ISO_OK ? iso_problem_objective_si(p) : NAN;
-            fprintf(out, "  %3zu %-9s %14.7g %12.7g %9.2g %7zu %6zu %6zu", ++row, iso_opt_outcome_name(q->outcome), obj,
+            fprintf(out, "  %3zu %-9s %14.7g %12.7g %9.2g %7zu %6zu %6zu", ++row, iso_opt_outcome_name(q->outcome), obj / of,
                     q->f, q->kkt_residual, e - j, found, first);
             for (size_t k = 0; k < n; k++) {
                 double fu;
