@@ -354,7 +354,7 @@ static void copy_aligned(wbuf *w, const char *s, size_t n, long *grow)
 
 /* 1: the user's text with the design's values written to buf; 0: why says
  * why not (the full form is written instead); -1: out of memory. */
-static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
+static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn, int *renamed)
 {
     const iso_spec *sp = o->spec;
     const spec_units *u = spec_units_of(sp);
@@ -499,6 +499,7 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn)
         k++;
     }
     if (u->len && u->text[u->len - 1] != '\n') wb_put(w, "\n", 1);
+    *renamed = name_at != (size_t)-1;
     if (w->oom) rc = -1;
     else if (!reload_matches(o, w->b ? w->b : "", w->n, why, wn)) rc = 0;
 out:
@@ -528,7 +529,8 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     const iso_design_view *o = &view;
     wbuf w = {0};
     char why[512] = "";
-    int rc = inplace_text(o, &w, why, sizeof why);
+    int renamed = 0;
+    int rc = inplace_text(o, &w, why, sizeof why, &renamed);
     if (rc < 0) {
         free(w.b);
         iso_fmt(p->msg, sizeof p->msg, "out of memory");
@@ -541,9 +543,12 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
     const iso_spec *sp = o->spec;
     wfmt(out, "# Tuned by isotune optimize from \"%q\".\n", iso_spec_name(sp));
     wfmt(out, "# The source as written, with each design variable's value replaced where\n"
-              "# it stands, in the unit written there (comments, units and structure are\n"
-              "# the source's; \" (tuned)\" ends the name). The design section is kept: a\n"
-              "# range: [lo, hi] now scales the tuned values. Design:\n");
+              "# it stands, in the unit written there, with the fewest digits (15 to 17)\n"
+              "# that give it back to 1e-15. Comments, units and structure are the\n"
+              "# source's%s.\n"
+              "# The design section is kept: a range: [lo, hi] now scales the tuned\n"
+              "# values. Design:\n",
+         renamed ? "; \" (tuned)\" ends the name" : ", the name as well");
     for (size_t k = 0; k < o->nv; k++) {
         const char *un = o->d->vars[k].unit;
         double uf = o->d->vars[k].unit_factor;
