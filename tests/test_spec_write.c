@@ -162,6 +162,27 @@ static void inplace_tests(void)
         tu_check(strstr(out, "#   K = ") && strstr(strstr(out, "#   K = "), " lbf/ft\n"), "header: K in lbf/ft");
     }
     free(out);
+    /* CRLF line breaks, a byte-order mark and an anchor on a replaced
+     * value: still in place, and the same model. */
+    char *anch = src ? tu_replace(src, "K: \"95996.375 lbf/ft\"", "K: &k \"95996.375 lbf/ft\"") : NULL;
+    size_t al = anch ? strlen(anch) : 0, nlines = anch ? count(anch, "\n") : 0;
+    char *crlf = anch ? malloc(al + nlines + 4) : NULL;
+    if (crlf) {
+        char *q = crlf;
+        q += sprintf(q, "\xEF\xBB\xBF");
+        for (const char *c = anch; *c; c++) {
+            if (*c == '\n') *q++ = '\r';
+            *q++ = *c;
+        }
+        *q = 0;
+    }
+    out = tuned_at("CRLF, BOM, anchor", crlf, 0.42, 1e-12);
+    tu_check(out && strstr(out, "The full form") == NULL && strstr(out, "K: &k \"") && strstr(out, " over 4\r\n") &&
+                 strstr(out, "\xEF\xBB\xBF") == NULL,
+             "CRLF, BOM, anchor: in place, the anchor and the line breaks kept, the BOM dropped");
+    free(out);
+    free(crlf);
+    free(anch);
     /* A variable on part of one scalar's elements (K of the vertical bars
      * only, while the lateral bars share the K: key) cannot be written in
      * place: the full form, saying why, and it reloads as the same model. */
