@@ -1129,8 +1129,12 @@ void iso_problem_constraint_report(const iso_problem *p, size_t i, const double 
                                    double *limit, int *is_lower_limit);
 
 /** Write the spec's model with design x applied, as a tuned spec that
- *  `isotune solve` accepts (YAML, in the spec's own units; the design
- *  sections are not repeated). */
+ *  `isotune solve` accepts: the spec's own text with each changed value
+ *  replaced at its scalar, in the unit written there (comments, lists and
+ *  units kept; the design section kept), checked by reloading it; or, when
+ *  a value is not one scalar of the source, the full form (every element,
+ *  the system's units, the design sections not repeated) with the reason in
+ *  its header (docs/units.md). ISO_ERR_NOMEM, ISO_ERR_IO on failure. */
 iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out);
 
 /** After iso_problem_eval (spec problems): the model built for the last
@@ -1910,6 +1914,13 @@ iso_status iso_report_published_text(FILE *out, const iso_spec *spec, const iso_
 iso_status iso_report_modes_json(FILE *out, const iso_solver *solver, const iso_solution *s);
 /** Natural frequencies with their six kinetic-energy fractions. */
 iso_status iso_report_modes_text(FILE *out, const iso_spec *spec, const iso_solution *s);
+/** `isotune modes` text: iso_report_modes_text, then the mode shapes (solver:
+ *  of the solution's model, same ndof), one row per elastic mode over the
+ *  coordinates of q (U./L. upper/lower body, z3#k dual bars), translations in
+ *  the spec's length unit and rotations in rad, each mode scaled so that its
+ *  largest entry is +1. */
+iso_status iso_report_modes_shapes_text(FILE *out, const iso_spec *spec, const iso_solver *solver,
+                                        const iso_solution *s);
 
 /** An effectivity sweep: n frequencies omega (rad/s; written in Hz), E the
  *  n x 6 rows of iso_solver_sweep, excited the six flags of

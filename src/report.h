@@ -22,17 +22,34 @@ iso_status iso_json_emit(FILE *out, json_object *o, int oom, int pretty);
 /* Parts of documents shared by several reports (report_json.c). Each sets
  * *oom when a json-c allocation fails. */
 json_object *iso_json_effectivity(int *oom, const iso_solution *s);   /* per harmonic, per direction */
+/* [{harmonic, direction}] where the effectivity is at the cap (a notch). */
+json_object *iso_json_effectivity_notches(int *oom, const iso_solution *s);
 json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solution *s);
 json_object *iso_json_tr_figures(int *oom, const iso_tr_result *r);   /* notches, buckets, resonances */
 json_object *iso_json_published(int *oom, const iso_spec *spec, const iso_model *model); /* model NULL: bench */
 json_object *iso_json_mechanical_instability(int *oom, const iso_solution *s); /* Table XXIII */
 
-/* Display units of a spec's system (text reports). */
+/* Display units of the text reports: per kind, the unit the user first
+ * wrote for that kind in the spec ("lbf/ft", "kN/mm"; a length under
+ * constraints:, objective:, transient: or study: is a deflection), else the
+ * spec's unit system's (imperial: ft, in, lb, slug, lb/ft, lb s/ft,
+ * slug ft^2; SI: m, mm, N, kg, N/m, N s/m, kg m^2). spec NULL: SI. */
 typedef struct {
-    const char *len, *defl, *force, *mass, *stiff;
-    double len_f, defl_f, force_f, mass_f, stiff_f; /* SI value of one display unit */
+    const char *len, *defl, *force, *mass, *stiff, *damp, *inertia;
+    double len_f, defl_f, force_f, mass_f, stiff_f, damp_f, inertia_f; /* SI value of one display unit */
 } iso_disp_units;
 iso_disp_units iso_display_units(const iso_spec *spec);
+/* Design variable k's display unit: the unit written at the key it varies
+ * (its first element's), else the problem's (iso_problem_var_unit). */
+const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k, double *factor);
+/* Constraint i at g: value and limit in the display units (a length in the
+ * deflection unit, a force in the force unit, frequencies in Hz, plain
+ * numbers plain); returns the unit ("" for plain). */
+const char *iso_display_constraint(const iso_spec *spec, iso_problem *p, size_t i, const double *g,
+                                   double *value, double *limit, int *lower);
+/* The unit of iso_problem_constraint_report's value and limit of constraint
+ * i ("in" or "mm", "lbf" or "N", "Hz", "" for a plain number). */
+const char *iso_report_constraint_unit(const iso_spec *spec, iso_problem *p, size_t i);
 
 /* One published figure, evaluated and described: what (e.g. "tr_at_notch
  * (notch 1)"), statement (e.g. "0.05 +- 0.01"). st != ISO_OK: msg says why. */

@@ -1,7 +1,9 @@
 /* JSON renderers of every report (SI, the unit in each key's name). Numbers
- * go through iso_json_num only; non-finite values are null where the README
- * ("Output") says so: not excited, an exact notch, a figure that does not
- * exist. */
+ * go through iso_json_num only; non-finite values are null where
+ * docs/units.md says so: a direction not excited, a figure that does not
+ * exist. An exact notch is not null: the effectivity cap, flagged
+ * (effectivity_notches, "notch": true). */
+#include "problem.h"
 #include "report.h"
 
 #include <math.h>
@@ -53,16 +55,44 @@ static const char *kind_name(iso_element_kind k)
     return k == ISO_ELEMENT_SPRING ? "spring" : k == ISO_ELEMENT_BAR ? "bar" : "dual_bar";
 }
 
+/* The cap of effectivities: a notch (isolated response 0 to the solver's
+ * precision) is reported as this value, flagged in effectivity_notches. */
+static double effectivity_cap(void)
+{
+    iso_analysis_settings a;
+    iso_analysis_settings_default(&a);
+    return a.effectivity_max;
+}
+
+/* null means one thing: the direction is not excited. A notch is the cap
+ * (a number), listed in iso_json_effectivity_notches. */
 json_object *iso_json_effectivity(int *oom, const iso_solution *s)
 {
     json_object *eff = OBJ();
+    const double cap = effectivity_cap();
     for (size_t h = 0; h < s->n_harmonics; h++) {
         json_object *e = OBJ();
-        for (int d = 0; d < ISO_NDIR; d++)
-            ADD(e, iso_direction_name(d), s->excited[h][d] ? NUM(s->effectivity[h][d]) : NULL);
+        for (int d = 0; d < ISO_NDIR; d++) {
+            double E = s->effectivity[h][d];
+            ADD(e, iso_direction_name(d), !s->excited[h][d] ? NULL : NUM(isinf(E) && E > 0 ? cap : E));
+        }
         ADD(eff, s->harmonics[h].label, e);
     }
     return eff;
+}
+
+json_object *iso_json_effectivity_notches(int *oom, const iso_solution *s)
+{
+    json_object *a = ARR();
+    for (size_t h = 0; h < s->n_harmonics; h++)
+        for (int d = 0; d < ISO_NDIR; d++)
+            if (s->excited[h][d] && isinf(s->effectivity[h][d]) && s->effectivity[h][d] > 0) {
+                json_object *e = OBJ();
+                ADD(e, "harmonic", STR(s->harmonics[h].label));
+                ADD(e, "direction", STR(iso_direction_name(d)));
+                PUSH(a, e);
+            }
+    return a;
 }
 
 json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solution *s)
@@ -93,6 +123,7 @@ json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solutio
         ADD(hz, s->harmonics[h].label, NUM(s->harmonics[h].omega / ISO_HZ));
     ADD(o, "harmonics_hz", hz);
     ADD(o, "effectivity", iso_json_effectivity(oom, s));
+    ADD(o, "effectivity_notches", iso_json_effectivity_notches(oom, s));
     ADD(o, "static_deflection_m", NUM(s->static_deflection_m));
     ADD(o, "vertical_rate_n_per_m", NUM(s->vertical_rate_n_per_m));
     ADD(o, "isolator_mass_kg", NUM(s->isolator_mass_kg));
@@ -313,6 +344,34 @@ iso_status iso_report_bench_json(FILE *out, const iso_spec *spec, const iso_tr *
     return iso_json_emit(out, o, oom_, 1);
 }
 
+/* A design variable's JSON key: its name, then its SI unit when it has one
+ * ("K_n_per_m", "z_m", "R_over_r"), the convention of the Pareto report's
+ * design (iso_pareto_var_key) and of every JSON key (docs/units.md). */
+static void var_key(iso_problem *p, size_t k, char *buf, size_t size)
+{
+    iso_design_view v;
+    iso_objective_view(p, &v);
+    static const char *const unit[DV_COUNT] = {
+        [DV_K] = "n_per_m", [DV_C] = "n_s_per_m", [DV_MASS] = "kg", [DV_TUNE] = "rad_per_s",
+        [DV_X] = "m",       [DV_Y] = "m",         [DV_Z] = "m",     [DV_M3] = "kg"};
+    const char *u = v.d && k < v.d->n_vars && v.d->vars[k].field < DV_COUNT ? unit[v.d->vars[k].field] : NULL;
+    if (u) snprintf(buf, size, "%s_%s", iso_problem_var_name(p, k), u);
+    else snprintf(buf, size, "%s", iso_problem_var_name(p, k));
+}
+
+/* The SI unit of objective_value: "N" or "m" for one term of a weight or a
+ * deflection, "" for a plain number (-ln E), "SI" for a weighted sum of
+ * unlike terms (each term in its SI unit). */
+static const char *objective_unit(const iso_spec *spec)
+{
+    const design_desc *d = iso_spec_design(spec);
+    if (!d || !d->n_obj) return "";
+    unsigned u = d->obj[0].qd ? (unsigned)d->obj[0].qd->unit : QU_NONE;
+    for (size_t i = 1; i < d->n_obj; i++)
+        if ((d->obj[i].qd ? (unsigned)d->obj[i].qd->unit : QU_NONE) != u) return "SI";
+    return u == QU_LENGTH ? "m" : u == QU_FORCE ? "N" : u == QU_OMEGA ? "rad/s" : "";
+}
+
 /* Relative margin of a constraint value v against its limit: positive when
  * satisfied. */
 static double margin_of(double v, double lim, int lower)
@@ -341,10 +400,13 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
     ADD(o, "algorithm", STR(r->algorithm));
     ADD(o, "objective_value", NUM(v.obj1));
     ADD(o, "objective_value_start", NUM(v.obj0));
+    ADD(o, "objective_unit", STR(objective_unit(spec)));
     json_object *d = OBJ(), *d0 = OBJ();
     for (size_t k = 0; k < n; k++) {
-        ADD(d, iso_problem_var_name(p, k), NUM(iso_problem_var_value(p, k, r->x[k])));
-        ADD(d0, iso_problem_var_name(p, k), NUM(iso_problem_var_value(p, k, v.x0[k])));
+        char vk[96];
+        var_key(p, k, vk, sizeof vk);
+        ADD(d, vk, NUM(iso_problem_var_value(p, k, r->x[k])));
+        ADD(d0, vk, NUM(iso_problem_var_value(p, k, v.x0[k])));
     }
     ADD(o, "design", d);
     ADD(o, "design_start", d0);
@@ -384,6 +446,9 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         ADD(c, "name", STR(iso_problem_constraint_name(p, i)));
         ADD(c, "value", NUM(val));
         ADD(c, "limit", NUM(lim));
+        /* value and limit are in the report unit named here (the quantity
+         * varies by entry, so the key cannot carry it). */
+        ADD(c, "unit", STR(iso_report_constraint_unit(spec, p, i)));
         ADD(c, "kind", STR(lower ? "min" : "max"));
         ADD(c, "margin", NUM(margin_of(val, lim, lower)));
         ADD(c, "g", NUM(r->g[i]));
@@ -435,8 +500,11 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
             ADD(e, "value_index", INT64((int64_t)q->value_index));
             ADD(e, "kkt_residual", NUM(q->kkt_residual));
             json_object *dq = OBJ();
-            for (size_t k = 0; k < n; k++)
-                ADD(dq, iso_problem_var_name(p, k), NUM(iso_problem_var_value(p, k, q->x[k])));
+            for (size_t k = 0; k < n; k++) {
+                char vk[96];
+                var_key(p, k, vk, sizeof vk);
+                ADD(dq, vk, NUM(iso_problem_var_value(p, k, q->x[k])));
+            }
             ADD(e, "design", dq);
             PUSH(oa, e);
         }
@@ -451,6 +519,7 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         for (size_t k = 0; k < v.after.n_elastic; k++) PUSH(nf, NUM(v.after.frequency_hz[k]));
         ADD(o, "natural_frequencies_hz", nf);
         ADD(o, "effectivity", iso_json_effectivity(oom, &v.after));
+        ADD(o, "effectivity_notches", iso_json_effectivity_notches(oom, &v.after));
         ADD(o, "static_deflection_m", NUM(v.after.static_deflection_m));
         ADD(o, "isolator_weight_n", NUM(v.after.isolator_weight_n));
     }
@@ -593,8 +662,11 @@ iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_ca
     for (size_t v = 0; v < n; v++) {
         json_object *x = OBJ();
         ADD(x, s->viscous ? "c_n_s_per_m" : "loss_factor", NUM(p[v].value));
-        /* null: above effectivity_max (an exact notch of an undamped bar). */
-        ADD(x, "effectivity_notch", NUM(p[v].effectivity_notch));
+        /* An exact notch of an undamped bar (above effectivity_max): the
+         * cap, with "notch": true. */
+        int capped = isinf(p[v].effectivity_notch) && p[v].effectivity_notch > 0;
+        ADD(x, "effectivity_notch", NUM(capped ? effectivity_cap() : p[v].effectivity_notch));
+        ADD(x, "notch", BOOL(capped));
         ADD(x, "min_effectivity", NUM(p[v].min_effectivity));
         ADD(x, "min_hz", NUM(p[v].min_hz));
         json_object *pk = ARR();

@@ -17,6 +17,7 @@ tests = {
   'report' : 'test_report.c',
   'problem' : 'test_problem.c',
   'spec_write' : 'test_spec_write.c',
+  'output_units' : 'test_output_units.c',
   'transient' : 'test_transient.c',
   'pareto' : 'test_pareto.c',
   'instability' : 'test_instability.c',
@@ -111,3 +112,4 @@ test('newac_table', find_program('python3', required : false).found() ?
 # The worked tutorial of examples/tutorial.md, step by step with its checks.
 test('tutorial', find_program('../examples/tutorial.sh'), args : [isotune_exe.full_path(), srcroot],
   depends : [isotune_exe], timeout : 300)
+test('units_cli', find_program('test_units_cli.sh'), args : [isotune_exe.full_path(), srcroot], depends : [isotune_exe], timeout : 300)

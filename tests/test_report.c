@@ -225,18 +225,25 @@ static void test_solve(void)
     }
     tu_check(ok, "solve JSON: %zu natural frequencies and energy fractions equal iso_solve's bit for bit", s.n_elastic);
     ok = 1;
-    size_t nnull = 0;
+    size_t nnull = 0, ncap = 0;
     for (size_t h = 0; h < s.n_harmonics; h++)
         for (int d = 0; d < ISO_NDIR; d++) {
             json_object *e = key(key(key(o, "effectivity"), s.harmonics[h].label), iso_direction_name(d));
             if (!s.excited[h][d]) {
                 ok = ok && e == NULL;
                 nnull++;
+            } else if (isinf(s.effectivity[h][d])) {
+                /* A notch: the cap, never null (null is "not excited"). */
+                ok = ok && num_is(e, 1e12);
+                ncap++;
             } else
                 ok = ok && num_is(e, s.effectivity[h][d]);
         }
     tu_check(ok, "solve JSON: effectivity of %zu harmonics x 6 directions exact, %zu not excited are null",
              s.n_harmonics, nnull);
+    json_object *en = key(o, "effectivity_notches");
+    tu_check(en && json_object_is_type(en, json_type_array) && json_object_array_length(en) == ncap,
+             "solve JSON: effectivity_notches lists the %zu notches (at the cap 1e12)", ncap);
     tu_check(num_is(key(o, "static_deflection_m"), s.static_deflection_m) &&
                  num_is(key(o, "isolator_weight_n"), s.isolator_weight_n) &&
                  num_is(key(o, "isolator_weight_fraction"), s.isolator_weight_fraction) &&
@@ -499,10 +506,18 @@ static void test_optimize(void)
                  json_object_get_int64(key(o, "evaluations")) == (int64_t)r.evaluations,
              "optimize JSON: objective %.17g (start %.17g), violation, seconds, evaluations exact", obj1, obj0);
     int ok = 1;
-    for (size_t k = 0; ok && k < n; k++)
-        ok = num_is(key(key(o, "design"), iso_problem_var_name(p, k)), iso_problem_var_value(p, k, r.x[k])) &&
-             num_is(key(key(o, "design_start"), iso_problem_var_name(p, k)), iso_problem_var_value(p, k, x0[k]));
-    tu_check(ok, "optimize JSON: %zu design variables at the optimum and the start exact", n);
+    /* Keys carry the SI unit: name_<unit> (K_n_per_m, z_m), plain numbers bare. */
+    for (size_t k = 0; ok && k < n; k++) {
+        const char *u = iso_problem_var_unit(p, k);
+        char vk[96];
+        snprintf(vk, sizeof vk, "%s%s", iso_problem_var_name(p, k),
+                 !u[0] ? "" : strchr(u, '*') ? "_n_s_per_m" : strchr(u, '/') ? "_n_per_m" : !strcmp(u, "Hz") ? "_rad_per_s"
+                 : (!strcmp(u, "kg") || !strcmp(u, "slug")) ? "_kg" : "_m");
+        ok = num_is(key(key(o, "design"), vk), iso_problem_var_value(p, k, r.x[k])) &&
+             num_is(key(key(o, "design_start"), vk), iso_problem_var_value(p, k, x0[k]));
+        if (!ok) tu_check(0, "optimize JSON: design key %s", vk);
+    }
+    tu_check(ok, "optimize JSON: %zu design variables at the optimum and the start exact, keys with their units", n);
     ok = json_object_array_length(key(o, "constraints")) == m;
     for (size_t i = 0; ok && i < m; i++) {
         double v, lim;
