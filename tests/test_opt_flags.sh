@@ -57,7 +57,7 @@ msg=$(json_check "$TMP/fixed.json" 'v["z"]["fixed"] is True and v["z"]["at_bound
     'v["R_over_r"]["at_bound"] == "lower" and v["R_over_r"]["fixed"] is False' \
     'v["K"]["at_bound"] is None and v["Kx"]["at_bound"] is None' \
     'd["flat_directions"] == [[{"name": "Kx", "weight": 1}]]' \
-    'abs(v["z"]["value"] - d["design"]["z"]) == 0 and abs(v["z"]["value"] + 0.3048) < 1e-15')
+    'abs(v["z"]["value"] - d["design"]["z_m"]) == 0 and abs(v["z"]["value"] + 0.3048) < 1e-15')
 check "JSON: variables (at_bound, fixed) and flat_directions" $? "$msg" "as in the text"
 
 "$BIN" optimize "$CASE4" --json >"$TMP/case4.json" 2>/dev/null

@@ -427,6 +427,20 @@ static int effectivity_block(fig *F, json_object *sw, int cols[ISO_NDIR], double
     return ix;
 }
 
+/* Whether solve's "effectivity_notches" lists (harmonic, direction). */
+static int is_notch(json_object *res, const char *harmonic, const char *direction)
+{
+    json_object *a = jarr(res, "effectivity_notches");
+    size_t n = a ? json_object_array_length(a) : 0;
+    for (size_t i = 0; i < n; i++) {
+        json_object *o = json_object_array_get_idx(a, i), *h, *d;
+        if (json_object_object_get_ex(o, "harmonic", &h) && json_object_object_get_ex(o, "direction", &d) &&
+            !strcmp(json_object_get_string(h), harmonic) && !strcmp(json_object_get_string(d), direction))
+            return 1;
+    }
+    return 0;
+}
+
 static int draw_effectivity(const char *cmd, const char *path, json_object *res, int is_solve)
 {
     json_object *sw = is_solve ? jget(res, "sweep") : res;
@@ -448,7 +462,9 @@ static int draw_effectivity(const char *cmd, const char *path, json_object *res,
             json_object *row = jget(table, label);
             for (int d = 0; d < ISO_NDIR && jisnum(hv); d++) {
                 double e = jnum(row, dir_names[d]);
-                if (!(e > 0) || !isfinite(e)) continue;
+                /* A notch on the harmonic is the cap (1e12) in JSON, listed in
+                 * effectivity_notches: a point there would only stretch the axis. */
+                if (!(e > 0) || !isfinite(e) || is_notch(res, label, dir_names[d])) continue;
                 if (ip < 0) ip = fig_block(&F, "frequency_hz effectivity colour (the table at the harmonics)");
                 double f = json_object_get_double(hv);
                 fprintf(F.dat.f, "%.10g %.10g 0x%s\n", f, e, dir_colors[d] + 1);
