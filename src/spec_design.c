@@ -141,6 +141,9 @@ static double el_field(const iso_element *e, dv_field f)
     }
 }
 
+/* The keys of a design variable. */
+#define DV_KEYS "name, field, elements, bounds, range, total, mirror, relative_to, j, scale"
+
 static void design_variable(spec_ctx *c, ynode *it, design_var *v)
 {
     iso_spec *s = c->sp;
@@ -252,6 +255,10 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
                   "linked variable needs one start value", f, v->v0, val);
     }
     ynode *b = ymap_get(it, "bounds"), *r = ymap_get(it, "range");
+    if (!b && !r) {
+        spec_missing_typo_list(c, it, DV_KEYS, "bounds");
+        spec_missing_typo_list(c, it, DV_KEYS, "range");
+    }
     if ((b != NULL) == (r != NULL)) SPEC_FAILK(c, it, "bounds", "give bounds [lo, hi] or range [factor_lo, factor_hi]");
     {
         ynode *bn = b ? b : r;
@@ -277,7 +284,7 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         v->hi = hi;
         spec_path_pop(c, old);
     }
-    spec_finish_map_list(c, it, "name, field, elements, bounds, range, total, mirror, relative_to, j, scale");
+    spec_finish_map_list(c, it, DV_KEYS);
 }
 
 static int parse_dir_name(const char *d)

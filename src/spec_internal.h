@@ -119,6 +119,13 @@ void spec_finish(spec_ctx *c, ynode *map, spec_keys t);
  * section's form). */
 void spec_finish_map_list(spec_ctx *c, ynode *map, const char *allowed);
 
+/* Before failing "missing required key K" (issue 11): if map holds a key
+ * not in its table (t, or the ", "-separated allowed list) that is a typo
+ * of K (edit distance <= 2, spec_read.c), fail at that key instead:
+ * 'unknown key "blads": did you mean "blades"?'. Returns if none. */
+void spec_missing_typo(spec_ctx *c, ynode *map, spec_keys t, const char *key);
+void spec_missing_typo_list(spec_ctx *c, ynode *map, const char *allowed, const char *key);
+
 /* Required key without a table: fails "missing required key "key"". */
 ynode *spec_req(spec_ctx *c, ynode *map, const char *key);
 const char *spec_scalar(spec_ctx *c, const ynode *n, const char *what);

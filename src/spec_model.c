@@ -125,6 +125,7 @@ static double mass_or_weight(spec_ctx *c, ynode *n, spec_keys T)
     ynode *m = spec_get(c, n, T, "mass"), *w = spec_get(c, n, T, "weight");
     double v = 0;
     if (m && w) SPEC_FAILK(c, w, "weight", "give mass or weight, not both");
+    if (!m && !w) spec_missing_typo(c, n, T, "weight"), spec_missing_typo(c, n, T, "mass");
     if (!m && !w) SPEC_FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
     if (m) SPEC_WITH_KEY(c, "mass", v = spec_positive(c, m, SPEC_D_MASS));
     if (w) SPEC_WITH_KEY(c, "weight", v = spec_positive(c, w, SPEC_D_FORCE) / c->gravity);
@@ -170,7 +171,7 @@ static void body(spec_ctx *c, ynode *n, iso_body *b, int need_cg, const char *wh
     ynode *cg = spec_get(c, n, T, "cg");
     if (cg)
         SPEC_WITH_KEY(c, "cg", spec_point(c, cg, SPEC_FR_DATUM, b->cg));
-    else if (need_cg)
+    else if (need_cg && (spec_missing_typo(c, n, T, "cg"), 1))
         SPEC_FAILK(c, n, "cg", "missing required key \"cg\"");
     spec_finish(c, n, T);
 }
@@ -291,6 +292,11 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
     if (mass_mode == 2 && count > 0)
         SPEC_FAILK(c, m ? m : w ? w : t, m ? "mass" : w ? "weight" : "tune",
                    "with notches: the bar mass is derived from the notch targets; do not give it");
+    if (mass_mode != 2 && count == 0) {
+        spec_missing_typo(c, item, T, "mass");
+        spec_missing_typo(c, item, T, "weight");
+        if (allow_tune) spec_missing_typo(c, item, T, "tune");
+    }
     if (mass_mode != 2 && count != 1)
         SPEC_FAILK(c, count ? (m ? m : w) : item, count ? (m ? "mass" : "weight") : "mass",
                    "give exactly one of mass, weight%s", allow_tune ? " or tune" : "");
@@ -304,6 +310,7 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
     }
     if (j) SPEC_WITH_KEY(c, "j", p->j = spec_nonneg(c, j, SPEC_D_NONE));
     else if (i0) {
+        if (!r) spec_missing_typo(c, item, T, "r");
         if (!r)
             SPEC_FAILK(c, item, "r", "missing required key \"r\": I0 needs the pivot spacing r");
         if (t || mass_mode == 2)
@@ -312,8 +319,11 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
         SPEC_WITH_KEY(c, "I0", I0 = spec_nonneg(c, i0, SPEC_D_INERTIA));
         SPEC_WITH_KEY(c, "r", rr = spec_positive(c, r, SPEC_D_LEN));
         p->j = I0 / (p->mass * rr * rr);
-    } else
+    } else {
+        spec_missing_typo(c, item, T, "j");
+        spec_missing_typo(c, item, T, "I0");
         SPEC_FAILK(c, item, "j", "missing required key \"j\" (or \"I0\" with \"r\")");
+    }
     if (r && !i0) SPEC_WITH_KEY(c, "r", (void)spec_positive(c, r, SPEC_D_LEN));
     double f = p->rho * (p->rho - 1) + p->j;
     if (!(f > 0))
@@ -389,8 +399,14 @@ static void dual_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, yn
             spec_path_pop(c, o2);
         }
     } else {
+        if (!(p->m3 > 0)) {
+            spec_missing_typo(c, item, T, "M3");
+            spec_missing_typo(c, item, T, "weight3");
+            spec_missing_typo(c, item, T, "notches");
+        }
         if (!(p->m3 > 0))
             SPEC_FAILK(c, item, "M3", "missing required key \"M3\" (or \"weight3\", or \"notches\")");
+        if (!k3) spec_missing_typo(c, item, T, "K3");
         if (!k3) SPEC_FAILK(c, item, "K3", "missing required key \"K3\"");
     }
     ynode *lam = spec_get(c, item, T, "lambda");
@@ -596,10 +612,15 @@ void spec_parse_aircraft(spec_ctx *c, ynode *root, spec_keys T)
     ynode *v;
     ynode *air = spec_get(c, root, T, "aircraft"), *up = spec_get(c, root, T, "upper"),
           *lo = spec_get(c, root, T, "lower");
+    if (!up) spec_missing_typo(c, root, T, "upper");
     if (!up) SPEC_FAILK(c, root, "upper", "missing required key \"upper\" (the upper body)");
     if (air && lo)
         SPEC_FAILK(c, lo, "lower",
                    "give aircraft + upper (lower derived) or upper + lower, not all three");
+    if (!air && !lo) {
+        spec_missing_typo(c, root, T, "aircraft");
+        spec_missing_typo(c, root, T, "lower");
+    }
     if (!air && !lo)
         SPEC_FAILK(c, root, "aircraft",
                    "missing \"aircraft\" (or \"lower\"): the lower body is undetermined");

@@ -66,9 +66,10 @@ void spec_parse_published(spec_ctx *c, ynode *list)
             spec_path_pop(c, o2);
         }
         if ((!strcmp(fig, "tr_at") || !strcmp(fig, "effectivity")) && !(p->at_omega > 0))
-            SPEC_FAILK(c, it, "at", "missing required key \"at\" (a frequency, e.g. 8/rev)");
+            (spec_missing_typo(c, it, T, "at"), SPEC_FAILK(c, it, "at", "missing required key \"at\" (a frequency, e.g. 8/rev)"));
         if (!strcmp(fig, "effectivity") && !dn)
-            SPEC_FAILK(c, it, "direction", "missing required key \"direction\"");
+            (spec_missing_typo(c, it, T, "direction"),
+             SPEC_FAILK(c, it, "direction", "missing required key \"direction\""));
         ynode *val = spec_get(c, it, T, "value"), *mn = spec_get(c, it, T, "min"),
               *mx = spec_get(c, it, T, "max");
         if ((val != NULL) + (mn != NULL) + (mx != NULL) != 1)
@@ -77,6 +78,7 @@ void spec_parse_published(spec_ctx *c, ynode *list)
             p->kind = ISO_PUB_VALUE;
             SPEC_WITH_KEY(c, "value", p->value = spec_quantity(c, val, SPEC_D_NONE));
             ynode *tol = spec_get(c, it, T, "tolerance");
+            if (!tol) spec_missing_typo(c, it, T, "tolerance");
             if (!tol)
                 SPEC_FAILK(c, it, "tolerance", "missing required key \"tolerance\" (with value)");
             SPEC_WITH_KEY(c, "tolerance", p->tolerance = spec_positive(c, tol, SPEC_D_NONE));

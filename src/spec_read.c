@@ -7,6 +7,7 @@
  * was expected. */
 #include "spec_internal.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -163,32 +164,181 @@ void spec_need_map(spec_ctx *c, const ynode *n, const char *what)
 /* ------------------------------------------------------------------------ */
 /* Key tables                                                               */
 
-static void unknown_key(spec_ctx *c, const ynode *k, const char *allowed)
+/* Typos (issue 11): the optimal-string-alignment distance (insertions,
+ * deletions, substitutions and swaps of two neighbours each cost 1) between
+ * a and b, letters compared without case, so "blads" -> "blades" is 1,
+ * "wieght" -> "weight" 1 and "k" -> "K" 0. Keys longer than SPEC_TYPO_LEN
+ * are never close to anything. */
+#define SPEC_TYPO_LEN 40
+static int typo_distance(const char *a, const char *b)
 {
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > SPEC_TYPO_LEN || lb > SPEC_TYPO_LEN) return 1000;
+    int d[SPEC_TYPO_LEN + 1][SPEC_TYPO_LEN + 1];
+    for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
+    for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            int cost = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]);
+            int v = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < v) v = d[i][j - 1] + 1;
+            if (d[i - 1][j - 1] + cost < v) v = d[i - 1][j - 1] + cost;
+            if (i > 1 && j > 1 && tolower((unsigned char)a[i - 1]) == tolower((unsigned char)b[j - 2]) &&
+                tolower((unsigned char)a[i - 2]) == tolower((unsigned char)b[j - 1]) &&
+                d[i - 2][j - 2] + 1 < v)
+                v = d[i - 2][j - 2] + 1;
+            d[i][j] = v;
+        }
+    return d[la][lb];
+}
+
+/* How close typed is to a known key: its distance if it counts as a typo of
+ * it (at most 2, and at most half the longer name, so that one-letter keys
+ * such as K, j or r are only matched by case: "x" is not a typo of "K"),
+ * else -1. */
+static int typo_close(const char *typed, const char *known)
+{
+    if (!strcmp(typed, known)) return -1;
+    int d = typo_distance(typed, known);
+    size_t lt = strlen(typed), lk = strlen(known), lm = lt > lk ? lt : lk;
+    return d <= 2 && (size_t)(2 * d) <= lm ? d : -1;
+}
+
+/* The known keys of a mapping: a table, or a ", "-separated list (the
+ * design section's form), or neither (spec_req). */
+typedef struct {
+    const spec_keys *t;
+    const char *list;
+} key_set;
+
+static size_t key_set_n(key_set ks)
+{
+    if (ks.t) return ks.t->n;
+    if (!ks.list || !ks.list[0]) return 0;
+    size_t n = 1;
+    for (const char *p = ks.list; *p; p++) n += *p == ',';
+    return n;
+}
+
+/* Key i of the set, into buf. */
+static const char *key_set_at(key_set ks, size_t i, char *buf, size_t bs)
+{
+    if (ks.t) return ks.t->keys[i].key;
+    const char *p = ks.list;
+    for (size_t k = 0; k < i; k++) p = strchr(p, ',') + 1;
+    while (*p == ' ') p++;
+    size_t L = strcspn(p, ",");
+    while (L > 0 && p[L - 1] == ' ') L--;
+    if (L >= bs) L = bs - 1;
+    memcpy(buf, p, L);
+    buf[L] = 0;
+    return buf;
+}
+
+static int key_set_has(key_set ks, const char *key)
+{
+    char buf[64];
+    for (size_t i = 0; i < key_set_n(ks); i++)
+        if (!strcmp(key_set_at(ks, i, buf, sizeof buf), key)) return 1;
+    return 0;
+}
+
+/* The known key closest to typed (ties: the one of typed's length, then
+ * the first in the set's order), into out; 0 if none is close. */
+static int closest_key(key_set ks, const char *typed, char *out, size_t os)
+{
+    int best = -1, best_len = 0;
+    char buf[64];
+    for (size_t i = 0; i < key_set_n(ks); i++) {
+        const char *k = key_set_at(ks, i, buf, sizeof buf);
+        int d = typo_close(typed, k);
+        if (d < 0) continue;
+        int same_len = strlen(k) == strlen(typed);
+        if (best < 0 || d < best || (d == best && same_len && !best_len)) {
+            best = d;
+            best_len = same_len;
+            iso_fmt(out, os, "%s", k);
+        }
+    }
+    return best >= 0;
+}
+
+static void unknown_key(spec_ctx *c, const ynode *k, key_set ks, const char *allowed)
+{
+    char near[64];
     spec_path_push(c, k->str);
+    if (closest_key(ks, k->str, near, sizeof near))
+        SPEC_FAIL(c, k, "unknown key \"%s\": did you mean \"%s\"? (expected one of: %s)", k->str,
+                  near, allowed);
     SPEC_FAIL(c, k, "unknown key \"%s\" (expected one of: %s)", k->str, allowed);
+}
+
+/* A required key is missing from map: if an unknown key of map (not read,
+ * not in the set) is a typo of it, that key is the error. */
+static void missing_typo(spec_ctx *c, ynode *map, key_set ks, const char *key, const char *allowed)
+{
+    if (!map || map->type != YN_MAP) return;
+    int best = -1;
+    const ynode *bk = NULL;
+    for (size_t i = 0; i < map->n; i++) {
+        const ynode *k = map->items[2 * i];
+        if (map->used[i] || k->type != YN_SCALAR || key_set_has(ks, k->str)) continue;
+        int d = typo_close(k->str, key);
+        if (d >= 0 && (best < 0 || d < best)) {
+            best = d;
+            bk = k;
+        }
+    }
+    if (!bk) return;
+    spec_path_push(c, bk->str);
+    if (allowed)
+        SPEC_FAIL(c, bk, "unknown key \"%s\": did you mean \"%s\"? (expected one of: %s)", bk->str,
+                  key, allowed);
+    SPEC_FAIL(c, bk, "unknown key \"%s\": did you mean \"%s\"?", bk->str, key);
+}
+
+/* The table's keys as one ", "-separated string, in its order (as the docs
+ * list them). */
+static void table_list(spec_keys t, char *allowed, size_t as)
+{
+    size_t len = 0;
+    allowed[0] = 0;
+    for (size_t k = 0; k < t.n && len + 1 < as; k++) {
+        iso_fmt(allowed + len, as - len, "%s%s", k ? ", " : "", t.keys[k].key);
+        len += strlen(allowed + len);
+    }
 }
 
 void spec_finish_map_list(spec_ctx *c, ynode *map, const char *allowed)
 {
+    key_set ks = {NULL, allowed};
     for (size_t i = 0; i < map->n; i++)
-        if (!map->used[i]) unknown_key(c, map->items[2 * i], allowed);
+        if (!map->used[i]) unknown_key(c, map->items[2 * i], ks, allowed);
 }
 
 void spec_finish(spec_ctx *c, ynode *map, spec_keys t)
 {
+    key_set ks = {&t, NULL};
     for (size_t i = 0; i < map->n; i++) {
         if (map->used[i]) continue;
-        /* The message lists the table in its order, as the docs do. */
         char allowed[ISO_MSG_MAX / 2 - 64];
-        size_t len = 0;
-        allowed[0] = 0;
-        for (size_t k = 0; k < t.n && len + 1 < sizeof allowed; k++) {
-            iso_fmt(allowed + len, sizeof allowed - len, "%s%s", k ? ", " : "", t.keys[k].key);
-            len += strlen(allowed + len);
-        }
-        unknown_key(c, map->items[2 * i], allowed);
+        table_list(t, allowed, sizeof allowed);
+        unknown_key(c, map->items[2 * i], ks, allowed);
     }
+}
+
+void spec_missing_typo(spec_ctx *c, ynode *map, spec_keys t, const char *key)
+{
+    char allowed[ISO_MSG_MAX / 2 - 64];
+    table_list(t, allowed, sizeof allowed);
+    key_set ks = {&t, NULL};
+    missing_typo(c, map, ks, key, allowed);
+}
+
+void spec_missing_typo_list(spec_ctx *c, ynode *map, const char *allowed, const char *key)
+{
+    key_set ks = {NULL, allowed};
+    missing_typo(c, map, ks, key, allowed);
 }
 
 ynode *spec_get(spec_ctx *c, ynode *map, spec_keys t, const char *key)
@@ -201,6 +351,7 @@ ynode *spec_get(spec_ctx *c, ynode *map, spec_keys t, const char *key)
                      key);
     ynode *v = ymap_get(map, key);
     if (!v && k->required) {
+        spec_missing_typo(c, map, t, key);
         spec_path_push(c, key);
         if (k->expect && k->expect[0])
             SPEC_FAIL(c, map, "missing required key \"%s\" (%s)", key, k->expect);
@@ -213,6 +364,8 @@ ynode *spec_req(spec_ctx *c, ynode *map, const char *key)
 {
     ynode *v = ymap_get(map, key);
     if (!v) {
+        key_set none = {NULL, NULL};
+        missing_typo(c, map, none, key, NULL);
         spec_path_push(c, key);
         SPEC_FAIL(c, map, "missing required key \"%s\"", key);
     }
@@ -430,6 +583,8 @@ static void parse_root(spec_ctx *c, ynode *root)
     spec_need_map(c, root, "a mapping of keys at the top level");
     int is_bench = ymap_get(root, "bench") != NULL;
     spec_keys T = is_bench ? SPEC_KEYS(bench_root_keys) : SPEC_KEYS(aircraft_root_keys);
+    /* A misspelt bench: would read as an aircraft spec missing its bodies. */
+    if (!is_bench) spec_missing_typo(c, root, T, "bench");
     ynode *ver = spec_get(c, root, T, "isotune");
     {
         long vv;

@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 26:5
 # expect-key: isolators[0].Kz
-# expect-message: unknown key "Kz" (expected one of: type, name, at, relative_to, K, C, eta, Kx,
+# expect-message: unknown key "Kz": did you mean "Kx"? (expected one of: type, name, at, relative_to, K, C, eta, Kx,
 # defect: unknown key Kz in a davi2d
 isotune: 1
 units: imperial

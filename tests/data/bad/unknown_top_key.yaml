@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 9:1
 # expect-key: gravty
-# expect-message: unknown key "gravty" (expected one of: isotune, name, description, units, gravity,
+# expect-message: unknown key "gravty": did you mean "gravity"? (expected one of: isotune, name, description, units, gravity,
 # defect: misspelt top-level key gravty
 isotune: 1
 units: imperial

@@ -1,0 +1,34 @@
+# expect-status: ISO_ERR_SPEC
+# expect-exit: 2
+# expect-where: 33:17
+# expect-key: design.variables[0].feild
+# expect-message: unknown key "feild": did you mean "field"?
+# defect: issue 11: a misspelt required key of a design variable (was "missing required key field")
+isotune: 1
+name: "Kaman 1968 case 1 tuning (free)"
+units: imperial
+gravity: "32.2 ft/s^2"
+rotor: {blades: 2, speed: "413 rpm"}
+aircraft:
+  mass: "62.11 slug"
+  inertia: {xx: 140, yy: 524, zz: 492}     # slug ft^2 about the aircraft cg
+  parallel_axis: diagonal                  # the 1968 program: no products of inertia from cg offsets
+upper:
+  mass: "12.42 slug"
+  inertia: {xx: 3.56, yy: 3.6, zz: 0.13}
+  cg: [0, 0, 1.5]                          # ft from the aircraft cg
+hub: [0, 0, 2]
+isolators:
+  - type: davi2d
+    name: DAVI
+    relative_to: upper_cg
+    at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]
+    K: "95996.375 lbf/ft"                  # each, vertical and lateral; total 383985.5 lbf/ft over 4
+    Kx: "5000000 lbf/ft"                   # each, longitudinal; total 20000000 lbf/ft over 4
+    rho: -8
+    j: 27
+    tune: N/rev                            # exact tuning: the bar mass follows K, R/r and j
+design:
+  variables:
+    - {name: G, feild: K, elements: "DAVI-*", bounds: [1, 2]}
+objective: isolator_weight
