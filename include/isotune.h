@@ -103,6 +103,12 @@ typedef struct iso_pareto iso_pareto;       /**< a Pareto front of two quantitie
 #define ISO_LABEL_MAX 24     /**< harmonic labels ("2N/rev", "28 Hz") */
 #define ISO_MAX_HARMONICS 16 /**< harmonics a case reports */
 #define ISO_TR_MAX_RES 32    /**< resonances an iso_tr_result lists */
+/** Dual bars of a model (each adds a degree of freedom, the bodies have 12):
+ *  the cost of a solve grows about as DOF^4 (measured, docs/limits.md:
+ *  100 dual bars 0.4 s, 200 2.2 s, 300 13 s), so the spec reader refuses
+ *  more, at the element's key, rather than let a 7 KB file hang a batch. */
+#define ISO_MAX_DUAL_BARS 100
+#define ISO_MAX_DOF (12 + ISO_MAX_DUAL_BARS) /**< degrees of freedom of a model */
 
 /* ------------------------------------------------------------------------ */
 /* Directions                                                                */

@@ -66,7 +66,13 @@ iso_status iso_published_evaluate(const iso_spec *spec, const iso_model *model,
                         st = ISO_ERR_INVALID;
                     } else if (!strcmp(p->figure, "tr_at_notch"))
                         *observed = r.tr_at_notch[p->notch - 1];
-                    else
+                    else if (isnan(r.bucket_width_fraction[p->notch - 1])) {
+                        /* A bucket wider than the search: the figure is not a number. */
+                        iso_fmt(msg, ms, "published figure (line %d): the bucket of notch %d (%.6g Hz) "
+                                "reaches past the search range (notch / %g to notch x %g) at TR %g",
+                                p->line, p->notch, r.notch_hz[p->notch - 1], 1.5, 1.5, 0.1);
+                        st = ISO_ERR_INVALID;
+                    } else
                         *observed = r.bucket_width_fraction[p->notch - 1];
                 }
             }
@@ -76,6 +82,13 @@ iso_status iso_published_evaluate(const iso_spec *spec, const iso_model *model,
     }
     if (st != ISO_OK) return st;
     double v = *observed;
+    /* Infinite is a real answer (the effectivity at an exact notch, TR at an
+     * undamped resonance) and reports print it as "unbounded"; NaN is none. */
+    if (isnan(v)) {
+        iso_fmt(msg, ms, "published figure (line %d): %s is not defined for this design", p->line,
+                p->figure);
+        return ISO_ERR_INVALID;
+    }
     switch (p->kind) {
     case ISO_PUB_VALUE: *pass = fabs(v - p->value) <= p->tolerance; break;
     case ISO_PUB_MIN: *pass = v >= p->value; break;

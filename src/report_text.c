@@ -80,6 +80,9 @@ iso_status iso_report_published_text(FILE *out, const iso_spec *spec, const iso_
         failed += !row.pass;
         if (row.st != ISO_OK)
             fprintf(out, "  %-44s %-16s could not evaluate: %s\n", row.what, row.stmt, row.msg);
+        else if (isinf(row.observed)) /* an exact notch, an undamped resonance */
+            fprintf(out, "  %-44s %-16s computed %-10s %s\n", row.what, row.stmt, "unbounded",
+                    row.pass ? "ok" : "DIFFERS");
         else
             fprintf(out, "  %-44s %-16s computed %-10.4g %s\n", row.what, row.stmt, row.observed,
                     row.pass ? "ok" : "DIFFERS");

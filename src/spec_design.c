@@ -275,6 +275,28 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
             hi = fmax(a, bb);
         }
         if (!(hi >= lo)) SPEC_FAIL(c, bn, "expected low <= high");
+        /* Bounds the optimizer can work in (issue 10). A variable is scaled to
+         * x in [0, 1]: v = lo + x (hi - lo), or v = lo (hi/lo)^x with scale: log.
+         * The bounds themselves (a range multiplies the start) must stay within
+         * the magnitudes of every input, the width and log(hi/lo) finite, and
+         * a linear width at most 1e9 times the start value: wider, one step of
+         * x in double precision (2.2e-16 (hi - lo)) is a visible part of the
+         * start, which moved silently (bounds [-1e59, 1e59] on a z of -1 ft
+         * started the optimizer at 0 and reported infeasible). */
+        if (!(fabs(lo) <= SPEC_MAG_MAX && fabs(hi) <= SPEC_MAG_MAX) ||
+            (lo != 0 && fabs(lo) < SPEC_MAG_MIN) || (hi != 0 && fabs(hi) < SPEC_MAG_MIN))
+            SPEC_FAIL(c, bn, "the bounds are [%.6g, %.6g] in SI units: out of the range isotune accepts "
+                      "(0, or a magnitude from %g to %g)", lo, hi, SPEC_MAG_MIN, SPEC_MAG_MAX);
+        double width = hi - lo;
+        if (!isfinite(width))
+            SPEC_FAIL(c, bn, "the width of the bounds, %.6g - %.6g, overflows", hi, lo);
+        if (v->log_scale && lo > 0 && !isfinite(log(hi / lo)))
+            SPEC_FAIL(c, bn, "scale: log: log(high/low) of [%.6g, %.6g] is not finite", lo, hi);
+        if (!v->log_scale && v->v0 != 0 && width > 1e9 * fabs(v->v0))
+            SPEC_FAIL(c, bn, "the bounds are %.3g times wider than the start value %.6g%s%s: the optimizer "
+                      "scales the variable to [0, 1] and could not resolve the start; narrow them%s",
+                      width / fabs(v->v0), v->v0 / v->unit_factor, v->unit[0] ? " " : "", v->unit,
+                      lo > 0 ? " or give scale: log" : "");
         if (!(v->v0 >= lo - 1e-12 * fabs(lo)) || !(v->v0 <= hi + 1e-12 * fabs(hi)))
             SPEC_FAIL(c, bn, "the start value %g%s%s lies outside [%g, %g]", v->v0 / v->unit_factor, v->unit[0] ? " " : "", v->unit,
                  lo / v->unit_factor, hi / v->unit_factor);

@@ -47,6 +47,7 @@ typedef struct {
     double gravity;
     double cg_upper[3], cg_lower[3], cg_aircraft[3];
     int pa_diagonal; /* aircraft.parallel_axis: diagonal */
+    size_t n_dual;   /* dual bars so far (ISO_MAX_DUAL_BARS) */
 } spec_ctx;
 
 /* The magnitudes a quantity may have in SI (0 aside): docs/spec.md, "Limits". */

@@ -7,6 +7,17 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A weight as a mass, W / g, held to the magnitudes of every input (a
+ * tiny weight over a large gravity would leave them). */
+static double spec_weight_mass(spec_ctx *c, const ynode *w)
+{
+    double m = spec_positive(c, w, SPEC_D_FORCE) / c->gravity;
+    if (!(m >= SPEC_MAG_MIN && m <= SPEC_MAG_MAX))
+        SPEC_FAIL(c, w, "the mass weight/gravity is %.6g kg: out of the range isotune accepts (%g to %g kg)",
+                  m, SPEC_MAG_MIN, SPEC_MAG_MAX);
+    return m;
+}
+
 /* ------------------------------------------------------------------------ */
 /* Rotor and harmonics                                                      */
 
@@ -128,7 +139,7 @@ static double mass_or_weight(spec_ctx *c, ynode *n, spec_keys T)
     if (!m && !w) spec_missing_typo(c, n, T, "weight"), spec_missing_typo(c, n, T, "mass");
     if (!m && !w) SPEC_FAILK(c, n, "mass", "missing required key \"mass\" (or \"weight\")");
     if (m) SPEC_WITH_KEY(c, "mass", v = spec_positive(c, m, SPEC_D_MASS));
-    if (w) SPEC_WITH_KEY(c, "weight", v = spec_positive(c, w, SPEC_D_FORCE) / c->gravity);
+    if (w) SPEC_WITH_KEY(c, "weight", v = spec_weight_mass(c, w));
     return v;
 }
 
@@ -301,7 +312,7 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
         SPEC_FAILK(c, count ? (m ? m : w) : item, count ? (m ? "mass" : "weight") : "mass",
                    "give exactly one of mass, weight%s", allow_tune ? " or tune" : "");
     if (m) SPEC_WITH_KEY(c, "mass", p->mass = spec_positive(c, m, SPEC_D_MASS));
-    if (w) SPEC_WITH_KEY(c, "weight", p->mass = spec_positive(c, w, SPEC_D_FORCE) / c->gravity);
+    if (w) SPEC_WITH_KEY(c, "weight", p->mass = spec_weight_mass(c, w));
     if (t) {
         if (!allow_tune)
             SPEC_FAILK(c, t, "tune",
@@ -332,10 +343,91 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
                    p->j);
 }
 
-static void add_elem(spec_ctx *c, const ynode *where, iso_element_kind kind, const char *name,
+/* A magnitude within the spec's limits (0 aside), as spec_quantity_f. */
+static int in_range(double v) { return v == 0 || (fabs(v) >= SPEC_MAG_MIN && fabs(v) <= SPEC_MAG_MAX); }
+
+/* Fail at key of item (its value's node, else the item). */
+static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt, double v)
+#if defined(__GNUC__)
+    __attribute__((noreturn))
+#endif
+    ;
+static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt, double v)
+{
+    ynode *n = item->type == YN_MAP ? ymap_get(item, key) : NULL;
+    spec_path_push(c, key);
+    SPEC_FAIL(c, n ? n : item, fmt, v, SPEC_MAG_MIN, SPEC_MAG_MAX);
+}
+
+/* Derived quantities of a new element, at the key that produced them
+ * (issue 10): what iso_element_prepare derives (the tuned bar mass, a dual
+ * bar's M, M3, K3) and the bar's effective masses M (1-rho)^2, M rho^2,
+ * M j, M3 lambda^2 must lie within the spec's magnitudes, as every input
+ * does, so that M omega^2 and K/omega^2 stay finite in the model. Then the
+ * model builder's own checks (iso_element_prepare) run here with the item's
+ * location, so no element error reaches the builder unlocated. */
+static void elem_check(spec_ctx *c, ynode *item, const iso_element *e0)
+{
+    if (e0->kind == ISO_ELEMENT_SPRING) return;
+    iso_element e = *e0;
+    char why[ISO_MSG_MAX / 2];
+    int tuned = e0->tune_omega > 0, by_notches = e0->kind == ISO_ELEMENT_DUAL_BAR && tuned;
+    const char *mkey = by_notches ? "notches" : tuned ? "tune" : ymap_get(item, "mass") ? "mass" : "weight";
+    if (tuned && !by_notches) {
+        /* M = K / (omega_A^2 [rho(rho-1) + j]) */
+        double f = e.rho * (e.rho - 1.0) + e.j, M = e.k / (e.tune_omega * e.tune_omega * f);
+        if (!(M > 0) || !isfinite(M) || !in_range(M))
+            elem_fail(c, item, "tune",
+                      "the tuned bar mass K/(omega^2 (rho(rho-1) + j)) is %.6g kg: out of the range "
+                      "isotune accepts (%g to %g kg); check tune, K, rho and j", M);
+    }
+    if (iso_element_prepare(&e, 0, why, sizeof why) != ISO_OK) {
+        /* "element 0 (name): what": the location says which element. */
+        const char *w = strstr(why, "): ");
+        ynode *n = ymap_get(item, mkey);
+        spec_path_push(c, n ? mkey : "type");
+        SPEC_FAIL(c, n ? n : item, "%s", w ? w + 3 : why);
+    }
+    if (!in_range(e.mass))
+        elem_fail(c, item, mkey, "the bar mass is %.6g kg: out of the range isotune accepts (%g to %g kg)",
+                  e.mass);
+    double r1 = (1.0 - e.rho) * (1.0 - e.rho), r2 = e.rho * e.rho;
+    if (!(e.mass * (r1 > r2 ? r1 : r2) <= SPEC_MAG_MAX))
+        elem_fail(c, item, "rho",
+                  "the bar's effective mass M max((1-rho)^2, rho^2) is %.6g kg: above the range "
+                  "isotune accepts (%g to %g kg)", e.mass * (r1 > r2 ? r1 : r2));
+    if (!(e.mass * e.j <= SPEC_MAG_MAX))
+        elem_fail(c, item, ymap_get(item, "j") ? "j" : "I0",
+                  "the bar's pivot inertia term M j is %.6g kg: above the range isotune accepts "
+                  "(%g to %g kg)", e.mass * e.j);
+    if (e.kind == ISO_ELEMENT_DUAL_BAR) {
+        if (!in_range(e.m3))
+            elem_fail(c, item, by_notches && !ymap_get(item, "M3") && !ymap_get(item, "weight3") ? "notches"
+                              : ymap_get(item, "M3") ? "M3" : "weight3",
+                      "M3 is %.6g kg: out of the range isotune accepts (%g to %g kg)", e.m3);
+        if (!in_range(e.k3))
+            elem_fail(c, item, by_notches && !ymap_get(item, "K3") ? "notches" : "K3",
+                      "K3 is %.6g N/m: out of the range isotune accepts (%g to %g N/m)", e.k3);
+        double l1 = (1.0 - e.lambda) * (1.0 - e.lambda), l2 = e.lambda * e.lambda;
+        if (!(e.m3 * (l1 > l2 ? l1 : l2) <= SPEC_MAG_MAX))
+            elem_fail(c, item, "lambda",
+                      "M3 max((1-lambda)^2, lambda^2) is %.6g kg: above the range isotune accepts "
+                      "(%g to %g kg)", e.m3 * (l1 > l2 ? l1 : l2));
+    }
+}
+
+static void add_elem(spec_ctx *c, ynode *where, iso_element_kind kind, const char *name,
                      const double P[3], const double dir[3], const iso_params *p, double k,
                      double cd, double eta, int shares)
 {
+    if (kind == ISO_ELEMENT_DUAL_BAR && c->n_dual++ >= ISO_MAX_DUAL_BARS) {
+        ynode *at = where->type == YN_MAP ? ymap_get(where, "at") : NULL;
+        if (at) spec_path_push(c, "at");
+        SPEC_FAIL(c, at ? at : where,
+                  "more than %d dual bars (ISO_MAX_DUAL_BARS): each adds a degree of freedom and the "
+                  "cost of a solve grows about as DOF^4 (100 dual bars take 0.4 s, 300 take 13 s)",
+                  ISO_MAX_DUAL_BARS);
+    }
     iso_element *e = new_element(c, where);
     iso_element_default(e, kind);
     iso_fmt(e->name, sizeof e->name, "%s", name);
@@ -360,6 +452,7 @@ static void add_elem(spec_ctx *c, const ynode *where, iso_element_kind kind, con
             e->eta3 = p->eta3;
         }
     }
+    elem_check(c, where, e);
 }
 
 /* The dual bar's own keys: M3 | weight3 | K3, notches, absorber, lambda, C3,
@@ -373,7 +466,7 @@ static void dual_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, yn
           *k3 = spec_get(c, item, T, "K3");
     if (m3 && w3) SPEC_FAILK(c, w3, "weight3", "give M3 or weight3, not both");
     if (m3) SPEC_WITH_KEY(c, "M3", p->m3 = spec_positive(c, m3, SPEC_D_MASS));
-    if (w3) SPEC_WITH_KEY(c, "weight3", p->m3 = spec_positive(c, w3, SPEC_D_FORCE) / c->gravity);
+    if (w3) SPEC_WITH_KEY(c, "weight3", p->m3 = spec_weight_mass(c, w3));
     if (k3) SPEC_WITH_KEY(c, "K3", p->k3 = spec_positive(c, k3, SPEC_D_STIFF));
     ynode *ab = NULL;
     if (notches) {
@@ -680,6 +773,27 @@ void spec_parse_aircraft(spec_ctx *c, ynode *root, spec_keys T)
         SPEC_WITH_KEY(c, "upper", body(c, up, &d->upper, 1, "the upper body", SPEC_KEYS(body_keys)));
         SPEC_WITH_KEY(c, "lower", body(c, lo, &d->lower, 1, "the lower body", SPEC_KEYS(body_keys)));
         iso_body_combine(&d->upper, &d->lower, &d->reference);
+        /* I_S = I_R + I_F + pa(m_R, c_R - c_S) + pa(m_F, c_F - c_S): cgs so far
+         * apart that the parallel-axis terms swamp the bodies' own inertias
+         * (or leave the range) give no positive-definite aircraft inertia in
+         * double precision. Blame the cg farther from the datum. */
+        const iso_body *S = &d->reference;
+        int ok = S->mass > 0 && isfinite(S->mass) && iso_finite3(S->cg) && iso_spd3(S->inertia);
+        for (int i = 0; i < 9 && ok; i++) ok = isfinite(S->inertia[i]) && fabs(S->inertia[i]) <= SPEC_MAG_MAX;
+        if (!ok) {
+            int up_far = iso_dot3(d->upper.cg, d->upper.cg) >= iso_dot3(d->lower.cg, d->lower.cg);
+            ynode *bn = up_far ? up : lo;
+            ynode *cg = ymap_get(bn, "cg");
+            double dd[3];
+            for (int i = 0; i < 3; i++) dd[i] = d->upper.cg[i] - d->lower.cg[i];
+            SPEC_WITH_KEY(c, up_far ? "upper.cg" : "lower.cg",
+                          SPEC_FAIL(c, cg ? cg : bn,
+                                    "the bodies' cgs are %.6g m apart: the combined aircraft inertia "
+                                    "(parallel axes, xx=%.6g yy=%.6g zz=%.6g kg m^2) is not positive "
+                                    "definite within the range isotune accepts (up to %g)",
+                                    sqrt(iso_dot3(dd, dd)), S->inertia[0], S->inertia[4], S->inertia[8],
+                                    SPEC_MAG_MAX));
+        }
         memcpy(c->cg_aircraft, d->reference.cg, sizeof c->cg_aircraft);
     }
     memcpy(c->cg_upper, d->upper.cg, sizeof c->cg_upper);

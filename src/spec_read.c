@@ -524,6 +524,13 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
         omega = spec_quantity_f(c, n, SPEC_D_FREQ, bare_f);
     }
     if (!(omega > 0)) SPEC_FAIL(c, n, "frequency must be positive (got \"%s\")", s);
+    /* A harmonic is a multiple of the rotor speed, not a number through
+     * spec_quantity: hold it to the same magnitudes, so that omega^2, K/omega^2
+     * and M omega^2 stay finite (a 1e308/rev notch gave a bar mass of 0 kg). */
+    if (!(omega >= SPEC_MAG_MIN && omega <= SPEC_MAG_MAX))
+        SPEC_FAIL(c, n, "\"%s\" is %s%.6g rad/s: out of the range isotune accepts (%g to %g rad/s)",
+                  s, isfinite(omega) ? "" : "above ", isfinite(omega) ? omega : SPEC_MAG_MAX,
+                  SPEC_MAG_MIN, SPEC_MAG_MAX);
     if (label) iso_fmt(label, lsz, "%s", s);
     return omega;
 }
@@ -574,6 +581,29 @@ static const spec_key aircraft_root_keys[] = {
     {"optimizer", 0, "optimizer settings (with design)"},
     {"study", 0, "trade-study settings {pareto} (with design)"},
 };
+
+/* The model builder's checks with a location (issue 10): the sections
+ * refuse every input the builder would, at its key; this is the backstop,
+ * so that no model error that a spec can cause reaches a caller without
+ * file:line:col. The error is put at the isolators list (the builder names
+ * the element or body). */
+static void check_model(spec_ctx *c, ynode *root)
+{
+    iso_model *m = iso_model_create();
+    if (!m) SPEC_NOMEM(c, root);
+    iso_status st = iso_model_build(m, &c->sp->def);
+    if (st == ISO_OK) {
+        iso_model_destroy(m);
+        return;
+    }
+    char why[ISO_MSG_MAX / 2];
+    iso_fmt(why, sizeof why, "%s", iso_model_message(m));
+    iso_model_destroy(m);
+    if (st == ISO_ERR_NOMEM) SPEC_NOMEM(c, root);
+    ynode *iso = ymap_get(root, "isolators");
+    spec_path_push(c, "isolators");
+    SPEC_FAIL(c, iso ? iso : root, "the model does not build: %s", why);
+}
 
 static void parse_root(spec_ctx *c, ynode *root)
 {
@@ -659,6 +689,7 @@ static void parse_root(spec_ctx *c, ynode *root)
     if (!is_bench) {
         s->def.n_elements = s->n_el;
         s->def.elements = s->el;
+        check_model(c, root);
     }
 }
 
