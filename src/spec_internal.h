@@ -48,6 +48,7 @@ typedef struct {
     double cg_upper[3], cg_lower[3], cg_aircraft[3];
     int pa_diagonal; /* aircraft.parallel_axis: diagonal */
     size_t n_dual;   /* dual bars so far (ISO_MAX_DUAL_BARS) */
+    long pt_index;   /* the at: list index of the element being added, -1: one point */
 } spec_ctx;
 
 /* The magnitudes a quantity may have in SI (0 aside): docs/spec.md, "Limits". */

@@ -359,6 +359,40 @@ static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt
     SPEC_FAIL(c, n ? n : item, fmt, v, SPEC_MAG_MIN, SPEC_MAG_MAX);
 }
 
+/* An element's point P enters the model through the rows G(P - c, e), whose
+ * moment entries are the lever arms |P - c| to the body cgs: K gains
+ * k |P - c|^2 and M (bars) M_eff |P - c|^2. Both must stay within the
+ * magnitudes of every input (an isolator at x = 1e30 ft printed "TR inf"). */
+static void elem_lever(spec_ctx *c, ynode *item, ynode *pnode, const iso_element *e, int masses)
+{
+    double r2 = 0;
+    const double *cg[2] = {c->cg_upper, c->cg_lower};
+    for (int b = 0; b < 2; b++) {
+        double d[3];
+        for (int i = 0; i < 3; i++) d[i] = e->point[i] - cg[b][i];
+        double q = iso_dot3(d, d);
+        if (q > r2) r2 = q;
+    }
+    double meff = 0;
+    if (masses && e->kind != ISO_ELEMENT_SPRING) {
+        double r1 = (1.0 - e->rho) * (1.0 - e->rho), rr = e->rho * e->rho;
+        meff = e->mass * ((r1 > rr ? r1 : rr) + e->j);
+        if (e->kind == ISO_ELEMENT_DUAL_BAR) {
+            double l1 = (1.0 - e->lambda) * (1.0 - e->lambda), l2 = e->lambda * e->lambda;
+            meff += e->m3 * (l1 > l2 ? l1 : l2);
+        }
+    }
+    double kr = e->k * r2, mr = meff * r2;
+    if (kr <= SPEC_MAG_MAX && mr <= SPEC_MAG_MAX) return;
+    ynode *n = pnode ? pnode : item;
+    spec_path_push(c, "at");
+    if (pnode && c->pt_index >= 0) spec_path_index(c, (size_t)c->pt_index);
+    SPEC_FAIL(c, n, "the point is %.6g m from a body cg: the isolator's %s about the cg, %s |P - c|^2 = %.6g, "
+              "is above the range isotune accepts (up to %g)", sqrt(r2),
+              kr > SPEC_MAG_MAX ? "rotational stiffness" : "rotational inertia",
+              kr > SPEC_MAG_MAX ? "K" : "M_eff", kr > SPEC_MAG_MAX ? kr : mr, SPEC_MAG_MAX);
+}
+
 /* Derived quantities of a new element, at the key that produced them
  * (issue 10): what iso_element_prepare derives (the tuned bar mass, a dual
  * bar's M, M3, K3) and the bar's effective masses M (1-rho)^2, M rho^2,
@@ -366,10 +400,11 @@ static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt
  * does, so that M omega^2 and K/omega^2 stay finite in the model. Then the
  * model builder's own checks (iso_element_prepare) run here with the item's
  * location, so no element error reaches the builder unlocated. */
-static void elem_check(spec_ctx *c, ynode *item, const iso_element *e0)
+static void elem_check(spec_ctx *c, ynode *item, ynode *pnode, const iso_element *e0)
 {
-    if (e0->kind == ISO_ELEMENT_SPRING) return;
     iso_element e = *e0;
+    elem_lever(c, item, pnode, e0, 0);
+    if (e0->kind == ISO_ELEMENT_SPRING) return;
     char why[ISO_MSG_MAX / 2];
     int tuned = e0->tune_omega > 0, by_notches = e0->kind == ISO_ELEMENT_DUAL_BAR && tuned;
     const char *mkey = by_notches ? "notches" : tuned ? "tune" : ymap_get(item, "mass") ? "mass" : "weight";
@@ -414,9 +449,10 @@ static void elem_check(spec_ctx *c, ynode *item, const iso_element *e0)
                       "M3 max((1-lambda)^2, lambda^2) is %.6g kg: above the range isotune accepts "
                       "(%g to %g kg)", e.m3 * (l1 > l2 ? l1 : l2));
     }
+    elem_lever(c, item, pnode, &e, 1);
 }
 
-static void add_elem(spec_ctx *c, ynode *where, iso_element_kind kind, const char *name,
+static void add_elem(spec_ctx *c, ynode *where, ynode *pnode, iso_element_kind kind, const char *name,
                      const double P[3], const double dir[3], const iso_params *p, double k,
                      double cd, double eta, int shares)
 {
@@ -452,7 +488,7 @@ static void add_elem(spec_ctx *c, ynode *where, iso_element_kind kind, const cha
             e->eta3 = p->eta3;
         }
     }
-    elem_check(c, where, e);
+    elem_check(c, where, pnode, e);
 }
 
 /* The dual bar's own keys: M3 | weight3 | K3, notches, absorber, lambda, C3,
@@ -598,7 +634,7 @@ void spec_isolator_item(spec_ctx *c, ynode *item, size_t index, int bench)
         iso_element_kind kind = is_spring ? ISO_ELEMENT_SPRING
                                 : is_bar  ? ISO_ELEMENT_BAR
                                           : ISO_ELEMENT_DUAL_BAR;
-        add_elem(c, item, kind, base, origin, p.dir, &p, p.k, p.cdamp, p.eta, -1);
+        add_elem(c, item, NULL, kind, base, origin, p.dir, &p, p.k, p.cdamp, p.eta, -1);
         spec_finish(c, item, T);
         return;
     }
@@ -617,6 +653,9 @@ void spec_isolator_item(spec_ctx *c, ynode *item, size_t index, int bench)
         } else
             spec_point(c, at, fr, P);
         spec_path_pop(c, old);
+        ynode *pn = list ? at->items[k] : at;
+        c->pt_index = list ? (long)k : -1;
+        if (pn->type == YN_MAP && ymap_get(pn, "at")) pn = ymap_get(pn, "at");
         char name[ISO_NAME_MAX];
         if (list)
             iso_fmt(name, sizeof name, "%s-%zu", base, k + 1);
@@ -627,16 +666,16 @@ void spec_isolator_item(spec_ctx *c, ynode *item, size_t index, int bench)
             char sub[ISO_NAME_MAX];
             size_t vert = c->sp->n_el;
             iso_fmt(sub, sizeof sub, "%.50s vert", name);
-            add_elem(c, item, ISO_ELEMENT_BAR, sub, P, ez, &p, p.k, p.cdamp, p.eta, -1);
+            add_elem(c, item, pn, ISO_ELEMENT_BAR, sub, P, ez, &p, p.k, p.cdamp, p.eta, -1);
             iso_fmt(sub, sizeof sub, "%.50s lat", name);
-            add_elem(c, item, ISO_ELEMENT_BAR, sub, P, ey, &p, p.k, p.cdamp, p.eta, (int)vert);
+            add_elem(c, item, pn, ISO_ELEMENT_BAR, sub, P, ey, &p, p.k, p.cdamp, p.eta, (int)vert);
             iso_fmt(sub, sizeof sub, "%.50s long", name);
-            add_elem(c, item, ISO_ELEMENT_SPRING, sub, P, ex, &p, p.kx, p.cx, p.etax, -1);
+            add_elem(c, item, pn, ISO_ELEMENT_SPRING, sub, P, ex, &p, p.kx, p.cx, p.etax, -1);
         } else {
             iso_element_kind kind = is_spring ? ISO_ELEMENT_SPRING
                                     : is_bar  ? ISO_ELEMENT_BAR
                                               : ISO_ELEMENT_DUAL_BAR;
-            add_elem(c, item, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, shares);
+            add_elem(c, item, pn, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, shares);
         }
     }
     spec_finish(c, item, T);

@@ -66,7 +66,7 @@ fuzz_regress = executable('fuzz_regress', '../tests/fuzz/fuzz_spec.c',
   dependencies : [m_dep])
 test('fuzz_regressions', fuzz_regress,
   args : [srcroot / 'tests/fuzz/regressions', srcroot / 'tests/data/bad', srcroot / 'problems'],
-  timeout : 300)
+  env : ['ISOTUNE_FUZZ_STRICT=1'], timeout : 300)
 
 # issue 10: extreme-number mutations of the bundled problems (sampling rule and
 # allow-list of known failures in the script).

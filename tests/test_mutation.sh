@@ -29,20 +29,13 @@ NUM = re.compile(r'(?<![\w.\-+])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w.
 WORD = re.compile(r'(?<![A-Za-z])(-?nan|-?inf(inity)?)(?![A-Za-z])', re.I)
 LOCATED = re.compile(r':\d+:\d+:')
 
-# Known failures (issue 10, "Defects found"; library code owned by others):
-# (problem file, line, value) -> reason. A violation listed here is counted
-# as a known failure, not a failure; a listed case that now holds is
-# reported so the entry can be removed. Filled from the run of 2026-12-15.
-KNOWN = {
-    ("problems/iris/bo105-bench.yaml", 28, "1e308"): "a model-level error after unit conversion has no file:line:col (issue 10, Wrong locations)",
-    ("problems/iris/bo105-bench.yaml", 28, "1e-308"): "a model-level error after unit conversion has no file:line:col (issue 10, Wrong locations)",
-    ("problems/iris/bo105-bench.yaml", 28, "4.9e-324"): "a model-level error after unit conversion has no file:line:col (issue 10, Wrong locations)",
-    ("problems/iris/bo105-bench.yaml", 28, "1e+30"): "a bucket that does not open prints 'nan to nan Hz' / a published figure 'computed nan' (issue 10, NaN in text output)",
-    ("problems/iris/bo105-bench.yaml", 28, "1e-30"): "a bucket that does not open prints 'nan to nan Hz' / a published figure 'computed nan' (issue 10, NaN in text output)",
-    ("problems/kaman1968/case30.yaml", 34, "1e+30"): "a bucket that does not open prints 'nan to nan Hz' / a published figure 'computed nan' (issue 10, NaN in text output)",
-    ("problems/kaman1968/pareto-case06-free.yaml", 45, "1e308"): "check: A(omega) singular at inf Hz, unlocated (issue 10, Bounds that overflow / Wrong locations)",
-    ("problems/kaman1968/tune-case04-fixed-rho.yaml", 44, "1e308"): "check: A(omega) singular at inf Hz, unlocated (issue 10, Bounds that overflow / Wrong locations)",
-}
+# Known failures: (problem file, line, value) -> reason. A violation listed
+# here is counted as a known failure, not a failure; a listed case that now
+# holds is reported so the entry can be removed. Empty since the fixes of
+# issue 10 (model-level errors located at their key, derived quantities and
+# bounds held to the magnitude range, no nan/inf in published figures or TR):
+# every class the run of 2026-12-15 found is gone (MUTATION_SAMPLE=all).
+KNOWN = {}
 
 files = sorted(glob.glob(os.path.join(root, "problems", "**", "*.yaml"), recursive=True))
 sites = []  # (file, line index, start, end)
