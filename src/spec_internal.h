@@ -132,6 +132,12 @@ void spec_missing_typo_list(spec_ctx *c, ynode *map, const char *allowed, const 
 ynode *spec_req(spec_ctx *c, ynode *map, const char *key);
 const char *spec_scalar(spec_ctx *c, const ynode *n, const char *what);
 
+/* A value's text for a message: s itself, or, longer than SPEC_ECHO_MAX
+ * characters, its head and tail with its length in buf, so that what was
+ * expected, which follows, is never cut off. */
+#define SPEC_ECHO_MAX 40
+const char *spec_echo(const char *s, char *buf, size_t bs);
+
 /* Bare-number factor of the spec's unit system for dimension d. */
 double spec_bare(const spec_ctx *c, iso_dimension d);
 /* A number with an optional unit of dimension d, SI; bare numbers times

@@ -388,13 +388,45 @@ double spec_bare(const spec_ctx *c, iso_dimension d)
     return pow(c->mass_f, d.m) * pow(c->len_f, d.l) * pow(time_f, d.t);
 }
 
+const char *spec_echo(const char *s, char *buf, size_t bs)
+{
+    size_t L = strlen(s);
+    if (L <= SPEC_ECHO_MAX) return s;
+    iso_fmt(buf, bs, "%.24s...%s (%zu characters)", s, s + L - 8, L);
+    return buf;
+}
+
+/* The unit parser's message with the value's text shortened (spec_echo): a
+ * long number must not push what was expected out of the message. */
+static void units_fail(spec_ctx *c, const ynode *n, iso_dimension d, double bare_factor)
+{
+    const char *s = n->str;
+    size_t L = strlen(s), ms = 2 * L + 512;
+    char *m = iso_malloc(ms);
+    if (!m) SPEC_NOMEM(c, n);
+    double v;
+    (void)iso_units_parse(s, d, bare_factor, &v, m, ms);
+    char out[ISO_MSG_MAX / 2], eb[96];
+    const char *e = spec_echo(s, eb, sizeof eb), *at = strstr(m, s);
+    if (at)
+        iso_fmt(out, sizeof out, "%.*s%s%s", (int)(at - m), m, e, at + L);
+    else
+        iso_fmt(out, sizeof out, "%s", m);
+    free(m);
+    SPEC_FAIL(c, n, "%s", out);
+}
+
 double spec_quantity_f(spec_ctx *c, const ynode *n, iso_dimension d, double bare_factor)
 {
     const char *s = spec_scalar(c, n, "a number");
-    char m[256];
+    char m[256], eb[96];
     double v;
     if (n->len == 0) SPEC_FAIL(c, n, "expected a number, got an empty value");
-    if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) SPEC_FAIL(c, n, "%s", m);
+    if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) {
+        if (strlen(s) > SPEC_ECHO_MAX) units_fail(c, n, d, bare_factor);
+        SPEC_FAIL(c, n, "%s", m);
+    }
+    s = spec_echo(s, eb, sizeof eb);
     /* Every magnitude in SI is 0 or within [SPEC_MAG_MIN, SPEC_MAG_MAX]: then
      * products and quotients of up to three inputs (omega^2 M, K/omega^2,
      * k x) stay finite and normal, so no derived quantity overflows or
@@ -414,14 +446,16 @@ double spec_quantity(spec_ctx *c, const ynode *n, iso_dimension d)
 double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
-    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", n->str);
+    char eb[96];
+    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", spec_echo(n->str, eb, sizeof eb));
     return v;
 }
 
 double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
-    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", n->str);
+    char eb[96];
+    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", spec_echo(n->str, eb, sizeof eb));
     return v;
 }
 
@@ -431,7 +465,9 @@ long spec_integer(spec_ctx *c, const ynode *n, long lo, long hi)
     char *end;
     errno = 0;
     long v = strtol(s, &end, 10);
-    if (end == s || *end || errno) SPEC_FAIL(c, n, "expected an integer, got \"%s\"", s);
+    char eb[96];
+    if (end == s || *end || errno)
+        SPEC_FAIL(c, n, "expected an integer, got \"%s\"", spec_echo(s, eb, sizeof eb));
     if (v < lo || v > hi) SPEC_FAIL(c, n, "must be between %ld and %ld (got %ld)", lo, hi, v);
     return v;
 }
@@ -501,10 +537,12 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
 {
     const char *s = spec_scalar(c, n, "a frequency (e.g. N/rev, 4/rev, \"28 Hz\")");
     size_t L = strlen(s);
+    char eb[96];
+    const char *es = spec_echo(s, eb, sizeof eb);
     double omega = 0;
     if (L >= 4 && strcmp(s + L - 4, "/rev") == 0) {
         char head[64];
-        if (L - 4 >= sizeof head) SPEC_FAIL(c, n, "bad harmonic \"%s\"", s);
+        if (L - 4 >= sizeof head) SPEC_FAIL(c, n, "bad harmonic \"%s\"", es);
         memcpy(head, s, L - 4);
         head[L - 4] = 0;
         double mult = 1;
@@ -516,20 +554,20 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
             mult = strtod(head, &end);
             if (*end || !(mult > 0) || !isfinite(mult))
                 SPEC_FAIL(c, n, "bad harmonic \"%s\" (expected 1/rev, N/rev, 2N/rev, 8/rev, ...)",
-                          s);
+                          es);
         }
         if (per_n) mult *= c->sp->cas.blades;
         omega = mult * c->sp->cas.rotor_omega;
     } else {
         omega = spec_quantity_f(c, n, SPEC_D_FREQ, bare_f);
     }
-    if (!(omega > 0)) SPEC_FAIL(c, n, "frequency must be positive (got \"%s\")", s);
+    if (!(omega > 0)) SPEC_FAIL(c, n, "frequency must be positive (got \"%s\")", es);
     /* A harmonic is a multiple of the rotor speed, not a number through
      * spec_quantity: hold it to the same magnitudes, so that omega^2, K/omega^2
      * and M omega^2 stay finite (a 1e308/rev notch gave a bar mass of 0 kg). */
     if (!(omega >= SPEC_MAG_MIN && omega <= SPEC_MAG_MAX))
         SPEC_FAIL(c, n, "\"%s\" is %s%.6g rad/s: out of the range isotune accepts (%g to %g rad/s)",
-                  s, isfinite(omega) ? "" : "above ", isfinite(omega) ? omega : SPEC_MAG_MAX,
+                  es, isfinite(omega) ? "" : "above ", isfinite(omega) ? omega : SPEC_MAG_MAX,
                   SPEC_MAG_MIN, SPEC_MAG_MAX);
     if (label) iso_fmt(label, lsz, "%s", s);
     return omega;
