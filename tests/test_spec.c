@@ -1062,6 +1062,77 @@ static void test_nomem(void)
     iso_spec_destroy(none);
 }
 
+/* ------------------------------------------------------------------------ */
+/* 5. Issue 10 / 11: the dual-bar limit, typo suggestions                     */
+
+/* Load HEAD HUB DAVI + extra; status, message and key out. */
+static iso_status load_extra(const char *extra, char *msg, size_t ms, char *key, size_t ks)
+{
+    sbuf b = {0};
+    sb_add(&b, "%s%s%s%s", HEAD, HUB, DAVI, extra);
+    iso_spec *sp = iso_spec_create();
+    iso_status st = iso_spec_load_string(sp, b.s, b.n, "<extra>", NULL);
+    snprintf(msg, ms, "%s", iso_spec_message(sp));
+    snprintf(key, ks, "%s", iso_spec_location_of_error(sp)->key);
+    iso_spec_destroy(sp);
+    sb_free(&b);
+    return st;
+}
+
+static void test_dual_bar_limit(void)
+{
+    char msg[1024], key[256];
+    for (int n = ISO_MAX_DUAL_BARS; n <= ISO_MAX_DUAL_BARS + 1; n++) {
+        sbuf b = {0};
+        sb_add(&b, "  - {type: dual_bar, name: iris, dir: z, relative_to: upper_cg, K: \"5000 lbf/in\", "
+                   "rho: -4, j: 0, lambda: 3, weight3: \"2 lbf\", notches: [N/rev, 2N/rev], at: [");
+        for (int i = 0; i < n; i++) sb_add(&b, "%s[%g, 0, -1]", i ? ", " : "", 0.001 * i);
+        sb_add(&b, "]}\n");
+        iso_status st = load_extra(b.s, msg, sizeof msg, key, sizeof key);
+        if (n == ISO_MAX_DUAL_BARS)
+            tu_check(st == ISO_OK, "%d dual bars (the limit): observed %s \"%s\", expected ISO_OK", n,
+                     status_name(st), msg);
+        else
+            tu_check(st == ISO_ERR_SPEC && !strcmp(key, "isolators[1].at") &&
+                         strstr(msg, "more than 100 dual bars (ISO_MAX_DUAL_BARS)"),
+                     "%d dual bars: observed %s key \"%s\" \"%s\", expected ISO_ERR_SPEC at "
+                     "isolators[1].at, \"more than 100 dual bars\"", n, status_name(st), key, msg);
+        sb_free(&b);
+    }
+}
+
+static void test_typos(void)
+{
+    static const struct {
+        const char *extra, *key, *want; /* want NULL: no suggestion */
+    } T[] = {
+        /* one-letter keys match only by case: x is not a typo of K */
+        {"  - {type: spring, name: s, at: [0, 0, 0], dir: z, K: 1000, x: 1}\n", "isolators[1].x", NULL},
+        {"  - {type: spring, name: s, at: [0, 0, 0], dir: z, K: 1000, Eta: 0.1}\n", "isolators[1].Eta",
+         "unknown key \"Eta\": did you mean \"eta\"?"},
+        {"  - {type: spring, name: s, at: [0, 0, 0], dir: z, k: 1000}\n", "isolators[1].k",
+         "unknown key \"k\": did you mean \"K\"?"},
+        /* too far from dir (5 edits): the missing key is the error */
+        {"  - {type: spring, name: s, at: [0, 0, 0], drection: z, K: 1000}\n", "isolators[1].dir",
+         "missing required key \"dir\""},
+        {"  - {type: spring, name: s, at: [0, 0, 0], dri: z, K: 1000}\n", "isolators[1].dri",
+         "unknown key \"dri\": did you mean \"dir\"?"},
+        {"  - {type: spring, name: s, at: [0, 0, 0], dir: z, K: 1000, relative_too: datum}\n",
+         "isolators[1].relative_too", "unknown key \"relative_too\": did you mean \"relative_to\"?"},
+        {"excitaton: unit_hub_forces\n", "excitaton", "unknown key \"excitaton\": did you mean \"excitation\"?"},
+    };
+    char msg[1024], key[256];
+    for (size_t i = 0; i < sizeof T / sizeof T[0]; i++) {
+        iso_status st = load_extra(T[i].extra, msg, sizeof msg, key, sizeof key);
+        int ok = st == ISO_ERR_SPEC && !strcmp(key, T[i].key) &&
+                 (strstr(msg, "unknown key") || (T[i].want && strstr(T[i].want, "missing"))) &&
+                 (T[i].want ? strstr(msg, T[i].want) != NULL : strstr(msg, "did you mean") == NULL);
+        tu_check(ok, "typo %zu: observed %s key \"%s\" \"%s\", expected ISO_ERR_SPEC at %s with %s%s%s", i,
+                 status_name(st), key, msg, T[i].key, T[i].want ? "\"" : "", T[i].want ? T[i].want : "no suggestion",
+                 T[i].want ? "\"" : "");
+    }
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1079,5 +1150,7 @@ int main(int argc, char **argv)
     test_explicit_bodies();
     test_dual_below();
     test_nomem();
+    test_dual_bar_limit();
+    test_typos();
     return tu_done();
 }
