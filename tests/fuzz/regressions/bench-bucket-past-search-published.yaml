@@ -1,3 +1,5 @@
+# Regression (issue 10, mutation test): bo105-bench with the airframe weight 1e+30 lbf; the published
+# bucket width printed "computed nan" (its bucket reaches past the search range): now "could not evaluate".
 # BO-105 IRIS bench rig: one single-frequency metal antiresonant unit.
 # Source: Boeing Vertol, IRIS (Improved Rotor Isolation System) for the BO-105
 # and YUH-61A, 1976. Published: the metal unit tuned to 4/rev of 424 rpm

@@ -1,3 +1,5 @@
+# Regression (issue 10): a bench dual-bar design with no constraints (the fuzzer's NULL pointer
+# arithmetic; the automatic reachability constraint is the only one). Runs load, TR, optimize, reload.
 isotune: 1
 name: "BO-105 dual-frequency IRIS unit: widest 4/rev and 8/rev buckets under a weight limit"
 units: imperial

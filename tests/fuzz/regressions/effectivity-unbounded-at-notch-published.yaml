@@ -1,3 +1,5 @@
+# Regression (issue 10, mutation test): bo105 with the rotor at 1e+30 rpm; the published effectivity
+# at 4/rev printed "computed inf": now "unbounded".
 # BO-105 with IRIS: four vertical antiresonant units under an H-frame and a
 # fifth, lateral bar.
 # Source: Boeing Vertol, IRIS for the BO-105 and YUH-61A, 1976 (bench figures
