@@ -28,6 +28,83 @@ void spec_design_free(design_desc *d)
 /* ------------------------------------------------------------------------ */
 /* Design problem: design / objective / constraints / optimizer             */
 
+/* A condition's model, as the objective builds it (objective.c,
+ * variant_def: the lower body moved by cg_shift and loaded by lower_mass,
+ * the reference aircraft rebuilt from the two bodies), must build, with its
+ * figures in the magnitude range: refused here at the condition's key
+ * (issue 10), not as an unlocated "model variant does not build" at set-up.
+ * speed scales every harmonic: they stay in the range too. */
+static void condition_check(spec_ctx *c, ynode *it, const iso_condition *k, ynode *mnode,
+                            const char *mkey)
+{
+    const iso_spec *s = c->sp;
+    ynode *sp = ymap_get(it, "speed");
+    for (size_t h = 0; sp && h <= s->cas.n_harmonics; h++) {
+        double w = k->speed_factor * (h ? s->cas.harmonics[h - 1].omega : s->cas.rotor_omega);
+        if (!(w >= SPEC_MAG_MIN && w <= SPEC_MAG_MAX))
+            SPEC_FAILK(c, sp, "speed", "%.6g times %s is %.6g rad/s: out of the range isotune accepts "
+                       "(%g to %g rad/s)", k->speed_factor, h ? s->cas.harmonics[h - 1].label : "the rotor speed",
+                       w, SPEC_MAG_MIN, SPEC_MAG_MAX);
+    }
+    ynode *cgs = ymap_get(it, "cg_shift");
+    if (s->is_bench || (!cgs && !mnode)) return;
+    iso_model_def md = s->def;
+    md.elements = s->el;
+    md.n_elements = s->n_el;
+    iso_body *R = &md.upper, *F = &md.lower, *S = &md.reference;
+    for (int a = 0; a < 3; a++) F->cg[a] += k->cg_shift[a];
+    F->mass += k->lower_mass_change;
+    /* m_S = m_R + m_F, c_S = (m_R c_R + m_F c_F) / m_S,
+     * I_S = I_R + I_F + pa(m_R, c_R - c_S) + pa(m_F, c_F - c_S). */
+    double dR[3], dF[3], pa[9] = {0};
+    S->mass = R->mass + F->mass;
+    for (int a = 0; a < 3; a++) {
+        S->cg[a] = (R->mass * R->cg[a] + F->mass * F->cg[a]) / S->mass;
+        dR[a] = R->cg[a] - S->cg[a];
+        dF[a] = F->cg[a] - S->cg[a];
+    }
+    iso_parallel_axis_add(pa, R->mass, dR);
+    iso_parallel_axis_add(pa, F->mass, dF);
+    if (c->pa_diagonal) pa[1] = pa[2] = pa[3] = pa[5] = pa[6] = pa[7] = 0;
+    for (int i = 0; i < 9; i++) S->inertia[i] = R->inertia[i] + F->inertia[i] + pa[i];
+    int ok = iso_spd3(S->inertia) && iso_finite3(S->cg);
+    for (int i = 0; i < 9 && ok; i++) ok = isfinite(S->inertia[i]) && fabs(S->inertia[i]) <= SPEC_MAG_MAX;
+    char why[ISO_MSG_MAX / 2] = "";
+    if (!ok)
+        iso_fmt(why, sizeof why, "the aircraft inertia (parallel axes, xx=%.6g yy=%.6g zz=%.6g kg m^2) is not "
+                "positive definite within the range isotune accepts (up to %g)", S->inertia[0], S->inertia[4],
+                S->inertia[8], SPEC_MAG_MAX);
+    /* The isolators' lever arms to the moved lower cg (spec_model.c). */
+    for (size_t e = 0; ok && e < md.n_elements; e++) {
+        double d[3];
+        for (int a = 0; a < 3; a++) d[a] = md.elements[e].point[a] - F->cg[a];
+        double kr = md.elements[e].k * iso_dot3(d, d);
+        if (!(kr <= SPEC_MAG_MAX)) {
+            ok = 0;
+            iso_fmt(why, sizeof why, "element %s's rotational stiffness about the moved lower cg, K |P - c|^2 = "
+                    "%.6g, is above the range isotune accepts (up to %g)", md.elements[e].name, kr, SPEC_MAG_MAX);
+        }
+    }
+    if (ok) {
+        iso_model *m = iso_model_create();
+        if (!m) SPEC_NOMEM(c, it);
+        iso_status st = iso_model_build(m, &md);
+        if (st == ISO_ERR_NOMEM) {
+            iso_model_destroy(m);
+            SPEC_NOMEM(c, it);
+        }
+        if (st != ISO_OK) {
+            ok = 0;
+            iso_fmt(why, sizeof why, "%s", iso_model_message(m));
+        }
+        iso_model_destroy(m);
+    }
+    if (ok) return;
+    int blame_cg = cgs && (k->cg_shift[0] != 0 || k->cg_shift[1] != 0 || k->cg_shift[2] != 0);
+    SPEC_FAILK(c, blame_cg ? cgs : mnode ? mnode : it, blame_cg ? "cg_shift" : mnode ? mkey : "name",
+               "the condition's model does not build: %s", why);
+}
+
 static const struct {
     const char *name;
     dv_field f;
@@ -383,6 +460,7 @@ static void design_conditions(spec_ctx *c, ynode *list, design_desc *d)
             spec_path_pop(c, o2);
         }
         if ((v = ymap_get(it, "weight"))) SPEC_WITH_KEY(c, "weight", k->weight = spec_positive(c, v, SPEC_D_NONE));
+        condition_check(c, it, k, lm ? lm : lf, lm ? "lower_mass" : "lower_mass_fraction");
         spec_finish_map_list(c, it, "name, speed, lower_mass, lower_mass_fraction, cg_shift, weight");
         d->n_conds++;
         spec_path_pop(c, old);
