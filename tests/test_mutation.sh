@@ -34,7 +34,9 @@ LOCATED = re.compile(r':\d+:\d+:')
 # holds is reported so the entry can be removed. Empty since the fixes of
 # issue 10 (model-level errors located at their key, derived quantities and
 # bounds held to the magnitude range, no nan/inf in published figures or TR):
-# every class the run of 2026-12-15 found is gone (MUTATION_SAMPLE=all).
+# every class the runs of 2026-12-15 found is gone (every third number of
+# every problem with all 8 values through solve, solve --json and check,
+# about 25,000 runs: 0 violations once the design conditions were checked).
 KNOWN = {}
 
 files = sorted(glob.glob(os.path.join(root, "problems", "**", "*.yaml"), recursive=True))
