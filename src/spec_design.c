@@ -28,6 +28,83 @@ void spec_design_free(design_desc *d)
 /* ------------------------------------------------------------------------ */
 /* Design problem: design / objective / constraints / optimizer             */
 
+/* A condition's model, as the objective builds it (objective.c,
+ * variant_def: the lower body moved by cg_shift and loaded by lower_mass,
+ * the reference aircraft rebuilt from the two bodies), must build, with its
+ * figures in the magnitude range: refused here at the condition's key
+ * (issue 10), not as an unlocated "model variant does not build" at set-up.
+ * speed scales every harmonic: they stay in the range too. */
+static void condition_check(spec_ctx *c, ynode *it, const iso_condition *k, ynode *mnode,
+                            const char *mkey)
+{
+    const iso_spec *s = c->sp;
+    ynode *sp = ymap_get(it, "speed");
+    for (size_t h = 0; sp && h <= s->cas.n_harmonics; h++) {
+        double w = k->speed_factor * (h ? s->cas.harmonics[h - 1].omega : s->cas.rotor_omega);
+        if (!(w >= SPEC_MAG_MIN && w <= SPEC_MAG_MAX))
+            SPEC_FAILK(c, sp, "speed", "%.6g times %s is %.6g rad/s: out of the range isotune accepts "
+                       "(%g to %g rad/s)", k->speed_factor, h ? s->cas.harmonics[h - 1].label : "the rotor speed",
+                       w, SPEC_MAG_MIN, SPEC_MAG_MAX);
+    }
+    ynode *cgs = ymap_get(it, "cg_shift");
+    if (s->is_bench || (!cgs && !mnode)) return;
+    iso_model_def md = s->def;
+    md.elements = s->el;
+    md.n_elements = s->n_el;
+    iso_body *R = &md.upper, *F = &md.lower, *S = &md.reference;
+    for (int a = 0; a < 3; a++) F->cg[a] += k->cg_shift[a];
+    F->mass += k->lower_mass_change;
+    /* m_S = m_R + m_F, c_S = (m_R c_R + m_F c_F) / m_S,
+     * I_S = I_R + I_F + pa(m_R, c_R - c_S) + pa(m_F, c_F - c_S). */
+    double dR[3], dF[3], pa[9] = {0};
+    S->mass = R->mass + F->mass;
+    for (int a = 0; a < 3; a++) {
+        S->cg[a] = (R->mass * R->cg[a] + F->mass * F->cg[a]) / S->mass;
+        dR[a] = R->cg[a] - S->cg[a];
+        dF[a] = F->cg[a] - S->cg[a];
+    }
+    iso_parallel_axis_add(pa, R->mass, dR);
+    iso_parallel_axis_add(pa, F->mass, dF);
+    if (c->pa_diagonal) pa[1] = pa[2] = pa[3] = pa[5] = pa[6] = pa[7] = 0;
+    for (int i = 0; i < 9; i++) S->inertia[i] = R->inertia[i] + F->inertia[i] + pa[i];
+    int ok = iso_spd3(S->inertia) && iso_finite3(S->cg);
+    for (int i = 0; i < 9 && ok; i++) ok = isfinite(S->inertia[i]) && fabs(S->inertia[i]) <= SPEC_MAG_MAX;
+    char why[ISO_MSG_MAX / 2] = "";
+    if (!ok)
+        iso_fmt(why, sizeof why, "the aircraft inertia (parallel axes, xx=%.6g yy=%.6g zz=%.6g kg m^2) is not "
+                "positive definite within the range isotune accepts (up to %g)", S->inertia[0], S->inertia[4],
+                S->inertia[8], SPEC_MAG_MAX);
+    /* The isolators' lever arms to the moved lower cg (spec_model.c). */
+    for (size_t e = 0; ok && e < md.n_elements; e++) {
+        double d[3];
+        for (int a = 0; a < 3; a++) d[a] = md.elements[e].point[a] - F->cg[a];
+        double kr = md.elements[e].k * iso_dot3(d, d);
+        if (!(kr <= SPEC_MAG_MAX)) {
+            ok = 0;
+            iso_fmt(why, sizeof why, "element %s's rotational stiffness about the moved lower cg, K |P - c|^2 = "
+                    "%.6g, is above the range isotune accepts (up to %g)", md.elements[e].name, kr, SPEC_MAG_MAX);
+        }
+    }
+    if (ok) {
+        iso_model *m = iso_model_create();
+        if (!m) SPEC_NOMEM(c, it);
+        iso_status st = iso_model_build(m, &md);
+        if (st == ISO_ERR_NOMEM) {
+            iso_model_destroy(m);
+            SPEC_NOMEM(c, it);
+        }
+        if (st != ISO_OK) {
+            ok = 0;
+            iso_fmt(why, sizeof why, "%s", iso_model_message(m));
+        }
+        iso_model_destroy(m);
+    }
+    if (ok) return;
+    int blame_cg = cgs && (k->cg_shift[0] != 0 || k->cg_shift[1] != 0 || k->cg_shift[2] != 0);
+    SPEC_FAILK(c, blame_cg ? cgs : mnode ? mnode : it, blame_cg ? "cg_shift" : mnode ? mkey : "name",
+               "the condition's model does not build: %s", why);
+}
+
 static const struct {
     const char *name;
     dv_field f;
@@ -141,6 +218,9 @@ static double el_field(const iso_element *e, dv_field f)
     }
 }
 
+/* The keys of a design variable. */
+#define DV_KEYS "name, field, elements, bounds, range, total, mirror, relative_to, j, scale"
+
 static void design_variable(spec_ctx *c, ynode *it, design_var *v)
 {
     iso_spec *s = c->sp;
@@ -252,6 +332,10 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
                   "linked variable needs one start value", f, v->v0, val);
     }
     ynode *b = ymap_get(it, "bounds"), *r = ymap_get(it, "range");
+    if (!b && !r) {
+        spec_missing_typo_list(c, it, DV_KEYS, "bounds");
+        spec_missing_typo_list(c, it, DV_KEYS, "range");
+    }
     if ((b != NULL) == (r != NULL)) SPEC_FAILK(c, it, "bounds", "give bounds [lo, hi] or range [factor_lo, factor_hi]");
     {
         ynode *bn = b ? b : r;
@@ -268,6 +352,28 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
             hi = fmax(a, bb);
         }
         if (!(hi >= lo)) SPEC_FAIL(c, bn, "expected low <= high");
+        /* Bounds the optimizer can work in (issue 10). A variable is scaled to
+         * x in [0, 1]: v = lo + x (hi - lo), or v = lo (hi/lo)^x with scale: log.
+         * The bounds themselves (a range multiplies the start) must stay within
+         * the magnitudes of every input, the width and log(hi/lo) finite, and
+         * a linear width at most 1e9 times the start value: wider, one step of
+         * x in double precision (2.2e-16 (hi - lo)) is a visible part of the
+         * start, which moved silently (bounds [-1e59, 1e59] on a z of -1 ft
+         * started the optimizer at 0 and reported infeasible). */
+        if (!(fabs(lo) <= SPEC_MAG_MAX && fabs(hi) <= SPEC_MAG_MAX) ||
+            (lo != 0 && fabs(lo) < SPEC_MAG_MIN) || (hi != 0 && fabs(hi) < SPEC_MAG_MIN))
+            SPEC_FAIL(c, bn, "the bounds are [%.6g, %.6g] in SI units: out of the range isotune accepts "
+                      "(0, or a magnitude from %g to %g)", lo, hi, SPEC_MAG_MIN, SPEC_MAG_MAX);
+        double width = hi - lo;
+        if (!isfinite(width))
+            SPEC_FAIL(c, bn, "the width of the bounds, %.6g - %.6g, overflows", hi, lo);
+        if (v->log_scale && lo > 0 && !isfinite(log(hi / lo)))
+            SPEC_FAIL(c, bn, "scale: log: log(high/low) of [%.6g, %.6g] is not finite", lo, hi);
+        if (!v->log_scale && v->v0 != 0 && width > 1e9 * fabs(v->v0))
+            SPEC_FAIL(c, bn, "the bounds are %.3g times wider than the start value %.6g%s%s: the optimizer "
+                      "scales the variable to [0, 1] and could not resolve the start; narrow them%s",
+                      width / fabs(v->v0), v->v0 / v->unit_factor, v->unit[0] ? " " : "", v->unit,
+                      lo > 0 ? " or give scale: log" : "");
         if (!(v->v0 >= lo - 1e-12 * fabs(lo)) || !(v->v0 <= hi + 1e-12 * fabs(hi)))
             SPEC_FAIL(c, bn, "the start value %g%s%s lies outside [%g, %g]", v->v0 / v->unit_factor, v->unit[0] ? " " : "", v->unit,
                  lo / v->unit_factor, hi / v->unit_factor);
@@ -277,7 +383,7 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         v->hi = hi;
         spec_path_pop(c, old);
     }
-    spec_finish_map_list(c, it, "name, field, elements, bounds, range, total, mirror, relative_to, j, scale");
+    spec_finish_map_list(c, it, DV_KEYS);
 }
 
 static int parse_dir_name(const char *d)
@@ -354,6 +460,7 @@ static void design_conditions(spec_ctx *c, ynode *list, design_desc *d)
             spec_path_pop(c, o2);
         }
         if ((v = ymap_get(it, "weight"))) SPEC_WITH_KEY(c, "weight", k->weight = spec_positive(c, v, SPEC_D_NONE));
+        condition_check(c, it, k, lm ? lm : lf, lm ? "lower_mass" : "lower_mass_fraction");
         spec_finish_map_list(c, it, "name, speed, lower_mass, lower_mass_fraction, cg_shift, weight");
         d->n_conds++;
         spec_path_pop(c, old);

@@ -48,6 +48,8 @@ typedef struct {
     double gravity;
     double cg_upper[3], cg_lower[3], cg_aircraft[3];
     int pa_diagonal; /* aircraft.parallel_axis: diagonal */
+    size_t n_dual;   /* dual bars so far (ISO_MAX_DUAL_BARS) */
+    long pt_index;   /* the at: list index of the element being added, -1: one point */
 } spec_ctx;
 
 /* The magnitudes a quantity may have in SI (0 aside): docs/spec.md, "Limits". */
@@ -120,9 +122,22 @@ void spec_finish(spec_ctx *c, ynode *map, spec_keys t);
  * section's form). */
 void spec_finish_map_list(spec_ctx *c, ynode *map, const char *allowed);
 
+/* Before failing "missing required key K" (issue 11): if map holds a key
+ * not in its table (t, or the ", "-separated allowed list) that is a typo
+ * of K (edit distance <= 2, spec_read.c), fail at that key instead:
+ * 'unknown key "blads": did you mean "blades"?'. Returns if none. */
+void spec_missing_typo(spec_ctx *c, ynode *map, spec_keys t, const char *key);
+void spec_missing_typo_list(spec_ctx *c, ynode *map, const char *allowed, const char *key);
+
 /* Required key without a table: fails "missing required key "key"". */
 ynode *spec_req(spec_ctx *c, ynode *map, const char *key);
 const char *spec_scalar(spec_ctx *c, const ynode *n, const char *what);
+
+/* A value's text for a message: s itself, or, longer than SPEC_ECHO_MAX
+ * characters, its head and tail with its length in buf, so that what was
+ * expected, which follows, is never cut off. */
+#define SPEC_ECHO_MAX 40
+const char *spec_echo(const char *s, char *buf, size_t bs);
 
 /* Bare-number factor of the spec's unit system for dimension d. */
 double spec_bare(const spec_ctx *c, iso_dimension d);

@@ -8,6 +8,7 @@
 #include "spec_internal.h"
 #include "spec_units.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -165,32 +166,181 @@ void spec_need_map(spec_ctx *c, const ynode *n, const char *what)
 /* ------------------------------------------------------------------------ */
 /* Key tables                                                               */
 
-static void unknown_key(spec_ctx *c, const ynode *k, const char *allowed)
+/* Typos (issue 11): the optimal-string-alignment distance (insertions,
+ * deletions, substitutions and swaps of two neighbours each cost 1) between
+ * a and b, letters compared without case, so "blads" -> "blades" is 1,
+ * "wieght" -> "weight" 1 and "k" -> "K" 0. Keys longer than SPEC_TYPO_LEN
+ * are never close to anything. */
+#define SPEC_TYPO_LEN 40
+static int typo_distance(const char *a, const char *b)
 {
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > SPEC_TYPO_LEN || lb > SPEC_TYPO_LEN) return 1000;
+    int d[SPEC_TYPO_LEN + 1][SPEC_TYPO_LEN + 1];
+    for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
+    for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            int cost = tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]);
+            int v = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < v) v = d[i][j - 1] + 1;
+            if (d[i - 1][j - 1] + cost < v) v = d[i - 1][j - 1] + cost;
+            if (i > 1 && j > 1 && tolower((unsigned char)a[i - 1]) == tolower((unsigned char)b[j - 2]) &&
+                tolower((unsigned char)a[i - 2]) == tolower((unsigned char)b[j - 1]) &&
+                d[i - 2][j - 2] + 1 < v)
+                v = d[i - 2][j - 2] + 1;
+            d[i][j] = v;
+        }
+    return d[la][lb];
+}
+
+/* How close typed is to a known key: its distance if it counts as a typo of
+ * it (at most 2, and at most half the longer name, so that one-letter keys
+ * such as K, j or r are only matched by case: "x" is not a typo of "K"),
+ * else -1. */
+static int typo_close(const char *typed, const char *known)
+{
+    if (!strcmp(typed, known)) return -1;
+    int d = typo_distance(typed, known);
+    size_t lt = strlen(typed), lk = strlen(known), lm = lt > lk ? lt : lk;
+    return d <= 2 && (size_t)(2 * d) <= lm ? d : -1;
+}
+
+/* The known keys of a mapping: a table, or a ", "-separated list (the
+ * design section's form), or neither (spec_req). */
+typedef struct {
+    const spec_keys *t;
+    const char *list;
+} key_set;
+
+static size_t key_set_n(key_set ks)
+{
+    if (ks.t) return ks.t->n;
+    if (!ks.list || !ks.list[0]) return 0;
+    size_t n = 1;
+    for (const char *p = ks.list; *p; p++) n += *p == ',';
+    return n;
+}
+
+/* Key i of the set, into buf. */
+static const char *key_set_at(key_set ks, size_t i, char *buf, size_t bs)
+{
+    if (ks.t) return ks.t->keys[i].key;
+    const char *p = ks.list;
+    for (size_t k = 0; k < i; k++) p = strchr(p, ',') + 1;
+    while (*p == ' ') p++;
+    size_t L = strcspn(p, ",");
+    while (L > 0 && p[L - 1] == ' ') L--;
+    if (L >= bs) L = bs - 1;
+    memcpy(buf, p, L);
+    buf[L] = 0;
+    return buf;
+}
+
+static int key_set_has(key_set ks, const char *key)
+{
+    char buf[64];
+    for (size_t i = 0; i < key_set_n(ks); i++)
+        if (!strcmp(key_set_at(ks, i, buf, sizeof buf), key)) return 1;
+    return 0;
+}
+
+/* The known key closest to typed (ties: the one of typed's length, then
+ * the first in the set's order), into out; 0 if none is close. */
+static int closest_key(key_set ks, const char *typed, char *out, size_t os)
+{
+    int best = -1, best_len = 0;
+    char buf[64];
+    for (size_t i = 0; i < key_set_n(ks); i++) {
+        const char *k = key_set_at(ks, i, buf, sizeof buf);
+        int d = typo_close(typed, k);
+        if (d < 0) continue;
+        int same_len = strlen(k) == strlen(typed);
+        if (best < 0 || d < best || (d == best && same_len && !best_len)) {
+            best = d;
+            best_len = same_len;
+            iso_fmt(out, os, "%s", k);
+        }
+    }
+    return best >= 0;
+}
+
+static void unknown_key(spec_ctx *c, const ynode *k, key_set ks, const char *allowed)
+{
+    char near[64];
     spec_path_push(c, k->str);
+    if (closest_key(ks, k->str, near, sizeof near))
+        SPEC_FAIL(c, k, "unknown key \"%s\": did you mean \"%s\"? (expected one of: %s)", k->str,
+                  near, allowed);
     SPEC_FAIL(c, k, "unknown key \"%s\" (expected one of: %s)", k->str, allowed);
+}
+
+/* A required key is missing from map: if an unknown key of map (not read,
+ * not in the set) is a typo of it, that key is the error. */
+static void missing_typo(spec_ctx *c, ynode *map, key_set ks, const char *key, const char *allowed)
+{
+    if (!map || map->type != YN_MAP) return;
+    int best = -1;
+    const ynode *bk = NULL;
+    for (size_t i = 0; i < map->n; i++) {
+        const ynode *k = map->items[2 * i];
+        if (map->used[i] || k->type != YN_SCALAR || key_set_has(ks, k->str)) continue;
+        int d = typo_close(k->str, key);
+        if (d >= 0 && (best < 0 || d < best)) {
+            best = d;
+            bk = k;
+        }
+    }
+    if (!bk) return;
+    spec_path_push(c, bk->str);
+    if (allowed)
+        SPEC_FAIL(c, bk, "unknown key \"%s\": did you mean \"%s\"? (expected one of: %s)", bk->str,
+                  key, allowed);
+    SPEC_FAIL(c, bk, "unknown key \"%s\": did you mean \"%s\"?", bk->str, key);
+}
+
+/* The table's keys as one ", "-separated string, in its order (as the docs
+ * list them). */
+static void table_list(spec_keys t, char *allowed, size_t as)
+{
+    size_t len = 0;
+    allowed[0] = 0;
+    for (size_t k = 0; k < t.n && len + 1 < as; k++) {
+        iso_fmt(allowed + len, as - len, "%s%s", k ? ", " : "", t.keys[k].key);
+        len += strlen(allowed + len);
+    }
 }
 
 void spec_finish_map_list(spec_ctx *c, ynode *map, const char *allowed)
 {
+    key_set ks = {NULL, allowed};
     for (size_t i = 0; i < map->n; i++)
-        if (!map->used[i]) unknown_key(c, map->items[2 * i], allowed);
+        if (!map->used[i]) unknown_key(c, map->items[2 * i], ks, allowed);
 }
 
 void spec_finish(spec_ctx *c, ynode *map, spec_keys t)
 {
+    key_set ks = {&t, NULL};
     for (size_t i = 0; i < map->n; i++) {
         if (map->used[i]) continue;
-        /* The message lists the table in its order, as the docs do. */
         char allowed[ISO_MSG_MAX / 2 - 64];
-        size_t len = 0;
-        allowed[0] = 0;
-        for (size_t k = 0; k < t.n && len + 1 < sizeof allowed; k++) {
-            iso_fmt(allowed + len, sizeof allowed - len, "%s%s", k ? ", " : "", t.keys[k].key);
-            len += strlen(allowed + len);
-        }
-        unknown_key(c, map->items[2 * i], allowed);
+        table_list(t, allowed, sizeof allowed);
+        unknown_key(c, map->items[2 * i], ks, allowed);
     }
+}
+
+void spec_missing_typo(spec_ctx *c, ynode *map, spec_keys t, const char *key)
+{
+    char allowed[ISO_MSG_MAX / 2 - 64];
+    table_list(t, allowed, sizeof allowed);
+    key_set ks = {&t, NULL};
+    missing_typo(c, map, ks, key, allowed);
+}
+
+void spec_missing_typo_list(spec_ctx *c, ynode *map, const char *allowed, const char *key)
+{
+    key_set ks = {NULL, allowed};
+    missing_typo(c, map, ks, key, allowed);
 }
 
 ynode *spec_get(spec_ctx *c, ynode *map, spec_keys t, const char *key)
@@ -203,6 +353,7 @@ ynode *spec_get(spec_ctx *c, ynode *map, spec_keys t, const char *key)
                      key);
     ynode *v = ymap_get(map, key);
     if (!v && k->required) {
+        spec_missing_typo(c, map, t, key);
         spec_path_push(c, key);
         if (k->expect && k->expect[0])
             SPEC_FAIL(c, map, "missing required key \"%s\" (%s)", key, k->expect);
@@ -215,6 +366,8 @@ ynode *spec_req(spec_ctx *c, ynode *map, const char *key)
 {
     ynode *v = ymap_get(map, key);
     if (!v) {
+        key_set none = {NULL, NULL};
+        missing_typo(c, map, none, key, NULL);
         spec_path_push(c, key);
         SPEC_FAIL(c, map, "missing required key \"%s\"", key);
     }
@@ -237,13 +390,45 @@ double spec_bare(const spec_ctx *c, iso_dimension d)
     return pow(c->mass_f, d.m) * pow(c->len_f, d.l) * pow(time_f, d.t);
 }
 
+const char *spec_echo(const char *s, char *buf, size_t bs)
+{
+    size_t L = strlen(s);
+    if (L <= SPEC_ECHO_MAX) return s;
+    iso_fmt(buf, bs, "%.24s...%s (%zu characters)", s, s + L - 8, L);
+    return buf;
+}
+
+/* The unit parser's message with the value's text shortened (spec_echo): a
+ * long number must not push what was expected out of the message. */
+static void units_fail(spec_ctx *c, const ynode *n, iso_dimension d, double bare_factor)
+{
+    const char *s = n->str;
+    size_t L = strlen(s), ms = 2 * L + 512;
+    char *m = iso_malloc(ms);
+    if (!m) SPEC_NOMEM(c, n);
+    double v;
+    (void)iso_units_parse(s, d, bare_factor, &v, m, ms);
+    char out[ISO_MSG_MAX / 2], eb[96];
+    const char *e = spec_echo(s, eb, sizeof eb), *at = strstr(m, s);
+    if (at)
+        iso_fmt(out, sizeof out, "%.*s%s%s", (int)(at - m), m, e, at + L);
+    else
+        iso_fmt(out, sizeof out, "%s", m);
+    free(m);
+    SPEC_FAIL(c, n, "%s", out);
+}
+
 double spec_quantity_f(spec_ctx *c, const ynode *n, iso_dimension d, double bare_factor)
 {
     const char *s = spec_scalar(c, n, "a number");
-    char m[256];
+    char m[256], eb[96];
     double v;
     if (n->len == 0) SPEC_FAIL(c, n, "expected a number, got an empty value");
-    if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) SPEC_FAIL(c, n, "%s", m);
+    if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) {
+        if (strlen(s) > SPEC_ECHO_MAX) units_fail(c, n, d, bare_factor);
+        SPEC_FAIL(c, n, "%s", m);
+    }
+    s = spec_echo(s, eb, sizeof eb);
     /* Every magnitude in SI is 0 or within [SPEC_MAG_MIN, SPEC_MAG_MAX]: then
      * products and quotients of up to three inputs (omega^2 M, K/omega^2,
      * k x) stay finite and normal, so no derived quantity overflows or
@@ -264,14 +449,16 @@ double spec_quantity(spec_ctx *c, const ynode *n, iso_dimension d)
 double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
-    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", n->str);
+    char eb[96];
+    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", spec_echo(n->str, eb, sizeof eb));
     return v;
 }
 
 double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
-    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", n->str);
+    char eb[96];
+    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", spec_echo(n->str, eb, sizeof eb));
     return v;
 }
 
@@ -281,7 +468,9 @@ long spec_integer(spec_ctx *c, const ynode *n, long lo, long hi)
     char *end;
     errno = 0;
     long v = strtol(s, &end, 10);
-    if (end == s || *end || errno) SPEC_FAIL(c, n, "expected an integer, got \"%s\"", s);
+    char eb[96];
+    if (end == s || *end || errno)
+        SPEC_FAIL(c, n, "expected an integer, got \"%s\"", spec_echo(s, eb, sizeof eb));
     if (v < lo || v > hi) SPEC_FAIL(c, n, "must be between %ld and %ld (got %ld)", lo, hi, v);
     return v;
 }
@@ -351,10 +540,12 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
 {
     const char *s = spec_scalar(c, n, "a frequency (e.g. N/rev, 4/rev, \"28 Hz\")");
     size_t L = strlen(s);
+    char eb[96];
+    const char *es = spec_echo(s, eb, sizeof eb);
     double omega = 0;
     if (L >= 4 && strcmp(s + L - 4, "/rev") == 0) {
         char head[64];
-        if (L - 4 >= sizeof head) SPEC_FAIL(c, n, "bad harmonic \"%s\"", s);
+        if (L - 4 >= sizeof head) SPEC_FAIL(c, n, "bad harmonic \"%s\"", es);
         memcpy(head, s, L - 4);
         head[L - 4] = 0;
         double mult = 1;
@@ -366,14 +557,21 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
             mult = strtod(head, &end);
             if (*end || !(mult > 0) || !isfinite(mult))
                 SPEC_FAIL(c, n, "bad harmonic \"%s\" (expected 1/rev, N/rev, 2N/rev, 8/rev, ...)",
-                          s);
+                          es);
         }
         if (per_n) mult *= c->sp->cas.blades;
         omega = mult * c->sp->cas.rotor_omega;
     } else {
         omega = spec_quantity_f(c, n, SPEC_D_FREQ, bare_f);
     }
-    if (!(omega > 0)) SPEC_FAIL(c, n, "frequency must be positive (got \"%s\")", s);
+    if (!(omega > 0)) SPEC_FAIL(c, n, "frequency must be positive (got \"%s\")", es);
+    /* A harmonic is a multiple of the rotor speed, not a number through
+     * spec_quantity: hold it to the same magnitudes, so that omega^2, K/omega^2
+     * and M omega^2 stay finite (a 1e308/rev notch gave a bar mass of 0 kg). */
+    if (!(omega >= SPEC_MAG_MIN && omega <= SPEC_MAG_MAX))
+        SPEC_FAIL(c, n, "\"%s\" is %s%.6g rad/s: out of the range isotune accepts (%g to %g rad/s)",
+                  es, isfinite(omega) ? "" : "above ", isfinite(omega) ? omega : SPEC_MAG_MAX,
+                  SPEC_MAG_MIN, SPEC_MAG_MAX);
     if (label) iso_fmt(label, lsz, "%s", s);
     return omega;
 }
@@ -425,6 +623,29 @@ static const spec_key aircraft_root_keys[] = {
     {"study", 0, "trade-study settings {pareto} (with design)"},
 };
 
+/* The model builder's checks with a location (issue 10): the sections
+ * refuse every input the builder would, at its key; this is the backstop,
+ * so that no model error that a spec can cause reaches a caller without
+ * file:line:col. The error is put at the isolators list (the builder names
+ * the element or body). */
+static void check_model(spec_ctx *c, ynode *root)
+{
+    iso_model *m = iso_model_create();
+    if (!m) SPEC_NOMEM(c, root);
+    iso_status st = iso_model_build(m, &c->sp->def);
+    if (st == ISO_OK) {
+        iso_model_destroy(m);
+        return;
+    }
+    char why[ISO_MSG_MAX / 2];
+    iso_fmt(why, sizeof why, "%s", iso_model_message(m));
+    iso_model_destroy(m);
+    if (st == ISO_ERR_NOMEM) SPEC_NOMEM(c, root);
+    ynode *iso = ymap_get(root, "isolators");
+    spec_path_push(c, "isolators");
+    SPEC_FAIL(c, iso ? iso : root, "the model does not build: %s", why);
+}
+
 static void parse_root(spec_ctx *c, ynode *root)
 {
     iso_spec *s = c->sp;
@@ -433,6 +654,8 @@ static void parse_root(spec_ctx *c, ynode *root)
     spec_need_map(c, root, "a mapping of keys at the top level");
     int is_bench = ymap_get(root, "bench") != NULL;
     spec_keys T = is_bench ? SPEC_KEYS(bench_root_keys) : SPEC_KEYS(aircraft_root_keys);
+    /* A misspelt bench: would read as an aircraft spec missing its bodies. */
+    if (!is_bench) spec_missing_typo(c, root, T, "bench");
     ynode *ver = spec_get(c, root, T, "isotune");
     {
         long vv;
@@ -508,6 +731,7 @@ static void parse_root(spec_ctx *c, ynode *root)
     if (!is_bench) {
         s->def.n_elements = s->n_el;
         s->def.elements = s->el;
+        check_model(c, root);
     }
 }
 
