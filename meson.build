@@ -38,6 +38,7 @@ lib_src = files(
   'src/spec_design.c',
   'src/spec_study.c',
   'src/report.c',
+  'src/dtoa.c',
   'src/report_json.c',
   'src/report_text.c',
   'src/bench.c',

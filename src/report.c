@@ -1,27 +1,24 @@
 /* Reports: helpers shared by the JSON and the text renderers. */
 #include "report.h"
 
+#include "dtoa.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* The shortest of %.15g/%.16g/%.17g that round-trips: %.17g always does
- * (DBL_DECIMAL_DIG), and fewer digits keep 0.1 as "0.1". Each width is
- * tried in turn: round-tripping is not monotone in the digits at powers of
- * two, whose rounding interval is narrower below (2^957 reads back from 15
- * digits, not from 16). The text is attached to the json-c double, whose
- * serializer prints it verbatim, so no process-global json-c format setting
- * is involved. Negative zero is "-0.0": JSON readers (json-c, Python) take
- * "-0" for the integer 0. */
+/* The shortest decimal that reads back to v (src/dtoa.c), attached to the
+ * json-c double, whose serializer prints it verbatim: no process-global
+ * json-c format setting is involved. For every double whose shortest form
+ * has at most 15 digits this is "%.15g" (what this writer printed before
+ * it had its own formatter). Negative zero is "-0.0": JSON readers (json-c,
+ * Python) take "-0" for the integer 0. */
 json_object *iso_json_num(double v)
 {
     if (!isfinite(v)) return NULL;
     if (v == 0 && signbit(v)) return json_object_new_double_s(v, "-0.0");
-    char buf[40];
-    for (int p = 15; p <= 17; p++) {
-        snprintf(buf, sizeof buf, "%.*g", p, v);
-        if (p == 17 || strtod(buf, NULL) == v) break;
-    }
+    char buf[ISO_DTOA_BUFSIZE];
+    iso_dtoa_shortest(buf, v);
     return json_object_new_double_s(v, buf);
 }
 
@@ -76,81 +73,7 @@ void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, i
         snprintf(row->stmt, sizeof row->stmt, "%s %g", p->kind == ISO_PUB_MIN ? ">=" : "<=", p->value);
 }
 
-/* Scientific notation with 9 significant digits from integer arithmetic:
- * glibc's printf costs ~0.3 us per double, which would dominate a 100,000
- * point sweep written to CSV. */
-int iso_fmt_g9(char *buf, double v)
-{
-    if (v == 0) {
-        memcpy(buf, "0", 2);
-        return 1;
-    }
-    if (!isfinite(v)) {
-        const char *s = isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
-        strcpy(buf, s);
-        return (int)strlen(s);
-    }
-    char *p = buf;
-    if (v < 0) {
-        *p++ = '-';
-        v = -v;
-    }
-    /* Exact powers of ten up to 1e22 avoid pow() for the usual magnitudes. */
-    static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    int e = (int)floor(log10(v));
-    int sh = 8 - e;
-    double scaled = (sh >= 0 && sh <= 22)    ? v * p10[sh]
-                    : (sh < 0 && sh >= -22) ? v / p10[-sh]
-                                            : v * pow(10.0, sh);
-    unsigned long long m = (unsigned long long)llround(scaled);
-    if (m >= 1000000000ULL) {
-        m = (m + 5) / 10;
-        e++;
-    } else if (m < 100000000ULL) {
-        m *= 10;
-        e--;
-    }
-    char dig[9];
-    for (int i = 8; i >= 0; i--) {
-        dig[i] = (char)('0' + m % 10);
-        m /= 10;
-    }
-    int nd = 9;
-    while (nd > 1 && dig[nd - 1] == '0') nd--;
-    if (e >= -4 && e < 9) {
-        if (e < 0) {
-            *p++ = '0';
-            *p++ = '.';
-            for (int i = 0; i < -e - 1; i++) *p++ = '0';
-            for (int i = 0; i < nd; i++) *p++ = dig[i];
-        } else {
-            for (int i = 0; i <= e; i++) *p++ = i < nd ? dig[i] : '0';
-            if (nd > e + 1) {
-                *p++ = '.';
-                for (int i = e + 1; i < nd; i++) *p++ = dig[i];
-            }
-        }
-    } else {
-        *p++ = dig[0];
-        if (nd > 1) {
-            *p++ = '.';
-            for (int i = 1; i < nd; i++) *p++ = dig[i];
-        }
-        *p++ = 'e';
-        if (e < 0) {
-            *p++ = '-';
-            e = -e;
-        } else
-            *p++ = '+';
-        if (e >= 100) *p++ = (char)('0' + e / 100);
-        *p++ = (char)('0' + (e / 10) % 10);
-        *p++ = (char)('0' + e % 10);
-    }
-    *p = 0;
-    return (int)(p - buf);
-}
+int iso_fmt_num(char *buf, double v) { return iso_dtoa_shortest(buf, v); }
 
 /* The solution of the problem's model as last evaluated, without the TR
  * figures (the optimize reports do not show them). */

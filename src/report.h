@@ -8,9 +8,10 @@
 #include <json-c/json.h>
 #include <stdio.h>
 
-/* The one JSON number writer: the shortest of %.15g, %.16g, %.17g that
- * strtod reads back to the same double, printed verbatim by json-c (no
- * process-global format). NULL (JSON null) for a non-finite v. */
+/* The one JSON number writer: the shortest decimal that strtod reads back
+ * to the same double (iso_fmt_num), printed verbatim by json-c (no
+ * process-global format); "-0.0" for negative zero. NULL (JSON null) for a
+ * non-finite v, and when out of memory for a finite one. */
 json_object *iso_json_num(double v);
 
 /* Serialise o (pretty: indented, else one line; never escaping '/'),
@@ -58,10 +59,13 @@ iso_status iso_opt_view_take(iso_opt_view *v, const iso_spec *spec, iso_problem 
                              const iso_opt_result *r);
 void iso_opt_view_free(iso_opt_view *v);
 
-/* "%.9g"-like formatting of a double without printf (CSV of long sweeps):
- * buf holds at least 32 bytes; returns the length. "nan", "inf", "-inf" for
- * non-finite values. */
-int iso_fmt_g9(char *buf, double v);
+/* The one number writer of CSV, JSON and the transient histories: the
+ * shortest decimal that reads back to v (src/dtoa.c, docs/output.md), in
+ * printf's %.Pg notation with P = max(15, digits). buf holds at least 32
+ * bytes; returns the length. "nan", "inf", "-inf" for non-finite values. */
+int iso_fmt_num(char *buf, double v);
+/* Its former name (it wrote 9 digits): the same writer now. */
+static inline int iso_fmt_g9(char *buf, double v) { return iso_fmt_num(buf, v); }
 
 /* Status of a finished FILE report. */
 static inline iso_status iso_report_status(FILE *out) { return ferror(out) ? ISO_ERR_IO : ISO_OK; }

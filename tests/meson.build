@@ -81,3 +81,10 @@ add_test_setup('valgrind',
     '--errors-for-leak-kinds=definite,indirect', '--show-leak-kinds=definite,indirect',
     '--track-origins=yes', '--quiet'],
   timeout_multiplier : 20)
+
+# issue 11: the shortest round-trip number writer (src/dtoa.c) on 10^7 random
+# doubles; 10^6 under the sanitizers (ISOTUNE_DTOA_COUNT).
+test_dtoa = executable('test_dtoa', 'test_dtoa.c', link_with : [libisotune, test_util],
+  include_directories : [inc, include_directories('../src')], dependencies : [m_dep])
+test('dtoa', test_dtoa, args : [srcroot], timeout : 300,
+  env : get_option('b_sanitize') != 'none' ? ['ISOTUNE_DTOA_COUNT=1000000'] : [])

@@ -1,8 +1,9 @@
 /* Reports (report.c, report_json.c, report_text.c).
  *  - The one JSON number writer: 10^5 random doubles (random bit patterns
  *    and everyday magnitudes) and the edge cases (zeros, subnormals, powers
- *    of ten, DBL_MAX, integers near 2^53) read back bit for bit, with the
- *    shortest of %.15g/%.16g/%.17g; non-finite numbers are null.
+ *    of ten, DBL_MAX, integers near 2^53) read back bit for bit, as the
+ *    shortest of %.15g/%.16g/%.17g or fewer digits where those read back
+ *    too (test_dtoa proves the shortest); non-finite numbers are null.
  *  - Each report's JSON parses and carries the library's own numbers
  *    exactly (iso_solve, the solver's mode shapes, iso_solver_sweep,
  *    iso_tr_analyze, iso_optimize on bundled problems); CSV to 9 digits; the
@@ -101,12 +102,21 @@ static int round_trip(double v, int report)
     double back = strtod(s, NULL);
     int ok = same_bits(back, v);
     char want[40];
-    for (int p = 15; p <= 17; p++) {
+    int p;
+    for (p = 15; p <= 17; p++) {
         snprintf(want, sizeof want, "%.*g", p, v);
         if (strtod(want, NULL) == v) break;
     }
     if (v == 0 && signbit(v)) snprintf(want, sizeof want, "-0.0");
-    ok = ok && strcmp(s, want) == 0;
+    /* The shortest round-trip writer (src/dtoa.c, tests/test_dtoa.c): the
+     * same text as the first of %.15g/%.16g/%.17g that reads back, except
+     * where fewer digits read back too (subnormals, powers of two): then
+     * fewer digits than that. */
+    int nd_s = 0, nd_w = 0;
+    for (const char *c = s; *c && *c != 'e'; c++) nd_s += *c >= '0' && *c <= '9';
+    for (const char *c = want; *c && *c != 'e'; c++) nd_w += *c >= '0' && *c <= '9';
+    int shorter = ok && nd_s < nd_w && (fabs(v) < DBL_MIN || p > 15);
+    ok = ok && (strcmp(s, want) == 0 || shorter);
     json_object *parsed = json_tokener_parse(s);
     ok = ok && parsed && same_bits(json_object_get_double(parsed), v);
     if (!ok && report) {

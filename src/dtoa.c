@@ -1,0 +1,269 @@
+/* Shortest round-trip double -> decimal (src/dtoa.h): Schubfach, after
+ * R. Giulietti, "The Schubfach way to render doubles" (2020), the algorithm
+ * of Java's Double.toString since JDK 19. Chosen over Ryu for its one small
+ * table (617 x 126 bits, tools/gen_dtoa_table.py) and its few branches;
+ * over printf("%.17g") + strtod trials because those cost ~0.5 us a number,
+ * which dominated a 100,000-point sweep written to CSV.
+ *
+ * A finite v > 0 is c 2^q (c < 2^53). Its rounding interval R_v, the reals
+ * that round to v, is [v - 2^(q-1), v + 2^(q-1)] (2^(q-2) below at a power
+ * of two), closed when c is even. With k = floor(log10(v)) or so, the
+ * candidates are s 10^k and (s+1) 10^k, s = floor(v 10^-k), and one digit
+ * fewer (s' = floor(s/10)); the shortest candidate inside R_v wins, the
+ * closer to v on a tie of length. v 10^-k and the interval's ends are
+ * computed with 4x scaled integers cb, cbl, cbr and one 126-bit g ~ 10^-k:
+ * vb = g cb 2^h / 2^127 rounded to odd ("rop"), exact enough that every
+ * comparison below is the comparison of the exact reals (paper, section 9). */
+#include "dtoa.h"
+
+#include <stdint.h>
+#include <string.h>
+
+#include "dtoa_table.h"
+
+#define C_MIN (1ULL << 52)
+#define Q_MIN (-1074)
+#define MASK63 ((1ULL << 63) - 1)
+
+/* floor(e log10(2)), floor(e log10(2) + log10(3/4)), floor(e log2(10)):
+ * exact for |e| < 1,700 (checked by tools/gen_dtoa_table.py's derivation;
+ * >> of a negative int64 is an arithmetic shift on every compiler isotune
+ * supports, gcc and clang). */
+static inline int flog10pow2(int e) { return (int)(((int64_t)e * 661971961083LL) >> 41); }
+static inline int flog10_34pow2(int e) { return (int)(((int64_t)e * 661971961083LL - 274743187321LL) >> 41); }
+static inline int flog2pow10(int e) { return (int)(((int64_t)e * 913124641741LL) >> 38); }
+
+static inline uint64_t mulhi(uint64_t a, uint64_t b)
+{
+    __extension__ typedef unsigned __int128 u128;
+    return (uint64_t)(((u128)a * b) >> 64);
+}
+
+/* floor(g cp / 2^127) with its last bit set when the division is inexact
+ * (round to odd), g = g1 2^63 + g0. */
+static inline uint64_t rop(uint64_t g1, uint64_t g0, uint64_t cp)
+{
+    uint64_t x1 = mulhi(g0, cp);
+    uint64_t y0 = g1 * cp;
+    uint64_t y1 = mulhi(g1, cp);
+    uint64_t z = (y0 >> 1) + x1;
+    uint64_t vbp = y1 + (z >> 63);
+    return vbp | (((z & MASK63) + MASK63) >> 63);
+}
+
+/* The decimal f 10^e chosen for c 2^q. */
+static void to_decimal(int q, uint64_t c, uint64_t *f, int *e)
+{
+    uint64_t out = c & 1;
+    uint64_t cb = c << 2, cbr = cb + 2, cbl;
+    int k;
+    if (c != C_MIN || q == Q_MIN) {
+        cbl = cb - 2;
+        k = flog10pow2(q);
+    } else { /* a power of two: the interval is narrower below */
+        cbl = cb - 1;
+        k = flog10_34pow2(q);
+    }
+    int h = q + flog2pow10(-k) + 2;
+    uint64_t g1 = iso_dtoa_g[k - ISO_DTOA_K_MIN][0], g0 = iso_dtoa_g[k - ISO_DTOA_K_MIN][1];
+    uint64_t vb = rop(g1, g0, cb << h);
+    uint64_t vbl = rop(g1, g0, cbl << h);
+    uint64_t vbr = rop(g1, g0, cbr << h);
+    uint64_t s = vb >> 2;
+    /* s >= 100 for every normal double; a subnormal can have s = 10..99,
+     * and then one digit fewer is still worth a try (the interval is under
+     * 5 units of 10^k wide, so at most one multiple of ten lies in it). */
+    if (s >= 10) {
+        /* One digit fewer: u' = 10 floor(s/10), w' = u' + 10. */
+        uint64_t sp10 = 10 * (s / 10), tp10 = sp10 + 10;
+        int upin = vbl + out <= sp10 << 2;
+        int wpin = (tp10 << 2) + out <= vbr;
+        if (upin != wpin) {
+            *f = upin ? sp10 : tp10;
+            *e = k;
+            return;
+        }
+    }
+    uint64_t t = s + 1;
+    int uin = vbl + out <= s << 2;
+    int win = (t << 2) + out <= vbr;
+    if (uin != win) {
+        *f = uin ? s : t;
+        *e = k;
+        return;
+    }
+    /* Both in R_v: the closer to v, the even one on a tie. */
+    int64_t cmp = (int64_t)(vb - ((s + t) << 1));
+    *f = cmp < 0 || (cmp == 0 && (s & 1) == 0) ? s : t;
+    *e = k;
+}
+
+static const uint64_t pow10_u64[20] = {1ULL,
+                                       10ULL,
+                                       100ULL,
+                                       1000ULL,
+                                       10000ULL,
+                                       100000ULL,
+                                       1000000ULL,
+                                       10000000ULL,
+                                       100000000ULL,
+                                       1000000000ULL,
+                                       10000000000ULL,
+                                       100000000000ULL,
+                                       1000000000000ULL,
+                                       10000000000000ULL,
+                                       100000000000000ULL,
+                                       1000000000000000ULL,
+                                       10000000000000000ULL,
+                                       100000000000000000ULL,
+                                       1000000000000000000ULL,
+                                       10000000000000000000ULL};
+
+int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    uint64_t t = bits & (C_MIN - 1);
+    int bq = (int)(bits >> 52) & 0x7ff;
+    uint64_t f;
+    int e;
+    if (bq == 0 && t == 0) {
+        *digits = 0;
+        *exp10 = 0;
+        return 1;
+    }
+    if (bq != 0) {
+        int mq = 1075 - bq; /* v = c 2^-mq */
+        uint64_t c = C_MIN | t;
+        if (mq > 0 && mq < 53 && ((c >> mq) << mq) == c) {
+            f = c >> mq; /* an integer below 2^53: its own digits */
+            e = 0;
+        } else {
+            to_decimal(-mq, c, &f, &e);
+        }
+    } else {
+        /* Subnormal. The two least have one-digit forms that the
+         * algorithm's scaling by 10 (the paper's C_TINY, for Java's two
+         * digits at least) would miss: 5e-324 and 1e-323. */
+        if (t < 3) {
+            f = t == 1 ? 5 : 1;
+            e = t == 1 ? -324 : -323;
+        } else {
+            to_decimal(Q_MIN, t, &f, &e);
+        }
+    }
+    /* Strip the trailing zeros; at most 17 digits remain. */
+    while (f % 10 == 0) {
+        f /= 10;
+        e++;
+    }
+    /* Digits from the bit length: t = floor(bits log10(2)) is nd or nd - 1. */
+    int lg = ((64 - __builtin_clzll(f)) * 1233) >> 12;
+    int nd = lg + (f >= pow10_u64[lg]);
+    *digits = f;
+    *exp10 = e;
+    return nd;
+}
+
+static const char two_digits[201] = "00010203040506070809101112131415161718192021222324"
+                                    "25262728293031323334353637383940414243444546474849"
+                                    "50515253545556575859606162636465666768697071727374"
+                                    "75767778798081828384858687888990919293949596979899";
+
+/* Eight digits of x < 10^8 at p, with leading zeros: independent 32-bit
+ * divisions by constants (multiplications), two digits a table lookup. */
+static inline void write8(char *p, uint32_t x)
+{
+    uint32_t a = x / 10000, b = x % 10000;
+    memcpy(p, two_digits + 2 * (a / 100), 2);
+    memcpy(p + 2, two_digits + 2 * (a % 100), 2);
+    memcpy(p + 4, two_digits + 2 * (b / 100), 2);
+    memcpy(p + 6, two_digits + 2 * (b % 100), 2);
+}
+
+/* The nd digits of f at d[0..nd-1], from the right. */
+static inline void write_digits(char *d, uint64_t f, int nd)
+{
+    char *p = d + nd;
+    while (f >= 100000000) {
+        p -= 8;
+        write8(p, (uint32_t)(f % 100000000));
+        f /= 100000000;
+    }
+    uint32_t x = (uint32_t)f;
+    while (x >= 100) {
+        p -= 2;
+        memcpy(p, two_digits + 2 * (x % 100), 2);
+        x /= 100;
+    }
+    if (x >= 10) {
+        p -= 2;
+        memcpy(p, two_digits + 2 * x, 2);
+    } else {
+        *--p = (char)('0' + x);
+    }
+}
+
+int iso_dtoa_shortest(char *buf, double v)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    char *p = buf;
+    if (((bits >> 52) & 0x7ff) == 0x7ff) {
+        const char *s = (bits & (C_MIN - 1)) ? "nan" : (bits >> 63) ? "-inf" : "inf";
+        size_t n = strlen(s);
+        memcpy(buf, s, n + 1);
+        return (int)n;
+    }
+    if (bits >> 63) *p++ = '-';
+    unsigned long long f;
+    int e;
+    int nd = iso_dtoa_digits(v, &f, &e);
+    int E = e + nd - 1; /* exponent of the first digit */
+    int P = nd > 15 ? nd : 15;
+    if (E < -4 || E >= P) {
+        /* d.ddde+XX, as printf writes it */
+        write_digits(p + 1, f, nd);
+        p[0] = p[1];
+        if (nd > 1) {
+            p[1] = '.';
+            p += nd + 1;
+        } else {
+            p += 1;
+        }
+        *p++ = 'e';
+        int x = E;
+        if (x < 0) {
+            *p++ = '-';
+            x = -x;
+        } else {
+            *p++ = '+';
+        }
+        if (x >= 100) {
+            *p++ = (char)('0' + x / 100);
+            x %= 100;
+        }
+        memcpy(p, two_digits + 2 * x, 2);
+        p += 2;
+    } else if (E < 0) {
+        /* 0.000ddd */
+        *p++ = '0';
+        *p++ = '.';
+        for (int i = 0; i < -E - 1; i++) *p++ = '0';
+        write_digits(p, f, nd);
+        p += nd;
+    } else if (nd <= E + 1) {
+        /* an integer: ddd000 */
+        write_digits(p, f, nd);
+        p += nd;
+        for (int i = nd; i <= E; i++) *p++ = '0';
+    } else {
+        /* ddd.ddd: the digits, then the integer part moved left by one */
+        write_digits(p + 1, f, nd);
+        memmove(p, p + 1, (size_t)E + 1);
+        p[E + 1] = '.';
+        p += nd + 1;
+    }
+    *p = 0;
+    return (int)(p - buf);
+}

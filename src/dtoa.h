@@ -1,0 +1,27 @@
+/* Private: the project's one double -> text writer (src/dtoa.c). Every
+ * number isotune writes in CSV, JSON and the transient histories goes
+ * through it: the shortest decimal that strtod reads back to the same
+ * double (docs/output.md "Numbers"). */
+#ifndef ISO_DTOA_H
+#define ISO_DTOA_H
+
+/* Bytes a buffer of iso_dtoa_shortest must hold: "-2.2250738585072014e-308"
+ * is 24 characters and its NUL; 32 leaves room. */
+#define ISO_DTOA_BUFSIZE 32
+
+/* Write v to buf (ISO_DTOA_BUFSIZE bytes) as the shortest decimal that
+ * reads back (strtod, round to nearest) to exactly v; among several of that
+ * length, the one closest to v. The notation is printf's %.Pg with
+ * P = max(15, digits): "0.1", "100", "1.5e-05", "1e+20", "-0"; for every
+ * normal double whose shortest form has at most 15 digits this is exactly
+ * what "%.15g" prints. "nan", "inf" and "-inf" for the non-finite values.
+ * Returns the length (without the NUL, which is written). Never fails, never
+ * allocates, thread-safe. */
+int iso_dtoa_shortest(char *buf, double v);
+
+/* The shortest digits of v as an integer and an exponent: |v| reads back
+ * from digits * 10^exp10 (digits has no trailing zero; 0 for +-0). v must
+ * be finite. Returns the number of decimal digits of digits (1 for 0). */
+int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10);
+
+#endif

@@ -1,0 +1,273 @@
+/* The shortest round-trip number writer (src/dtoa.c):
+ *  - strtod of its output gives the same double back, bit for bit, on N
+ *    random bit patterns (seeded xorshift; N = 10^7, or ISOTUNE_DTOA_COUNT,
+ *    which the sanitizer builds set lower) and on everyday magnitudes;
+ *  - it is the shortest: no decimal with one digit fewer reads back to the
+ *    same double (the two neighbours of v at that precision are tried), on
+ *    every tenth of them; and on a sample its digit count is the first p
+ *    of %.{1..17}g that round-trips (at most that at powers of two, where
+ *    a shorter non-nearest decimal can exist);
+ *  - the notation is printf's %.15g whenever 15 digits suffice (byte for
+ *    byte), %.{16,17}g otherwise;
+ *  - the edge cases: +-0, subnormals (the least, 5e-324), DBL_MIN, DBL_MAX,
+ *    every power of ten 1e-323 .. 1e308 (one digit), integers, powers of two,
+ *    non-finite values. */
+#include "dtoa.h"
+#include "testutil.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static uint64_t rng = 0x2545F4914F6CDD1Dull;
+static uint64_t next_u64(void)
+{
+    rng ^= rng >> 12;
+    rng ^= rng << 25;
+    rng ^= rng >> 27;
+    return rng * 2685821657736338717ull;
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* Reads back from d 10^e? */
+static int reads_back(unsigned long long d, int e, double v)
+{
+    char s[48];
+    snprintf(s, sizeof s, "%llue%d", d, e);
+    return strtod(s, NULL) == fabs(v);
+}
+
+/* No decimal of nd - 1 digits lies in v's rounding interval: it is convex
+ * and holds v, so it suffices that neither neighbour of v at nd - 1 digits
+ * (the correctly rounded one, M, and M -+ 1 in its last digit) reads back. */
+static int no_shorter(double v, int nd)
+{
+    if (nd <= 1) return 1;
+    int p = nd - 1;
+    char s[64];
+    snprintf(s, sizeof s, "%.*e", p - 1, fabs(v));
+    char *ep = strchr(s, 'e');
+    int x = atoi(ep + 1);
+    unsigned long long M = 0;
+    for (char *c = s; c < ep; c++)
+        if (*c >= '0' && *c <= '9') M = 10 * M + (unsigned long long)(*c - '0');
+    int e = x - (p - 1);
+    return !reads_back(M, e, v) && !reads_back(M + 1, e, v) && (M == 0 || !reads_back(M - 1, e, v));
+}
+
+/* The first p of %.{1..17}g that reads back. */
+static int printf_shortest(double v)
+{
+    char s[48];
+    for (int p = 1; p <= 17; p++) {
+        snprintf(s, sizeof s, "%.*g", p, v);
+        if (strtod(s, NULL) == v) return p;
+    }
+    return 99;
+}
+
+static int is_pow2(double v)
+{
+    uint64_t b;
+    memcpy(&b, &v, sizeof b);
+    return (b & ((1ULL << 52) - 1)) == 0;
+}
+
+static int nfail_report = 0;
+
+/* One value through every check; full: also the shortest proof. */
+static int check_one(double v, int full)
+{
+    char buf[ISO_DTOA_BUFSIZE];
+    int len = iso_dtoa_shortest(buf, v);
+    double back = strtod(buf, NULL);
+    int ok = len == (int)strlen(buf) && same_bits(back, v);
+    unsigned long long d;
+    int e, nd = 0;
+    if (ok) {
+        nd = iso_dtoa_digits(v, &d, &e);
+        ok = (v == 0 || d % 10 != 0) && reads_back(d, e, v);
+    }
+    if (ok && full) ok = no_shorter(v, nd);
+    if (ok && nd <= 15 && fabs(v) >= DBL_MIN) {
+        char want[48];
+        snprintf(want, sizeof want, "%.15g", v);
+        ok = strcmp(buf, want) == 0;
+    }
+    if (!ok && nfail_report++ < 10) {
+        uint64_t b;
+        memcpy(&b, &v, sizeof b);
+        tu_check(0, "%.17g (bits %016llx): wrote \"%s\" (%d digits), read back %.17g", v,
+                 (unsigned long long)b, buf, nd, back);
+    }
+    return ok;
+}
+
+static void test_random(long count)
+{
+    long bad = 0, n = 0, proved = 0;
+    for (long i = 0; i < count; i++) {
+        uint64_t b = next_u64();
+        double v;
+        memcpy(&v, &b, sizeof v);
+        if (!isfinite(v)) continue;
+        int full = i % 10 == 0;
+        n++;
+        proved += full;
+        if (!check_one(v, full)) bad++;
+    }
+    tu_check(bad == 0 && n > count * 9 / 10,
+             "%ld random bit patterns read back bit for bit, %%.15g notation when 15 digits do, %ld of them "
+             "proved shortest (%ld fail)",
+             n, proved, bad);
+
+    /* Everyday magnitudes, 1e-12 .. 1e12: what a sweep writes. */
+    bad = 0;
+    long m = count / 10;
+    for (long i = 0; i < m; i++) {
+        double u = (double)(next_u64() >> 11) / 9007199254740992.0;
+        int x = (int)(next_u64() % 25) - 12;
+        double v = (1 + 9 * u) * pow(10, x) * ((next_u64() & 1) ? -1 : 1);
+        if (!check_one(v, i % 10 == 0)) bad++;
+    }
+    tu_check(bad == 0, "%ld everyday magnitudes (1e-12 .. 1e12) read back and are shortest (%ld fail)", m, bad);
+}
+
+/* The digit count against the %.{1..17}g search. */
+static void test_against_printf(long count)
+{
+    long bad = 0, shorter = 0;
+    for (long i = 0; i < count; i++) {
+        uint64_t b = next_u64();
+        double v;
+        memcpy(&v, &b, sizeof v);
+        if (!isfinite(v) || v == 0) continue;
+        unsigned long long d;
+        int e;
+        int nd = iso_dtoa_digits(v, &d, &e);
+        int p = printf_shortest(v);
+        if (nd < p && is_pow2(v)) shorter++;
+        else if (nd != p) {
+            if (bad++ < 5) tu_check(0, "%.17g: %d digits, %%.%dg is the first that reads back", v, nd, p);
+        }
+    }
+    tu_check(bad == 0, "%ld random doubles: as many digits as the shortest %%.{1..17}g that reads back (%ld fail)",
+             count, bad);
+    /* The powers of two, where printf's nearest p-digit decimal can fall
+     * outside the narrower lower half-interval. */
+    bad = 0;
+    for (int x = -1074; x <= 1023; x++) {
+        double v = ldexp(1.0, x);
+        unsigned long long d;
+        int e;
+        int nd = iso_dtoa_digits(v, &d, &e);
+        if (nd > printf_shortest(v) || !check_one(v, 1)) bad++;
+        else if (nd < printf_shortest(v)) shorter++;
+    }
+    tu_check(bad == 0, "every power of two 2^-1074 .. 2^1023: reads back, shortest, never more digits than "
+                       "%%.{1..17}g (%ld fail; %ld with fewer digits than printf's nearest)",
+             bad, shorter);
+}
+
+static void expect(double v, const char *want)
+{
+    char buf[ISO_DTOA_BUFSIZE];
+    iso_dtoa_shortest(buf, v);
+    tu_check(strcmp(buf, want) == 0 && (!isfinite(v) || check_one(v, 1)), "%.17g: observed \"%s\", expected \"%s\"",
+             v, buf, want);
+}
+
+static void test_edges(void)
+{
+    expect(0.0, "0");
+    expect(-0.0, "-0");
+    expect(1.0, "1");
+    expect(-1.0, "-1");
+    expect(0.1, "0.1");
+    expect(0.3, "0.3");
+    expect(1.0 / 3, "0.3333333333333333");
+    expect(2.0 / 3, "0.6666666666666666");
+    expect(100, "100");
+    expect(1e14, "100000000000000");
+    expect(1e15, "1e+15");
+    expect(123456789012345680.0, "1.2345678901234568e+17");
+    expect(1.5e-5, "1.5e-05");
+    expect(0.0001, "0.0001");
+    expect(5e-324, "5e-324");
+    expect(-5e-324, "-5e-324");
+    expect(1e-323, "1e-323");
+    expect(DBL_TRUE_MIN * 3, "1.5e-323");
+    expect(DBL_MIN, "2.2250738585072014e-308");
+    expect(-DBL_MAX, "-1.7976931348623157e+308");
+    expect(DBL_MAX, "1.7976931348623157e+308");
+    expect(nextafter(DBL_MIN, 0), "2.225073858507201e-308");
+    expect(9007199254740992.0, "9007199254740992");
+    expect(9007199254740994.0, "9007199254740994");
+    expect(1e23, "1e+23");
+    expect(5e-310, "5e-310");
+    expect(ldexp(1.0, 957), "1.218164251425e+288"); /* 13 digits; %.16g does not read back */
+    expect(INFINITY, "inf");
+    expect(-INFINITY, "-inf");
+    expect(NAN, "nan");
+
+    /* Every power of ten: strtod("1e<k>") is written with one digit. */
+    int bad = 0;
+    for (int k = -323; k <= 308; k++) {
+        char s[16], buf[ISO_DTOA_BUFSIZE];
+        snprintf(s, sizeof s, "1e%d", k);
+        double v = strtod(s, NULL);
+        unsigned long long d;
+        int e;
+        iso_dtoa_digits(v, &d, &e);
+        iso_dtoa_shortest(buf, v);
+        if (d != 1 || e != k || !check_one(v, 1)) {
+            if (bad++ < 5) tu_check(0, "1e%d: \"%s\" (digits %llu, exponent %d)", k, buf, d, e);
+        }
+    }
+    tu_check(bad == 0, "every power of ten 1e-323 .. 1e308 written with one digit (%d fail)", bad);
+
+    /* Integers print as printf's %.17g does (no exponent below 1e15). */
+    bad = 0;
+    for (long i = -100000; i <= 100000; i++) {
+        char buf[ISO_DTOA_BUFSIZE], want[32];
+        double v = (double)(i * 1234567);
+        iso_dtoa_shortest(buf, v);
+        snprintf(want, sizeof want, "%.17g", v);
+        if (strcmp(buf, want) || !check_one(v, 0)) {
+            if (bad++ < 5) tu_check(0, "integer %s: \"%s\"", want, buf);
+        }
+    }
+    tu_check(bad == 0, "200,001 integers up to 1.2e11 as %%.17g writes them (%d fail)", bad);
+
+    /* The subnormals: the first thousand, and random ones. */
+    bad = 0;
+    for (uint64_t b = 1; b < 1000; b++) {
+        double v;
+        memcpy(&v, &b, sizeof v);
+        if (!check_one(v, 1)) bad++;
+    }
+    for (int i = 0; i < 100000; i++) {
+        uint64_t b = next_u64() & ((1ULL << 52) - 1);
+        double v;
+        memcpy(&v, &b, sizeof v);
+        if (!check_one(v, 1)) bad++;
+    }
+    tu_check(bad == 0, "101,000 subnormals read back and are shortest (%d fail)", bad);
+}
+
+int main(int argc, char **argv)
+{
+    tu_init(argc, argv);
+    long count = 10000000;
+    const char *env = getenv("ISOTUNE_DTOA_COUNT");
+    if (env && atol(env) > 0) count = atol(env);
+    printf("shortest round-trip formatter, %ld random doubles:\n", count);
+    test_edges();
+    test_random(count);
+    test_against_printf(count / 50 > 1000 ? count / 50 : 1000);
+    return tu_done();
+}
