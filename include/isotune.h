@@ -1694,12 +1694,18 @@ iso_status iso_report_modes_text(FILE *out, const iso_spec *spec, const iso_solu
  *  n x 6 rows of iso_solver_sweep, excited the six flags of
  *  iso_solver_effectivity. JSON: "frequency_hz", "effectivity" (per direction,
  *  null where not excited or at an exact notch), "method". CSV: columns
- *  frequency_hz,E_x,...,E_yaw with 9 significant digits, an empty field where
- *  not excited, "inf" at an exact notch. Text: a table in Hz. */
+ *  frequency_hz,E_x,...,E_yaw, each number the shortest decimal that reads
+ *  back to the same double (docs/output.md), an empty field where not
+ *  excited, "inf" at an exact notch. Text: a table in Hz. */
 iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const double *omega,
                                  const double *E, const int excited[ISO_NDIR]);
 iso_status iso_report_sweep_csv(FILE *out, size_t n, const double *omega, const double *E,
                                 const int excited[ISO_NDIR]);
+/** The rows of iso_report_sweep_csv without its header line, for a sweep
+ *  computed and written in pieces (the same text as one call; `isotune
+ *  sweep` writes 1,024 points at a time, so that its arrays stay in cache). */
+iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *E,
+                                     const int excited[ISO_NDIR]);
 iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method method, size_t n,
                                  const double *omega, const double *E, const int excited[ISO_NDIR]);
 

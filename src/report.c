@@ -75,6 +75,44 @@ void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, i
 
 int iso_fmt_num(char *buf, double v) { return iso_dtoa_shortest(buf, v); }
 
+void iso_wbuf_init(iso_wbuf *w, FILE *f)
+{
+    w->f = f;
+    w->p = w->buf;
+    w->err = ISO_OK;
+}
+
+iso_status iso_wbuf_flush(iso_wbuf *w)
+{
+    size_t n = (size_t)(w->p - w->buf);
+    if (n && w->err == ISO_OK && fwrite(w->buf, 1, n, w->f) != n) w->err = ISO_ERR_IO;
+    w->p = w->buf;
+    return w->err;
+}
+
+iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *E,
+                                     const int excited[ISO_NDIR])
+{
+    if (!out || (n && (!omega || !E)) || !excited) return ISO_ERR_INVALID;
+    /* An empty field is a direction that is not excited, "inf" a notch. */
+    iso_wbuf *w = malloc(sizeof *w);
+    if (!w) return ISO_ERR_NOMEM;
+    iso_wbuf_init(w, out);
+    for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
+        char *p = iso_wbuf_room(w, 7 * ISO_DTOA_BUFSIZE + 8);
+        p += iso_fmt_num(p, omega[k] / ISO_HZ);
+        for (int d = 0; d < ISO_NDIR; d++) {
+            *p++ = ',';
+            if (excited[d]) p += iso_fmt_num(p, E[k * ISO_NDIR + d]);
+        }
+        *p++ = '\n';
+        w->p = p;
+    }
+    iso_status st = iso_wbuf_flush(w);
+    free(w);
+    return st != ISO_OK ? st : iso_report_status(out);
+}
+
 /* The solution of the problem's model as last evaluated, without the TR
  * figures (the optimize reports do not show them). */
 static int snapshot(iso_problem *p, const double *x, const iso_spec *spec, iso_solution *s,

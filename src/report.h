@@ -6,6 +6,7 @@
 #include "internal.h"
 
 #include <json-c/json.h>
+#include <math.h>
 #include <stdio.h>
 
 /* The one JSON number writer: the shortest decimal that strtod reads back
@@ -66,6 +67,52 @@ void iso_opt_view_free(iso_opt_view *v);
 int iso_fmt_num(char *buf, double v);
 /* Its former name (it wrote 9 digits): the same writer now. */
 static inline int iso_fmt_g9(char *buf, double v) { return iso_fmt_num(buf, v); }
+
+/* A block writer for long numeric reports: text is gathered in a 64 KiB
+ * block and handed to fwrite a block at a time, so that a 100,000-point
+ * sweep costs one library call per 64 KiB rather than several per number.
+ * err is set (ISO_ERR_IO) by the first failed fwrite; later writes are
+ * dropped. */
+typedef struct {
+    FILE *f;
+    char *p;
+    iso_status err;
+    char buf[65536];
+} iso_wbuf;
+void iso_wbuf_init(iso_wbuf *w, FILE *f);
+/* Hand the gathered text to fwrite (the FILE's own buffering follows). */
+iso_status iso_wbuf_flush(iso_wbuf *w);
+/* Room for at least n more bytes (n <= 4096), flushing when needed. */
+static inline char *iso_wbuf_room(iso_wbuf *w, size_t n)
+{
+    if ((size_t)(w->buf + sizeof w->buf - w->p) < n) iso_wbuf_flush(w);
+    return w->p;
+}
+static inline void iso_wbuf_puts(iso_wbuf *w, const char *s, size_t n)
+{
+    while (n) {
+        size_t k = n < 4096 ? n : 4096;
+        char *p = iso_wbuf_room(w, k);
+        for (size_t i = 0; i < k; i++) p[i] = s[i];
+        w->p = p + k;
+        s += k;
+        n -= k;
+    }
+}
+/* A JSON number (iso_fmt_num), or null when v is not finite. */
+static inline void iso_wbuf_json_num(iso_wbuf *w, double v)
+{
+    char *p = iso_wbuf_room(w, 32);
+    if (!isfinite(v)) {
+        p[0] = 'n', p[1] = 'u', p[2] = 'l', p[3] = 'l';
+        w->p = p + 4;
+    } else if (v == 0 && signbit(v)) {
+        w->p = p + 4;
+        p[0] = '-', p[1] = '0', p[2] = '.', p[3] = '0'; /* as iso_json_num */
+    } else {
+        w->p = p + iso_fmt_num(p, v);
+    }
+}
 
 /* Status of a finished FILE report. */
 static inline iso_status iso_report_status(FILE *out) { return ferror(out) ? ISO_ERR_IO : ISO_OK; }

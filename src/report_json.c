@@ -220,25 +220,43 @@ iso_status iso_report_modes_json(FILE *out, const iso_solver *solver, const iso_
     return iso_json_emit(out, o, oom_, 1);
 }
 
+#define WPUTS(w, lit) iso_wbuf_puts((w), (lit), sizeof(lit) - 1)
+
+/* Written directly rather than built as a json-c tree: a long sweep would
+ * need a json-c object per number (some 100 bytes each; 3e6 points made
+ * 2 GB), and json-c asserts rather than fails on some allocation paths. The
+ * text is what json_object_to_json_string_ext(JSON_C_TO_STRING_PLAIN)
+ * printed for that tree, byte for byte; the numbers are iso_json_num's. */
 iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const double *omega,
                                  const double *E, const int excited[ISO_NDIR])
 {
-    int oom_ = 0, *oom = &oom_;
     if (!out || (n && (!omega || !E)) || !excited || n > INT32_MAX) return ISO_ERR_INVALID;
-    json_object *o = OBJ();
-    if (!o) return ISO_ERR_NOMEM;
-    json_object *fr = ARRN(n);
-    for (size_t k = 0; k < n; k++) PUSH(fr, NUM(omega[k] / ISO_HZ));
-    ADD(o, "frequency_hz", fr);
-    json_object *eff = OBJ();
-    for (int d = 0; d < ISO_NDIR; d++) {
-        json_object *a = ARRN(n);
-        for (size_t k = 0; k < n; k++) PUSH(a, excited[d] ? NUM(E[k * ISO_NDIR + d]) : NULL);
-        ADD(eff, iso_direction_name(d), a);
+    iso_wbuf *w = malloc(sizeof *w);
+    if (!w) return ISO_ERR_NOMEM;
+    iso_wbuf_init(w, out);
+    WPUTS(w, "{\"frequency_hz\":[");
+    for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
+        if (k) *iso_wbuf_room(w, 1) = ',', w->p++;
+        iso_wbuf_json_num(w, omega[k] / ISO_HZ);
     }
-    ADD(o, "effectivity", eff);
-    ADD(o, "method", STR(method == ISO_METHOD_MODAL ? "modal" : "direct"));
-    return iso_json_emit(out, o, oom_, 0);
+    WPUTS(w, "],\"effectivity\":{");
+    for (int d = 0; d < ISO_NDIR; d++) {
+        const char *name = iso_direction_name(d);
+        iso_wbuf_puts(w, d ? ",\"" : "\"", d ? 2 : 1);
+        iso_wbuf_puts(w, name, strlen(name));
+        WPUTS(w, "\":[");
+        for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
+            if (k) *iso_wbuf_room(w, 1) = ',', w->p++;
+            if (excited[d]) iso_wbuf_json_num(w, E[k * ISO_NDIR + d]);
+            else WPUTS(w, "null");
+        }
+        WPUTS(w, "]");
+    }
+    const char *m = method == ISO_METHOD_MODAL ? "},\"method\":\"modal\"}\n" : "},\"method\":\"direct\"}\n";
+    iso_wbuf_puts(w, m, strlen(m));
+    iso_status st = iso_wbuf_flush(w);
+    free(w);
+    return st != ISO_OK ? st : iso_report_status(out);
 }
 
 json_object *iso_json_tr_figures(int *oom, const iso_tr_result *r)

@@ -135,20 +135,8 @@ iso_status iso_report_sweep_csv(FILE *out, size_t n, const double *omega, const 
                                 const int excited[ISO_NDIR])
 {
     if (!out || (n && (!omega || !E)) || !excited) return ISO_ERR_INVALID;
-    /* An empty field is a direction that is not excited, "inf" a notch. */
     fputs("frequency_hz,E_x,E_y,E_z,E_roll,E_pitch,E_yaw\n", out);
-    char line[512];
-    for (size_t k = 0; k < n; k++) {
-        char *p = line;
-        p += iso_fmt_g9(p, omega[k] / ISO_HZ);
-        for (int d = 0; d < ISO_NDIR; d++) {
-            *p++ = ',';
-            if (excited[d]) p += iso_fmt_g9(p, E[k * ISO_NDIR + d]);
-        }
-        *p++ = '\n';
-        if (fwrite(line, 1, (size_t)(p - line), out) != (size_t)(p - line)) return ISO_ERR_IO;
-    }
-    return iso_report_status(out);
+    return iso_report_sweep_csv_rows(out, n, omega, E, excited);
 }
 
 iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method method, size_t n,

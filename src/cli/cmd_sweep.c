@@ -28,6 +28,43 @@ const cli_command cli_sweep_cmd = {
     "effectivity per direction against frequency (CSV by default)",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
+/* The frequency of point k of n, Hz (cli_sweep_omegas' formula). */
+static double freq_at(size_t k, size_t n)
+{
+    double t = n > 1 ? (double)k / (double)(n - 1) : 0.0;
+    return logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
+}
+
+enum { CHUNK = 1024 };
+
+static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path, size_t n)
+{
+    double w[CHUNK], E[CHUNK * ISO_NDIR], E0[ISO_NDIR];
+    int excited[ISO_NDIR];
+    w[0] = ISO_HZ * freq_at(0, n);
+    iso_status st = iso_solver_effectivity(sv, method, w[0], E0, excited);
+    if (st != ISO_OK) {
+        fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
+        return cli_exit_code(st);
+    }
+    cli_out out;
+    int rc = cli_out_open(&out, "sweep", opath);
+    if (rc) return rc;
+    st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
+    for (size_t k0 = 0; k0 < n && st == ISO_OK; k0 += CHUNK) {
+        size_t m = n - k0 < CHUNK ? n - k0 : CHUNK;
+        for (size_t k = 0; k < m; k++) w[k] = ISO_HZ * freq_at(k0 + k, n);
+        st = iso_solver_sweep(sv, method, m, w, E, NULL);
+        if (st != ISO_OK) {
+            fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
+            cli_out_commit(&out, "sweep", 0);
+            return cli_exit_code(st);
+        }
+        st = iso_report_sweep_csv_rows(out.f, m, w, E, excited);
+    }
+    return cli_out_finish(&out, "sweep", st);
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     const char *path;
@@ -58,6 +95,10 @@ int cmd_sweep(int argc, char **argv)
     }
     iso_method method = iso_solver_has_modal(sv) ? ISO_METHOD_MODAL : ISO_METHOD_DIRECT;
     if (method_name) method = strcmp(method_name, "modal") == 0 ? ISO_METHOD_MODAL : ISO_METHOD_DIRECT;
+    if (!json && !text) {
+        rc = sweep_csv_chunked(sv, method, path, n);
+        goto done;
+    }
     w = cli_sweep_omegas(f0, f1, n, logsp);
     E = malloc(n * ISO_NDIR * sizeof *E);
     if (!w || !E) {
