@@ -116,8 +116,22 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path);
 int cli_out_commit(cli_out *o, const char *cmd, int ok);
 
 /* Finish a report that returned st: commit on ISO_OK, else say why on
- * stderr and remove the temporary file. Returns 0 or EXIT_OUTPUT. */
+ * stderr ("isotune CMD: writing PATH: No space left on device", "out of
+ * memory") and remove the temporary file. Returns 0 or EXIT_OUTPUT. */
 int cli_out_finish(cli_out *o, const char *cmd, iso_status st);
+
+/* "isotune CMD: writing PATH: strerror(err)" on stderr (path NULL: standard
+ * output; cmd NULL: "isotune: ..."). */
+void cli_write_error(const char *cmd, const char *path, int err);
+
+/* Flush standard output now (a command that printed to it directly);
+ * a failure is reported with its reason. Returns 0 or EXIT_OUTPUT. */
+int cli_flush_stdout(const char *cmd);
+
+/* The end of every command (main): flush and close standard output; a
+ * failure not yet reported is, with its reason. Returns rc, or EXIT_OUTPUT
+ * for a failure when rc was 0. */
+int cli_finish_stdout(int rc);
 
 /* ---- Commands ---------------------------------------------------------- */
 

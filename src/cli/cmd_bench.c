@@ -221,6 +221,6 @@ int cmd_bench(int argc, char **argv)
     if ((rc = bench_sweep(pos[0] ? pos[0] : "problems/kaman1968/case01.yaml"))) return rc;
     if ((rc = bench_tr(pos[1] ? pos[1] : "problems/iris/bo105-dual-bench.yaml"))) return rc;
     rc = bench_opt(pos[2] ? pos[2] : "problems/kaman1968/tune-case01.yaml");
-    if (fflush(stdout) != 0) rc = EXIT_OUTPUT;
-    return rc;
+    int wrc = cli_flush_stdout("bench");
+    return rc ? rc : wrc;
 }

@@ -71,7 +71,7 @@ int cmd_check(int argc, char **argv)
             printf("%s: ok (bench rig", path);
         if (design) printf("; design problem: %zu variables, %zu constraints", n, m);
         printf(")\n");
-        if (fflush(stdout) != 0) rc = EXIT_OUTPUT;
+        rc = cli_flush_stdout("check");
     }
     iso_model_destroy(model);
     iso_spec_destroy(spec);

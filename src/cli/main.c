@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 static const struct {
     const char *name, *alias;
@@ -35,7 +36,7 @@ static void usage(FILE *f)
     fprintf(f, "  version\n      print the version\n\n%s", cli_exit_help);
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
@@ -55,7 +56,7 @@ int main(int argc, char **argv)
             return EXIT_USAGE;
         }
         printf("isotune %s\n", iso_version());
-        return fflush(stdout) == 0 ? EXIT_OK : EXIT_OUTPUT;
+        return EXIT_OK;
     }
     if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         usage(stdout);
@@ -64,4 +65,15 @@ int main(int argc, char **argv)
     fprintf(stderr, "isotune: unknown command \"%s\"\n", cmd);
     usage(stderr);
     return EXIT_USAGE;
+}
+
+/* Every command's output ends here: a write error on standard output (a
+ * full disk, a closed pipe) exits 4 with its reason, whatever printed it. */
+int main(int argc, char **argv)
+{
+    /* Fully buffered in 64 KiB when not a terminal: fewer writes, and a
+     * report that fits fails at the final flush, where errno says why. */
+    static char obuf[1 << 16];
+    if (!isatty(STDOUT_FILENO)) setvbuf(stdout, obuf, _IOFBF, sizeof obuf);
+    return cli_finish_stdout(run(argc, argv));
 }

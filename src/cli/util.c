@@ -73,9 +73,29 @@ int cli_usage_error(const cli_command *cmd, const char *fmt, ...)
     return EXIT_USAGE;
 }
 
+/* The command's output option (-o or --out), or NULL. */
+static const cli_opt *output_opt(const cli_command *cmd)
+{
+    for (size_t j = 0; j < cmd->n_opts; j++)
+        if (cmd->opts[j].kind == CLI_STRING && (!strcmp(cmd->opts[j].name, "-o") || !strcmp(cmd->opts[j].name, "--out")))
+            return &cmd->opts[j];
+    return NULL;
+}
+
+static int has_opt(const cli_command *cmd, const char *name)
+{
+    for (size_t j = 0; j < cmd->n_opts; j++)
+        if (!strcmp(cmd->opts[j].name, name)) return 1;
+    return 0;
+}
+
 void cli_print_help(const cli_command *cmd, FILE *f)
 {
     fprintf(f, "usage: isotune %s %s\n  %s\n", cmd->name, cmd->synopsis, cmd->description);
+    const cli_opt *o = output_opt(cmd);
+    if (o && !has_opt(cmd, "--force"))
+        fprintf(f, "  %s naming the input spec itself (the same file, by any path) is refused;\n"
+                   "  --force allows it\n", o->name);
     fprintf(f, "\n%s", cli_exit_help);
 }
 
@@ -135,10 +155,21 @@ static int parse_value(const cli_command *cmd, const cli_opt *o, const char *s)
     return 0;
 }
 
+/* Both paths name one existing file (st_dev, st_ino: symbolic links and
+ * other spellings too). */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
 {
-    int npos = 0, opts_done = 0;
+    int npos = 0, opts_done = 0, force = 0;
     unsigned char seen[64] = {0};
+    const cli_opt *oopt = output_opt(cmd);
+    const char *outp = NULL;
+    int builtin_force = oopt && !has_opt(cmd, "--force");
     for (int k = 0; k < cmd->npos_max; k++) pos[k] = NULL;
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
@@ -148,6 +179,10 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
         }
         if (!opts_done && !strcmp(a, "--")) {
             opts_done = 1;
+            continue;
+        }
+        if (!opts_done && builtin_force && !strcmp(a, "--force")) {
+            force = 1;
             continue;
         }
         if (!opts_done && a[0] == '-' && a[1] != 0) {
@@ -162,6 +197,7 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
                 continue;
             }
             if (i + 1 >= argc) return cli_usage_error(cmd, "option %s needs a value", a);
+            if (o == oopt) outp = argv[i + 1];
             int rc = parse_value(cmd, o, argv[++i]);
             if (rc) return rc;
             continue;
@@ -173,6 +209,12 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
     }
     if (npos < cmd->npos_min)
         return cli_usage_error(cmd, "missing SPEC (usage: isotune %s %s)", cmd->name, cmd->synopsis);
+    /* An output over its own input would destroy the spec it came from. */
+    if (outp && strcmp(outp, "-") && !force)
+        for (int k = 0; k < npos; k++)
+            if (strcmp(pos[k], "-") && same_file(outp, pos[k]))
+                return cli_usage_error(cmd, "%s %s is the input spec %s (the same file); give --force to "
+                                       "overwrite it", oopt->name, outp, pos[k]);
     return 0;
 }
 
@@ -301,23 +343,52 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
     return EXIT_OK;
 }
 
-int cli_out_commit(cli_out *o, const char *cmd, int ok)
+/* Standard output's failure was already reported (cli_finish_stdout then
+ * stays quiet). */
+static int stdout_reported;
+
+void cli_write_error(const char *cmd, const char *path, int err)
+{
+    fprintf(stderr, "isotune%s%s: writing %s: %s\n", cmd ? " " : "", cmd ? cmd : "",
+            path ? path : "standard output", strerror(err ? err : EIO));
+    if (!path) stdout_reported = 1;
+}
+
+/* Why the writes to f failed: errno of a last flush that fails again, else
+ * hint (errno right after the failed write), else EIO. */
+static int stream_errno(FILE *f, int hint)
+{
+    errno = 0;
+    if (fflush(f) != 0 && errno) return errno;
+    return hint ? hint : EIO;
+}
+
+/* Finish with a known reason: hint is the errno of the failed write, or 0. */
+static int out_commit(cli_out *o, const char *cmd, int ok, int hint)
 {
     if (!o->f) return EXIT_OUTPUT;
     if (!o->tmp) { /* stdout, or a non-regular file written in place */
-        int bad = fflush(o->f) != 0 || ferror(o->f);
-        if (o->f != stdout && fclose(o->f) != 0) bad = 1;
-        if (bad && ok)
-            fprintf(stderr, "isotune %s: write error on %s\n", cmd, o->path ? o->path : "standard output");
+        int err = 0;
+        errno = 0;
+        if (fflush(o->f) != 0) err = errno ? errno : EIO;
+        else if (ferror(o->f)) err = stream_errno(o->f, hint);
+        if (o->f != stdout) {
+            errno = 0;
+            if (fclose(o->f) != 0 && !err) err = errno ? errno : EIO;
+        }
         o->f = NULL;
-        return bad ? EXIT_OUTPUT : EXIT_OK;
+        if (err && ok) cli_write_error(cmd, o->path, err);
+        return err ? EXIT_OUTPUT : EXIT_OK;
     }
     const char *target = o->real ? o->real : o->path;
     int err = 0;
     errno = 0;
     if (ok) {
-        if (fflush(o->f) != 0 || ferror(o->f) || fsync(fileno(o->f)) != 0) err = errno ? errno : EIO;
+        if (fflush(o->f) != 0) err = errno ? errno : EIO;
+        else if (ferror(o->f)) err = stream_errno(o->f, hint);
+        else if (fsync(fileno(o->f)) != 0) err = errno ? errno : EIO;
     }
+    errno = 0;
     if (fclose(o->f) != 0 && ok && !err) err = errno ? errno : EIO;
     o->f = NULL;
     if (ok && !err && rename(o->tmp, target) != 0) err = errno;
@@ -325,7 +396,7 @@ int cli_out_commit(cli_out *o, const char *cmd, int ok)
     if (!ok || err) {
         unlink(o->tmp);
         if (ok) {
-            fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, o->path, strerror(err));
+            cli_write_error(cmd, o->path, err);
             rc = EXIT_OUTPUT;
         }
     } else {
@@ -345,13 +416,48 @@ int cli_out_commit(cli_out *o, const char *cmd, int ok)
     return rc;
 }
 
+int cli_out_commit(cli_out *o, const char *cmd, int ok)
+{
+    int hint = o->f && ferror(o->f) ? errno : 0;
+    return out_commit(o, cmd, ok, hint);
+}
+
 int cli_out_finish(cli_out *o, const char *cmd, iso_status st)
 {
-    if (st == ISO_OK) return cli_out_commit(o, cmd, 1);
+    int hint = errno; /* of the write that failed, when st is ISO_ERR_IO */
+    if (st == ISO_OK) return out_commit(o, cmd, 1, 0);
+    if (st == ISO_ERR_IO && o->f) {
+        /* A write failed: say why, as a failed flush would. */
+        int err = stream_errno(o->f, ferror(o->f) ? hint : 0);
+        cli_write_error(cmd, o->path, err);
+        out_commit(o, cmd, 0, 0);
+        return EXIT_OUTPUT;
+    }
     fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, o->path ? o->path : "the report",
             st == ISO_ERR_NOMEM ? "out of memory" : iso_status_string(st));
-    cli_out_commit(o, cmd, 0);
+    out_commit(o, cmd, 0, 0);
     return cli_output_exit(st);
+}
+
+int cli_flush_stdout(const char *cmd)
+{
+    errno = 0;
+    if (fflush(stdout) == 0 && !ferror(stdout)) return EXIT_OK;
+    if (!stdout_reported) cli_write_error(cmd, NULL, errno);
+    return EXIT_OUTPUT;
+}
+
+int cli_finish_stdout(int rc)
+{
+    int err = 0;
+    errno = 0;
+    if (fflush(stdout) != 0) err = errno ? errno : EIO;
+    else if (ferror(stdout)) err = EIO;
+    errno = 0;
+    if (fclose(stdout) != 0 && !err) err = errno ? errno : EIO;
+    if (err && !stdout_reported) cli_write_error(NULL, NULL, err);
+    if (err && rc == EXIT_OK) rc = EXIT_OUTPUT;
+    return rc;
 }
 
 iso_problem *cli_problem_setup(const char *cmd, const char *path, const iso_spec *spec, int *rc)
