@@ -213,7 +213,9 @@ usage_case() {
 usage_case "no command"
 usage_case "unknown command" frobnicate "$CASE01"
 usage_case "unknown option" solve "$CASE01" --frobnicate
-usage_case "sweep without --points" sweep "$CASE01" --from 1 --to 100
+# issue 11: --points has a default now (tests/test_cli_io.sh checks the
+# defaults); a --to below the default --from is still a usage error.
+usage_case "sweep --to below the default --from" sweep "$CASE01" --to 0.01 --points 10
 usage_case "sweep --from 0" sweep "$CASE01" --from 0 --to 100 --points 10
 usage_case "sweep --points 0" sweep "$CASE01" --from 1 --to 100 --points 0
 usage_case "sweep --to < --from" sweep "$CASE01" --from 10 --to 1 --points 10

@@ -91,6 +91,28 @@ int cli_load(const char *path, iso_spec **spec, iso_model **model);
  * code and returns NULL. */
 iso_problem *cli_problem_setup(const char *cmd, const char *path, const iso_spec *spec, int *rc);
 
+/* A frequency option: a number and its unit, "1/rev" and "5N/rev" being
+ * the rotor's harmonics (known once the spec is loaded). */
+typedef enum { CLI_FREQ_HZ, CLI_FREQ_RPM, CLI_FREQ_RAD_S, CLI_FREQ_PER_REV, CLI_FREQ_PER_NREV } cli_freq_unit;
+typedef struct {
+    double value; /* > 0, finite */
+    cli_freq_unit unit;
+} cli_freq;
+/* What a frequency option expects, for messages. */
+extern const char cli_freq_expects[];
+/* Parse "12", "12 Hz", "700 rpm", "40 rad/s", "1/rev", "0.5/rev", "N/rev",
+ * "5N/rev", "0.5 N/rev". Returns 0, or -1 when malformed (no message). */
+int cli_freq_parse(const char *text, cli_freq *f);
+/* The frequency in Hz for the case's rotor (rotor_omega, blades). */
+double cli_freq_hz(const cli_freq *f, const iso_case *cs);
+/* The frequencies a command evaluates (docs/output.md). */
+#define CLI_FREQ_MIN_HZ 1e-9
+#define CLI_FREQ_MAX_HZ 1e9
+/* hz (given as text by option opt, NULL: a default) is within
+ * CLI_FREQ_MIN_HZ .. CLI_FREQ_MAX_HZ; else prints why, blaming the option,
+ * and returns EXIT_USAGE. 0 if fine. */
+int cli_check_freq(const cli_command *cmd, const char *opt, const char *text, double hz);
+
 /* Frequencies of a sweep: n points from f0 to f1 Hz (linear, or geometric
  * with logsp), as rad/s. NULL when out of memory. */
 double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp);

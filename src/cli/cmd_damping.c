@@ -72,6 +72,9 @@ int cmd_damping(int argc, char **argv)
     if (csv && json) return cli_usage_error(&cli_damping_cmd, "--csv and --json exclude each other");
     if ((f0 > 0) != (f1 > 0)) return cli_usage_error(&cli_damping_cmd, "--from and --to go together");
     if (f0 > 0 && !(f1 > f0)) return cli_usage_error(&cli_damping_cmd, "--to (%g) must be above --from (%g)", f1, f0);
+    if (f0 > 0 && ((rc = cli_check_freq(&cli_damping_cmd, "--from", "", f0)) ||
+                   (rc = cli_check_freq(&cli_damping_cmd, "--to", "", f1))))
+        return rc;
     iso_spec *spec;
     iso_model *model;
     if ((rc = cli_load(path, &spec, &model))) return rc;

@@ -6,16 +6,23 @@
 #include <stdlib.h>
 #include <string.h>
 
-static double f0, f1;
+/* The default sweep (docs/output.md "Sweep defaults"): the 1968 figures'
+ * span around the blade-passage harmonic, log-spaced. */
+#define DEFAULT_FROM "0.1N/rev"
+#define DEFAULT_TO "5N/rev"
+#define DEFAULT_POINTS 400
+
+static const char *from_text, *to_text;
 static long npoints;
-static int logsp, csv, json, text;
+static int logsp, linear, csv, json, text;
 static const char *method_name, *opath;
 static const char *const methods[] = {"direct", "modal", NULL};
 static const cli_opt opts[] = {
-    {"--from", CLI_DOUBLE, &f0, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
-    {"--to", CLI_DOUBLE, &f1, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
+    {"--from", CLI_STRING, &from_text, 0, 0, 0, NULL, NULL},
+    {"--to", CLI_STRING, &to_text, 0, 0, 0, NULL, NULL},
     {"--points", CLI_INT, &npoints, 1, 1e8, 0, NULL, "an integer from 1 to 100000000"},
     {"--log", CLI_FLAG, &logsp, 0, 0, 0, NULL, NULL},
+    {"--linear", CLI_FLAG, &linear, 0, 0, 0, NULL, NULL},
     {"--csv", CLI_FLAG, &csv, 0, 0, 0, NULL, NULL},
     {"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
     {"--text", CLI_FLAG, &text, 0, 0, 0, NULL, NULL},
@@ -23,10 +30,15 @@ static const cli_opt opts[] = {
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_sweep_cmd = {
-    "sweep", "SPEC --from HZ --to HZ --points N [--log] [--csv|--json|--text]\n"
+    "sweep", "SPEC [--from F] [--to F] [--points N] [--log|--linear] [--csv|--json|--text]\n"
              "             [--method direct|modal] [-o FILE]",
-    "effectivity per direction against frequency (CSV by default)",
+    "effectivity per direction against frequency (CSV by default). A frequency F is Hz\n"
+    "      (12, \"12 Hz\"), \"700 rpm\", \"40 rad/s\" or a rotor harmonic (\"1/rev\", \"0.5N/rev\",\n"
+    "      \"5N/rev\"). Defaults: --from " DEFAULT_FROM " --to " DEFAULT_TO " --points 400, log-spaced\n"
+    "      when neither --from nor --to is given (else linear; --log, --linear choose)",
     opts, sizeof opts / sizeof opts[0], 1, 1};
+
+static double f0, f1; /* Hz */
 
 /* The frequency of point k of n, Hz (cli_sweep_omegas' formula). */
 static double freq_at(size_t k, size_t n)
@@ -35,22 +47,33 @@ static double freq_at(size_t k, size_t n)
     return logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
 }
 
+/* The sweep's ends can be evaluated: an end where the solver refuses the
+ * frequency or gives nan is the option's fault (exit 1), not the spec's. */
+static int check_end(iso_solver *sv, iso_method method, const char *opt, const char *txt, double hz,
+                     int *excited)
+{
+    double E[ISO_NDIR];
+    iso_status st = iso_solver_effectivity(sv, method, ISO_HZ * hz, E, excited);
+    int bad = st == ISO_ERR_INVALID;
+    for (int d = 0; d < ISO_NDIR && st == ISO_OK; d++) bad |= excited[d] && isnan(E[d]);
+    if (!bad) return st == ISO_OK ? 0 : -1;
+    return cli_usage_error(&cli_sweep_cmd, "%s %s (%.6g Hz) is beyond what the model can be evaluated at "
+                                           "(the effectivity is not a number there)",
+                           opt ? opt : "the default frequency", txt, hz);
+}
+
 enum { CHUNK = 1024 };
 
-static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path, size_t n)
+/* CSV, computed and written CHUNK points at a time: the arrays stay in
+ * cache, and a long sweep needs no memory of its own. */
+static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path, size_t n,
+                             const int excited[ISO_NDIR])
 {
-    double w[CHUNK], E[CHUNK * ISO_NDIR], E0[ISO_NDIR];
-    int excited[ISO_NDIR];
-    w[0] = ISO_HZ * freq_at(0, n);
-    iso_status st = iso_solver_effectivity(sv, method, w[0], E0, excited);
-    if (st != ISO_OK) {
-        fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
-        return cli_exit_code(st);
-    }
+    double w[CHUNK], E[CHUNK * ISO_NDIR];
     cli_out out;
     int rc = cli_out_open(&out, "sweep", opath);
     if (rc) return rc;
-    st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
+    iso_status st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
     for (size_t k0 = 0; k0 < n && st == ISO_OK; k0 += CHUNK) {
         size_t m = n - k0 < CHUNK ? n - k0 : CHUNK;
         for (size_t k = 0; k < m; k++) w[k] = ISO_HZ * freq_at(k0 + k, n);
@@ -70,9 +93,17 @@ int cmd_sweep(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_sweep_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
-    if (!f0 || !f1 || !npoints)
-        return cli_usage_error(&cli_sweep_cmd, "needs --from, --to and --points");
-    if (!(f1 >= f0)) return cli_usage_error(&cli_sweep_cmd, "--to (%g) must not be below --from (%g)", f1, f0);
+    cli_freq ff, ft;
+    const char *from_opt = from_text ? "--from" : NULL, *to_opt = to_text ? "--to" : NULL;
+    if (!from_text && !to_text && !linear) logsp = 1;
+    if (!from_text) from_text = DEFAULT_FROM;
+    if (!to_text) to_text = DEFAULT_TO;
+    if (cli_freq_parse(from_text, &ff))
+        return cli_usage_error(&cli_sweep_cmd, "--from expects %s, got '%s'", cli_freq_expects, from_text);
+    if (cli_freq_parse(to_text, &ft))
+        return cli_usage_error(&cli_sweep_cmd, "--to expects %s, got '%s'", cli_freq_expects, to_text);
+    if (!npoints) npoints = DEFAULT_POINTS;
+    if (logsp && linear) return cli_usage_error(&cli_sweep_cmd, "--log and --linear exclude each other");
     if (csv + json + text > 1) return cli_usage_error(&cli_sweep_cmd, "--csv, --json and --text exclude each other");
     iso_spec *spec;
     iso_model *model;
@@ -85,9 +116,20 @@ int cmd_sweep(int argc, char **argv)
     iso_status st;
     char msg[1024];
     const iso_case *cs = iso_spec_case(spec);
-    iso_solver *sv = iso_solver_create(model, NULL, &cs->excitation, &st, msg, sizeof msg);
+    iso_solver *sv = NULL;
     size_t n = (size_t)npoints;
     double *w = NULL, *E = NULL;
+    f0 = cli_freq_hz(&ff, cs);
+    f1 = cli_freq_hz(&ft, cs);
+    if ((rc = cli_check_freq(&cli_sweep_cmd, from_opt, from_text, f0)) ||
+        (rc = cli_check_freq(&cli_sweep_cmd, to_opt, to_text, f1)))
+        goto done;
+    if (!(f1 >= f0)) {
+        rc = cli_usage_error(&cli_sweep_cmd, "--to %s (%.6g Hz) must not be below --from %s (%.6g Hz)", to_text,
+                             f1, from_text, f0);
+        goto done;
+    }
+    sv = iso_solver_create(model, NULL, &cs->excitation, &st, msg, sizeof msg);
     if (!sv) {
         fprintf(stderr, "isotune: %s: %s\n", path, msg);
         rc = cli_exit_code(st);
@@ -95,21 +137,34 @@ int cmd_sweep(int argc, char **argv)
     }
     iso_method method = iso_solver_has_modal(sv) ? ISO_METHOD_MODAL : ISO_METHOD_DIRECT;
     if (method_name) method = strcmp(method_name, "modal") == 0 ? ISO_METHOD_MODAL : ISO_METHOD_DIRECT;
-    if (!json && !text) {
-        rc = sweep_csv_chunked(sv, method, path, n);
+    int excited[ISO_NDIR];
+    /* The ends first: a frequency the model cannot take is the command
+     * line's error; a solver failure there is reported as the sweep's. */
+    int e0 = check_end(sv, method, from_opt, from_text, freq_at(0, n), excited);
+    int e1 = e0 > 0 ? 0 : check_end(sv, method, to_opt, to_text, freq_at(n - 1, n), excited);
+    if (e0 > 0 || e1 > 0) {
+        rc = e0 > 0 ? e0 : e1;
         goto done;
     }
-    w = cli_sweep_omegas(f0, f1, n, logsp);
+    st = iso_solver_effectivity(sv, method, ISO_HZ * freq_at(0, n), (double[ISO_NDIR]){0}, excited);
+    if (st != ISO_OK) {
+        fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
+        rc = cli_exit_code(st);
+        goto done;
+    }
+    if (!json && !text) {
+        rc = sweep_csv_chunked(sv, method, path, n, excited);
+        goto done;
+    }
+    w = malloc(n * sizeof *w);
     E = malloc(n * ISO_NDIR * sizeof *E);
     if (!w || !E) {
-        fprintf(stderr, "isotune sweep: out of memory for %zu points\n", n);
+        fprintf(stderr, "isotune sweep: out of memory (%zu points)\n", n);
         rc = EXIT_OUTPUT;
         goto done;
     }
-    int excited[ISO_NDIR];
-    double E0[ISO_NDIR];
-    st = iso_solver_effectivity(sv, method, w[0], E0, excited);
-    if (st == ISO_OK) st = iso_solver_sweep(sv, method, n, w, E, NULL);
+    for (size_t k = 0; k < n; k++) w[k] = ISO_HZ * freq_at(k, n);
+    st = iso_solver_sweep(sv, method, n, w, E, NULL);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
         rc = cli_exit_code(st);
@@ -118,8 +173,7 @@ int cmd_sweep(int argc, char **argv)
     cli_out out;
     if ((rc = cli_out_open(&out, "sweep", opath))) goto done;
     st = json ? iso_report_sweep_json(out.f, method, n, w, E, excited)
-         : text ? iso_report_sweep_text(out.f, spec, method, n, w, E, excited)
-                : iso_report_sweep_csv(out.f, n, w, E, excited);
+              : iso_report_sweep_text(out.f, spec, method, n, w, E, excited);
     rc = cli_out_finish(&out, "sweep", st);
 done:
     free(w);

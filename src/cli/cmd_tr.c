@@ -38,6 +38,8 @@ int cmd_tr(int argc, char **argv)
         return cli_usage_error(&cli_tr_cmd, "needs --from, --to and --points");
     if (!(f1 >= f0)) return cli_usage_error(&cli_tr_cmd, "--to (%g) must not be below --from (%g)", f1, f0);
     if (csv && json) return cli_usage_error(&cli_tr_cmd, "--csv and --json exclude each other");
+    if ((rc = cli_check_freq(&cli_tr_cmd, "--from", "", f0)) || (rc = cli_check_freq(&cli_tr_cmd, "--to", "", f1)))
+        return rc;
     int axis = load ? load[0] - 'x' : -1; /* ISO_X..ISO_Z */
     iso_spec *spec;
     iso_model *model;
@@ -70,6 +72,16 @@ int cmd_tr(int argc, char **argv)
         if (!w || !v) st = ISO_ERR_NOMEM;
     }
     if (st == ISO_OK) st = iso_tr_sweep(tr, n, w, v);
+    /* An end where TR is not a number is beyond the model: the command
+     * line's fault (exit 1), not the spec's. */
+    for (int e = 0; e < 2 && st == ISO_OK; e++) {
+        size_t k = e ? n - 1 : 0;
+        if (isnan(v[2 * k]) || isnan(v[2 * k + 1])) {
+            rc = cli_usage_error(&cli_tr_cmd, "%s %g Hz is beyond what the model can be evaluated at (TR is "
+                                              "not a number there)", e ? "--to" : "--from", e ? f1 : f0);
+            goto done;
+        }
+    }
     if (st == ISO_OK) st = iso_tr_analyze(tr, NULL, &r);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, st == ISO_ERR_NOMEM ? "out of memory" : iso_tr_message(tr));

@@ -268,6 +268,72 @@ int cli_load(const char *path, iso_spec **specp, iso_model **modelp)
     return EXIT_OK;
 }
 
+/* ---- Frequencies on the command line --------------------------------- */
+
+const char cli_freq_expects[] =
+    "a frequency > 0: Hz (12, \"12 Hz\"), \"700 rpm\", \"40 rad/s\" or a rotor harmonic "
+    "(\"1/rev\", \"0.5N/rev\", \"5N/rev\")";
+
+static const char *skip_blank(const char *s)
+{
+    while (*s == ' ' || *s == '\t') s++;
+    return s;
+}
+
+int cli_freq_parse(const char *text, cli_freq *f)
+{
+    const char *s = skip_blank(text);
+    char *end;
+    double v = 1;
+    if (*s != 'N' && *s != '/') {
+        errno = 0;
+        v = strtod(s, &end);
+        if (end == s || errno == ERANGE || !isfinite(v) || !(v > 0)) return -1;
+        s = skip_blank(end);
+    }
+    f->value = v;
+    f->unit = CLI_FREQ_HZ;
+    if (!*s) return 0;
+    static const struct {
+        const char *name;
+        cli_freq_unit unit;
+    } units[] = {{"Hz", CLI_FREQ_HZ},       {"hz", CLI_FREQ_HZ},        {"rpm", CLI_FREQ_RPM},
+                 {"rad/s", CLI_FREQ_RAD_S}, {"/rev", CLI_FREQ_PER_REV}, {"N/rev", CLI_FREQ_PER_NREV}};
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+        size_t n = strlen(units[i].name);
+        if (!strncmp(s, units[i].name, n) && !*skip_blank(s + n)) {
+            f->unit = units[i].unit;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+double cli_freq_hz(const cli_freq *f, const iso_case *cs)
+{
+    switch (f->unit) {
+    case CLI_FREQ_RPM: return f->value / 60;
+    case CLI_FREQ_RAD_S: return f->value / ISO_HZ;
+    case CLI_FREQ_PER_REV: return f->value * cs->rotor_omega / ISO_HZ;
+    case CLI_FREQ_PER_NREV: return f->value * cs->blades * cs->rotor_omega / ISO_HZ;
+    case CLI_FREQ_HZ:
+    default: return f->value;
+    }
+}
+
+int cli_check_freq(const cli_command *cmd, const char *opt, const char *text, double hz)
+{
+    /* The model is evaluated at omega^2 and divides by it: far outside
+     * 1e-9 .. 1e9 Hz its figures lose every digit long before omega^2
+     * overflows (1e140 Hz gives "notch" everywhere, 1e-150 Hz nan). */
+    if (hz >= CLI_FREQ_MIN_HZ && hz <= CLI_FREQ_MAX_HZ) return 0;
+    char what[160];
+    if (text && text[0]) snprintf(what, sizeof what, "%s (%.6g Hz)", text, hz);
+    else snprintf(what, sizeof what, "%.6g Hz", hz);
+    return cli_usage_error(cmd, "%s %s is out of range: frequencies from %g to %g Hz",
+                           opt ? opt : "the default frequency", what, CLI_FREQ_MIN_HZ, CLI_FREQ_MAX_HZ);
+}
+
 double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp)
 {
     double *w = malloc((n ? n : 1) * sizeof *w);
