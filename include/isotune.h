@@ -1701,11 +1701,17 @@ iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const d
                                  const double *E, const int excited[ISO_NDIR]);
 iso_status iso_report_sweep_csv(FILE *out, size_t n, const double *omega, const double *E,
                                 const int excited[ISO_NDIR]);
-/** The rows of iso_report_sweep_csv without its header line, for a sweep
- *  computed and written in pieces (the same text as one call; `isotune
- *  sweep` writes 1,024 points at a time, so that its arrays stay in cache). */
-iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *E,
+/** The rows of iso_report_sweep_csv without its header line, with the
+ *  frequencies given in Hz (hz, n values, written as they are: a sweep to
+ *  30 Hz ends on "30", where omega / (2 pi) may read 29.999999999999996),
+ *  for a sweep computed and written in pieces (`isotune sweep` writes 1,024
+ *  points at a time, so that its arrays stay in cache). */
+iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *hz, const double *E,
                                      const int excited[ISO_NDIR]);
+/** iso_report_sweep_json with the frequencies given in Hz (hz, n values,
+ *  written as they are; omega is not needed). */
+iso_status iso_report_sweep_json_hz(FILE *out, iso_method method, size_t n, const double *hz,
+                                    const double *E, const int excited[ISO_NDIR]);
 iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method method, size_t n,
                                  const double *omega, const double *E, const int excited[ISO_NDIR]);
 

@@ -90,17 +90,19 @@ iso_status iso_wbuf_flush(iso_wbuf *w)
     return w->err;
 }
 
-iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *E,
-                                     const int excited[ISO_NDIR])
+/* The rows of a sweep's CSV; frequencies hz[k] (Hz), or omega[k] / (2 pi)
+ * when hz is NULL. */
+iso_status iso_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *hz, const double *E,
+                              const int excited[ISO_NDIR])
 {
-    if (!out || (n && (!omega || !E)) || !excited) return ISO_ERR_INVALID;
+    if (!out || (n && ((!omega && !hz) || !E)) || !excited) return ISO_ERR_INVALID;
     /* An empty field is a direction that is not excited, "inf" a notch. */
     iso_wbuf *w = malloc(sizeof *w);
     if (!w) return ISO_ERR_NOMEM;
     iso_wbuf_init(w, out);
     for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
         char *p = iso_wbuf_room(w, 7 * ISO_DTOA_BUFSIZE + 8);
-        p += iso_fmt_num(p, omega[k] / ISO_HZ);
+        p += iso_fmt_num(p, hz ? hz[k] : omega[k] / ISO_HZ);
         for (int d = 0; d < ISO_NDIR; d++) {
             *p++ = ',';
             if (excited[d]) p += iso_fmt_num(p, E[k * ISO_NDIR + d]);
@@ -111,6 +113,13 @@ iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *omega, c
     iso_status st = iso_wbuf_flush(w);
     free(w);
     return st != ISO_OK ? st : iso_report_status(out);
+}
+
+iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *hz, const double *E,
+                                     const int excited[ISO_NDIR])
+{
+    if (n && !hz) return ISO_ERR_INVALID;
+    return iso_sweep_csv_rows(out, n, NULL, hz, E, excited);
 }
 
 /* The solution of the problem's model as last evaluated, without the TR

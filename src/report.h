@@ -114,6 +114,13 @@ static inline void iso_wbuf_json_num(iso_wbuf *w, double v)
     }
 }
 
+/* The rows of a sweep's CSV (report.c) and its JSON (report_json.c), the
+ * frequencies hz[k] in Hz or, hz NULL, omega[k] / (2 pi). */
+iso_status iso_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *hz, const double *E,
+                              const int excited[ISO_NDIR]);
+iso_status iso_sweep_json(FILE *out, iso_method method, size_t n, const double *omega, const double *hz,
+                          const double *E, const int excited[ISO_NDIR]);
+
 /* Status of a finished FILE report. */
 static inline iso_status iso_report_status(FILE *out) { return ferror(out) ? ISO_ERR_IO : ISO_OK; }
 

@@ -227,17 +227,17 @@ iso_status iso_report_modes_json(FILE *out, const iso_solver *solver, const iso_
  * 2 GB), and json-c asserts rather than fails on some allocation paths. The
  * text is what json_object_to_json_string_ext(JSON_C_TO_STRING_PLAIN)
  * printed for that tree, byte for byte; the numbers are iso_json_num's. */
-iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const double *omega,
-                                 const double *E, const int excited[ISO_NDIR])
+iso_status iso_sweep_json(FILE *out, iso_method method, size_t n, const double *omega, const double *hz,
+                          const double *E, const int excited[ISO_NDIR])
 {
-    if (!out || (n && (!omega || !E)) || !excited || n > INT32_MAX) return ISO_ERR_INVALID;
+    if (!out || (n && ((!omega && !hz) || !E)) || !excited || n > INT32_MAX) return ISO_ERR_INVALID;
     iso_wbuf *w = malloc(sizeof *w);
     if (!w) return ISO_ERR_NOMEM;
     iso_wbuf_init(w, out);
     WPUTS(w, "{\"frequency_hz\":[");
     for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
         if (k) *iso_wbuf_room(w, 1) = ',', w->p++;
-        iso_wbuf_json_num(w, omega[k] / ISO_HZ);
+        iso_wbuf_json_num(w, hz ? hz[k] : omega[k] / ISO_HZ);
     }
     WPUTS(w, "],\"effectivity\":{");
     for (int d = 0; d < ISO_NDIR; d++) {
@@ -257,6 +257,20 @@ iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const d
     iso_status st = iso_wbuf_flush(w);
     free(w);
     return st != ISO_OK ? st : iso_report_status(out);
+}
+
+iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const double *omega,
+                                 const double *E, const int excited[ISO_NDIR])
+{
+    if (n && !omega) return ISO_ERR_INVALID;
+    return iso_sweep_json(out, method, n, omega, NULL, E, excited);
+}
+
+iso_status iso_report_sweep_json_hz(FILE *out, iso_method method, size_t n, const double *hz,
+                                    const double *E, const int excited[ISO_NDIR])
+{
+    if (n && !hz) return ISO_ERR_INVALID;
+    return iso_sweep_json(out, method, n, NULL, hz, E, excited);
 }
 
 json_object *iso_json_tr_figures(int *oom, const iso_tr_result *r)

@@ -136,7 +136,7 @@ iso_status iso_report_sweep_csv(FILE *out, size_t n, const double *omega, const 
 {
     if (!out || (n && (!omega || !E)) || !excited) return ISO_ERR_INVALID;
     fputs("frequency_hz,E_x,E_y,E_z,E_roll,E_pitch,E_yaw\n", out);
-    return iso_report_sweep_csv_rows(out, n, omega, E, excited);
+    return iso_sweep_csv_rows(out, n, omega, NULL, E, excited);
 }
 
 iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method method, size_t n,

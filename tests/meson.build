@@ -88,3 +88,10 @@ test_dtoa = executable('test_dtoa', 'test_dtoa.c', link_with : [libisotune, test
   include_directories : [inc, include_directories('../src')], dependencies : [m_dep])
 test('dtoa', test_dtoa, args : [srcroot], timeout : 300,
   env : get_option('b_sanitize') != 'none' ? ['ISOTUNE_DTOA_COUNT=1000000'] : [])
+
+# issues 10 and 11: write errors of every command (/dev/full, a file that
+# cannot grow), --out over the input spec, out-of-range frequencies, sweep
+# --json under an address-space limit, sweep defaults, the number format.
+test('cli_io', find_program('test_cli_io.sh'), args : [isotune_exe.full_path(), srcroot],
+  env : get_option('b_sanitize') != 'none' ? ['ISOTUNE_SANITIZED=1'] : [],
+  depends : [isotune_exe], timeout : 600, is_parallel : false)

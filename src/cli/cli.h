@@ -114,7 +114,7 @@ double cli_freq_hz(const cli_freq *f, const iso_case *cs);
 int cli_check_freq(const cli_command *cmd, const char *opt, const char *text, double hz);
 
 /* Frequencies of a sweep: n points from f0 to f1 Hz (linear, or geometric
- * with logsp), as rad/s. NULL when out of memory. */
+ * with logsp; the last is f1), as rad/s. NULL when out of memory. */
 double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp);
 
 /* ---- Output: stdout, or a file written atomically ---------------------- */

@@ -40,10 +40,12 @@ const cli_command cli_sweep_cmd = {
 
 static double f0, f1; /* Hz */
 
-/* The frequency of point k of n, Hz (cli_sweep_omegas' formula). */
+/* The frequency of point k of n, Hz (cli_sweep_omegas' formula, and --to at
+ * the end). */
 static double freq_at(size_t k, size_t n)
 {
     double t = n > 1 ? (double)k / (double)(n - 1) : 0.0;
+    if (k + 1 == n && n > 1) return f1; /* the last point is --to exactly */
     return logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
 }
 
@@ -69,21 +71,24 @@ enum { CHUNK = 1024 };
 static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path, size_t n,
                              const int excited[ISO_NDIR])
 {
-    double w[CHUNK], E[CHUNK * ISO_NDIR];
+    double hz[CHUNK], w[CHUNK], E[CHUNK * ISO_NDIR];
     cli_out out;
     int rc = cli_out_open(&out, "sweep", opath);
     if (rc) return rc;
     iso_status st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
     for (size_t k0 = 0; k0 < n && st == ISO_OK; k0 += CHUNK) {
         size_t m = n - k0 < CHUNK ? n - k0 : CHUNK;
-        for (size_t k = 0; k < m; k++) w[k] = ISO_HZ * freq_at(k0 + k, n);
+        for (size_t k = 0; k < m; k++) {
+            hz[k] = freq_at(k0 + k, n);
+            w[k] = ISO_HZ * hz[k];
+        }
         st = iso_solver_sweep(sv, method, m, w, E, NULL);
         if (st != ISO_OK) {
             fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
             cli_out_commit(&out, "sweep", 0);
             return cli_exit_code(st);
         }
-        st = iso_report_sweep_csv_rows(out.f, m, w, E, excited);
+        st = iso_report_sweep_csv_rows(out.f, m, hz, E, excited);
     }
     return cli_out_finish(&out, "sweep", st);
 }
@@ -118,7 +123,7 @@ int cmd_sweep(int argc, char **argv)
     const iso_case *cs = iso_spec_case(spec);
     iso_solver *sv = NULL;
     size_t n = (size_t)npoints;
-    double *w = NULL, *E = NULL;
+    double *w = NULL, *hz = NULL, *E = NULL;
     f0 = cli_freq_hz(&ff, cs);
     f1 = cli_freq_hz(&ft, cs);
     if ((rc = cli_check_freq(&cli_sweep_cmd, from_opt, from_text, f0)) ||
@@ -157,13 +162,17 @@ int cmd_sweep(int argc, char **argv)
         goto done;
     }
     w = malloc(n * sizeof *w);
+    hz = malloc(n * sizeof *hz);
     E = malloc(n * ISO_NDIR * sizeof *E);
-    if (!w || !E) {
+    if (!w || !hz || !E) {
         fprintf(stderr, "isotune sweep: out of memory (%zu points)\n", n);
         rc = EXIT_OUTPUT;
         goto done;
     }
-    for (size_t k = 0; k < n; k++) w[k] = ISO_HZ * freq_at(k, n);
+    for (size_t k = 0; k < n; k++) {
+        hz[k] = freq_at(k, n);
+        w[k] = ISO_HZ * hz[k];
+    }
     st = iso_solver_sweep(sv, method, n, w, E, NULL);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
@@ -172,11 +181,12 @@ int cmd_sweep(int argc, char **argv)
     }
     cli_out out;
     if ((rc = cli_out_open(&out, "sweep", opath))) goto done;
-    st = json ? iso_report_sweep_json(out.f, method, n, w, E, excited)
+    st = json ? iso_report_sweep_json_hz(out.f, method, n, hz, E, excited)
               : iso_report_sweep_text(out.f, spec, method, n, w, E, excited);
     rc = cli_out_finish(&out, "sweep", st);
 done:
     free(w);
+    free(hz);
     free(E);
     iso_solver_destroy(sv);
     iso_model_destroy(model);

@@ -340,7 +340,7 @@ double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp)
     if (!w) return NULL;
     for (size_t k = 0; k < n; k++) {
         double t = n > 1 ? (double)k / (double)(n - 1) : 0.0;
-        double f = logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
+        double f = k + 1 == n && n > 1 ? f1 : logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
         w[k] = ISO_HZ * f;
     }
     return w;
