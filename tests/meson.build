@@ -95,3 +95,8 @@ test('dtoa', test_dtoa, args : [srcroot], timeout : 300,
 test('cli_io', find_program('test_cli_io.sh'), args : [isotune_exe.full_path(), srcroot],
   env : get_option('b_sanitize') != 'none' ? ['ISOTUNE_SANITIZED=1'] : [],
   depends : [isotune_exe], timeout : 600, is_parallel : false)
+
+# issue 11 "Big outputs, fast": the whole process of a 100,000-point sweep
+# --csv against its numpy reference (figures only).
+benchmark('sweep_csv', find_program('../bench/sweep_csv.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : isotune_exe, timeout : 600)

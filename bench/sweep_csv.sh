@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# sweep_csv.sh ISOTUNE SRCROOT [RUNS]: the "Big outputs, fast" benchmark
+# (issue 11, docs/output.md "Speed"): the whole process of a 100,000-point
+# `isotune sweep --csv` (case 1, 1 to 100 Hz, to a file), best and median of
+# RUNS (20) wall times, and CPU time; then, where python3 has numpy, the
+# numpy reference (bench/sweep_numpy.py, the same work vectorised plus
+# savetxt) and the ratio. Prints figures; asserts nothing (`meson
+# benchmark`).
+set -u
+BIN=$1
+SRC=$2
+RUNS=${3:-20}
+CASE01="$SRC/problems/kaman1968/case01.yaml"
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-bench-sweep.XXXXXX") || exit 2
+trap 'rm -rf "$TMP"' EXIT
+
+ms() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", (b - a) * 1000 }'; }
+times=()
+for ((i = 0; i < RUNS; i++)); do
+    t0=$EPOCHREALTIME
+    "$BIN" sweep "$CASE01" --from 1 --to 100 --points 100000 --csv -o "$TMP/s.csv" || exit 1
+    t1=$EPOCHREALTIME
+    times+=("$(ms "$t0" "$t1")")
+done
+sorted=$(printf '%s\n' "${times[@]}" | sort -n)
+best=$(printf '%s\n' "$sorted" | head -n 1)
+median=$(printf '%s\n' "$sorted" | sed -n "$(((RUNS + 1) / 2))p")
+# CPU time of the same runs (user + sys), from bash's times.
+cpu=$( (
+    for ((i = 0; i < RUNS; i++)); do "$BIN" sweep "$CASE01" --from 1 --to 100 --points 100000 --csv -o "$TMP/s.csv"; done
+    times
+) | tail -n 1 | awk -v n="$RUNS" '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.2f", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 / n }')
+bytes=$(wc -c <"$TMP/s.csv" | tr -d ' ')
+echo "isotune sweep --csv, 100,000 points, whole process ($RUNS runs): best $best ms, median $median ms wall; $cpu ms CPU (user + sys) per run; $bytes bytes"
+
+PY=
+for p in python3 /usr/bin/python3; do
+    if "$p" -c 'import numpy' 2>/dev/null; then PY=$p; break; fi
+done
+if [ -z "$PY" ]; then
+    echo "numpy reference: skipped (no python3 with numpy)"
+    exit 0
+fi
+nbest=
+for ((i = 0; i < 5; i++)); do
+    t0=$EPOCHREALTIME
+    line=$("$PY" "$SRC/bench/sweep_numpy.py" "$CASE01" "$BIN" "$TMP/n.csv") || exit 1
+    t1=$EPOCHREALTIME
+    t=$(ms "$t0" "$t1")
+    if [ -z "$nbest" ] || awk -v a="$t" -v b="$nbest" 'BEGIN { exit !(a < b) }'; then nbest=$t; fi
+done
+ncpu=$( (
+    for ((i = 0; i < 3; i++)); do "$PY" "$SRC/bench/sweep_numpy.py" "$CASE01" "$BIN" "$TMP/n.csv" >/dev/null; done
+    times
+) | tail -n 1 | awk '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.2f", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 / 3 }')
+echo "$line"
+echo "numpy reference, whole process: best of 5 $nbest ms wall, $ncpu ms CPU per run"
+echo "isotune against numpy: $(awk -v a="$nbest" -v b="$best" 'BEGIN { printf "%.1f", a / b }')x (wall, best against best), $(awk -v a="$ncpu" -v b="$cpu" 'BEGIN { printf "%.1f", a / b }')x (CPU)"
