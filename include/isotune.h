@@ -1753,8 +1753,8 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
  *  each with "status", "limit_<unit>" (SI), "on_front", "duplicate", the two
  *  values under solve's keys, "g_limit", "design" (SI, unit in each key) and
  *  "spec". No timings: the document is the same for any process count.
- *  CSV: one row per point, SI, units in the column names, 9 significant
- *  digits, empty where a value does not exist. Text: a table in the spec's
+ *  CSV: one row per point, SI, units in the column names, shortest
+ *  round-trip numbers (docs/output.md), empty where a value does not exist. Text: a table in the spec's
  *  units (deflections in in or mm, weights in lb or N). */
 iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *pa, const char *const *spec_paths);
 iso_status iso_report_pareto_csv(FILE *out, iso_pareto *pa, const char *const *spec_paths);
