@@ -100,3 +100,7 @@ test('cli_io', find_program('test_cli_io.sh'), args : [isotune_exe.full_path(), 
 # --csv against its numpy reference (figures only).
 benchmark('sweep_csv', find_program('../bench/sweep_csv.sh'), args : [isotune_exe.full_path(), srcroot],
   depends : isotune_exe, timeout : 600)
+# src/dtoa_table.h is what tools/gen_dtoa_table.py generates.
+test('dtoa_table', find_program('python3', required : false).found() ?
+  find_program('python3') : find_program('true'),
+  args : [srcroot / 'tools' / 'gen_dtoa_table.py', '--check', srcroot / 'src' / 'dtoa_table.h'])
