@@ -1932,12 +1932,24 @@ iso_status iso_report_modes_shapes_text(FILE *out, const iso_spec *spec, const i
  *  n x 6 rows of iso_solver_sweep, excited the six flags of
  *  iso_solver_effectivity. JSON: "frequency_hz", "effectivity" (per direction,
  *  null where not excited or at an exact notch), "method". CSV: columns
- *  frequency_hz,E_x,...,E_yaw with 9 significant digits, an empty field where
- *  not excited, "inf" at an exact notch. Text: a table in Hz. */
+ *  frequency_hz,E_x,...,E_yaw, each number the shortest decimal that reads
+ *  back to the same double (docs/output.md), an empty field where not
+ *  excited, "inf" at an exact notch. Text: a table in Hz. */
 iso_status iso_report_sweep_json(FILE *out, iso_method method, size_t n, const double *omega,
                                  const double *E, const int excited[ISO_NDIR]);
 iso_status iso_report_sweep_csv(FILE *out, size_t n, const double *omega, const double *E,
                                 const int excited[ISO_NDIR]);
+/** The rows of iso_report_sweep_csv without its header line, with the
+ *  frequencies given in Hz (hz, n values, written as they are: a sweep to
+ *  30 Hz ends on "30", where omega / (2 pi) may read 29.999999999999996),
+ *  for a sweep computed and written in pieces (`isotune sweep` writes 1,024
+ *  points at a time, so that its arrays stay in cache). */
+iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *hz, const double *E,
+                                     const int excited[ISO_NDIR]);
+/** iso_report_sweep_json with the frequencies given in Hz (hz, n values,
+ *  written as they are; omega is not needed). */
+iso_status iso_report_sweep_json_hz(FILE *out, iso_method method, size_t n, const double *hz,
+                                    const double *E, const int excited[ISO_NDIR]);
 iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method method, size_t n,
                                  const double *omega, const double *E, const int excited[ISO_NDIR]);
 
@@ -1979,8 +1991,8 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
  *  each with "status", "limit_<unit>" (SI), "on_front", "duplicate", the two
  *  values under solve's keys, "g_limit", "design" (SI, unit in each key) and
  *  "spec". No timings: the document is the same for any process count.
- *  CSV: one row per point, SI, units in the column names, 9 significant
- *  digits, empty where a value does not exist. Text: a table in the spec's
+ *  CSV: one row per point, SI, units in the column names, shortest
+ *  round-trip numbers (docs/output.md), empty where a value does not exist. Text: a table in the spec's
  *  units (deflections in in or mm, weights in lb or N). */
 iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *pa, const char *const *spec_paths);
 iso_status iso_report_pareto_csv(FILE *out, iso_pareto *pa, const char *const *spec_paths);

@@ -3,27 +3,24 @@
 #include "design.h"
 #include "spec_units.h"
 
+#include "dtoa.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* The shortest of %.15g/%.16g/%.17g that round-trips: %.17g always does
- * (DBL_DECIMAL_DIG), and fewer digits keep 0.1 as "0.1". Each width is
- * tried in turn: round-tripping is not monotone in the digits at powers of
- * two, whose rounding interval is narrower below (2^957 reads back from 15
- * digits, not from 16). The text is attached to the json-c double, whose
- * serializer prints it verbatim, so no process-global json-c format setting
- * is involved. Negative zero is "-0.0": JSON readers (json-c, Python) take
- * "-0" for the integer 0. */
+/* The shortest decimal that reads back to v (src/dtoa.c), attached to the
+ * json-c double, whose serializer prints it verbatim: no process-global
+ * json-c format setting is involved. For every double whose shortest form
+ * has at most 15 digits this is "%.15g" (what this writer printed before
+ * it had its own formatter). Negative zero is "-0.0": JSON readers (json-c,
+ * Python) take "-0" for the integer 0. */
 json_object *iso_json_num(double v)
 {
     if (!isfinite(v)) return NULL;
     if (v == 0 && signbit(v)) return json_object_new_double_s(v, "-0.0");
-    char buf[40];
-    for (int p = 15; p <= 17; p++) {
-        snprintf(buf, sizeof buf, "%.*g", p, v);
-        if (p == 17 || strtod(buf, NULL) == v) break;
-    }
+    char buf[ISO_DTOA_BUFSIZE];
+    iso_dtoa_shortest(buf, v);
     return json_object_new_double_s(v, buf);
 }
 
@@ -134,80 +131,53 @@ void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, i
         snprintf(row->stmt, sizeof row->stmt, "%s %g", p->kind == ISO_PUB_MIN ? ">=" : "<=", p->value);
 }
 
-/* Scientific notation with 9 significant digits from integer arithmetic:
- * glibc's printf costs ~0.3 us per double, which would dominate a 100,000
- * point sweep written to CSV. */
-int iso_fmt_g9(char *buf, double v)
+int iso_fmt_num(char *buf, double v) { return iso_dtoa_shortest(buf, v); }
+
+void iso_wbuf_init(iso_wbuf *w, FILE *f)
 {
-    if (v == 0) {
-        memcpy(buf, "0", 2);
-        return 1;
-    }
-    if (!isfinite(v)) {
-        const char *s = isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
-        strcpy(buf, s);
-        return (int)strlen(s);
-    }
-    char *p = buf;
-    if (v < 0) {
-        *p++ = '-';
-        v = -v;
-    }
-    /* Exact powers of ten up to 1e22 avoid pow() for the usual magnitudes. */
-    static const double p10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                   1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                   1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    int e = (int)floor(log10(v));
-    int sh = 8 - e;
-    double scaled = (sh >= 0 && sh <= 22)    ? v * p10[sh]
-                    : (sh < 0 && sh >= -22) ? v / p10[-sh]
-                                            : v * pow(10.0, sh);
-    unsigned long long m = (unsigned long long)llround(scaled);
-    if (m >= 1000000000ULL) {
-        m = (m + 5) / 10;
-        e++;
-    } else if (m < 100000000ULL) {
-        m *= 10;
-        e--;
-    }
-    char dig[9];
-    for (int i = 8; i >= 0; i--) {
-        dig[i] = (char)('0' + m % 10);
-        m /= 10;
-    }
-    int nd = 9;
-    while (nd > 1 && dig[nd - 1] == '0') nd--;
-    if (e >= -4 && e < 9) {
-        if (e < 0) {
-            *p++ = '0';
-            *p++ = '.';
-            for (int i = 0; i < -e - 1; i++) *p++ = '0';
-            for (int i = 0; i < nd; i++) *p++ = dig[i];
-        } else {
-            for (int i = 0; i <= e; i++) *p++ = i < nd ? dig[i] : '0';
-            if (nd > e + 1) {
-                *p++ = '.';
-                for (int i = e + 1; i < nd; i++) *p++ = dig[i];
-            }
+    w->f = f;
+    w->p = w->buf;
+    w->err = ISO_OK;
+}
+
+iso_status iso_wbuf_flush(iso_wbuf *w)
+{
+    size_t n = (size_t)(w->p - w->buf);
+    if (n && w->err == ISO_OK && fwrite(w->buf, 1, n, w->f) != n) w->err = ISO_ERR_IO;
+    w->p = w->buf;
+    return w->err;
+}
+
+/* The rows of a sweep's CSV; frequencies hz[k] (Hz), or omega[k] / (2 pi)
+ * when hz is NULL. */
+iso_status iso_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *hz, const double *E,
+                              const int excited[ISO_NDIR])
+{
+    if (!out || (n && ((!omega && !hz) || !E)) || !excited) return ISO_ERR_INVALID;
+    /* An empty field is a direction that is not excited, "inf" a notch. */
+    iso_wbuf *w = malloc(sizeof *w);
+    if (!w) return ISO_ERR_NOMEM;
+    iso_wbuf_init(w, out);
+    for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
+        char *p = iso_wbuf_room(w, 7 * ISO_DTOA_BUFSIZE + 8);
+        p += iso_fmt_num(p, hz ? hz[k] : omega[k] / ISO_HZ);
+        for (int d = 0; d < ISO_NDIR; d++) {
+            *p++ = ',';
+            if (excited[d]) p += iso_fmt_num(p, E[k * ISO_NDIR + d]);
         }
-    } else {
-        *p++ = dig[0];
-        if (nd > 1) {
-            *p++ = '.';
-            for (int i = 1; i < nd; i++) *p++ = dig[i];
-        }
-        *p++ = 'e';
-        if (e < 0) {
-            *p++ = '-';
-            e = -e;
-        } else
-            *p++ = '+';
-        if (e >= 100) *p++ = (char)('0' + e / 100);
-        *p++ = (char)('0' + (e / 10) % 10);
-        *p++ = (char)('0' + e % 10);
+        *p++ = '\n';
+        w->p = p;
     }
-    *p = 0;
-    return (int)(p - buf);
+    iso_status st = iso_wbuf_flush(w);
+    free(w);
+    return st != ISO_OK ? st : iso_report_status(out);
+}
+
+iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *hz, const double *E,
+                                     const int excited[ISO_NDIR])
+{
+    if (n && !hz) return ISO_ERR_INVALID;
+    return iso_sweep_csv_rows(out, n, NULL, hz, E, excited);
 }
 
 /* The solution of the problem's model as last evaluated, without the TR

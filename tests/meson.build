@@ -113,3 +113,26 @@ test('newac_table', find_program('python3', required : false).found() ?
 test('tutorial', find_program('../examples/tutorial.sh'), args : [isotune_exe.full_path(), srcroot],
   depends : [isotune_exe], timeout : 300)
 test('units_cli', find_program('test_units_cli.sh'), args : [isotune_exe.full_path(), srcroot], depends : [isotune_exe], timeout : 300)
+
+# issue 11: the shortest round-trip number writer (src/dtoa.c) on 10^7 random
+# doubles; 10^6 under the sanitizers (ISOTUNE_DTOA_COUNT).
+test_dtoa = executable('test_dtoa', 'test_dtoa.c', link_with : [libisotune, test_util],
+  include_directories : [inc, include_directories('../src')], dependencies : [m_dep])
+test('dtoa', test_dtoa, args : [srcroot], timeout : 300,
+  env : get_option('b_sanitize') != 'none' ? ['ISOTUNE_DTOA_COUNT=1000000'] : [])
+
+# issues 10 and 11: write errors of every command (/dev/full, a file that
+# cannot grow), --out over the input spec, out-of-range frequencies, sweep
+# --json under an address-space limit, sweep defaults, the number format.
+test('cli_io', find_program('test_cli_io.sh'), args : [isotune_exe.full_path(), srcroot],
+  env : get_option('b_sanitize') != 'none' ? ['ISOTUNE_SANITIZED=1'] : [],
+  depends : [isotune_exe], timeout : 600, is_parallel : false)
+
+# issue 11 "Big outputs, fast": the whole process of a 100,000-point sweep
+# --csv against its numpy reference (figures only).
+benchmark('sweep_csv', find_program('../bench/sweep_csv.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : isotune_exe, timeout : 600)
+# src/dtoa_table.h is what tools/gen_dtoa_table.py generates.
+test('dtoa_table', find_program('python3', required : false).found() ?
+  find_program('python3') : find_program('true'),
+  args : [srcroot / 'tools' / 'gen_dtoa_table.py', '--check', srcroot / 'src' / 'dtoa_table.h'])

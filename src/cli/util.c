@@ -75,9 +75,29 @@ int cli_usage_error(const cli_command *cmd, const char *fmt, ...)
     return EXIT_USAGE;
 }
 
+/* The command's output option (-o or --out), or NULL. */
+static const cli_opt *output_opt(const cli_command *cmd)
+{
+    for (size_t j = 0; j < cmd->n_opts; j++)
+        if (cmd->opts[j].kind == CLI_STRING && (!strcmp(cmd->opts[j].name, "-o") || !strcmp(cmd->opts[j].name, "--out")))
+            return &cmd->opts[j];
+    return NULL;
+}
+
+static int has_opt(const cli_command *cmd, const char *name)
+{
+    for (size_t j = 0; j < cmd->n_opts; j++)
+        if (!strcmp(cmd->opts[j].name, name)) return 1;
+    return 0;
+}
+
 void cli_print_help(const cli_command *cmd, FILE *f)
 {
     fprintf(f, "usage: isotune %s %s\n  %s\n", cmd->name, cmd->synopsis, cmd->description);
+    const cli_opt *o = output_opt(cmd);
+    if (o && !has_opt(cmd, "--force"))
+        fprintf(f, "  %s naming the input spec itself (the same file, by any path) is refused;\n"
+                   "  --force allows it\n", o->name);
     fprintf(f, "\n%s", cli_exit_help);
 }
 
@@ -137,10 +157,21 @@ static int parse_value(const cli_command *cmd, const cli_opt *o, const char *s)
     return 0;
 }
 
+/* Both paths name one existing file (st_dev, st_ino: symbolic links and
+ * other spellings too). */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
 {
-    int npos = 0, opts_done = 0;
+    int npos = 0, opts_done = 0, force = 0;
     unsigned char seen[64] = {0};
+    const cli_opt *oopt = output_opt(cmd);
+    const char *outp = NULL;
+    int builtin_force = oopt && !has_opt(cmd, "--force");
     for (int k = 0; k < cmd->npos_max; k++) pos[k] = NULL;
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
@@ -150,6 +181,10 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
         }
         if (!opts_done && !strcmp(a, "--")) {
             opts_done = 1;
+            continue;
+        }
+        if (!opts_done && builtin_force && !strcmp(a, "--force")) {
+            force = 1;
             continue;
         }
         if (!opts_done && a[0] == '-' && a[1] != 0) {
@@ -164,6 +199,7 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
                 continue;
             }
             if (i + 1 >= argc) return cli_usage_error(cmd, "option %s needs a value", a);
+            if (o == oopt) outp = argv[i + 1];
             int rc = parse_value(cmd, o, argv[++i]);
             if (rc) return rc;
             continue;
@@ -175,6 +211,12 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
     }
     if (npos < cmd->npos_min)
         return cli_usage_error(cmd, "missing SPEC (usage: isotune %s %s)", cmd->name, cmd->synopsis);
+    /* An output over its own input would destroy the spec it came from. */
+    if (outp && strcmp(outp, "-") && !force)
+        for (int k = 0; k < npos; k++)
+            if (strcmp(pos[k], "-") && same_file(outp, pos[k]))
+                return cli_usage_error(cmd, "%s %s is the input spec %s (the same file); give --force to "
+                                       "overwrite it", oopt->name, outp, pos[k]);
     return 0;
 }
 
@@ -228,13 +270,79 @@ int cli_load(const char *path, iso_spec **specp, iso_model **modelp)
     return EXIT_OK;
 }
 
+/* ---- Frequencies on the command line --------------------------------- */
+
+const char cli_freq_expects[] =
+    "a frequency > 0: Hz (12, \"12 Hz\"), \"700 rpm\", \"40 rad/s\" or a rotor harmonic "
+    "(\"1/rev\", \"0.5N/rev\", \"5N/rev\")";
+
+static const char *skip_blank(const char *s)
+{
+    while (*s == ' ' || *s == '\t') s++;
+    return s;
+}
+
+int cli_freq_parse(const char *text, cli_freq *f)
+{
+    const char *s = skip_blank(text);
+    char *end;
+    double v = 1;
+    if (*s != 'N' && *s != '/') {
+        errno = 0;
+        v = strtod(s, &end);
+        if (end == s || errno == ERANGE || !isfinite(v) || !(v > 0)) return -1;
+        s = skip_blank(end);
+    }
+    f->value = v;
+    f->unit = CLI_FREQ_HZ;
+    if (!*s) return 0;
+    static const struct {
+        const char *name;
+        cli_freq_unit unit;
+    } units[] = {{"Hz", CLI_FREQ_HZ},       {"hz", CLI_FREQ_HZ},        {"rpm", CLI_FREQ_RPM},
+                 {"rad/s", CLI_FREQ_RAD_S}, {"/rev", CLI_FREQ_PER_REV}, {"N/rev", CLI_FREQ_PER_NREV}};
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+        size_t n = strlen(units[i].name);
+        if (!strncmp(s, units[i].name, n) && !*skip_blank(s + n)) {
+            f->unit = units[i].unit;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+double cli_freq_hz(const cli_freq *f, const iso_case *cs)
+{
+    switch (f->unit) {
+    case CLI_FREQ_RPM: return f->value / 60;
+    case CLI_FREQ_RAD_S: return f->value / ISO_HZ;
+    case CLI_FREQ_PER_REV: return f->value * cs->rotor_omega / ISO_HZ;
+    case CLI_FREQ_PER_NREV: return f->value * cs->blades * cs->rotor_omega / ISO_HZ;
+    case CLI_FREQ_HZ:
+    default: return f->value;
+    }
+}
+
+int cli_check_freq(const cli_command *cmd, const char *opt, const char *text, double hz)
+{
+    /* The model is evaluated at omega^2 and divides by it: far outside
+     * 1e-9 .. 1e9 Hz its figures lose every digit long before omega^2
+     * overflows (1e140 Hz gives "notch" everywhere, 1e-150 Hz nan). */
+    if (hz >= CLI_FREQ_MIN_HZ && hz <= CLI_FREQ_MAX_HZ) return 0;
+    char what[160];
+    if (text && text[0]) snprintf(what, sizeof what, "%s (%.6g Hz)", text, hz);
+    else snprintf(what, sizeof what, "%.6g Hz", hz);
+    return cli_usage_error(cmd, "%s %s is out of range: frequencies from %g to %g Hz",
+                           opt ? opt : "the default frequency", what, CLI_FREQ_MIN_HZ, CLI_FREQ_MAX_HZ);
+}
+
 double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp)
 {
     double *w = malloc((n ? n : 1) * sizeof *w);
     if (!w) return NULL;
     for (size_t k = 0; k < n; k++) {
         double t = n > 1 ? (double)k / (double)(n - 1) : 0.0;
-        double f = logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
+        double f = k + 1 == n && n > 1 ? f1 : logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
         w[k] = ISO_HZ * f;
     }
     return w;
@@ -303,23 +411,52 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
     return EXIT_OK;
 }
 
-int cli_out_commit(cli_out *o, const char *cmd, int ok)
+/* Standard output's failure was already reported (cli_finish_stdout then
+ * stays quiet). */
+static int stdout_reported;
+
+void cli_write_error(const char *cmd, const char *path, int err)
+{
+    fprintf(stderr, "isotune%s%s: writing %s: %s\n", cmd ? " " : "", cmd ? cmd : "",
+            path ? path : "standard output", strerror(err ? err : EIO));
+    if (!path) stdout_reported = 1;
+}
+
+/* Why the writes to f failed: errno of a last flush that fails again, else
+ * hint (errno right after the failed write), else EIO. */
+static int stream_errno(FILE *f, int hint)
+{
+    errno = 0;
+    if (fflush(f) != 0 && errno) return errno;
+    return hint ? hint : EIO;
+}
+
+/* Finish with a known reason: hint is the errno of the failed write, or 0. */
+static int out_commit(cli_out *o, const char *cmd, int ok, int hint)
 {
     if (!o->f) return EXIT_OUTPUT;
     if (!o->tmp) { /* stdout, or a non-regular file written in place */
-        int bad = fflush(o->f) != 0 || ferror(o->f);
-        if (o->f != stdout && fclose(o->f) != 0) bad = 1;
-        if (bad && ok)
-            fprintf(stderr, "isotune %s: write error on %s\n", cmd, o->path ? o->path : "standard output");
+        int err = 0;
+        errno = 0;
+        if (fflush(o->f) != 0) err = errno ? errno : EIO;
+        else if (ferror(o->f)) err = stream_errno(o->f, hint);
+        if (o->f != stdout) {
+            errno = 0;
+            if (fclose(o->f) != 0 && !err) err = errno ? errno : EIO;
+        }
         o->f = NULL;
-        return bad ? EXIT_OUTPUT : EXIT_OK;
+        if (err && ok) cli_write_error(cmd, o->path, err);
+        return err ? EXIT_OUTPUT : EXIT_OK;
     }
     const char *target = o->real ? o->real : o->path;
     int err = 0;
     errno = 0;
     if (ok) {
-        if (fflush(o->f) != 0 || ferror(o->f) || fsync(fileno(o->f)) != 0) err = errno ? errno : EIO;
+        if (fflush(o->f) != 0) err = errno ? errno : EIO;
+        else if (ferror(o->f)) err = stream_errno(o->f, hint);
+        else if (fsync(fileno(o->f)) != 0) err = errno ? errno : EIO;
     }
+    errno = 0;
     if (fclose(o->f) != 0 && ok && !err) err = errno ? errno : EIO;
     o->f = NULL;
     if (ok && !err && rename(o->tmp, target) != 0) err = errno;
@@ -327,7 +464,7 @@ int cli_out_commit(cli_out *o, const char *cmd, int ok)
     if (!ok || err) {
         unlink(o->tmp);
         if (ok) {
-            fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, o->path, strerror(err));
+            cli_write_error(cmd, o->path, err);
             rc = EXIT_OUTPUT;
         }
     } else {
@@ -347,13 +484,48 @@ int cli_out_commit(cli_out *o, const char *cmd, int ok)
     return rc;
 }
 
+int cli_out_commit(cli_out *o, const char *cmd, int ok)
+{
+    int hint = o->f && ferror(o->f) ? errno : 0;
+    return out_commit(o, cmd, ok, hint);
+}
+
 int cli_out_finish(cli_out *o, const char *cmd, iso_status st)
 {
-    if (st == ISO_OK) return cli_out_commit(o, cmd, 1);
+    int hint = errno; /* of the write that failed, when st is ISO_ERR_IO */
+    if (st == ISO_OK) return out_commit(o, cmd, 1, 0);
+    if (st == ISO_ERR_IO && o->f) {
+        /* A write failed: say why, as a failed flush would. */
+        int err = stream_errno(o->f, ferror(o->f) ? hint : 0);
+        cli_write_error(cmd, o->path, err);
+        out_commit(o, cmd, 0, 0);
+        return EXIT_OUTPUT;
+    }
     fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, o->path ? o->path : "the report",
             st == ISO_ERR_NOMEM ? "out of memory" : iso_status_string(st));
-    cli_out_commit(o, cmd, 0);
+    out_commit(o, cmd, 0, 0);
     return cli_output_exit(st);
+}
+
+int cli_flush_stdout(const char *cmd)
+{
+    errno = 0;
+    if (fflush(stdout) == 0 && !ferror(stdout)) return EXIT_OK;
+    if (!stdout_reported) cli_write_error(cmd, NULL, errno);
+    return EXIT_OUTPUT;
+}
+
+int cli_finish_stdout(int rc)
+{
+    int err = 0;
+    errno = 0;
+    if (fflush(stdout) != 0) err = errno ? errno : EIO;
+    else if (ferror(stdout)) err = EIO;
+    errno = 0;
+    if (fclose(stdout) != 0 && !err) err = errno ? errno : EIO;
+    if (err && !stdout_reported) cli_write_error(NULL, NULL, err);
+    if (err && rc == EXIT_OK) rc = EXIT_OUTPUT;
+    return rc;
 }
 
 iso_problem *cli_problem_setup(const char *cmd, const char *path, const iso_spec *spec, int *rc)
