@@ -265,6 +265,7 @@ iso_status iso_sweep_json(FILE *out, iso_method method, size_t n, const double *
     iso_wbuf *w = malloc(sizeof *w);
     if (!w) return ISO_ERR_NOMEM;
     iso_wbuf_init(w, out);
+    const double cap = effectivity_cap();
     WPUTS(w, "{\"frequency_hz\":[");
     for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
         if (k) *iso_wbuf_room(w, 1) = ',', w->p++;
@@ -278,12 +279,30 @@ iso_status iso_sweep_json(FILE *out, iso_method method, size_t n, const double *
         WPUTS(w, "\":[");
         for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
             if (k) *iso_wbuf_room(w, 1) = ',', w->p++;
-            if (excited[d]) iso_wbuf_json_num(w, E[k * ISO_NDIR + d]);
+            double e = E[k * ISO_NDIR + d];
+            if (excited[d]) iso_wbuf_json_num(w, isinf(e) && e > 0 ? cap : e);
             else WPUTS(w, "null");
         }
         WPUTS(w, "]");
     }
-    const char *m = method == ISO_METHOD_MODAL ? "},\"method\":\"modal\"}\n" : "},\"method\":\"direct\"}\n";
+    /* null means only "not excited": a notch is the cap, listed here. */
+    WPUTS(w, "},\"effectivity_notches\":[");
+    int first = 1;
+    for (size_t k = 0; k < n && w->err == ISO_OK; k++)
+        for (int d = 0; d < ISO_NDIR; d++) {
+            double e = E[k * ISO_NDIR + d];
+            if (!excited[d] || !(isinf(e) && e > 0)) continue;
+            if (!first) *iso_wbuf_room(w, 1) = ',', w->p++;
+            first = 0;
+            WPUTS(w, "{\"index\":");
+            char b[24];
+            int len = snprintf(b, sizeof b, "%zu", k);
+            iso_wbuf_puts(w, b, (size_t)len);
+            WPUTS(w, ",\"direction\":\"");
+            iso_wbuf_puts(w, iso_direction_name(d), strlen(iso_direction_name(d)));
+            WPUTS(w, "\"}");
+        }
+    const char *m = method == ISO_METHOD_MODAL ? "],\"method\":\"modal\"}\n" : "],\"method\":\"direct\"}\n";
     iso_wbuf_puts(w, m, strlen(m));
     iso_status st = iso_wbuf_flush(w);
     free(w);

@@ -365,14 +365,20 @@ static void test_solve(void)
         CAPTURE(st, text, iso_report_sweep_text(out, L.spec, ISO_METHOD_DIRECT, NP, w, E, ex));
         tu_check(st == ISO_OK && text && strstr(text, "40 points (direct method)"), "sweep text");
         free(text);
-        /* An exact notch (infinite E): null in JSON, inf in CSV. */
+        /* An exact notch (infinite E): the cap in JSON, listed in
+         * effectivity_notches (null means only "not excited"); inf in CSV. */
         double Ei[ISO_NDIR] = {INFINITY, 1, 2, 3, 4, 5};
         int exi[ISO_NDIR] = {1, 1, 1, 1, 1, 0};
         CAPTURE(st, text, iso_report_sweep_json(out, ISO_METHOD_MODAL, 1, w, Ei, exi));
         o = parse(text, "sweep JSON, a notch");
-        tu_check(o && at(key(key(o, "effectivity"), "x"), 0) == NULL && num_is(at(key(key(o, "effectivity"), "y"), 0), 1) &&
-                     at(key(key(o, "effectivity"), "yaw"), 0) == NULL,
-                 "sweep JSON: an exact notch and a direction not excited are null");
+        json_object *nl = key(o, "effectivity_notches"), *n0 = at(nl, 0);
+        tu_check(o && num_is(at(key(key(o, "effectivity"), "x"), 0), 1e12) &&
+                     num_is(at(key(key(o, "effectivity"), "y"), 0), 1) &&
+                     at(key(key(o, "effectivity"), "yaw"), 0) == NULL && nl &&
+                     json_object_array_length(nl) == 1 && num_is(key(n0, "index"), 0) &&
+                     !strcmp(json_object_get_string(key(n0, "direction")), "x"),
+                 "sweep JSON: an exact notch is the cap 1e12 and listed in effectivity_notches; "
+                 "a direction not excited is null");
         json_object_put(o);
         free(text);
         CAPTURE(st, text, iso_report_sweep_csv(out, 1, w, Ei, exi));

@@ -418,10 +418,17 @@ static int effectivity_block(fig *F, json_object *sw, int cols[ISO_NDIR], double
     }
     if (!any || !arr_range(fr, 1, f0, f1)) return -1;
     int ix = fig_block(F, head);
+    iso_analysis_settings as;
+    iso_analysis_settings_default(&as);
+    const double cap = as.effectivity_max;
     for (size_t k = 0; k < jlen(fr); k++) {
         dat_num(F->dat.f, jat(fr, k));
         for (int d = 0; d < ISO_NDIR; d++)
-            if (cols[d]) dat_num(F->dat.f, jat(E[d], k));
+            if (cols[d]) {
+                /* A notch is the cap in JSON (effectivity_max): a gap, as inf is. */
+                double e = jat(E[d], k);
+                dat_num(F->dat.f, e >= cap ? INFINITY : e);
+            }
         fputc('\n', F->dat.f);
     }
     return ix;
