@@ -338,6 +338,20 @@ iso_status iso_tr_analyze(iso_tr *t, const iso_tr_settings *settings, iso_tr_res
     const iso_element *e = t->mode == TR_BENCH ? &t->bench.unit : &t->el;
     double wn[2];
     int nn = iso_element_notches(e, wn);
+    /* On a rig the input motion is held. With M3 at the input pivot
+     * (lambda = 0) its coupling A_bz = -w^2 M3 lambda vanishes, and the
+     * absorber's root p = K3/M3 of the notch quadratic is also a root of the
+     * denominator A_bb A_zz - A_bz^2: TR = -A_ba/A_bb has no zero there. In
+     * an aircraft the same absorber pins the upper attachment, so the
+     * element's notch list keeps it. */
+    if (t->mode == TR_BENCH && e->kind == ISO_ELEMENT_DUAL_BAR && e->lambda == 0 && nn > 0) {
+        double wp = sqrt(e->k3 / e->m3);
+        int drop = nn == 2 && fabs(wn[0] - wp) < fabs(wn[1] - wp) ? 0 : nn - 1;
+        if (fabs(wn[drop] - wp) <= 1e-9 * wp) {
+            if (drop == 0) wn[0] = wn[1];
+            nn--;
+        }
+    }
     out->n_notches = nn;
     const double hz = 1.0 / ISO_HZ;
     iso_status st;

@@ -149,7 +149,8 @@ int iso_element_notches(const iso_element *e, double out[2])
  * (equality: a = p = sqrt(P), accepted for either branch), a tighter bound
  * than reachability since (sqrt s2 + sqrt s1)^2 >= 4 sqrt(s1 s2). Between the
  * two bounds `below` is refused, naming the bound, never answered with the
- * other branch. With c <= 0 (0 <= lambda <= 1) both bounds always hold. */
+ * other branch. With c <= 0 (0 <= lambda <= 1) both bounds always hold; with
+ * c K3 / K <= -1 (A <= 0) one root is positive and it is `above`. */
 /* x^2 - B x + P = 0: the larger root q = (B + sqrt(B^2 - 4P)) / 2 and the
  * smaller P / q (no cancellation). a is the upper root when `upper`, else
  * the lower; d a / d B = (1 +- B / sqrt(B^2 - 4P)) / 2. */
@@ -199,6 +200,27 @@ iso_status iso_dual_bar_tune(const iso_element *e, double w1, double w2, double 
         /* (1 + c K3/K) a^2 - S a + P = 0. */
         double A = 1 + c * e->k3 / K;
         double disc = S * S - 4 * A * P;
+        /* A <= 0 (0 < lambda < 1 with c K3 / K <= -1): the product of the
+         * roots P / A is not positive, so exactly one root a = 2P/(S + sqrt
+         * (S^2 - 4AP)) is positive; it is below P/S <= sqrt(P)/2, so the
+         * absorber is above the bar, and `below` does not exist. */
+        if (!(A > 0) && isfinite(A)) {
+            if (e->absorber_below) {
+                iso_fmt(msg, ms,
+                        "absorber below is impossible for dual-bar notches at %.6g Hz and %.6g Hz "
+                        "with K3 = %g N/m, lambda = %g, K = %g N/m: c K3 / K = %.6g <= -1 leaves one "
+                        "positive root, with the absorber above the bar (give absorber: above, or a "
+                        "smaller K3)",
+                        w1 * hz, w2 * hz, e->k3, e->lambda, K, c * e->k3 / K);
+                return ISO_ERR_INVALID;
+            }
+            a = 2 * P / (S + sqrt(disc));
+            p = P / a;
+            *k3 = e->k3;
+            *m3 = e->k3 / p;
+            *mass = K / (a * f);
+            return isfinite(*mass) && *mass > 0 && isfinite(*m3) && *m3 > 0 ? ISO_OK : ISO_ERR_INVALID;
+        }
         if (!(A > 0) || disc < -1e-12 * S * S) {
             iso_fmt(msg, ms,
                     "dual-bar notches at %.6g Hz and %.6g Hz are unreachable with K3 = %g N/m, "

@@ -422,6 +422,83 @@ static void problems(void)
     printf("IRIS problems: %d files, %d published figures checked\n", files, figures);
 }
 
+/* Two dual-bar edge cases, each against TR itself (undamped rig):
+ * - K3 given with c K3 / K <= -1 (lambda 0.5, K3 = 5 K): one positive root
+ *   of the tuning quadratic exists ("above"); it must tune both targets,
+ *   and "below" must be refused (it used to refuse both, as "too large");
+ * - M3 at the input pivot (lambda 0): on a rig with the input held the
+ *   absorber's root K3/M3 cancels against the held system's pole, so TR has
+ *   one notch only; at the output pivot (lambda 1) it is a true zero. */
+static void dual_bar_edges(void)
+{
+    const double K = 1.03693e7, rho = -4, M2 = 453.6;
+    const double w1 = 2 * PI * 28.2667, w2 = 2 * PI * 56.5333;
+    iso_element e;
+    iso_element_default(&e, ISO_ELEMENT_DUAL_BAR);
+    e.k = K;
+    e.rho = rho;
+    e.j = 0;
+    e.lambda = 0.5;
+    e.k3 = 5 * K;
+    double M, m3, k3;
+    char msg[512] = "";
+    iso_status st = iso_dual_bar_tune(&e, w1, w2, &M, &m3, &k3, msg, sizeof msg);
+    if (tu_check(st == ISO_OK, "K3 = 5 K at lambda 0.5 (c K3/K = -1.25) tunes: %s", msg)) {
+        iso_bench_def d;
+        memset(&d, 0, sizeof d);
+        d.input_mass = 120;
+        d.output_mass = M2;
+        d.unit = e;
+        d.unit.mass = M;
+        d.unit.m3 = m3;
+        d.unit.k3 = k3;
+        iso_tr *t = iso_tr_create();
+        iso_tr_setup_bench(t, &d);
+        iso_tr_result r;
+        iso_tr_analyze(t, NULL, &r);
+        tu_check(r.n_notches == 2, "two notches (%d)", r.n_notches);
+        tu_close(r.notch_hz[0] * 2 * PI, w1, 1e-12, 0, "c K3/K <= -1: first notch at the target");
+        tu_close(r.notch_hz[1] * 2 * PI, w2, 1e-12, 0, "c K3/K <= -1: second notch at the target");
+        tu_check(r.tr_at_notch[0] <= 1e-9 && r.tr_at_notch[1] <= 1e-9, "TR vanishes at both (%.3g, %.3g)",
+                 r.tr_at_notch[0], r.tr_at_notch[1]);
+        tu_check(k3 / m3 > K / (M * rho * (rho - 1)), "the absorber is above the bar (p %.6g > a %.6g)",
+                 k3 / m3, K / (M * rho * (rho - 1)));
+        iso_tr_destroy(t);
+    }
+    e.absorber_below = 1;
+    tu_check(iso_dual_bar_tune(&e, w1, w2, &M, &m3, &k3, msg, sizeof msg) == ISO_ERR_INVALID &&
+                 strstr(msg, "absorber below is impossible") && strstr(msg, "<= -1"),
+             "c K3/K <= -1: below refused: %s", msg);
+    for (int piv = 0; piv < 2; piv++) {
+        iso_bench_def d;
+        memset(&d, 0, sizeof d);
+        d.input_mass = 120;
+        d.output_mass = M2;
+        iso_element_default(&d.unit, ISO_ELEMENT_DUAL_BAR);
+        d.unit.k = K;
+        d.unit.rho = rho;
+        d.unit.mass = 14.15;
+        d.unit.lambda = piv;
+        d.unit.m3 = 5.44;
+        d.unit.k3 = 5.44 * w2 * w2 * 0.86;
+        double wp = sqrt(d.unit.k3 / d.unit.m3);
+        iso_tr *t = iso_tr_create();
+        iso_tr_setup_bench(t, &d);
+        iso_tr_result r;
+        iso_tr_analyze(t, NULL, &r);
+        double tr[2];
+        iso_tr_eval(t, wp * (1 + 1e-9), tr);
+        double at_p = hypot(tr[0], tr[1]);
+        if (piv == 0)
+            tu_check(r.n_notches == 1 && at_p > 0.1 && fabs(r.notch_hz[0] * 2 * PI - wp) > 0.01 * wp,
+                     "lambda 0: one notch (%d), TR at K3/M3 is %.3g (no zero there)", r.n_notches, at_p);
+        else
+            tu_check(r.n_notches == 2 && at_p < 1e-6,
+                     "lambda 1: two notches (%d), TR at K3/M3 is %.3g (a zero)", r.n_notches, at_p);
+        iso_tr_destroy(t);
+    }
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -432,6 +509,7 @@ int main(int argc, char **argv)
     notch_independent_of_masses();
     bucket_vs_inertia();
     dual_bar();
+    dual_bar_edges();
     problems();
     iso_tr_destroy(NULL);
     return tu_done();
