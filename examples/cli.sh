@@ -35,6 +35,6 @@ run "$ISOTUNE" transmissibility problems/iris/bo105-dual-bench.yaml --from 10 --
 # 6. Validate a spec without solving. A bad one is reported as
 #    file:line:col: key: what was expected, with exit code 2 (invalid input);
 #    1 is a usage error, 3 a model that cannot be solved, 4 an output error,
-#    5 and 6 an infeasible and a failed optimize (README "Exit codes").
+#    5 and 6 an infeasible and a failed optimize (docs/exit-codes.md).
 run "$ISOTUNE" check tests/data/bad/unit_wrong_dim_K.yaml
 echo "exit code: $?"

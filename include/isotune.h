@@ -1130,7 +1130,9 @@ double iso_problem_var_unit_factor(const iso_problem *p, size_t k);
 /** Constraint i at constraint values g: its value and limit in report units
  *  (the spec's: in or mm, lbf or N, Hz; effectivity plain) and whether the
  *  limit is a lower one. The scaled g_i is value/limit - 1 for upper limits,
- *  ln(limit/value) for effectivities and 1 - (value/limit)^2 for frequencies. */
+ *  ln(limit/value) for effectivities, 1 - (value/limit)^2 for frequencies, and
+ *  1 - value/limit for the other lower limits (frequency_separation,
+ *  bucket_width, instability_margin, the dual-bar reachability margin). */
 void iso_problem_constraint_report(const iso_problem *p, size_t i, const double *g, double *value,
                                    double *limit, int *is_lower_limit);
 
@@ -1873,7 +1875,7 @@ iso_status iso_newac_spec_text(const iso_newac_settings *s, char **text, size_t 
 
 /*
  * Every report is a pure renderer of library values to a FILE: JSON (SI, the
- * unit in each key's name; README "Output"), text in the spec's own units
+ * unit in each key's name; docs/json.md), text in the spec's own units
  * (imperial or SI), CSV in SI. Nothing is printed elsewhere. Common rules:
  *   - out must be open for writing; the caller keeps ownership of every
  *     argument and closes out.
@@ -1883,7 +1885,7 @@ iso_status iso_newac_spec_text(const iso_newac_settings *s, char **text, size_t 
  *   - JSON numbers are written by one exact writer: the shortest of %.15g,
  *     %.16g and %.17g that reads back (strtod) to the same double (-0 is
  *     written -0.0, which JSON readers keep as a negative zero). A
- *     non-finite number is written as null only where README "Output"
+ *     non-finite number is written as null only where docs/json.md
  *     documents it (a direction not excited, an exact notch, a bucket edge or
  *     peak that does not exist, a figure that could not be computed).
  *   - Pretty JSON documents end with one newline; sweeps (sweep, TR) are one
@@ -1895,7 +1897,7 @@ iso_status iso_newac_spec_text(const iso_newac_settings *s, char **text, size_t 
  *   iso_solution_free(&sol);
  */
 
-/** A solution as JSON (the keys of README "Output", without "published").
+/** A solution as JSON (the keys of docs/json.md, without "published").
  *  spec may be NULL (no name). */
 iso_status iso_report_solution_json(FILE *out, const iso_spec *spec, const iso_solution *s);
 /** Human-readable solution report in the spec's units (spec may be NULL: SI). */
@@ -1955,7 +1957,7 @@ iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method met
 
 /** A TR sweep and its figures: r from iso_tr_analyze, n frequencies omega
  *  (rad/s, ascending) and tr the 2n re/im values of iso_tr_sweep. element
- *  names the unit (may be NULL). JSON: the figures of README "Output" plus
+ *  names the unit (may be NULL). JSON: the figures of docs/json.md plus
  *  "frequency_hz", "tr", "phase_deg". CSV: frequency_hz,tr,phase_deg. Text:
  *  notches, buckets, resonances within the sweep and its lowest TR (n >= 1). */
 iso_status iso_report_tr_json(FILE *out, const char *element, const iso_tr_result *r, size_t n,

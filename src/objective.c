@@ -1416,7 +1416,7 @@ void iso_qv_notch_error(iso_objective *o, const qty_slot *s, int index, double *
         }
 }
 
-/* (1 + |rho|) r of counted bar index (bar_length). */
+/* The bar length of counted bar index (bar_length: (1 - rho) r for rho < 0, rho r for rho > 1, else r). */
 void iso_qv_bar_length(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
     size_t e = o->bar_idx[index];
@@ -1457,7 +1457,7 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
  *     delta_1 = g (m_S / m_z) (m_F + sum_bars M rho e_z^2) / K_v,
  * K_v = sum k e_z^2 (the j terms cancel: t = 0 in a rigid motion). It
  * differs from static_deflection (m_F g / K_v, the 1968 figure) by the
- * bars' inertial reactions (-8 % for case 33's R/r = -8 bars).
+ * bars' inertial reactions (-9.1 % for case 33's R/r = -8 bars).
  * The pulse's peak is that of the dominant vertical mode, the elastic mode
  * with the largest share (phi_r^T f_z)^2 / lambda_r of the hub's vertical
  * static compliance, as an undamped single DOF from rest: with W = 2 pi / T
@@ -1762,7 +1762,7 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
         ddelta[k] = -delta / Kv * s * o->dvdx[k];
         dW[k] = o->gravity * sw * o->dvdx[k];
     }
-    /* Structural bar weight: w' r (1 + |rho|) per counted bar. */
+    /* Structural bar weight: w' times the bar length (bar_length) per counted bar. */
     if (d->structure_weight > 0) {
         for (size_t b = 0; b < o->n_bars; b++) {
             const iso_element *el = iso_model_element(o->model, o->bar_idx[b]);

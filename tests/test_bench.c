@@ -1,5 +1,5 @@
 /* iso_tr (bench analysis) and dual-bar tuning.
- *  - One-axis rig: TR equals DESIGN.md's closed form to 1e-12 over a sweep,
+ *  - One-axis rig: TR equals the closed form of docs/physics.md to 1e-12 over a sweep,
  *    and equals the 12-DOF model's element TR of the same rig (two methods).
  *  - Dual bar: the notches are the roots of the notch quadratic, tuning by
  *    targets hits the targets to 1e-12, TR vanishes there (undamped), M3 -> 0

@@ -7,7 +7,7 @@
 # - solve / modes / sweep / check on problems/kaman1968/case01.yaml: exit 0,
 #   text, JSON (checked with python3 when available) and CSV output;
 # - bad command lines exit 1, a missing or empty file exits 2;
-# - every exit code (README "Exit codes"): 3 from every command on a model
+# - every exit code (docs/exit-codes.md): 3 from every command on a model
 #   with mechanisms, 4 for output errors, 5 infeasible, 6 failed; optimize
 #   --out is not written for those, a tuned spec carries its status header;
 #   output files are written atomically (no temporary file left behind);

@@ -468,7 +468,7 @@ int main(int argc, char **argv)
         check_problem(rel);
     }
 
-    /* DESIGN.md check: case 1, K_total = 383,985.5 lb/ft over 4 DAVIs, N/rev =
+    /* design-notes check (docs/physics.md): case 1, K_total = 383,985.5 lb/ft over 4 DAVIs, N/rev =
      * 2 x 413/60 Hz, rho = -8, j = 27: M = 0.1296 slug per DAVI, 16.68 lb in
      * total (published 16.6796 lb; tolerance: the 4 printed digits of M). */
     {
@@ -488,7 +488,7 @@ int main(int argc, char **argv)
         tu_check(iso_model_build(m, &d) == ISO_OK, "one-bar model builds: %s", iso_model_message(m));
         double M = iso_model_bar_mass(m, 0) / SLUG;
         tu_close(M, 0.1296, 0, 0.00005, "case 1 bar mass per DAVI, slug");
-        /* DESIGN.md's "16.68 lb" does not follow from its own M = 0.1296 (that is
+        /* The design notes' "16.68 lb" does not follow from its own M = 0.1296 (that is
          * 16.69 lb); exact tuning gives 16.692 lb, 0.075 % above the published
          * 16.6796 lb (the 1968 bars sit a hair above N/rev). */
         tu_close(4 * M * 32.2, 16.6796, 0.001, 0, "case 1 total DAVI weight, lb (g = 32.2 ft/s^2)");

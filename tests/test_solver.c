@@ -134,7 +134,7 @@ static void reciprocity(iso_model *m, const char *what)
 
 static void iris_tr(double eta)
 {
-    /* DESIGN.md: TR = (K - w^2 mu) / (K - w^2 (M2 + M_B (rho^2 + j))) with
+    /* docs/physics.md: TR = (K - w^2 mu) / (K - w^2 (M2 + M_B (rho^2 + j))) with
      * mu = M_B [rho(rho - 1) + j]; point mass (j = 0) is the paper's form.
      * Structural damping: K -> K (1 + i eta). */
     const double M1 = 700 / 2.2046226, M2 = 2500 / 2.2046226, K = 45000 * 175.126835;

@@ -8,7 +8,7 @@
 #include <stdio.h>
 
 
-/* Exit codes (README "Exit codes", `isotune --help`). */
+/* Exit codes (docs/exit-codes.md, `isotune --help`). */
 enum {
     EXIT_OK = 0,
     EXIT_USAGE = 1,      /* bad command line */

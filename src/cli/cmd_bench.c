@@ -1,6 +1,6 @@
 /* isotune bench: microseconds per sweep point, direct and modal; the TR
  * analysis; the optimizer's evaluation cost and one tuning per algorithm.
- * Timing is reported, never asserted (README "Speed"). */
+ * Timing is reported, never asserted (docs/speed.md). */
 #include "cli.h"
 
 #include <math.h>

@@ -29,7 +29,7 @@ const char cli_exit_help[] =
     "     so far (pareto: the points done so far) printed with status interrupted; batch:\n"
     "     the finished cases kept, a rerun resumes. A second signal exits at once\n";
 
-/* The one status -> exit code table (README "Exit codes"). */
+/* The one status -> exit code table (docs/exit-codes.md). */
 int cli_exit_code(iso_status st)
 {
     switch (st) {
