@@ -1,4 +1,4 @@
-# One test program per module (README, "Tests"). Each prints observed vs
+# One test program per module (docs/testing.md). Each prints observed vs
 # expected on failure and ends with "N passed, N failed".
 srcroot = meson.project_source_root()
 
