@@ -102,7 +102,7 @@ cp "$TMP/out" "$TMP/int.json"
 msg=$(json_check "$TMP/int.json" 'd["status"] == "interrupted"' \
     'isinstance(d["objective_value"], float) and math.isfinite(d["objective_value"])' \
     'd["max_violation"] is not None and math.isfinite(d["max_violation"])' \
-    'set(d["design"]) == {"R_over_r", "K", "Kx", "z"}' \
+    'set(d["design"]) == {"R_over_r", "K_n_per_m", "Kx_n_per_m", "z_m"}' \
     'all(isinstance(v, float) and math.isfinite(v) for v in d["design"].values())' \
     '"interrupted" in d["reason"]' 'd["evaluations"] < 20000')
 st=$?
