@@ -7,6 +7,7 @@
  * spec_read.c; the other sections are spec_model.c, spec_bench.c and
  * spec_published.c (spec_internal.h). */
 #include "spec_internal.h"
+#include "spec_units.h"
 
 #include <fnmatch.h>
 
@@ -70,10 +71,13 @@ static void condition_check(spec_ctx *c, ynode *it, const iso_condition *k, ynod
     int ok = iso_spd3(S->inertia) && iso_finite3(S->cg);
     for (int i = 0; i < 9 && ok; i++) ok = isfinite(S->inertia[i]) && fabs(S->inertia[i]) <= SPEC_MAG_MAX;
     char why[ISO_MSG_MAX / 2] = "";
-    if (!ok)
-        iso_fmt(why, sizeof why, "the aircraft inertia (parallel axes, xx=%.6g yy=%.6g zz=%.6g kg m^2) is not "
-                "positive definite within the range isotune accepts (up to %g)", S->inertia[0], S->inertia[4],
-                S->inertia[8], SPEC_MAG_MAX);
+    if (!ok) {
+        double f;
+        const char *u = spec_qty_unit(c, SU_INERTIA, &f);
+        iso_fmt(why, sizeof why, "the aircraft inertia (parallel axes, xx=%.6g yy=%.6g zz=%.6g %s) is not "
+                "positive definite within the range isotune accepts (up to %.6g %s)", S->inertia[0] / f,
+                S->inertia[4] / f, S->inertia[8] / f, u, SPEC_MAG_MAX / f, u);
+    }
     /* The isolators' lever arms to the moved lower cg (spec_model.c). */
     for (size_t e = 0; ok && e < md.n_elements; e++) {
         double d[3];
@@ -95,7 +99,7 @@ static void condition_check(spec_ctx *c, ynode *it, const iso_condition *k, ynod
         }
         if (st != ISO_OK) {
             ok = 0;
-            iso_fmt(why, sizeof why, "%s", iso_model_message(m));
+            spec_si_text(c, iso_model_message(m), why, sizeof why); /* in the user's units */
         }
         iso_model_destroy(m);
     }
@@ -447,9 +451,13 @@ static void design_conditions(spec_ctx *c, ynode *list, design_desc *d)
         if (lm && lf) SPEC_FAILK(c, lf, "lower_mass_fraction", "give lower_mass or lower_mass_fraction, not both");
         if (lm) SPEC_WITH_KEY(c, "lower_mass", k->lower_mass_change = spec_quantity(c, lm, SPEC_D_MASS));
         if (lf) SPEC_WITH_KEY(c, "lower_mass_fraction", k->lower_mass_change = spec_quantity(c, lf, SPEC_D_NONE) * m_F);
-        if (!isfinite(k->lower_mass_change) || !(m_F + k->lower_mass_change > 0))
+        if (!isfinite(k->lower_mass_change) || !(m_F + k->lower_mass_change > 0)) {
+            double f;
+            const char *u = spec_qty_unit(c, SU_MASS, &f);
             SPEC_FAILK(c, lm ? lm : lf, lm ? "lower_mass" : "lower_mass_fraction",
-                       "the lower body's mass must stay positive (%g kg %+g kg)", m_F, k->lower_mass_change);
+                       "the lower body's mass must stay positive (%g %s %+g %s)", m_F / f, u,
+                       k->lower_mass_change / f, u);
+        }
         if ((v = ymap_get(it, "cg_shift"))) {
             size_t o2 = spec_path_push(c, "cg_shift");
             if (v->type != YN_SEQ || v->n != 3) SPEC_FAIL(c, v, "expected [dx, dy, dz] (lengths)");

@@ -2,19 +2,42 @@
  * upper, or upper + lower), hub, response point, excitation and isolators.
  * Each section's allowed keys are the table just above its reader. */
 #include "spec_internal.h"
+#include "spec_units.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The spec's magnitude limits for kind k in the user's unit: "1e-60 to
+ * 1e+60 kg", "6.85218e-62 to 6.85218e+58 slug". */
+static const char *mag_range(const spec_ctx *c, su_kind k, char *buf, size_t bs)
+{
+    char lo[64], hi[64];
+    spec_fmt_qty(c, k, SPEC_MAG_MIN, lo, sizeof lo);
+    spec_fmt_qty(c, k, SPEC_MAG_MAX, hi, sizeof hi);
+    const char *u = strchr(lo, ' ');
+    iso_fmt(buf, bs, "%.*s to %s", u ? (int)(u - lo) : (int)strlen(lo), lo, hi);
+    return buf;
+}
+
+/* An inertia's diagonal in the user's unit: "xx=-22.9 yy=1 zz=2 slug ft^2". */
+static const char *inertia_text(const spec_ctx *c, const double I[9], char *buf, size_t bs)
+{
+    double f;
+    const char *u = spec_qty_unit(c, SU_INERTIA, &f);
+    iso_fmt(buf, bs, "xx=%.6g yy=%.6g zz=%.6g %s", I[0] / f, I[4] / f, I[8] / f, u);
+    return buf;
+}
 
 /* A weight as a mass, W / g, held to the magnitudes of every input (a
  * tiny weight over a large gravity would leave them). */
 static double spec_weight_mass(spec_ctx *c, const ynode *w)
 {
     double m = spec_positive(c, w, SPEC_D_FORCE) / c->gravity;
+    char b[2][96];
     if (!(m >= SPEC_MAG_MIN && m <= SPEC_MAG_MAX))
-        SPEC_FAIL(c, w, "the mass weight/gravity is %.6g kg: out of the range isotune accepts (%g to %g kg)",
-                  m, SPEC_MAG_MIN, SPEC_MAG_MAX);
+        SPEC_FAIL(c, w, "the mass weight/gravity is %s: out of the range isotune accepts (%s)",
+                  spec_fmt_qty(c, SU_MASS, m, b[0], sizeof b[0]), mag_range(c, SU_MASS, b[1], sizeof b[1]));
     return m;
 }
 
@@ -347,16 +370,18 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
 static int in_range(double v) { return v == 0 || (fabs(v) >= SPEC_MAG_MIN && fabs(v) <= SPEC_MAG_MAX); }
 
 /* Fail at key of item (its value's node, else the item). */
-static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt, double v)
+static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt, su_kind k, double v)
 #if defined(__GNUC__)
     __attribute__((noreturn))
 #endif
     ;
-static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt, double v)
+static void elem_fail(spec_ctx *c, ynode *item, const char *key, const char *fmt, su_kind k, double v)
 {
     ynode *n = item->type == YN_MAP ? ymap_get(item, key) : NULL;
+    char b[2][96];
     spec_path_push(c, key);
-    SPEC_FAIL(c, n ? n : item, fmt, v, SPEC_MAG_MIN, SPEC_MAG_MAX);
+    /* fmt: the value, then the range, each "%s" in the user's unit of kind k. */
+    SPEC_FAIL(c, n ? n : item, fmt, spec_fmt_qty(c, k, v, b[0], sizeof b[0]), mag_range(c, k, b[1], sizeof b[1]));
 }
 
 /* An element's point P enters the model through the rows G(P - c, e), whose
@@ -387,8 +412,9 @@ static void elem_lever(spec_ctx *c, ynode *item, ynode *pnode, const iso_element
     ynode *n = pnode ? pnode : item;
     spec_path_push(c, "at");
     if (pnode && c->pt_index >= 0) spec_path_index(c, (size_t)c->pt_index);
-    SPEC_FAIL(c, n, "the point is %.6g m from a body cg: the isolator's %s about the cg, %s |P - c|^2 = %.6g, "
-              "is above the range isotune accepts (up to %g)", sqrt(r2),
+    char lb[64];
+    SPEC_FAIL(c, n, "the point is %s from a body cg: the isolator's %s about the cg, %s |P - c|^2 = %.6g, "
+              "is above the range isotune accepts (up to %g)", spec_fmt_qty(c, SU_LEN, sqrt(r2), lb, sizeof lb),
               kr > SPEC_MAG_MAX ? "rotational stiffness" : "rotational inertia",
               kr > SPEC_MAG_MAX ? "K" : "M_eff", kr > SPEC_MAG_MAX ? kr : mr, SPEC_MAG_MAX);
 }
@@ -413,41 +439,43 @@ static void elem_check(spec_ctx *c, ynode *item, ynode *pnode, const iso_element
         double f = e.rho * (e.rho - 1.0) + e.j, M = e.k / (e.tune_omega * e.tune_omega * f);
         if (!(M > 0) || !isfinite(M) || !in_range(M))
             elem_fail(c, item, "tune",
-                      "the tuned bar mass K/(omega^2 (rho(rho-1) + j)) is %.6g kg: out of the range "
-                      "isotune accepts (%g to %g kg); check tune, K, rho and j", M);
+                      "the tuned bar mass K/(omega^2 (rho(rho-1) + j)) is %s: out of the range "
+                      "isotune accepts (%s); check tune, K, rho and j", SU_MASS, M);
     }
     if (iso_element_prepare(&e, 0, why, sizeof why) != ISO_OK) {
         /* "element 0 (name): what": the location says which element. */
         const char *w = strstr(why, "): ");
         ynode *n = ymap_get(item, mkey);
+        char uw[ISO_MSG_MAX / 2]; /* the builder's SI values in the user's units */
+        spec_si_text(c, w ? w + 3 : why, uw, sizeof uw);
         spec_path_push(c, n ? mkey : "type");
-        SPEC_FAIL(c, n ? n : item, "%s", w ? w + 3 : why);
+        SPEC_FAIL(c, n ? n : item, "%s", uw);
     }
     if (!in_range(e.mass))
-        elem_fail(c, item, mkey, "the bar mass is %.6g kg: out of the range isotune accepts (%g to %g kg)",
-                  e.mass);
+        elem_fail(c, item, mkey, "the bar mass is %s: out of the range isotune accepts (%s)",
+                  SU_MASS, e.mass);
     double r1 = (1.0 - e.rho) * (1.0 - e.rho), r2 = e.rho * e.rho;
     if (!(e.mass * (r1 > r2 ? r1 : r2) <= SPEC_MAG_MAX))
         elem_fail(c, item, "rho",
-                  "the bar's effective mass M max((1-rho)^2, rho^2) is %.6g kg: above the range "
-                  "isotune accepts (%g to %g kg)", e.mass * (r1 > r2 ? r1 : r2));
+                  "the bar's effective mass M max((1-rho)^2, rho^2) is %s: above the range "
+                  "isotune accepts (%s)", SU_MASS, e.mass * (r1 > r2 ? r1 : r2));
     if (!(e.mass * e.j <= SPEC_MAG_MAX))
         elem_fail(c, item, ymap_get(item, "j") ? "j" : "I0",
-                  "the bar's pivot inertia term M j is %.6g kg: above the range isotune accepts "
-                  "(%g to %g kg)", e.mass * e.j);
+                  "the bar's pivot inertia term M j is %s: above the range isotune accepts "
+                  "(%s)", SU_MASS, e.mass * e.j);
     if (e.kind == ISO_ELEMENT_DUAL_BAR) {
         if (!in_range(e.m3))
             elem_fail(c, item, by_notches && !ymap_get(item, "M3") && !ymap_get(item, "weight3") ? "notches"
                               : ymap_get(item, "M3") ? "M3" : "weight3",
-                      "M3 is %.6g kg: out of the range isotune accepts (%g to %g kg)", e.m3);
+                      "M3 is %s: out of the range isotune accepts (%s)", SU_MASS, e.m3);
         if (!in_range(e.k3))
             elem_fail(c, item, by_notches && !ymap_get(item, "K3") ? "notches" : "K3",
-                      "K3 is %.6g N/m: out of the range isotune accepts (%g to %g N/m)", e.k3);
+                      "K3 is %s: out of the range isotune accepts (%s)", SU_STIFF, e.k3);
         double l1 = (1.0 - e.lambda) * (1.0 - e.lambda), l2 = e.lambda * e.lambda;
         if (!(e.m3 * (l1 > l2 ? l1 : l2) <= SPEC_MAG_MAX))
             elem_fail(c, item, "lambda",
-                      "M3 max((1-lambda)^2, lambda^2) is %.6g kg: above the range isotune accepts "
-                      "(%g to %g kg)", e.m3 * (l1 > l2 ? l1 : l2));
+                      "M3 max((1-lambda)^2, lambda^2) is %s: above the range isotune accepts "
+                      "(%s)", SU_MASS, e.m3 * (l1 > l2 ? l1 : l2));
     }
     elem_lever(c, item, pnode, &e, 1);
 }
@@ -557,6 +585,9 @@ static void dual_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, yn
     double M, m3v, k3v;
     char why[512];
     if (iso_dual_bar_tune(&t, p->tune, p->tune2, &M, &m3v, &k3v, why, sizeof why) != ISO_OK) {
+        char si[512];
+        iso_fmt(si, sizeof si, "%s", why);
+        spec_si_text(c, si, why, sizeof why); /* the builder's SI values in the user's units */
         if (t.absorber_below) {
             char other[512];
             t.absorber_below = 0;
@@ -783,9 +814,13 @@ void spec_parse_aircraft(spec_ctx *c, ynode *root, spec_keys T)
         if (!(F->mass > 0)) {
             ynode *um = ymap_get(up, "mass");
             const char *uk = um ? "upper.mass" : "upper.weight";
+        {
+            char b[2][64];
             SPEC_FAILK(c, um ? um : ymap_get(up, "weight"), uk,
-                       "the upper body (%g kg) is not lighter than the aircraft (%g kg)", R->mass,
-                       S->mass);
+                       "the upper body (%s) is not lighter than the aircraft (%s)",
+                       spec_fmt_qty(c, SU_MASS, R->mass, b[0], sizeof b[0]),
+                       spec_fmt_qty(c, SU_MASS, S->mass, b[1], sizeof b[1]));
+        }
         }
         double dR[3], dF[3];
         for (int i = 0; i < 3; i++) {
@@ -801,13 +836,14 @@ void spec_parse_aircraft(spec_ctx *c, ynode *root, spec_keys T)
          * offsets create (the 1968 program's convention). */
         if (c->pa_diagonal) pa[1] = pa[2] = pa[3] = pa[5] = pa[6] = pa[7] = 0;
         for (int i = 0; i < 9; i++) F->inertia[i] -= pa[i];
-        if (!iso_spd3(F->inertia))
+        if (!iso_spd3(F->inertia)) {
+            char b[1][160];
             SPEC_WITH_KEY(c, "aircraft.inertia",
                           SPEC_FAIL(c, ymap_get(air, "inertia"),
                                     "the derived lower-body inertia (aircraft minus upper body, "
-                                    "parallel axes) is not positive definite: xx=%g yy=%g zz=%g "
-                                    "kg m^2",
-                                    F->inertia[0], F->inertia[4], F->inertia[8]));
+                                    "parallel axes) is not positive definite: %s",
+                                    inertia_text(c, F->inertia, b[0], sizeof b[0])));
+        }
     } else {
         SPEC_WITH_KEY(c, "upper", body(c, up, &d->upper, 1, "the upper body", SPEC_KEYS(body_keys)));
         SPEC_WITH_KEY(c, "lower", body(c, lo, &d->lower, 1, "the lower body", SPEC_KEYS(body_keys)));
@@ -825,13 +861,15 @@ void spec_parse_aircraft(spec_ctx *c, ynode *root, spec_keys T)
             ynode *cg = ymap_get(bn, "cg");
             double dd[3];
             for (int i = 0; i < 3; i++) dd[i] = d->upper.cg[i] - d->lower.cg[i];
+            char b[3][160];
             SPEC_WITH_KEY(c, up_far ? "upper.cg" : "lower.cg",
                           SPEC_FAIL(c, cg ? cg : bn,
-                                    "the bodies' cgs are %.6g m apart: the combined aircraft inertia "
-                                    "(parallel axes, xx=%.6g yy=%.6g zz=%.6g kg m^2) is not positive "
-                                    "definite within the range isotune accepts (up to %g)",
-                                    sqrt(iso_dot3(dd, dd)), S->inertia[0], S->inertia[4], S->inertia[8],
-                                    SPEC_MAG_MAX));
+                                    "the bodies' cgs are %s apart: the combined aircraft inertia "
+                                    "(parallel axes, %s) is not positive "
+                                    "definite within the range isotune accepts (up to %s)",
+                                    spec_fmt_qty(c, SU_LEN, sqrt(iso_dot3(dd, dd)), b[0], sizeof b[0]),
+                                    inertia_text(c, S->inertia, b[1], sizeof b[1]),
+                                    spec_fmt_qty(c, SU_INERTIA, SPEC_MAG_MAX, b[2], sizeof b[2])));
         }
         memcpy(c->cg_aircraft, d->reference.cg, sizeof c->cg_aircraft);
     }

@@ -446,11 +446,24 @@ double spec_quantity(spec_ctx *c, const ynode *n, iso_dimension d)
     return spec_quantity_f(c, n, d, spec_bare(c, d));
 }
 
+/* A refused value as written, with the unit a bare number means in this
+ * spec ("0" -> "0 slug"), so that the message says what was read. */
+static const char *echo_qty(const spec_ctx *c, const ynode *n, iso_dimension d, char *buf, size_t bs)
+{
+    const char *s = spec_echo(n->str, buf, bs), *u = spec_bare_unit(c, d);
+    char *end;
+    (void)strtod(n->str, &end);
+    while (*end == ' ' || *end == '\t') end++;
+    if (!u || *end || s == buf) return s;
+    iso_fmt(buf, bs, "%s %s", n->str, u);
+    return buf;
+}
+
 double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
     char eb[96];
-    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", spec_echo(n->str, eb, sizeof eb));
+    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", echo_qty(c, n, d, eb, sizeof eb));
     return v;
 }
 
@@ -458,7 +471,7 @@ double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
     char eb[96];
-    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", spec_echo(n->str, eb, sizeof eb));
+    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", echo_qty(c, n, d, eb, sizeof eb));
     return v;
 }
 
@@ -638,7 +651,7 @@ static void check_model(spec_ctx *c, ynode *root)
         return;
     }
     char why[ISO_MSG_MAX / 2];
-    iso_fmt(why, sizeof why, "%s", iso_model_message(m));
+    spec_si_text(c, iso_model_message(m), why, sizeof why); /* in the user's units */
     iso_model_destroy(m);
     if (st == ISO_ERR_NOMEM) SPEC_NOMEM(c, root);
     ynode *iso = ymap_get(root, "isolators");

@@ -241,3 +241,140 @@ int spec_units_var(const iso_spec *s, size_t k, const char **unit, double *facto
     *factor = u->notes[i].factor;
     return 1;
 }
+
+/* ------------------------------------------------------------------------ */
+/* Error messages in the user's units                                       */
+
+/* The unit system's name and SI factor of one unit per kind (report.c's
+ * iso_display_units, with the reader's lbf for a force). */
+static const char *const sys_name[2][SU_NKIND] = {
+    {"ft", "in", "lbf", "slug", "lbf/ft", "lbf s/ft", "slug ft^2", "lbf ft", "ft/s^2"},
+    {"m", "mm", "N", "kg", "N/m", "N s/m", "kg m^2", "N m", "m/s^2"},
+};
+static const double sys_factor[2][SU_NKIND] = {
+    {ISO_FT, ISO_IN, ISO_LBF, ISO_SLUG, ISO_LBF / ISO_FT, ISO_LBF / ISO_FT, ISO_SLUG * ISO_FT * ISO_FT,
+     ISO_LBF * ISO_FT, ISO_FT},
+    {1, 0.001, 1, 1, 1, 1, 1, 1, 1},
+};
+
+const char *spec_qty_unit(const spec_ctx *c, su_kind k, double *f)
+{
+    const char *n;
+    if (spec_units_first(c->sp, k, &n, f) && *f > 0) return n;
+    int si = c->sp->units == ISO_UNITS_SI;
+    *f = sys_factor[si][k];
+    return sys_name[si][k];
+}
+
+const char *spec_fmt_qty(const spec_ctx *c, su_kind k, double si, char *buf, size_t bs)
+{
+    if (k >= SU_NKIND) {
+        iso_fmt(buf, bs, "%.6g", si);
+        return buf;
+    }
+    double f;
+    const char *u = spec_qty_unit(c, k, &f);
+    iso_fmt(buf, bs, "%.6g %s", si / f, u);
+    return buf;
+}
+
+const char *spec_bare_unit(const spec_ctx *c, iso_dimension d)
+{
+    su_kind k = kind_of(d, "");
+    return k < SU_NKIND ? sys_name[c->sp->units == ISO_UNITS_SI][k] : NULL;
+}
+
+/* The builder's unit at s (after the space that follows a number): its kind
+ * and length, or SU_NKIND. Longest names first; the name must end there. */
+static su_kind si_unit_at(const char *s, size_t *len)
+{
+    static const struct {
+        const char *name;
+        su_kind k;
+    } tab[] = {{"kg m^2", SU_INERTIA}, {"N s/m", SU_DAMP}, {"N/m", SU_STIFF}, {"kg", SU_MASS}, {"N", SU_FORCE}};
+    for (size_t i = 0; i < sizeof tab / sizeof tab[0]; i++) {
+        size_t l = strlen(tab[i].name);
+        if (strncmp(s, tab[i].name, l) != 0) continue;
+        char e = s[l];
+        if (isalnum((unsigned char)e) || e == '/' || e == '^' || e == '*' || e == '_' || e == '.') continue;
+        *len = l;
+        return tab[i].k;
+    }
+    return SU_NKIND;
+}
+
+/* A number at s (not inside a word): its end, else NULL. */
+static const char *num_at(const char *s, const char *start)
+{
+    if (s > start) {
+        char p = s[-1];
+        if (isalnum((unsigned char)p) || p == '.' || p == '_') return NULL;
+    }
+    if (!(isdigit((unsigned char)*s) || ((*s == '-' || *s == '+' || *s == '.') && s[1] &&
+                                         (isdigit((unsigned char)s[1]) || s[1] == '.'))))
+        return NULL;
+    char *end;
+    (void)strtod(s, &end);
+    return end > s ? end : NULL;
+}
+
+/* "name=" at s: its end, else NULL. */
+static const char *assign_at(const char *s)
+{
+    const char *p = s;
+    while (isalpha((unsigned char)*p)) p++;
+    return p > s && *p == '=' ? p + 1 : NULL;
+}
+
+static void put(char *out, size_t os, size_t *o, const char *s, size_t l)
+{
+    for (size_t i = 0; i < l && *o + 1 < os; i++) out[(*o)++] = s[i];
+    out[*o] = 0;
+}
+
+void spec_si_text(const spec_ctx *c, const char *in, char *out, size_t os)
+{
+    size_t o = 0;
+    if (!os) return;
+    out[0] = 0;
+    const char *s = in;
+    while (*s) {
+        const char *end = num_at(s, in);
+        if (!end) {
+            put(out, os, &o, s, 1);
+            s++;
+            continue;
+        }
+        /* The run of values that one unit ends: "3 kg" or "xx=1 yy=2 kg m^2". */
+        const char *p = end, *q;
+        while (*p == ' ' && (q = assign_at(p + 1)) && (q = num_at(q, in))) p = q;
+        size_t ul;
+        su_kind k = *p == ' ' ? si_unit_at(p + 1, &ul) : SU_NKIND;
+        double f = 1;
+        const char *u = k < SU_NKIND ? spec_qty_unit(c, k, &f) : NULL;
+        if (!u || (!strncmp(u, p + 1, ul) && !u[ul])) {
+            put(out, os, &o, s, (size_t)(end - s));
+            s = end;
+            continue;
+        }
+        /* Each value of the run, then the unit once. */
+        const char *r = s;
+        while (r < p) {
+            char *e;
+            double v = strtod(r, &e);
+            char num[40];
+            /* The builder printed 6 digits: 5 survive the conversion. */
+            iso_fmt(num, sizeof num, "%.5g", v / f);
+            put(out, os, &o, num, strlen(num));
+            r = e;
+            if (r < p) {
+                const char *a = assign_at(r + 1);
+                put(out, os, &o, r, (size_t)(a - r));
+                r = a;
+            }
+        }
+        put(out, os, &o, " ", 1);
+        put(out, os, &o, u, strlen(u));
+        s = p + 1 + ul;
+    }
+}

@@ -80,4 +80,24 @@ const char *spec_units_key(const spec_units *u, const iso_element *el, size_t e,
  * 1 and *unit, *factor; 0 if not known or bare. */
 int spec_units_var(const iso_spec *s, size_t k, const char **unit, double *factor);
 
+/* Error messages in the user's units (docs/units.md, "Error messages").
+ * spec_fmt_qty: si (an SI value of kind k) as "%.6g unit" in buf, in the
+ * unit first written for k so far in this spec, else in the spec's unit
+ * system's (imperial: ft, in, lbf, slug, lbf/ft, lbf s/ft, slug ft^2,
+ * lbf ft, ft/s^2; SI: m, mm, N, kg, N/m, N s/m, kg m^2, N m, m/s^2).
+ * Returns buf. */
+const char *spec_fmt_qty(const spec_ctx *c, su_kind k, double si, char *buf, size_t bs);
+/* That unit's name, and *factor, the SI value of one (k < SU_NKIND). */
+const char *spec_qty_unit(const spec_ctx *c, su_kind k, double *factor);
+/* A model builder's SI message (element.c, model.c) in the user's units:
+ * each "<number> kg", "N", "N/m", "N s/m" or "kg m^2", and each run
+ * "xx=<n> yy=<n> ... kg m^2", rewritten in spec_fmt_qty's unit (to 5
+ * significant digits: the builder printed 6); the rest
+ * copied. A value whose unit would not change is copied as it is (an SI
+ * spec's message stays the builder's). */
+void spec_si_text(const spec_ctx *c, const char *in, char *out, size_t os);
+/* The unit a bare number of dimension d means in this spec's unit system
+ * ("slug", "lbf/ft", "kg"), NULL for a dimension without a display unit. */
+const char *spec_bare_unit(const spec_ctx *c, iso_dimension d);
+
 #endif

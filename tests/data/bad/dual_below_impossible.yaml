@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 22:15
 # expect-key: bench.unit.absorber
-# expect-message: absorber below is impossible
+# expect-message: absorber below is impossible for dual-bar notches at 10 Hz and 20 Hz with K3 = 27000 N/m, lambda = 2, K = 100000 N/m: c K3 / K = 0.54
 # defect: reachable targets (c K3/K = 0.54 <= 0.5625) but both roots put the absorber above the bar (0.54 > 0.5); "below" came out "above"
 isotune: 1
 name: dual bar, absorber below between the two bounds

@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 22:14
 # expect-key: bench.unit.notches
-# expect-message: must be below
+# expect-message: with M3 = 6.2112 slug, lambda = 3, K = 59210 lbf/in: M3 lambda(lambda-1) is too large (for these targets M3 must be below 0.93855 slug
 # defect: dual-bar notch targets unreachable with this M3 (the model build refuses it)
 isotune: 1
 name: dual unreachable

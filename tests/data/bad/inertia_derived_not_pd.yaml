@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 13:12
 # expect-key: aircraft.inertia
-# expect-message: derived lower-body inertia
+# expect-message: derived lower-body inertia (aircraft minus upper body, parallel axes) is not positive definite: xx=-44.9298 yy=485.47 zz=491.87 slug ft^2
 # defect: upper xx exceeds the aircraft's: derived lower inertia not PD
 isotune: 1
 units: imperial

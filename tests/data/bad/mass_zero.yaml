@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 12:9
 # expect-key: aircraft.mass
-# expect-message: must be positive (got 0)
+# expect-message: must be positive (got 0 slug)
 # defect: aircraft mass 0
 isotune: 1
 units: imperial

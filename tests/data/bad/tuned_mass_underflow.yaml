@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 28:11
 # expect-key: isolators[0].tune
-# expect-message: the tuned bar mass K/(omega^2 (rho(rho-1) + j)) is 1.97024e-63 kg
+# expect-message: the tuned bar mass K/(omega^2 (rho(rho-1) + j)) is 1.35004e-64 slug: out of the range isotune accepts (6.85218e-62 to 6.85218e+58 slug)
 # defect: issue 10: a derived bar mass out of range was an unlocated model error
 isotune: 1
 units: imperial

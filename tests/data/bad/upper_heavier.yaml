@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 17:9
 # expect-key: upper.mass
-# expect-message: not lighter than the aircraft
+# expect-message: the upper body (70 slug) is not lighter than the aircraft (62.11 slug)
 # defect: upper body heavier than the aircraft (mass listed after inertia and cg)
 isotune: 1
 units: imperial
