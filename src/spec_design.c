@@ -331,9 +331,16 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         }
         if (v->total) val *= (double)v->n_el;
         if (k == 0) v->v0 = val;
-        else if (fabs(val - v->v0) > 1e-9 * fmax(fabs(val), fabs(v->v0)) + 1e-12)
-            SPEC_FAILK(c, en, "elements", "the selected elements start with different %s (%g and %g): a "
-                  "linked variable needs one start value", f, v->v0, val);
+        else if (fabs(val - v->v0) > 1e-9 * fmax(fabs(val), fabs(v->v0)) + 1e-12) {
+            /* In the user's unit of the field's kind; a plain or a tune value as it was. */
+            su_kind q = v->field == DV_K ? SU_STIFF : v->field == DV_C ? SU_DAMP
+                        : v->field == DV_MASS || v->field == DV_M3 ? SU_MASS
+                        : DV_IS_COORD(v->field) ? SU_LEN : SU_NKIND;
+            char b[2][64];
+            SPEC_FAILK(c, en, "elements", "the selected elements start with different %s (%s and %s): a "
+                  "linked variable needs one start value", f, spec_fmt_qty(c, q, v->v0, b[0], sizeof b[0]),
+                  spec_fmt_qty(c, q, val, b[1], sizeof b[1]));
+        }
     }
     ynode *b = ymap_get(it, "bounds"), *r = ymap_get(it, "range");
     if (!b && !r) {
