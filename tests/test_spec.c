@@ -22,6 +22,7 @@
  * argv[1] is the source root. Ends with "N passed, N failed".
  */
 #include "internal.h" /* iso_alloc_fail_after */
+#include "spec_units.h" /* spec_fmt_qty, spec_si_text */
 #include "isotune.h"
 #include "testutil.h"
 
@@ -1133,6 +1134,67 @@ static void test_typos(void)
     }
 }
 
+/* Error messages in the spec's units (issue 11, docs/units.md): the
+ * formatter gives a value in the unit first written for its kind, else the
+ * units: system's; the builder's SI messages are rewritten value by value,
+ * and stay as they are for an SI spec. */
+static void test_error_units(void)
+{
+    static const char imp[] = "isotune: 1\nunits: imperial\ngravity: \"32.2 ft/s^2\"\n"
+                              "rotor: {blades: 2, speed: \"413 rpm\"}\n"
+                              "aircraft: {mass: 62.11, inertia: {xx: 140, yy: 524, zz: 492}}\n"
+                              "upper: {mass: 12.42, inertia: {xx: 3.56, yy: 3.6, zz: 0.13}, cg: [0, 0, 1.5]}\n"
+                              "hub: [0, 0, 2]\n"
+                              "isolators:\n  - {type: spring, name: S, at: [0, 0, 1], dir: z, K: \"8000 lbf/in\"}\n";
+    static const char si[] = "isotune: 1\nunits: si\n"
+                             "rotor: {blades: 2, speed: \"413 rpm\"}\n"
+                             "aircraft: {mass: 906, inertia: {xx: 190, yy: 710, zz: 667}}\n"
+                             "upper: {mass: 181, inertia: {xx: 4.8, yy: 4.9, zz: 0.18}, cg: [0, 0, 0.46]}\n"
+                             "hub: [0, 0, 0.6]\n"
+                             "isolators:\n  - {type: spring, name: S, at: [0, 0, 0.3], dir: z, K: \"1.4e6 N/m\"}\n";
+    static const char builder[] = "mass must be positive and finite (got 0 kg); M3 = 14.5939 kg, "
+                                  "K = 1.40102e+06 N/m, C = 14.5939 N s/m, F = 4.44822 N, "
+                                  "(got xx=-31.19 yy=2 zz=3 xy=0 xz=0 yz=0 kg m^2), 10 Hz, K3/M3 2 kgx";
+    struct {
+        const char *text, *what;
+        const char *mass, *inertia, *stiff, *len, *force, *out;
+    } t[] = {
+        {imp, "imperial", "1 slug", "-23.0046 slug ft^2", "8000 lbf/in", "1 ft", "1 lbf",
+         "mass must be positive and finite (got 0 slug); M3 = 1 slug, K = 8000 lbf/in, C = 1 lbf s/ft, "
+         "F = 1 lbf, (got xx=-23.005 yy=1.4751 zz=2.2127 xy=0 xz=0 yz=0 slug ft^2), 10 Hz, K3/M3 2 kgx"},
+        {si, "si", "14.5939 kg", "-31.19 kg m^2", "1.40101e+06 N/m", "0.3048 m", "4.44822 N", builder},
+    };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        iso_spec *s = iso_spec_create();
+        iso_status st = iso_spec_load_string(s, t[i].text, strlen(t[i].text), "<error-units>", NULL);
+        if (!tu_check(st == ISO_OK, "%s error-units spec loads (%s)", t[i].what, iso_spec_message(s))) {
+            iso_spec_destroy(s);
+            continue;
+        }
+        spec_ctx c;
+        memset(&c, 0, sizeof c);
+        c.sp = s;
+        char b[256];
+        spec_fmt_qty(&c, SU_MASS, SLUG, b, sizeof b);
+        tu_check(!strcmp(b, t[i].mass), "%s: one slug reads \"%s\", expected \"%s\"", t[i].what, b, t[i].mass);
+        spec_fmt_qty(&c, SU_INERTIA, -31.19, b, sizeof b);
+        tu_check(!strcmp(b, t[i].inertia), "%s: -31.19 kg m^2 reads \"%s\", expected \"%s\"", t[i].what, b,
+                 t[i].inertia);
+        spec_fmt_qty(&c, SU_STIFF, 8000 * LBF / 0.0254, b, sizeof b);
+        tu_check(!strcmp(b, t[i].stiff), "%s: 8000 lbf/in reads \"%s\" (the unit written), expected \"%s\"",
+                 t[i].what, b, t[i].stiff);
+        spec_fmt_qty(&c, SU_LEN, FT, b, sizeof b);
+        tu_check(!strcmp(b, t[i].len), "%s: one ft reads \"%s\", expected \"%s\"", t[i].what, b, t[i].len);
+        spec_fmt_qty(&c, SU_FORCE, LBF, b, sizeof b);
+        tu_check(!strcmp(b, t[i].force), "%s: one lbf reads \"%s\", expected \"%s\"", t[i].what, b, t[i].force);
+        char o[512];
+        spec_si_text(&c, builder, o, sizeof o);
+        tu_check(!strcmp(o, t[i].out), "%s: builder message\n  observed \"%s\"\n  expected \"%s\"", t[i].what, o,
+                 t[i].out);
+        iso_spec_destroy(s);
+    }
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1152,5 +1214,6 @@ int main(int argc, char **argv)
     test_nomem();
     test_dual_bar_limit();
     test_typos();
+    test_error_units();
     return tu_done();
 }
