@@ -18,8 +18,11 @@ if [ ! -f build-asan/build.ninja ]; then
     -Db_lundef=false >/dev/null || exit 1
 fi
 ninja -C build-asan || exit 1
+# The mutation test checks outputs, which the release run covers with its
+# full sample; under the sanitizers a smaller sample looks for memory errors.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+MUTATION_SAMPLE=${MUTATION_SAMPLE_ASAN:-40} \
   meson test -C build-asan --print-errorlogs --timeout-multiplier 4 || rc=1
 
 logs=(build/meson-logs/testlog.json build-asan/meson-logs/testlog.json)
