@@ -1606,6 +1606,10 @@ typedef struct {
                                  objective over the front */
     double active_tol;      /**< the sweep limit is active when its scaled g
                                  (B/eps - 1) >= -active_tol; default 1e-6 */
+    int repair_passes;      /**< passes of the repair (iso_pareto_finish): a point
+                                 whose optimum is worse than a computed design
+                                 that is feasible for its limit is re-run from
+                                 that design; 0..100, default 4 (0: off) */
     iso_opt_settings opt;   /**< every run (anchors and points) */
 } iso_pareto_settings;
 
@@ -1628,9 +1632,19 @@ typedef struct {
     int duplicate;            /**< the limit is not active (g_limit < -active_tol):
                                    the unconstrained optimum again */
     int on_front;             /**< feasible, not dominated, first of equal points */
-    size_t evaluations;
+    int repaired;             /**< 1: the repair replaced the chain's result (the
+                                   chain's optimum was worse than a computed
+                                   design feasible for this limit) */
+    size_t repaired_from;     /**< the design the repaired point started from: a
+                                   point index, ISO_PARETO_FROM_ANCHOR(k) (anchor
+                                   k), ISO_NOT_FOUND when not repaired */
+    double value_chain[2];    /**< A and B of the chain's own result (SI; NAN
+                                   when it was not feasible); = value unless repaired */
+    size_t evaluations;       /**< the chain's run and the point's repair runs */
     double *x;                /**< n scaled variables (owned by the handle) */
 } iso_pareto_point;
+/** repaired_from of a point repaired from anchor k (0: A alone, 1: B alone). */
+#define ISO_PARETO_FROM_ANCHOR(k) ((size_t)-2 - (size_t)(k))
 
 typedef struct {
     size_t n_points, n_chains, n_front, n_duplicates, n_not_feasible;
@@ -1648,7 +1662,11 @@ typedef struct {
     double knee_distance;      /**< from the line through the two extreme front
                                   points, in objectives normalised to [0, 1]
                                   over the front */
-    size_t evaluations;        /**< anchors and points */
+    size_t n_repaired;         /**< points the repair improved */
+    size_t repair_runs;        /**< re-runs the repair made (kept or not) */
+    size_t repair_passes;      /**< passes made (the last one improved nothing,
+                                    unless settings.repair_passes ran out) */
+    size_t evaluations;        /**< anchors and points (repair runs included) */
     int interrupted;           /**< settings.opt.interrupt stopped the sweep: in an
                                     anchor (the handle is then not anchored, no
                                     point ran) or at a point (that point has
@@ -1691,7 +1709,20 @@ iso_status iso_pareto_run_chain(iso_pareto *pa, size_t c);
  *  read: malformed or another sweep's chain), ISO_ERR_INVALID. */
 iso_status iso_pareto_chain_write(const iso_pareto *pa, size_t c, FILE *out);
 iso_status iso_pareto_chain_read(iso_pareto *pa, size_t c, FILE *in);
-/** Non-dominance, duplicates, hypervolume and knee over the points that ran. */
+/** The repair, then non-dominance, duplicates, hypervolume and knee over
+ *  the points that ran. The repair (settings.repair_passes > 0, not after an
+ *  interrupt): for each point i in limit order, the best feasible computed
+ *  design j (another point, or an anchor) with B_j <= eps_i (scaled g within
+ *  opt.constraint_tol) and A_j < A_i (1e-9 relative) re-runs point i from j's
+ *  design (certified as every run); the better result stands, and if the
+ *  re-run ends worse than A_j, j's design itself (outcome ISO_OPT_FEASIBLE:
+ *  feasible, not certified optimal for this limit). Passes repeat until none
+ *  improves a point, at most repair_passes. So over the feasible points A is
+ *  non-increasing in the limit. The repair runs in the calling process, after
+ *  the chains: its result does not depend on how the chains were spread.
+ *  An interrupt in a repair run keeps the point as it was and sets
+ *  summary.interrupted. Errors: those of iso_optimize, ISO_ERR_NOMEM. A
+ *  second call repeats no repair (until a chain runs or is read again). */
 iso_status iso_pareto_finish(iso_pareto *pa);
 /** anchors, every chain in order, finish; an interrupt stops the chains
  *  (summary.interrupted) and finish runs over the points that ran, the

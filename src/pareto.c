@@ -25,6 +25,7 @@ struct iso_pareto {
     int anchor_ok[2];
     int anchored;
     size_t anchor_evals;
+    int repair_done;         /* the repair ran over the points as they are */
     iso_pareto_point *pt;
     double *xbuf;            /* n_points x n */
     iso_pareto_summary sum;
@@ -43,6 +44,7 @@ void iso_pareto_settings_default(iso_pareto_settings *s)
     s->chain = 8;
     s->reference[0] = s->reference[1] = NAN;
     s->active_tol = 1e-6;
+    s->repair_passes = 4;
     iso_opt_settings_default(&s->opt);
 }
 
@@ -105,6 +107,10 @@ iso_status iso_pareto_settings_validate(const iso_pareto_settings *s, char *msg,
         iso_fmt(msg, ms, "active_tol must be in (0, 1) (got %g)", s->active_tol);
         return ISO_ERR_INVALID;
     }
+    if (s->repair_passes < 0 || s->repair_passes > 100) {
+        iso_fmt(msg, ms, "repair_passes must be 0..100 (got %d)", s->repair_passes);
+        return ISO_ERR_INVALID;
+    }
     char om[512];
     if (iso_opt_settings_validate(&s->opt, om, sizeof om) != ISO_OK) {
         iso_fmt(msg, ms, "optimizer: %s", om);
@@ -134,6 +140,7 @@ static void clear(iso_pareto *pa)
     pa->g = pa->xa[0] = pa->xa[1] = pa->xbuf = NULL;
     pa->pt = NULL;
     pa->anchored = 0;
+    pa->repair_done = 0;
     memset(&pa->sum, 0, sizeof pa->sum);
 }
 
@@ -340,7 +347,10 @@ iso_status iso_pareto_anchors(iso_pareto *pa)
     for (size_t i = 0; i < np; i++) {
         pa->pt[i].limit = i + 1 == np ? hi : lo + (hi - lo) * (double)i / (double)(np - 1);
         pa->pt[i].ran = 0;
+        pa->pt[i].repaired = 0;
+        pa->pt[i].repaired_from = ISO_NOT_FOUND;
     }
+    pa->repair_done = 0;
     if (weights(pa, p, pa->term[0]) != ISO_OK) return fail(pa, ISO_ERR_INVALID, iso_problem_message(p));
     pa->anchored = 1;
     return ISO_OK;
@@ -392,10 +402,13 @@ iso_status iso_pareto_run_chain(iso_pareto *pa, size_t c)
     iso_status st;
     iso_problem *q = iso_problem_copy(pa->p, &st);
     if (!q) return fail(pa, st, "pareto: cannot copy the problem");
+    pa->repair_done = 0;
     double *xs = pa->xs;
     chain_start(pa, pa->pt[first].limit, xs);
     for (size_t i = first; i < first + count && st == ISO_OK; i++) {
         iso_pareto_point *pt = &pa->pt[i];
+        pt->repaired = 0;
+        pt->repaired_from = ISO_NOT_FOUND;
         st = weights(pa, q, pa->term[0]);
         if (st == ISO_OK) st = iso_problem_update_constraint_limit(q, pa->con, pt->limit);
         if (st == ISO_OK) st = iso_problem_update_start(q, xs);
@@ -494,10 +507,13 @@ iso_status iso_pareto_chain_read(iso_pareto *pa, size_t c, FILE *in)
             pt->ran = (int)ran;
             pt->outcome = (iso_opt_outcome)oc;
             pt->evaluations = ev;
+            pt->repaired = 0;
+            pt->repaired_from = ISO_NOT_FOUND;
             if (pt->ran && pt->outcome == ISO_OPT_INTERRUPTED) pa->sum.interrupted = 1;
         }
     }
     ok = ok && token(in, magic, sizeof magic) && !strcmp(magic, "end");
+    pa->repair_done = 0;
     if (!ok) {
         for (size_t i = first; i < first + count; i++) pa->pt[i].ran = 0;
         iso_fmt(pa->msg, sizeof pa->msg, "pareto: chain %zu: malformed, or from another sweep", c);
@@ -521,11 +537,148 @@ static void sort_by_a(const iso_pareto_point *P, size_t *f, size_t nf)
     }
 }
 
+/* The best computed design feasible for limit eps other than point i's own:
+ * the least A over the feasible points and anchors with
+ *   B_j / eps - 1 <= constraint_tol
+ * (every other constraint is the same in all runs, so a feasible outcome
+ * anywhere is feasible here), ties to the lower index, points before the
+ * anchors. Returns its A (INFINITY: none), *src its repaired_from code. */
+static double best_feasible_for(const iso_pareto *pa, size_t i, double eps, size_t *src, const double **x,
+                                const double **v)
+{
+    double best = INFINITY, ctol = pa->set.opt.constraint_tol;
+    *src = ISO_NOT_FOUND;
+    *x = *v = NULL;
+    for (size_t j = 0; j < pa->sum.n_points; j++) {
+        const iso_pareto_point *q = &pa->pt[j];
+        if (j == i || !q->ran || !feasible(q->outcome)) continue;
+        if (q->value[1] / eps - 1 <= ctol && q->value[0] < best) {
+            best = q->value[0];
+            *src = j;
+            *x = q->x;
+            *v = q->value;
+        }
+    }
+    for (int k = 0; k < 2; k++) {
+        const double *av = pa->sum.anchor_value[k];
+        if (!pa->anchor_ok[k] || !(av[1] / eps - 1 <= ctol) || !(av[0] < best)) continue;
+        best = av[0];
+        *src = ISO_PARETO_FROM_ANCHOR(k);
+        *x = pa->xa[k];
+        *v = av;
+    }
+    return best;
+}
+
+/* The repair (isotune.h, iso_pareto_finish). With B <= eps_i and every other
+ * constraint the same, any design j with B_j <= eps_i is feasible for point
+ * i, so its optimum obeys
+ *   A_i* <= min { A_j : B_j <= eps_i },
+ * and a point above that bound is a worse local optimum (a chain that fell
+ * into another basin). It is re-run from the bound's design; if the
+ * certified re-run still ends above the bound, the bound's design itself
+ * stands for it (feasible, not certified optimal for this limit). Runs in
+ * the calling process after every chain, on one copy of the post-anchor
+ * problem, in a fixed order: the same bits however the chains ran. */
+static iso_status repair(iso_pareto *pa)
+{
+    iso_pareto_summary *S = &pa->sum;
+    iso_pareto_point *P = pa->pt;
+    size_t np = S->n_points;
+    S->n_repaired = S->repair_runs = S->repair_passes = 0;
+    for (size_t i = 0; i < np; i++) {
+        int ok = P[i].ran && feasible(P[i].outcome);
+        P[i].value_chain[0] = ok ? P[i].value[0] : NAN;
+        P[i].value_chain[1] = ok ? P[i].value[1] : NAN;
+    }
+    if (pa->set.repair_passes <= 0 || S->interrupted) return ISO_OK;
+    iso_status st;
+    iso_problem *q = iso_problem_copy(pa->p, &st);
+    if (!q) return fail(pa, st, "pareto: cannot copy the problem");
+    double *xj = pa->xs;
+    st = ISO_OK;
+    for (int pass = 0; pass < pa->set.repair_passes && st == ISO_OK && !S->interrupted; pass++) {
+        int improved = 0;
+        S->repair_passes++;
+        for (size_t i = 0; i < np && st == ISO_OK && !S->interrupted; i++) {
+            iso_pareto_point *pt = &P[i];
+            if (!pt->ran || pt->outcome == ISO_OPT_INTERRUPTED) continue;
+            double fi = feasible(pt->outcome) ? pt->value[0] : INFINITY;
+            size_t src;
+            const double *xs, *vs;
+            double fj = best_feasible_for(pa, i, pt->limit, &src, &xs, &vs);
+            /* Better by more than 1e-9 of the larger magnitude. */
+            if (!(fj < fi - 1e-9 * fmax(fabs(fj), isfinite(fi) ? fabs(fi) : 0))) continue;
+            /* xs may be a point's x that this run overwrites: a copy. */
+            memcpy(xj, xs, pa->n * sizeof *xj);
+            double vj[2] = {vs[0], vs[1]};
+            st = weights(pa, q, pa->term[0]);
+            if (st == ISO_OK) st = iso_problem_update_constraint_limit(q, pa->con, pt->limit);
+            if (st == ISO_OK) st = iso_problem_update_start(q, xj);
+            if (st != ISO_OK) {
+                fail(pa, st, iso_problem_message(q));
+                break;
+            }
+            iso_opt_result r;
+            st = run_one(pa, q, &r);
+            if (st != ISO_OK) {
+                iso_opt_result_free(&r);
+                break;
+            }
+            S->repair_runs++;
+            pt->evaluations += r.evaluations;
+            if (r.outcome == ISO_OPT_INTERRUPTED) {
+                /* The point stays as its chain left it. */
+                S->interrupted = 1;
+                iso_opt_result_free(&r);
+                break;
+            }
+            double v[2], gb;
+            int rok = feasible(r.outcome) && values_at(pa, q, r.x, v, &gb) == ISO_OK;
+            double tol = 1e-9 * fabs(fj);
+            if (rok && v[0] <= fj + tol) {
+                pt->outcome = r.outcome;
+                memcpy(pt->x, r.x, pa->n * sizeof *r.x);
+                pt->value[0] = v[0];
+                pt->value[1] = v[1];
+                pt->g_limit = gb;
+            } else if (values_at(pa, q, xj, v, &gb) == ISO_OK) {
+                /* The re-run ended above the bound (or not feasible): the
+                 * bound's design, evaluated again under this limit. */
+                pt->outcome = ISO_OPT_FEASIBLE;
+                memcpy(pt->x, xj, pa->n * sizeof *xj);
+                pt->value[0] = v[0];
+                pt->value[1] = v[1];
+                pt->g_limit = gb;
+            } else {
+                pt->outcome = ISO_OPT_FEASIBLE;
+                memcpy(pt->x, xj, pa->n * sizeof *xj);
+                pt->value[0] = vj[0];
+                pt->value[1] = vj[1];
+                pt->g_limit = vj[1] / pt->limit - 1;
+            }
+            iso_opt_result_free(&r);
+            if (!pt->repaired) S->n_repaired++;
+            pt->repaired = 1;
+            pt->repaired_from = src;
+            improved = 1;
+        }
+        if (!improved) break;
+    }
+    iso_problem_destroy(q);
+    return st;
+}
+
 iso_status iso_pareto_finish(iso_pareto *pa)
 {
     if (!pa) return ISO_ERR_INVALID;
     pa->msg[0] = 0;
     if (!pa->p || !pa->anchored) return fail(pa, ISO_ERR_INVALID, "pareto: finish needs the anchors");
+    if (!pa->repair_done) {
+        iso_status st = repair(pa);
+        if (st != ISO_OK) return st;
+        pa->repair_done = 1;
+    }
     iso_pareto_summary *S = &pa->sum;
     iso_pareto_point *P = pa->pt;
     size_t np = S->n_points;

@@ -706,6 +706,10 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
     ADD(o, "n_front", INT((int)S->n_front));
     ADD(o, "n_duplicates", INT((int)S->n_duplicates));
     ADD(o, "n_not_feasible", INT((int)S->n_not_feasible));
+    /* the repair: points whose chain optimum was worse than a computed
+     * design feasible for their limit, re-run from that design */
+    ADD(o, "n_repaired", INT((int)S->n_repaired));
+    ADD(o, "repair_runs", INT((int)S->repair_runs));
     ADD(o, "evaluations", INT64((int64_t)S->evaluations));
     size_t n = iso_problem_n_vars(p);
     json_object *pts = ARRN(S->n_points);
@@ -720,6 +724,18 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
         ADD(e, "duplicate", BOOL(q->duplicate));
         pareto_values(oom, e, set, q->value);
         ADD(e, "g_limit", NUM(q->g_limit));
+        ADD(e, "repaired", BOOL(q->repaired));
+        if (!q->repaired) ADD(e, "repaired_from", NULL);
+        else if (q->repaired_from == ISO_PARETO_FROM_ANCHOR(0)) ADD(e, "repaired_from", STR("anchor_a"));
+        else if (q->repaired_from == ISO_PARETO_FROM_ANCHOR(1)) ADD(e, "repaired_from", STR("anchor_b"));
+        else ADD(e, "repaired_from", INT((int)q->repaired_from));
+        if (q->repaired) {
+            json_object *cr = OBJ();
+            pareto_values(oom, cr, set, q->value_chain);
+            ADD(e, "chain_result", cr);
+        } else {
+            ADD(e, "chain_result", NULL);
+        }
         ADD(e, "evaluations", INT64((int64_t)q->evaluations));
         json_object *d = OBJ();
         for (size_t k = 0; k < n; k++) {

@@ -695,15 +695,28 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
     fprintf(out, "  %3s %12s %18s %18s\n", "", ul, ua2, ub2);
     for (size_t i = 0; i < S->n_points; i++) {
         const iso_pareto_point *q = iso_pareto_point_at(pa, i);
-        fprintf(out, "  %3zu %12.6g %18.8g %18.8g  %-10s %s%s%s\n", i, q->limit / fb, q->value[0] / fa,
+        char rp[96] = "";
+        if (q->repaired) {
+            const char *sep = q->on_front || q->duplicate ? ", " : "";
+            if (q->repaired_from == ISO_PARETO_FROM_ANCHOR(0) || q->repaired_from == ISO_PARETO_FROM_ANCHOR(1))
+                snprintf(rp, sizeof rp, "%srepaired from the %s anchor", sep,
+                         q->repaired_from == ISO_PARETO_FROM_ANCHOR(0) ? A : B);
+            else
+                snprintf(rp, sizeof rp, "%srepaired from point %zu", sep, q->repaired_from);
+        }
+        fprintf(out, "  %3zu %12.6g %18.8g %18.8g  %-10s %s%s%s%s\n", i, q->limit / fb, q->value[0] / fa,
                 q->value[1] / fb, q->ran ? iso_opt_outcome_name(q->outcome) : "not run",
                 q->on_front ? "front" : "", q->duplicate ? (q->on_front ? ", limit not active" : "limit not active (duplicate)") : "",
-                i == S->knee ? ", knee" : "");
+                i == S->knee ? ", knee" : "", rp);
     }
     fprintf(out, "\n  %zu of %zu points on the front", S->n_front, S->n_points);
     if (S->n_duplicates) fprintf(out, ", %zu with the limit not active", S->n_duplicates);
     if (S->n_not_feasible) fprintf(out, ", %zu not feasible", S->n_not_feasible);
     fprintf(out, "; %zu evaluations\n", S->evaluations);
+    if (S->n_repaired)
+        fprintf(out, "  repaired: %zu point%s whose chain optimum was worse than a computed design feasible for its "
+                "limit, re-run from that design (%zu re-run%s); each point is a local optimum\n", S->n_repaired,
+                S->n_repaired == 1 ? "" : "s", S->repair_runs, S->repair_runs == 1 ? "" : "s");
     if (S->interrupted)
         fprintf(out, "  interrupted: the points computed so far; the point marked interrupted is the best of its run so "
                      "far, not an optimum, and the points marked not run were not computed\n");
