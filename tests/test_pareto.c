@@ -14,7 +14,15 @@
  *  - Chains through their text form (another process's file) give the same
  *    bits as the in-process run; the in-process run is chain-order
  *    independent (each chain on its own copy).
- *  - Settings validation; unsweepable quantities are refused. */
+ *  - Settings validation; unsweepable quantities are refused.
+ *  - The repair (tests/data/pareto/uh-new16800.yaml, `isotune new` for a
+ *    16,800 lb helicopter, 11 points): without it the second chain ends in a
+ *    worse basin (points 8-10 at 45.39 lb, 0.0461 in, while point 7 has
+ *    16.54 lb at 0.1266 in); with it the weight is non-increasing in the
+ *    limit over the feasible points (1e-9 relative), points 8-10 are at or
+ *    below 16.54 lb and marked repaired from a design feasible for their
+ *    limit; an in-process run and reverse-order chains through text give
+ *    byte-identical JSON reports. */
 #include "isotune.h"
 #include "testutil.h"
 
@@ -351,7 +359,8 @@ static void chains_text(void)
                      iso_pareto_message(a.pa));
             fclose(f);
         }
-        iso_pareto_finish(b.pa);
+        /* The chains' own results (finish may repair points: compared
+         * after it below, both sides finished). */
         size_t n = iso_problem_n_vars(iso_pareto_problem(a.pa)), same = 0;
         for (size_t i = 0; i < 11; i++) {
             const iso_pareto_point *p = iso_pareto_point_at(a.pa, i), *q = iso_pareto_point_at(b.pa, i);
@@ -359,6 +368,16 @@ static void chains_text(void)
                     !memcmp(p->x, q->x, n * sizeof *p->x);
         }
         tu_check(same == 11, "reverse-order chains give the same bits (%zu of 11)", same);
+        iso_pareto_finish(a.pa);
+        iso_pareto_finish(b.pa);
+        same = 0;
+        for (size_t i = 0; i < 11; i++) {
+            const iso_pareto_point *p = iso_pareto_point_at(a.pa, i), *q = iso_pareto_point_at(b.pa, i);
+            same += p->value[0] == q->value[0] && p->value[1] == q->value[1] && p->outcome == q->outcome &&
+                    p->repaired == q->repaired && p->repaired_from == q->repaired_from &&
+                    !memcmp(p->x, q->x, n * sizeof *p->x);
+        }
+        tu_check(same == 11, "finished (repair included): the same bits (%zu of 11)", same);
         /* A chain file of another sweep is refused. */
         FILE *f = tmpfile();
         fprintf(f, "isotune-pareto-chain 1 12 4 0 0 3 0x1p-5 0x1p-3\nend\n");
@@ -566,6 +585,137 @@ static void interrupted(void)
     close_sweep(&full);
 }
 
+#define UH16800 "tests/data/pareto/uh-new16800.yaml"
+
+/* The JSON report of a finished sweep, as a malloc'd string. */
+static char *json_of(sweep *s)
+{
+    FILE *f = tmpfile();
+    if (!f) return NULL;
+    iso_status st = iso_report_pareto_json(f, s->spec, s->pa, NULL);
+    long n = ftell(f);
+    char *b = st == ISO_OK && n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b) {
+        rewind(f);
+        size_t got = fread(b, 1, (size_t)n, f);
+        b[got] = 0;
+    }
+    fclose(f);
+    return b;
+}
+
+static void repair(void)
+{
+    /* Without the repair: the chain's result as it was (the bug). */
+    iso_pareto_settings set = file_settings(UH16800, NAN, NAN, 11);
+    set.repair_passes = 0;
+    sweep s0;
+    if (open_sweep(&s0, UH16800, &set)) {
+        tu_check(iso_pareto_run(s0.pa) == ISO_OK, "uh16800 no repair: %s", iso_pareto_message(s0.pa));
+        print_front("uh16800, no repair", s0.pa);
+        const iso_pareto_summary *S = iso_pareto_summary_of(s0.pa);
+        tu_check(S->n_repaired == 0 && S->repair_runs == 0, "repair_passes 0: no repair (%zu, %zu runs)",
+                 S->n_repaired, S->repair_runs);
+        /* The chains alone leave point 8 worse than point 7 at a larger limit:
+         * the case the repair is for (if this stops holding, the fixture no
+         * longer exercises the repair). */
+        const iso_pareto_point *p7 = iso_pareto_point_at(s0.pa, 7), *p8 = iso_pareto_point_at(s0.pa, 8);
+        tu_check(p8->value[0] > 2 * p7->value[0], "without the repair point 8 (%.4f lb) is worse than point 7 "
+                 "(%.4f lb)", p8->value[0] / LBF, p7->value[0] / LBF);
+    }
+    close_sweep(&s0);
+
+    set.repair_passes = 4;
+    sweep a, b;
+    int ok = open_sweep(&a, UH16800, &set) && open_sweep(&b, UH16800, &set);
+    if (ok) {
+        tu_check(iso_pareto_run(a.pa) == ISO_OK, "uh16800: %s", iso_pareto_message(a.pa));
+        print_front("uh16800, repaired", a.pa);
+        const iso_pareto_summary *S = iso_pareto_summary_of(a.pa);
+        size_t np = S->n_points, nfeas = 0, mono = 0, pairs = 0;
+        for (size_t i = 0; i < np; i++) {
+            const iso_pareto_point *q = iso_pareto_point_at(a.pa, i);
+            if (!q->ran || !(q->outcome == ISO_OPT_OPTIMAL || q->outcome == ISO_OPT_FEASIBLE)) continue;
+            nfeas++;
+            for (size_t j = i + 1; j < np; j++) {
+                const iso_pareto_point *r = iso_pareto_point_at(a.pa, j);
+                if (!r->ran || !(r->outcome == ISO_OPT_OPTIMAL || r->outcome == ISO_OPT_FEASIBLE)) continue;
+                pairs++;
+                int m = r->value[0] <= q->value[0] * (1 + 1e-9);
+                mono += m;
+                if (!m)
+                    tu_check(0, "weight non-increasing in the limit: point %zu %.9g lb > point %zu %.9g lb", j,
+                             r->value[0] / LBF, i, q->value[0] / LBF);
+            }
+        }
+        tu_check(nfeas == 11, "uh16800: 11 feasible points (%zu)", nfeas);
+        tu_check(mono == pairs && pairs == 55, "weight non-increasing over all %zu pairs (%zu hold)", pairs, mono);
+        for (size_t i = 8; i <= 10; i++) {
+            const iso_pareto_point *q = iso_pareto_point_at(a.pa, i);
+            tu_check(q->value[0] <= 16.54 * LBF, "point %zu: %.6f lb at or below 16.54 lb", i, q->value[0] / LBF);
+            tu_check(q->repaired, "point %zu: marked repaired", i);
+            tu_check(q->value_chain[0] > q->value[0], "point %zu: chain result %.4f lb, repaired %.4f lb", i,
+                     q->value_chain[0] / LBF, q->value[0] / LBF);
+            /* The source was feasible for this limit. */
+            double sb = q->repaired_from == ISO_PARETO_FROM_ANCHOR(0)   ? S->anchor_value[0][1]
+                        : q->repaired_from == ISO_PARETO_FROM_ANCHOR(1) ? S->anchor_value[1][1]
+                        : q->repaired_from < np ? iso_pareto_point_at(a.pa, q->repaired_from)->value[1]
+                                                : NAN;
+            tu_check(sb <= q->limit * (1 + 1e-8), "point %zu: repaired from %zd, whose deflection %.6f in is within "
+                     "the limit %.6f in", i, q->repaired_from < np ? (ptrdiff_t)q->repaired_from : (ptrdiff_t)-1,
+                     sb / IN, q->limit / IN);
+            tu_check(q->g_limit >= -set.active_tol && !q->duplicate, "point %zu: the limit binds (g %.3g)", i,
+                     q->g_limit);
+        }
+        for (size_t i = 0; i < 8; i++)
+            tu_check(!iso_pareto_point_at(a.pa, i)->repaired &&
+                         iso_pareto_point_at(a.pa, i)->repaired_from == ISO_NOT_FOUND,
+                     "point %zu: not repaired", i);
+        tu_check(S->n_repaired == 3 && S->repair_runs >= 3 && S->repair_passes >= 2,
+                 "summary: 3 repaired (%zu), >= 3 runs (%zu), >= 2 passes (%zu: the last improves nothing)",
+                 S->n_repaired, S->repair_runs, S->repair_passes);
+        tu_check(S->n_front == 11 && S->n_duplicates == 0, "uh16800: 11 front points (%zu), no duplicate (%zu)",
+                 S->n_front, S->n_duplicates);
+        /* Another spread of the chains (reverse order, through text), then
+         * finish: the same report to the byte. */
+        tu_check(iso_pareto_anchors(b.pa) == ISO_OK, "anchors b");
+        for (size_t c = iso_pareto_n_chains(b.pa); c-- > 0;) {
+            sweep w;
+            FILE *f = tmpfile();
+            if (open_sweep(&w, UH16800, &set) && f) {
+                tu_check(iso_pareto_anchors(w.pa) == ISO_OK && iso_pareto_run_chain(w.pa, c) == ISO_OK &&
+                             iso_pareto_chain_write(w.pa, c, f) == ISO_OK,
+                         "worker chain %zu", c);
+                rewind(f);
+                tu_check(iso_pareto_chain_read(b.pa, c, f) == ISO_OK, "read chain %zu: %s", c,
+                         iso_pareto_message(b.pa));
+            }
+            if (f) fclose(f);
+            close_sweep(&w);
+        }
+        tu_check(iso_pareto_finish(b.pa) == ISO_OK, "finish b: %s", iso_pareto_message(b.pa));
+        char *ja = json_of(&a), *jb = json_of(&b);
+        tu_check(ja && jb && !strcmp(ja, jb), "in-process and chains through text: byte-identical JSON (%zu vs %zu bytes)",
+                 ja ? strlen(ja) : 0, jb ? strlen(jb) : 0);
+        tu_check(ja && strstr(ja, "\"repaired_from\": 7") && strstr(ja, "\"repaired_from\": \"anchor_a\"") &&
+                     strstr(ja, "\"n_repaired\": 3"),
+                 "JSON names the repairs' sources and counts them");
+        free(ja);
+        free(jb);
+        /* A second finish repeats no repair and changes nothing. */
+        size_t runs = S->repair_runs;
+        tu_check(iso_pareto_finish(a.pa) == ISO_OK && iso_pareto_summary_of(a.pa)->repair_runs == runs,
+                 "a second finish: no new repair run");
+        char *ja2 = json_of(&a);
+        jb = json_of(&b);
+        tu_check(ja2 && jb && !strcmp(ja2, jb), "a second finish: the same report");
+        free(ja2);
+        free(jb);
+    }
+    close_sweep(&a);
+    close_sweep(&b);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -580,5 +730,6 @@ int main(int argc, char **argv)
     infeasible_point();
     chains_text();
     interrupted();
+    repair();
     return tu_done();
 }
