@@ -33,6 +33,7 @@ endforeach
 
 # Test-only fault injection for the CLI's "failed" outcome (LD_PRELOAD).
 fault_nlopt = shared_module('fault_nlopt', 'fault_nlopt.c', dependencies : [nlopt_dep])
+test('pareto_repair', find_program('test_pareto_repair.sh'), args : [isotune_exe.full_path(), srcroot], depends : [isotune_exe], timeout : 120)
 test('cli', find_program('test_cli.sh'), args : [isotune_exe.full_path(), srcroot],
   env : ['FAULT_NLOPT=' + fault_nlopt.full_path()],
   depends : [isotune_exe, fault_nlopt], timeout : 300)
