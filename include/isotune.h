@@ -1594,6 +1594,15 @@ void iso_spec_optimizer_settings(const iso_spec *spec, iso_opt_settings *out);
  * or iso_pareto_run(pa) for all of it; a chain computed in another process
  * travels as text (iso_pareto_chain_write / iso_pareto_chain_read, exact).
  */
+/** The start of each chain (only the two anchors are known then: the
+ *  chains run in parallel). */
+typedef enum {
+    ISO_PARETO_START_INTERPOLATE = 0,  /**< scaled x interpolated between the two
+                                            anchors' optima at the chain's first limit */
+    ISO_PARETO_START_NEAREST_ANCHOR,   /**< the anchor optimum whose B is nearer
+                                            the chain's first limit */
+} iso_pareto_start;
+
 typedef struct {
     char objectives[2][32]; /**< spec keys: [0] minimised, [1] swept by its limit;
                                  default isolator_weight, static_deflection */
@@ -1610,6 +1619,8 @@ typedef struct {
                                  whose optimum is worse than a computed design
                                  that is feasible for its limit is re-run from
                                  that design; 0..100, default 4 (0: off) */
+    iso_pareto_start chain_start; /**< where each chain starts; default
+                                 ISO_PARETO_START_INTERPOLATE */
     iso_opt_settings opt;   /**< every run (anchors and points) */
 } iso_pareto_settings;
 

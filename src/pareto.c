@@ -45,6 +45,7 @@ void iso_pareto_settings_default(iso_pareto_settings *s)
     s->reference[0] = s->reference[1] = NAN;
     s->active_tol = 1e-6;
     s->repair_passes = 4;
+    s->chain_start = ISO_PARETO_START_INTERPOLATE;
     iso_opt_settings_default(&s->opt);
 }
 
@@ -105,6 +106,11 @@ iso_status iso_pareto_settings_validate(const iso_pareto_settings *s, char *msg,
     }
     if (!(s->active_tol > 0 && s->active_tol < 1)) {
         iso_fmt(msg, ms, "active_tol must be in (0, 1) (got %g)", s->active_tol);
+        return ISO_ERR_INVALID;
+    }
+    if (s->chain_start != ISO_PARETO_START_INTERPOLATE && s->chain_start != ISO_PARETO_START_NEAREST_ANCHOR) {
+        iso_fmt(msg, ms, "chain_start must be ISO_PARETO_START_INTERPOLATE or _NEAREST_ANCHOR (got %d)",
+                (int)s->chain_start);
         return ISO_ERR_INVALID;
     }
     if (s->repair_passes < 0 || s->repair_passes > 100) {
@@ -372,12 +378,19 @@ void iso_pareto_chain_span(const iso_pareto *pa, size_t c, size_t *first, size_t
 
 /* The start of a chain whose first limit is eps: on the segment between the
  * two anchors' optima (scaled x), at the fraction of the way from B's
- * anchor (B = lo) to A's (B = hi) that eps is, clipped to [0, 1]; one anchor
- * alone if the other is not feasible, else the spec's start. */
+ * anchor (B = lo) to A's (B = hi) that eps is, clipped to [0, 1]
+ * (ISO_PARETO_START_INTERPOLATE), or the anchor whose B is nearer eps
+ * (ISO_PARETO_START_NEAREST_ANCHOR: a designed point of one basin, where
+ * the interpolation can land between basins); one anchor alone if the
+ * other is not feasible, else the spec's start. Only the anchors are known
+ * when a chain starts: the chains run in parallel. */
 static void chain_start(const iso_pareto *pa, double eps, double *x)
 {
     int a = pa->anchor_ok[0], b = pa->anchor_ok[1];
-    if (a && b) {
+    if (a && b && pa->set.chain_start == ISO_PARETO_START_NEAREST_ANCHOR) {
+        double bB = pa->sum.anchor_value[1][1], bA = pa->sum.anchor_value[0][1];
+        memcpy(x, pa->xa[fabs(eps - bA) <= fabs(eps - bB) ? 0 : 1], pa->n * sizeof *x);
+    } else if (a && b) {
         double bB = pa->sum.anchor_value[1][1], bA = pa->sum.anchor_value[0][1];
         double t = bA > bB ? (eps - bB) / (bA - bB) : 1;
         t = t < 0 ? 0 : t > 1 ? 1 : t;

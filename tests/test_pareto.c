@@ -627,6 +627,7 @@ static void repair(void)
 
     set.repair_passes = 4;
     sweep a, b;
+    memset(&b, 0, sizeof b);
     int ok = open_sweep(&a, UH16800, &set) && open_sweep(&b, UH16800, &set);
     if (ok) {
         tu_check(iso_pareto_run(a.pa) == ISO_OK, "uh16800: %s", iso_pareto_message(a.pa));
@@ -712,8 +713,37 @@ static void repair(void)
         free(ja2);
         free(jb);
     }
+    /* Chains from the nearer anchor: the same front (the optimizer's
+     * tolerance apart), also monotone. */
+    set.chain_start = ISO_PARETO_START_NEAREST_ANCHOR;
+    sweep c;
+    if (open_sweep(&c, UH16800, &set) && a.pa) {
+        tu_check(iso_pareto_run(c.pa) == ISO_OK, "uh16800 nearest anchor: %s", iso_pareto_message(c.pa));
+        print_front("uh16800, chains from the nearer anchor", c.pa);
+        size_t close = 0, mono = 0;
+        for (size_t i = 0; i < 11; i++) {
+            const iso_pareto_point *q = iso_pareto_point_at(c.pa, i), *r = iso_pareto_point_at(a.pa, i);
+            close += fabs(q->value[0] / r->value[0] - 1) <= 1e-6;
+            mono += i == 0 || q->value[0] <= iso_pareto_point_at(c.pa, i - 1)->value[0] * (1 + 1e-9);
+        }
+        tu_check(close == 11 && mono == 11, "nearest anchor: the interpolated sweep's repaired front within 1e-6 "
+                 "(%zu of 11), monotone (%zu of 11)", close, mono);
+    }
+    close_sweep(&c);
     close_sweep(&a);
     close_sweep(&b);
+    /* The new settings are validated. */
+    char msg[512];
+    iso_pareto_settings_default(&set);
+    tu_check(set.repair_passes == 4 && set.chain_start == ISO_PARETO_START_INTERPOLATE,
+             "defaults: repair_passes 4 (%d), chain_start interpolate (%d)", set.repair_passes, (int)set.chain_start);
+    set.repair_passes = 101;
+    tu_check(iso_pareto_settings_validate(&set, msg, sizeof msg) == ISO_ERR_INVALID && strstr(msg, "repair_passes"),
+             "repair_passes 101 refused: %s", msg);
+    set.repair_passes = 0;
+    set.chain_start = (iso_pareto_start)7;
+    tu_check(iso_pareto_settings_validate(&set, msg, sizeof msg) == ISO_ERR_INVALID && strstr(msg, "chain_start"),
+             "chain_start 7 refused: %s", msg);
 }
 
 int main(int argc, char **argv)
