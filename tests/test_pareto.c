@@ -732,6 +732,37 @@ static void repair(void)
     close_sweep(&c);
     close_sweep(&a);
     close_sweep(&b);
+    /* An interrupt in the repair: the points stay as the chains left them,
+     * the summary says interrupted. */
+    {
+        iso_pareto_settings si = file_settings(UH16800, NAN, NAN, 11);
+        intr_ctx n0 = {0, (size_t)-1};
+        si.opt.interrupt = intr_after;
+        si.opt.interrupt_ctx = &n0;
+        si.repair_passes = 0;
+        sweep z, y;
+        memset(&y, 0, sizeof y);
+        if (open_sweep(&z, UH16800, &si)) {
+            tu_check(iso_pareto_run(z.pa) == ISO_OK && !iso_pareto_summary_of(z.pa)->interrupted, "no repair, silent seam");
+            intr_ctx n1 = {0, n0.calls + 1};
+            si.opt.interrupt_ctx = &n1;
+            si.repair_passes = 4;
+            if (open_sweep(&y, UH16800, &si)) {
+                tu_check(iso_pareto_run(y.pa) == ISO_OK, "interrupted repair: %s", iso_pareto_message(y.pa));
+                const iso_pareto_summary *S = iso_pareto_summary_of(y.pa);
+                size_t same = 0;
+                for (size_t i = 0; i < 11; i++) {
+                    const iso_pareto_point *q = iso_pareto_point_at(y.pa, i), *r = iso_pareto_point_at(z.pa, i);
+                    same += q->value[0] == r->value[0] && q->outcome == r->outcome && !q->repaired;
+                }
+                tu_check(S->interrupted && S->n_repaired == 0 && S->repair_runs == 1 && same == 11,
+                         "interrupted in the first repair run: interrupted %d, %zu repaired, %zu runs, %zu of 11 "
+                         "points as the chains left them", S->interrupted, S->n_repaired, S->repair_runs, same);
+            }
+        }
+        close_sweep(&z);
+        close_sweep(&y);
+    }
     /* The new settings are validated. */
     char msg[512];
     iso_pareto_settings_default(&set);
