@@ -1581,10 +1581,16 @@ void iso_spec_optimizer_settings(const iso_spec *spec, iso_opt_settings *out);
  * Determinism: the points are split into fixed chains of `chain` points
  * (independent of any process count). Each chain starts from the design
  * interpolated (scaled x) between the two anchors' optima at its first
- * limit, warm-starts each next point from the previous optimum through
- * iso_problem_update_start, and runs on its own copy of the post-anchor
- * problem, so a chain gives the same bits in this process, in a forked
- * worker, or on another rank.
+ * limit (or the nearer anchor: settings.chain_start), warm-starts each next
+ * point from the previous optimum through iso_problem_update_start, and
+ * runs on its own copy of the post-anchor problem, so a chain gives the
+ * same bits in this process, in a forked worker, or on another rank. The
+ * repair (iso_pareto_finish) runs in the calling process after all chains,
+ * so the result does not depend on how the chains were spread.
+ *
+ * Monotone front: any computed design with B <= eps_i is feasible for
+ * point i, so after the repair A is non-increasing in the limit over the
+ * feasible points. Each point is still a local optimum only.
  *
  *   iso_pareto *pa = iso_pareto_create();
  *   iso_pareto_setup(pa, problem, &settings);       (copies the problem)
@@ -1735,7 +1741,7 @@ iso_status iso_pareto_chain_read(iso_pareto *pa, size_t c, FILE *in);
  *  summary.interrupted. Errors: those of iso_optimize, ISO_ERR_NOMEM. A
  *  second call repeats no repair (until a chain runs or is read again). */
 iso_status iso_pareto_finish(iso_pareto *pa);
-/** anchors, every chain in order, finish; an interrupt stops the chains
+/** anchors, every chain in order, finish (with the repair); an interrupt stops the chains
  *  (summary.interrupted) and finish runs over the points that ran, the
  *  interrupted one never on the front (not an optimum). Interrupted in the
  *  anchors: ISO_OK, no finish. */
