@@ -28,24 +28,7 @@ SRC=$2
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-batch.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1))
-    printf 'FAIL: %s\n' "$*"
-}
-# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
-check() {
-    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
-}
-# run ARGS...: sets rc, out, err
-run() {
-    "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
-    rc=$?
-    out=$(cat "$TMP/out")
-    err=$(cat "$TMP/err")
-}
+. "$(dirname "$0")/testlib.sh"
 have_python=0
 command -v python3 >/dev/null 2>&1 && have_python=1
 

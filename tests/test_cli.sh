@@ -25,25 +25,7 @@ CASE01="$SRC/problems/kaman1968/case01.yaml"
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-cli.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1))
-    printf 'FAIL: %s\n' "$*"
-}
-# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
-check() {
-    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
-}
-
-# run ARGS...: sets rc, out (stdout), err (stderr)
-run() {
-    "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
-    rc=$?
-    out=$(cat "$TMP/out")
-    err=$(cat "$TMP/err")
-}
+. "$(dirname "$0")/testlib.sh"
 
 header() { sed -n "s/^# expect-$1:[[:space:]]*//p" "$2" | head -n 1 | sed 's/[[:space:]]*$//'; }
 

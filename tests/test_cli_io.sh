@@ -37,24 +37,7 @@ BENCH="$SRC/problems/iris/bo105-dual-bench.yaml"
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-cli-io.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1))
-    printf 'FAIL: %s\n' "$*"
-}
-# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
-check() {
-    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
-}
-# run ARGS...: sets rc, out (stdout), err (stderr)
-run() {
-    "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
-    rc=$?
-    out=$(cat "$TMP/out")
-    err=$(cat "$TMP/err")
-}
+. "$(dirname "$0")/testlib.sh"
 have_python=0
 if command -v python3 >/dev/null 2>&1; then have_python=1; fi
 

@@ -20,13 +20,7 @@ BIN=$1
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-new.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1))
-    printf 'FAIL: %s\n' "$*"
-}
+. "$(dirname "$0")/testlib.sh"
 # expect_rc DESCRIPTION EXPECTED OBSERVED
 expect_rc() {
     if [ "$3" -eq "$2" ]; then ok; else bad "$1: exit $3, expected $2"; fi

@@ -33,24 +33,7 @@ BENCH="$SRC/problems/iris/bo105-bench.yaml"
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-plot.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1))
-    printf 'FAIL: %s\n' "$*"
-}
-# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
-check() {
-    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
-}
-# run ARGS...: sets rc, out (stdout), err (stderr)
-run() {
-    "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
-    rc=$?
-    out=$(cat "$TMP/out")
-    err=$(cat "$TMP/err")
-}
+. "$(dirname "$0")/testlib.sh"
 TRANS=(transient "$CASE01" --input sin2 --duration 0.2 --load-g 3)
 SWEEP=(sweep "$CASE01" --from 2 --to 40 --points 300 --log)
 TRB=(transmissibility "$BENCH" --from 5 --to 100 --points 400 --log)

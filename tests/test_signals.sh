@@ -38,17 +38,7 @@ trap 'rm -rf "$TMP"' EXIT
 # ASan builds: the hook comes first in the preload list.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-}:verify_asan_link_order=0"
 
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() {
-    fail=$((fail + 1))
-    printf 'FAIL: %s\n' "$*"
-}
-# check DESCRIPTION CONDITION-STATUS OBSERVED EXPECTED
-check() {
-    if [ "$2" -eq 0 ]; then ok; else bad "$1: observed $3, expected $4"; fi
-}
+. "$(dirname "$0")/testlib.sh"
 have_python=0
 command -v python3 >/dev/null 2>&1 && have_python=1
 
