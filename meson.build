@@ -79,11 +79,14 @@ cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
 cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
 cli_src += files('src/cli/plot.c', 'src/cli/cmd_plot.c') # figures (docs/plots.md)
 cli_src += files('src/cli/cmd_new.c')
-# MPI only for the command (batch, pareto), never for the library.
+# MPI only for the command (batch, pareto), never for the library; and only
+# its headers: src/cli/mpi.c loads libmpi (dlopen) when a launcher started the
+# process, so the other commands do not pay its dynamic linking (~5 ms).
 mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
 cli_args = mpi_dep.found() ? ['-DISOTUNE_HAVE_MPI'] : []
+mpi_hdr_dep = mpi_dep.found() ? [mpi_dep.partial_dependency(compile_args : true, includes : true), dl_dep, threads_dep] : []
 isotune_exe = executable('isotune', cli_src,
-  dependencies : [isotune_dep, json_dep, mpi_dep],
+  dependencies : [isotune_dep, json_dep, mpi_hdr_dep],
   c_args : cli_args,
   install : true)
 

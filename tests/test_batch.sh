@@ -388,7 +388,7 @@ check "after a timeout, a rerun without the limit finishes the case" $? "$rc, $(
 
 if ! command -v mpirun >/dev/null 2>&1; then
     echo "  mpirun not found: MPI tests skipped"
-elif ! (ldd "$BIN" 2>/dev/null | grep -q libmpi); then
+elif ! grep -aq 'libmpi\.so\.40' "$BIN"; then # dlopen'd under a launcher (src/cli/mpi.c), not linked
     echo "  isotune built without MPI: MPI tests skipped"
 else
     M="$TMP/mpi"

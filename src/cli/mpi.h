@@ -3,7 +3,7 @@
  * MPI when meson finds Open MPI (option `mpi`, ISOTUNE_HAVE_MPI); otherwise
  * every function is a stub and the size is 1.
  *
- * MPI is started only when the process was launched by mpirun or srun (the
+ * MPI is loaded and started only when the process was launched by mpirun or srun (the
  * launcher's environment variables are set): a plain `isotune batch` never
  * touches MPI, and a singleton behaves as without it. */
 #ifndef ISO_CLI_MPI_H
@@ -16,7 +16,9 @@
  * cli_pool_run spreads the tasks and gives every rank the same exit codes
  * back; on ranks > 0 stdout goes to /dev/null, so only rank 0's output is
  * seen (stderr stays, for errors). Returns 0, or -1 when MPI_Init failed
- * (message printed; the command then runs without MPI). */
+ * (message printed; the command then runs without MPI). Open MPI is loaded
+ * (dlopen libmpi.so.40) only then; when it cannot be, the process prints why
+ * and exits with 1. */
 int cli_mpi_init(void);
 /* This rank (0 without MPI) and the number of ranks (1 without MPI). */
 int cli_mpi_rank(void);
