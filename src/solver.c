@@ -799,6 +799,21 @@ iso_status iso_solver_response(iso_solver *s, iso_method method, double omega, c
     return ISO_OK;
 }
 
+/* |re + i im| = sqrt(re^2 + im^2), without hypot's scaling where the sum of
+ * squares is a normal double: then the larger square is at least half the
+ * sum, so neither overflowed, and a smaller one lost to underflow is below
+ * the sum's rounding (2^-969 = 2^53 DBL_MIN). The error is then <= 1 ulp, as
+ * hypot's. The sweep's responses o_d are compliances times loads in SI
+ * (inputs 1e-60..1e60: |o| ~ 1e-180..1e180 at the extremes), so an
+ * overflowing or underflowing square is possible in principle and keeps the
+ * hypot path; every real case takes the fast one (600,000 calls in a
+ * 100,000-point sweep, where glibc's hypot was ~10 % of the run). */
+static inline double cmag(double re, double im)
+{
+    double ss = re * re + im * im;
+    return (ss >= 0x1p-969 && ss <= 0x1p+1023) ? sqrt(ss) : hypot(re, im);
+}
+
 /* Lower-body response magnitudes |o_d| at omega for every direction. */
 static iso_status response_mags(iso_solver *s, iso_method method, double omega,
                                 double o[ISO_NDIR])
@@ -817,7 +832,7 @@ static iso_status response_mags(iso_solver *s, iso_method method, double omega,
                 re += cd[i] * q[2 * i];
                 im += cd[i] * q[2 * i + 1];
             }
-            o[d] = hypot(re, im);
+            o[d] = cmag(re, im);
         }
         return ISO_OK;
     }
@@ -843,7 +858,7 @@ static iso_status response_mags(iso_solver *s, iso_method method, double omega,
             re += a[2 * r] * g[2 * r] - a[2 * r + 1] * g[2 * r + 1];
             im += a[2 * r] * g[2 * r + 1] + a[2 * r + 1] * g[2 * r];
         }
-        o[d] = hypot(re, im);
+        o[d] = cmag(re, im);
     }
     return ISO_OK;
 }
