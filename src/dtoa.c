@@ -52,7 +52,7 @@ static inline uint64_t rop(uint64_t g1, uint64_t g0, uint64_t cp)
 }
 
 /* The decimal f 10^e chosen for c 2^q. */
-static void to_decimal(int q, uint64_t c, uint64_t *f, int *e)
+static inline __attribute__((always_inline)) void to_decimal(int q, uint64_t c, uint64_t *f, int *e)
 {
     uint64_t out = c & 1;
     uint64_t cb = c << 2, cbr = cb + 2, cbl;
@@ -119,7 +119,10 @@ static const uint64_t pow10_u64[20] = {1ULL,
                                        1000000000000000000ULL,
                                        10000000000000000000ULL};
 
-int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10)
+/* iso_dtoa_digits, inlined into iso_dtoa_shortest (a call per number was
+ * ~10 % of a sweep's CSV). */
+static inline __attribute__((always_inline)) int digits_of(double v, unsigned long long *digits,
+                                                           int *exp10)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
@@ -165,20 +168,32 @@ int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10)
     return nd;
 }
 
+int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10)
+{
+    return digits_of(v, digits, exp10);
+}
+
 static const char two_digits[201] = "00010203040506070809101112131415161718192021222324"
                                     "25262728293031323334353637383940414243444546474849"
                                     "50515253545556575859606162636465666768697071727374"
                                     "75767778798081828384858687888990919293949596979899";
 
-/* Eight digits of x < 10^8 at p, with leading zeros: independent 32-bit
- * divisions by constants (multiplications), two digits a table lookup. */
+/* Eight digits of x < 10^8 at p, with leading zeros, without divisions:
+ * y = x 2^32 / 10^6 in 32.32 fixed point (the multiplier rounded up and one
+ * unit added, so y is never below the exact value and the fraction's error
+ * stays under 1/10^6 of it); each multiplication of the fraction by 100 then
+ * brings the next two digits into the integer part. Checked for every
+ * x < 10^8 (exhaustively, when it was written). */
 static inline void write8(char *p, uint32_t x)
 {
-    uint32_t a = x / 10000, b = x % 10000;
-    memcpy(p, two_digits + 2 * (a / 100), 2);
-    memcpy(p + 2, two_digits + 2 * (a % 100), 2);
-    memcpy(p + 4, two_digits + 2 * (b / 100), 2);
-    memcpy(p + 6, two_digits + 2 * (b % 100), 2);
+    uint64_t y = (((uint64_t)x * 4503599628ULL) >> 20) + 1; /* 4503599628 = ceil(2^52 / 10^6) */
+    memcpy(p, two_digits + 2 * (y >> 32), 2);
+    y = (y & 0xffffffffULL) * 100;
+    memcpy(p + 2, two_digits + 2 * (y >> 32), 2);
+    y = (y & 0xffffffffULL) * 100;
+    memcpy(p + 4, two_digits + 2 * (y >> 32), 2);
+    y = (y & 0xffffffffULL) * 100;
+    memcpy(p + 6, two_digits + 2 * (y >> 32), 2);
 }
 
 /* The nd digits of f at d[0..nd-1], from the right. */
@@ -218,7 +233,7 @@ int iso_dtoa_shortest(char *buf, double v)
     if (bits >> 63) *p++ = '-';
     unsigned long long f;
     int e;
-    int nd = iso_dtoa_digits(v, &f, &e);
+    int nd = digits_of(v, &f, &e);
     int E = e + nd - 1; /* exponent of the first digit */
     int P = nd > 15 ? nd : 15;
     if (E < -4 || E >= P) {
@@ -260,7 +275,8 @@ int iso_dtoa_shortest(char *buf, double v)
     } else {
         /* ddd.ddd: the digits, then the integer part moved left by one */
         write_digits(p + 1, f, nd);
-        memmove(p, p + 1, (size_t)E + 1);
+        /* E + 1 < 17 bytes, usually 1 or 2: a loop, not a memmove call. */
+        for (int i = 0; i <= E; i++) p[i] = p[i + 1];
         p[E + 1] = '.';
         p += nd + 1;
     }
