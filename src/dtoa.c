@@ -273,10 +273,19 @@ int iso_dtoa_shortest(char *buf, double v)
         p += nd;
         for (int i = nd; i <= E; i++) *p++ = '0';
     } else {
-        /* ddd.ddd: the digits, then the integer part moved left by one */
-        write_digits(p + 1, f, nd);
-        /* E + 1 < 17 bytes, usually 1 or 2: a loop, not a memmove call. */
-        for (int i = 0; i <= E; i++) p[i] = p[i + 1];
+        /* ddd.ddd: the digits, then the fraction (nd - E - 1 <= 16 digits)
+         * moved right by one. With E < 8 a fixed 16-byte move stays inside
+         * the ISO_DTOA_BUFSIZE buffer (at most buf + 25; the bytes past the
+         * digits it carries along land after the NUL) and compiles to two
+         * loads and stores instead of a memmove call. */
+        write_digits(p, f, nd);
+        if (E < 8) {
+            char tmp[16];
+            memcpy(tmp, p + E + 1, 16);
+            memcpy(p + E + 2, tmp, 16);
+        } else {
+            memmove(p + E + 2, p + E + 1, (size_t)(nd - E - 1));
+        }
         p[E + 1] = '.';
         p += nd + 1;
     }
