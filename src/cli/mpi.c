@@ -49,11 +49,14 @@ static void mpi_load_once(void)
     void *h = NULL;
     /* RTLD_GLOBAL: Open MPI's own components (dlopen'd by libmpi) resolve
      * libmpi's symbols through the global scope. */
-    for (int i = 0; names[i] && !h; i++) h = dlopen(names[i], RTLD_NOW | RTLD_GLOBAL);
+    char first[400] = "not found"; /* the reason for the versioned name */
+    for (int i = 0; names[i] && !h; i++) {
+        h = dlopen(names[i], RTLD_NOW | RTLD_GLOBAL);
+        const char *e = h ? NULL : dlerror();
+        if (i == 0 && e) snprintf(first, sizeof first, "%s", e);
+    }
     if (!h) {
-        const char *e = dlerror();
-        snprintf(mpi_why, sizeof mpi_why, "MPI is not available (dlopen libmpi.so.40: %s)",
-                 e ? e : "not found");
+        snprintf(mpi_why, sizeof mpi_why, "MPI is not available (dlopen libmpi.so.40: %s)", first);
         return;
     }
     *(void **)&mpi.init = dlsym(h, "MPI_Init");
@@ -91,7 +94,7 @@ static void finalize(void)
  * (srun --mpi=pmi2, MPICH's hydra) each set one of these. */
 static int launched(void)
 {
-    static const char *const vars[] = {"Ompi.world_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"};
+    static const char *const vars[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"};
     for (size_t i = 0; i < sizeof vars / sizeof vars[0]; i++)
         if (getenv(vars[i])) return 1;
     return 0;
