@@ -460,7 +460,7 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn,
         nr++;
     }
     if (rc != 1) goto out;
-    qsort(rp, nr, sizeof *rp, repl_cmp);
+    if (nr) qsort(rp, nr, sizeof *rp, repl_cmp); /* rp is NULL when nothing changed */
     /* The name gets " (tuned)" at the end of its scalar. */
     size_t name_at = (size_t)-1;
     if (u->name_line) {
