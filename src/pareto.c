@@ -284,6 +284,23 @@ static iso_status run_one(iso_pareto *pa, iso_problem *p, iso_opt_result *r)
     return st;
 }
 
+/* One epsilon-constraint point: minimise A alone subject to B <= limit, from
+ * x0. On failure r is freed and pa holds the message. */
+static iso_status run_at(iso_pareto *pa, iso_problem *q, double limit, const double *x0,
+                         iso_opt_result *r)
+{
+    iso_status st = weights(pa, q, pa->term[0]);
+    if (st == ISO_OK) st = iso_problem_update_constraint_limit(q, pa->con, limit);
+    if (st == ISO_OK) st = iso_problem_update_start(q, x0);
+    if (st != ISO_OK) {
+        memset(r, 0, sizeof *r);
+        return fail(pa, st, iso_problem_message(q));
+    }
+    st = run_one(pa, q, r);
+    if (st != ISO_OK) iso_opt_result_free(r);
+    return st;
+}
+
 static int feasible(iso_opt_outcome o) { return o == ISO_OPT_OPTIMAL || o == ISO_OPT_FEASIBLE; }
 
 iso_status iso_pareto_anchors(iso_pareto *pa)
@@ -422,19 +439,8 @@ iso_status iso_pareto_run_chain(iso_pareto *pa, size_t c)
         iso_pareto_point *pt = &pa->pt[i];
         pt->repaired = 0;
         pt->repaired_from = ISO_NOT_FOUND;
-        st = weights(pa, q, pa->term[0]);
-        if (st == ISO_OK) st = iso_problem_update_constraint_limit(q, pa->con, pt->limit);
-        if (st == ISO_OK) st = iso_problem_update_start(q, xs);
-        if (st != ISO_OK) {
-            fail(pa, st, iso_problem_message(q));
-            break;
-        }
         iso_opt_result r;
-        st = run_one(pa, q, &r);
-        if (st != ISO_OK) {
-            iso_opt_result_free(&r);
-            break;
-        }
+        if ((st = run_at(pa, q, pt->limit, xs, &r)) != ISO_OK) break;
         pt->outcome = r.outcome;
         pt->evaluations = r.evaluations;
         memcpy(pt->x, r.x, pa->n * sizeof *r.x);
@@ -625,19 +631,8 @@ static iso_status repair(iso_pareto *pa)
             /* xs may be a point's x that this run overwrites: a copy. */
             memcpy(xj, xs, pa->n * sizeof *xj);
             double vj[2] = {vs[0], vs[1]};
-            st = weights(pa, q, pa->term[0]);
-            if (st == ISO_OK) st = iso_problem_update_constraint_limit(q, pa->con, pt->limit);
-            if (st == ISO_OK) st = iso_problem_update_start(q, xj);
-            if (st != ISO_OK) {
-                fail(pa, st, iso_problem_message(q));
-                break;
-            }
             iso_opt_result r;
-            st = run_one(pa, q, &r);
-            if (st != ISO_OK) {
-                iso_opt_result_free(&r);
-                break;
-            }
+            if ((st = run_at(pa, q, pt->limit, xj, &r)) != ISO_OK) break;
             S->repair_runs++;
             pt->evaluations += r.evaluations;
             if (r.outcome == ISO_OPT_INTERRUPTED) {

@@ -16,14 +16,7 @@ BIN=$1
 SRC=$2
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-flags.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-check() {
-    if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else
-        fail=$((fail + 1))
-        printf 'FAIL: %s: observed %s, expected %s\n' "$1" "$3" "$4"
-    fi
-}
+. "$(dirname "$0")/testlib.sh"
 have_python=0
 command -v python3 >/dev/null 2>&1 && have_python=1
 # json_check FILE PYTHON-EXPR...: each expression (d is the JSON) is true

@@ -20,14 +20,7 @@ BIN=$1
 SRC=$2
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-units.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
-pass=0
-fail=0
-check() {
-    if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else
-        fail=$((fail + 1))
-        printf 'FAIL: %s: observed %s, expected %s\n' "$1" "$3" "$4"
-    fi
-}
+. "$(dirname "$0")/testlib.sh"
 run() {
     "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
     rc=$?
