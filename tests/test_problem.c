@@ -126,39 +126,14 @@ static void fd_check(const char *name, iso_problem *p, const double *x0, const s
 {
     size_t n = iso_problem_n_vars(p), m = iso_problem_n_constraints(p);
     double *x = malloc(n * sizeof *x), *gr = malloc(n * sizeof *gr), *g = malloc((m + 1) * sizeof *g),
-           *jac = malloc((m * n + 1) * sizeof *jac), *gp[4], fp[4];
-    for (int k = 0; k < 4; k++) gp[k] = malloc((m + 1) * sizeof *gp[k]);
+           *jac = malloc((m * n + 1) * sizeof *jac);
     memcpy(x, x0, n * sizeof *x);
     double f, worst = 0;
     if (tu_check(iso_problem_eval(p, x, &f, gr, g, jac) == ISO_OK, "%s: eval: %s", name, iso_problem_message(p))) {
         tu_check(isfinite(f), "%s: f finite (%g)", name, f);
-        for (int kk = 0; kk < nk; kk++) {
-            size_t k = ks[kk];
-            const double h = 1e-4, off[4] = {-2, -1, 1, 2};
-            double xs = x[k];
-            for (int s = 0; s < 4; s++) {
-                x[k] = xs + off[s] * h;
-                iso_problem_eval(p, x, &fp[s], NULL, gp[s], NULL);
-            }
-            x[k] = xs;
-            double fd = (fp[0] - 8 * fp[1] + 8 * fp[2] - fp[3]) / (12 * h);
-            double e = fabs(fd - gr[k]) / fmax(fabs(gr[k]), 1e-3);
-            if (e > 1e-6) printf("  %s: df/d[%zu]: exact %.10g, fd %.10g\n", name, k, gr[k], fd);
-            worst = fmax(worst, e);
-            for (size_t i = 0; i < m; i++) {
-                double rs = 0;
-                for (size_t q = 0; q < n; q++) rs = fmax(rs, fabs(jac[i * n + q]));
-                double fdg = (gp[0][i] - 8 * gp[1][i] + 8 * gp[2][i] - gp[3][i]) / (12 * h);
-                double ei = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6 * fmax(1.0, fabs(g[i])));
-                if (ei > 1e-6)
-                    printf("  %s: d[%s]/d[%zu]: exact %.10g, fd %.10g\n", name, iso_problem_constraint_name(p, i),
-                           k, jac[i * n + k], fdg);
-                worst = fmax(worst, ei);
-            }
-        }
+        for (int kk = 0; kk < nk; kk++) worst = fmax(worst, tu_fd_component(p, x, ks[kk], gr, g, jac, name));
     }
     tu_check(worst <= 1e-6, "%s: gradients vs finite differences on %d components, worst %.3g", name, nk, worst);
-    for (int k = 0; k < 4; k++) free(gp[k]);
     free(x);
     free(gr);
     free(g);

@@ -128,13 +128,47 @@ char *tu_replace(const char *s, const char *a, const char *b)
     return r;
 }
 
+double tu_fd_component(iso_problem *p, double *x, size_t k, const double *gr, const double *g,
+                       const double *jac, const char *label)
+{
+    size_t n = iso_problem_n_vars(p), m = iso_problem_n_constraints(p);
+    double fp[4], *gp[4], worst = 0;
+    for (int s = 0; s < 4; s++) gp[s] = malloc((m + 1) * sizeof *gp[s]);
+    const double h = 1e-4, off[4] = {-2, -1, 1, 2};
+    double xs = x[k];
+    for (int s = 0; s < 4; s++) {
+        x[k] = xs + off[s] * h;
+        iso_problem_eval(p, x, &fp[s], NULL, gp[s], NULL);
+    }
+    x[k] = xs;
+    /* (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h */
+    double fd = (fp[0] - 8 * fp[1] + 8 * fp[2] - fp[3]) / (12 * h);
+    double ef = fabs(fd - gr[k]) / fmax(fabs(gr[k]), 1e-3);
+    if (ef > 1e-6)
+        printf("  %s: df/d[%s]: exact %.10g, fd %.10g\n", label, iso_problem_var_name(p, k), gr[k], fd);
+    worst = ef;
+    for (size_t i = 0; i < m; i++) {
+        double rs = 0;
+        for (size_t kk = 0; kk < n; kk++) rs = fmax(rs, fabs(jac[i * n + kk]));
+        double fdg = (gp[0][i] - 8 * gp[1][i] + 8 * gp[2][i] - gp[3][i]) / (12 * h);
+        /* A row whose exact gradient is zero compares the difference with
+         * its roundoff, which grows with |g_i| (eps |g_i| / h). */
+        double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6 * fmax(1.0, fabs(g[i])));
+        if (e > 1e-6)
+            printf("  %s: d[%s]/d[%s]: exact %.10g, fd %.10g\n", label, iso_problem_constraint_name(p, i),
+                   iso_problem_var_name(p, k), jac[i * n + k], fdg);
+        worst = fmax(worst, e);
+    }
+    for (int s = 0; s < 4; s++) free(gp[s]);
+    return worst;
+}
+
 double tu_gradient_check(iso_problem *p, const char *rel)
 {
     double worst_all = 0;
     size_t n = iso_problem_n_vars(p), m = iso_problem_n_constraints(p);
     double *x = malloc(n * sizeof *x), *gr = malloc(n * sizeof *gr), *g = malloc((m + 1) * sizeof *g),
-           *jac = malloc((m * n + 1) * sizeof *jac), *gp[4], fp[4];
-    for (int k = 0; k < 4; k++) gp[k] = malloc((m + 1) * sizeof *gp[k]);
+           *jac = malloc((m * n + 1) * sizeof *jac);
     for (int pt = 0; pt < 2; pt++) {
         iso_problem_start(p, x);
         if (pt == 1)
@@ -146,34 +180,12 @@ double tu_gradient_check(iso_problem *p, const char *rel)
                       iso_problem_message(p)))
             break;
         double worst = 0;
-        for (size_t k = 0; k < n; k++) {
-            const double h = 1e-4, off[4] = {-2, -1, 1, 2};
-            double xs = x[k];
-            for (int s = 0; s < 4; s++) {
-                x[k] = xs + off[s] * h;
-                iso_problem_eval(p, x, &fp[s], NULL, gp[s], NULL);
-            }
-            x[k] = xs;
-            /* (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h */
-            double fd = (fp[0] - 8 * fp[1] + 8 * fp[2] - fp[3]) / (12 * h);
-            worst = fmax(worst, fabs(fd - gr[k]) / fmax(fabs(gr[k]), 1e-3));
-            for (size_t i = 0; i < m; i++) {
-                double rs = 0;
-                for (size_t kk = 0; kk < n; kk++) rs = fmax(rs, fabs(jac[i * n + kk]));
-                double fdg = (gp[0][i] - 8 * gp[1][i] + 8 * gp[2][i] - gp[3][i]) / (12 * h);
-                /* A row whose exact gradient is zero compares the difference with
-                 * its roundoff, which grows with |g_i| (eps |g_i| / h). */
-                double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6 * fmax(1.0, fabs(g[i])));
-                if (e > 1e-6)
-                    printf("  %s point %d: d[%s]/d[%s]: exact %.10g, fd %.10g\n", rel, pt,
-                           iso_problem_constraint_name(p, i), iso_problem_var_name(p, k), jac[i * n + k], fdg);
-                worst = fmax(worst, e);
-            }
-        }
+        char label[160];
+        snprintf(label, sizeof label, "%s point %d", rel, pt);
+        for (size_t k = 0; k < n; k++) worst = fmax(worst, tu_fd_component(p, x, k, gr, g, jac, label));
         worst_all = fmax(worst_all, worst);
         tu_check(worst <= 1e-6, "%s point %d: gradients vs finite differences, worst %.3g", rel, pt, worst);
     }
-    for (int k = 0; k < 4; k++) free(gp[k]);
     free(x);
     free(gr);
     free(g);

@@ -28,6 +28,12 @@ char *tu_replace(const char *s, const char *a, const char *b);
  * a tu_check per point (worst <= 1e-6; objective relative to max(|g|, 1e-3),
  * constraint rows to their largest entry, with a roundoff floor for zero
  * rows). Prints each entry off by more than 1e-6. Returns the worst. */
+/* The fourth-order central difference (h = 1e-4, scaled x) of f and of every
+ * constraint along variable k at x, against the exact gr[k] and column k of
+ * jac (evaluated at x): the worst relative error, each mismatch above 1e-6
+ * printed with label. x is restored. */
+double tu_fd_component(iso_problem *p, double *x, size_t k, const double *gr, const double *g,
+                       const double *jac, const char *label);
 double tu_gradient_check(iso_problem *p, const char *label);
 /* srcroot-relative path into a static buffer (one at a time). */
 const char *tu_path(const char *rel);
