@@ -260,6 +260,18 @@ static void scaled_case(const iso_case *c0, double speed, iso_case *c)
     for (size_t h = 0; h < c->n_harmonics; h++) c->harmonics[h].omega *= speed;
 }
 
+/* Condition c of the tuned spec ts built and solved on its own (model m,
+ * case *cc, solution *sol); the two checks are assertions. */
+static int solve_condition(const iso_spec *ts, const cond *c, iso_model *m, iso_case *cc, iso_solution *sol)
+{
+    iso_model_def d;
+    variant_def(iso_spec_model_def(ts), c, &d);
+    scaled_case(iso_spec_case(ts), c->speed, cc);
+    memset(sol, 0, sizeof *sol);
+    return tu_check(iso_model_build(m, &d) == ISO_OK, "%s: variant builds", c->name) &&
+           tu_check(iso_solve(m, cc, NULL, sol, NULL, 0) == ISO_OK, "%s: variant solves", c->name);
+}
+
 /* Optimise a bundled robust problem; write the tuned spec; load it. */
 static iso_spec *tuned_of(const char *rel, loaded *L, iso_opt_result *r)
 {
@@ -373,15 +385,10 @@ static void robust_case01(void)
     const int dirs2[3] = {ISO_PITCH, ISO_X, ISO_Z};
     const double tol = 1e-6;
     for (int k = 0; ts && k < 5; k++) {
-        iso_model_def d;
-        variant_def(iso_spec_model_def(ts), &cs[k], &d);
         iso_case c;
-        scaled_case(iso_spec_case(ts), cs[k].speed, &c);
         iso_model *m = iso_model_create();
         iso_solution sol;
-        memset(&sol, 0, sizeof sol);
-        if (tu_check(iso_model_build(m, &d) == ISO_OK, "%s: variant builds", cs[k].name) &&
-            tu_check(iso_solve(m, &c, NULL, &sol, NULL, 0) == ISO_OK, "%s: variant solves", cs[k].name)) {
+        if (solve_condition(ts, &cs[k], m, &c, &sol)) {
             double frev = c.rotor_omega / (2 * ISO_PI);
             tu_check(sol.static_deflection_m <= 0.10 * IN * (1 + tol), "%s: static deflection %.6f in <= 0.10",
                      cs[k].name, sol.static_deflection_m / IN);
@@ -431,15 +438,10 @@ static void compound_goal(void)
     double Ez[2] = {NAN, NAN};
     const double tol = 1e-6;
     for (int k = 0; ts && k < 2; k++) {
-        iso_model_def d;
-        variant_def(iso_spec_model_def(ts), &cs[k], &d);
         iso_case c;
-        scaled_case(iso_spec_case(ts), cs[k].speed, &c);
         iso_model *m = iso_model_create();
         iso_solution sol;
-        memset(&sol, 0, sizeof sol);
-        if (tu_check(iso_model_build(m, &d) == ISO_OK, "%s: builds", cs[k].name) &&
-            tu_check(iso_solve(m, &c, NULL, &sol, NULL, 0) == ISO_OK, "%s: solves", cs[k].name)) {
+        if (solve_condition(ts, &cs[k], m, &c, &sol)) {
             static const int five[5] = {ISO_PITCH, ISO_X, ISO_Z, ISO_Y, ISO_ROLL};
             for (int q = 0; q < 5; q++)
                 tu_check(sol.effectivity[0][five[q]] >= 0.90 * (1 - tol), "compound %s: E_%s(1/rev) = %.6f >= 0.90",
