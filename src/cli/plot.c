@@ -396,6 +396,15 @@ static void top_margin(FILE *g, int harmonics)
 
 /* ---- Effectivity (solve, sweep) ------------------------------------------- */
 
+/* A notch is the cap (effectivity_max) in JSON, listed in effectivity_notches:
+ * drawn as a gap, since a point there would only stretch the axis. */
+static double effectivity_cap(void)
+{
+    iso_analysis_settings as;
+    iso_analysis_settings_default(&as);
+    return as.effectivity_max;
+}
+
 /* The curves of a sweep object {"frequency_hz", "effectivity": {dir: []}}:
  * one data block, a column per direction with any value; cols[d] receives
  * the column (0: none). */
@@ -418,34 +427,17 @@ static int effectivity_block(fig *F, json_object *sw, int cols[ISO_NDIR], double
     }
     if (!any || !arr_range(fr, 1, f0, f1)) return -1;
     int ix = fig_block(F, head);
-    iso_analysis_settings as;
-    iso_analysis_settings_default(&as);
-    const double cap = as.effectivity_max;
+    const double cap = effectivity_cap();
     for (size_t k = 0; k < jlen(fr); k++) {
         dat_num(F->dat.f, jat(fr, k));
         for (int d = 0; d < ISO_NDIR; d++)
             if (cols[d]) {
-                /* A notch is the cap in JSON (effectivity_max): a gap, as inf is. */
                 double e = jat(E[d], k);
                 dat_num(F->dat.f, e >= cap ? INFINITY : e);
             }
         fputc('\n', F->dat.f);
     }
     return ix;
-}
-
-/* Whether solve's "effectivity_notches" lists (harmonic, direction). */
-static int is_notch(json_object *res, const char *harmonic, const char *direction)
-{
-    json_object *a = jarr(res, "effectivity_notches");
-    size_t n = a ? json_object_array_length(a) : 0;
-    for (size_t i = 0; i < n; i++) {
-        json_object *o = json_object_array_get_idx(a, i), *h, *d;
-        if (json_object_object_get_ex(o, "harmonic", &h) && json_object_object_get_ex(o, "direction", &d) &&
-            !strcmp(json_object_get_string(h), harmonic) && !strcmp(json_object_get_string(d), direction))
-            return 1;
-    }
-    return 0;
 }
 
 static int draw_effectivity(const char *cmd, const char *path, json_object *res, int is_solve)
@@ -469,9 +461,7 @@ static int draw_effectivity(const char *cmd, const char *path, json_object *res,
             json_object *row = jget(table, label);
             for (int d = 0; d < ISO_NDIR && jisnum(hv); d++) {
                 double e = jnum(row, dir_names[d]);
-                /* A notch on the harmonic is the cap (1e12) in JSON, listed in
-                 * effectivity_notches: a point there would only stretch the axis. */
-                if (!(e > 0) || !isfinite(e) || is_notch(res, label, dir_names[d])) continue;
+                if (!(e > 0) || !isfinite(e) || e >= effectivity_cap()) continue;
                 if (ip < 0) ip = fig_block(&F, "frequency_hz effectivity colour (the table at the harmonics)");
                 double f = json_object_get_double(hv);
                 fprintf(F.dat.f, "%.10g %.10g 0x%s\n", f, e, dir_colors[d] + 1);
