@@ -57,8 +57,13 @@ lib_src = files(
   'src/newac.c',
 )
 
+# -fno-math-errno: the library never reads errno after a math call, and with
+# errno out of the way sqrt and the division of the modal sweep kernel
+# vectorise (src/solver.c modal_block; docs/speed.md). The results do not
+# change: sqrt is correctly rounded either way.
 libisotune = library('isotune', lib_src,
   include_directories : inc,
+  c_args : ['-fno-math-errno'],
   dependencies : [m_dep, lapack_dep, yaml_dep, json_dep, nlopt_dep, ipopt_dep, dl_dep, threads_dep],
   version : meson.project_version(),
   install : true)
@@ -86,7 +91,7 @@ mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
 cli_args = mpi_dep.found() ? ['-DISOTUNE_HAVE_MPI'] : []
 mpi_hdr_dep = mpi_dep.found() ? [mpi_dep.partial_dependency(compile_args : true, includes : true), dl_dep, threads_dep] : []
 isotune_exe = executable('isotune', cli_src,
-  dependencies : [isotune_dep, json_dep, mpi_hdr_dep],
+  dependencies : [isotune_dep, json_dep, mpi_hdr_dep, threads_dep],
   c_args : cli_args,
   install : true)
 

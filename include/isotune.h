@@ -1996,6 +1996,17 @@ iso_status iso_report_sweep_csv(FILE *out, size_t n, const double *omega, const 
  *  points at a time, so that its arrays stay in cache). */
 iso_status iso_report_sweep_csv_rows(FILE *out, size_t n, const double *hz, const double *E,
                                      const int excited[ISO_NDIR]);
+/** The most bytes one row of the sweep CSV takes (seven numbers, six
+ *  commas and the newline). */
+#define ISO_SWEEP_CSV_ROW_MAX 232
+/** The rows of iso_report_sweep_csv_rows formatted into buf instead of a
+ *  stream, for callers that format pieces of a sweep in parallel and write
+ *  them in order (`isotune sweep -j`). buf (caller-owned) must hold
+ *  n * ISO_SWEEP_CSV_ROW_MAX bytes; no NUL is added. Returns the bytes
+ *  written, the same bytes iso_report_sweep_csv_rows writes; 0 when n is 0
+ *  or an argument is NULL. Thread-safe: it touches only its arguments. */
+size_t iso_report_sweep_csv_format(char *buf, size_t n, const double *hz, const double *E,
+                                   const int excited[ISO_NDIR]);
 /** iso_report_sweep_json with the frequencies given in Hz (hz, n values,
  *  written as they are; omega is not needed). */
 iso_status iso_report_sweep_json_hz(FILE *out, iso_method method, size_t n, const double *hz,

@@ -128,7 +128,13 @@ struct iso_solver {
     /* Modal coefficients: for direction d and mode r, (c_d . phi_r)(phi_r . f_load(d)),
      * complex interleaved: ISO_NDIR x n x 2. */
     double *modal_coef;
-    double *modal_g;     /* n complex: 1 / modal denominator per mode */
+    /* Poles: the modes grouped by their denominator (lambda, c, k), identical
+     * for the six rigid modes, with the summed coefficients per direction
+     * (pole_ar/pole_ai: n_pole x ISO_NDIR). pole_damped = 0 when every c and
+     * k is zero (the real kernel). */
+    size_t n_pole;
+    int pole_damped;
+    double *pole_lam, *pole_c, *pole_k, *pole_ar, *pole_ai;
     /* Direct method: A(omega) factors and right-hand sides (nload columns) */
     iso_frf frf;
     double *work, *Mc;   /* dsygv workspace (lwork) and a copy of M */

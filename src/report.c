@@ -133,6 +133,9 @@ void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, i
 
 int iso_fmt_num(char *buf, double v) { return iso_dtoa_shortest(buf, v); }
 
+/* A row: seven numbers of at most ISO_DTOA_BUFSIZE - 1 characters, six commas, a newline. */
+_Static_assert(ISO_SWEEP_CSV_ROW_MAX >= 7 * (ISO_DTOA_BUFSIZE - 1) + 7, "CSV row bound");
+
 void iso_wbuf_init(iso_wbuf *w, FILE *f)
 {
     w->f = f;
@@ -148,25 +151,41 @@ iso_status iso_wbuf_flush(iso_wbuf *w)
     return w->err;
 }
 
+/* One CSV row at p (at most ISO_SWEEP_CSV_ROW_MAX bytes): the frequency,
+ * then per direction the effectivity, an empty field where the direction is
+ * not excited, "inf" at a notch. Returns the end. */
+static char *csv_row(char *p, double hz, const double *E, const int excited[ISO_NDIR])
+{
+    p += iso_fmt_num(p, hz);
+    for (int d = 0; d < ISO_NDIR; d++) {
+        *p++ = ',';
+        if (excited[d]) p += iso_fmt_num(p, E[d]);
+    }
+    *p++ = '\n';
+    return p;
+}
+
+size_t iso_report_sweep_csv_format(char *buf, size_t n, const double *hz, const double *E,
+                                   const int excited[ISO_NDIR])
+{
+    if (!buf || (n && (!hz || !E)) || !excited) return 0;
+    char *p = buf;
+    for (size_t k = 0; k < n; k++) p = csv_row(p, hz[k], E + k * ISO_NDIR, excited);
+    return (size_t)(p - buf);
+}
+
 /* The rows of a sweep's CSV; frequencies hz[k] (Hz), or omega[k] / (2 pi)
  * when hz is NULL. */
 iso_status iso_sweep_csv_rows(FILE *out, size_t n, const double *omega, const double *hz, const double *E,
                               const int excited[ISO_NDIR])
 {
     if (!out || (n && ((!omega && !hz) || !E)) || !excited) return ISO_ERR_INVALID;
-    /* An empty field is a direction that is not excited, "inf" a notch. */
     iso_wbuf *w = malloc(sizeof *w);
     if (!w) return ISO_ERR_NOMEM;
     iso_wbuf_init(w, out);
     for (size_t k = 0; k < n && w->err == ISO_OK; k++) {
-        char *p = iso_wbuf_room(w, 7 * ISO_DTOA_BUFSIZE + 8);
-        p += iso_fmt_num(p, hz ? hz[k] : omega[k] / ISO_HZ);
-        for (int d = 0; d < ISO_NDIR; d++) {
-            *p++ = ',';
-            if (excited[d]) p += iso_fmt_num(p, E[k * ISO_NDIR + d]);
-        }
-        *p++ = '\n';
-        w->p = p;
+        char *p = iso_wbuf_room(w, ISO_SWEEP_CSV_ROW_MAX);
+        w->p = csv_row(p, hz ? hz[k] : omega[k] / ISO_HZ, E + k * ISO_NDIR, excited);
     }
     iso_status st = iso_wbuf_flush(w);
     free(w);

@@ -48,7 +48,11 @@ void iso_solver_destroy(iso_solver *s)
     free(s->modal_k);
     free(s->load);
     free(s->modal_coef);
-    free(s->modal_g);
+    free(s->pole_lam);
+    free(s->pole_c);
+    free(s->pole_k);
+    free(s->pole_ar);
+    free(s->pole_ai);
     iso_frf_free(&s->frf);
     free(s->work);
     free(s->Mc);
@@ -548,7 +552,11 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
     s->modal_k = calloc(n, sizeof *s->modal_k);
     s->load = calloc((size_t)s->nload * 2 * n, sizeof *s->load);
     s->modal_coef = calloc((size_t)ISO_NDIR * n * 2, sizeof *s->modal_coef);
-    s->modal_g = malloc(2 * n * sizeof *s->modal_g);
+    s->pole_lam = malloc(n * sizeof *s->pole_lam);
+    s->pole_c = malloc(n * sizeof *s->pole_c);
+    s->pole_k = malloc(n * sizeof *s->pole_k);
+    s->pole_ar = malloc((size_t)ISO_NDIR * n * sizeof *s->pole_ar);
+    s->pole_ai = malloc((size_t)ISO_NDIR * n * sizeof *s->pole_ai);
     /* dsygv's workspace: at least 3n - 1; (block size + 2) n lets dsytrd
      * block (its block size is 32). */
     s->lwork = (int)(64 * n);
@@ -560,8 +568,8 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
         solver_fail(s, fst, status, msg, ms);
         return NULL;
     }
-    if (fst != ISO_OK || !s->lambda || !s->Phi || !s->load || !s->modal_coef || !s->modal_g ||
-        !s->work || !s->Mc || !s->modal_c || !s->modal_k) {
+    if (fst != ISO_OK || !s->lambda || !s->Phi || !s->load || !s->modal_coef ||
+        !s->pole_lam || !s->pole_c || !s->pole_k || !s->pole_ar || !s->pole_ai || !s->work || !s->Mc || !s->modal_c || !s->modal_k) {
         iso_fmt(s->msg, sizeof s->msg, "out of memory");
         solver_fail(s, ISO_ERR_NOMEM, status, msg, ms);
         return NULL;
@@ -572,6 +580,32 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
         return NULL;
     }
     return s;
+}
+
+/* Poles: a_d/(l - w^2 + i(w c + k)) + b_d/(same) = (a_d + b_d)/(same), so
+ * consecutive modes with the same denominator (the six rigid modes, whose
+ * lambda is taken as exactly 0) become one term. Sorted eigenvalues put
+ * equal denominators next to each other. */
+static void build_poles(iso_solver *s)
+{
+    size_t n = s->n, P = 0;
+    s->pole_damped = 0;
+    for (size_t r = 0; r < n; r++) {
+        double lam = r < s->n_rigid ? 0.0 : s->lambda[r], c = s->modal_c[r], k = s->modal_k[r];
+        if (!(P > 0 && lam == s->pole_lam[P - 1] && c == s->pole_c[P - 1] && k == s->pole_k[P - 1])) {
+            s->pole_lam[P] = lam;
+            s->pole_c[P] = c;
+            s->pole_k[P] = k;
+            for (int d = 0; d < ISO_NDIR; d++) s->pole_ar[P * ISO_NDIR + d] = s->pole_ai[P * ISO_NDIR + d] = 0;
+            s->pole_damped |= c != 0 || k != 0;
+            P++;
+        }
+        for (int d = 0; d < ISO_NDIR; d++) {
+            s->pole_ar[(P - 1) * ISO_NDIR + d] += s->modal_coef[((size_t)d * n + r) * 2];
+            s->pole_ai[(P - 1) * ISO_NDIR + d] += s->modal_coef[((size_t)d * n + r) * 2 + 1];
+        }
+    }
+    s->n_pole = P;
 }
 
 iso_status iso_solver_refresh(iso_solver *s)
@@ -713,6 +747,7 @@ iso_status iso_solver_refresh(iso_solver *s)
             s->modal_coef[((size_t)d * n + r) * 2 + 1] = cp * pfi;
         }
     }
+    build_poles(s);
     return ISO_OK;
 }
 
@@ -814,53 +849,95 @@ static inline double cmag(double re, double im)
     return (ss >= 0x1p-969 && ss <= 0x1p+1023) ? sqrt(ss) : hypot(re, im);
 }
 
-/* Lower-body response magnitudes |o_d| at omega for every direction. */
-static iso_status response_mags(iso_solver *s, iso_method method, double omega,
-                                double o[ISO_NDIR])
+/* Lower-body response magnitudes |o_d| at omega for every direction, by the
+ * direct method (the modal one is modal_block). */
+static iso_status response_mags(iso_solver *s, double omega, double o[ISO_NDIR])
 {
     size_t n = s->n;
     const iso_model *m = s->model;
-    if (method == ISO_METHOD_DIRECT) {
-        memcpy(s->frf.B, s->load, (size_t)s->nload * 2 * n * sizeof *s->frf.B);
-        iso_status st = direct_solve(s, omega, s->frf.B, s->nload);
-        if (st != ISO_OK) return st;
-        for (int d = 0; d < ISO_NDIR; d++) {
-            const double *cd = m->resp_row + (size_t)d * n;
-            const double *q = s->frf.B + (size_t)load_index(s, d) * 2 * n;
-            double re = 0, im = 0;
-            for (size_t i = 0; i < n; i++) {
-                re += cd[i] * q[2 * i];
-                im += cd[i] * q[2 * i + 1];
-            }
-            o[d] = cmag(re, im);
-        }
-        return ISO_OK;
-    }
-    if (!s->has_modal) {
-        iso_fmt(s->msg, sizeof s->msg,
-                "the modal method needs an undamped or proportionally damped model");
-        return ISO_ERR_UNSUPPORTED;
-    }
-    /* o_d = sum_r a_dr / (lambda_r - omega^2 + i(omega c_r + k_r)). */
-    double w2 = omega * omega;
-    double *g = s->modal_g; /* 1/den per mode, complex */
-    for (size_t r = 0; r < n; r++) {
-        double lam = r < s->n_rigid ? 0.0 : s->lambda[r];
-        double dr = lam - w2, di = omega * s->modal_c[r] + s->modal_k[r];
-        double dd = dr * dr + di * di;
-        g[2 * r] = dr / dd;
-        g[2 * r + 1] = -di / dd;
-    }
+    memcpy(s->frf.B, s->load, (size_t)s->nload * 2 * n * sizeof *s->frf.B);
+    iso_status st = direct_solve(s, omega, s->frf.B, s->nload);
+    if (st != ISO_OK) return st;
     for (int d = 0; d < ISO_NDIR; d++) {
-        const double *a = s->modal_coef + (size_t)d * n * 2;
+        const double *cd = m->resp_row + (size_t)d * n;
+        const double *q = s->frf.B + (size_t)load_index(s, d) * 2 * n;
         double re = 0, im = 0;
-        for (size_t r = 0; r < n; r++) {
-            re += a[2 * r] * g[2 * r] - a[2 * r + 1] * g[2 * r + 1];
-            im += a[2 * r] * g[2 * r + 1] + a[2 * r + 1] * g[2 * r];
+        for (size_t i = 0; i < n; i++) {
+            re += cd[i] * q[2 * i];
+            im += cd[i] * q[2 * i + 1];
         }
         o[d] = cmag(re, im);
     }
     return ISO_OK;
+}
+
+/* The modal effectivity of up to MODAL_BLOCK points at once. Per point k:
+ *   g_p = 1 / (lambda_p - w^2 + i(w c_p + k_p)),  o_d = |sum_p a_dp g_p|,
+ *   E_d = (|h_d| / w^2) / o_d  (INFINITY when o_d effectivity_max <= |h_d| / w^2).
+ * Each lane does the same operations in the same order whatever the block
+ * holds, so a point's value does not depend on its neighbours (sweep and
+ * effectivity agree bitwise), and the loops over the block vectorise. */
+enum { MODAL_BLOCK = 8 };
+
+/* A block of points as one vector (GCC/clang vector extensions: lowered to
+ * whatever width the target has, two lanes on baseline x86-64, and IEEE
+ * arithmetic lane by lane: no contraction under -std=c11). */
+typedef double vblock __attribute__((vector_size(MODAL_BLOCK * sizeof(double))));
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+/* An AVX2 and an AVX-512 copy beside the baseline, picked at load time; the
+ * results are the same bitwise (no FMA is used). */
+#define MODAL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define MODAL_CLONES
+#endif
+
+MODAL_CLONES
+static void modal_block(const iso_solver *s, size_t m, const double *omega, double *E)
+{
+    vblock w, w2, re[ISO_NDIR], im[ISO_NDIR];
+    for (size_t k = 0; k < MODAL_BLOCK; k++) w[k] = omega[k < m ? k : m - 1];
+    w2 = w * w;
+    for (int d = 0; d < ISO_NDIR; d++) re[d] = im[d] = w - w; /* zeros */
+    if (s->pole_damped)
+        for (size_t p = 0; p < s->n_pole; p++) {
+            const double *ar = s->pole_ar + p * ISO_NDIR, *ai = s->pole_ai + p * ISO_NDIR;
+            vblock dr = s->pole_lam[p] - w2, di = w * s->pole_c[p] + s->pole_k[p];
+            vblock inv = 1.0 / (dr * dr + di * di);
+            vblock gre = dr * inv, gim = -di * inv;
+            for (int d = 0; d < ISO_NDIR; d++) {
+                re[d] += ar[d] * gre - ai[d] * gim;
+                im[d] += ar[d] * gim + ai[d] * gre;
+            }
+        }
+    else
+        for (size_t p = 0; p < s->n_pole; p++) {
+            /* undamped: g_p = 1 / (lambda_p - w^2) is real */
+            const double *ar = s->pole_ar + p * ISO_NDIR, *ai = s->pole_ai + p * ISO_NDIR;
+            vblock g = 1.0 / (s->pole_lam[p] - w2);
+            for (int d = 0; d < ISO_NDIR; d++) {
+                re[d] += ar[d] * g;
+                im[d] += ai[d] * g;
+            }
+        }
+    const double emax = s->set.effectivity_max;
+    for (int d = 0; d < ISO_NDIR; d++) {
+        if (!s->excited[d]) {
+            for (size_t k = 0; k < m; k++) E[k * ISO_NDIR + d] = 0;
+            continue;
+        }
+        vblock ss = re[d] * re[d] + im[d] * im[d], o, rig = s->rigid_h[d] / w2;
+        for (size_t k = 0; k < MODAL_BLOCK; k++) o[k] = sqrt(ss[k]);
+        vblock Ed = rig / o;
+        for (size_t k = 0; k < m; k++) {
+            double ok = o[k];
+            if (!(ss[k] >= 0x1p-969 && ss[k] <= 0x1p+1023)) { /* cmag's hypot range */
+                ok = hypot(re[d][k], im[d][k]);
+                Ed[k] = rig[k] / ok;
+            }
+            E[k * ISO_NDIR + d] = ok * emax <= rig[k] ? INFINITY : Ed[k];
+        }
+    }
 }
 
 iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega,
@@ -871,13 +948,23 @@ iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega
         if (s) iso_fmt(s->msg, sizeof s->msg, "effectivity needs omega > 0");
         return ISO_ERR_INVALID;
     }
+    if (excited)
+        for (int d = 0; d < ISO_NDIR; d++) excited[d] = s->excited[d];
+    if (method != ISO_METHOD_DIRECT) {
+        if (!s->has_modal) {
+            iso_fmt(s->msg, sizeof s->msg,
+                    "the modal method needs an undamped or proportionally damped model");
+            return ISO_ERR_UNSUPPORTED;
+        }
+        modal_block(s, 1, &omega, E);
+        return ISO_OK;
+    }
     double o[ISO_NDIR];
-    iso_status st = response_mags(s, method, omega, o);
+    iso_status st = response_mags(s, omega, o);
     if (st != ISO_OK) return st;
     /* E_d = |q_rigid,d| / |o_d| with |q_rigid,d| = |h_d| / omega^2. */
     double w2 = omega * omega;
     for (int d = 0; d < ISO_NDIR; d++) {
-        if (excited) excited[d] = s->excited[d];
         if (!s->excited[d]) {
             E[d] = 0;
             continue;
@@ -893,10 +980,27 @@ iso_status iso_solver_sweep(iso_solver *s, iso_method method, size_t npts, const
 {
     if (n_done) *n_done = 0;
     if (!s || (npts && (!omega || !E))) return ISO_ERR_INVALID;
-    for (size_t k = 0; k < npts; k++) {
-        iso_status st = iso_solver_effectivity(s, method, omega[k], E + k * ISO_NDIR, NULL);
-        if (st != ISO_OK) return st;
-        if (n_done) *n_done = k + 1;
+    if (method == ISO_METHOD_DIRECT || !s->has_modal) {
+        for (size_t k = 0; k < npts; k++) {
+            iso_status st = iso_solver_effectivity(s, method, omega[k], E + k * ISO_NDIR, NULL);
+            if (st != ISO_OK) return st;
+            if (n_done) *n_done = k + 1;
+        }
+        return ISO_OK;
+    }
+    s->msg[0] = 0;
+    for (size_t k0 = 0; k0 < npts; k0 += MODAL_BLOCK) {
+        size_t m = npts - k0 < MODAL_BLOCK ? npts - k0 : MODAL_BLOCK;
+        for (size_t k = 0; k < m; k++)
+            if (!(omega[k0 + k] > 0) || !isfinite(omega[k0 + k])) {
+                /* the rows before the bad point, as the point-by-point path */
+                if (k) modal_block(s, k, omega + k0, E + k0 * ISO_NDIR);
+                if (n_done) *n_done = k0 + k;
+                iso_fmt(s->msg, sizeof s->msg, "effectivity needs omega > 0");
+                return ISO_ERR_INVALID;
+            }
+        modal_block(s, m, omega + k0, E + k0 * ISO_NDIR);
+        if (n_done) *n_done = k0 + m;
     }
     return ISO_OK;
 }

@@ -348,5 +348,49 @@ EOF
     check "sweep: CSV and JSON write each number as the same shortest round-trip text" $? "$msg" ok
 fi
 
+# ------------------------------------------------------------------------
+# sweep -j: the CSV from several threads is the same bytes as from one
+# (modal on case 1, direct on the damped BO-105), and a write error from
+# the threaded writer is reported as the one-thread writer reports it.
+
+BO105="$SRC/problems/iris/bo105.yaml"
+for spec in "$CASE01" "$BO105"; do
+    pts=50000
+    [ "$spec" = "$BO105" ] && pts=5000
+    "$BIN" sweep "$spec" --from 1 --to 100 --points $pts -j 1 >"$TMP/j1.csv" 2>"$TMP/err"
+    for j in 2 3 7; do
+        "$BIN" sweep "$spec" --from 1 --to 100 --points $pts -j $j >"$TMP/jn.csv" 2>>"$TMP/err"
+        cmp -s "$TMP/j1.csv" "$TMP/jn.csv"
+        check "sweep ${spec#"$SRC/"} --points $pts -j $j: the bytes of -j 1" $? \
+            "$(cmp "$TMP/j1.csv" "$TMP/jn.csv" 2>&1 | head -c 200)" "identical"
+    done
+    lines=$(wc -l <"$TMP/j1.csv")
+    [ "$lines" = $((pts + 1)) ]
+    check "sweep ${spec#"$SRC/"} --points $pts: header and $pts rows" $? "$lines lines" "$((pts + 1))"
+done
+run sweep "$CASE01" --points 5000 -j 0
+[ "$rc" = 1 ] && [[ $err == *"-j"* ]]
+check "sweep -j 0: usage error" $? "$rc ${err:0:120}" "1, names -j"
+if [ -w /dev/full ]; then
+    run sweep "$CASE01" --from 1 --to 100 --points 50000 -j 2 -o /dev/full
+    [ "$rc" = 4 ] && [[ $err == *"writing /dev/full: No space left on device"* ]]
+    check "sweep -j 2 -o /dev/full" $? "$rc (stderr: ${err:0:200})" "4, \"writing /dev/full: No space left on device\""
+    "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 -j 2 >/dev/full 2>"$TMP/err"
+    rc=$?
+    err=$(cat "$TMP/err")
+    [ "$rc" = 4 ] && [[ $err == *"writing standard output: No space left on device"* ]]
+    check "sweep -j 2 >/dev/full" $? "$rc (stderr: ${err:0:200})" "4, \"writing standard output: No space left on device\""
+fi
+printf 'old\n' >"$TMP/o/j.out"
+err=$(
+    trap '' XFSZ
+    ulimit -f 100
+    "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 -j 2 -o "$TMP/o/j.out" 2>&1 >/dev/null
+)
+rc=$?
+[ "$rc" = 4 ] && [ "$(cat "$TMP/o/j.out")" = old ] && [ -z "$(ls -A "$TMP/o" | grep -v '^f.out$' | grep -v '^j.out$')" ]
+check "sweep -j 2 -o FILE past the file size limit: exit 4, the old file kept, no temporary left" $? \
+    "$rc (${err:0:160}; $(ls -A "$TMP/o" | tr '\n' ' '))" "4, old, none"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -33,6 +33,38 @@ static int load_model(const char *rel, iso_spec **sp, iso_model **m)
                     iso_model_message(*m));
 }
 
+/* The blocked modal sweep (iso_solver_sweep: MODAL_BLOCK points at a
+ * time, the rigid modes summed into one pole) against the point-by-point
+ * effectivity: the same doubles, bitwise, for a count that is not a
+ * multiple of the block; then a bad frequency inside a block stops the
+ * sweep there with the rows before it written. */
+static void sweep_blocks(iso_solver *s, const char *what)
+{
+    enum { NP = 37 };
+    double w[NP], E[NP * ISO_NDIR], Ep[ISO_NDIR];
+    for (int k = 0; k < NP; k++) w[k] = 2 * PI * (0.7 + 3.1 * k);
+    size_t done = 0;
+    if (!tu_check(iso_solver_sweep(s, ISO_METHOD_MODAL, NP, w, E, &done) == ISO_OK && done == NP,
+                  "%s: modal sweep of %d points (%zu done)", what, NP, done))
+        return;
+    int same = 1, kbad = -1;
+    for (int k = 0; k < NP && same; k++) {
+        iso_solver_effectivity(s, ISO_METHOD_MODAL, w[k], Ep, NULL);
+        for (int d = 0; d < ISO_NDIR; d++)
+            if (memcmp(&Ep[d], &E[k * ISO_NDIR + d], sizeof(double)) != 0) same = 0, kbad = k;
+    }
+    tu_check(same, "%s: blocked sweep = point-by-point effectivity, bitwise (first difference at "
+                   "point %d)", what, kbad);
+    if (s->pole_damped == 0)
+        tu_check(s->n_pole == iso_solver_n_modes(s) - 5, "%s: six rigid modes give one pole: %zu "
+                 "poles for %zu modes", what, s->n_pole, iso_solver_n_modes(s));
+    double Ebad[NP * ISO_NDIR];
+    w[11] = -1.0;
+    iso_status st = iso_solver_sweep(s, ISO_METHOD_MODAL, NP, w, Ebad, &done);
+    tu_check(st == ISO_ERR_INVALID && done == 11 && memcmp(Ebad, E, 11 * ISO_NDIR * sizeof *E) == 0,
+             "%s: omega < 0 at point 11: status %d, %zu done, rows 0-10 written", what, (int)st, done);
+}
+
 /* Direct vs modal on one problem: full responses to the three unit hub
  * forces and the effectivities, 200 log-spaced points 0.5-300 Hz. */
 static void direct_vs_modal(const char *rel)
@@ -52,6 +84,7 @@ static void direct_vs_modal(const char *rel)
         tu_check(fabs(iso_solver_eigenvalue(s, r)) <= 1e-10 * lmax, "%s: rigid eigenvalue %zu",
                  rel, r);
     tu_check(iso_solver_has_modal(s), "%s: undamped model has the modal method", rel);
+    sweep_blocks(s, rel);
     {
         size_t cnt = 99;
         int dirs[ISO_NDIR];
@@ -259,6 +292,7 @@ static void damping(void)
                     if (Ed[dd] > 0) worst = fmax(worst, fabs(Em[dd] - Ed[dd]) / Ed[dd]);
             }
             tu_check(worst <= 1e-9, "damped %d: modal vs direct worst %.3g", variant, worst);
+            sweep_blocks(s, variant ? "structural damping" : "viscous damping");
             /* Damping makes the notch finite. */
             double wN = iso_spec_case(sp)->blades * iso_spec_case(sp)->rotor_omega;
             double E[6], Eu[6];

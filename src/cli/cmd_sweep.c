@@ -2,10 +2,13 @@
 #include "cli.h"
 #include "plot.h"
 
+#include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* The default sweep (docs/output.md "Sweep defaults"): the 1968 figures'
  * span around the blade-passage harmonic, log-spaced. */
@@ -16,6 +19,7 @@
 static const char *from_text, *to_text;
 static long npoints;
 static int logsp, linear, csv, json, text;
+static long jobs;
 static const char *method_name, *opath, *plot;
 static const char *const methods[] = {"direct", "modal", NULL};
 static const cli_opt opts[] = {
@@ -30,14 +34,17 @@ static const cli_opt opts[] = {
     {"--method", CLI_CHOICE, &method_name, 0, 0, 0, methods, "direct or modal"},
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
     {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
+    {"-j", CLI_INT, &jobs, 1, 64, 0, NULL, "an integer from 1 to 64"},
 };
 const cli_command cli_sweep_cmd = {
     "sweep", "SPEC [--from F] [--to F] [--points N] [--log|--linear] [--csv|--json|--text]\n"
-             "             [--method direct|modal] [-o FILE] [--plot FILE.svg]",
+             "             [--method direct|modal] [-j N] [-o FILE] [--plot FILE.svg]",
     "effectivity per direction against frequency (CSV by default). A frequency F is Hz\n"
     "      (12, \"12 Hz\"), \"700 rpm\", \"40 rad/s\" or a rotor harmonic (\"1/rev\", \"0.5N/rev\",\n"
     "      \"5N/rev\"). Defaults: --from " DEFAULT_FROM " --to " DEFAULT_TO " --points 400, log-spaced\n"
-    "      when neither --from nor --to is given (else linear; --log, --linear choose)",
+    "      when neither --from nor --to is given (else linear; --log, --linear choose). -j N: the\n"
+    "      CSV is computed and formatted by N threads (default: the online CPUs, at most 4);\n"
+    "      the output is the same bytes for every N",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
 static double f0, f1; /* Hz */
@@ -93,6 +100,168 @@ static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path
         st = iso_report_sweep_csv_rows(out.f, m, hz, E, excited);
     }
     return cli_out_finish(&out, "sweep", st);
+}
+
+/* The same CSV from J threads. Chunk c is computed and formatted by thread
+ * c % J into the buffer (c / J) % 2 of its two, and the main thread writes
+ * the chunks in order, so the bytes are those of sweep_csv_chunked whatever
+ * J is (a point's value does not depend on the chunk it is in:
+ * iso_solver_sweep). Each thread has its own solver: the solver's workspace
+ * and message are per handle. */
+typedef struct {
+    char *buf;
+    size_t len;
+    int ready;       /* 1: formatted, waiting for the writer */
+    iso_status st;   /* of the chunk's sweep */
+} csv_slot;
+
+typedef struct csv_pool csv_pool;
+typedef struct {
+    pthread_t th;
+    csv_pool *P;
+    size_t index;
+    iso_solver *sv;
+    csv_slot slot[2];
+    double hz[CHUNK], w[CHUNK], E[CHUNK * ISO_NDIR];
+    char msg[1024];
+} csv_worker;
+
+struct csv_pool {
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int stop;
+    size_t n, nchunk, J;
+    iso_method method;
+    const int *excited;
+};
+
+static void *csv_work(void *arg)
+{
+    csv_worker *W = arg;
+    csv_pool *P = W->P;
+    for (size_t c = W->index; c < P->nchunk; c += P->J) {
+        csv_slot *sl = &W->slot[(c / P->J) & 1];
+        pthread_mutex_lock(&P->mu);
+        while (sl->ready && !P->stop) pthread_cond_wait(&P->cv, &P->mu);
+        int stop = P->stop;
+        pthread_mutex_unlock(&P->mu);
+        if (stop) break;
+        size_t k0 = c * CHUNK, m = P->n - k0 < CHUNK ? P->n - k0 : CHUNK;
+        for (size_t k = 0; k < m; k++) {
+            W->hz[k] = freq_at(k0 + k, P->n);
+            W->w[k] = ISO_HZ * W->hz[k];
+        }
+        iso_status st = iso_solver_sweep(W->sv, P->method, m, W->w, W->E, NULL);
+        if (st == ISO_OK)
+            sl->len = iso_report_sweep_csv_format(sl->buf, m, W->hz, W->E, P->excited);
+        else
+            snprintf(W->msg, sizeof W->msg, "%s", iso_solver_message(W->sv));
+        pthread_mutex_lock(&P->mu);
+        sl->st = st;
+        sl->ready = 1;
+        pthread_cond_broadcast(&P->cv);
+        pthread_mutex_unlock(&P->mu);
+        if (st != ISO_OK) break;
+    }
+    return NULL;
+}
+
+/* Returns -1 when the threads could not be set up (the caller falls back to
+ * one thread), else the exit code. */
+static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, iso_method method,
+                             const char *path, size_t n, const int excited[ISO_NDIR], size_t J)
+{
+    csv_pool P = {.n = n, .nchunk = (n + CHUNK - 1) / CHUNK, .method = method, .excited = excited};
+    if (J > P.nchunk) J = P.nchunk;
+    csv_worker *W = calloc(J, sizeof *W);
+    if (!W) return -1;
+    size_t started = 0;
+    int rc = -1;
+    pthread_mutex_init(&P.mu, NULL);
+    pthread_cond_init(&P.cv, NULL);
+    P.J = J;
+    for (size_t t = 0; t < J; t++) {
+        iso_status st;
+        W[t].P = &P;
+        W[t].index = t;
+        W[t].sv = iso_solver_create(model, NULL, exc, &st, NULL, 0);
+        for (int b = 0; b < 2; b++) W[t].slot[b].buf = malloc((size_t)CHUNK * ISO_SWEEP_CSV_ROW_MAX);
+        if (!W[t].sv || !W[t].slot[0].buf || !W[t].slot[1].buf) goto cleanup;
+    }
+    for (; started < J; started++)
+        if (pthread_create(&W[started].th, NULL, csv_work, &W[started]) != 0) break;
+    if (started < J) { /* too few threads: stop those that run, use one */
+        pthread_mutex_lock(&P.mu);
+        P.stop = 1;
+        pthread_cond_broadcast(&P.cv);
+        pthread_mutex_unlock(&P.mu);
+        goto cleanup;
+    }
+    cli_out out;
+    if ((rc = cli_out_open(&out, "sweep", opath))) {
+        pthread_mutex_lock(&P.mu);
+        P.stop = 1;
+        pthread_cond_broadcast(&P.cv);
+        pthread_mutex_unlock(&P.mu);
+        goto cleanup;
+    }
+    iso_status st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
+    iso_status fail = ISO_OK;
+    const char *fail_msg = NULL;
+    int werr = 0;
+    for (size_t c = 0; c < P.nchunk && st == ISO_OK; c++) {
+        csv_worker *w = &W[c % J];
+        csv_slot *sl = &w->slot[(c / J) & 1];
+        pthread_mutex_lock(&P.mu);
+        while (!sl->ready) pthread_cond_wait(&P.cv, &P.mu);
+        pthread_mutex_unlock(&P.mu);
+        if (sl->st != ISO_OK) {
+            fail = sl->st;
+            fail_msg = w->msg;
+            break;
+        }
+        if (fwrite(sl->buf, 1, sl->len, out.f) != sl->len) {
+            werr = errno;
+            st = ISO_ERR_IO;
+        }
+        pthread_mutex_lock(&P.mu);
+        sl->ready = 0;
+        pthread_cond_broadcast(&P.cv);
+        pthread_mutex_unlock(&P.mu);
+    }
+    pthread_mutex_lock(&P.mu);
+    P.stop = 1;
+    pthread_cond_broadcast(&P.cv);
+    pthread_mutex_unlock(&P.mu);
+    for (size_t t = 0; t < started; t++) pthread_join(W[t].th, NULL);
+    started = 0;
+    if (fail != ISO_OK) {
+        fprintf(stderr, "isotune: %s: %s\n", path, fail_msg);
+        cli_out_commit(&out, "sweep", 0);
+        rc = cli_exit_code(fail);
+    } else {
+        errno = werr; /* cli_out_finish names the failed write's reason */
+        rc = cli_out_finish(&out, "sweep", st);
+    }
+cleanup:
+    for (size_t t = 0; t < started; t++) pthread_join(W[t].th, NULL);
+    for (size_t t = 0; t < J; t++) {
+        iso_solver_destroy(W[t].sv);
+        free(W[t].slot[0].buf);
+        free(W[t].slot[1].buf);
+    }
+    free(W);
+    pthread_cond_destroy(&P.cv);
+    pthread_mutex_destroy(&P.mu);
+    return rc;
+}
+
+/* -j's default: the online CPUs, at most 4 (past that the writer, one
+ * thread, is the limit). */
+static size_t default_jobs(void)
+{
+    long c = sysconf(_SC_NPROCESSORS_ONLN);
+    return c < 1 ? 1 : c > 4 ? 4 : (size_t)c;
 }
 
 int cmd_sweep(int argc, char **argv)
@@ -161,7 +330,10 @@ int cmd_sweep(int argc, char **argv)
         goto done;
     }
     if (!json && !text && !plot) { /* a figure needs the whole sweep in memory */
-        rc = sweep_csv_chunked(sv, method, path, n, excited);
+        size_t J = jobs ? (size_t)jobs : default_jobs();
+        rc = -1;
+        if (J > 1 && n > CHUNK) rc = sweep_csv_threads(model, &cs->excitation, method, path, n, excited, J);
+        if (rc < 0) rc = sweep_csv_chunked(sv, method, path, n, excited);
         goto done;
     }
     w = malloc(n * sizeof *w);
