@@ -15,23 +15,34 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-bench-sweep.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
 ms() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", (b - a) * 1000 }'; }
-times=()
-for ((i = 0; i < RUNS; i++)); do
-    t0=$EPOCHREALTIME
-    "$BIN" sweep "$CASE01" --from 1 --to 100 --points 100000 --csv -o "$TMP/s.csv" || exit 1
-    t1=$EPOCHREALTIME
-    times+=("$(ms "$t0" "$t1")")
-done
-sorted=$(printf '%s\n' "${times[@]}" | sort -n)
-best=$(printf '%s\n' "$sorted" | head -n 1)
-median=$(printf '%s\n' "$sorted" | sed -n "$(((RUNS + 1) / 2))p")
+# best_median LABEL CMD...: RUNS wall times of CMD (its stdout to $TMP/s.csv).
+best=
+best_median() {
+    local label=$1 times=() t0 t1 sorted median
+    shift
+    for ((i = 0; i < RUNS; i++)); do
+        t0=$EPOCHREALTIME
+        "$@" >"$TMP/s.csv" || exit 1
+        t1=$EPOCHREALTIME
+        times+=("$(ms "$t0" "$t1")")
+    done
+    sorted=$(printf '%s\n' "${times[@]}" | sort -n)
+    best=$(printf '%s\n' "$sorted" | head -n 1)
+    median=$(printf '%s\n' "$sorted" | sed -n "$(((RUNS + 1) / 2))p")
+    echo "isotune sweep --csv, 100,000 points, $label ($RUNS runs): best $best ms, median $median ms wall"
+}
+SWEEP=("$BIN" sweep "$CASE01" --from 1 --to 100 --points 100000 --csv)
+best_median "-j 1, > file" "${SWEEP[@]}" -j 1
+best_median "default -j, -o file (atomic: fsync and rename)" "${SWEEP[@]}" -o "$TMP/o.csv"
+best_median "default -j, > /dev/null" sh -c '"$@" >/dev/null' sh "${SWEEP[@]}"
+best_median "default -j, > file (as numpy's savetxt writes it)" "${SWEEP[@]}"
 # CPU time of the same runs (user + sys), from bash's times.
 cpu=$( (
-    for ((i = 0; i < RUNS; i++)); do "$BIN" sweep "$CASE01" --from 1 --to 100 --points 100000 --csv -o "$TMP/s.csv"; done
+    for ((i = 0; i < RUNS; i++)); do "${SWEEP[@]}" >"$TMP/s.csv"; done
     times
 ) | tail -n 1 | awk -v n="$RUNS" '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.2f", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 / n }')
 bytes=$(wc -c <"$TMP/s.csv" | tr -d ' ')
-echo "isotune sweep --csv, 100,000 points, whole process ($RUNS runs): best $best ms, median $median ms wall; $cpu ms CPU (user + sys) per run; $bytes bytes"
+echo "default -j, > file: $cpu ms CPU (user + sys, all threads) per run; $bytes bytes"
 
 PY=
 for p in python3 /usr/bin/python3; do

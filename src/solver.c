@@ -4,6 +4,7 @@
 #include "lapack.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -884,16 +885,8 @@ enum { MODAL_BLOCK = 8 };
  * arithmetic lane by lane: no contraction under -std=c11). */
 typedef double vblock __attribute__((vector_size(MODAL_BLOCK * sizeof(double))));
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-/* An AVX2 and an AVX-512 copy beside the baseline, picked at load time; the
- * results are the same bitwise (no FMA is used). */
-#define MODAL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define MODAL_CLONES
-#endif
-
-MODAL_CLONES
-static void modal_block(const iso_solver *s, size_t m, const double *omega, double *E)
+static inline __attribute__((always_inline)) void modal_block_body(const iso_solver *s, size_t m,
+                                                                   const double *omega, double *E)
 {
     vblock w, w2, re[ISO_NDIR], im[ISO_NDIR];
     for (size_t k = 0; k < MODAL_BLOCK; k++) w[k] = omega[k < m ? k : m - 1];
@@ -938,6 +931,52 @@ static void modal_block(const iso_solver *s, size_t m, const double *omega, doub
             E[k * ISO_NDIR + d] = ok * emax <= rig[k] ? INFINITY : Ed[k];
         }
     }
+}
+
+/* Copies of the kernel compiled for AVX2 and AVX-512 beside the baseline
+ * one, chosen once per process from the CPU (no ifunc: a resolver runs
+ * before the sanitizers' runtimes are up). The results are the same
+ * bitwise: the same IEEE operations lane by lane, no FMA (-std=c11 does not
+ * contract). */
+typedef void (*modal_kernel)(const iso_solver *, size_t, const double *, double *);
+static void modal_block_base(const iso_solver *s, size_t m, const double *omega, double *E)
+{
+    modal_block_body(s, m, omega, E);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ISO_MODAL_X86 1
+__attribute__((target("avx2"))) static void modal_block_avx2(const iso_solver *s, size_t m,
+                                                             const double *omega, double *E)
+{
+    modal_block_body(s, m, omega, E);
+}
+__attribute__((target("avx512f"))) static void modal_block_avx512(const iso_solver *s, size_t m,
+                                                                  const double *omega, double *E)
+{
+    modal_block_body(s, m, omega, E);
+}
+#endif
+
+static modal_kernel modal_pick(void)
+{
+#ifdef ISO_MODAL_X86
+    if (getenv("ISOTUNE_NO_SIMD") == NULL) {
+        __builtin_cpu_init();
+        if (__builtin_cpu_supports("avx512f")) return modal_block_avx512;
+        if (__builtin_cpu_supports("avx2")) return modal_block_avx2;
+    }
+#endif
+    return modal_block_base;
+}
+
+static modal_kernel modal_kern;
+static pthread_once_t modal_once = PTHREAD_ONCE_INIT;
+static void modal_init(void) { modal_kern = modal_pick(); }
+
+static void modal_block(const iso_solver *s, size_t m, const double *omega, double *E)
+{
+    pthread_once(&modal_once, modal_init);
+    modal_kern(s, m, omega, E);
 }
 
 iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega,

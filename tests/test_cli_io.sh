@@ -368,6 +368,12 @@ for spec in "$CASE01" "$BO105"; do
     [ "$lines" = $((pts + 1)) ]
     check "sweep ${spec#"$SRC/"} --points $pts: header and $pts rows" $? "$lines lines" "$((pts + 1))"
 done
+# The AVX2/AVX-512 copies of the modal kernel give the baseline's bytes.
+ISOTUNE_NO_SIMD=1 "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 >"$TMP/nosimd.csv" 2>>"$TMP/err"
+"$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 -j 1 >"$TMP/j1.csv" 2>>"$TMP/err"
+cmp -s "$TMP/j1.csv" "$TMP/nosimd.csv"
+check "sweep: the vector kernel's CSV = the baseline kernel's (ISOTUNE_NO_SIMD=1)" $? \
+    "$(cmp "$TMP/j1.csv" "$TMP/nosimd.csv" 2>&1 | head -c 200)" "identical"
 run sweep "$CASE01" --points 5000 -j 0
 [ "$rc" = 1 ] && [[ $err == *"-j"* ]]
 check "sweep -j 0: usage error" $? "$rc ${err:0:120}" "1, names -j"
