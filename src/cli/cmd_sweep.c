@@ -1,4 +1,5 @@
 /* isotune sweep: effectivity per direction against frequency. */
+#define _DEFAULT_SOURCE /* MAP_ANONYMOUS, MAP_POPULATE */
 #include "cli.h"
 #include "plot.h"
 
@@ -8,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 /* The default sweep (docs/output.md "Sweep defaults"): the 1968 figures'
@@ -74,6 +76,9 @@ static int check_end(iso_solver *sv, iso_method method, const char *opt, const c
 }
 
 enum { CHUNK = 1024 };
+/* The threads' chunks are larger: each hand-over wakes a thread, and a
+ * wake-up costs tens of microseconds on a virtual machine. */
+enum { TCHUNK = 4096 };
 
 /* CSV, computed and written CHUNK points at a time: the arrays stay in
  * cache, and a long sweep needs no memory of its own. */
@@ -121,14 +126,15 @@ typedef struct {
     csv_pool *P;
     size_t index;
     iso_solver *sv;
+    pthread_cond_t cv; /* the writer freed one of this thread's slots */
     csv_slot slot[2];
-    double hz[CHUNK], w[CHUNK], E[CHUNK * ISO_NDIR];
+    double hz[CHUNK], w[CHUNK], E[CHUNK * ISO_NDIR]; /* a quarter chunk at a time */
     char msg[1024];
 } csv_worker;
 
 struct csv_pool {
     pthread_mutex_t mu;
-    pthread_cond_t cv;
+    pthread_cond_t cv; /* a slot became ready */
     int stop;
     size_t n, nchunk, J;
     iso_method method;
@@ -142,28 +148,64 @@ static void *csv_work(void *arg)
     for (size_t c = W->index; c < P->nchunk; c += P->J) {
         csv_slot *sl = &W->slot[(c / P->J) & 1];
         pthread_mutex_lock(&P->mu);
-        while (sl->ready && !P->stop) pthread_cond_wait(&P->cv, &P->mu);
+        while (sl->ready && !P->stop) pthread_cond_wait(&W->cv, &P->mu);
         int stop = P->stop;
         pthread_mutex_unlock(&P->mu);
         if (stop) break;
-        size_t k0 = c * CHUNK, m = P->n - k0 < CHUNK ? P->n - k0 : CHUNK;
-        for (size_t k = 0; k < m; k++) {
-            W->hz[k] = freq_at(k0 + k, P->n);
-            W->w[k] = ISO_HZ * W->hz[k];
+        size_t c0 = c * TCHUNK, c1 = P->n - c0 < TCHUNK ? P->n : c0 + TCHUNK;
+        iso_status st = ISO_OK;
+        sl->len = 0;
+        for (size_t k0 = c0; k0 < c1 && st == ISO_OK; k0 += CHUNK) {
+            size_t m = c1 - k0 < CHUNK ? c1 - k0 : CHUNK;
+            for (size_t k = 0; k < m; k++) {
+                W->hz[k] = freq_at(k0 + k, P->n);
+                W->w[k] = ISO_HZ * W->hz[k];
+            }
+            st = iso_solver_sweep(W->sv, P->method, m, W->w, W->E, NULL);
+            if (st == ISO_OK)
+                sl->len += iso_report_sweep_csv_format(sl->buf + sl->len, m, W->hz, W->E, P->excited);
+            else
+                snprintf(W->msg, sizeof W->msg, "%s", iso_solver_message(W->sv));
         }
-        iso_status st = iso_solver_sweep(W->sv, P->method, m, W->w, W->E, NULL);
-        if (st == ISO_OK)
-            sl->len = iso_report_sweep_csv_format(sl->buf, m, W->hz, W->E, P->excited);
-        else
-            snprintf(W->msg, sizeof W->msg, "%s", iso_solver_message(W->sv));
         pthread_mutex_lock(&P->mu);
         sl->st = st;
         sl->ready = 1;
-        pthread_cond_broadcast(&P->cv);
+        pthread_cond_signal(&P->cv);
         pthread_mutex_unlock(&P->mu);
         if (st != ISO_OK) break;
     }
     return NULL;
+}
+
+/* A slot's buffer, its pages mapped at once (MAP_POPULATE): touched one by
+ * one, their ~500 page faults cost more system time than the formatting
+ * saves on a virtual machine (about 11 us each here). */
+#define SLOT_BYTES ((size_t)TCHUNK * ISO_SWEEP_CSV_ROW_MAX)
+static char *slot_alloc(void)
+{
+#ifdef MAP_POPULATE
+    void *p = mmap(NULL, SLOT_BYTES, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    return p == MAP_FAILED ? NULL : p;
+#else
+    return malloc(SLOT_BYTES);
+#endif
+}
+static void slot_free(char *p)
+{
+    if (!p) return;
+#ifdef MAP_POPULATE
+    munmap(p, SLOT_BYTES);
+#else
+    free(p);
+#endif
+}
+
+static void pool_stop(csv_pool *P, csv_worker *W, size_t J)
+{
+    pthread_mutex_lock(&P->mu);
+    P->stop = 1;
+    for (size_t t = 0; t < J; t++) pthread_cond_signal(&W[t].cv);
+    pthread_mutex_unlock(&P->mu);
 }
 
 /* Returns -1 when the threads could not be set up (the caller falls back to
@@ -171,7 +213,7 @@ static void *csv_work(void *arg)
 static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, iso_method method,
                              const char *path, size_t n, const int excited[ISO_NDIR], size_t J)
 {
-    csv_pool P = {.n = n, .nchunk = (n + CHUNK - 1) / CHUNK, .method = method, .excited = excited};
+    csv_pool P = {.n = n, .nchunk = (n + TCHUNK - 1) / TCHUNK, .method = method, .excited = excited};
     if (J > P.nchunk) J = P.nchunk;
     csv_worker *W = calloc(J, sizeof *W);
     if (!W) return -1;
@@ -180,29 +222,24 @@ static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, 
     pthread_mutex_init(&P.mu, NULL);
     pthread_cond_init(&P.cv, NULL);
     P.J = J;
+    for (size_t t = 0; t < J; t++) pthread_cond_init(&W[t].cv, NULL);
     for (size_t t = 0; t < J; t++) {
         iso_status st;
         W[t].P = &P;
         W[t].index = t;
         W[t].sv = iso_solver_create(model, NULL, exc, &st, NULL, 0);
-        for (int b = 0; b < 2; b++) W[t].slot[b].buf = malloc((size_t)CHUNK * ISO_SWEEP_CSV_ROW_MAX);
+        for (int b = 0; b < 2; b++) W[t].slot[b].buf = slot_alloc();
         if (!W[t].sv || !W[t].slot[0].buf || !W[t].slot[1].buf) goto cleanup;
     }
     for (; started < J; started++)
         if (pthread_create(&W[started].th, NULL, csv_work, &W[started]) != 0) break;
     if (started < J) { /* too few threads: stop those that run, use one */
-        pthread_mutex_lock(&P.mu);
-        P.stop = 1;
-        pthread_cond_broadcast(&P.cv);
-        pthread_mutex_unlock(&P.mu);
+        pool_stop(&P, W, J);
         goto cleanup;
     }
     cli_out out;
     if ((rc = cli_out_open(&out, "sweep", opath))) {
-        pthread_mutex_lock(&P.mu);
-        P.stop = 1;
-        pthread_cond_broadcast(&P.cv);
-        pthread_mutex_unlock(&P.mu);
+        pool_stop(&P, W, J);
         goto cleanup;
     }
     iso_status st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
@@ -226,13 +263,10 @@ static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, 
         }
         pthread_mutex_lock(&P.mu);
         sl->ready = 0;
-        pthread_cond_broadcast(&P.cv);
+        pthread_cond_signal(&w->cv);
         pthread_mutex_unlock(&P.mu);
     }
-    pthread_mutex_lock(&P.mu);
-    P.stop = 1;
-    pthread_cond_broadcast(&P.cv);
-    pthread_mutex_unlock(&P.mu);
+    pool_stop(&P, W, J);
     for (size_t t = 0; t < started; t++) pthread_join(W[t].th, NULL);
     started = 0;
     if (fail != ISO_OK) {
@@ -247,8 +281,9 @@ cleanup:
     for (size_t t = 0; t < started; t++) pthread_join(W[t].th, NULL);
     for (size_t t = 0; t < J; t++) {
         iso_solver_destroy(W[t].sv);
-        free(W[t].slot[0].buf);
-        free(W[t].slot[1].buf);
+        pthread_cond_destroy(&W[t].cv);
+        slot_free(W[t].slot[0].buf);
+        slot_free(W[t].slot[1].buf);
     }
     free(W);
     pthread_cond_destroy(&P.cv);
@@ -332,7 +367,7 @@ int cmd_sweep(int argc, char **argv)
     if (!json && !text && !plot) { /* a figure needs the whole sweep in memory */
         size_t J = jobs ? (size_t)jobs : default_jobs();
         rc = -1;
-        if (J > 1 && n > CHUNK) rc = sweep_csv_threads(model, &cs->excitation, method, path, n, excited, J);
+        if (J > 1 && n > TCHUNK) rc = sweep_csv_threads(model, &cs->excitation, method, path, n, excited, J);
         if (rc < 0) rc = sweep_csv_chunked(sv, method, path, n, excited);
         goto done;
     }
