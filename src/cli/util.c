@@ -350,6 +350,11 @@ double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp)
 
 /* ---- Atomic output ------------------------------------------------------ */
 
+/* A result file's stdio buffer, as standard output's (main.c): a write
+ * system call per 4 KiB, stdio's default for a file, cost 8 ms of a
+ * 11 MB sweep on a virtual machine, where a system call is dear. */
+#define OUT_BUFSIZE (1 << 16)
+
 int cli_out_open(cli_out *o, const char *cmd, const char *path)
 {
     o->f = stdout;
@@ -368,6 +373,7 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
             fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, path, strerror(errno));
             return EXIT_OUTPUT;
         }
+        setvbuf(o->f, NULL, _IOFBF, OUT_BUFSIZE);
         return EXIT_OK;
     }
     /* A symbolic link keeps pointing at the file: its target is replaced. */
@@ -408,6 +414,7 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
         o->f = NULL;
         return EXIT_OUTPUT;
     }
+    setvbuf(o->f, NULL, _IOFBF, OUT_BUFSIZE);
     return EXIT_OK;
 }
 
