@@ -228,5 +228,37 @@ done
 [ "$(ls "$REF"/*.json | wc -l)" = "$(ls "$B"/*.json | wc -l)" ] || same=0
 check "batch resume: every result equals the uninterrupted batch's" $([ $same = 1 ]; echo $?) "$same" 1
 
+# ---- a signal while a result file is being written -------------------------
+# sweep -o: the default action of SIGINT/SIGTERM ends the process, and the
+# temporary ".NAME.XXXXXX" beside the result must go with it (and no result
+# file appears). 3e7 points: some seconds of writing.
+# A background job of a script starts with SIGINT ignored (and isotune
+# keeps an ignored signal ignored), so the INT run restores its default
+# action first.
+dfl_int() { exec python3 -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execv(sys.argv[1], sys.argv[1:])' "$@"; }
+for sig in INT TERM; do
+    [ $sig = INT ] && [ $have_python = 0 ] && continue
+    mkdir -p "$TMP/sw$sig"
+    launch=()
+    [ $sig = INT ] && launch=(dfl_int)
+    "${launch[@]}" "$BIN" sweep "$SRC/problems/kaman1968/case01.yaml" --from 1 --to 100 --points 30000000 \
+        -j 1 -o "$TMP/sw$sig/big.csv" >/dev/null 2>"$TMP/err" &
+    pid=$!
+    seen=0
+    for i in $(seq 600); do
+        if compgen -G "$TMP/sw$sig/.big.csv.*" >/dev/null; then seen=1; break; fi
+        kill -0 "$pid" 2>/dev/null || break
+        sleep 0.02
+    done
+    sleep 0.1
+    kill -$sig "$pid"
+    finish
+    want=$([ $sig = INT ] && echo 130 || echo 143)
+    left=$(ls -A "$TMP/sw$sig" | tr '\n' ' ')
+    [ $seen = 1 ] && [ "$rc" = "$want" ] && [ -z "$left" ]
+    check "sweep -o, SIG$sig while writing: exit $want, no temporary file, no result" $? \
+        "seen $seen, rc $rc, left '$left'" "seen 1, rc $want, left ''"
+done
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

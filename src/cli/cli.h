@@ -124,7 +124,12 @@ typedef struct {
     char *tmp;        /* temporary path (NULL: stdout or a non-regular file) */
     char *real;       /* path resolved when it is a symbolic link, else NULL */
     const char *path; /* final path */
+    int tmp_slot;     /* its entry in the signal handler's list, or -1 */
 } cli_out;
+
+/* Remove every temporary output file still open (async-signal-safe: the
+ * handlers call it before the process ends on a signal). */
+void cli_out_unlink_temps(void);
 
 /* Open path for writing (NULL or "-": stdout). A file is written to a
  * temporary file in the same directory and renamed over path by

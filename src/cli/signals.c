@@ -1,6 +1,8 @@
 /* SIGINT / SIGTERM: a flag for the optimizer's interrupt seam (signals.h). */
 #include "signals.h"
 
+#include "cli.h"
+
 #include "pool.h"
 
 #include <signal.h>
@@ -11,10 +13,14 @@ static volatile sig_atomic_t g_sig;
 static int g_mode, g_installed;
 static struct sigaction g_old_int, g_old_term;
 
-/* Async-signal-safe: a store, and _exit for the second signal at the top. */
+/* Async-signal-safe: a store, and for the second signal at the top the
+ * temporary output files removed (unlink) and _exit. */
 static void on_signal(int sig)
 {
-    if (g_sig && g_mode == CLI_SIG_TOP) _exit(128 + sig);
+    if (g_sig && g_mode == CLI_SIG_TOP) {
+        cli_out_unlink_temps();
+        _exit(128 + sig);
+    }
     if (!g_sig) g_sig = sig;
 }
 

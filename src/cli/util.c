@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -355,8 +356,66 @@ double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp)
  * 11 MB sweep on a virtual machine, where a system call is dear. */
 #define OUT_BUFSIZE (1 << 16)
 
+/* The temporary files being written, for the signal handlers: a SIGINT or
+ * SIGTERM that ends the process (the default action, or the second signal
+ * of an optimisation, cli_signals) must not leave ".NAME.XXXXXX" behind.
+ * Fixed storage, so the handler only reads it and calls unlink. */
+enum { OUT_TMP_MAX = 8, OUT_TMP_PATH = 4096 };
+static char g_out_tmp[OUT_TMP_MAX][OUT_TMP_PATH];
+static volatile sig_atomic_t g_out_used[OUT_TMP_MAX];
+
+void cli_out_unlink_temps(void)
+{
+    for (int i = 0; i < OUT_TMP_MAX; i++)
+        if (g_out_used[i]) unlink(g_out_tmp[i]);
+}
+
+/* Installed for SIGINT and SIGTERM while their action is the default: remove
+ * the temporary files, then end by the signal as before. */
+static void out_on_signal(int sig)
+{
+    cli_out_unlink_temps();
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static int out_tmp_remember(const char *tmp)
+{
+    static int installed;
+    if (!installed) {
+        installed = 1;
+        int sigs[2] = {SIGINT, SIGTERM};
+        for (int k = 0; k < 2; k++) {
+            struct sigaction old;
+            if (sigaction(sigs[k], NULL, &old) == 0 && old.sa_handler == SIG_DFL &&
+                !(old.sa_flags & SA_SIGINFO)) {
+                struct sigaction sa;
+                memset(&sa, 0, sizeof sa);
+                sa.sa_handler = out_on_signal;
+                sigemptyset(&sa.sa_mask);
+                sigaction(sigs[k], &sa, NULL);
+            }
+        }
+    }
+    if (strlen(tmp) >= OUT_TMP_PATH) return -1;
+    for (int i = 0; i < OUT_TMP_MAX; i++)
+        if (!g_out_used[i]) {
+            memcpy(g_out_tmp[i], tmp, strlen(tmp) + 1);
+            g_out_used[i] = 1;
+            return i;
+        }
+    return -1;
+}
+
+static void out_tmp_forget(cli_out *o)
+{
+    if (o->tmp_slot >= 0) g_out_used[o->tmp_slot] = 0;
+    o->tmp_slot = -1;
+}
+
 int cli_out_open(cli_out *o, const char *cmd, const char *path)
 {
+    o->tmp_slot = -1;
     o->f = stdout;
     o->tmp = NULL;
     o->real = NULL;
@@ -393,6 +452,7 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
     }
     snprintf(o->tmp, len, "%.*s.%s.XXXXXX", (int)dlen, target, target + dlen);
     int fd = mkstemp(o->tmp);
+    if (fd >= 0) o->tmp_slot = out_tmp_remember(o->tmp);
     if (fd < 0) {
         fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, path, strerror(errno));
         free(o->tmp);
@@ -408,6 +468,7 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
         fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, path, strerror(errno));
         close(fd);
         unlink(o->tmp);
+        out_tmp_forget(o);
         free(o->tmp);
         free(o->real);
         o->tmp = o->real = NULL;
@@ -468,8 +529,9 @@ static int out_commit(cli_out *o, const char *cmd, int ok, int hint)
     o->f = NULL;
     if (ok && !err && rename(o->tmp, target) != 0) err = errno;
     int rc = EXIT_OK;
+    if (!ok || err) unlink(o->tmp);
+    out_tmp_forget(o); /* after the rename or the unlink: no window without either */
     if (!ok || err) {
-        unlink(o->tmp);
         if (ok) {
             cli_write_error(cmd, o->path, err);
             rc = EXIT_OUTPUT;
