@@ -1363,7 +1363,7 @@ typedef struct {
                                       of the scaled Jacobian of [objective; active
                                       constraints] is <= flat_tol times the
                                       largest (or the Jacobian is all zero);
-                                      [0, 1), default 1e-8 */
+                                      [0, 1), default 1e-6 */
 } iso_opt_settings;
 
 void iso_opt_settings_default(iso_opt_settings *s);

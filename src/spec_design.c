@@ -726,6 +726,14 @@ static void objective_term(spec_ctx *c, ynode *it, design_desc *d, size_t *cap)
         SPEC_FAILK(c, ymap_get(it, "over"), "over", "%s has its own speed band (speed_band:)", q);
 }
 
+/* A tolerance that is a fraction of a range: [0, 1). */
+static double spec_fraction(spec_ctx *c, ynode *v)
+{
+    double x = spec_nonneg(c, v, SPEC_D_NONE);
+    if (!(x < 1)) SPEC_FAIL(c, v, "expected a fraction from 0 up to (not including) 1, got %g", x);
+    return x;
+}
+
 static void optimizer_section(spec_ctx *c, ynode *n, iso_opt_settings *o)
 {
     spec_need_map(c, n, "optimizer settings");
@@ -767,11 +775,14 @@ static void optimizer_section(spec_ctx *c, ynode *n, iso_opt_settings *o)
     if ((v = ymap_get(n, "multistart_x_tol"))) SPEC_WITH_KEY(c, "multistart_x_tol", o->multistart_x_tol = spec_positive(c, v, SPEC_D_NONE));
     if ((v = ymap_get(n, "multistart_f_tol"))) SPEC_WITH_KEY(c, "multistart_f_tol", o->multistart_f_tol = spec_positive(c, v, SPEC_D_NONE));
     if ((v = ymap_get(n, "multistart_kkt_tol"))) SPEC_WITH_KEY(c, "multistart_kkt_tol", o->multistart_kkt_tol = spec_positive(c, v, SPEC_D_NONE));
+    if ((v = ymap_get(n, "bound_tol"))) SPEC_WITH_KEY(c, "bound_tol", o->bound_tol = spec_fraction(c, v));
+    if ((v = ymap_get(n, "flat_tol"))) SPEC_WITH_KEY(c, "flat_tol", o->flat_tol = spec_fraction(c, v));
     spec_finish_map_list(c, n, "algorithm, local_algorithm, xtol_rel, ftol_rel, constraint_tol, max_evaluations, "
                      "max_seconds, seed, population, global_max_evaluations, polish_fraction, penalty_rho, "
                      "ipopt_tol, feasibility_phase, feasibility_max_evaluations, feasibility_global_evaluations, "
                      "feasibility_margin, stall_evaluations, restart_after_phase, multistart_max_starts, "
-                     "multistart_stall_starts, multistart_x_tol, multistart_f_tol, multistart_kkt_tol");
+                     "multistart_stall_starts, multistart_x_tol, multistart_f_tol, multistart_kkt_tol, "
+                     "bound_tol, flat_tol");
     char m[256];
     if (iso_opt_settings_validate(o, m, sizeof m) != ISO_OK) SPEC_FAIL(c, n, "%s", m);
 }

@@ -7,7 +7,8 @@
 #include <string.h>
 
 static const spec_key study_keys[] = {
-    {"pareto", 0, "the Pareto front's settings {objectives, points, range, chain, reference}"},
+    {"pareto", 0, "the Pareto front's settings {objectives, points, range, chain, reference, "
+                  "repair_passes, chain_start}"},
 };
 
 static const spec_key pareto_keys[] = {
@@ -16,6 +17,8 @@ static const spec_key pareto_keys[] = {
     {"range", 0, "[lo, hi] of B, with units"},
     {"chain", 0, "points per warm-start chain, >= 1"},
     {"reference", 0, "[A, B], the hypervolume reference point, with units"},
+    {"repair_passes", 0, "passes of the repair of dominated points, 0..100 (0: off)"},
+    {"chain_start", 0, "where each chain starts: interpolate or nearest_anchor"},
 };
 
 /* The spec dimension of a quantity's values. */
@@ -39,7 +42,8 @@ static void pair(spec_ctx *c, ynode *v, const char *key, iso_dimension d0, iso_d
 static void parse_pareto(spec_ctx *c, ynode *n, iso_pareto_settings *ps)
 {
     spec_keys T = SPEC_KEYS(pareto_keys);
-    spec_need_map(c, n, "the Pareto settings {objectives, points, range, chain, reference}");
+    spec_need_map(c, n, "the Pareto settings {objectives, points, range, chain, reference, repair_passes, "
+                        "chain_start}");
     ynode *v;
     if ((v = spec_get(c, n, T, "objectives"))) {
         size_t old = spec_path_push(c, "objectives");
@@ -53,6 +57,19 @@ static void parse_pareto(spec_ctx *c, ynode *n, iso_pareto_settings *ps)
     }
     if ((v = spec_get(c, n, T, "points"))) SPEC_WITH_KEY(c, "points", ps->points = (int)spec_integer(c, v, 2, 10000));
     if ((v = spec_get(c, n, T, "chain"))) SPEC_WITH_KEY(c, "chain", ps->chain = (int)spec_integer(c, v, 1, 10000));
+    if ((v = spec_get(c, n, T, "repair_passes")))
+        SPEC_WITH_KEY(c, "repair_passes", ps->repair_passes = (int)spec_integer(c, v, 0, 100));
+    if ((v = spec_get(c, n, T, "chain_start"))) {
+        size_t old = spec_path_push(c, "chain_start");
+        const char *t = spec_scalar(c, v, "interpolate or nearest_anchor");
+        if (!strcmp(t, "interpolate"))
+            ps->chain_start = ISO_PARETO_START_INTERPOLATE;
+        else if (!strcmp(t, "nearest_anchor"))
+            ps->chain_start = ISO_PARETO_START_NEAREST_ANCHOR;
+        else
+            SPEC_FAIL(c, v, "expected interpolate or nearest_anchor, got \"%s\"", t);
+        spec_path_pop(c, old);
+    }
     iso_dimension dA = dim_of(ps->objectives[0]), dB = dim_of(ps->objectives[1]);
     if ((v = spec_get(c, n, T, "range"))) {
         pair(c, v, "range", dB, dB, ps->range);

@@ -470,11 +470,37 @@ static void spec_section(void)
                      "%s -> %s: ISO_ERR_SPEC at %s (%s)", bad[k].from, bad[k].to, bad[k].key, m);
             free(t);
         }
+    }
+    /* repair_passes, chain_start and the optimizer's result-flag tolerances
+     * are read (defaults 4, interpolate, 1e-6, 1e-6 otherwise). */
+    if (text) {
+        static const char *extra = "    points: 4\n    repair_passes: 0\n    chain_start: nearest_anchor";
+        const char *at = strstr(text, "    points: 4");
+        const char *opt = strstr(text, "constraint_tol: 1e-6}");
+        if (tu_check(at && opt && opt < at, "pareto-case06-table9.yaml: the optimizer line, then points: 4")) {
+            size_t n = strlen(text) + 256;
+            char *t = malloc(n);
+            int k = snprintf(t, n, "%.*sconstraint_tol: 1e-6, bound_tol: 1e-3, flat_tol: 0}%.*s%s%s",
+                             (int)(opt - text), text, (int)(at - opt - 21), opt + 21, extra, at + 13);
+            tu_check(k > 0 && (size_t)k < n, "text fits");
+            iso_status st = iso_spec_load_string(sp, t, strlen(t), "study-keys.yaml", NULL);
+            if (tu_check(st == ISO_OK, "repair_passes/chain_start/bound_tol/flat_tol load: %s", iso_spec_message(sp))) {
+                iso_spec_pareto_settings(sp, &set);
+                tu_check(set.repair_passes == 0 && set.chain_start == ISO_PARETO_START_NEAREST_ANCHOR,
+                         "repair_passes 0 (%d), chain_start nearest_anchor (%d)", set.repair_passes,
+                         (int)set.chain_start);
+                tu_check(set.opt.bound_tol == 1e-3 && set.opt.flat_tol == 0, "bound_tol 1e-3 (%g), flat_tol 0 (%g)",
+                         set.opt.bound_tol, set.opt.flat_tol);
+            }
+            free(t);
+        }
         free(text);
     }
     /* No section: the defaults over the spec's optimizer settings. */
     if (iso_spec_load_file(sp, tu_path("problems/kaman1968/tune-case06.yaml"), NULL) == ISO_OK) {
-        tu_check(iso_spec_pareto_settings(sp, &set) == 0 && set.points == 21 && isnan(set.range[0]),
+        tu_check(iso_spec_pareto_settings(sp, &set) == 0 && set.points == 21 && isnan(set.range[0]) &&
+                     set.repair_passes == 4 && set.chain_start == ISO_PARETO_START_INTERPOLATE &&
+                     set.opt.bound_tol == 1e-6 && set.opt.flat_tol == 1e-6,
                  "no section: defaults");
         tu_check(set.opt.constraint_tol == 1e-6, "no section: the spec's optimizer settings");
     }
