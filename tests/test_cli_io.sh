@@ -368,6 +368,22 @@ for spec in "$CASE01" "$BO105"; do
     [ "$lines" = $((pts + 1)) ]
     check "sweep ${spec#"$SRC/"} --points $pts: header and $pts rows" $? "$lines lines" "$((pts + 1))"
 done
+# Every bundled aircraft spec (problems/, tests/data/ but bad/): -j 3 gives
+# the bytes of -j 1 (9,000 points: three pieces, so the threads run).
+nspec=0
+ndiff=0
+while IFS= read -r f; do
+    "$BIN" sweep "$f" --points 9000 -j 1 >"$TMP/a.csv" 2>/dev/null || continue
+    "$BIN" sweep "$f" --points 9000 -j 3 >"$TMP/b.csv" 2>/dev/null
+    nspec=$((nspec + 1))
+    cmp -s "$TMP/a.csv" "$TMP/b.csv" || {
+        ndiff=$((ndiff + 1))
+        echo "  -j 3 differs: ${f#"$SRC/"}"
+    }
+done < <(find "$SRC/problems" "$SRC/tests/data" -name '*.yaml' -not -path '*/bad/*' | sort)
+[ "$nspec" -ge 40 ] && [ "$ndiff" = 0 ]
+check "sweep -j 3 = -j 1 on every bundled aircraft spec" $? "$nspec specs, $ndiff differ" ">= 40 specs, 0 differ"
+
 # The AVX2/AVX-512 copies of the modal kernel give the baseline's bytes.
 ISOTUNE_NO_SIMD=1 "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 >"$TMP/nosimd.csv" 2>>"$TMP/err"
 "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 -j 1 >"$TMP/j1.csv" 2>>"$TMP/err"
