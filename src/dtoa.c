@@ -178,31 +178,70 @@ static const char two_digits[201] = "0001020304050607080910111213141516171819202
                                     "50515253545556575859606162636465666768697071727374"
                                     "75767778798081828384858687888990919293949596979899";
 
-/* Eight digits of x < 10^8 at p, with leading zeros, without divisions:
+/* Eight digits of x < 10^8, with leading zeros, as eight characters packed
+ * in a uint64_t, first digit in the lowest byte, without divisions:
  * y = x 2^32 / 10^6 in 32.32 fixed point (the multiplier rounded up and one
  * unit added, so y is never below the exact value and the fraction's error
  * stays under 1/10^6 of it); each multiplication of the fraction by 100 then
  * brings the next two digits into the integer part. Checked for every
  * x < 10^8 (exhaustively, when it was written). */
-static inline void write8(char *p, uint32_t x)
+static inline uint64_t digits8(uint32_t x)
 {
     uint64_t y = (((uint64_t)x * 4503599628ULL) >> 20) + 1; /* 4503599628 = ceil(2^52 / 10^6) */
-    memcpy(p, two_digits + 2 * (y >> 32), 2);
+    uint16_t d[4];
+    memcpy(&d[0], two_digits + 2 * (y >> 32), 2);
     y = (y & 0xffffffffULL) * 100;
-    memcpy(p + 2, two_digits + 2 * (y >> 32), 2);
+    memcpy(&d[1], two_digits + 2 * (y >> 32), 2);
     y = (y & 0xffffffffULL) * 100;
-    memcpy(p + 4, two_digits + 2 * (y >> 32), 2);
+    memcpy(&d[2], two_digits + 2 * (y >> 32), 2);
     y = (y & 0xffffffffULL) * 100;
-    memcpy(p + 6, two_digits + 2 * (y >> 32), 2);
+    memcpy(&d[3], two_digits + 2 * (y >> 32), 2);
+    uint64_t v;
+    memcpy(&v, d, 8);
+    return v;
 }
 
-/* The nd digits of f at d[0..nd-1], from the right. */
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+/* The k (1..8) digits of x < 10^k at p: the packed eight with the leading
+ * zeros shifted out, stored as 8 bytes (p[k..7] get zero bytes, which the
+ * caller overwrites or leaves past the end). */
+static inline void store_k(char *p, uint32_t x, int k)
+{
+    uint64_t v = digits8(x) >> (8 * (8 - k));
+    memcpy(p, &v, 8);
+}
+
+/* The nd (1..17) digits of f at d[0..nd-1], with fixed-size stores, no
+ * loop: up to 8 bytes past d + nd are written (within ISO_DTOA_BUFSIZE for
+ * every layout of iso_dtoa_shortest: at most buf + 24). */
+static inline void write_digits(char *d, uint64_t f, int nd)
+{
+    if (nd <= 8) {
+        store_k(d, (uint32_t)f, nd);
+        return;
+    }
+    uint64_t hi = f / 100000000;
+    uint32_t lo = (uint32_t)(f - hi * 100000000);
+    int k = nd - 8;
+    if (k == 9) { /* 17 digits */
+        uint32_t d0 = (uint32_t)(hi / 100000000);
+        *d++ = (char)('0' + d0);
+        hi -= (uint64_t)d0 * 100000000;
+        k = 8;
+    }
+    store_k(d, (uint32_t)hi, k);
+    uint64_t v = digits8(lo);
+    memcpy(d + k, &v, 8);
+}
+#else
+/* The nd digits of f at d[0..nd-1], from the right (any byte order). */
 static inline void write_digits(char *d, uint64_t f, int nd)
 {
     char *p = d + nd;
     while (f >= 100000000) {
         p -= 8;
-        write8(p, (uint32_t)(f % 100000000));
+        uint64_t v = digits8((uint32_t)(f % 100000000));
+        for (int i = 0; i < 8; i++) p[i] = (char)(v >> (8 * i));
         f /= 100000000;
     }
     uint32_t x = (uint32_t)f;
@@ -218,6 +257,7 @@ static inline void write_digits(char *d, uint64_t f, int nd)
         *--p = (char)('0' + x);
     }
 }
+#endif
 
 int iso_dtoa_shortest(char *buf, double v)
 {
