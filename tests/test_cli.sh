@@ -861,5 +861,23 @@ run damping --help
 [ "$rc" = 0 ] && [[ $out == *"usage: isotune damping SPEC --eta LIST | --c LIST"* ]]
 check "damping --help" $? "$rc" 0
 
+# Option values attached, as getopt allows: "--points=500", "-j2", "-oFILE"
+# give what the separated forms give; a flag takes no value, and an unknown
+# name with one is still unknown.
+"$BIN" sweep "$CASE01" --from 1 --to 100 --points 5000 -j 2 -o "$TMP/sep.csv" 2>/dev/null
+"$BIN" sweep "$CASE01" --from=1 --to=100 --points=5000 -j2 -o"$TMP/att.csv" 2>/dev/null
+cmp -s "$TMP/sep.csv" "$TMP/att.csv"
+check "sweep --from=1 --to=100 --points=5000 -j2 -oFILE = the separated options" $? \
+    "$(cmp "$TMP/sep.csv" "$TMP/att.csv" 2>&1 | head -c 120)" identical
+for args in "--csv=1" "--pointsx=3" "-x3" "--points=" "-j0"; do
+    # shellcheck disable=SC2086
+    run sweep "$CASE01" $args
+    [ "$rc" = 1 ] && [ -n "$err" ]
+    check "sweep $args: exit 1 with a message" $? "$rc ($err)" "1"
+done
+run sweep "$CASE01" --points=10 --points 20
+[ "$rc" = 1 ] && [[ $err == *"given twice"* ]]
+check "sweep --points=10 --points 20: given twice" $? "$rc ($err)" "1, given twice"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

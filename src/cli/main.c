@@ -35,7 +35,9 @@ static void usage(FILE *f)
         const cli_command *c = commands[i].cmd;
         fprintf(f, "  %s %s\n      %s\n", c->name, c->synopsis, c->description);
     }
-    fprintf(f, "  version\n      print the version\n\n%s", cli_exit_help);
+    fprintf(f, "  version\n      print the version\n\n"
+               "An option's value follows it (--points 500, -j 2) or is attached (--points=500, -j2).\n\n%s",
+            cli_exit_help);
 }
 
 static int run(int argc, char **argv)

@@ -189,8 +189,27 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
             continue;
         }
         if (!opts_done && a[0] == '-' && a[1] != 0) {
+            /* The value may be attached, as getopt allows: "--points=500",
+             * "-j4", "-oout.csv". */
+            char name[64];
+            const char *attached = NULL;
             size_t j = 0;
             while (j < cmd->n_opts && strcmp(cmd->opts[j].name, a)) j++;
+            if (j == cmd->n_opts) {
+                const char *eq = a[1] == '-' ? strchr(a, '=') : NULL;
+                size_t len = eq ? (size_t)(eq - a) : a[1] != '-' ? 2 : 0;
+                if (len && len < sizeof name) {
+                    memcpy(name, a, len);
+                    name[len] = 0;
+                    for (j = 0; j < cmd->n_opts && strcmp(cmd->opts[j].name, name); j++) {}
+                    if (j < cmd->n_opts && cmd->opts[j].kind != CLI_FLAG) {
+                        attached = a + len + (eq != NULL);
+                        a = cmd->opts[j].name;
+                    } else {
+                        j = cmd->n_opts;
+                    }
+                }
+            }
             if (j == cmd->n_opts) return cli_usage_error(cmd, "unknown option %s (see isotune %s --help)", a, cmd->name);
             const cli_opt *o = &cmd->opts[j];
             if (j < sizeof seen && seen[j]++)
@@ -199,9 +218,10 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
                 *(int *)o->dest = 1;
                 continue;
             }
-            if (i + 1 >= argc) return cli_usage_error(cmd, "option %s needs a value", a);
-            if (o == oopt) outp = argv[i + 1];
-            int rc = parse_value(cmd, o, argv[++i]);
+            if (!attached && i + 1 >= argc) return cli_usage_error(cmd, "option %s needs a value", a);
+            const char *val = attached ? attached : argv[++i];
+            if (o == oopt) outp = val;
+            int rc = parse_value(cmd, o, val);
             if (rc) return rc;
             continue;
         }
