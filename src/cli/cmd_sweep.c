@@ -107,16 +107,19 @@ static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path
     return cli_out_finish(&out, "sweep", st);
 }
 
-/* The same CSV from J threads. Chunk c is computed and formatted by thread
- * c % J into the buffer (c / J) % 2 of its two, and the main thread writes
- * the chunks in order, so the bytes are those of sweep_csv_chunked whatever
- * J is (a point's value does not depend on the chunk it is in:
- * iso_solver_sweep). Each thread has its own solver: the solver's workspace
- * and message are per handle. */
+/* The same CSV from J threads, the main thread one of them. Chunk c is
+ * computed and formatted by thread c % J into the buffer (c / J) % 2 of its
+ * two. Whichever thread finds the next chunk in order ready, with no other
+ * thread writing, writes it and every chunk after it that is ready. So
+ * there is no writer thread of its own: J threads use J CPUs. (A third
+ * thread on two CPUs cost more than it saved.) The bytes are those of
+ * sweep_csv_chunked whatever J is: a point's value does not depend on the
+ * chunk it is in (iso_solver_sweep). Each thread has its own solver,
+ * because the solver's workspace and message are per handle. */
 typedef struct {
     char *buf;
     size_t len;
-    int ready;       /* 1: formatted, waiting for the writer */
+    int ready;       /* 1: formatted, not yet written */
     iso_status st;   /* of the chunk's sweep */
 } csv_slot;
 
@@ -126,7 +129,7 @@ typedef struct {
     csv_pool *P;
     size_t index;
     iso_solver *sv;
-    pthread_cond_t cv; /* the writer freed one of this thread's slots */
+    pthread_cond_t cv; /* one of this thread's slots was written */
     csv_slot slot[2];
     double hz[CHUNK], w[CHUNK], E[CHUNK * ISO_NDIR]; /* a quarter chunk at a time */
     char msg[1024];
@@ -134,12 +137,57 @@ typedef struct {
 
 struct csv_pool {
     pthread_mutex_t mu;
-    pthread_cond_t cv; /* a slot became ready */
-    int stop;
+    int stop;            /* a failure: every thread ends */
+    int writing;         /* a thread is writing (outside the lock) */
+    size_t next;         /* the next chunk to write */
     size_t n, nchunk, J;
     iso_method method;
     const int *excited;
+    csv_worker *W;
+    FILE *out;
+    iso_status fail;     /* the first failing chunk's status, in order */
+    const char *fail_msg;
+    int werr;            /* errno of a failed write */
 };
+
+static csv_slot *slot_of(csv_pool *P, size_t c) { return &P->W[c % P->J].slot[(c / P->J) & 1]; }
+
+static void pool_stop_locked(csv_pool *P)
+{
+    P->stop = 1;
+    for (size_t t = 0; t < P->J; t++) pthread_cond_signal(&P->W[t].cv);
+}
+
+/* With P->mu held: write the ready chunks from P->next on, unless another
+ * thread is at it. */
+static void drain_locked(csv_pool *P)
+{
+    while (!P->writing && !P->stop && P->next < P->nchunk && slot_of(P, P->next)->ready) {
+        size_t c = P->next;
+        csv_slot *sl = slot_of(P, c);
+        if (sl->st != ISO_OK) {
+            P->fail = sl->st;
+            P->fail_msg = P->W[c % P->J].msg;
+            pool_stop_locked(P);
+            return;
+        }
+        P->writing = 1;
+        pthread_mutex_unlock(&P->mu);
+        int ok = fwrite(sl->buf, 1, sl->len, P->out) == sl->len;
+        int err = errno;
+        pthread_mutex_lock(&P->mu);
+        P->writing = 0;
+        if (!ok) {
+            P->werr = err;
+            P->fail = ISO_ERR_IO;
+            pool_stop_locked(P);
+            return;
+        }
+        sl->ready = 0;
+        P->next = c + 1;
+        pthread_cond_signal(&P->W[c % P->J].cv);
+    }
+}
 
 static void *csv_work(void *arg)
 {
@@ -170,7 +218,7 @@ static void *csv_work(void *arg)
         pthread_mutex_lock(&P->mu);
         sl->st = st;
         sl->ready = 1;
-        pthread_cond_signal(&P->cv);
+        drain_locked(P);
         pthread_mutex_unlock(&P->mu);
         if (st != ISO_OK) break;
     }
@@ -200,14 +248,6 @@ static void slot_free(char *p)
 #endif
 }
 
-static void pool_stop(csv_pool *P, csv_worker *W, size_t J)
-{
-    pthread_mutex_lock(&P->mu);
-    P->stop = 1;
-    for (size_t t = 0; t < J; t++) pthread_cond_signal(&W[t].cv);
-    pthread_mutex_unlock(&P->mu);
-}
-
 /* Returns -1 when the threads could not be set up (the caller falls back to
  * one thread), else the exit code. */
 static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, iso_method method,
@@ -220,8 +260,8 @@ static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, 
     size_t started = 0;
     int rc = -1;
     pthread_mutex_init(&P.mu, NULL);
-    pthread_cond_init(&P.cv, NULL);
     P.J = J;
+    P.W = W;
     for (size_t t = 0; t < J; t++) pthread_cond_init(&W[t].cv, NULL);
     for (size_t t = 0; t < J; t++) {
         iso_status st;
@@ -231,50 +271,40 @@ static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, 
         for (int b = 0; b < 2; b++) W[t].slot[b].buf = slot_alloc();
         if (!W[t].sv || !W[t].slot[0].buf || !W[t].slot[1].buf) goto cleanup;
     }
+    cli_out out;
+    if ((rc = cli_out_open(&out, "sweep", opath))) goto cleanup;
+    P.out = out.f;
+    /* The threads start under the lock, so none computes before the header
+     * is out or the start has failed; this thread then only waits. (As
+     * thread 0 itself it ran 2-3 ms slower here: the scheduler first put the
+     * new thread on this busy CPU.) */
+    pthread_mutex_lock(&P.mu);
     for (; started < J; started++)
         if (pthread_create(&W[started].th, NULL, csv_work, &W[started]) != 0) break;
-    if (started < J) { /* too few threads: stop those that run, use one */
-        pool_stop(&P, W, J);
-        goto cleanup;
-    }
-    cli_out out;
-    if ((rc = cli_out_open(&out, "sweep", opath))) {
-        pool_stop(&P, W, J);
+    if (started < J) { /* fewer threads than asked (the chunks need all J): redo it on one */
+        pool_stop_locked(&P);
+        pthread_mutex_unlock(&P.mu);
+        for (size_t t = 0; t < started; t++) pthread_join(W[t].th, NULL);
+        started = 0;
+        cli_out_commit(&out, "sweep", 0); /* nothing was written */
+        rc = -1;
         goto cleanup;
     }
     iso_status st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
-    iso_status fail = ISO_OK;
-    const char *fail_msg = NULL;
-    int werr = 0;
-    for (size_t c = 0; c < P.nchunk && st == ISO_OK; c++) {
-        csv_worker *w = &W[c % J];
-        csv_slot *sl = &w->slot[(c / J) & 1];
-        pthread_mutex_lock(&P.mu);
-        while (!sl->ready) pthread_cond_wait(&P.cv, &P.mu);
-        pthread_mutex_unlock(&P.mu);
-        if (sl->st != ISO_OK) {
-            fail = sl->st;
-            fail_msg = w->msg;
-            break;
-        }
-        if (fwrite(sl->buf, 1, sl->len, out.f) != sl->len) {
-            werr = errno;
-            st = ISO_ERR_IO;
-        }
-        pthread_mutex_lock(&P.mu);
-        sl->ready = 0;
-        pthread_cond_signal(&w->cv);
-        pthread_mutex_unlock(&P.mu);
+    if (st != ISO_OK) {
+        P.werr = errno;
+        pool_stop_locked(&P);
     }
-    pool_stop(&P, W, J);
+    pthread_mutex_unlock(&P.mu);
     for (size_t t = 0; t < started; t++) pthread_join(W[t].th, NULL);
     started = 0;
-    if (fail != ISO_OK) {
-        fprintf(stderr, "isotune: %s: %s\n", path, fail_msg);
+    if (st == ISO_OK && P.fail == ISO_ERR_IO) st = ISO_ERR_IO;
+    if (P.fail != ISO_OK && P.fail != ISO_ERR_IO) {
+        fprintf(stderr, "isotune: %s: %s\n", path, P.fail_msg);
         cli_out_commit(&out, "sweep", 0);
-        rc = cli_exit_code(fail);
+        rc = cli_exit_code(P.fail);
     } else {
-        errno = werr; /* cli_out_finish names the failed write's reason */
+        errno = P.werr; /* cli_out_finish names the failed write's reason */
         rc = cli_out_finish(&out, "sweep", st);
     }
 cleanup:
@@ -286,7 +316,6 @@ cleanup:
         slot_free(W[t].slot[1].buf);
     }
     free(W);
-    pthread_cond_destroy(&P.cv);
     pthread_mutex_destroy(&P.mu);
     return rc;
 }
