@@ -107,9 +107,9 @@ static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path
     return cli_out_finish(&out, "sweep", st);
 }
 
-/* The same CSV from J threads, the main thread one of them. Chunk c is
- * computed and formatted by thread c % J into the buffer (c / J) % 2 of its
- * two. Whichever thread finds the next chunk in order ready, with no other
+/* The same CSV from J threads (the main thread writes the header and
+ * waits). Chunk c is computed and formatted by thread c % J into the buffer
+ * (c / J) % 2 of its two. Whichever thread finds the next chunk in order ready, with no other
  * thread writing, writes it and every chunk after it that is ready. So
  * there is no writer thread of its own: J threads use J CPUs. (A third
  * thread on two CPUs cost more than it saved.) The bytes are those of
@@ -320,8 +320,8 @@ cleanup:
     return rc;
 }
 
-/* -j's default: the online CPUs, at most 4 (past that the writer, one
- * thread, is the limit). */
+/* -j's default: the online CPUs, at most 4 (past that the writing, one
+ * thread at a time, is the limit). */
 static size_t default_jobs(void)
 {
     long c = sysconf(_SC_NPROCESSORS_ONLN);
