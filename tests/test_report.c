@@ -362,6 +362,33 @@ static void test_solve(void)
         tu_check(ok && worst < 5.1e-9, "sweep CSV: header, empty fields where not excited, values to 9 digits "
                                        "(worst relative %.2g)", worst);
         free(text);
+        {
+            /* The buffer form (sweep -j) writes the bytes of the stream form,
+             * in one piece or in two, and stays within its bound. */
+            double hz[NP];
+            for (int k = 0; k < NP; k++) hz[k] = w[k] / (2 * ISO_PI);
+            CAPTURE(st, text, iso_report_sweep_csv_rows(out, NP, hz, E, ex));
+            size_t cap = (size_t)NP * ISO_SWEEP_CSV_ROW_MAX;
+            char *buf = malloc(cap + 1);
+            size_t n1 = iso_report_sweep_csv_format(buf, 17, hz, E, ex);
+            size_t n2 = iso_report_sweep_csv_format(buf + n1, NP - 17, hz + 17, E + 17 * ISO_NDIR, ex);
+            buf[n1 + n2] = 0;
+            tu_check(st == ISO_OK && text && n1 + n2 == strlen(text) && !strcmp(buf, text) && n1 + n2 <= cap,
+                     "iso_report_sweep_csv_format (17 + 23 rows, %zu bytes) = iso_report_sweep_csv_rows (%zu)",
+                     n1 + n2, text ? strlen(text) : 0);
+            tu_check(iso_report_sweep_csv_format(NULL, 1, hz, E, ex) == 0 &&
+                         iso_report_sweep_csv_format(buf, 0, hz, E, ex) == 0,
+                     "iso_report_sweep_csv_format: NULL buffer or no rows write nothing");
+            /* The row bound holds for the longest numbers. */
+            double hzl = -2.2250738585072014e-308, El[ISO_NDIR];
+            int exl[ISO_NDIR] = {1, 1, 1, 1, 1, 1};
+            for (int d = 0; d < ISO_NDIR; d++) El[d] = -1.2345678901234567e-300;
+            size_t nl = iso_report_sweep_csv_format(buf, 1, &hzl, El, exl);
+            tu_check(nl <= ISO_SWEEP_CSV_ROW_MAX, "longest row %zu bytes <= ISO_SWEEP_CSV_ROW_MAX %d", nl,
+                     ISO_SWEEP_CSV_ROW_MAX);
+            free(buf);
+            free(text);
+        }
         CAPTURE(st, text, iso_report_sweep_text(out, L.spec, ISO_METHOD_DIRECT, NP, w, E, ex));
         tu_check(st == ISO_OK && text && strstr(text, "40 points (direct method)"), "sweep text");
         free(text);
