@@ -59,7 +59,7 @@ lib_src = files(
 
 # -fno-math-errno: the library never reads errno after a math call, and with
 # errno out of the way sqrt and the division of the modal sweep kernel
-# vectorise (src/solver.c modal_block; docs/speed.md). The results do not
+# vectorise (src/solver.c modal_block_body; docs/speed.md). The results do not
 # change: sqrt is correctly rounded either way.
 libisotune = library('isotune', lib_src,
   include_directories : inc,

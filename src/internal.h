@@ -125,16 +125,17 @@ struct iso_solver {
     double *load;        /* nload x n complex interleaved (2n doubles each) */
     double rigid_h[ISO_NDIR]; /* |rigid compliance| per direction (x omega^-2) */
     int excited[ISO_NDIR];
-    /* Modal coefficients: for direction d and mode r, (c_d . phi_r)(phi_r . f_load(d)),
-     * complex interleaved: ISO_NDIR x n x 2. */
-    double *modal_coef;
     /* Poles: the modes grouped by their denominator (lambda, c, k), identical
-     * for the six rigid modes, with the summed coefficients per direction
-     * (pole_ar/pole_ai: n_pole x ISO_NDIR). pole_damped = 0 when every c and
-     * k is zero (the real kernel). */
+     * for the six rigid modes. pole_of[r] is mode r's pole; pole_ar/pole_ai
+     * (n_pole x ISO_NDIR) sum the modal coefficients
+     * (c_d . phi_r)(phi_r . f_load(d)) of its modes. pole_damped = 0 when every
+     * c and k is zero (the real kernel). */
     size_t n_pole;
     int pole_damped;
+    size_t *pole_of;
     double *pole_lam, *pole_c, *pole_k, *pole_ar, *pole_ai;
+    /* The modal kernel's copy for this CPU (solver.c modal_block_body). */
+    void (*modal_kern)(const struct iso_solver *, size_t, const double *, double *);
     /* Direct method: A(omega) factors and right-hand sides (nload columns) */
     iso_frf frf;
     double *work, *Mc;   /* dsygv workspace (lwork) and a copy of M */

@@ -48,7 +48,7 @@ void iso_solver_destroy(iso_solver *s)
     free(s->modal_c);
     free(s->modal_k);
     free(s->load);
-    free(s->modal_coef);
+    free(s->pole_of);
     free(s->pole_lam);
     free(s->pole_c);
     free(s->pole_k);
@@ -514,6 +514,10 @@ out:
     return st;
 }
 
+/* The modal kernel's copy for this CPU, chosen once per process (below). */
+typedef void (*modal_kernel)(const iso_solver *, size_t, const double *, double *);
+static modal_kernel modal_kernel_for_cpu(void);
+
 iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_settings *settings,
                               const iso_excitation *exc, iso_status *status, char *msg, size_t ms)
 {
@@ -552,7 +556,7 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
     s->modal_c = calloc(n, sizeof *s->modal_c);
     s->modal_k = calloc(n, sizeof *s->modal_k);
     s->load = calloc((size_t)s->nload * 2 * n, sizeof *s->load);
-    s->modal_coef = calloc((size_t)ISO_NDIR * n * 2, sizeof *s->modal_coef);
+    s->pole_of = malloc(n * sizeof *s->pole_of);
     s->pole_lam = malloc(n * sizeof *s->pole_lam);
     s->pole_c = malloc(n * sizeof *s->pole_c);
     s->pole_k = malloc(n * sizeof *s->pole_k);
@@ -569,12 +573,13 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
         solver_fail(s, fst, status, msg, ms);
         return NULL;
     }
-    if (fst != ISO_OK || !s->lambda || !s->Phi || !s->load || !s->modal_coef ||
-        !s->pole_lam || !s->pole_c || !s->pole_k || !s->pole_ar || !s->pole_ai || !s->work || !s->Mc || !s->modal_c || !s->modal_k) {
+    if (fst != ISO_OK || !s->lambda || !s->Phi || !s->load || !s->pole_of || !s->pole_lam || !s->pole_c ||
+        !s->pole_k || !s->pole_ar || !s->pole_ai || !s->work || !s->Mc || !s->modal_c || !s->modal_k) {
         iso_fmt(s->msg, sizeof s->msg, "out of memory");
         solver_fail(s, ISO_ERR_NOMEM, status, msg, ms);
         return NULL;
     }
+    s->modal_kern = modal_kernel_for_cpu();
     iso_status st = iso_solver_refresh(s);
     if (st != ISO_OK) {
         solver_fail(s, st, status, msg, ms);
@@ -586,8 +591,9 @@ iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_setting
 /* Poles: a_d/(l - w^2 + i(w c + k)) + b_d/(same) = (a_d + b_d)/(same), so
  * consecutive modes with the same denominator (the six rigid modes, whose
  * lambda is taken as exactly 0) become one term. Sorted eigenvalues put
- * equal denominators next to each other. */
-static void build_poles(iso_solver *s)
+ * equal denominators next to each other. Sets each mode's pole and zeroes
+ * the poles' coefficients, which the modal coefficients then add into. */
+static void group_poles(iso_solver *s)
 {
     size_t n = s->n, P = 0;
     s->pole_damped = 0;
@@ -597,16 +603,14 @@ static void build_poles(iso_solver *s)
             s->pole_lam[P] = lam;
             s->pole_c[P] = c;
             s->pole_k[P] = k;
-            for (int d = 0; d < ISO_NDIR; d++) s->pole_ar[P * ISO_NDIR + d] = s->pole_ai[P * ISO_NDIR + d] = 0;
             s->pole_damped |= c != 0 || k != 0;
             P++;
         }
-        for (int d = 0; d < ISO_NDIR; d++) {
-            s->pole_ar[(P - 1) * ISO_NDIR + d] += s->modal_coef[((size_t)d * n + r) * 2];
-            s->pole_ai[(P - 1) * ISO_NDIR + d] += s->modal_coef[((size_t)d * n + r) * 2 + 1];
-        }
+        s->pole_of[r] = P - 1;
     }
     s->n_pole = P;
+    memset(s->pole_ar, 0, P * ISO_NDIR * sizeof *s->pole_ar);
+    memset(s->pole_ai, 0, P * ISO_NDIR * sizeof *s->pole_ai);
 }
 
 iso_status iso_solver_refresh(iso_solver *s)
@@ -732,7 +736,8 @@ iso_status iso_solver_refresh(iso_solver *s)
         s->excited[d] = hmag[d] * (d >= 3 ? rg : 1.0) > s->set.excitation_tol * scale;
     }
 
-    /* Modal coefficients (c_d . phi_r)(phi_r . f_load(d)). */
+    /* Modal coefficients (c_d . phi_r)(phi_r . f_load(d)), summed per pole. */
+    group_poles(s);
     for (int d = 0; d < ISO_NDIR; d++) {
         const double *cd = model->resp_row + (size_t)d * n;
         const double *f = s->load + (size_t)load_index(s, d) * 2 * n;
@@ -744,11 +749,11 @@ iso_status iso_solver_refresh(iso_solver *s)
                 pfr += phi[i] * f[2 * i];
                 pfi += phi[i] * f[2 * i + 1];
             }
-            s->modal_coef[((size_t)d * n + r) * 2] = cp * pfr;
-            s->modal_coef[((size_t)d * n + r) * 2 + 1] = cp * pfi;
+            size_t p = s->pole_of[r] * ISO_NDIR + (size_t)d;
+            s->pole_ar[p] += cp * pfr;
+            s->pole_ai[p] += cp * pfi;
         }
     }
-    build_poles(s);
     return ISO_OK;
 }
 
@@ -844,14 +849,23 @@ iso_status iso_solver_response(iso_solver *s, iso_method method, double omega, c
  * overflowing or underflowing square is possible in principle and keeps the
  * hypot path; every real case takes the fast one (600,000 calls in a
  * 100,000-point sweep, where glibc's hypot was ~10 % of the run). */
+static inline int sqrt_exact_range(double ss) { return ss >= 0x1p-969 && ss <= 0x1p+1023; }
+
 static inline double cmag(double re, double im)
 {
     double ss = re * re + im * im;
-    return (ss >= 0x1p-969 && ss <= 0x1p+1023) ? sqrt(ss) : hypot(re, im);
+    return sqrt_exact_range(ss) ? sqrt(ss) : hypot(re, im);
+}
+
+/* E_d = |q_rigid,d| / |o_d| (q = rig / o, computed by the caller) with
+ * |q_rigid,d| = |h_d| / omega^2, or INFINITY past effectivity_max. */
+static inline double effectivity_value(double o, double rig, double q, double emax)
+{
+    return o * emax <= rig ? INFINITY : q;
 }
 
 /* Lower-body response magnitudes |o_d| at omega for every direction, by the
- * direct method (the modal one is modal_block). */
+ * direct method (the modal one is modal_block_body). */
 static iso_status response_mags(iso_solver *s, double omega, double o[ISO_NDIR])
 {
     size_t n = s->n;
@@ -924,11 +938,11 @@ static inline __attribute__((always_inline)) void modal_block_body(const iso_sol
         vblock Ed = rig / o;
         for (size_t k = 0; k < m; k++) {
             double ok = o[k];
-            if (!(ss[k] >= 0x1p-969 && ss[k] <= 0x1p+1023)) { /* cmag's hypot range */
+            if (!sqrt_exact_range(ss[k])) { /* cmag's hypot path */
                 ok = hypot(re[d][k], im[d][k]);
                 Ed[k] = rig[k] / ok;
             }
-            E[k * ISO_NDIR + d] = ok * emax <= rig[k] ? INFINITY : Ed[k];
+            E[k * ISO_NDIR + d] = effectivity_value(ok, rig[k], Ed[k], emax);
         }
     }
 }
@@ -938,7 +952,6 @@ static inline __attribute__((always_inline)) void modal_block_body(const iso_sol
  * before the sanitizers' runtimes are up). The results are the same
  * bitwise: the same IEEE operations lane by lane, no FMA (-std=c11 does not
  * contract). */
-typedef void (*modal_kernel)(const iso_solver *, size_t, const double *, double *);
 static void modal_block_base(const iso_solver *s, size_t m, const double *omega, double *E)
 {
     modal_block_body(s, m, omega, E);
@@ -969,22 +982,26 @@ static modal_kernel modal_pick(void)
     return modal_block_base;
 }
 
-static modal_kernel modal_kern;
+static modal_kernel modal_picked;
 static pthread_once_t modal_once = PTHREAD_ONCE_INIT;
-static void modal_init(void) { modal_kern = modal_pick(); }
+static void modal_init(void) { modal_picked = modal_pick(); }
 
-static void modal_block(const iso_solver *s, size_t m, const double *omega, double *E)
+static modal_kernel modal_kernel_for_cpu(void)
 {
     pthread_once(&modal_once, modal_init);
-    modal_kern(s, m, omega, E);
+    return modal_picked;
 }
+
+/* A frequency the effectivity takes: finite and > 0. */
+static const char omega_needed[] = "effectivity needs omega > 0";
+static inline int omega_ok(double omega) { return omega > 0 && isfinite(omega); }
 
 iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega,
                                   double E[ISO_NDIR], int excited[ISO_NDIR])
 {
     if (s) s->msg[0] = 0;
-    if (!s || !E || !(omega > 0) || !isfinite(omega)) {
-        if (s) iso_fmt(s->msg, sizeof s->msg, "effectivity needs omega > 0");
+    if (!s || !E || !omega_ok(omega)) {
+        if (s) iso_fmt(s->msg, sizeof s->msg, "%s", omega_needed);
         return ISO_ERR_INVALID;
     }
     if (excited)
@@ -995,21 +1012,16 @@ iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega
                     "the modal method needs an undamped or proportionally damped model");
             return ISO_ERR_UNSUPPORTED;
         }
-        modal_block(s, 1, &omega, E);
+        s->modal_kern(s, 1, &omega, E);
         return ISO_OK;
     }
     double o[ISO_NDIR];
     iso_status st = response_mags(s, omega, o);
     if (st != ISO_OK) return st;
-    /* E_d = |q_rigid,d| / |o_d| with |q_rigid,d| = |h_d| / omega^2. */
     double w2 = omega * omega;
     for (int d = 0; d < ISO_NDIR; d++) {
-        if (!s->excited[d]) {
-            E[d] = 0;
-            continue;
-        }
         double rig = s->rigid_h[d] / w2;
-        E[d] = (o[d] * s->set.effectivity_max <= rig) ? INFINITY : rig / o[d];
+        E[d] = s->excited[d] ? effectivity_value(o[d], rig, rig / o[d], s->set.effectivity_max) : 0;
     }
     return ISO_OK;
 }
@@ -1031,14 +1043,14 @@ iso_status iso_solver_sweep(iso_solver *s, iso_method method, size_t npts, const
     for (size_t k0 = 0; k0 < npts; k0 += MODAL_BLOCK) {
         size_t m = npts - k0 < MODAL_BLOCK ? npts - k0 : MODAL_BLOCK;
         for (size_t k = 0; k < m; k++)
-            if (!(omega[k0 + k] > 0) || !isfinite(omega[k0 + k])) {
+            if (!omega_ok(omega[k0 + k])) {
                 /* the rows before the bad point, as the point-by-point path */
-                if (k) modal_block(s, k, omega + k0, E + k0 * ISO_NDIR);
+                if (k) s->modal_kern(s, k, omega + k0, E + k0 * ISO_NDIR);
                 if (n_done) *n_done = k0 + k;
-                iso_fmt(s->msg, sizeof s->msg, "effectivity needs omega > 0");
+                iso_fmt(s->msg, sizeof s->msg, "%s", omega_needed);
                 return ISO_ERR_INVALID;
             }
-        modal_block(s, m, omega + k0, E + k0 * ISO_NDIR);
+        s->modal_kern(s, m, omega + k0, E + k0 * ISO_NDIR);
         if (n_done) *n_done = k0 + m;
     }
     return ISO_OK;

@@ -60,6 +60,7 @@ COMMANDS=(
     "sweep $CASE01"
     "sweep $CASE01 --json"
     "sweep $CASE01 --text"
+    "sweep $CASE01 --from 1 --to 100 --points 50000 -j 2"
     "transmissibility $BENCH --from 10 --to 80 --points 200"
     "transmissibility $BENCH --from 10 --to 80 --points 200 --csv"
     "transmissibility $BENCH --from 10 --to 80 --points 200 --json"
@@ -104,6 +105,7 @@ OUTCMDS=(
     "sweep $CASE01 -o"
     "sweep $CASE01 --json -o"
     "sweep $CASE01 --text -o"
+    "sweep $CASE01 --from 1 --to 100 --points 50000 -j 2 -o"
     "transmissibility $BENCH --from 10 --to 80 --points 200 -o"
     "transmissibility $BENCH --from 10 --to 80 --points 200 --json -o"
     "transient $CASE33 --input sin2 --duration 0.6 --load-g 3 --csv -o"
@@ -350,8 +352,8 @@ fi
 
 # ------------------------------------------------------------------------
 # sweep -j: the CSV from several threads is the same bytes as from one
-# (modal on case 1, direct on the damped BO-105), and a write error from
-# the threaded writer is reported as the one-thread writer reports it.
+# (modal on case 1, direct on the damped BO-105). Its write errors are
+# checked with the other commands' above (COMMANDS, OUTCMDS).
 
 BO105="$SRC/problems/iris/bo105.yaml"
 for spec in "$CASE01" "$BO105"; do
@@ -393,26 +395,6 @@ check "sweep: the vector kernel's CSV = the baseline kernel's (ISOTUNE_NO_SIMD=1
 run sweep "$CASE01" --points 5000 -j 0
 [ "$rc" = 1 ] && [[ $err == *"-j"* ]]
 check "sweep -j 0: usage error" $? "$rc ${err:0:120}" "1, names -j"
-if [ -w /dev/full ]; then
-    run sweep "$CASE01" --from 1 --to 100 --points 50000 -j 2 -o /dev/full
-    [ "$rc" = 4 ] && [[ $err == *"writing /dev/full: No space left on device"* ]]
-    check "sweep -j 2 -o /dev/full" $? "$rc (stderr: ${err:0:200})" "4, \"writing /dev/full: No space left on device\""
-    "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 -j 2 >/dev/full 2>"$TMP/err"
-    rc=$?
-    err=$(cat "$TMP/err")
-    [ "$rc" = 4 ] && [[ $err == *"writing standard output: No space left on device"* ]]
-    check "sweep -j 2 >/dev/full" $? "$rc (stderr: ${err:0:200})" "4, \"writing standard output: No space left on device\""
-fi
-printf 'old\n' >"$TMP/o/j.out"
-err=$(
-    trap '' XFSZ
-    ulimit -f 100
-    "$BIN" sweep "$CASE01" --from 1 --to 100 --points 50000 -j 2 -o "$TMP/o/j.out" 2>&1 >/dev/null
-)
-rc=$?
-[ "$rc" = 4 ] && [ "$(cat "$TMP/o/j.out")" = old ] && [ -z "$(ls -A "$TMP/o" | grep -v '^f.out$' | grep -v '^j.out$')" ]
-check "sweep -j 2 -o FILE past the file size limit: exit 4, the old file kept, no temporary left" $? \
-    "$rc (${err:0:160}; $(ls -A "$TMP/o" | tr '\n' ' '))" "4, old, none"
 
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -428,6 +428,21 @@ static void settings(void)
     close_sweep(&w);
 }
 
+/* text with the first `from` replaced by `to` (malloc'd), or NULL when
+ * `from` is not in it. */
+static char *replace_first(const char *text, const char *from, const char *to)
+{
+    const char *at = strstr(text, from);
+    if (!at) return NULL;
+    size_t pre = (size_t)(at - text), nf = strlen(from), nt = strlen(to);
+    char *t = malloc(strlen(text) - nf + nt + 1);
+    if (!t) return NULL;
+    memcpy(t, text, pre);
+    memcpy(t + pre, to, nt);
+    strcpy(t + pre + nt, at + nf);
+    return t;
+}
+
 /* The study.pareto section: read into the settings; errors at their key. */
 static void spec_section(void)
 {
@@ -457,13 +472,8 @@ static void spec_section(void)
              "study.pareto"},
         };
         for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
-            const char *at = strstr(text, bad[k].from);
-            if (!tu_check(at != NULL, "case %zu: text found", k)) continue;
-            size_t pre = (size_t)(at - text), nf = strlen(bad[k].from), nt = strlen(bad[k].to);
-            char *t = malloc(strlen(text) - nf + nt + 1);
-            memcpy(t, text, pre);
-            memcpy(t + pre, bad[k].to, nt);
-            strcpy(t + pre + nt, at + nf);
+            char *t = replace_first(text, bad[k].from, bad[k].to);
+            if (!tu_check(t != NULL, "case %zu: text found", k)) continue;
             iso_status st = iso_spec_load_string(sp, t, strlen(t), "bad-study.yaml", NULL);
             const char *m = iso_spec_message(sp);
             tu_check(st == ISO_ERR_SPEC && strstr(m, bad[k].key) && strstr(m, "bad-study.yaml:"),
@@ -474,15 +484,11 @@ static void spec_section(void)
     /* repair_passes, chain_start and the optimizer's result-flag tolerances
      * are read (defaults 4, interpolate, 1e-6, 1e-6 otherwise). */
     if (text) {
-        static const char *extra = "    points: 4\n    repair_passes: 0\n    chain_start: nearest_anchor";
-        const char *at = strstr(text, "    points: 4");
-        const char *opt = strstr(text, "constraint_tol: 1e-6}");
-        if (tu_check(at && opt && opt < at, "pareto-case06-table9.yaml: the optimizer line, then points: 4")) {
-            size_t n = strlen(text) + 256;
-            char *t = malloc(n);
-            int k = snprintf(t, n, "%.*sconstraint_tol: 1e-6, bound_tol: 1e-3, flat_tol: 0}%.*s%s%s",
-                             (int)(opt - text), text, (int)(at - opt - 21), opt + 21, extra, at + 13);
-            tu_check(k > 0 && (size_t)k < n, "text fits");
+        char *t1 = replace_first(text, "constraint_tol: 1e-6}", "constraint_tol: 1e-6, bound_tol: 1e-3, flat_tol: 0}");
+        char *t = t1 ? replace_first(t1, "    points: 4", "    points: 4\n    repair_passes: 0\n    chain_start: nearest_anchor")
+                     : NULL;
+        free(t1);
+        if (tu_check(t != NULL, "pareto-case06-table9.yaml: the optimizer line and points: 4 found")) {
             iso_status st = iso_spec_load_string(sp, t, strlen(t), "study-keys.yaml", NULL);
             if (tu_check(st == ISO_OK, "repair_passes/chain_start/bound_tol/flat_tol load: %s", iso_spec_message(sp))) {
                 iso_spec_pareto_settings(sp, &set);

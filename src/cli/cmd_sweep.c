@@ -60,6 +60,18 @@ static double freq_at(size_t k, size_t n)
     return logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
 }
 
+/* Points k0..k0+m-1 of n: their frequencies (hz, Hz; w, rad/s) and
+ * effectivities E (m x 6) on the solver sv. */
+static iso_status sweep_piece(iso_solver *sv, iso_method method, size_t k0, size_t m, size_t n, double *hz,
+                              double *w, double *E)
+{
+    for (size_t k = 0; k < m; k++) {
+        hz[k] = freq_at(k0 + k, n);
+        w[k] = ISO_HZ * hz[k];
+    }
+    return iso_solver_sweep(sv, method, m, w, E, NULL);
+}
+
 /* The sweep's ends can be evaluated: an end where the solver refuses the
  * frequency or gives nan is the option's fault (exit 1), not the spec's. */
 static int check_end(iso_solver *sv, iso_method method, const char *opt, const char *txt, double hz,
@@ -92,11 +104,7 @@ static int sweep_csv_chunked(iso_solver *sv, iso_method method, const char *path
     iso_status st = iso_report_sweep_csv(out.f, 0, NULL, NULL, excited);
     for (size_t k0 = 0; k0 < n && st == ISO_OK; k0 += CHUNK) {
         size_t m = n - k0 < CHUNK ? n - k0 : CHUNK;
-        for (size_t k = 0; k < m; k++) {
-            hz[k] = freq_at(k0 + k, n);
-            w[k] = ISO_HZ * hz[k];
-        }
-        st = iso_solver_sweep(sv, method, m, w, E, NULL);
+        st = sweep_piece(sv, method, k0, m, n, hz, w, E);
         if (st != ISO_OK) {
             fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
             cli_out_commit(&out, "sweep", 0);
@@ -205,11 +213,7 @@ static void *csv_work(void *arg)
         sl->len = 0;
         for (size_t k0 = c0; k0 < c1 && st == ISO_OK; k0 += CHUNK) {
             size_t m = c1 - k0 < CHUNK ? c1 - k0 : CHUNK;
-            for (size_t k = 0; k < m; k++) {
-                W->hz[k] = freq_at(k0 + k, P->n);
-                W->w[k] = ISO_HZ * W->hz[k];
-            }
-            st = iso_solver_sweep(W->sv, P->method, m, W->w, W->E, NULL);
+            st = sweep_piece(W->sv, P->method, k0, m, P->n, W->hz, W->w, W->E);
             if (st == ISO_OK)
                 sl->len += iso_report_sweep_csv_format(sl->buf + sl->len, m, W->hz, W->E, P->excited);
             else
@@ -408,11 +412,7 @@ int cmd_sweep(int argc, char **argv)
         rc = EXIT_OUTPUT;
         goto done;
     }
-    for (size_t k = 0; k < n; k++) {
-        hz[k] = freq_at(k, n);
-        w[k] = ISO_HZ * hz[k];
-    }
-    st = iso_solver_sweep(sv, method, n, w, E, NULL);
+    st = sweep_piece(sv, method, 0, n, n, hz, w, E);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, iso_solver_message(sv));
         rc = cli_exit_code(st);

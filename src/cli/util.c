@@ -472,7 +472,6 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
     }
     snprintf(o->tmp, len, "%.*s.%s.XXXXXX", (int)dlen, target, target + dlen);
     int fd = mkstemp(o->tmp);
-    if (fd >= 0) o->tmp_slot = out_tmp_remember(o->tmp);
     if (fd < 0) {
         fprintf(stderr, "isotune %s: cannot write %s: %s\n", cmd, path, strerror(errno));
         free(o->tmp);
@@ -481,6 +480,7 @@ int cli_out_open(cli_out *o, const char *cmd, const char *path)
         o->f = NULL;
         return EXIT_OUTPUT;
     }
+    o->tmp_slot = out_tmp_remember(o->tmp);
     /* mkstemp makes 0600; an output file gets the usual 0666 & ~umask. */
     mode_t um = umask(0);
     umask(um);
