@@ -14,6 +14,53 @@ if not lapack_dep.found()
 endif
 yaml_dep = dependency('yaml-0.1')
 json_dep = dependency('json-c')
+
+# Start-up (docs/speed.md): loading liblapack.so pulls in libblas,
+# libgfortran, libquadmath and libgcc_s, ~1 ms of every command's start on
+# the reference machine, for a few 12 x 12 factorisations. So where Debian's
+# static archives are installed (liblapack-dev, libblas-dev, libyaml-dev and
+# libjson-c-dev ship them), they are linked into libisotune and the command,
+# their symbols kept private (--exclude-libs). The LAPACK routines isotune
+# calls need no Fortran run time once src/xerbla.c replaces XERBLA (whose
+# reference version prints and STOPs); the link test below checks exactly
+# that, and a LAPACK that does need it (OpenBLAS's archive, say) falls back
+# to the shared libraries.
+static_lapack = false
+lapack_link_dep = lapack_dep
+yaml_link_dep = yaml_dep
+json_link_dep = json_dep
+if not get_option('static_deps').disabled()
+  lapack_a = cc.find_library('lapack', static : true, required : false)
+  blas_a = cc.find_library('blas', static : true, required : false)
+  if lapack_a.found() and blas_a.found()
+    static_lapack = cc.links('''
+      #include <stddef.h>
+      void xerbla_(const char *s, const int *i, size_t n) { (void)s; (void)i; (void)n; }
+      void dsygv_(void); void dsyev_(void); void dgetrf_(void); void dgetrs_(void);
+      void zgetrf_(void); void zgetrs_(void); void dpotrf_(void); void dpotrs_(void);
+      void dgebrd_(void); void dorgbr_(void); void dbdsqr_(void);
+      int main(int argc, char **argv) {
+        (void)argv;
+        if (argc > 99) { dsygv_(); dsyev_(); dgetrf_(); dgetrs_(); zgetrf_(); zgetrs_();
+                         dpotrf_(); dpotrs_(); dgebrd_(); dorgbr_(); dbdsqr_(); }
+        return 0;
+      }''', dependencies : [lapack_a, blas_a, m_dep],
+      name : 'static reference LAPACK without the Fortran run time')
+  endif
+  yaml_a = dependency('yaml-0.1', static : true, required : false)
+  json_a = dependency('json-c', static : true, required : false)
+  if static_lapack and yaml_a.found() and json_a.found()
+    lapack_link_dep = declare_dependency(dependencies : [lapack_a, blas_a])
+    yaml_link_dep = yaml_a
+    json_link_dep = json_a
+  else
+    static_lapack = false
+    if get_option('static_deps').enabled()
+      error('static_deps: the static LAPACK/BLAS (needing no libgfortran), libyaml or json-c archive is missing')
+    endif
+  endif
+endif
+summary('static LAPACK, BLAS, libyaml, json-c', static_lapack)
 nlopt_dep = dependency('nlopt')
 ipopt_dep = dependency('ipopt').partial_dependency(compile_args : true)
 dl_dep = cc.find_library('dl', required : false)
@@ -61,10 +108,14 @@ lib_src = files(
 # errno out of the way sqrt and the division of the modal sweep kernel
 # vectorise (src/solver.c modal_block_body; docs/speed.md). The results do not
 # change: sqrt is correctly rounded either way.
+if static_lapack
+  lib_src += files('src/xerbla.c')
+endif
 libisotune = library('isotune', lib_src,
   include_directories : inc,
   c_args : ['-fno-math-errno'],
-  dependencies : [m_dep, lapack_dep, yaml_dep, json_dep, nlopt_dep, ipopt_dep, dl_dep, threads_dep],
+  link_args : static_lapack ? ['-Wl,--exclude-libs,ALL'] : [],
+  dependencies : [m_dep, lapack_link_dep, yaml_link_dep, json_link_dep, nlopt_dep, ipopt_dep, dl_dep, threads_dep],
   version : meson.project_version(),
   install : true)
 
@@ -90,8 +141,13 @@ cli_src += files('src/cli/cmd_new.c')
 mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
 cli_args = mpi_dep.found() ? ['-DISOTUNE_HAVE_MPI'] : []
 mpi_hdr_dep = mpi_dep.found() ? [mpi_dep.partial_dependency(compile_args : true, includes : true), dl_dep, threads_dep] : []
+# The command links the library's own objects, not libisotune.so: one
+# shared object fewer to load and relocate at every start, and no PLT hop
+# into the sweep kernel (docs/speed.md, "Start-up").
 isotune_exe = executable('isotune', cli_src,
-  dependencies : [isotune_dep, json_dep, mpi_hdr_dep, threads_dep],
+  include_directories : inc,
+  objects : libisotune.extract_all_objects(recursive : false),
+  dependencies : [m_dep, lapack_link_dep, yaml_link_dep, json_link_dep, nlopt_dep, dl_dep, mpi_hdr_dep, threads_dep],
   c_args : cli_args,
   install : true)
 

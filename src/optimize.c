@@ -489,10 +489,19 @@ static iso_status feasibility_and_restart(const opt_run *run, double *x, const d
 /* Result flags: bounds, fixed variables, flat directions                    */
 /* ------------------------------------------------------------------------ */
 
-/* LAPACK's SVD (the Fortran symbol, as src/lapack.h declares the others). */
-void dgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a,
-             const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
-             double *work, const int *lwork, int *info);
+/* The three LAPACK steps of dgesvd's M >= N path (the Fortran symbols, as
+ * src/lapack.h declares the others): bidiagonalise, form P^T, and QR-iterate
+ * the bidiagonal. Called one by one rather than through dgesvd because
+ * dgesvd's driver (its workspace queries) needs the Fortran run-time library,
+ * and these three do not, so the reference LAPACK links statically without
+ * it (meson.build; docs/speed.md, "Start-up"). */
+void dgebrd_(const int *m, const int *n, double *a, const int *lda, double *d, double *e,
+             double *tauq, double *taup, double *work, const int *lwork, int *info);
+void dorgbr_(const char *vect, const int *m, const int *n, const int *k, double *a,
+             const int *lda, const double *tau, double *work, const int *lwork, int *info);
+void dbdsqr_(const char *uplo, const int *n, const int *ncvt, const int *nru, const int *ncc,
+             double *d, double *e, double *vt, const int *ldvt, double *u, const int *ldu,
+             double *c, const int *ldc, double *work, int *info);
 
 /* Constraints with g_i >= -OPT_ACTIVE_G (scaled) are active, as in the KKT
  * check of multistart. */
@@ -519,20 +528,49 @@ static int flat_rows(iso_problem *p, const double *y, const size_t *F, const dou
     return 1;
 }
 
-/* SVD of the nr x nf matrix A (column-major, destroyed): singular values sv
- * (nf, zero past min(nr, nf)) and VT (nf x nf). 0 on a LAPACK failure or out
- * of memory. */
+/* SVD of the nr x nf matrix A (column-major, leading dimension nr; destroyed;
+ * room for max(nr, nf) x nf doubles): singular values sv (nf, descending,
+ * zero past min(nr, nf)) and VT (nf x nf, row j the j-th right singular
+ * vector). 0 on a LAPACK failure or out of memory.
+ *
+ *   A = Q B P^T (dgebrd),  B = U_B S V_B^T (dbdsqr, applied to P^T),
+ *   so VT = V_B^T P^T.
+ * A short A (nr < nf) is padded with zero rows to nf x nf: the rows add only
+ * zero singular values, whose right vectors complete the null space, as
+ * dgesvd's JOBVT = 'A' does. */
 static int svd_vt(double *A, size_t nr, size_t nf, double *sv, double *VT)
 {
-    int M = (int)nr, N = (int)nf, lda = M > 0 ? M : 1, ldu = 1, ldvt = N, lwork = -1, info = 0;
-    double wq, u = 0;
-    dgesvd_("N", "A", &M, &N, A, &lda, sv, &u, &ldu, VT, &ldvt, &wq, &lwork, &info);
+    size_t mr = nr;
+    if (nr < nf) {
+        /* widen the leading dimension in place, last column first */
+        for (size_t j = nf; j-- > 0;) {
+            for (size_t i = nr; i-- > 0;) A[i + j * nf] = A[i + j * nr];
+            for (size_t i = nr; i < nf; i++) A[i + j * nf] = 0;
+        }
+        mr = nf;
+    }
+    int M = (int)mr, N = (int)nf, lda = M > 0 ? M : 1, ldvt = N, zero = 0, one = 1, query = -1,
+        info = 0;
+    double q1 = 0, q2 = 0, dum = 0;
+    dgebrd_(&M, &N, A, &lda, sv, &dum, &dum, &dum, &q1, &query, &info);
     if (info != 0) return 0;
-    lwork = (int)wq;
-    double *work = malloc((size_t)(lwork > 1 ? lwork : 1) * sizeof *work);
-    if (!work) return 0;
-    dgesvd_("N", "A", &M, &N, A, &lda, sv, &u, &ldu, VT, &ldvt, work, &lwork, &info);
-    free(work);
+    dorgbr_("P", &N, &N, &N, VT, &ldvt, &dum, &q2, &query, &info);
+    if (info != 0) return 0;
+    size_t lw = (size_t)fmax(fmax(q1, q2), 4.0 * N);
+    int lwork = (int)lw;
+    /* e (N), tauq (N), taup (N), work (lw) */
+    double *e = malloc((3 * nf + lw) * sizeof *e);
+    if (!e) return 0;
+    double *tauq = e + nf, *taup = tauq + nf, *work = taup + nf;
+    dgebrd_(&M, &N, A, &lda, sv, e, tauq, taup, work, &lwork, &info);
+    if (info == 0) {
+        /* the upper triangle of A holds P's reflectors (dgesvd's DLACPY 'U') */
+        for (size_t j = 0; j < nf; j++)
+            for (size_t i = 0; i < nf; i++) VT[i + j * nf] = i <= j ? A[i + j * mr] : 0;
+        dorgbr_("P", &N, &N, &N, VT, &ldvt, taup, work, &lwork, &info);
+    }
+    if (info == 0) dbdsqr_("U", &N, &N, &zero, &zero, sv, e, VT, &ldvt, &dum, &one, &dum, &one, work, &info);
+    free(e);
     for (size_t j = nr < nf ? nr : nf; j < nf; j++) sv[j] = 0;
     return info == 0;
 }

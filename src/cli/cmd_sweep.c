@@ -89,8 +89,12 @@ static int check_end(iso_solver *sv, iso_method method, const char *opt, const c
 
 enum { CHUNK = 1024 };
 /* The threads' chunks are larger: each hand-over wakes a thread, and a
- * wake-up costs tens of microseconds on a virtual machine. */
-enum { TCHUNK = 4096 };
+ * wake-up costs tens of microseconds on a virtual machine. But not much
+ * larger: the slots are fresh memory, and the first write to a fresh page
+ * costs ~4.6 us here even when mmap populated it (docs/speed.md). 2,048
+ * points (four slots of ~235 KB touched) ran the 100,000-point sweep 1.5 ms
+ * faster than 4,096, and 1,024 gave back 0.5 ms in hand-overs. */
+enum { TCHUNK = 2048 };
 
 /* CSV, computed and written CHUNK points at a time: the arrays stay in
  * cache, and a long sweep needs no memory of its own. */
@@ -230,8 +234,8 @@ static void *csv_work(void *arg)
 }
 
 /* A slot's buffer, its pages mapped at once (MAP_POPULATE): touched one by
- * one, their ~500 page faults cost more system time than the formatting
- * saves on a virtual machine (about 11 us each here). */
+ * one, their page faults cost more system time than the formatting saves
+ * on a virtual machine (8.7 us a page here, 4.6 us once populated). */
 #define SLOT_BYTES ((size_t)TCHUNK * ISO_SWEEP_CSV_ROW_MAX)
 static char *slot_alloc(void)
 {
