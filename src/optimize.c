@@ -538,7 +538,7 @@ static int flat_rows(iso_problem *p, const double *y, const size_t *F, const dou
  * A short A (nr < nf) is padded with zero rows to nf x nf: the rows add only
  * zero singular values, whose right vectors complete the null space, as
  * dgesvd's JOBVT = 'A' does. */
-static int svd_vt(double *A, size_t nr, size_t nf, double *sv, double *VT)
+int opt_svd_vt(double *A, size_t nr, size_t nf, double *sv, double *VT)
 {
     size_t mr = nr;
     if (nr < nf) {
@@ -649,7 +649,7 @@ static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_re
         for (size_t j = 0; j < nf; j++) nr = hypot(nr, S[i + j * ld]);
         for (size_t j = 0; j < nf; j++) A[i + j * r] = nr > 1e-300 ? S[i + j * ld] / nr : 0;
     }
-    if (!svd_vt(A, r, nf, sv, VT)) goto done;
+    if (!opt_svd_vt(A, r, nf, sv, VT)) goto done;
     size_t q = 0;
     for (size_t j = 0; j < nf; j++)
         if (!(sv[j] > set->flat_tol * sv[0]) || sv[0] == 0) {
@@ -674,7 +674,7 @@ static void result_flags(iso_problem *p, const iso_opt_settings *set, iso_opt_re
         for (size_t j = 0; j < nf; j++) nr = hypot(nr, S[rr + j * ld]);
         for (size_t j = 0; j < nf; j++) A[rr + j * rows] = nr > 1e-300 ? S[rr + j * ld] / nr : 0;
     }
-    if (!svd_vt(A, rows, nf, sv, VT)) goto done;
+    if (!opt_svd_vt(A, rows, nf, sv, VT)) goto done;
     size_t nflat = 0;
     for (size_t j = 0; j < nf; j++) nflat += !(sv[j] > set->flat_tol * sv[0]) || sv[0] == 0;
     if (nflat == 0) goto done;

@@ -141,4 +141,12 @@ iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt
  * in [0, 1)^n for `seed`; primes holds the first n primes. No allocation. */
 void opt_halton(unsigned seed, const unsigned *primes, size_t n, uint64_t index, double *u);
 
+/* optimize.c: the SVD of the result flags. A is nr x nf, column-major with
+ * leading dimension nr, destroyed, with room for max(nr, nf) x nf doubles.
+ * sv (nf): the singular values, descending, zero past min(nr, nf); VT
+ * (nf x nf, column-major): row j is the right singular vector of sv[j].
+ * dgebrd + dorgbr + dbdsqr, dgesvd's own steps (no Fortran run time).
+ * 0 on a LAPACK failure or out of memory. */
+int opt_svd_vt(double *A, size_t nr, size_t nf, double *sv, double *VT);
+
 #endif

@@ -28,7 +28,7 @@ foreach name, src : tests
   exe = executable('test_' + name, src,
     link_with : [libisotune, test_util],
     include_directories : [inc, include_directories('../src')],
-    dependencies : [m_dep, json_dep, yaml_dep])
+    dependencies : [m_dep, json_dep, yaml_dep, lapack_dep])
   test(name, exe, args : [srcroot], timeout : 300)
 endforeach
 

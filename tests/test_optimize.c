@@ -1683,6 +1683,79 @@ static void test_flags(void)
     }
 }
 
+/* LAPACK's SVD driver, from the shared LAPACK the test links (the library's
+ * own copy, when linked statically, is private to it). */
+void dgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a,
+             const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
+             double *work, const int *lwork, int *info);
+
+/* opt_svd_vt (dgebrd + dorgbr + dbdsqr) against dgesvd (JOBU = N, JOBVT =
+ * A), two methods that must agree, on 3,000 random matrices of 1..14 rows,
+ * 1..9 columns and rank 0..min: the singular values within 1e-13 sigma_max
+ * (sorted, zero past the rows), the right vectors orthonormal to 1e-13 and
+ * |A v_j| = sigma_j to 1e-13 sigma_max (vectors of equal or zero singular
+ * values are a basis of their space, not a fixed one, so they are checked
+ * by what they do). */
+static void test_svd(void)
+{
+    uint64_t r = 0x9e3779b97f4a7c15ULL;
+    double worst_sv = 0, worst_orth = 0, worst_av = 0;
+    int fails = 0, sorted = 1, zeros = 1;
+    for (int t = 0; t < 3000; t++) {
+        r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+        int m = 1 + (int)(r >> 33) % 14, n = 1 + (int)(r >> 45) % 9;
+        int mn = m < n ? m : n, rank = (int)(r >> 55) % (mn + 1);
+        double U[14 * 9], W[9 * 9], A[14 * 9], B[14 * 9], C[14 * 9];
+        for (int i = 0; i < 14 * 9; i++) {
+            r = r * 6364136223846793005ULL + 1442695040888963407ULL;
+            U[i] = (double)(r >> 11) * 0x1p-53 - 0.5;
+            W[i % 81] = U[i] * 1.7 - 0.2 * (i % 3);
+        }
+        /* A = U(:, 1:rank) W(1:rank, :), scaled by 10^(t % 7 - 3) */
+        double sc = pow(10.0, t % 7 - 3);
+        for (int i = 0; i < m; i++)
+            for (int j = 0; j < n; j++) {
+                double s = 0;
+                for (int k = 0; k < rank; k++) s += U[i + k * m] * W[k + j * 9];
+                A[i + j * m] = sc * s;
+            }
+        memcpy(B, A, sizeof A);
+        memcpy(C, A, sizeof A);
+        double sv[9], VT[81], sv0[9], VT0[81], work[512], u = 0;
+        int ldu = 1, lwork = 512, info = 0;
+        dgesvd_("N", "A", &m, &n, B, &m, sv0, &u, &ldu, VT0, &n, work, &lwork, &info);
+        if (info != 0 || !opt_svd_vt(C, (size_t)m, (size_t)n, sv, VT)) {
+            fails++;
+            continue;
+        }
+        for (int j = mn; j < n; j++) sv0[j] = 0;
+        double smax = sv0[0] > 0 ? sv0[0] : 1;
+        for (int j = 0; j < n; j++) {
+            worst_sv = fmax(worst_sv, fabs(sv[j] - sv0[j]) / smax);
+            if (j > 0 && sv[j] > sv[j - 1]) sorted = 0;
+            if (j >= mn && sv[j] != 0) zeros = 0;
+            for (int k = 0; k < n; k++) {
+                double d = 0;
+                for (int i = 0; i < n; i++) d += VT[j + i * n] * VT[k + i * n];
+                worst_orth = fmax(worst_orth, fabs(d - (j == k)));
+            }
+            double av = 0;
+            for (int i = 0; i < m; i++) {
+                double s = 0;
+                for (int k = 0; k < n; k++) s += A[i + k * m] * VT[j + k * n];
+                av = hypot(av, s);
+            }
+            worst_av = fmax(worst_av, fabs(av - sv[j]) / smax);
+        }
+    }
+    tu_check(fails == 0, "svd: 3000 matrices solved by both (failures %d)", fails);
+    tu_check(worst_sv <= 1e-13, "svd: singular values = dgesvd's (worst %.3g sigma_max, expected <= 1e-13)",
+             worst_sv);
+    tu_check(sorted && zeros, "svd: descending, zero past the rows (sorted %d, zeros %d)", sorted, zeros);
+    tu_check(worst_orth <= 1e-13, "svd: right vectors orthonormal (worst %.3g, expected <= 1e-13)", worst_orth);
+    tu_check(worst_av <= 1e-13, "svd: |A v_j| = sigma_j (worst %.3g sigma_max, expected <= 1e-13)", worst_av);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1707,5 +1780,6 @@ int main(int argc, char **argv)
     test_loader_threads();
     test_interrupt();
     test_flags();
+    test_svd();
     return tu_done();
 }
