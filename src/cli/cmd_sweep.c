@@ -1,11 +1,12 @@
 /* isotune sweep: effectivity per direction against frequency. */
-#define _DEFAULT_SOURCE /* MAP_ANONYMOUS, MAP_POPULATE */
+#define _DEFAULT_SOURCE /* MAP_ANONYMOUS, MADV_HUGEPAGE, MADV_POPULATE_WRITE */
 #include "cli.h"
 #include "plot.h"
 
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,12 +90,11 @@ static int check_end(iso_solver *sv, iso_method method, const char *opt, const c
 
 enum { CHUNK = 1024 };
 /* The threads' chunks are larger: each hand-over wakes a thread, and a
- * wake-up costs tens of microseconds on a virtual machine. But not much
- * larger: the slots are fresh memory, and the first write to a fresh page
- * costs ~4.6 us here even when mmap populated it (docs/speed.md). 2,048
- * points (four slots of ~235 KB touched) ran the 100,000-point sweep 1.5 ms
- * faster than 4,096, and 1,024 gave back 0.5 ms in hand-overs. */
-enum { TCHUNK = 2048 };
+ * wake-up costs tens of microseconds on a virtual machine. Their slots are
+ * in one huge page where the kernel gives one (pool_mem_alloc below); with
+ * 4 KiB pages, 2,048-point chunks were faster, because every fresh page
+ * costs ~4.6 us here (docs/speed.md, "Fresh memory"). */
+enum { TCHUNK = 4096 };
 
 /* CSV, computed and written CHUNK points at a time: the arrays stay in
  * cache, and a long sweep needs no memory of its own. */
@@ -153,6 +153,7 @@ struct csv_pool {
     int writing;         /* a thread is writing (outside the lock) */
     size_t next;         /* the next chunk to write */
     size_t n, nchunk, J;
+    size_t piece;        /* points a chunk (<= TCHUNK) */
     iso_method method;
     const int *excited;
     csv_worker *W;
@@ -212,7 +213,7 @@ static void *csv_work(void *arg)
         int stop = P->stop;
         pthread_mutex_unlock(&P->mu);
         if (stop) break;
-        size_t c0 = c * TCHUNK, c1 = P->n - c0 < TCHUNK ? P->n : c0 + TCHUNK;
+        size_t c0 = c * P->piece, c1 = P->n - c0 < P->piece ? P->n : c0 + P->piece;
         iso_status st = ISO_OK;
         sl->len = 0;
         for (size_t k0 = c0; k0 < c1 && st == ISO_OK; k0 += CHUNK) {
@@ -233,27 +234,64 @@ static void *csv_work(void *arg)
     return NULL;
 }
 
-/* A slot's buffer, its pages mapped at once (MAP_POPULATE): touched one by
- * one, their page faults cost more system time than the formatting saves
- * on a virtual machine (8.7 us a page here, 4.6 us once populated). */
+/* The workers and their slots, in one mapping.
+ *
+ * Fresh memory is dear on a virtual machine: the first write to a 4 KiB page
+ * costs ~8.7 us here, ~4.6 us when populated in advance, and the slots of a
+ * 100,000-point sweep touch some 230 such pages (docs/speed.md, "Fresh
+ * memory"). One transparent huge page takes 0.17 ms for all 2 MiB. So on
+ * x86-64 the mapping is aligned to 2 MiB and advised MADV_HUGEPAGE; with
+ * two threads, the workers and their four slots fit in one huge page. Where
+ * the kernel gives no huge page (THP off, fragmented memory), the same
+ * advice leaves 4 KiB pages, and MADV_POPULATE_WRITE (Linux 5.14) still
+ * maps them in one go. Both are hints: a kernel that refuses them leaves
+ * an ordinary mapping, faulted as it is written. */
 #define SLOT_BYTES ((size_t)TCHUNK * ISO_SWEEP_CSV_ROW_MAX)
-static char *slot_alloc(void)
+#define HUGE_BYTES ((size_t)2 << 20)
+
+typedef struct {
+    char *base; /* the mapping (or the malloc block) */
+    size_t len;
+} pool_mem;
+
+/* Zeroed memory for J workers and 2 J slots; NULL when there is none. */
+static csv_worker *pool_mem_alloc(pool_mem *m, size_t J)
 {
-#ifdef MAP_POPULATE
-    void *p = mmap(NULL, SLOT_BYTES, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
-    return p == MAP_FAILED ? NULL : p;
-#else
-    return malloc(SLOT_BYTES);
+    size_t head = (J * sizeof(csv_worker) + 63) / 64 * 64, need = head + 2 * J * SLOT_BYTES;
+#if defined(MAP_ANONYMOUS) && defined(__x86_64__) && defined(MADV_HUGEPAGE)
+    size_t len = (need + HUGE_BYTES - 1) / HUGE_BYTES * HUGE_BYTES;
+    char *raw = mmap(NULL, len + HUGE_BYTES, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) return NULL;
+    char *a = (char *)(((uintptr_t)raw + HUGE_BYTES - 1) & ~(uintptr_t)(HUGE_BYTES - 1));
+    /* keep exactly [a, a + len): the huge page's alignment */
+    if (a > raw) munmap(raw, (size_t)(a - raw));
+    if (raw + len + HUGE_BYTES > a + len) munmap(a + len, (size_t)(raw + len + HUGE_BYTES - (a + len)));
+    (void)madvise(a, len, MADV_HUGEPAGE);
+#ifdef MADV_POPULATE_WRITE
+    (void)madvise(a, len, MADV_POPULATE_WRITE);
 #endif
+#else
+    size_t len = need;
+    char *a = calloc(1, len);
+    if (!a) return NULL;
+#endif
+    m->base = a;
+    m->len = len;
+    csv_worker *W = (csv_worker *)(void *)a;
+    for (size_t t = 0; t < J; t++)
+        for (int b = 0; b < 2; b++) W[t].slot[b].buf = a + head + (2 * t + (size_t)b) * SLOT_BYTES;
+    return W;
 }
-static void slot_free(char *p)
+
+static void pool_mem_free(pool_mem *m)
 {
-    if (!p) return;
-#ifdef MAP_POPULATE
-    munmap(p, SLOT_BYTES);
+    if (!m->base) return;
+#if defined(MAP_ANONYMOUS) && defined(__x86_64__) && defined(MADV_HUGEPAGE)
+    munmap(m->base, m->len);
 #else
-    free(p);
+    free(m->base);
 #endif
+    m->base = NULL;
 }
 
 /* Returns -1 when the threads could not be set up (the caller falls back to
@@ -263,7 +301,13 @@ static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, 
 {
     csv_pool P = {.n = n, .nchunk = (n + TCHUNK - 1) / TCHUNK, .method = method, .excited = excited};
     if (J > P.nchunk) J = P.nchunk;
-    csv_worker *W = calloc(J, sizeof *W);
+    /* As many chunks for every thread, of equal size: with TCHUNK each,
+     * the last round left one thread a chunk more than the others. */
+    P.nchunk = (P.nchunk + J - 1) / J * J;
+    P.piece = (n + P.nchunk - 1) / P.nchunk;
+    P.nchunk = (n + P.piece - 1) / P.piece;
+    pool_mem mem = {0};
+    csv_worker *W = pool_mem_alloc(&mem, J);
     if (!W) return -1;
     size_t started = 0;
     int rc = -1;
@@ -276,8 +320,7 @@ static int sweep_csv_threads(const iso_model *model, const iso_excitation *exc, 
         W[t].P = &P;
         W[t].index = t;
         W[t].sv = iso_solver_create(model, NULL, exc, &st, NULL, 0);
-        for (int b = 0; b < 2; b++) W[t].slot[b].buf = slot_alloc();
-        if (!W[t].sv || !W[t].slot[0].buf || !W[t].slot[1].buf) goto cleanup;
+        if (!W[t].sv) goto cleanup;
     }
     cli_out out;
     if ((rc = cli_out_open(&out, "sweep", opath))) goto cleanup;
@@ -320,10 +363,8 @@ cleanup:
     for (size_t t = 0; t < J; t++) {
         iso_solver_destroy(W[t].sv);
         pthread_cond_destroy(&W[t].cv);
-        slot_free(W[t].slot[0].buf);
-        slot_free(W[t].slot[1].buf);
     }
-    free(W);
+    pool_mem_free(&mem);
     pthread_mutex_destroy(&P.mu);
     return rc;
 }
