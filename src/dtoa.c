@@ -259,6 +259,69 @@ static inline void write_digits(char *d, uint64_t f, int nd)
 }
 #endif
 
+#if defined(__x86_64__) && defined(__SSE2__)
+#include <emmintrin.h>
+#define ISO_DTOA_SSE2 1
+
+/* The 8 digits of x < 10^8 as eight 16-bit lanes, first digit in lane 0:
+ * W. Mula's SSE2 method ("SSE: conversion integers to decimal
+ * representation", 2011), as in RapidJSON's itoa. abcd = x / 10^4 by a
+ * multiply-shift (0xd1b71759 = ceil(2^45 / 10^4)); each 4-digit group,
+ * times 4, goes to four lanes and is divided there by 10^3, 10^2, 10 and 1
+ * with two mulhi (8389 / 2^23, 5243 / 2^19, 13108 / 2^17, 32768 / 2^15);
+ * a lane minus 10 times the lane before it is one digit. Checked for every
+ * x < 10^8, as either half of digits16 (when it was written). */
+static inline __m128i digits8_sse2(uint32_t x)
+{
+    const __m128i div10000 = _mm_set1_epi32((int)0xd1b71759);
+    const __m128i k10000 = _mm_set1_epi32(10000);
+    const __m128i divp = _mm_set_epi16((short)32768, 13108, 5243, 8389, (short)32768, 13108, 5243, 8389);
+    const __m128i shp = _mm_set_epi16((short)(1 << 15), 1 << 13, 1 << 11, 1 << 7, (short)(1 << 15),
+                                      1 << 13, 1 << 11, 1 << 7);
+    __m128i v = _mm_cvtsi32_si128((int)x);
+    __m128i abcd = _mm_srli_epi64(_mm_mul_epu32(v, div10000), 45);
+    __m128i efgh = _mm_sub_epi32(v, _mm_mul_epu32(abcd, k10000));
+    __m128i v1 = _mm_slli_epi64(_mm_unpacklo_epi16(abcd, efgh), 2);
+    __m128i v2 = _mm_unpacklo_epi16(v1, v1);
+    v2 = _mm_unpacklo_epi32(v2, v2);
+    __m128i v4 = _mm_mulhi_epu16(_mm_mulhi_epu16(v2, divp), shp);
+    return _mm_sub_epi16(v4, _mm_slli_epi64(_mm_mullo_epi16(v4, _mm_set1_epi16(10)), 16));
+}
+
+/* The 16 digit characters of hi 10^8 + lo (hi, lo < 10^8), first in byte 0. */
+static inline __m128i digits16_sse2(uint32_t hi, uint32_t lo)
+{
+    return _mm_add_epi8(_mm_packus_epi16(digits8_sse2(hi), digits8_sse2(lo)), _mm_set1_epi8('0'));
+}
+
+/* The nd digits of f (nd = 16 or 17) with a '.' after the first j (1..6
+ * for 16 digits, 1..7 for 17), at p[0..nd]; up to p + 17 is written. Most
+ * of the numbers of a sweep's CSV (94 % of case 1's) have 16 or 17 digits,
+ * and this path costs about half the scalar digit writer's instructions.
+ * The 16 digits are stored one byte on; then their first 8, with the point
+ * put in among them in a register, are stored over the start. Nothing is
+ * read back from memory (a reload across the stores could not be
+ * forwarded from the store buffer). */
+static inline void put16_point(char *p, uint64_t f, int nd, int j)
+{
+    uint64_t hi = f / 100000000;
+    uint32_t lo = (uint32_t)(f - hi * 100000000);
+    if (nd == 17) {
+        uint32_t d0 = (uint32_t)(hi / 100000000);
+        hi -= (uint64_t)d0 * 100000000;
+        *p++ = (char)('0' + d0);
+        j--;
+    }
+    __m128i D = digits16_sse2((uint32_t)hi, lo);
+    _mm_storeu_si128((__m128i *)(void *)(p + 1), D);
+    uint64_t X = (uint64_t)_mm_cvtsi128_si64(D);
+    /* X's first j bytes, '.', then X's bytes from j on, one byte on */
+    uint64_t low = j ? ~0ULL >> (64 - 8 * j) : 0;
+    uint64_t R = (X & low) | ((uint64_t)'.' << (8 * j)) | ((X << 8) & (~0ULL << (8 * j + 8)));
+    memcpy(p, &R, 8);
+}
+#endif
+
 int iso_dtoa_shortest(char *buf, double v)
 {
     uint64_t bits;
@@ -278,13 +341,21 @@ int iso_dtoa_shortest(char *buf, double v)
     int P = nd > 15 ? nd : 15;
     if (E < -4 || E >= P) {
         /* d.ddde+XX, as printf writes it */
-        write_digits(p + 1, f, nd);
-        p[0] = p[1];
-        if (nd > 1) {
-            p[1] = '.';
+#ifdef ISO_DTOA_SSE2
+        if (nd >= 16) {
+            put16_point(p, f, nd, 1);
             p += nd + 1;
-        } else {
-            p += 1;
+        } else
+#endif
+        {
+            write_digits(p + 1, f, nd);
+            p[0] = p[1];
+            if (nd > 1) {
+                p[1] = '.';
+                p += nd + 1;
+            } else {
+                p += 1;
+            }
         }
         *p++ = 'e';
         int x = E;
@@ -312,6 +383,12 @@ int iso_dtoa_shortest(char *buf, double v)
         write_digits(p, f, nd);
         p += nd;
         for (int i = nd; i <= E; i++) *p++ = '0';
+#ifdef ISO_DTOA_SSE2
+    } else if (nd >= 16 && E + 1 <= nd - 10) {
+        /* ddd.ddd with at most 6 (16 digits) or 7 (17) before the point */
+        put16_point(p, f, nd, E + 1);
+        p += nd + 1;
+#endif
     } else {
         /* ddd.ddd: the digits, then the fraction (nd - E - 1 <= 16 digits)
          * moved right by one. With E < 8 a fixed 16-byte move stays inside

@@ -8,7 +8,8 @@
  *    of %.{1..17}g that round-trips (at most that at powers of two, where
  *    a shorter non-nearest decimal can exist);
  *  - the notation is printf's %.15g whenever 15 digits suffice (byte for
- *    byte), %.{16,17}g otherwise;
+ *    byte), %.{16,17}g otherwise (checked on the proved tenth, and on every
+ *    sweep-like number below);
  *  - the edge cases: +-0, subnormals (the least, 5e-324), DBL_MIN, DBL_MAX,
  *    every power of ten 1e-323 .. 1e308 (one digit), integers, powers of two,
  *    non-finite values. */
@@ -98,6 +99,17 @@ static int check_one(double v, int full)
         snprintf(want, sizeof want, "%.15g", v);
         ok = strcmp(buf, want) == 0;
     }
+    /* 16 and 17 digits (the SSE2 path of src/dtoa.c): printf's %.{nd}g,
+     * whose nd digits are the correctly rounded ones, as the nearest
+     * shortest are; except at a power of two, whose interval is narrower
+     * below, so that printf's nearest can lie outside it. */
+    uint64_t vb;
+    memcpy(&vb, &v, sizeof vb);
+    if (ok && full && nd >= 16 && fabs(v) >= DBL_MIN && (vb & ((1ULL << 52) - 1)) != 0) {
+        char want[48];
+        snprintf(want, sizeof want, "%.*g", nd, v);
+        ok = strcmp(buf, want) == 0;
+    }
     if (!ok && nfail_report++ < 10) {
         uint64_t b;
         memcpy(&b, &v, sizeof b);
@@ -135,6 +147,18 @@ static void test_random(long count)
         if (!check_one(v, i % 10 == 0)) bad++;
     }
     tu_check(bad == 0, "%ld everyday magnitudes (1e-12 .. 1e12) read back and are shortest (%ld fail)", m, bad);
+
+    /* What a sweep's CSV holds: 16 and 17 digits with 0..7 before the
+     * point (the SSE2 path), every one against printf's notation. */
+    bad = 0;
+    for (long i = 0; i < m; i++) {
+        double u = (double)(next_u64() >> 11) / 9007199254740992.0;
+        int x = (int)(next_u64() % 14) - 5;
+        double v = (1 + 9 * u) * pow(10, x) * ((next_u64() & 1) ? -1 : 1);
+        if (!check_one(v, 1)) bad++;
+    }
+    tu_check(bad == 0, "%ld numbers 1e-5 .. 1e9 read back, are shortest and are printf's %%.{nd}g (%ld fail)", m,
+             bad);
 }
 
 /* The digit count against the %.{1..17}g search. */
