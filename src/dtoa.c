@@ -1,16 +1,30 @@
-/* Shortest round-trip double -> decimal (src/dtoa.h): Schubfach, after
- * R. Giulietti, "The Schubfach way to render doubles" (2020), the algorithm
- * of Java's Double.toString since JDK 19. Chosen over Ryu for its one small
- * table (617 x 126 bits, tools/gen_dtoa_table.py) and its few branches;
- * over printf("%.17g") + strtod trials because those cost ~0.5 us a number,
- * which dominated a 100,000-point sweep written to CSV.
+/* Shortest round-trip double -> decimal (src/dtoa.h). Two algorithms that
+ * give the same digits, the shortest decimal in the rounding interval and,
+ * of several, the closest to v (the even one on a tie):
  *
- * A finite v > 0 is c 2^q (c < 2^53). Its rounding interval R_v, the reals
- * that round to v, is [v - 2^(q-1), v + 2^(q-1)] (2^(q-2) below at a power
- * of two), closed when c is even. With k = floor(log10(v)) or so, the
- * candidates are s 10^k and (s+1) 10^k, s = floor(v 10^-k), and one digit
- * fewer (s' = floor(s/10)); the shortest candidate inside R_v wins, the
- * closer to v on a tie of length. v 10^-k and the interval's ends are
+ * - Dragonbox (J. Jeon, 2020; to_decimal_db below) for every normal double
+ *   whose significand is not a power of two: one 64 x 128-bit product on
+ *   its common path. It took a number of a sweep's CSV from 19.7 to 15.7 ns
+ *   (its digit search from 15 to 9 ns), docs/speed.md.
+ * - Schubfach (R. Giulietti, "The Schubfach way to render doubles", 2020,
+ *   the algorithm of Java's Double.toString since JDK 19; to_decimal) for
+ *   the subnormals and the 2,046 powers of two, whose interval is narrower
+ *   below: three 126-bit products, few branches, and no special case for
+ *   the asymmetric interval. It was isotune's only algorithm before, and
+ *   the two were compared on 1.7e8 doubles (random bit patterns, sweep-like
+ *   magnitudes, runs of consecutive doubles, every power of ten +-200 ulps,
+ *   dyadic and short decimals, significands next to 2^52 and 2^53 at every
+ *   exponent) with no difference.
+ *
+ * Both beat printf("%.17g") + strtod trials, ~0.5 us a number, which
+ * dominated a 100,000-point sweep written to CSV.
+ *
+ * Schubfach: a finite v > 0 is c 2^q (c < 2^53). Its rounding interval R_v,
+ * the reals that round to v, is [v - 2^(q-1), v + 2^(q-1)] (2^(q-2) below
+ * at a power of two), closed when c is even. With k = floor(log10(v)) or
+ * so, the candidates are s 10^k and (s+1) 10^k, s = floor(v 10^-k), and one
+ * digit fewer (s' = floor(s/10)); the shortest candidate inside R_v wins,
+ * the closer to v on a tie of length. v 10^-k and the interval's ends are
  * computed with 4x scaled integers cb, cbl, cbr and one 126-bit g ~ 10^-k:
  * vb = g cb 2^h / 2^127 rounded to odd ("rop"), exact enough that every
  * comparison below is the comparison of the exact reals (paper, section 9). */
@@ -20,6 +34,8 @@
 #include <string.h>
 
 #include "dtoa_table.h"
+
+__extension__ typedef unsigned __int128 u128;
 
 #define C_MIN (1ULL << 52)
 #define Q_MIN (-1074)
@@ -35,7 +51,6 @@ static inline int flog2pow10(int e) { return (int)(((int64_t)e * 913124641741LL)
 
 static inline uint64_t mulhi(uint64_t a, uint64_t b)
 {
-    __extension__ typedef unsigned __int128 u128;
     return (uint64_t)(((u128)a * b) >> 64);
 }
 
@@ -98,6 +113,92 @@ static inline __attribute__((always_inline)) void to_decimal(int q, uint64_t c, 
     *e = k;
 }
 
+/* Dragonbox (J. Jeon, "The Dragonbox algorithm: a new floating-point
+ * binary-to-decimal conversion algorithm", 2020; ported from the reference
+ * code, github.com/jk-jeon/dragonbox, with its default policies: nearest,
+ * ties to even, both ways) for a normal v = c 2^q whose c is not 2^52.
+ *
+ * With kappa = 2, m = floor(q log10 2) - kappa, phi = phi_{-m} (src/
+ * dtoa_table.h, ~10^-m 2^(127 - floor(-m log2 10))) and beta = q +
+ * floor(-m log2 10) (1..3):
+ *   z     = floor(((2c + 1) 2^beta) phi / 2^128) = floor((c + 1/2) 2^q 10^-m),
+ *           the right end of R_v in units of 10^m (the upper 64 bits of the
+ *           product; the paper proves them exact);
+ *   delta = floor(phi / 2^(127 - beta)) = floor(2^q 10^-m), R_v's width.
+ * s = floor(z / 1000), in units of 10^(m + 3), is in R_v when r = z mod
+ * 1000 < delta; r = 0 is the right end itself, out when c is odd and z is
+ * exact, and r = delta puts the left end in question, settled exactly by
+ * db_parity. Otherwise the answer has units of 10^(m + 2): 10 s +
+ * floor((r - delta/2 + 50) / 100), one less when that division is exact
+ * and the parity of floor(c 2^q 10^-m) says it overshot, or on a tie
+ * (to the even one). */
+static inline __attribute__((always_inline)) void db_parity(uint64_t two_f, uint64_t ph, uint64_t pl,
+                                                           int beta, int *parity, int *integer)
+{
+    /* the lower 128 bits of two_f phi: bit 64 - beta of its upper word is
+     * the parity of the integer part of two_f phi 2^(beta - 128); the bits
+     * below it, its fraction */
+    u128 lo = (u128)two_f * pl;
+    uint64_t h = two_f * ph + (uint64_t)(lo >> 64), l = (uint64_t)lo;
+    *parity = (int)((h >> (64 - beta)) & 1);
+    *integer = ((h << beta) | (l >> (64 - beta))) == 0;
+}
+
+static inline __attribute__((always_inline)) void to_decimal_db(int q, uint64_t c, uint64_t *f, int *e)
+{
+    uint64_t two_fc = c << 1;
+    int include = (c & 1) == 0; /* both ends of R_v (nearest-even) */
+    int minus_k = ((q * 315653) >> 20) - 2;     /* floor(q log10 2) - kappa */
+    int beta = q + ((-minus_k * 1741647) >> 19); /* q + floor(-minus_k log2 10) */
+    const uint64_t *phi = iso_dtoa_phi[-minus_k - ISO_DTOA_PHI_K_MIN];
+    uint64_t ph = phi[0], pl = phi[1];
+    uint32_t delta = (uint32_t)(ph >> (63 - beta));
+    uint64_t u = (two_fc | 1) << beta;
+    u128 zr = (u128)u * ph + (((u128)u * pl) >> 64);
+    uint64_t z = (uint64_t)(zr >> 64);
+    int z_integer = (uint64_t)zr == 0;
+    /* z / 1000 for z < 2^54 1000 (the reference's magic number) */
+    uint64_t sig = (uint64_t)(((u128)z * 4722366482869645214ULL) >> 64) >> 8;
+    uint32_t r = (uint32_t)(z - 1000 * sig);
+    if (r < delta) {
+        if ((r | (uint32_t)!z_integer | (uint32_t)include) == 0) { /* z itself is the excluded right end */
+            sig--;
+            r = 1000;
+            goto one_more;
+        }
+    } else if (r > delta) {
+        goto one_more;
+    } else {
+        /* r = delta: is the left end inside? */
+        int xp, xi;
+        db_parity(two_fc - 1, ph, pl, beta, &xp, &xi);
+        if (!(xp | (xi & include))) goto one_more;
+    }
+    *f = sig; /* trailing zeros: the caller strips them */
+    *e = minus_k + 3;
+    return;
+one_more:
+    sig *= 10;
+    {
+        uint32_t dist = r - (delta / 2) + 50;
+        int approx_parity = ((dist ^ 50) & 1) != 0;
+        /* dist / 100 and whether it divides, for dist <= 1000 */
+        uint32_t prod = dist * 656;
+        int divisible = (prod & 0xffff) < 656;
+        sig += prod >> 16;
+        if (divisible) {
+            int yp, yi;
+            db_parity(two_fc, ph, pl, beta, &yp, &yi);
+            if (yp != approx_parity)
+                sig--;
+            else if ((sig & 1) & (uint64_t)yi) /* a tie: the even one */
+                sig--;
+        }
+    }
+    *f = sig;
+    *e = minus_k + 2;
+}
+
 static const uint64_t pow10_u64[20] = {1ULL,
                                        10ULL,
                                        100ULL,
@@ -122,7 +223,7 @@ static const uint64_t pow10_u64[20] = {1ULL,
 /* iso_dtoa_digits, inlined into iso_dtoa_shortest (a call per number was
  * ~10 % of a sweep's CSV). */
 static inline __attribute__((always_inline)) int digits_of(double v, unsigned long long *digits,
-                                                           int *exp10)
+                                                           int *exp10, int schubfach_only)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
@@ -141,6 +242,8 @@ static inline __attribute__((always_inline)) int digits_of(double v, unsigned lo
         if (mq > 0 && mq < 53 && ((c >> mq) << mq) == c) {
             f = c >> mq; /* an integer below 2^53: its own digits */
             e = 0;
+        } else if (t != 0 && !schubfach_only) {
+            to_decimal_db(-mq, c, &f, &e);
         } else {
             to_decimal(-mq, c, &f, &e);
         }
@@ -170,7 +273,12 @@ static inline __attribute__((always_inline)) int digits_of(double v, unsigned lo
 
 int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10)
 {
-    return digits_of(v, digits, exp10);
+    return digits_of(v, digits, exp10, 0);
+}
+
+int iso_dtoa_digits_schubfach(double v, unsigned long long *digits, int *exp10)
+{
+    return digits_of(v, digits, exp10, 1);
 }
 
 static const char two_digits[201] = "00010203040506070809101112131415161718192021222324"
@@ -336,7 +444,7 @@ int iso_dtoa_shortest(char *buf, double v)
     if (bits >> 63) *p++ = '-';
     unsigned long long f;
     int e;
-    int nd = digits_of(v, &f, &e);
+    int nd = digits_of(v, &f, &e, 0);
     int E = e + nd - 1; /* exponent of the first digit */
     int P = nd > 15 ? nd : 15;
     if (E < -4 || E >= P) {

@@ -161,6 +161,41 @@ static void test_random(long count)
              bad);
 }
 
+/* Two algorithms that must agree: Dragonbox (iso_dtoa_digits, every normal
+ * double but the powers of two) and Schubfach (iso_dtoa_digits_schubfach),
+ * on random bit patterns, sweep-like magnitudes and runs of consecutive
+ * doubles from 1.0, 1e-300 and 1e300. */
+static void test_two_algorithms(long count)
+{
+    long bad = 0, n = 0;
+    double starts[] = {1.0, 1e-300, 1e300, 123.456};
+    for (long i = 0; i < 3 * count; i++) {
+        double v;
+        if (i < count) {
+            uint64_t b = next_u64();
+            memcpy(&v, &b, sizeof v);
+        } else if (i < 2 * count) {
+            double u = (double)(next_u64() >> 11) / 9007199254740992.0;
+            v = (1 + 9 * u) * pow(10, (int)(next_u64() % 25) - 12);
+        } else {
+            uint64_t b;
+            memcpy(&b, &starts[i % 4], sizeof b);
+            b += (uint64_t)(i - 2 * count) / 4;
+            memcpy(&v, &b, sizeof v);
+        }
+        if (!isfinite(v)) continue;
+        unsigned long long d1, d2;
+        int e1, e2;
+        int n1 = iso_dtoa_digits(v, &d1, &e1), n2 = iso_dtoa_digits_schubfach(v, &d2, &e2);
+        n++;
+        if (n1 != n2 || d1 != d2 || e1 != e2) {
+            if (bad++ < 5)
+                tu_check(0, "%.17g: Dragonbox %llue%d, Schubfach %llue%d", v, d1, e1, d2, e2);
+        }
+    }
+    tu_check(bad == 0, "Dragonbox = Schubfach on %ld doubles (%ld differ)", n, bad);
+}
+
 /* The digit count against the %.{1..17}g search. */
 static void test_against_printf(long count)
 {
@@ -292,6 +327,7 @@ int main(int argc, char **argv)
     printf("shortest round-trip formatter, %ld random doubles:\n", count);
     test_edges();
     test_random(count);
+    test_two_algorithms(count / 10 > 1000 ? count / 10 : 1000);
     test_against_printf(count / 50 > 1000 ? count / 50 : 1000);
     return tu_done();
 }
