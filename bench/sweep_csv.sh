@@ -15,14 +15,16 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/isotune-bench-sweep.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 
 ms() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", (b - a) * 1000 }'; }
-# best_median LABEL CMD...: RUNS wall times of CMD (its stdout to $TMP/s.csv).
+# best_median LABEL OUT CMD...: RUNS wall times of CMD, its stdout to OUT
+# (/dev/null or a file), redirected by bash itself as for the numpy
+# reference, with no shell in between.
 best=
 best_median() {
-    local label=$1 times=() t0 t1 sorted median
-    shift
+    local label=$1 out=$2 times=() t0 t1 sorted median
+    shift 2
     for ((i = 0; i < RUNS; i++)); do
         t0=$EPOCHREALTIME
-        "$@" >"$TMP/s.csv" || exit 1
+        "$@" >"$out" || exit 1
         t1=$EPOCHREALTIME
         times+=("$(ms "$t0" "$t1")")
     done
@@ -32,10 +34,11 @@ best_median() {
     echo "isotune sweep --csv, 100,000 points, $label ($RUNS runs): best $best ms, median $median ms wall"
 }
 SWEEP=("$BIN" sweep "$CASE01" --from 1 --to 100 --points 100000 --csv)
-best_median "-j 1, > file" "${SWEEP[@]}" -j 1
-best_median "default -j, -o file (atomic: fsync and rename)" "${SWEEP[@]}" -o "$TMP/o.csv"
-best_median "default -j, > /dev/null" sh -c '"$@" >/dev/null' sh "${SWEEP[@]}"
-best_median "default -j, > file (as numpy's savetxt writes it)" "${SWEEP[@]}"
+best_median "-j 1, > file" "$TMP/s.csv" "${SWEEP[@]}" -j 1
+best_median "default -j, -o file (atomic: fsync and rename)" /dev/null "${SWEEP[@]}" -o "$TMP/o.csv"
+best_median "default -j, > /dev/null" /dev/null "${SWEEP[@]}"
+best_null=$best
+best_median "default -j, > file (as numpy's savetxt writes it)" "$TMP/s.csv" "${SWEEP[@]}"
 # CPU time of the same runs (user + sys), from bash's times.
 cpu=$( (
     for ((i = 0; i < RUNS; i++)); do "${SWEEP[@]}" >"$TMP/s.csv"; done
@@ -66,4 +69,4 @@ ncpu=$( (
 ) | tail -n 1 | awk '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%.2f", (u[1] * 60 + u[2] + s[1] * 60 + s[2]) * 1000 / 3 }')
 echo "$line"
 echo "numpy reference, whole process: best of 5 $nbest ms wall, $ncpu ms CPU per run"
-echo "isotune against numpy: $(awk -v a="$nbest" -v b="$best" 'BEGIN { printf "%.1f", a / b }')x (wall, best against best), $(awk -v a="$ncpu" -v b="$cpu" 'BEGIN { printf "%.1f", a / b }')x (CPU)"
+echo "isotune against numpy: $(awk -v a="$nbest" -v b="$best" 'BEGIN { printf "%.1f", a / b }')x (wall, best against best, both to a file), $(awk -v a="$nbest" -v b="$best_null" 'BEGIN { printf "%.1f", a / b }')x (isotune to /dev/null), $(awk -v a="$ncpu" -v b="$cpu" 'BEGIN { printf "%.1f", a / b }')x (CPU)"
