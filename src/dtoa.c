@@ -309,6 +309,15 @@ static inline uint64_t digits8(uint32_t x)
     return v;
 }
 
+/* f = hi 10^8 + lo, lo < 10^8: the split of every digit writer (and, applied
+ * to hi, the 17th digit's). */
+static inline uint64_t div1e8(uint64_t f, uint32_t *lo)
+{
+    uint64_t hi = f / 100000000;
+    *lo = (uint32_t)(f - hi * 100000000);
+    return hi;
+}
+
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
 /* The k (1..8) digits of x < 10^k at p: the packed eight with the leading
  * zeros shifted out, stored as 8 bytes (p[k..7] get zero bytes, which the
@@ -328,13 +337,12 @@ static inline void write_digits(char *d, uint64_t f, int nd)
         store_k(d, (uint32_t)f, nd);
         return;
     }
-    uint64_t hi = f / 100000000;
-    uint32_t lo = (uint32_t)(f - hi * 100000000);
+    uint32_t lo, h8;
+    uint64_t hi = div1e8(f, &lo);
     int k = nd - 8;
     if (k == 9) { /* 17 digits */
-        uint32_t d0 = (uint32_t)(hi / 100000000);
-        *d++ = (char)('0' + d0);
-        hi -= (uint64_t)d0 * 100000000;
+        *d++ = (char)('0' + div1e8(hi, &h8));
+        hi = h8;
         k = 8;
     }
     store_k(d, (uint32_t)hi, k);
@@ -412,12 +420,11 @@ static inline __m128i digits16_sse2(uint32_t hi, uint32_t lo)
  * forwarded from the store buffer). */
 static inline void put16_point(char *p, uint64_t f, int nd, int j)
 {
-    uint64_t hi = f / 100000000;
-    uint32_t lo = (uint32_t)(f - hi * 100000000);
+    uint32_t lo, h8;
+    uint64_t hi = div1e8(f, &lo);
     if (nd == 17) {
-        uint32_t d0 = (uint32_t)(hi / 100000000);
-        hi -= (uint64_t)d0 * 100000000;
-        *p++ = (char)('0' + d0);
+        *p++ = (char)('0' + div1e8(hi, &h8));
+        hi = h8;
         j--;
     }
     __m128i D = digits16_sse2((uint32_t)hi, lo);

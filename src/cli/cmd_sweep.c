@@ -248,6 +248,9 @@ static void *csv_work(void *arg)
  * an ordinary mapping, faulted as it is written. */
 #define SLOT_BYTES ((size_t)TCHUNK * ISO_SWEEP_CSV_ROW_MAX)
 #define HUGE_BYTES ((size_t)2 << 20)
+#if defined(MAP_ANONYMOUS) && defined(__x86_64__) && defined(MADV_HUGEPAGE)
+#define POOL_MMAP 1 /* else calloc */
+#endif
 
 typedef struct {
     char *base; /* the mapping (or the malloc block) */
@@ -258,7 +261,7 @@ typedef struct {
 static csv_worker *pool_mem_alloc(pool_mem *m, size_t J)
 {
     size_t head = (J * sizeof(csv_worker) + 63) / 64 * 64, need = head + 2 * J * SLOT_BYTES;
-#if defined(MAP_ANONYMOUS) && defined(__x86_64__) && defined(MADV_HUGEPAGE)
+#ifdef POOL_MMAP
     size_t len = (need + HUGE_BYTES - 1) / HUGE_BYTES * HUGE_BYTES;
     char *raw = mmap(NULL, len + HUGE_BYTES, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) return NULL;
@@ -286,7 +289,7 @@ static csv_worker *pool_mem_alloc(pool_mem *m, size_t J)
 static void pool_mem_free(pool_mem *m)
 {
     if (!m->base) return;
-#if defined(MAP_ANONYMOUS) && defined(__x86_64__) && defined(MADV_HUGEPAGE)
+#ifdef POOL_MMAP
     munmap(m->base, m->len);
 #else
     free(m->base);
