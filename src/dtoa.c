@@ -2,19 +2,19 @@
  * give the same digits, the shortest decimal in the rounding interval and,
  * of several, the closest to v (the even one on a tie):
  *
- * - Dragonbox (J. Jeon, 2020; to_decimal_db below) for every normal double
- *   whose significand is not a power of two: one 64 x 128-bit product on
- *   its common path. It took a number of a sweep's CSV from 19.7 to 15.7 ns
- *   (its digit search from 15 to 9 ns), docs/speed.md.
+ * - the scaled-significand path (to_decimal_sc below: Schubfach's
+ *   candidates from one 64 x 128-bit product, as in Zmij) for every normal
+ *   double whose significand is not a power of two, with a fixed-notation
+ *   writer of its own on x86-64 (put_fixed_sc) for the numbers whose first
+ *   digit's exponent is -4..6. It took a number of a sweep's CSV from 18.1
+ *   to 13.8 ns (Dragonbox's digit search, with the former writer; docs/
+ *   speed.md).
  * - Schubfach (R. Giulietti, "The Schubfach way to render doubles", 2020,
  *   the algorithm of Java's Double.toString since JDK 19; to_decimal) for
  *   the subnormals and the 2,046 powers of two, whose interval is narrower
  *   below: three 126-bit products, few branches, and no special case for
- *   the asymmetric interval. It was isotune's only algorithm before, and
- *   the two were compared on 1.7e8 doubles (random bit patterns, sweep-like
- *   magnitudes, runs of consecutive doubles, every power of ten +-200 ulps,
- *   dyadic and short decimals, significands next to 2^52 and 2^53 at every
- *   exponent) with no difference.
+ *   the asymmetric interval. It was isotune's only algorithm before, and it
+ *   is the check of the other (test_dtoa; docs/output.md, "Numbers").
  *
  * Both beat printf("%.17g") + strtod trials, ~0.5 us a number, which
  * dominated a 100,000-point sweep written to CSV.
@@ -113,90 +113,54 @@ static inline __attribute__((always_inline)) void to_decimal(int q, uint64_t c, 
     *e = k;
 }
 
-/* Dragonbox (J. Jeon, "The Dragonbox algorithm: a new floating-point
- * binary-to-decimal conversion algorithm", 2020; ported from the reference
- * code, github.com/jk-jeon/dragonbox, with its default policies: nearest,
- * ties to even, both ways) for a normal v = c 2^q whose c is not 2^52.
+/* The scaled-significand path (to_decimal_sc) for every normal double
+ * whose significand is not a power of two: Schubfach's candidates, found
+ * with one 64 x 128-bit product and no division, as in Zmij (V. Zverovich,
+ * 2025, github.com/vitaut/zmij, whose correctness for exactly this
+ * arithmetic is machine-checked there), with X. JunBo's scaling to the
+ * shorter candidate.
  *
- * With kappa = 2, m = floor(q log10 2) - kappa, phi = phi_{-m} (src/
- * dtoa_table.h, ~10^-m 2^(127 - floor(-m log2 10))) and beta = q +
- * floor(-m log2 10) (1..3):
- *   z     = floor(((2c + 1) 2^beta) phi / 2^128) = floor((c + 1/2) 2^q 10^-m),
- *           the right end of R_v in units of 10^m (the upper 64 bits of the
- *           product; the paper proves them exact);
- *   delta = floor(phi / 2^(127 - beta)) = floor(2^q 10^-m), R_v's width.
- * s = floor(z / 1000), in units of 10^(m + 3), is in R_v when r = z mod
- * 1000 < delta; r = 0 is the right end itself, out when c is odd and z is
- * exact, and r = delta puts the left end in question, settled exactly by
- * db_parity. Otherwise the answer has units of 10^(m + 2): 10 s +
- * floor((r - delta/2 + 50) / 100), one less when that division is exact
- * and the parity of floor(c 2^q 10^-m) says it overshot, or on a tie
- * (to the even one). */
-static inline __attribute__((always_inline)) void db_parity(uint64_t two_f, uint64_t ph, uint64_t pl,
-                                                           int beta, int *parity, int *integer)
+ * For v = c 2^q, c in (2^52, 2^53), let e10 = floor(q log10 2) and
+ * k = -e10 - 1, so that w = v 10^k has 15 or 16 digits before its point
+ * and v's ulp is 10^k 2^q in [0.1, 1) units of w:
+ *   P     = floor(k log2 10), p = p_k ~ 10^k 2^(127 - P) (src/dtoa_table.h,
+ *           rounded down), s = q + P + 10 (6..9);
+ *   hi 2^64 + lo = floor(p (c 2^s) / 2^64), so that hi ~ w 2^9:
+ *   n     = floor(w) = hi >> 9, and fr = w's fraction in units of 2^-64;
+ *   h     = floor(p / 2^(64 + 10 - s)) ~ half an ulp in the same units, one
+ *           more when c is even (the interval is closed then).
+ * The interval [v - ulp/2, v + ulp/2] is narrower than one unit of w, so it
+ * holds at most one integer: n + 1 when fr + h carries past 2^64, n when
+ * h > fr. That one is the shorter candidate, and the shortest once its
+ * trailing zeros go. Otherwise the answer has one digit more, 10 n + d with
+ * d = floor(10 fr / 2^64 + 1/2 + 6/2^64), the nearest of that length (the
+ * interval is at least one such unit wide, so it holds it); fr = 2^62 is
+ * the one exact tie, 2.5, which goes to the even 2. Both tests and d stay
+ * exact in spite of the product's truncation and p's rounding: the errors
+ * are a unit or two of 2^-64, and the nearest decision boundaries are
+ * further off (Zmij's proof; checked here against Schubfach on 10^9
+ * doubles, and in test_dtoa). Returns d, or -1 for the shorter candidate
+ * (then *n already counts the carry). */
+static inline __attribute__((always_inline)) int to_decimal_sc(int q, uint64_t c, uint64_t *n, int *e10)
 {
-    /* the lower 128 bits of two_f phi: bit 64 - beta of its upper word is
-     * the parity of the integer part of two_f phi 2^(beta - 128); the bits
-     * below it, its fraction */
-    u128 lo = (u128)two_f * pl;
-    uint64_t h = two_f * ph + (uint64_t)(lo >> 64), l = (uint64_t)lo;
-    *parity = (int)((h >> (64 - beta)) & 1);
-    *integer = ((h << beta) | (l >> (64 - beta))) == 0;
-}
-
-static inline __attribute__((always_inline)) void to_decimal_db(int q, uint64_t c, uint64_t *f, int *e)
-{
-    uint64_t two_fc = c << 1;
-    int include = (c & 1) == 0; /* both ends of R_v (nearest-even) */
-    int minus_k = ((q * 315653) >> 20) - 2;     /* floor(q log10 2) - kappa */
-    int beta = q + ((-minus_k * 1741647) >> 19); /* q + floor(-minus_k log2 10) */
-    const uint64_t *phi = iso_dtoa_phi[-minus_k - ISO_DTOA_PHI_K_MIN];
-    uint64_t ph = phi[0], pl = phi[1];
-    uint32_t delta = (uint32_t)(ph >> (63 - beta));
-    uint64_t u = (two_fc | 1) << beta;
-    u128 zr = (u128)u * ph + (((u128)u * pl) >> 64);
-    uint64_t z = (uint64_t)(zr >> 64);
-    int z_integer = (uint64_t)zr == 0;
-    /* z / 1000 for z < 2^54 1000 (the reference's magic number) */
-    uint64_t sig = (uint64_t)(((u128)z * 4722366482869645214ULL) >> 64) >> 8;
-    uint32_t r = (uint32_t)(z - 1000 * sig);
-    if (r < delta) {
-        if ((r | (uint32_t)!z_integer | (uint32_t)include) == 0) { /* z itself is the excluded right end */
-            sig--;
-            r = 1000;
-            goto one_more;
-        }
-    } else if (r > delta) {
-        goto one_more;
-    } else {
-        /* r = delta: is the left end inside? */
-        int xp, xi;
-        db_parity(two_fc - 1, ph, pl, beta, &xp, &xi);
-        if (!(xp | (xi & include))) goto one_more;
-    }
-    *f = sig; /* trailing zeros: the caller strips them */
-    *e = minus_k + 3;
-    return;
-one_more:
-    sig *= 10;
-    {
-        uint32_t dist = r - (delta / 2) + 50;
-        int approx_parity = ((dist ^ 50) & 1) != 0;
-        /* dist / 100 and whether it divides, for dist <= 1000 */
-        uint32_t prod = dist * 656;
-        int divisible = (prod & 0xffff) < 656;
-        sig += prod >> 16;
-        if (divisible) {
-            int yp, yi;
-            db_parity(two_fc, ph, pl, beta, &yp, &yi);
-            if (yp != approx_parity)
-                sig--;
-            else if ((sig & 1) & (uint64_t)yi) /* a tie: the even one */
-                sig--;
-        }
-    }
-    *f = sig;
-    *e = minus_k + 2;
+    /* floor(q log10 2) and floor(k log2 10) in 32 bits, exact over these
+     * ranges (q = -1074..971, k = -293..323; tools/gen_dtoa_table.py) */
+    int e = (q * 315653) >> 20, k = -e - 1;
+    int s = q + ((k * 217707) >> 16) + 10;
+    const uint64_t *pk = iso_dtoa_p10[k - ISO_DTOA_P10_K_MIN];
+    uint64_t ph = pk[0], pl = pk[1], x = c << s;
+    u128 a = (u128)ph * x;
+    uint64_t lo = (uint64_t)a + mulhi(pl, x);
+    uint64_t hi = (uint64_t)(a >> 64) + (lo < (uint64_t)a);
+    uint64_t fr = (hi << 55) | (lo >> 9);
+    uint64_t h = (ph >> (10 - s)) + (1 - (c & 1));
+    int up = fr + h < fr, down = h > fr;
+    int d = (int)(((u128)fr * 10 + ((1ULL << 63) + 6)) >> 64);
+    if (__builtin_expect(fr == 1ULL << 62, 0)) d = 2;
+    *n = (hi >> 9) + (uint64_t)up;
+    *e10 = e;
+    /* (no branch: which of the two it is, is a coin toss on most data) */
+    return d | -(up | down);
 }
 
 static const uint64_t pow10_u64[20] = {1ULL,
@@ -219,6 +183,19 @@ static const uint64_t pow10_u64[20] = {1ULL,
                                        100000000000000000ULL,
                                        1000000000000000000ULL,
                                        10000000000000000000ULL};
+
+/* f 10^e without f's trailing zeros (f > 0, at most 17 digits remain);
+ * returns their number. */
+static inline int trim(unsigned long long *f, int *e)
+{
+    while (*f % 10 == 0) {
+        *f /= 10;
+        ++*e;
+    }
+    /* Digits from the bit length: t = floor(bits log10(2)) is nd or nd - 1. */
+    int lg = ((64 - __builtin_clzll(*f)) * 1233) >> 12;
+    return lg + (*f >= pow10_u64[lg]);
+}
 
 /* iso_dtoa_digits, inlined into iso_dtoa_shortest (a call per number was
  * ~10 % of a sweep's CSV). */
@@ -243,7 +220,9 @@ static inline __attribute__((always_inline)) int digits_of(double v, unsigned lo
             f = c >> mq; /* an integer below 2^53: its own digits */
             e = 0;
         } else if (t != 0 && !schubfach_only) {
-            to_decimal_db(-mq, c, &f, &e);
+            int d = to_decimal_sc(-mq, c, &f, &e);
+            if (d >= 0) f = 10 * f + (uint64_t)d;
+            else e++;
         } else {
             to_decimal(-mq, c, &f, &e);
         }
@@ -258,15 +237,9 @@ static inline __attribute__((always_inline)) int digits_of(double v, unsigned lo
             to_decimal(Q_MIN, t, &f, &e);
         }
     }
-    /* Strip the trailing zeros; at most 17 digits remain. */
-    while (f % 10 == 0) {
-        f /= 10;
-        e++;
-    }
-    /* Digits from the bit length: t = floor(bits log10(2)) is nd or nd - 1. */
-    int lg = ((64 - __builtin_clzll(f)) * 1233) >> 12;
-    int nd = lg + (f >= pow10_u64[lg]);
-    *digits = f;
+    unsigned long long ff = f;
+    int nd = trim(&ff, &e);
+    *digits = ff;
     *exp10 = e;
     return nd;
 }
@@ -379,61 +352,93 @@ static inline void write_digits(char *d, uint64_t f, int nd)
 #include <emmintrin.h>
 #define ISO_DTOA_SSE2 1
 
-/* The 8 digits of x < 10^8 as eight 16-bit lanes, first digit in lane 0:
- * W. Mula's SSE2 method ("SSE: conversion integers to decimal
- * representation", 2011), as in RapidJSON's itoa. abcd = x / 10^4 by a
- * multiply-shift (0xd1b71759 = ceil(2^45 / 10^4)); each 4-digit group,
- * times 4, goes to four lanes and is divided there by 10^3, 10^2, 10 and 1
- * with two mulhi (8389 / 2^23, 5243 / 2^19, 13108 / 2^17, 32768 / 2^15);
- * a lane minus 10 times the lane before it is one digit. Checked for every
- * x < 10^8, as either half of digits16 (when it was written). */
-static inline __m128i digits8_sse2(uint32_t x)
+/* The 16 digit characters of f < 10^16, first in byte 0, and in *nz a bit
+ * for each nonzero digit (bit i for byte i). Three divide steps in SSE2
+ * lanes, each a multiply-shift quotient q and a remainder put beside it:
+ * f = a 10^8 + b (scalar), then in each 64-bit lane x = x1 10^4 + x0 as
+ * x + q (2^32 - 10^4) = x0 + x1 2^32 (q = floor(x 3518437209 / 2^45),
+ * 3518437209 = ceil(2^45 / 10^4)); a reversal of the four 32-bit lanes
+ * puts the groups in reading order; in each, y = y1 100 + y0 (y1 =
+ * floor(y 5243 / 2^19)) with y1 in the low 16 bits; in each 16-bit lane,
+ * z = 10 z1 + z0 (z1 = floor(z 6554 / 2^16)) as (z << 8) - z1 (10 2^8 - 1)
+ * = z1 + z0 2^8, the first digit in the low byte. The same steps as Zmij's
+ * SSE2 path; each quotient was checked over its whole input range (every
+ * x < 10^8, y < 10^4, z < 100) when it was written. */
+static inline __m128i digits16_sse2(uint64_t f, unsigned *nz)
 {
-    const __m128i div10000 = _mm_set1_epi32((int)0xd1b71759);
-    const __m128i k10000 = _mm_set1_epi32(10000);
-    const __m128i divp = _mm_set_epi16((short)32768, 13108, 5243, 8389, (short)32768, 13108, 5243, 8389);
-    const __m128i shp = _mm_set_epi16((short)(1 << 15), 1 << 13, 1 << 11, 1 << 7, (short)(1 << 15),
-                                      1 << 13, 1 << 11, 1 << 7);
-    __m128i v = _mm_cvtsi32_si128((int)x);
-    __m128i abcd = _mm_srli_epi64(_mm_mul_epu32(v, div10000), 45);
-    __m128i efgh = _mm_sub_epi32(v, _mm_mul_epu32(abcd, k10000));
-    __m128i v1 = _mm_slli_epi64(_mm_unpacklo_epi16(abcd, efgh), 2);
-    __m128i v2 = _mm_unpacklo_epi16(v1, v1);
-    v2 = _mm_unpacklo_epi32(v2, v2);
-    __m128i v4 = _mm_mulhi_epu16(_mm_mulhi_epu16(v2, divp), shp);
-    return _mm_sub_epi16(v4, _mm_slli_epi64(_mm_mullo_epi16(v4, _mm_set1_epi16(10)), 16));
+    uint32_t lo;
+    uint64_t hi = div1e8(f, &lo);
+    __m128i x = _mm_set_epi64x((long long)hi, (long long)lo);
+    __m128i q = _mm_srli_epi64(_mm_mul_epu32(x, _mm_set1_epi64x(3518437209LL)), 45);
+    __m128i y = _mm_add_epi64(x, _mm_mul_epu32(q, _mm_set1_epi64x((1LL << 32) - 10000)));
+    y = _mm_shuffle_epi32(y, _MM_SHUFFLE(0, 1, 2, 3));
+    __m128i y1 = _mm_srli_epi16(_mm_mulhi_epu16(y, _mm_set1_epi32(5243)), 3);
+    __m128i y0 = _mm_sub_epi16(y, _mm_mullo_epi16(y1, _mm_set1_epi32(100)));
+    __m128i z = _mm_or_si128(_mm_slli_epi32(y0, 16), y1);
+    __m128i z1 = _mm_mulhi_epu16(z, _mm_set1_epi16(6554));
+    __m128i d = _mm_sub_epi16(_mm_slli_epi16(z, 8), _mm_mullo_epi16(z1, _mm_set1_epi16(10 * 256 - 1)));
+    *nz = (unsigned)_mm_movemask_epi8(_mm_cmpgt_epi8(d, _mm_setzero_si128()));
+    return _mm_add_epi8(d, _mm_set1_epi8('0'));
 }
 
-/* The 16 digit characters of hi 10^8 + lo (hi, lo < 10^8), first in byte 0. */
-static inline __m128i digits16_sse2(uint32_t hi, uint32_t lo)
+/* X's first j (0..7) bytes, '.', then X's bytes from j on, one byte on. */
+static inline uint64_t point_at(uint64_t X, int j)
 {
-    return _mm_add_epi8(_mm_packus_epi16(digits8_sse2(hi), digits8_sse2(lo)), _mm_set1_epi8('0'));
+    uint64_t low = j ? ~0ULL >> (64 - 8 * j) : 0;
+    return (X & low) | ((uint64_t)'.' << (8 * j)) | ((X << 8) & ((~0ULL << (8 * j)) << 8));
 }
 
 /* The nd digits of f (nd = 16 or 17) with a '.' after the first j (1..6
- * for 16 digits, 1..7 for 17), at p[0..nd]; up to p + 17 is written. Most
- * of the numbers of a sweep's CSV (94 % of case 1's) have 16 or 17 digits,
- * and this path costs about half the scalar digit writer's instructions.
- * The 16 digits are stored one byte on; then their first 8, with the point
- * put in among them in a register, are stored over the start. Nothing is
- * read back from memory (a reload across the stores could not be
- * forwarded from the store buffer). */
+ * for 16 digits, 1..7 for 17), at p[0..nd]; up to p + 17 is written. The
+ * 16 digits are stored one byte on; then their first 8, with the point put
+ * in among them in a register, are stored over the start. Nothing is read
+ * back from memory (a reload across the stores could not be forwarded
+ * from the store buffer). */
 static inline void put16_point(char *p, uint64_t f, int nd, int j)
 {
-    uint32_t lo, h8;
-    uint64_t hi = div1e8(f, &lo);
     if (nd == 17) {
-        *p++ = (char)('0' + div1e8(hi, &h8));
-        hi = h8;
+        uint64_t first = f / 10000000000000000ULL;
+        *p++ = (char)('0' + first);
+        f -= first * 10000000000000000ULL;
         j--;
     }
-    __m128i D = digits16_sse2((uint32_t)hi, lo);
+    unsigned nz;
+    __m128i D = digits16_sse2(f, &nz);
     _mm_storeu_si128((__m128i *)(void *)(p + 1), D);
-    uint64_t X = (uint64_t)_mm_cvtsi128_si64(D);
-    /* X's first j bytes, '.', then X's bytes from j on, one byte on */
-    uint64_t low = j ? ~0ULL >> (64 - 8 * j) : 0;
-    uint64_t R = (X & low) | ((uint64_t)'.' << (8 * j)) | ((X << 8) & (~0ULL << (8 * j + 8)));
+    uint64_t R = point_at((uint64_t)_mm_cvtsi128_si64(D), j);
     memcpy(p, &R, 8);
+}
+
+/* The fixed notation of to_decimal_sc's n, d and e10 when its first digit's
+ * exponent E is -4..6 (what a sweep's numbers have), at p; returns the
+ * length, or -1 for another E (the caller then lays it out). No loop, and
+ * a branch only on the sign of E: the trailing zeros and the digit count
+ * come from the digit vector's nonzero mask. When n has 15 digits, 10 n + d
+ * has 16; else n's 16 are followed by d as a 17th. */
+static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t n, int d, int e10)
+{
+    uint64_t last = (uint64_t)(d & ~(d >> 31)); /* d, or 0 for -1 */
+    int lz = n < 1000000000000000ULL;
+    uint64_t F = lz ? 10 * n + last : n, d17 = lz ? 0 : last;
+    int E = e10 + 16 - lz;
+    if ((unsigned)(E + 4) > 10u) return -1;
+    unsigned nz;
+    __m128i D = digits16_sse2(F, &nz);
+    nz |= (unsigned)(d17 != 0) << 16;
+    int nd = 32 - __builtin_clz(nz);
+    if (E >= 0) {
+        /* ddd.ddd, or ddd000 (the point then falls past the end) */
+        _mm_storeu_si128((__m128i *)(void *)(p + 1), D);
+        p[17] = (char)('0' + d17);
+        uint64_t R = point_at((uint64_t)_mm_cvtsi128_si64(D), E + 1);
+        memcpy(p, &R, 8);
+        return nd > E + 1 ? nd + 1 : E + 1;
+    }
+    /* 0.000ddd */
+    memcpy(p, "0.000000", 8);
+    _mm_storeu_si128((__m128i *)(void *)(p + 1 - E), D);
+    p[17 - E] = (char)('0' + d17);
+    return 1 - E + nd;
 }
 #endif
 
@@ -450,8 +455,24 @@ int iso_dtoa_shortest(char *buf, double v)
     }
     if (bits >> 63) *p++ = '-';
     unsigned long long f;
-    int e;
-    int nd = digits_of(v, &f, &e, 0);
+    int e, nd;
+#ifdef ISO_DTOA_SSE2
+    int bq = (int)(bits >> 52) & 0x7ff;
+    uint64_t t = bits & (C_MIN - 1);
+    if (bq != 0 && t != 0) {
+        uint64_t n;
+        int e10, d = to_decimal_sc(bq - 1075, C_MIN | t, &n, &e10);
+        int len = put_fixed_sc(p, n, d, e10);
+        if (len >= 0) {
+            p[len] = 0;
+            return (int)(p + len - buf);
+        }
+        f = d >= 0 ? 10 * n + (uint64_t)d : n;
+        e = d >= 0 ? e10 : e10 + 1;
+        nd = trim(&f, &e);
+    } else
+#endif
+        nd = digits_of(v, &f, &e, 0);
     int E = e + nd - 1; /* exponent of the first digit */
     int P = nd > 15 ? nd : 15;
     if (E < -4 || E >= P) {

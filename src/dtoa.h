@@ -25,7 +25,7 @@ int iso_dtoa_shortest(char *buf, double v);
 int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10);
 
 /* The same digits by Schubfach alone, which iso_dtoa_digits uses only for
- * subnormals and powers of two (Dragonbox does the rest; src/dtoa.c). For
+ * subnormals and powers of two (a faster path does the rest; src/dtoa.c). For
  * the tests: the two algorithms must agree on every double. */
 int iso_dtoa_digits_schubfach(double v, unsigned long long *digits, int *exp10);
 

@@ -161,7 +161,7 @@ static void test_random(long count)
              bad);
 }
 
-/* Two algorithms that must agree: Dragonbox (iso_dtoa_digits, every normal
+/* Two algorithms that must agree: the scaled-significand path (iso_dtoa_digits, every normal
  * double but the powers of two) and Schubfach (iso_dtoa_digits_schubfach),
  * on random bit patterns, sweep-like magnitudes and runs of consecutive
  * doubles from 1.0, 1e-300 and 1e300. */
@@ -190,10 +190,69 @@ static void test_two_algorithms(long count)
         n++;
         if (n1 != n2 || d1 != d2 || e1 != e2) {
             if (bad++ < 5)
-                tu_check(0, "%.17g: Dragonbox %llue%d, Schubfach %llue%d", v, d1, e1, d2, e2);
+                tu_check(0, "%.17g: scaled %llue%d, Schubfach %llue%d", v, d1, e1, d2, e2);
         }
     }
-    tu_check(bad == 0, "Dragonbox = Schubfach on %ld doubles (%ld differ)", n, bad);
+    tu_check(bad == 0, "scaled-significand path = Schubfach on %ld doubles (%ld differ)", n, bad);
+}
+
+/* The two places where the scaled-significand path (src/dtoa.c,
+ * to_decimal_sc and put_fixed_sc) could go wrong unseen by random bits:
+ *  - exact ties at the last digit. v = c 2^q with 10 v 10^k = N + 1/2
+ *    exactly (k = -floor(q log10 2) - 1, 10^k exact for 0 <= k <= 55):
+ *    c = 2^(-q-k-2) times an odd number. Its 17 digits end on a tie that
+ *    goes to the even digit (printf rounds the exact value the same way);
+ *    the ones whose fraction is 1/4 take the path's one special case.
+ *  - the fixed notation of few-digit numbers, whose trailing zeros and
+ *    digit count come from the digit vector, m 10^-j for every m < 10^4
+ *    times a power of ten, E = -5..8, against printf's %.15g.
+ * Both also against Schubfach's digits. */
+static void test_ties_and_short(void)
+{
+    long bad = 0, n = 0, quarter = 0;
+    for (int q = -186; q <= -1; q++) {
+        int k = -(int)floor(q * log10(2.0)) - 1;
+        int j = -q - k - 2; /* c = 2^j m, m odd */
+        if (k < 0 || k > 55 || j < 0 || j > 52) continue;
+        for (int i = 0; i < 2000; i++) {
+            uint64_t m = (next_u64() >> (11 + j)) | 1, c = (m << j) | (1ULL << 52);
+            double v = ldexp((double)c, q);
+            /* 10 v 10^k = m 5^(k+1) / 2: its fraction of v 10^k is 1/4 (a
+             * tie at 2.5) when m = 1 mod 4, else 3/4 (at 7.5) */
+            quarter += (m & 3) == 1;
+            n++;
+            unsigned long long d1, d2;
+            int e1, e2;
+            int n1 = iso_dtoa_digits(v, &d1, &e1), n2 = iso_dtoa_digits_schubfach(v, &d2, &e2);
+            if (n1 != n2 || d1 != d2 || e1 != e2 || !check_one(v, 1)) {
+                if (bad++ < 5) tu_check(0, "tie %.17g: %llue%d, Schubfach %llue%d", v, d1, e1, d2, e2);
+            }
+        }
+    }
+    tu_check(bad == 0 && n > 100000 && quarter > n / 3,
+             "%ld exact ties at the last digit (%ld at 2.5): Schubfach's digits, printf's %%.{nd}g (%ld fail)", n,
+             quarter, bad);
+
+    bad = 0;
+    n = 0;
+    for (int x = -8; x <= 8; x++) {
+        for (int m = 1; m < 10000; m++) {
+            char s[32], buf[ISO_DTOA_BUFSIZE], want[48];
+            snprintf(s, sizeof s, "%de%d", m, x);
+            double v = strtod(s, NULL);
+            iso_dtoa_shortest(buf, v);
+            snprintf(want, sizeof want, "%.15g", v);
+            unsigned long long d1, d2;
+            int e1, e2;
+            iso_dtoa_digits(v, &d1, &e1);
+            iso_dtoa_digits_schubfach(v, &d2, &e2);
+            n++;
+            if (strcmp(buf, want) || d1 != d2 || e1 != e2) {
+                if (bad++ < 5) tu_check(0, "%s: wrote \"%s\", %%.15g \"%s\"", s, buf, want);
+            }
+        }
+    }
+    tu_check(bad == 0, "%ld short decimals m 10^x (m < 10^4, x = -8..8) as %%.15g writes them (%ld fail)", n, bad);
 }
 
 /* The digit count against the %.{1..17}g search. */
@@ -328,6 +387,7 @@ int main(int argc, char **argv)
     test_edges();
     test_random(count);
     test_two_algorithms(count / 10 > 1000 ? count / 10 : 1000);
+    test_ties_and_short();
     test_against_printf(count / 50 > 1000 ? count / 50 : 1000);
     return tu_done();
 }
