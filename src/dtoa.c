@@ -6,9 +6,10 @@
  *   candidates from one 64 x 128-bit product, as in Zmij) for every normal
  *   double whose significand is not a power of two, with a fixed-notation
  *   writer of its own on x86-64 (put_fixed_sc) for the numbers whose first
- *   digit's exponent is -4..6. It took a number of a sweep's CSV from 18.1
- *   to 13.8 ns (Dragonbox's digit search, with the former writer; docs/
- *   speed.md).
+ *   digit's exponent is -4..6, in two copies, SSSE3 and baseline. It took a
+ *   number of a sweep's CSV from 18.1 ns (Dragonbox's digit search, with
+ *   the former writer) to 13.6 ns, and to 12.6 ns with SSSE3 (docs/
+ *   output.md).
  * - Schubfach (R. Giulietti, "The Schubfach way to render doubles", 2020,
  *   the algorithm of Java's Double.toString since JDK 19; to_decimal) for
  *   the subnormals and the 2,046 powers of two, whose interval is narrower
@@ -350,6 +351,7 @@ static inline void write_digits(char *d, uint64_t f, int nd)
 
 #if defined(__x86_64__) && defined(__SSE2__)
 #include <emmintrin.h>
+#include <tmmintrin.h>
 #define ISO_DTOA_SSE2 1
 
 /* The 16 digit characters of f < 10^16, first in byte 0, and in *nz a bit
@@ -409,13 +411,27 @@ static inline void put16_point(char *p, uint64_t f, int nd, int j)
     memcpy(p, &R, 8);
 }
 
+/* The 16 digit characters D at p[0..16] with a '.' after the first j (1..7):
+ * the E >= 0 layout of put_fixed_sc. Two ways: SSE2 (here) stores D one
+ * byte on and then its first 8 bytes with the point put in, in a register,
+ * over the start; SSSE3 (point16_ssse3 below) shuffles the point in. */
+typedef void point16_fn(char *p, __m128i D, int j);
+
+static inline __attribute__((always_inline)) void point16_sse2(char *p, __m128i D, int j)
+{
+    _mm_storeu_si128((__m128i *)(void *)(p + 1), D);
+    uint64_t R = point_at((uint64_t)_mm_cvtsi128_si64(D), j);
+    memcpy(p, &R, 8);
+}
+
 /* The fixed notation of to_decimal_sc's n, d and e10 when its first digit's
  * exponent E is -4..6 (what a sweep's numbers have), at p; returns the
  * length, or -1 for another E (the caller then lays it out). No loop, and
  * a branch only on the sign of E: the trailing zeros and the digit count
  * come from the digit vector's nonzero mask. When n has 15 digits, 10 n + d
  * has 16; else n's 16 are followed by d as a 17th. */
-static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t n, int d, int e10)
+static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t n, int d, int e10,
+                                                              point16_fn *point16)
 {
     uint64_t last = (uint64_t)(d & ~(d >> 31)); /* d, or 0 for -1 */
     int lz = n < 1000000000000000ULL;
@@ -428,10 +444,8 @@ static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t 
     int nd = 32 - __builtin_clz(nz);
     if (E >= 0) {
         /* ddd.ddd, or ddd000 (the point then falls past the end) */
-        _mm_storeu_si128((__m128i *)(void *)(p + 1), D);
+        point16(p, D, E + 1);
         p[17] = (char)('0' + d17);
-        uint64_t R = point_at((uint64_t)_mm_cvtsi128_si64(D), E + 1);
-        memcpy(p, &R, 8);
         return nd > E + 1 ? nd + 1 : E + 1;
     }
     /* 0.000ddd */
@@ -442,7 +456,14 @@ static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t 
 }
 #endif
 
-int iso_dtoa_shortest(char *buf, double v)
+#ifndef ISO_DTOA_SSE2
+typedef void point16_fn(void); /* no fixed writer of its own: no point16 */
+static inline void point16_sse2(void) {}
+#endif
+
+/* iso_dtoa_shortest, with the fixed writer's point16 (a constant in each
+ * copy below, so it inlines). */
+static inline __attribute__((always_inline)) int shortest(char *buf, double v, point16_fn *point16)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
@@ -456,13 +477,15 @@ int iso_dtoa_shortest(char *buf, double v)
     if (bits >> 63) *p++ = '-';
     unsigned long long f;
     int e, nd;
-#ifdef ISO_DTOA_SSE2
+#ifndef ISO_DTOA_SSE2
+    (void)point16;
+#else
     int bq = (int)(bits >> 52) & 0x7ff;
     uint64_t t = bits & (C_MIN - 1);
     if (bq != 0 && t != 0) {
         uint64_t n;
         int e10, d = to_decimal_sc(bq - 1075, C_MIN | t, &n, &e10);
-        int len = put_fixed_sc(p, n, d, e10);
+        int len = put_fixed_sc(p, n, d, e10, point16);
         if (len >= 0) {
             p[len] = 0;
             return (int)(p + len - buf);
@@ -544,4 +567,42 @@ int iso_dtoa_shortest(char *buf, double v)
     }
     *p = 0;
     return (int)(p - buf);
+}
+
+#ifdef ISO_DTOA_SSE2
+/* The SSSE3 copy (every x86-64 CPU since 2006 but the first): the point
+ * goes in with one byte shuffle, from a table of the 8 shuffles. 13.6 ->
+ * 12.6 ns a number of a sweep's CSV (docs/output.md). Chosen per call
+ * from the CPU's feature word (libgcc's __builtin_cpu_supports, set up
+ * before main): a load and a predicted branch. */
+#define X 0x80
+static const unsigned char point_shuffle[8][16] = {
+    {X, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},  {0, X, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},
+    {0, 1, X, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},  {0, 1, 2, X, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},
+    {0, 1, 2, 3, X, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},  {0, 1, 2, 3, 4, X, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},
+    {0, 1, 2, 3, 4, 5, X, 6, 7, 8, 9, 10, 11, 12, 13, 14},  {0, 1, 2, 3, 4, 5, 6, X, 7, 8, 9, 10, 11, 12, 13, 14}};
+#undef X
+#pragma GCC push_options
+#pragma GCC target("ssse3")
+static inline __attribute__((always_inline)) void point16_ssse3(char *p, __m128i D, int j)
+{
+    __m128i sh = _mm_loadu_si128((const __m128i *)(const void *)point_shuffle[j]);
+    /* the zeroed byte (index 0x80) becomes the point */
+    __m128i dot = _mm_and_si128(_mm_cmplt_epi8(sh, _mm_setzero_si128()), _mm_set1_epi8('.'));
+    _mm_storeu_si128((__m128i *)(void *)p, _mm_or_si128(_mm_shuffle_epi8(D, sh), dot));
+    p[16] = (char)(_mm_extract_epi16(D, 7) >> 8);
+}
+
+static int shortest_ssse3(char *buf, double v) { return shortest(buf, v, point16_ssse3); }
+#pragma GCC pop_options
+#endif
+
+int iso_dtoa_shortest_baseline(char *buf, double v) { return shortest(buf, v, point16_sse2); }
+
+int iso_dtoa_shortest(char *buf, double v)
+{
+#ifdef ISO_DTOA_SSE2
+    if (__builtin_cpu_supports("ssse3")) return shortest_ssse3(buf, v);
+#endif
+    return shortest(buf, v, point16_sse2);
 }

@@ -29,4 +29,9 @@ int iso_dtoa_digits(double v, unsigned long long *digits, int *exp10);
  * the tests: the two algorithms must agree on every double. */
 int iso_dtoa_digits_schubfach(double v, unsigned long long *digits, int *exp10);
 
+/* iso_dtoa_shortest as written without the SSSE3 copy that x86-64 CPUs
+ * with SSSE3 get (src/dtoa.c): the same text. For the tests, so that both
+ * copies are checked on any machine. */
+int iso_dtoa_shortest_baseline(char *buf, double v);
+
 #endif

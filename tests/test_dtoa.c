@@ -255,6 +255,37 @@ static void test_ties_and_short(void)
     tu_check(bad == 0, "%ld short decimals m 10^x (m < 10^4, x = -8..8) as %%.15g writes them (%ld fail)", n, bad);
 }
 
+/* The two copies of the writer (src/dtoa.c): the SSSE3 one that this
+ * machine may run and the baseline one, byte for byte, on random bit
+ * patterns, sweep-like numbers (first-digit exponent -5..8, where the
+ * fixed-notation writer works) and short decimals. */
+static void test_two_copies(long count)
+{
+    long bad = 0;
+    for (long i = 0; i < 3 * count; i++) {
+        double v;
+        if (i < count) {
+            uint64_t b = next_u64();
+            memcpy(&v, &b, sizeof v);
+        } else if (i < 2 * count) {
+            double u = (double)(next_u64() >> 11) / 9007199254740992.0;
+            v = (1 + 9 * u) * pow(10, (int)(next_u64() % 14) - 5) * ((next_u64() & 1) ? -1 : 1);
+        } else {
+            char s[32];
+            snprintf(s, sizeof s, "%llue%d", (unsigned long long)(next_u64() % 100000), (int)(next_u64() % 15) - 10);
+            v = strtod(s, NULL);
+        }
+        char a[ISO_DTOA_BUFSIZE], b[ISO_DTOA_BUFSIZE];
+        int la = iso_dtoa_shortest(a, v), lb = iso_dtoa_shortest_baseline(b, v);
+        if (la != lb || strcmp(a, b)) {
+            if (bad++ < 5) tu_check(0, "%.17g: \"%s\", baseline copy \"%s\"", v, a, b);
+        }
+    }
+    tu_check(bad == 0, "the writer's two copies (SSSE3 where the CPU has it, and baseline) agree on %ld doubles "
+                       "(%ld differ)",
+             3 * count, bad);
+}
+
 /* The digit count against the %.{1..17}g search. */
 static void test_against_printf(long count)
 {
@@ -388,6 +419,7 @@ int main(int argc, char **argv)
     test_random(count);
     test_two_algorithms(count / 10 > 1000 ? count / 10 : 1000);
     test_ties_and_short();
+    test_two_copies(count / 10 > 1000 ? count / 10 : 1000);
     test_against_printf(count / 50 > 1000 ? count / 50 : 1000);
     return tu_done();
 }
