@@ -594,6 +594,15 @@ static inline __attribute__((always_inline)) void point16_ssse3(char *p, __m128i
 }
 
 static int shortest_ssse3(char *buf, double v) { return shortest(buf, v, point16_ssse3); }
+static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
+{
+    char *p = buf;
+    for (size_t i = 0; i < n; i++) {
+        p += shortest(p, v[i], point16_ssse3);
+        *p++ = sep;
+    }
+    return (size_t)(p - buf);
+}
 #pragma GCC pop_options
 #endif
 
@@ -605,4 +614,19 @@ int iso_dtoa_shortest(char *buf, double v)
     if (__builtin_cpu_supports("ssse3")) return shortest_ssse3(buf, v);
 #endif
     return shortest(buf, v, point16_sse2);
+}
+
+/* The loop inside, so that the writer inlines into it and the CPU is asked
+ * once: ~1 ns a number less than a call a number (docs/output.md). */
+size_t iso_dtoa_list(char *buf, const double *v, size_t n, char sep)
+{
+#ifdef ISO_DTOA_SSE2
+    if (__builtin_cpu_supports("ssse3")) return list_ssse3(buf, v, n, sep);
+#endif
+    char *p = buf;
+    for (size_t i = 0; i < n; i++) {
+        p += shortest(p, v[i], point16_sse2);
+        *p++ = sep;
+    }
+    return (size_t)(p - buf);
 }

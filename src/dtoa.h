@@ -5,6 +5,8 @@
 #ifndef ISO_DTOA_H
 #define ISO_DTOA_H
 
+#include <stddef.h>
+
 /* Bytes a buffer of iso_dtoa_shortest must hold: "-2.2250738585072014e-308"
  * is 24 characters and its NUL; 32 leaves room. */
 #define ISO_DTOA_BUFSIZE 32
@@ -18,6 +20,14 @@
  * Returns the length (without the NUL, which is written). Never fails, never
  * allocates, thread-safe. */
 int iso_dtoa_shortest(char *buf, double v);
+
+/* v[0..n-1] as iso_dtoa_shortest writes them, each followed by the byte
+ * sep, at buf, which must hold (n - 1) * (ISO_DTOA_BUFSIZE - 7) +
+ * ISO_DTOA_BUFSIZE bytes (a number takes at most 24 characters and its
+ * separator; the last one may write scratch bytes up to a whole buffer on).
+ * Returns the bytes written; no NUL. The same text as n calls of
+ * iso_dtoa_shortest, faster. Never fails, never allocates, thread-safe. */
+size_t iso_dtoa_list(char *buf, const double *v, size_t n, char sep);
 
 /* The shortest digits of v as an integer and an exponent: |v| reads back
  * from digits * 10^exp10 (digits has no trailing zero; 0 for +-0). v must

@@ -156,12 +156,24 @@ iso_status iso_wbuf_flush(iso_wbuf *w)
  * not excited, "inf" at a notch. Returns the end. */
 static char *csv_row(char *p, double hz, const double *E, const int excited[ISO_NDIR])
 {
-    p += iso_fmt_num(p, hz);
-    for (int d = 0; d < ISO_NDIR; d++) {
-        *p++ = ',';
-        if (excited[d]) p += iso_fmt_num(p, E[d]);
+    /* Each run of written fields in one iso_dtoa_list call (a sweep of case
+     * 1 has one, the frequency and five directions), each field followed by
+     * its comma; the last comma becomes the newline. */
+    double v[1 + ISO_NDIR];
+    v[0] = hz;
+    memcpy(v + 1, E, sizeof(double) * ISO_NDIR);
+    for (int k = 0; k <= ISO_NDIR;) {
+        int r = k;
+        while (r <= ISO_NDIR && (r == 0 || excited[r - 1])) r++;
+        if (r > k) {
+            p += iso_dtoa_list(p, v + k, (size_t)(r - k), ',');
+            k = r;
+        } else {
+            *p++ = ','; /* not excited: an empty field */
+            k++;
+        }
     }
-    *p++ = '\n';
+    p[-1] = '\n';
     return p;
 }
 

@@ -9,6 +9,7 @@
  *    iso_tr_analyze, iso_optimize on bundled problems); CSV to 9 digits; the
  *    text reports show their figures; bad arguments and write errors return
  *    their statuses. */
+#include "dtoa.h"
 #include "report.h"
 #include "testutil.h"
 
@@ -379,6 +380,33 @@ static void test_solve(void)
             tu_check(iso_report_sweep_csv_format(NULL, 1, hz, E, ex) == 0 &&
                          iso_report_sweep_csv_format(buf, 0, hz, E, ex) == 0,
                      "iso_report_sweep_csv_format: NULL buffer or no rows write nothing");
+            /* Every pattern of excited directions (64), against the row
+             * built field by field with iso_dtoa_shortest: the row writer
+             * puts each run of written fields through one iso_dtoa_list. */
+            {
+                int bad = 0;
+                double hz1 = 12.345678901234567, E1[ISO_NDIR] = {0.5, 1.0 / 3, 2.5e-7, 123456.78, -0.0, 1e300};
+                for (int m = 0; m < 64; m++) {
+                    int exm[ISO_NDIR];
+                    char want[ISO_SWEEP_CSV_ROW_MAX + 1], *q = want;
+                    q += iso_dtoa_shortest(q, hz1);
+                    for (int d = 0; d < ISO_NDIR; d++) {
+                        exm[d] = (m >> d) & 1;
+                        *q++ = ',';
+                        if (exm[d]) q += iso_dtoa_shortest(q, E1[d]);
+                    }
+                    *q++ = '\n';
+                    *q = 0;
+                    size_t nm = iso_report_sweep_csv_format(buf, 1, &hz1, E1, exm);
+                    buf[nm] = 0;
+                    if (nm != (size_t)(q - want) || strcmp(buf, want)) {
+                        if (bad++ < 3) tu_check(0, "excited pattern %d: row \"%s\", expected \"%s\"", m, buf, want);
+                    }
+                }
+                tu_check(bad == 0, "a CSV row for each of the 64 patterns of excited directions = the fields "
+                                   "written one by one (%d differ)",
+                         bad);
+            }
             /* The row bound holds for the longest numbers. */
             double hzl = -2.2250738585072014e-308, El[ISO_NDIR];
             int exl[ISO_NDIR] = {1, 1, 1, 1, 1, 1};
