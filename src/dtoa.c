@@ -461,9 +461,10 @@ typedef void point16_fn(void); /* no fixed writer of its own: no point16 */
 static inline void point16_sse2(void) {}
 #endif
 
-/* iso_dtoa_shortest, with the fixed writer's point16 (a constant in each
- * copy below, so it inlines). */
-static inline __attribute__((always_inline)) int shortest(char *buf, double v, point16_fn *point16)
+/* iso_dtoa_shortest without its NUL, returning the end, with the fixed
+ * writer's point16 (a constant in each copy below, so it inlines). The
+ * end, not the length, and no NUL in a list: 0.5 ns a number. */
+static inline __attribute__((always_inline)) char *shortest(char *buf, double v, point16_fn *point16)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
@@ -471,8 +472,8 @@ static inline __attribute__((always_inline)) int shortest(char *buf, double v, p
     if (((bits >> 52) & 0x7ff) == 0x7ff) {
         const char *s = (bits & (C_MIN - 1)) ? "nan" : (bits >> 63) ? "-inf" : "inf";
         size_t n = strlen(s);
-        memcpy(buf, s, n + 1);
-        return (int)n;
+        memcpy(buf, s, n);
+        return buf + n;
     }
     if (bits >> 63) *p++ = '-';
     unsigned long long f;
@@ -486,10 +487,7 @@ static inline __attribute__((always_inline)) int shortest(char *buf, double v, p
         uint64_t n;
         int e10, d = to_decimal_sc(bq - 1075, C_MIN | t, &n, &e10);
         int len = put_fixed_sc(p, n, d, e10, point16);
-        if (len >= 0) {
-            p[len] = 0;
-            return (int)(p + len - buf);
-        }
+        if (len >= 0) return p + len;
         f = d >= 0 ? 10 * n + (uint64_t)d : n;
         e = d >= 0 ? e10 : e10 + 1;
         nd = trim(&f, &e);
@@ -565,8 +563,7 @@ static inline __attribute__((always_inline)) int shortest(char *buf, double v, p
         p[E + 1] = '.';
         p += nd + 1;
     }
-    *p = 0;
-    return (int)(p - buf);
+    return p;
 }
 
 #ifdef ISO_DTOA_SSE2
@@ -593,12 +590,17 @@ static inline __attribute__((always_inline)) void point16_ssse3(char *p, __m128i
     p[16] = (char)(_mm_extract_epi16(D, 7) >> 8);
 }
 
-static int shortest_ssse3(char *buf, double v) { return shortest(buf, v, point16_ssse3); }
+static int shortest_ssse3(char *buf, double v)
+{
+    char *e = shortest(buf, v, point16_ssse3);
+    *e = 0;
+    return (int)(e - buf);
+}
 static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
 {
     char *p = buf;
     for (size_t i = 0; i < n; i++) {
-        p += shortest(p, v[i], point16_ssse3);
+        p = shortest(p, v[i], point16_ssse3);
         *p++ = sep;
     }
     return (size_t)(p - buf);
@@ -606,14 +608,21 @@ static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
 #pragma GCC pop_options
 #endif
 
-int iso_dtoa_shortest_baseline(char *buf, double v) { return shortest(buf, v, point16_sse2); }
+int iso_dtoa_shortest_baseline(char *buf, double v)
+{
+    char *e = shortest(buf, v, point16_sse2);
+    *e = 0;
+    return (int)(e - buf);
+}
 
 int iso_dtoa_shortest(char *buf, double v)
 {
 #ifdef ISO_DTOA_SSE2
     if (__builtin_cpu_supports("ssse3")) return shortest_ssse3(buf, v);
 #endif
-    return shortest(buf, v, point16_sse2);
+    char *e = shortest(buf, v, point16_sse2);
+    *e = 0;
+    return (int)(e - buf);
 }
 
 /* The loop inside, so that the writer inlines into it and the CPU is asked
@@ -625,7 +634,7 @@ size_t iso_dtoa_list(char *buf, const double *v, size_t n, char sep)
 #endif
     char *p = buf;
     for (size_t i = 0; i < n; i++) {
-        p += shortest(p, v[i], point16_sse2);
+        p = shortest(p, v[i], point16_sse2);
         *p++ = sep;
     }
     return (size_t)(p - buf);
