@@ -579,9 +579,9 @@ static const unsigned char point_shuffle[8][16] = {
     {0, 1, 2, 3, X, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},  {0, 1, 2, 3, 4, X, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},
     {0, 1, 2, 3, 4, 5, X, 6, 7, 8, 9, 10, 11, 12, 13, 14},  {0, 1, 2, 3, 4, 5, 6, X, 7, 8, 9, 10, 11, 12, 13, 14}};
 #undef X
-#pragma GCC push_options
-#pragma GCC target("ssse3")
-static inline __attribute__((always_inline)) void point16_ssse3(char *p, __m128i D, int j)
+/* (function attributes, not a target pragma: clang ignores the pragma) */
+#define ISO_SSSE3 __attribute__((target("ssse3")))
+static inline __attribute__((always_inline)) ISO_SSSE3 void point16_ssse3(char *p, __m128i D, int j)
 {
     __m128i sh = _mm_loadu_si128((const __m128i *)(const void *)point_shuffle[j]);
     /* the zeroed byte (index 0x80) becomes the point */
@@ -590,13 +590,13 @@ static inline __attribute__((always_inline)) void point16_ssse3(char *p, __m128i
     p[16] = (char)(_mm_extract_epi16(D, 7) >> 8);
 }
 
-static int shortest_ssse3(char *buf, double v)
+ISO_SSSE3 static int shortest_ssse3(char *buf, double v)
 {
     char *e = shortest(buf, v, point16_ssse3);
     *e = 0;
     return (int)(e - buf);
 }
-static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
+ISO_SSSE3 static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
 {
     char *p = buf;
     for (size_t i = 0; i < n; i++) {
@@ -605,7 +605,7 @@ static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
     }
     return (size_t)(p - buf);
 }
-#pragma GCC pop_options
+#undef ISO_SSSE3
 #endif
 
 int iso_dtoa_shortest_baseline(char *buf, double v)
