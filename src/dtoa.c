@@ -566,8 +566,28 @@ static inline __attribute__((always_inline)) char *shortest(char *buf, double v,
     return p;
 }
 
+/* shortest's text with its NUL; returns its length */
+static inline __attribute__((always_inline)) int terminated(char *buf, char *end)
+{
+    *end = 0;
+    return (int)(end - buf);
+}
+
+/* iso_dtoa_list's loop, for each copy */
+static inline __attribute__((always_inline)) size_t list(char *buf, const double *v, size_t n, char sep,
+                                                         point16_fn *point16)
+{
+    char *p = buf;
+    for (size_t i = 0; i < n; i++) {
+        p = shortest(p, v[i], point16);
+        *p++ = sep;
+    }
+    return (size_t)(p - buf);
+}
+
 #ifdef ISO_DTOA_SSE2
-/* The SSSE3 copy (every x86-64 CPU since 2006 but the first): the point
+/* The SSSE3 copy (Intel since Core 2, 2006; AMD since Bobcat and
+ * Bulldozer, 2011): the point
  * goes in with one byte shuffle, from a table of the 8 shuffles. 13.6 ->
  * 12.6 ns a number of a sweep's CSV (docs/output.md). Chosen per call
  * from the CPU's feature word (libgcc's __builtin_cpu_supports, set up
@@ -590,39 +610,23 @@ static inline __attribute__((always_inline)) ISO_SSSE3 void point16_ssse3(char *
     p[16] = (char)(_mm_extract_epi16(D, 7) >> 8);
 }
 
-ISO_SSSE3 static int shortest_ssse3(char *buf, double v)
-{
-    char *e = shortest(buf, v, point16_ssse3);
-    *e = 0;
-    return (int)(e - buf);
-}
+ISO_SSSE3 static int shortest_ssse3(char *buf, double v) { return terminated(buf, shortest(buf, v, point16_ssse3)); }
+
 ISO_SSSE3 static size_t list_ssse3(char *buf, const double *v, size_t n, char sep)
 {
-    char *p = buf;
-    for (size_t i = 0; i < n; i++) {
-        p = shortest(p, v[i], point16_ssse3);
-        *p++ = sep;
-    }
-    return (size_t)(p - buf);
+    return list(buf, v, n, sep, point16_ssse3);
 }
 #undef ISO_SSSE3
 #endif
 
-int iso_dtoa_shortest_baseline(char *buf, double v)
-{
-    char *e = shortest(buf, v, point16_sse2);
-    *e = 0;
-    return (int)(e - buf);
-}
+int iso_dtoa_shortest_baseline(char *buf, double v) { return terminated(buf, shortest(buf, v, point16_sse2)); }
 
 int iso_dtoa_shortest(char *buf, double v)
 {
 #ifdef ISO_DTOA_SSE2
     if (__builtin_cpu_supports("ssse3")) return shortest_ssse3(buf, v);
 #endif
-    char *e = shortest(buf, v, point16_sse2);
-    *e = 0;
-    return (int)(e - buf);
+    return terminated(buf, shortest(buf, v, point16_sse2));
 }
 
 /* The loop inside, so that the writer inlines into it and the CPU is asked
@@ -632,10 +636,5 @@ size_t iso_dtoa_list(char *buf, const double *v, size_t n, char sep)
 #ifdef ISO_DTOA_SSE2
     if (__builtin_cpu_supports("ssse3")) return list_ssse3(buf, v, n, sep);
 #endif
-    char *p = buf;
-    for (size_t i = 0; i < n; i++) {
-        p = shortest(p, v[i], point16_sse2);
-        *p++ = sep;
-    }
-    return (size_t)(p - buf);
+    return list(buf, v, n, sep, point16_sse2);
 }
