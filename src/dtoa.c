@@ -140,8 +140,10 @@ static inline __attribute__((always_inline)) void to_decimal(int q, uint64_t c, 
  * exact in spite of the product's truncation and p's rounding: the errors
  * are a unit or two of 2^-64, and the nearest decision boundaries are
  * further off (Zmij's proof; checked here against Schubfach on 10^9
- * doubles, and in test_dtoa). Returns d, or -1 for the shorter candidate
- * (then *n already counts the carry). */
+ * doubles, and in test_dtoa). Returns d, or 0 for the shorter candidate
+ * (then *n already counts the carry): either way the answer is 10 n + d in
+ * units of 10^e10, and the shorter one's trailing zero goes with the
+ * others. */
 static inline __attribute__((always_inline)) int to_decimal_sc(int q, uint64_t c, uint64_t *n, int *e10)
 {
     /* floor(q log10 2) and floor(k log2 10) in 32 bits, exact over these
@@ -161,7 +163,7 @@ static inline __attribute__((always_inline)) int to_decimal_sc(int q, uint64_t c
     *n = (hi >> 9) + (uint64_t)up;
     *e10 = e;
     /* (no branch: which of the two it is, is a coin toss on most data) */
-    return d | -(up | down);
+    return d & -!(up | down);
 }
 
 static const uint64_t pow10_u64[20] = {1ULL,
@@ -222,8 +224,7 @@ static inline __attribute__((always_inline)) int digits_of(double v, unsigned lo
             e = 0;
         } else if (t != 0 && !schubfach_only) {
             int d = to_decimal_sc(-mq, c, &f, &e);
-            if (d >= 0) f = 10 * f + (uint64_t)d;
-            else e++;
+            f = 10 * f + (uint64_t)d;
         } else {
             to_decimal(-mq, c, &f, &e);
         }
@@ -433,7 +434,7 @@ static inline __attribute__((always_inline)) void point16_sse2(char *p, __m128i 
 static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t n, int d, int e10,
                                                               point16_fn *point16)
 {
-    uint64_t last = (uint64_t)(d & ~(d >> 31)); /* d, or 0 for -1 */
+    uint64_t last = (uint64_t)d;
     int lz = n < 1000000000000000ULL;
     uint64_t F = lz ? 10 * n + last : n, d17 = lz ? 0 : last;
     int E = e10 + 16 - lz;
@@ -488,8 +489,8 @@ static inline __attribute__((always_inline)) char *shortest(char *buf, double v,
         int e10, d = to_decimal_sc(bq - 1075, C_MIN | t, &n, &e10);
         int len = put_fixed_sc(p, n, d, e10, point16);
         if (len >= 0) return p + len;
-        f = d >= 0 ? 10 * n + (uint64_t)d : n;
-        e = d >= 0 ? e10 : e10 + 1;
+        f = 10 * n + (uint64_t)d;
+        e = e10;
         nd = trim(&f, &e);
     } else
 #endif
