@@ -391,27 +391,6 @@ static inline uint64_t point_at(uint64_t X, int j)
     return (X & low) | ((uint64_t)'.' << (8 * j)) | ((X << 8) & ((~0ULL << (8 * j)) << 8));
 }
 
-/* The nd digits of f (nd = 16 or 17) with a '.' after the first j (1..6
- * for 16 digits, 1..7 for 17), at p[0..nd]; up to p + 17 is written. The
- * 16 digits are stored one byte on; then their first 8, with the point put
- * in among them in a register, are stored over the start. Nothing is read
- * back from memory (a reload across the stores could not be forwarded
- * from the store buffer). */
-static inline void put16_point(char *p, uint64_t f, int nd, int j)
-{
-    if (nd == 17) {
-        uint64_t first = f / 10000000000000000ULL;
-        *p++ = (char)('0' + first);
-        f -= first * 10000000000000000ULL;
-        j--;
-    }
-    unsigned nz;
-    __m128i D = digits16_sse2(f, &nz);
-    _mm_storeu_si128((__m128i *)(void *)(p + 1), D);
-    uint64_t R = point_at((uint64_t)_mm_cvtsi128_si64(D), j);
-    memcpy(p, &R, 8);
-}
-
 /* The 16 digit characters D at p[0..16] with a '.' after the first j (1..7):
  * the E >= 0 layout of put_fixed_sc. Two ways: SSE2 (here) stores D one
  * byte on and then its first 8 bytes with the point put in, in a register,
@@ -425,6 +404,22 @@ static inline __attribute__((always_inline)) void point16_sse2(char *p, __m128i 
     memcpy(p, &R, 8);
 }
 
+/* The nd digits of f (nd = 16 or 17) with a '.' after the first j (1..6
+ * for 16 digits, 1..7 for 17), at p[0..nd]; up to p + 17 is written. Nothing
+ * is read back from memory (a reload across the stores could not be
+ * forwarded from the store buffer). */
+static inline void put16_point(char *p, uint64_t f, int nd, int j)
+{
+    if (nd == 17) {
+        uint64_t first = f / 10000000000000000ULL;
+        *p++ = (char)('0' + first);
+        f -= first * 10000000000000000ULL;
+        j--;
+    }
+    unsigned nz;
+    point16_sse2(p, digits16_sse2(f, &nz), j);
+}
+
 /* The fixed notation of to_decimal_sc's n, d and e10 when its first digit's
  * exponent E is -4..6 (what a sweep's numbers have), at p; returns the
  * length, or -1 for another E (the caller then lays it out). No loop, and
@@ -434,9 +429,8 @@ static inline __attribute__((always_inline)) void point16_sse2(char *p, __m128i 
 static inline __attribute__((always_inline)) int put_fixed_sc(char *p, uint64_t n, int d, int e10,
                                                               point16_fn *point16)
 {
-    uint64_t last = (uint64_t)d;
     int lz = n < 1000000000000000ULL;
-    uint64_t F = lz ? 10 * n + last : n, d17 = lz ? 0 : last;
+    uint64_t F = lz ? 10 * n + (uint64_t)d : n, d17 = lz ? 0 : (uint64_t)d;
     int E = e10 + 16 - lz;
     if ((unsigned)(E + 4) > 10u) return -1;
     unsigned nz;

@@ -32,6 +32,25 @@ static uint64_t next_u64(void)
     return rng * 2685821657736338717ull;
 }
 
+/* A random bit pattern as a double (any class, nan and inf included). */
+static double random_bits(void)
+{
+    uint64_t b = next_u64();
+    double v;
+    memcpy(&v, &b, sizeof v);
+    return v;
+}
+
+/* (1 + 9 u) 10^x, u uniform in [0, 1), x uniform in lo .. lo + span - 1,
+ * and a random sign when signed_: a sweep's kind of number. */
+static double decade_value(int lo, int span, int signed_)
+{
+    double u = (double)(next_u64() >> 11) / 9007199254740992.0;
+    int x = (int)(next_u64() % (uint64_t)span) + lo;
+    double v = (1 + 9 * u) * pow(10, x);
+    return signed_ && (next_u64() & 1) ? -v : v;
+}
+
 static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
 /* Reads back from d 10^e? */
@@ -123,9 +142,7 @@ static void test_random(long count)
 {
     long bad = 0, n = 0, proved = 0;
     for (long i = 0; i < count; i++) {
-        uint64_t b = next_u64();
-        double v;
-        memcpy(&v, &b, sizeof v);
+        double v = random_bits();
         if (!isfinite(v)) continue;
         int full = i % 10 == 0;
         n++;
@@ -141,9 +158,7 @@ static void test_random(long count)
     bad = 0;
     long m = count / 10;
     for (long i = 0; i < m; i++) {
-        double u = (double)(next_u64() >> 11) / 9007199254740992.0;
-        int x = (int)(next_u64() % 25) - 12;
-        double v = (1 + 9 * u) * pow(10, x) * ((next_u64() & 1) ? -1 : 1);
+        double v = decade_value(-12, 25, 1);
         if (!check_one(v, i % 10 == 0)) bad++;
     }
     tu_check(bad == 0, "%ld everyday magnitudes (1e-12 .. 1e12) read back and are shortest (%ld fail)", m, bad);
@@ -152,9 +167,7 @@ static void test_random(long count)
      * point (the SSE2 path), every one against printf's notation. */
     bad = 0;
     for (long i = 0; i < m; i++) {
-        double u = (double)(next_u64() >> 11) / 9007199254740992.0;
-        int x = (int)(next_u64() % 14) - 5;
-        double v = (1 + 9 * u) * pow(10, x) * ((next_u64() & 1) ? -1 : 1);
+        double v = decade_value(-5, 14, 1);
         if (!check_one(v, 1)) bad++;
     }
     tu_check(bad == 0, "%ld numbers 1e-5 .. 1e9 read back, are shortest and are printf's %%.{nd}g (%ld fail)", m,
@@ -172,11 +185,9 @@ static void test_two_algorithms(long count)
     for (long i = 0; i < 3 * count; i++) {
         double v;
         if (i < count) {
-            uint64_t b = next_u64();
-            memcpy(&v, &b, sizeof v);
+            v = random_bits();
         } else if (i < 2 * count) {
-            double u = (double)(next_u64() >> 11) / 9007199254740992.0;
-            v = (1 + 9 * u) * pow(10, (int)(next_u64() % 25) - 12);
+            v = decade_value(-12, 25, 0);
         } else {
             uint64_t b;
             memcpy(&b, &starts[i % 4], sizeof b);
@@ -265,11 +276,9 @@ static void test_two_copies(long count)
     for (long i = 0; i < 3 * count; i++) {
         double v;
         if (i < count) {
-            uint64_t b = next_u64();
-            memcpy(&v, &b, sizeof v);
+            v = random_bits();
         } else if (i < 2 * count) {
-            double u = (double)(next_u64() >> 11) / 9007199254740992.0;
-            v = (1 + 9 * u) * pow(10, (int)(next_u64() % 14) - 5) * ((next_u64() & 1) ? -1 : 1);
+            v = decade_value(-5, 14, 1);
         } else {
             char s[32];
             snprintf(s, sizeof s, "%llue%d", (unsigned long long)(next_u64() % 100000), (int)(next_u64() % 15) - 10);
@@ -291,9 +300,7 @@ static void test_against_printf(long count)
 {
     long bad = 0, shorter = 0;
     for (long i = 0; i < count; i++) {
-        uint64_t b = next_u64();
-        double v;
-        memcpy(&v, &b, sizeof v);
+        double v = random_bits();
         if (!isfinite(v) || v == 0) continue;
         unsigned long long d;
         int e;
