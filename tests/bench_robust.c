@@ -23,6 +23,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <glob.h>
 #include <time.h>
 
 static double now_ms(void)
@@ -73,9 +74,14 @@ typedef struct {
     double opt_ms, eval_ms;
     size_t evals, m;
     double f;
+    int outcome;
 } figures;
 
-static int bench(const char *text, const char *name, figures *out)
+static int bench_reps(const char *text, const char *name, figures *out, int reps, int quiet);
+
+static int bench(const char *text, const char *name, figures *out) { return bench_reps(text, name, out, 25, 0); }
+
+static int bench_reps(const char *text, const char *name, figures *out, int reps, int quiet)
 {
     iso_spec *sp = iso_spec_create();
     iso_problem *p = iso_problem_create();
@@ -87,11 +93,12 @@ static int bench(const char *text, const char *name, figures *out)
     iso_spec_optimizer_settings(sp, &s);
     enum { REPS = 25 };
     double ms[REPS], ev[REPS];
+    if (reps > REPS) reps = REPS;
     size_t n = iso_problem_n_vars(p), m = iso_problem_n_constraints(p);
     double *x = malloc(n * sizeof *x), *gr = malloc(n * sizeof *gr), *g = malloc((m + 1) * sizeof *g),
            *jac = malloc((m * n + 1) * sizeof *jac), f;
     int rc = 0;
-    for (int k = 0; k < REPS && !rc; k++) {
+    for (int k = 0; k < reps && !rc; k++) {
         iso_opt_result r;
         memset(&r, 0, sizeof r);
         char msg[256];
@@ -105,18 +112,20 @@ static int bench(const char *text, const char *name, figures *out)
         }
         out->evals = iso_problem_evaluations(p) - e0;
         out->f = r.f;
+        out->outcome = (int)r.outcome;
         iso_opt_result_free(&r);
         iso_problem_start(p, x);
         t0 = now_ms();
         for (int q = 0; q < 20; q++) iso_problem_eval(p, x, &f, gr, g, jac);
         ev[k] = (now_ms() - t0) / 20;
     }
-    qsort(ms, REPS, sizeof *ms, cmp);
-    qsort(ev, REPS, sizeof *ev, cmp);
+    qsort(ms, (size_t)reps, sizeof *ms, cmp);
+    qsort(ev, (size_t)reps, sizeof *ev, cmp);
     out->opt_ms = ms[0];
     out->eval_ms = ev[0];
     out->m = m;
-    printf("  %-28s %3zu constraints: iso_optimize %8.3f ms (%zu evaluations), one evaluation with gradients "
+    if (!quiet)
+        printf("  %-28s %3zu constraints: iso_optimize %8.3f ms (%zu evaluations), one evaluation with gradients "
            "%.4f ms\n", name, m, out->opt_ms, out->evals, out->eval_ms);
     free(x);
     free(gr);
@@ -142,6 +151,85 @@ static char *compound_text(const char *s, int five)
     strcpy(r + (p - s), rep);
     strcat(r, p + strlen(two));
     return r;
+}
+
+/* The same measure over every bundled tuning problem that uses the default
+ * local method and declares no conditions of its own: each problem's
+ * constraints over the five conditions above, against the problem as it is
+ * (its nominal condition) and against its costliest one-condition tuning.
+ * The ratio per evaluation is the evaluation's; the tuning ratio is that
+ * times the ratio of the evaluation counts, which the conditions' own optima
+ * set (docs/robust.md). Fewer repetitions than above: the counts are exact,
+ * the times scatter by +-30 %. */
+static int survey(const char *root)
+{
+    static const char *pats[] = {"problems/kaman1968/tune-*.yaml", "problems/uh60class/tune-*.yaml",
+                                 "problems/iris/*-tune.yaml"};
+    static const char *names[5] = {"nominal", "rpm95", "fuel", "aft_cg", "payload"};
+    printf("survey: each bundled SLSQP tuning problem's constraints over the five conditions\n"
+           "  %-34s %5s %9s %11s %9s %8s %10s\n", "problem", "evals", "5 cond.", "each alone", "per eval",
+           "tuning", "/costliest");
+    double r_sorted[64];
+    size_t nr = 0, n_met = 0;
+    for (size_t q = 0; q < sizeof pats / sizeof *pats; q++) {
+        char pat[4096];
+        snprintf(pat, sizeof pat, "%s/%s", root, pats[q]);
+        glob_t gl;
+        if (glob(pat, 0, NULL, &gl) != 0) continue;
+        for (size_t i = 0; i < gl.gl_pathc; i++) {
+            char *t = tu_read_file(gl.gl_pathv[i]);
+            const char *base = strrchr(gl.gl_pathv[i], '/') + 1;
+            /* Problems with conditions of their own, bench rigs (no lower
+             * body to load), multistart and global methods are left out. */
+            int skip = !t || strstr(t, "conditions:") || strstr(t, "\nbench:") || strstr(t, "study:") ||
+                       (strstr(t, "algorithm:") && !strstr(t, "\"nlopt:LD_SLSQP\""));
+            if (skip) {
+                free(t);
+                continue;
+            }
+            char *rt = robust_text(t);
+            figures one, five, alone[5];
+            int bad = bench_reps(t, base, &one, 5, 1) || bench_reps(rt, base, &five, 5, 1);
+            double max_ms = 0;
+            for (int k = 0; k < 5 && !bad; k++) {
+                char over[32];
+                snprintf(over, sizeof over, "[%s]", names[k]);
+                char *sk = robust_text_over(t, over);
+                bad |= bench_reps(sk, base, &alone[k], 5, 1);
+                free(sk);
+                if (alone[k].opt_ms > max_ms) max_ms = alone[k].opt_ms;
+            }
+            if (bad) {
+                free(t);
+                free(rt);
+                globfree(&gl);
+                return 1;
+            }
+            char each[32];
+            snprintf(each, sizeof each, "%zu %zu %zu %zu %zu", alone[0].evals, alone[1].evals, alone[2].evals,
+                     alone[3].evals, alone[4].evals);
+            if (five.outcome != ISO_OPT_OPTIMAL) {
+                printf("  %-34s %5zu %9zu %11s   (over five: %s, not counted)\n", base, one.evals, five.evals, each,
+                       iso_opt_outcome_name((iso_opt_outcome)five.outcome));
+            } else {
+                double ratio = five.opt_ms / one.opt_ms;
+                printf("  %-34s %5zu %9zu %11s %8.2fx %7.2fx %9.2fx\n", base, one.evals, five.evals, each,
+                       five.eval_ms / one.eval_ms, ratio, five.opt_ms / max_ms);
+                if (nr < sizeof r_sorted / sizeof *r_sorted) r_sorted[nr++] = ratio;
+                n_met += ratio <= 5.0;
+            }
+            free(t);
+            free(rt);
+        }
+        globfree(&gl);
+    }
+    if (nr) {
+        qsort(r_sorted, nr, sizeof *r_sorted, cmp);
+        printf("survey: tuning over five / nominal tuning <= 5x on %zu of %zu problems; median %.2fx, range "
+               "%.2f-%.2fx\n", n_met, nr, nr % 2 ? r_sorted[nr / 2] : 0.5 * (r_sorted[nr / 2 - 1] + r_sorted[nr / 2]),
+               r_sorted[0], r_sorted[nr - 1]);
+    }
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -201,6 +289,7 @@ int main(int argc, char **argv)
     if (!rc)
         printf("compound problem, 5 conditions / 1 condition: iso_optimize %.2fx, per evaluation %.2fx\n",
                k5.opt_ms / k1.opt_ms, k5.eval_ms / k1.eval_ms);
+    if (!rc) rc = survey(root);
     free(t);
     free(rt);
     free(c);
