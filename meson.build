@@ -99,6 +99,7 @@ lib_src = files(
   'src/opt_nlopt.c',
   'src/opt_ipopt.c',
   'src/opt_multistart.c',
+  'src/opt_kkt.c',
   'src/transient.c',
   'src/pareto.c',
   'src/newac.c',

@@ -1355,6 +1355,13 @@ typedef struct {
                                       evaluates nothing more once it returned
                                       nonzero */
     void *interrupt_ctx;         /**< passed to interrupt (not owned) */
+    /* Certification of every run that ends "optimal" */
+    double kkt_tol;              /**< a run whose optimizer reports convergence ends
+                                      "optimal" only if the KKT residual at the
+                                      reported point (iso_opt_result.kkt_residual)
+                                      is at most this, else "feasible" with the
+                                      residual in the reason; (0, 1), default 1e-6
+                                      (multistart's optima use multistart_kkt_tol) */
     /* Result flags (iso_opt_result.vars, flat directions) */
     double bound_tol;            /**< a variable is "at" a bound when |x - bound| <=
                                       bound_tol (hi - lo) (scaled); [0, 1),
@@ -1380,8 +1387,11 @@ int iso_opt_ipopt_available(char *msg, size_t msg_size);
 
 /** How a run ended (it ran: this is not a status). */
 typedef enum {
-    ISO_OPT_OPTIMAL = 0, /**< feasible and the optimizer reports convergence */
-    ISO_OPT_FEASIBLE,    /**< feasible, but stopped on a limit or without a proof */
+    ISO_OPT_OPTIMAL = 0, /**< feasible, the optimizer reports convergence and the
+                              point passes the KKT check (settings.kkt_tol) */
+    ISO_OPT_FEASIBLE,    /**< feasible, but stopped on a limit or without a proof
+                              (including a convergence claim that fails the KKT
+                              check) */
     ISO_OPT_INFEASIBLE,  /**< no feasible point found */
     ISO_OPT_FAILED,      /**< the optimizer failed (reason says why) */
     ISO_OPT_INTERRUPTED  /**< stopped by settings.interrupt (a signal): x is the
@@ -1452,8 +1462,10 @@ typedef struct {
                                     "feasible") */
     size_t optima_not_kkt;    /**< optima whose local run converged but that fail
                                    the KKT check (kept as "feasible") */
-    double kkt_residual;      /**< optima[0]'s KKT residual (0 for the other
-                                   algorithms: not computed) */
+    double kkt_residual;      /**< the KKT residual at x (scaled; see
+                                   iso_opt_optimum.kkt_residual and kkt_tol) when x
+                                   is feasible; multistart: optima[0]'s; NAN when
+                                   x is not feasible or it cannot be computed */
     size_t n_values;          /**< distinct objective values among the optima (f
                                    within multistart_f_tol): fewer than n_optima
                                    when optima differ only along a flat set */

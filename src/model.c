@@ -83,6 +83,39 @@ static iso_status check_element(iso_model *m, iso_element *e, size_t i)
                     "element %zu (%s): shares_mass_with must name an earlier bar", i, nm);
             return ISO_ERR_INVALID;
         }
+        /* One tuning mass moving along two directions: its kinetic energy is
+         * the sum of the two bars' terms only when it is the same mass M, at
+         * the same point, along orthogonal directions (physics.md, the
+         * two-dimensional DAVI). Anything else would be counted once in the
+         * weight and twice, differently, in M. */
+        const iso_element *o = &m->el[e->shares_mass_with];
+        const char *on = o->name[0] ? o->name : "(unnamed)";
+        double dp = 0, scale = 1;
+        for (int a = 0; a < 3; a++) {
+            dp = fmax(dp, fabs(e->point[a] - o->point[a]));
+            scale = fmax(scale, fmax(fabs(e->point[a]), fabs(o->point[a])));
+        }
+        double cosang = iso_dot3(e->dir, o->dir);
+        if (!(fabs(e->mass - o->mass) <= 1e-9 * fmax(e->mass, o->mass))) {
+            iso_fmt(m->msg, sizeof m->msg,
+                    "element %zu (%s) shares its tuning mass with %s, but its M is %.6g kg and %s's is "
+                    "%.6g kg: a shared mass is one mass (give both the same mass, K, R/r, j and tuning)",
+                    i, nm, on, e->mass, on, o->mass);
+            return ISO_ERR_INVALID;
+        }
+        if (!(dp <= 1e-9 * scale)) {
+            iso_fmt(m->msg, sizeof m->msg,
+                    "element %zu (%s) shares its tuning mass with %s, but the two are %.6g m apart: a shared "
+                    "mass sits at one point", i, nm, on, dp);
+            return ISO_ERR_INVALID;
+        }
+        if (!(fabs(cosang) <= 1e-9)) {
+            iso_fmt(m->msg, sizeof m->msg,
+                    "element %zu (%s) shares its tuning mass with %s, but their directions are not orthogonal "
+                    "(cosine %.6g): one mass splits into two bars only along orthogonal directions",
+                    i, nm, on, cosang);
+            return ISO_ERR_INVALID;
+        }
     }
     return ISO_OK;
 }

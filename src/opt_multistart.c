@@ -150,163 +150,17 @@ static void ms_free(ms_opt *o, size_t k)
     free(o);
 }
 
-/* ------------------------------------------------------------------------ */
-/* The KKT residual of an optimum                                            */
-/* ------------------------------------------------------------------------ */
-
-/* Least squares min ||A s - b|| over the columns listed in P (A n x p,
- * column-major), by Householder QR on a copy Q (n x |P|); a column whose
- * R_jj is negligible gets s_j = 0. s (p) is zero outside P. Workspace: Q,
- * y (n). */
-static void ls_on(const double *A, size_t n, const double *b, const int *inP, size_t p, double *s,
-                  double *Q, double *y, size_t *col)
-{
-    size_t q = 0;
-    for (size_t j = 0; j < p; j++) {
-        s[j] = 0;
-        if (inP[j]) {
-            memcpy(Q + q * n, A + j * n, n * sizeof *Q);
-            col[q++] = j;
-        }
-    }
-    memcpy(y, b, n * sizeof *y);
-    size_t r = q < n ? q : n;
-    double amax = 0;
-    for (size_t k = 0; k < n * q; k++) amax = fmax(amax, fabs(Q[k]));
-    /* Householder: column j reflects rows j..n-1; v stored in place, R on
-     * and above the diagonal (the diagonal kept in y's companion d). */
-    for (size_t j = 0; j < r; j++) {
-        double *a = Q + j * n, nrm = 0;
-        for (size_t i = j; i < n; i++) nrm = hypot(nrm, a[i]);
-        if (!(nrm > 1e-12 * fmax(amax, 1e-300))) continue; /* dependent column: left out */
-        double alpha = a[j] > 0 ? -nrm : nrm;
-        a[j] -= alpha; /* v = a - alpha e_j */
-        double vv = 0;
-        for (size_t i = j; i < n; i++) vv += a[i] * a[i];
-        /* H = I - 2 v v^T / (v^T v) on the later columns and on y */
-        for (size_t c = j + 1; c < q; c++) {
-            double *ac = Q + c * n, d = 0;
-            for (size_t i = j; i < n; i++) d += a[i] * ac[i];
-            d = 2 * d / vv;
-            for (size_t i = j; i < n; i++) ac[i] -= d * a[i];
-        }
-        double d = 0;
-        for (size_t i = j; i < n; i++) d += a[i] * y[i];
-        d = 2 * d / vv;
-        for (size_t i = j; i < n; i++) y[i] -= d * a[i];
-        a[j] = alpha; /* R_jj; the rest of v is not needed again */
-        for (size_t i = j + 1; i < n; i++) a[i] = 0;
-    }
-    /* back substitution R s = Q^T b */
-    for (size_t jj = r; jj-- > 0;) {
-        double *a = Q + jj * n;
-        if (a[jj] == 0 || !(fabs(a[jj]) > 1e-12 * fmax(amax, 1e-300))) continue;
-        double t = y[jj];
-        for (size_t c = jj + 1; c < r; c++) t -= Q[c * n + jj] * s[col[c]];
-        s[col[jj]] = t / a[jj];
-    }
-}
-
-/* Stationarity of an optimum x:
- *   grad f + sum_{i active} lambda_i grad g_i - sum_{lo active} mu_k e_k
- *          + sum_{hi active} mu_k e_k = 0,   lambda, mu >= 0,
- * with the multipliers from nonnegative least squares (Lawson-Hanson) on
- * A = [grad g_i | -e_k | e_k], b = -grad f. Returns
- *   ||A lambda - b||_inf / max(1, ||grad f||_inf)
- * (scaled objective and variables), or NAN if x cannot be evaluated or out
- * of memory. Active: g_i >= -1e-5 (scaled), x_k within 1e-8 of the bound's
- * width. */
+/* Stationarity of an optimum x, evaluated with derivatives (opt_kkt.c);
+ * NAN if x cannot be evaluated. */
 static double kkt_residual(iso_problem *p, const double *x, const double *lo, const double *hi,
                            size_t n, size_t m)
 {
-    double res = NAN, f;
-    size_t pmax = m + 2 * n, m1 = m ? m : 1;
-    /* grad (n), g (m), jac (m n), A (n pmax), Q (n pmax), b, y, r (n), s, l, w (pmax) */
-    double *wk = malloc((n + m1 + m1 * n + 2 * n * pmax + 3 * n + 3 * pmax) * sizeof *wk);
-    int *inP = malloc(pmax * sizeof *inP);
-    size_t *col = malloc(pmax * sizeof *col);
-    if (!wk || !inP || !col) goto out;
-    double *grad = wk, *g = grad + n, *jac = g + m1, *A = jac + m1 * n, *Q = A + n * pmax, *b = Q + n * pmax;
-    double *y = b + n, *r = y + n, *sv = r + n, *l = sv + pmax, *w = l + pmax;
-    if (iso_problem_eval(p, x, &f, grad, m ? g : NULL, m ? jac : NULL) != ISO_OK || isnan(f)) goto out;
-    size_t np = 0;
-    for (size_t i = 0; i < m; i++)
-        if (g[i] >= -1e-5) {
-            for (size_t k = 0; k < n; k++) A[np * n + k] = jac[i * n + k];
-            np++;
-        }
-    for (size_t k = 0; k < n; k++)
-        for (int side = 0; side < 2; side++) {
-            double bd = side ? hi[k] : lo[k];
-            if (!(fabs(x[k] - bd) <= 1e-8 * (hi[k] - lo[k]))) continue;
-            for (size_t i = 0; i < n; i++) A[np * n + i] = 0;
-            A[np * n + k] = side ? 1 : -1;
-            np++;
-        }
-    double gn = 0;
-    for (size_t k = 0; k < n; k++) {
-        b[k] = -grad[k];
-        gn = fmax(gn, fabs(grad[k]));
-    }
-    for (size_t j = 0; j < np; j++) {
-        inP[j] = 0;
-        l[j] = 0;
-    }
-    /* Lawson-Hanson: grow the passive set by the most positive w = A^T r
-     * and step back along s - l whenever a passive multiplier would go
-     * negative. At most 3 np outer steps. */
-    for (size_t it = 0; it < 3 * np + 1; it++) {
-        for (size_t k = 0; k < n; k++) {
-            double t = b[k];
-            for (size_t j = 0; j < np; j++) t -= A[j * n + k] * l[j];
-            r[k] = t;
-        }
-        size_t t = np;
-        double wmax = 1e-14 * fmax(gn, 1e-300);
-        for (size_t j = 0; j < np; j++) {
-            if (inP[j]) continue;
-            double d = 0;
-            for (size_t k = 0; k < n; k++) d += A[j * n + k] * r[k];
-            w[j] = d;
-            if (d > wmax) {
-                wmax = d;
-                t = j;
-            }
-        }
-        if (t == np) break;
-        inP[t] = 1;
-        for (size_t inner = 0; inner < np + 1; inner++) {
-            ls_on(A, n, b, inP, np, sv, Q, y, col);
-            double alpha = 1;
-            int neg = 0;
-            for (size_t j = 0; j < np; j++)
-                if (inP[j] && sv[j] <= 0) {
-                    neg = 1;
-                    double d = l[j] - sv[j];
-                    if (d > 0) alpha = fmin(alpha, l[j] / d);
-                }
-            if (!neg) break;
-            for (size_t j = 0; j < np; j++) {
-                l[j] += alpha * (sv[j] - l[j]);
-                if (inP[j] && l[j] <= 1e-300) {
-                    inP[j] = 0;
-                    l[j] = 0;
-                }
-            }
-        }
-        for (size_t j = 0; j < np; j++) l[j] = inP[j] ? fmax(sv[j], 0) : 0;
-    }
-    res = 0;
-    for (size_t k = 0; k < n; k++) {
-        double t = b[k];
-        for (size_t j = 0; j < np; j++) t -= A[j * n + k] * l[j];
-        res = fmax(res, fabs(t));
-    }
-    res /= fmax(1, gn);
-out:
+    double f, *wk = malloc((n + (m ? m : 1) + (m ? m * n : 1)) * sizeof *wk);
+    if (!wk) return NAN;
+    double *grad = wk, *g = grad + n, *jac = g + (m ? m : 1), res = NAN;
+    if (iso_problem_eval(p, x, &f, grad, m ? g : NULL, m ? jac : NULL) == ISO_OK && !isnan(f))
+        res = opt_kkt_residual(n, m, x, lo, hi, grad, g, jac);
     free(wk);
-    free(inP);
-    free(col);
     return res;
 }
 
@@ -358,6 +212,9 @@ iso_multistart *iso_multistart_create(const iso_problem *p, const iso_opt_settin
     ms->ls = *s;
     memcpy(ms->ls.algorithm, s->local_algorithm, sizeof ms->ls.algorithm);
     ms->ls.feasibility_global_evaluations = 0;
+    /* The starts' ends are checked as optima below, with multistart_kkt_tol
+     * (and counted in optima_not_kkt): the local runs do not decide it. */
+    ms->ls.kkt_tol = INFINITY;
     ms->lo = malloc(2 * n * sizeof *ms->lo);
     ms->primes = malloc(n * sizeof *ms->primes);
     if (!ms->lo || !ms->primes) goto nomem;

@@ -83,6 +83,7 @@ void iso_opt_settings_default(iso_opt_settings *s)
     s->multistart_x_tol = 1e-3;
     s->multistart_f_tol = 1e-6;
     s->multistart_kkt_tol = 1e-6;
+    s->kkt_tol = 1e-6;
     s->interrupt = NULL;
     s->interrupt_ctx = NULL;
     s->bound_tol = 1e-6;
@@ -160,6 +161,7 @@ iso_status iso_opt_settings_validate(const iso_opt_settings *s, char *msg, size_
              {"multistart_x_tol", s->multistart_x_tol, UNIT},
              {"multistart_f_tol", s->multistart_f_tol, UNIT},
              {"multistart_kkt_tol", s->multistart_kkt_tol, UNIT},
+             {"kkt_tol", s->kkt_tol, UNIT},
              {"bound_tol", s->bound_tol, UNIT0},
              {"flat_tol", s->flat_tol, UNIT0}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
@@ -886,31 +888,93 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         if (st != ISO_OK) goto could_not_run;
     }
 
-    /* Certify: the best feasible point seen, else the least infeasible,
-     * re-evaluated. */
-    const double *best = c.have_feas ? c.feas_x : c.have_any ? c.any_x : x;
-    int optimizer_point = memcmp(best, x, n * sizeof *x) == 0;
-    memcpy(out->x, best, n * sizeof *best);
-    double f = NAN;
-    iso_status est = iso_problem_eval(p, out->x, &f, NULL, m ? out->g : NULL, NULL);
-    int evaluated = est == ISO_OK && !isnan(f);
-    for (size_t i = 0; i < m; i++) evaluated = evaluated && !isnan(out->g[i]);
-    out->f = evaluated ? f : NAN;
-    out->max_violation = evaluated ? fmax(0, opt_max_g(out->g, m)) : NAN;
-    int feasible =
-        evaluated && out->max_violation <= set.constraint_tol && opt_in_bounds(&c, out->x);
-
+    /* The KKT check needs gradients: a derivative-free run (COBYLA, and
+     * global methods polished by it) asks for none, not even here. */
+    const opt_alg_info *ra = alg->local_ok || alg->id == ALG_IPOPT ? alg : loc;
+    int check_kkt = ra->deriv;
+    const double *best;
+    int optimizer_point, evaluated, feasible, not_kkt;
+    double f;
+    iso_status est;
     iso_opt_outcome oc;
-    if (!evaluated)
-        oc = ISO_OPT_FAILED;
-    else if (c.interrupted)
-        oc = ISO_OPT_INTERRUPTED;
-    else if (cls == RC_ERROR)
-        oc = ISO_OPT_FAILED;
-    else if (feasible)
-        oc = cls == RC_CONVERGED ? ISO_OPT_OPTIMAL : ISO_OPT_FEASIBLE;
-    else
-        oc = cls == RC_BROKE ? ISO_OPT_FAILED : ISO_OPT_INFEASIBLE;
+    for (int round = 0;; round++) {
+        /* Certify: the best feasible point seen, else the least infeasible,
+         * re-evaluated. */
+        best = c.have_feas ? c.feas_x : c.have_any ? c.any_x : x;
+        optimizer_point = memcmp(best, x, n * sizeof *x) == 0;
+        memcpy(out->x, best, n * sizeof *best);
+        f = NAN;
+        /* With derivatives when the KKT check reads them (c's cache arrays
+         * are free here: the certified point is evaluated directly). */
+        est = iso_problem_eval(p, out->x, &f, check_kkt ? c.cgrad : NULL, m ? out->g : NULL,
+                               check_kkt && m ? c.cjac : NULL);
+        evaluated = est == ISO_OK && !isnan(f);
+        for (size_t i = 0; i < m; i++) evaluated = evaluated && !isnan(out->g[i]);
+        out->f = evaluated ? f : NAN;
+        out->max_violation = evaluated ? fmax(0, opt_max_g(out->g, m)) : NAN;
+        feasible = evaluated && out->max_violation <= set.constraint_tol && opt_in_bounds(&c, out->x);
+
+        if (!evaluated)
+            oc = ISO_OPT_FAILED;
+        else if (c.interrupted)
+            oc = ISO_OPT_INTERRUPTED;
+        else if (cls == RC_ERROR)
+            oc = ISO_OPT_FAILED;
+        else if (feasible)
+            oc = cls == RC_CONVERGED ? ISO_OPT_OPTIMAL : ISO_OPT_FEASIBLE;
+        else
+            oc = cls == RC_BROKE ? ISO_OPT_FAILED : ISO_OPT_INFEASIBLE;
+        /* An optimizer's convergence test is not a proof: MMA's xtol stop
+         * and SLSQP's ftol stop on a slow path can end where grad f is not
+         * balanced by the active constraints. "optimal" needs the
+         * first-order conditions as well. */
+        out->kkt_residual = NAN;
+        not_kkt = 0;
+        if (evaluated && feasible && check_kkt) {
+            out->kkt_residual =
+                opt_kkt_residual(n, m, out->x, c.lo, c.hi, c.cgrad, m ? out->g : NULL, m ? c.cjac : NULL);
+            if (oc == ISO_OPT_OPTIMAL && !(out->kkt_residual <= set.kkt_tol)) {
+                oc = ISO_OPT_FEASIBLE;
+                not_kkt = 1;
+            }
+        }
+        if (!not_kkt || round > 0) break;
+        /* Once: the local method again from the point, with a fresh
+         * Hessian model, on what is left of the budget. On tune-case27-band
+         * SLSQP's ftol stop leaves a residual of 1e-3, and the restart ends
+         * at a KKT point 2e-6 away in M. */
+        int left = maxeval - (int)opt_ctx_evaluations(&c);
+        double tleft = set.max_seconds - (opt_now_seconds() - t0);
+        if (left <= 0 || !(tleft > 0)) break;
+        opt_reason_add(reason, sizeof reason,
+                       "; not a KKT point at the end (residual %.3g > kkt_tol %.3g): restarted from it",
+                       out->kkt_residual, set.kkt_tol);
+        memcpy(x, out->x, n * sizeof *x);
+        /* The restart's first evaluation is the point just certified: the
+         * cache serves it (its values and derivatives are in c's arrays). */
+        int finite = 1;
+        for (size_t k = 0; k < n; k++) finite = finite && isfinite(c.cgrad[k]);
+        for (size_t k = 0; k < m * n; k++) finite = finite && isfinite(c.cjac[k]);
+        c.valid = finite;
+        if (finite) {
+            memcpy(c.cx, out->x, n * sizeof *x);
+            memcpy(c.cg, out->g, m * sizeof *c.cg);
+            c.cf = f;
+            c.has_deriv = 1;
+            c.ok = 1;
+        }
+        if (ra->id == ALG_IPOPT) {
+            iso_opt_settings rs = set;
+            rs.max_evaluations = left;
+            rs.max_seconds = tleft;
+            st = opt_ipopt_run(&c, &rs, x, out->multipliers, &cls, reason, sizeof reason, err, sizeof err);
+            if (st != ISO_OK) goto could_not_run;
+        } else {
+            cls = opt_nlopt_local(&c, &set, ra, left, tleft, tol, x, "KKT restart", reason, sizeof reason);
+        }
+        c.log_every = 0;
+        if (opt_in_bounds(&c, x)) opt_ctx_eval(&c, x, 0);
+    }
     out->outcome = oc;
 
     iso_fmt(out->reason, sizeof out->reason, "%s", reason);
@@ -933,6 +997,10 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         opt_reason_add(out->reason, sizeof out->reason,
                        "; no feasible point found (least max violation %.3g)",
                        out->max_violation);
+    if (not_kkt)
+        opt_reason_add(out->reason, sizeof out->reason,
+                       "; converged, but not a KKT point: residual %.3g > kkt_tol %.3g (feasible, not optimal)",
+                       out->kkt_residual, set.kkt_tol);
     if (evaluated && feasible && !optimizer_point)
         opt_reason_add(out->reason, sizeof out->reason,
                        "; reported the best feasible point seen, not the optimizer's final "

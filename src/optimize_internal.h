@@ -137,6 +137,17 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
 iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt_result *out,
                               char *msg, size_t ms);
 
+/* opt_kkt.c: the KKT residual at x from f's gradient grad (n), the
+ * constraints g (m) and their Jacobian jac (m x n, row-major; g, jac may be
+ * NULL when m = 0), bounds lo, hi (all scaled):
+ *   min over lambda, mu >= 0 of ||grad f + J_A^T lambda -+ mu||_inf
+ *       / max(1, ||grad f||_inf),
+ * over the active constraints (g_i >= -1e-5) and bounds (within 1e-8 of the
+ * width). NAN out of memory or when grad is not finite. Allocates (it runs
+ * once per certified point, not in an optimizer's loop). */
+double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, const double *hi,
+                        const double *grad, const double *g, const double *jac);
+
 /* opt_multistart.c: point `index` (>= 1) of the scrambled Halton sequence
  * in [0, 1)^n for `seed`; primes holds the first n primes. No allocation. */
 void opt_halton(unsigned seed, const unsigned *primes, size_t n, uint64_t index, double *u);

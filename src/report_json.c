@@ -509,6 +509,7 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
     }
     ADD(o, "constraints", cs);
     ADD(o, "max_violation", NUM(r->max_violation));
+    ADD(o, "kkt_residual", NUM(r->kkt_residual));
     /* How the layer got there: a local method's stall, and the feasibility
      * phase that runs before any "infeasible" (iso_optimize). */
     ADD(o, "stalled", BOOL(r->stalled));

@@ -395,6 +395,27 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         spec_path_pop(c, old);
     }
     spec_finish_map_list(c, it, DV_KEYS);
+    /* A bar and the bar that shares its tuning mass (the two bars of a
+     * davi2d) are one physical mass at one point: a variable that moves the
+     * mass (M, R/r, j, the tuning target, or K of a tuned bar) or the point
+     * of one of them moves the other too. Selecting only one would give the
+     * two bars different masses, of which the isolator weight counts one. */
+    for (size_t k = 0; k < v->n_el; k++) {
+        const iso_element *e = &s->el[v->el[k]];
+        int moves = v->field == DV_RHO || v->field == DV_J || v->field == DV_MASS || v->field == DV_TUNE ||
+                    DV_IS_COORD(v->field) || (v->field == DV_K && e->tune_omega > 0);
+        if (!moves || e->kind == ISO_ELEMENT_SPRING) continue;
+        for (size_t o = 0; o < s->n_el; o++) {
+            int pair = (e->shares_mass_with >= 0 && (size_t)e->shares_mass_with == o) ||
+                       (s->el[o].shares_mass_with >= 0 && (size_t)s->el[o].shares_mass_with == v->el[k]);
+            if (!pair) continue;
+            int selected = 0;
+            for (size_t q = 0; q < v->n_el; q++) selected |= v->el[q] == o;
+            if (!selected)
+                SPEC_FAILK(c, en, "elements", "\"%s\" shares its tuning mass with \"%s\", which is not selected: "
+                           "%s of one of them must move the other too (select both)", e->name, s->el[o].name, f);
+        }
+    }
 }
 
 static int parse_dir_name(const char *d)
@@ -775,6 +796,7 @@ static void optimizer_section(spec_ctx *c, ynode *n, iso_opt_settings *o)
     if ((v = ymap_get(n, "multistart_x_tol"))) SPEC_WITH_KEY(c, "multistart_x_tol", o->multistart_x_tol = spec_positive(c, v, SPEC_D_NONE));
     if ((v = ymap_get(n, "multistart_f_tol"))) SPEC_WITH_KEY(c, "multistart_f_tol", o->multistart_f_tol = spec_positive(c, v, SPEC_D_NONE));
     if ((v = ymap_get(n, "multistart_kkt_tol"))) SPEC_WITH_KEY(c, "multistart_kkt_tol", o->multistart_kkt_tol = spec_positive(c, v, SPEC_D_NONE));
+    if ((v = ymap_get(n, "kkt_tol"))) SPEC_WITH_KEY(c, "kkt_tol", o->kkt_tol = spec_positive(c, v, SPEC_D_NONE));
     if ((v = ymap_get(n, "bound_tol"))) SPEC_WITH_KEY(c, "bound_tol", o->bound_tol = spec_fraction(c, v));
     if ((v = ymap_get(n, "flat_tol"))) SPEC_WITH_KEY(c, "flat_tol", o->flat_tol = spec_fraction(c, v));
     spec_finish_map_list(c, n, "algorithm, local_algorithm, xtol_rel, ftol_rel, constraint_tol, max_evaluations, "
@@ -782,7 +804,7 @@ static void optimizer_section(spec_ctx *c, ynode *n, iso_opt_settings *o)
                      "ipopt_tol, feasibility_phase, feasibility_max_evaluations, feasibility_global_evaluations, "
                      "feasibility_margin, stall_evaluations, restart_after_phase, multistart_max_starts, "
                      "multistart_stall_starts, multistart_x_tol, multistart_f_tol, multistart_kkt_tol, "
-                     "bound_tol, flat_tol");
+                     "kkt_tol, bound_tol, flat_tol");
     char m[256];
     if (iso_opt_settings_validate(o, m, sizeof m) != ISO_OK) SPEC_FAIL(c, n, "%s", m);
 }
@@ -832,6 +854,24 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             for (size_t k = 0; k < i; k++)
                 if (!strcmp(d->vars[k].name, d->vars[i].name))
                     SPEC_FAIL(c, vars->items[i], "duplicate variable name \"%s\"", d->vars[i].name);
+            /* Two variables may not set one value: the later one would win
+             * and the report would show the other's value for elements that
+             * do not have it. j is set by a j variable and by rho's j: uniform. */
+            for (size_t k = 0; k < i; k++) {
+                const design_var *a = &d->vars[k], *b = &d->vars[i];
+                int same = a->field == b->field || (a->field == DV_J && b->field == DV_RHO && b->j_uniform) ||
+                           (b->field == DV_J && a->field == DV_RHO && a->j_uniform);
+                if (!same) continue;
+                for (size_t p = 0; p < a->n_el; p++)
+                    for (size_t q = 0; q < b->n_el; q++)
+                        if (a->el[p] == b->el[q]) {
+                            ynode *en = ymap_get(vars->items[i], "elements");
+                            SPEC_FAILK(c, en ? en : vars->items[i], "elements",
+                                       "\"%s\" is also set by variable \"%s\" (%s): one value, one variable",
+                                       c->sp->el[a->el[p]].name, a->name,
+                                       a->field == b->field ? "the same field" : "rho with j: uniform sets j");
+                        }
+            }
             spec_path_pop(c, o3);
         }
         spec_path_pop(c, o2);

@@ -40,6 +40,9 @@ void spec_parse_transient(spec_ctx *c, ynode *t)
         SPEC_WITH_KEY(c, "load_factor", tr->load_factor_g = spec_quantity(c, v, SPEC_D_NONE));
         if (!isfinite(tr->load_factor_g))
             SPEC_FAILK(c, v, "load_factor", "must be finite");
+        if (tr->load_factor_g == 0)
+            SPEC_FAILK(c, v, "load_factor", "must not be 0 (a load factor in g, any sign: 3 for a pull-up, -0.5 "
+                       "for a push-over)");
         tr->load_given = 1;
     }
     if ((v = spec_get(c, t, T, "dofs"))) {

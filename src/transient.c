@@ -809,7 +809,7 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
     if (method == ISO_TRANSIENT_MODAL && !proportional) {
         iso_fmt(t->msg, sizeof t->msg,
                 "transient: the modal method needs undamped or proportionally damped "
-                "isolators (Phi^T C Phi is not diagonal); use NEWMARK or AUTO");
+                "isolators (Phi^T C Phi is not diagonal); use the newmark or auto method");
         return fail(out, ISO_ERR_UNSUPPORTED);
     }
 

@@ -312,7 +312,9 @@ check "optimize on a spec without design: exit 2" $? "$rc \"$err\"" "2 and a mes
 usage_case "optimize: unknown algorithm" optimize "$TUNE" --algorithm nlopt:NOPE
 usage_case "optimize: no SPEC" optimize
 run optimize "$SRC/problems/iris/bo105-dual-tune.yaml" --json --out "$TMP/dual.yaml"
-check "optimize a bench design: exit code" "$rc" "$rc (stderr: $err)" 0
+# bo105-dual-tune stops at max_evaluations: feasible, not proven optimal (8)
+[ "$rc" = 8 ]
+check "optimize a bench design: exit code 8 (feasible, not proven)" $? "$rc (stderr: $err)" 8
 run solve "$TMP/dual.yaml"
 [ "$rc" = 0 ] && [[ $out == *"notch 2"* ]]
 check "tuned dual bench solves" $? "$rc \"${out:0:100}\"" "0 and two notches"
@@ -505,8 +507,22 @@ check "optimize failed: exit 6" $? "$rc \"${out:0:160}\" ($err)" "6, \"nlopt:LD_
 check "optimize failed: --out not written" $? "$(ls "$TMP/atomic")" "no failed.yaml"
 
 run optimize "$SRC/problems/kaman1968/tune-case04.yaml" --max-evaluations 3
-[ "$rc" = 0 ] && [[ $out == *": feasible ("* ]] && [[ $err == *"warning"*"feasible"* ]]
-check "optimize stopped on a limit: exit 0, feasible, a warning" $? "$rc \"${out:0:120}\" ($err)" "0, feasible, a warning on stderr"
+[ "$rc" = 8 ] && [[ $out == *": feasible ("* ]] && [[ $err == *"feasible, but not proven optimal"* ]] &&
+    [[ $err == *"max_evaluations"* ]]
+check "optimize stopped on a limit: exit 8, feasible, why on stderr" $? "$rc \"${out:0:120}\" ($err)" "8, feasible, the reason on stderr"
+# A method that does not apply to the model: 9, not 3 (the model solves).
+run sweep "$SRC/problems/iris/yuh61a.yaml" --method modal --points 3
+[ "$rc" = 9 ] && [[ $err == *"the modal method needs an undamped or proportionally damped model"* ]]
+check "sweep --method modal on a damped model: exit 9" $? "$rc ($err)" "9, the modal method needs ..."
+run sweep "$SRC/problems/iris/yuh61a.yaml" --method direct --points 3
+check "sweep --method direct on the same model: exit 0" "$rc" "$rc ($err)" 0
+# A convergence claim that fails the KKT check (MMA's xtol stop on the
+# compound problem, at a point worse than the start) is not "optimal"
+# either: 8, with the residual in the reason.
+run optimize "$SRC/problems/kaman1968/tune-case27-compound.yaml" --algorithm nlopt:LD_MMA
+[ "$rc" = 8 ] && [[ $out == *": feasible ("*"not a KKT point at the end (residual "* ]] &&
+    [[ $err == *"not proven optimal"* ]]
+check "optimize MMA on the compound problem: exit 8, not a KKT point" $? "$rc \"${out:0:300}\"" "8, feasible, not a KKT point"
 
 # The tuned spec of an optimal result: a header comment with the figures.
 run optimize "$SRC/problems/kaman1968/tune-case04.yaml" --out "$TMP/atomic/tuned.yaml"

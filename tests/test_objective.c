@@ -293,6 +293,74 @@ static void dual_iris(void)
     free(text);
 }
 
+/* An "optimal" claim is a KKT point. MMA's xtol stop on the compound
+ * problem came at +0.373 (the start is -1.346, SLSQP's and Ipopt's optimum
+ * -1.1727: lower is better), with the bar mass M inside its range and its
+ * derivative unbalanced (KKT residual 1), and was reported "optimal". Now
+ * the check restarts MMA from there once; whatever the outcome, an optimal
+ * one must be at the optimum, and a feasible one says why. The residual is
+ * checked here against central differences of f, not with the library's
+ * own function: with no active constraint and M inside its bounds, the
+ * derivative of f along M alone must vanish at a KKT point. */
+static void compound_mma_claim(void)
+{
+    char *text = tu_read_file(tu_path("problems/kaman1968/tune-case27-compound.yaml"));
+    if (!tu_check(text != NULL, "read tune-case27-compound.yaml")) return;
+    static const char *const algs[2] = {"nlopt:LD_SLSQP", "nlopt:LD_MMA"};
+    double fs = NAN;
+    for (int a = 0; a < 2; a++) {
+        loaded L;
+        if (!load_text(text, "tune-case27-compound", &L)) {
+            unload(&L);
+            break;
+        }
+        iso_opt_settings s;
+        iso_spec_optimizer_settings(L.spec, &s);
+        snprintf(s.algorithm, sizeof s.algorithm, "%s", algs[a]);
+        iso_opt_result r;
+        char msg[512];
+        if (tu_check(iso_optimize(L.p, &s, &r, msg, sizeof msg) == ISO_OK, "compound %s: %s", algs[a], msg)) {
+            if (a == 0) fs = r.f;
+            printf("compound %s: %s, f %.9g, KKT residual %.3g, %zu evaluations\n", algs[a],
+                   iso_opt_outcome_name(r.outcome), r.f, r.kkt_residual, r.evaluations);
+            tu_check(r.outcome == ISO_OPT_OPTIMAL || r.outcome == ISO_OPT_FEASIBLE, "compound %s: %s", algs[a],
+                     iso_opt_outcome_name(r.outcome));
+            if (r.outcome == ISO_OPT_OPTIMAL) {
+                tu_check(r.kkt_residual <= s.kkt_tol, "compound %s: optimal with KKT residual %.3g", algs[a],
+                         r.kkt_residual);
+                tu_close(r.f, fs, 1e-6, 0, "compound %s: optimal at SLSQP's optimum", algs[a]);
+            } else {
+                tu_check(strstr(r.reason, "not a KKT point") != NULL, "compound %s: feasible says why (%s)",
+                         algs[a], r.reason);
+            }
+            /* f's derivative along M (variable 0) by central differences,
+             * against |f|: at a KKT point with nothing active it vanishes. */
+            size_t n = iso_problem_n_vars(L.p), m = iso_problem_n_constraints(L.p);
+            double *x = malloc(n * sizeof *x), *g = malloc((m + 1) * sizeof *g), fp, fm, lo[16], hi[16];
+            iso_problem_bounds(L.p, lo, hi);
+            memcpy(x, r.x, n * sizeof *x);
+            int inside = x[0] > lo[0] + 1e-6 * (hi[0] - lo[0]) && x[0] < hi[0] - 1e-6 * (hi[0] - lo[0]);
+            int none_active = 1;
+            for (size_t i = 0; i < m; i++) none_active = none_active && r.g[i] < -1e-5;
+            double h = 1e-6 * (hi[0] - lo[0]);
+            x[0] = r.x[0] + h;
+            iso_problem_eval(L.p, x, &fp, NULL, g, NULL);
+            x[0] = r.x[0] - h;
+            iso_problem_eval(L.p, x, &fm, NULL, g, NULL);
+            double d = (fp - fm) / (2 * h);
+            printf("compound %s: M inside its bounds %d, no constraint active %d, df/dM %.3g\n", algs[a], inside,
+                   none_active, d);
+            if (r.outcome == ISO_OPT_OPTIMAL && inside && none_active)
+                tu_check(fabs(d) <= 1e-5 * fmax(1, fabs(r.f)), "compound %s: optimal, yet df/dM = %.3g", algs[a], d);
+            free(x);
+            free(g);
+        }
+        iso_opt_result_free(&r);
+        unload(&L);
+    }
+    free(text);
+}
+
 /* Compound (case 27): the smallest E_z(N/rev) over 85-100 % rpm. SLSQP,
  * Ipopt and MMA agree and improve on the 1968 design's 3.84 (soft-min). */
 static void compound_band(void)
@@ -306,7 +374,10 @@ static void compound_band(void)
         /* run() returns the objective in SI over LBF: here -softmin(ln E_z). */
         double v = run(text, "tune-case27-band", algs[a], &oc, NULL, 0);
         e[a] = exp(-v * LBF);
-        tu_check(oc == ISO_OPT_OPTIMAL, "band %s: %s", algs[a], iso_opt_outcome_name(oc));
+        /* MMA's xtol stop is 8e-5 from a KKT point here (its restart too):
+         * "feasible", and within 0.5 % of the others below. */
+        tu_check(oc == ISO_OPT_OPTIMAL || (a == 2 && oc == ISO_OPT_FEASIBLE), "band %s: %s", algs[a],
+                 iso_opt_outcome_name(oc));
     }
     printf("compound band: min E_z(N/rev) over 85-100 %% rpm %.4f %.4f %.4f (SLSQP, Ipopt, MMA)\n", e[0], e[1],
            e[2]);
@@ -356,6 +427,7 @@ int main(int argc, char **argv)
     infeasible();
     dual_iris();
     compound_band();
+    compound_mma_claim();
     determinism();
     return tu_done();
 }

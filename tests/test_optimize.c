@@ -30,6 +30,19 @@ static int is_stochastic(const char *a)
     return strcmp(a, "nlopt:GN_ISRES") == 0 || strcmp(a, "nlopt:MLSL") == 0;
 }
 
+/* "optimal" is a KKT point (kkt_tol, 1e-6 by default); MMA's xtol stop on
+ * these two problems leaves residuals of 2e-6 and 7e-5, which its one KKT
+ * restart keeps, so MMA may end "feasible" there, with the residual and the
+ * restart in its reason. A derivative-free run (COBYLA) has no check. */
+static int outcome_ok(const char *alg, const iso_opt_result *r)
+{
+    if (strcmp(alg, "nlopt:LN_COBYLA") == 0) return r->outcome == ISO_OPT_OPTIMAL && isnan(r->kkt_residual);
+    if (r->outcome == ISO_OPT_OPTIMAL) return r->kkt_residual <= 1e-6;
+    if (is_stochastic(alg)) return r->outcome == ISO_OPT_FEASIBLE;
+    return strcmp(alg, "nlopt:LD_MMA") == 0 && r->outcome == ISO_OPT_FEASIBLE && r->kkt_residual > 1e-6 &&
+           strstr(r->reason, "not a KKT point at the end") && strstr(r->reason, "KKT restart");
+}
+
 /* The global algorithms (GN_ISRES, GN_DIRECT_L, MLSL) end with a local
  * polish; ISRES alone got within 2e-5 .. 5e-3 of the QP optimum in 20000
  * evaluations, depending on the seed, and its polish closes that. */
@@ -205,12 +218,8 @@ static void test_qp(void)
                    "%.3f s\n",
                    alg, iso_opt_outcome_name(r.outcome), r.evaluations, err, r.f - 0.5,
                    r.max_violation, r.seconds);
-            if (is_stochastic(alg))
-                tu_check(r.outcome == ISO_OPT_OPTIMAL || r.outcome == ISO_OPT_FEASIBLE,
-                         "QP %s: outcome %s (%s)", alg, iso_opt_outcome_name(r.outcome), r.reason);
-            else
-                tu_check(r.outcome == ISO_OPT_OPTIMAL, "QP %s: outcome %s (%s)", alg,
-                         iso_opt_outcome_name(r.outcome), r.reason);
+            tu_check(outcome_ok(alg, &r), "QP %s: outcome %s, KKT residual %.3g (%s)", alg,
+                     iso_opt_outcome_name(r.outcome), r.kkt_residual, r.reason);
             tu_close(r.x[0], 1.5, 0, x_tol(alg), "QP %s: x", alg);
             tu_close(r.x[1], 0.5, 0, x_tol(alg), "QP %s: y", alg);
             tu_check(r.max_violation <= 1e-8 && r.g[0] <= 1e-8 && r.g[1] < 0,
@@ -263,10 +272,8 @@ static void test_rosenbrock(void)
             tu_close(r.x[1], ROS_Y, 0, tol, "Rosenbrock %s: y", alg);
             tu_check(r.max_violation <= 1e-8, "Rosenbrock %s: feasible (%.3g)", alg,
                      r.max_violation);
-            tu_check(r.outcome == ISO_OPT_OPTIMAL ||
-                         (is_stochastic(alg) && r.outcome == ISO_OPT_FEASIBLE),
-                     "Rosenbrock %s: outcome %s (%s)", alg, iso_opt_outcome_name(r.outcome),
-                     r.reason);
+            tu_check(outcome_ok(alg, &r), "Rosenbrock %s: outcome %s, KKT residual %.3g (%s)", alg,
+                     iso_opt_outcome_name(r.outcome), r.kkt_residual, r.reason);
             if (strcmp(alg, "ipopt") == 0) {
                 memcpy(xi, r.x, sizeof xi);
                 tu_close(r.multipliers[0], ROS_LAMBDA, 0, 1e-5, "Rosenbrock ipopt: multiplier");

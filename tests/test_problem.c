@@ -162,23 +162,18 @@ static void sizes(void)
             unload(&L);
             free(t);
         }
-    static const int fixes[2] = {62, 497};
-    for (int c = 0; c < 2; c++) {
-        char name[64];
-        snprintf(name, sizeof name, "bench, %d variables", fixes[c] + 3);
-        char *t = bench_many(fixes[c]);
-        loaded L;
-        if (load(t, name, &L)) {
-            size_t n = iso_problem_n_vars(L.p);
-            tu_check(n == (size_t)fixes[c] + 3, "%s: %zu variables", name, n);
-            double *x = malloc(n * sizeof *x);
-            iso_problem_start(L.p, x);
-            for (size_t k = n - 3; k < n; k++) x[k] = fmin(fmax(x[k], 0.2), 0.8);
-            size_t ks[4] = {0, n - 3, n - 2, n - 1};
-            fd_check(name, L.p, x, ks, 4);
-            free(x);
-        }
-        unload(&L);
+    /* The bench problem with fixed copies of lambda before its own lambda:
+     * two variables on one value are refused at the later one's elements
+     * (the many-variable paths are the bars' above; a bench unit has one
+     * element and too few fields for 65 distinct variables). */
+    {
+        char *t = bench_many(2);
+        iso_spec *sp = iso_spec_create();
+        iso_status st = t ? iso_spec_load_string(sp, t, strlen(t), "bench, fixed copies", NULL) : ISO_ERR_IO;
+        tu_check(st == ISO_ERR_SPEC && strstr(iso_spec_message(sp), "design.variables[1].elements") &&
+                     strstr(iso_spec_message(sp), "\"iris\" is also set by variable \"fixed0\""),
+                 "bench, fixed copies of lambda: refused (%s)", iso_spec_message(sp));
+        iso_spec_destroy(sp);
         free(t);
     }
 }

@@ -106,9 +106,11 @@ static char *tuned_at(const char *label, const char *text, double frac, double t
             tu_close(s1.frequency_hz[r], s0.frequency_hz[r], tol, 0, "%s: f%zu", label, r + 1);
         for (size_t h = 0; h < s0.n_harmonics; h++)
             for (int dd = 0; dd < ISO_NDIR; dd++)
+                /* Near a notch E ~ 1/(detuning), so a relative change d of
+                 * the values (1e-12 above) moves E by about E d relative. */
                 if (s0.excited[h][dd] && isfinite(s0.effectivity[h][dd]) && s0.effectivity[h][dd] < 1e6)
-                    tu_close(s1.effectivity[h][dd], s0.effectivity[h][dd], 1e-10, 0, "%s: E %s %s", label,
-                             s0.harmonics[h].label, iso_direction_name(dd));
+                    tu_close(s1.effectivity[h][dd], s0.effectivity[h][dd], 1e-10 + 1e-12 * s0.effectivity[h][dd], 0,
+                             "%s: E %s %s", label, s0.harmonics[h].label, iso_direction_name(dd));
     }
 done:
     iso_solution_free(&s0);
@@ -187,9 +189,11 @@ static void inplace_tests(void)
      * only, while the lateral bars share the K: key) cannot be written in
      * place: the full form, saying why, and it reloads as the same model. */
     char *part = src ? tu_replace(src, "{name: K, field: K, elements: [\"DAVI-* vert\", \"DAVI-* lat\"]",
-                                  "{name: K, field: K, elements: [\"DAVI-* vert\"]") : NULL;
-    out = tuned_at("vertical K only", part, 0.6, 1e-12);
-    tu_check(out && strstr(out, "The full form") && strstr(out, "different values (\\\"DAVI-1 lat\\\" among them)"),
+                                  "{name: K, field: K, elements: [\"DAVI-1 vert\", \"DAVI-1 lat\"]") : NULL;
+    /* (K of the vertical bars alone is refused: each shares its tuning mass
+     * with its lateral bar.) */
+    out = tuned_at("K of DAVI-1 only", part, 0.6, 1e-12);
+    tu_check(out && strstr(out, "The full form") && strstr(out, "different values (\\\"DAVI-2 vert\\\" among them)"),
              "a split scalar falls back to the full form, saying why");
     free(out);
     free(part);

@@ -56,7 +56,11 @@ run solve "$TMP/in.yaml"
 check "solve text: the vertical rate in lbf/in" $? "$(echo "$out" | grep 'Vertical spring')" "31998.79 lbf/in"
 
 # A variable on part of one scalar's elements: the full form, saying why.
-sed 's|{name: K, field: K, elements: \["DAVI-\* vert", "DAVI-\* lat"\]|{name: K, field: K, elements: ["DAVI-* vert"]|' "$TUNE" >"$TMP/split.yaml"
+# (K of one DAVI's two bars: K of the vertical bars alone is refused, because
+# each shares its tuning mass with its lateral bar, tests/data/bad/.)
+sed 's|{name: K, field: K, elements: \["DAVI-\* vert", "DAVI-\* lat"\]|{name: K, field: K, elements: ["DAVI-1 vert", "DAVI-1 lat"]|' "$TUNE" >"$TMP/split.yaml"
+grep -q 'elements: \["DAVI-1 vert", "DAVI-1 lat"\]' "$TMP/split.yaml"
+check "split scalar: the spec edited" $? "$(grep 'name: K,' "$TMP/split.yaml")" "K on DAVI-1's bars"
 run optimize "$TMP/split.yaml" --out "$TMP/tsplit.yaml"
 grep -q '^# The full form: the source.s comments, units and structure are not kept,' "$TMP/tsplit.yaml"
 check "split scalar: the full form, said in the header" $? "$rc $(grep -A1 'full form' "$TMP/tsplit.yaml" | head -2)" "# The full form: ... because ..."

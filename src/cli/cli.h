@@ -18,6 +18,8 @@ enum {
     EXIT_INFEASIBLE = 5, /* optimize: no feasible point found */
     EXIT_FAILED = 6,     /* optimize: the optimizer failed */
     EXIT_SOME_FAILED = 7, /* batch: some cases failed (the others are done) */
+    EXIT_NOT_PROVEN = 8,  /* optimize: feasible, not proven optimal (result written) */
+    EXIT_UNSUPPORTED = 9, /* the requested method does not apply to this model, or is not available */
     EXIT_SIGNAL = 128     /* stopped by signal S, exit 128 + S (130 SIGINT, 143 SIGTERM) */
 };
 

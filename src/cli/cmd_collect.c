@@ -81,6 +81,8 @@ const char *batch_status_name(int rc)
     case EXIT_OUTPUT: return "output_error";
     case EXIT_INFEASIBLE: return "infeasible";
     case EXIT_FAILED: return "failed";
+    case EXIT_NOT_PROVEN: return "not_proven";
+    case EXIT_UNSUPPORTED: return "unsupported";
     case -1: return "pending";
     case -2: return "killed";
     case -3: return "timeout";

@@ -17,7 +17,7 @@
 
 const char cli_exit_help[] =
     "exit codes:\n"
-    "  0  ok; optimize: optimal, or feasible but stopped on a limit (a warning on stderr)\n"
+    "  0  ok; optimize: optimal (a certified KKT point)\n"
     "  1  bad command line\n"
     "  2  invalid input: the spec cannot be read, is invalid, or its design problem cannot\n"
     "     be set up\n"
@@ -26,6 +26,10 @@ const char cli_exit_help[] =
     "  5  optimize: infeasible (no feasible point found)\n"
     "  6  optimize: failed (the optimizer broke down)\n"
     "  7  batch: some cases failed (each has DIR/<stem>.error.json; the others are done)\n"
+    "  8  optimize: feasible, but not proven optimal (a limit, or the KKT check failed);\n"
+    "     the report and --out are written as for 0\n"
+    "  9  the requested method does not apply to this model (the modal method on a model\n"
+    "     with non-proportional damping) or is not available (ipopt without libipopt)\n"
     "  130, 143  stopped by SIGINT, SIGTERM (128 + signal). optimize, pareto: the best point\n"
     "     so far (pareto: the points done so far) printed with status interrupted; batch:\n"
     "     the finished cases kept, a rerun resumes. A second signal exits at once\n";
@@ -40,8 +44,8 @@ int cli_exit_code(iso_status st)
     case ISO_ERR_SPEC:
     case ISO_ERR_INVALID: return EXIT_INPUT;
     case ISO_ERR_SINGULAR:
-    case ISO_ERR_LAPACK:
-    case ISO_ERR_UNSUPPORTED: return EXIT_UNSOLVABLE;
+    case ISO_ERR_LAPACK: return EXIT_UNSOLVABLE;
+    case ISO_ERR_UNSUPPORTED: return EXIT_UNSUPPORTED;
     case ISO_ERR_NOMEM:
     default: return EXIT_OUTPUT;
     }
@@ -54,9 +58,9 @@ int cli_outcome_exit(iso_opt_outcome outcome, const char *reason)
     switch (outcome) {
     case ISO_OPT_OPTIMAL: return EXIT_OK;
     case ISO_OPT_FEASIBLE:
-        fprintf(stderr, "isotune optimize: warning: the result is feasible, but the optimizer stopped "
-                        "without a convergence proof (%s)\n", reason ? reason : "");
-        return EXIT_OK;
+        fprintf(stderr, "isotune optimize: the result is feasible, but not proven optimal (%s)\n",
+                reason ? reason : "");
+        return EXIT_NOT_PROVEN;
     case ISO_OPT_INFEASIBLE: return EXIT_INFEASIBLE;
     case ISO_OPT_FAILED:
     default: return EXIT_FAILED;
