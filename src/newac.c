@@ -524,7 +524,81 @@ static void write_text(FILE *f, const iso_newac_settings *s, const iso_newac_des
     fprintf(f, "optimizer: {algorithm: \"nlopt:LD_SLSQP\", xtol_rel: 1e-10, ftol_rel: 1e-12, constraint_tol: 1e-6}\n");
 }
 
+/* The spec text of s, unchecked (iso_newac_spec_text checks it). */
+static iso_status spec_text_raw(const iso_newac_settings *s, char **text, size_t *len, char *msg, size_t ms);
+
+/* Whether the text loads and its model builds; why not in msg. */
+static int text_builds(const char *text, size_t len, char *msg, size_t ms)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = iso_model_create();
+    int ok = 0;
+    if (!sp || !m)
+        iso_fmt(msg, ms, "out of memory");
+    else if (iso_spec_load_string(sp, text, len, "new", NULL) != ISO_OK) {
+        /* "new:L:C: key: ..." points into text the user never saw: keep the key. */
+        const char *e = iso_spec_message(sp), *k = e;
+        if (!strncmp(k, "new:", 4)) {
+            k += 4;
+            while (*k && *k != ' ') k++;
+            if (*k == ' ') k++;
+        }
+        iso_fmt(msg, ms, "%s", *k ? k : e);
+    }
+    else if (iso_model_build(m, iso_spec_model_def(sp)) != ISO_OK)
+        iso_fmt(msg, ms, "%s", iso_model_message(m));
+    else
+        ok = 1;
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+    return ok;
+}
+
+/* Whether the spec of s at gross weight w builds. */
+static int builds_at(const iso_newac_settings *s, double w)
+{
+    iso_newac_settings t = *s;
+    t.gross_weight = w;
+    char *text = NULL, m[512];
+    size_t n = 0;
+    int ok = spec_text_raw(&t, &text, &n, m, sizeof m) == ISO_OK && text_builds(text, n, m, sizeof m);
+    free(text);
+    return ok;
+}
+
 iso_status iso_newac_spec_text(const iso_newac_settings *s, char **text, size_t *len, char *msg, size_t ms)
+{
+    iso_status st = spec_text_raw(s, text, len, msg, ms);
+    if (st != ISO_OK) return st;
+    /* The fitted power laws have different exponents, so far outside the
+     * family they can give an aircraft whose lower body (the aircraft less
+     * the upper body) has a negative inertia: at 100 lb, 3 blades, the
+     * roll inertia is -0.04 slug ft^2. Such a spec would be refused by
+     * solve; refuse it here, and say where the relations stop giving a
+     * model (by bisection towards the family's range, where they do). */
+    char why[512];
+    if (text_builds(*text, len ? *len : strlen(*text), why, sizeof why)) return ISO_OK;
+    free(*text);
+    *text = NULL;
+    if (len) *len = 0;
+    double w = s->gross_weight, inside = w < 2000 * ISO_LBF ? 2000 * ISO_LBF : 100000 * ISO_LBF;
+    double bad = w, good = inside;
+    if (builds_at(s, good)) {
+        for (int it = 0; it < 40 && fabs(good - bad) > 1e-3 * fabs(good); it++) {
+            double mid = sqrt(bad * good); /* geometric: the relations are power laws */
+            if (builds_at(s, mid)) good = mid;
+            else bad = mid;
+        }
+        iso_fmt(msg, ms, "gross_weight %.6g lbf: %s about %.4g lbf the 1968 relations, extrapolated, give a model "
+                "that does not build (with these options): %s", w / ISO_LBF, w < inside ? "below" : "above",
+                good / ISO_LBF, why);
+    } else {
+        iso_fmt(msg, ms, "gross_weight %.6g lbf: the generated spec does not build (%s)", w / ISO_LBF, why);
+    }
+    return ISO_ERR_INVALID;
+}
+
+static iso_status spec_text_raw(const iso_newac_settings *s, char **text, size_t *len, char *msg, size_t ms)
 {
     if (text) *text = NULL;
     if (len) *len = 0;

@@ -266,6 +266,40 @@ static void test_settings(void)
     tu_check(iso_newac_spec_text(&b, &text, NULL, msg, sizeof msg) == ISO_OK && text && strstr(text, "# WARNING: gross weight 500 lb"),
              "500 lb: warning in the header");
     free(text);
+    /* 100 lb: the relations give a lower body with a negative roll inertia;
+     * refused, naming the lightest weight that builds. That weight is
+     * checked from both sides: the spec at 1.01 x it loads and builds, the
+     * spec at 0.99 x it is refused. */
+    b = s;
+    b.gross_weight = 100 * ISO_LBF;
+    text = NULL;
+    iso_status st = iso_newac_spec_text(&b, &text, NULL, msg, sizeof msg);
+    const char *from = strstr(msg, "below about ");
+    double w_min = from ? atof(from + 12) : NAN;
+    tu_check(st == ISO_ERR_INVALID && !text && strstr(msg, "gross_weight 100 lbf") &&
+                 strstr(msg, "lower-body inertia") && strstr(msg, "not positive definite") && w_min > 100 &&
+                 w_min < 2000,
+             "100 lb: refused, with the lightest weight that builds (%s)", msg);
+    if (w_min > 100 && w_min < 2000) {
+        for (int side = 0; side < 2; side++) {
+            b.gross_weight = w_min * (side ? 1.01 : 0.99) * ISO_LBF;
+            text = NULL;
+            st = iso_newac_spec_text(&b, &text, NULL, msg, sizeof msg);
+            int builds = 0;
+            if (st == ISO_OK) {
+                iso_spec *sp = iso_spec_create();
+                iso_model *m = iso_model_create();
+                builds = iso_spec_load_string(sp, text, strlen(text), "w", NULL) == ISO_OK &&
+                         iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK;
+                iso_model_destroy(m);
+                iso_spec_destroy(sp);
+            }
+            tu_check(side ? st == ISO_OK && builds : st == ISO_ERR_INVALID,
+                     "%.4g lb (%s the stated %.4g lb): %s", b.gross_weight / ISO_LBF, side ? "above" : "below", w_min,
+                     side ? "written and builds" : "refused");
+            free(text);
+        }
+    }
     b = s;
     b.blades = 9;
     tu_check(iso_newac_design_make(&b, &d, msg, sizeof msg) == ISO_OK && !d.extrapolated &&
