@@ -372,6 +372,14 @@ const iso_model_def *iso_spec_model_def(const iso_spec *spec);
 const iso_case *iso_spec_case(const iso_spec *spec);
 const char *iso_spec_name(const iso_spec *spec);
 iso_unit_system iso_spec_units(const iso_spec *spec);
+/** The unit the reports show a quantity kind in for this spec: the unit the
+ *  spec itself first wrote for that kind (a C written "30 lbf*s/in" makes
+ *  damping "lbf*s/in"), else the unit system's (imperial: ft, in, lb, slug,
+ *  lb/ft, lb s/ft, slug ft^2; SI: m, mm, N, kg, N/m, N s/m, kg m^2).
+ *  kind: "length", "deflection", "force", "mass", "stiffness", "damping" or
+ *  "inertia". *factor (may be NULL) gets the SI value of one such unit. The
+ *  text is owned by the spec (or static); NULL for an unknown kind. */
+const char *iso_spec_display_unit(const iso_spec *spec, const char *kind, double *factor);
 
 /** After a successful load of a bench spec (top-level `bench:`): the rig,
  *  else NULL. A bench spec has no model definition. */

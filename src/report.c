@@ -70,6 +70,21 @@ iso_disp_units iso_display_units(const iso_spec *spec)
     return u;
 }
 
+const char *iso_spec_display_unit(const iso_spec *spec, const char *kind, double *factor)
+{
+    if (!kind) return NULL;
+    iso_disp_units u = iso_display_units(spec);
+    static const char *kinds[] = {"length", "deflection", "force", "mass", "stiffness", "damping", "inertia"};
+    const char *names[] = {u.len, u.defl, u.force, u.mass, u.stiff, u.damp, u.inertia};
+    double factors[] = {u.len_f, u.defl_f, u.force_f, u.mass_f, u.stiff_f, u.damp_f, u.inertia_f};
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+        if (!strcmp(kind, kinds[i])) {
+            if (factor) *factor = factors[i];
+            return names[i];
+        }
+    return NULL;
+}
+
 const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k, double *factor)
 {
     const char *u = iso_problem_var_unit(p, k);

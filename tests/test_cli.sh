@@ -861,6 +861,17 @@ hdr=$(printf '%s\n' "$out" | head -n 1)
 nrow=$(printf '%s\n' "$out" | tail -n +2 | wc -l | tr -d ' ')
 [ "$rc" = 0 ] && [[ $hdr == "c_n_s_per_m,effectivity_notch,min_effectivity,min_hz,peak1_hz,peak1_effectivity"* ]] && [ "$nrow" = 3 ]
 check "damping --csv: header with units, one row per value" $? "$rc \"$hdr\" $nrow rows" "0, c_n_s_per_m,..., 3 rows"
+# --c is read in the unit the table shows: a spec whose own C is in
+# lbf*s/in takes --c 10 as 10 lbf*s/in (1751.268 N s/m: 4.4482216152605 N
+# / 0.0254 m/s), shows 10 in its table, and 1751.268 in the CSV's SI column.
+# (It was read in lb s/ft and shown in lbf*s/in: 0.8333 in the table.)
+sed 's|^    rho: -8$|    rho: -8\n    C: "30 lbf*s/in"|' "$CASE01" >"$TMP/damp_c.yaml"
+run damping "$TMP/damp_c.yaml" --c 10 --csv --points 50
+c_si=$(printf '%s\n' "$out" | sed -n 2p | cut -d, -f1)
+run damping "$TMP/damp_c.yaml" --c 10 --points 50
+row=$(printf '%s\n' "$out" | grep -E '^ +10 ')
+awk -v c="$c_si" 'BEGIN { exit !(c > 1751.2683 && c < 1751.2684) }' && [ -n "$row" ] && [[ $out == *"viscous C (lbf*s/in)"* ]]
+check "damping --c: in the spec's own C unit (lbf*s/in), shown as typed" $? "C = $c_si N s/m, row '$row'" "1751.268 N s/m, a row for 10"
 run damping "$CASE01" --eta 0,0.05
 [ "$rc" = 0 ] && [[ $out == *"Damping trade, direction z"* ]] && [[ $out == *"resonance peaks"* ]]
 check "damping text" $? "$rc \"${out:0:200}\"" "0, a table"

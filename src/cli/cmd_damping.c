@@ -32,7 +32,8 @@ const cli_command cli_damping_cmd = {
     "damping", "SPEC --eta LIST | --c LIST [--all-elements] [--direction D]\n"
                "             [--from HZ --to HZ] [--points N] [--linear] [--csv|--json] [-o FILE]",
     "damping trade (1968 Figure 29): for each loss factor (--eta 0,0.01,0.05) or viscous C\n"
-    "      (--c, in the spec's units: lb s/ft or N s/m) applied to every bar (--all-elements:\n"
+    "      (--c, in the unit the table shows: the spec's own C unit, else lb s/ft or N s/m)\n"
+    "      applied to every bar (--all-elements:\n"
     "      every element), the effectivity at N/rev (notch depth), the minimum over the sweep\n"
     "      and the resonance peaks (local minima with E < 1). Defaults: --direction z, sweep\n"
     "      0.1 to 3 x N/rev, 2000 log-spaced points",
@@ -85,8 +86,10 @@ int cmd_damping(int argc, char **argv)
         return EXIT_USAGE;
     }
     iso_model_destroy(model);
-    /* --c is in the spec's damping unit: lb s/ft (imperial) or N s/m. */
-    double cscale = iso_spec_units(spec) == ISO_UNITS_IMPERIAL ? ISO_LBF / ISO_FT : 1.0;
+    /* --c is in the unit the table shows C in: the spec's own damping unit
+     * (its first C, "30 lbf*s/in"), else lb s/ft or N s/m. */
+    double cscale = 1.0;
+    (void)iso_spec_display_unit(spec, "damping", &cscale);
     size_t n = 0;
     double *values = parse_list(eta_list ? eta_list : c_list, &n, eta_list ? 1.0 : cscale);
     iso_damping_point *pts = NULL;
