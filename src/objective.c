@@ -20,6 +20,7 @@
 #include "frf.h"
 #include "problem.h"
 #include "quantity.h"
+#include "report.h" /* iso_display_units: the names give limits in the report's units */
 
 #include <complex.h>
 #include <stdarg.h>
@@ -759,7 +760,9 @@ static void fill_slots(iso_objective *o, size_t m)
 
 static void name_constraints(iso_problem *p, const iso_objective *o)
 {
-    int imp = iso_spec_units(o->spec) == ISO_UNITS_IMPERIAL;
+    /* Limits in the units the report's table shows them in. */
+    iso_disp_units du = iso_display_units(o->spec);
+    iso_name_units nu = {du.defl, du.defl_f, du.force, du.force_f};
     for (size_t s = 0; s < p->m; s++) {
         const qty_slot *sl = &o->slot[o->d->n_obj + s];
         if (o->bench_mode && (int)s == o->reach_con) {
@@ -767,7 +770,7 @@ static void name_constraints(iso_problem *p, const iso_objective *o)
             continue;
         }
         const char *el = sl->qd->count == QC_BARS ? o->el0[o->bar_idx[sl->index]].name : NULL;
-        iso_quantity_name(sl->qd, sl->it, sl->index, el, imp, p->cname[s], sizeof p->cname[s]);
+        iso_quantity_name(sl->qd, sl->it, sl->index, el, &nu, p->cname[s], sizeof p->cname[s]);
         if (!sl->it->over || o->bench_mode) continue;
         size_t len = strlen(p->cname[s]);
         if (sl->weighted)

@@ -6,58 +6,58 @@
 #include <string.h>
 
 
-static void name_effectivity(const design_item *it, int index, const char *element, int imperial, char *buf,
+static void name_effectivity(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                              size_t size)
 {
-    (void)index, (void)element, (void)imperial;
+    (void)index, (void)element, (void)nu;
     iso_fmt(buf, size, "E_%s(%s) >= %g", iso_direction_name(it->dir), it->label, it->limit);
 }
 
-static void name_frequency(const design_item *it, int index, const char *element, int imperial, char *buf,
+static void name_frequency(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                            size_t size)
 {
-    (void)element, (void)imperial;
+    (void)element, (void)nu;
     iso_fmt(buf, size, "mode %d >= %g x %s (%.4g Hz)", index + 1, it->limit / it->omega, it->label,
             it->limit / ISO_HZ);
 }
 
-static void name_separation(const design_item *it, int index, const char *element, int imperial, char *buf,
+static void name_separation(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                             size_t size)
 {
-    (void)element, (void)imperial;
+    (void)element, (void)nu;
     iso_fmt(buf, size, "mode %d off multiples of %s by >= %g", index + 1, it->label, it->limit);
 }
 
-/* Lengths in names: in, or mm. */
-static double name_len(double v, int imperial, const char **u)
+/* Lengths in names: the spec's deflection unit. */
+static double name_len(double v, const iso_name_units *nu, const char **u)
 {
-    *u = imperial ? "in" : "mm";
-    return imperial ? v / ISO_IN : v * 1000;
+    *u = nu->len;
+    return v / nu->len_f;
 }
 
-static void name_stroke(const design_item *it, int index, const char *element, int imperial, char *buf,
+static void name_stroke(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                         size_t size)
 {
     (void)index;
     const char *u;
-    double dl = name_len(it->limit, imperial, &u);
+    double dl = name_len(it->limit, nu, &u);
     iso_fmt(buf, size, "stroke at %g g %s <= %g %s", it->load_factor, element ? element : "", dl, u);
 }
 
-static void name_travel(const design_item *it, int index, const char *element, int imperial, char *buf,
+static void name_travel(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                         size_t size)
 {
     (void)index, (void)element;
     const char *u;
-    double dl = name_len(it->limit, imperial, &u);
+    double dl = name_len(it->limit, nu, &u);
     iso_fmt(buf, size, "travel at %g g + %g g pulse (%g s) <= %g %s", it->load_factor, it->gust, it->duration, dl,
             u);
 }
 
-static void name_instability(const design_item *it, int index, const char *element, int imperial, char *buf,
+static void name_instability(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                              size_t size)
 {
-    (void)element, (void)imperial;
+    (void)element, (void)nu;
     iso_fmt(buf, size, "mode %d (in-plane) + %g/rev >= %g/rev + %g", index + 1, it->lag_per_rev, it->range_top,
             it->limit);
 }
@@ -179,11 +179,11 @@ double iso_quantity_g(const iso_quantity *qd, double limit, double v, const doub
     return g;
 }
 
-void iso_quantity_name(const iso_quantity *qd, const design_item *it, int index, const char *element, int imperial,
+void iso_quantity_name(const iso_quantity *qd, const design_item *it, int index, const char *element, const iso_name_units *nu,
                        char *buf, size_t size)
 {
     if (qd->name_fn) {
-        qd->name_fn(it, index, element, imperial, buf, size);
+        qd->name_fn(it, index, element, nu, buf, size);
         return;
     }
     char where[96] = "";
@@ -191,10 +191,10 @@ void iso_quantity_name(const iso_quantity *qd, const design_item *it, int index,
     else if (qd->count == QC_NOTCHES) iso_fmt(where, sizeof where, " notch %d", index + 1);
     const char *op = iso_quantity_lower(qd) ? ">=" : "<=", *u = "";
     double L = it->limit;
-    if (qd->unit == QU_LENGTH) L = name_len(L, imperial, &u);
+    if (qd->unit == QU_LENGTH) L = name_len(L, nu, &u);
     else if (qd->unit == QU_FORCE) {
-        L = imperial ? L / ISO_LBF : L;
-        u = imperial ? "lb" : "N";
+        L /= nu->force_f;
+        u = nu->force;
     }
     iso_fmt(buf, size, "%s%s %s %g%s%s", qd->label, where, op, L, u[0] ? " " : "", u);
 }

@@ -85,7 +85,15 @@ typedef void (*qty_value_fn)(iso_objective *o, const qty_slot *s, int index, dou
 
 /* Constraint name text of scalar `index` of item it, for quantities whose
  * name is not the generic "label [element | notch k] op limit unit". */
-typedef void (*qty_name_fn)(const design_item *it, int index, const char *element, int imperial, char *buf,
+/* The units a constraint's name gives its limit in: the spec's display
+ * units (report.h, iso_display_units: as the spec wrote them). */
+typedef struct {
+    const char *len;  /* deflections and strokes */
+    double len_f;     /* SI value of one len */
+    const char *force;
+    double force_f;
+} iso_name_units;
+typedef void (*qty_name_fn)(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                             size_t size);
 
 typedef struct iso_quantity {
@@ -124,7 +132,7 @@ double iso_quantity_g(const iso_quantity *qd, double limit, double v, const doub
 
 /* The constraint name of scalar index of item it (element: the bar's name
  * for per-bar quantities, else NULL). */
-void iso_quantity_name(const iso_quantity *qd, const design_item *it, int index, const char *element, int imperial,
+void iso_quantity_name(const iso_quantity *qd, const design_item *it, int index, const char *element, const iso_name_units *nu,
                        char *buf, size_t size);
 
 /* Constraint report: value and limit in report units from g (the spec's:

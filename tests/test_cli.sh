@@ -510,6 +510,13 @@ run optimize "$SRC/problems/kaman1968/tune-case04.yaml" --max-evaluations 3
 [ "$rc" = 8 ] && [[ $out == *": feasible ("* ]] && [[ $err == *"feasible, but not proven optimal"* ]] &&
     [[ $err == *"max_evaluations"* ]]
 check "optimize stopped on a limit: exit 8, feasible, why on stderr" $? "$rc \"${out:0:120}\" ($err)" "8, feasible, the reason on stderr"
+# A limit written in mm in an imperial spec: the constraint's name, its
+# limit column and the table's header all say mm (the name said "0.1 in").
+sed 's|{quantity: static_deflection, max: "0.10 in"}|{quantity: static_deflection, max: "2.54 mm"}|' "$TUNE" >"$TMP/mm.yaml"
+run optimize "$TMP/mm.yaml"
+row=$(printf '%s\n' "$out" | grep '^  static_deflection')
+[ "$rc" = 0 ] && [[ $row == *"static_deflection <= 2.54 mm"*" 2.54 "* ]] && [[ $out == *"(deflections in mm,"* ]]
+check "optimize: a limit in mm is named, shown and headed in mm" $? "$rc '$row'" "static_deflection <= 2.54 mm ... 2.54"
 # A method that does not apply to the model: 9, not 3 (the model solves).
 run sweep "$SRC/problems/iris/yuh61a.yaml" --method modal --points 3
 [ "$rc" = 9 ] && [[ $err == *"the modal method needs an undamped or proportionally damped model"* ]]
