@@ -420,29 +420,72 @@ static void mechanism_message(const iso_model *m, const mech_set *ms, char *buf,
                     v[0], v[1], v[2]);
             continue;
         }
-        /* Rotation about v through A: the element point with the longest lever. */
+        /* Rotation about v through A. A spring along d at a point offset
+         * from the axis along u = d x v / |d x v| resists it: its lever is
+         * v x (L u) = L (d - v (v . d)), which has a component along d. d is
+         * the axis direction most nearly perpendicular to v, preferring z
+         * (a vertical mount) and never a translation that is itself free:
+         * a spring along a free translation at one point only turns the
+         * rotation into one about that point (a single y spring at a bar's
+         * point leaves y and roll free together). */
         const double *A = ms->axis_point[i];
-        double best = 0, arm_best[3] = {0, 0, 0};
-        size_t eb = 0;
-        for (size_t e = 0; e < m->n_el; e++) {
-            double pa[3], arm[3];
-            for (int k = 0; k < 3; k++) pa[k] = m->el[e].point[k] - A[k];
-            iso_cross(v, pa, arm);
-            double l = sqrt(iso_dot3(arm, arm));
-            if (l > best) {
-                best = l;
-                eb = e;
-                memcpy(arm_best, arm, sizeof arm);
+        int dsel = -1, also_free = 0;
+        for (int pass = 0; pass < 2 && dsel < 0; pass++) {
+            double dbest = 2;
+            for (int k = 2; k >= 0; k--) {
+                int free_t = 0;
+                for (size_t q = 0; q < ms->count; q++) free_t |= ms->dir[q] == k;
+                double c = fabs(v[k]);
+                if ((free_t && pass == 0) || c > 0.7) continue;
+                if (c < dbest - 1e-9) {
+                    dbest = c;
+                    dsel = k;
+                    also_free = free_t;
+                }
             }
         }
         cat(buf, size, &len, " (about the axis through (%.3g, %.3g, %.3g) m)", A[0], A[1], A[2]);
-        if (best > 0) {
-            const char *nm = m->el[eb].name[0] ? m->el[eb].name : "(unnamed)";
-            cat(buf, size, &len,
-                ", add a spring along %s off that axis, e.g. at element %zu (%s), %.3g m from it",
-                ax[nearest_axis(arm_best)], eb, nm, best);
-        } else
+        if (dsel < 0) {
             cat(buf, size, &len, ", add springs off that axis");
+            continue;
+        }
+        double d[3] = {0, 0, 0}, u[3];
+        d[dsel] = 1;
+        iso_cross(d, v, u);
+        double un = sqrt(iso_dot3(u, u));
+        for (int k = 0; k < 3; k++) u[k] /= un;
+        /* An isolator's point already offset along u, else the farthest
+         * isolator point from the axis (or the bodies' cg distance) as the
+         * scale of the offset to give. */
+        double span = 0, sbest = 0;
+        size_t eb = 0;
+        for (size_t e = 0; e < m->n_el; e++) {
+            double pa[3];
+            for (int k = 0; k < 3; k++) pa[k] = m->el[e].point[k] - A[k];
+            span = fmax(span, sqrt(iso_dot3(pa, pa)));
+            double sp = iso_dot3(pa, u);
+            if (fabs(sp) > fabs(sbest)) {
+                sbest = sp;
+                eb = e;
+            }
+        }
+        double dc[3], cgd;
+        for (int k = 0; k < 3; k++) dc[k] = m->def.upper.cg[k] - m->def.lower.cg[k];
+        cgd = sqrt(iso_dot3(dc, dc));
+        double scale = fmax(span, cgd);
+        if (!(span > 1e-6 * scale)) span = cgd;
+        int ua = nearest_axis(u);
+        const char *pair = also_free ? " (a pair also restrains the translation along it)" : "";
+        if (!also_free && fabs(sbest) > 1e-3 * fmax(scale, 1e-300)) {
+            const char *nm = m->el[eb].name[0] ? m->el[eb].name : "(unnamed)";
+            cat(buf, size, &len, ", add a spring along %s off that axis, e.g. at element %zu (%s), %.3g m from it along %s",
+                ax[dsel], eb, nm, fabs(sbest), ax[ua]);
+        } else if (span > 0) {
+            cat(buf, size, &len, ", add springs along %s offset from that axis along %s, e.g. a pair at %s = +-%.3g m "
+                "from it%s", ax[dsel], ax[ua], ax[ua], span, pair);
+        } else {
+            cat(buf, size, &len, ", add springs along %s offset from that axis along %s%s", ax[dsel], ax[ua], pair);
+        }
     }
 }
 

@@ -517,6 +517,11 @@ run optimize "$TMP/mm.yaml"
 row=$(printf '%s\n' "$out" | grep '^  static_deflection')
 [ "$rc" = 0 ] && [[ $row == *"static_deflection <= 2.54 mm"*" 2.54 "* ]] && [[ $out == *"(deflections in mm,"* ]]
 check "optimize: a limit in mm is named, shown and headed in mm" $? "$rc '$row'" "static_deflection <= 2.54 mm ... 2.54"
+# The mechanism message's advice works: the single-bar model with the springs
+# it names has no mechanism.
+run solve "$SRC/tests/data/cli/mechanism_advice_followed.yaml"
+[ "$rc" = 0 ] && [[ $out == *"6 elastic modes"* ]]
+check "mechanism advice, followed: the model solves" $? "$rc ($err)" "0, 6 elastic modes"
 # A method that does not apply to the model: 9, not 3 (the model solves).
 run sweep "$SRC/problems/iris/yuh61a.yaml" --method modal --points 3
 [ "$rc" = 9 ] && [[ $err == *"the modal method needs an undamped or proportionally damped model"* ]]
