@@ -181,7 +181,7 @@ iso_status iso_newac_settings_validate(const iso_newac_settings *s, char *msg, s
         return ISO_ERR_INVALID;
     }
     if (!(s->gross_weight >= 1 * ISO_LBF && s->gross_weight <= 1e9 * ISO_LBF)) {
-        iso_fmt(msg, ms, "gross_weight must be from 1 lbf to 1e9 lbf (got %g N)", s->gross_weight);
+        iso_fmt(msg, ms, "gross_weight must be from 1 lbf to 1e9 lbf (got %.6g lbf)", s->gross_weight / ISO_LBF);
         return ISO_ERR_INVALID;
     }
     if (s->blades < 1 || s->blades > 100) {

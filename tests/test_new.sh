@@ -106,7 +106,9 @@ usage "no --gross-weight" "--gross-weight is required" --blades 4
 usage "no --blades" "--blades is required" --gross-weight 16800
 usage "gross weight a length" "--gross-weight: expected a gross weight" --gross-weight "12 ft" --blades 4
 usage "gross weight not a number" "--gross-weight: expected a gross weight" --gross-weight heavy --blades 4
-usage "gross weight 0" "--gross-weight: gross_weight must be from 1 lbf to 1e9 lbf" --gross-weight 0 --blades 4
+usage "gross weight 0" "--gross-weight '0': gross_weight must be from 1 lbf to 1e9 lbf (got 0 lbf)" --gross-weight 0 --blades 4
+usage "gross weight -5 lbf, echoed as given" "--gross-weight '-5 lbf': gross_weight must be from 1 lbf to 1e9 lbf (got -5 lbf)" --gross-weight "-5 lbf" --blades 4
+usage "gross weight 100 lbf: the relations give no model" "below about 127 lbf the 1968 relations, extrapolated, give a model that does not build" --gross-weight "100 lbf" --blades 3
 usage "gross weight negative" "--gross-weight" --gross-weight "-5 kN" --blades 4
 usage "blades 0" "--blades" --gross-weight 16800 --blades 0
 usage "blades not an integer" "--blades" --gross-weight 16800 --blades four

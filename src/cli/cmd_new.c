@@ -53,6 +53,7 @@ int cmd_new(int argc, char **argv)
                           : !strncmp(msg, "rotor", 5)       ? "--rpm"
                           : !strncmp(msg, "blades", 6)      ? "--blades"
                                                             : "settings";
+        if (!strcmp(opt, "--gross-weight")) return cli_usage_error(&cli_new_cmd, "%s '%s': %s", opt, gw_text, msg);
         return cli_usage_error(&cli_new_cmd, "%s: %s", opt, msg);
     }
     iso_newac_design d;
