@@ -134,8 +134,10 @@ void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, i
     row->st = iso_published_evaluate(spec, model, p, &row->observed, &row->pass, row->msg,
                                      sizeof row->msg);
     if (row->st != ISO_OK) row->pass = 0;
-    snprintf(row->what, sizeof row->what, "%s%s%s%s%s", p->figure, p->at_label[0] ? " at " : "",
-             p->at_label, p->element[0] ? " of " : "", p->element);
+    int eff = !strcmp(p->figure, "effectivity");
+    snprintf(row->what, sizeof row->what, "%s%s%s%s%s%s%s", p->figure, eff ? " " : "",
+             eff ? iso_direction_name(p->direction) : "", p->at_label[0] ? " at " : "", p->at_label,
+             p->element[0] ? " of " : "", p->element);
     if (!strcmp(p->figure, "tr_at_notch") || !strcmp(p->figure, "bucket_width_fraction")) {
         size_t l = strlen(row->what);
         snprintf(row->what + l, sizeof row->what - l, " (notch %d)", p->notch);

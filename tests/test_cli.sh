@@ -517,6 +517,15 @@ run optimize "$TMP/mm.yaml"
 row=$(printf '%s\n' "$out" | grep '^  static_deflection')
 [ "$rc" = 0 ] && [[ $row == *"static_deflection <= 2.54 mm"*" 2.54 "* ]] && [[ $out == *"(deflections in mm,"* ]]
 check "optimize: a limit in mm is named, shown and headed in mm" $? "$rc '$row'" "static_deflection <= 2.54 mm ... 2.54"
+# A published figure that is not reproduced: the report with DIFFERS on its
+# row, a line on stderr, exit 10; the bundled spec itself reproduces both (0).
+sed 's|^    min: 10$|    min: 1000|' "$SRC/problems/iris/bo105.yaml" >"$TMP/pub.yaml"
+run solve "$TMP/pub.yaml"
+[ "$rc" = 10 ] && [[ $out == *"effectivity z at 4/rev"*"DIFFERS"* ]] && [[ $err == *"1 of 2 published figures not reproduced (first: effectivity z at 4/rev"* ]]
+check "solve: a published figure not reproduced: exit 10" $? "$rc ($err)" "10, DIFFERS, stderr"
+run solve "$SRC/problems/iris/bo105.yaml"
+[ "$rc" = 0 ] && [[ $out != *"DIFFERS"* ]]
+check "solve: the bundled published figures reproduce: exit 0" $? "$rc ($err)" 0
 # The mechanism message's advice works: the single-bar model with the springs
 # it names has no mechanism.
 run solve "$SRC/tests/data/cli/mechanism_advice_followed.yaml"

@@ -20,6 +20,7 @@ enum {
     EXIT_SOME_FAILED = 7, /* batch: some cases failed (the others are done) */
     EXIT_NOT_PROVEN = 8,  /* optimize: feasible, not proven optimal (result written) */
     EXIT_UNSUPPORTED = 9, /* the requested method does not apply to this model, or is not available */
+    EXIT_PUBLISHED_DIFFERS = 10, /* solve: a published: figure is not reproduced (the report is written) */
     EXIT_SIGNAL = 128     /* stopped by signal S, exit 128 + S (130 SIGINT, 143 SIGTERM) */
 };
 
@@ -35,6 +36,11 @@ int cli_output_exit(iso_status st);
 /* Exit code of an optimizer outcome; for ISO_OPT_FEASIBLE prints a warning
  * line on stderr ("stopped without a convergence proof"). */
 int cli_outcome_exit(iso_opt_outcome outcome, const char *reason);
+/* After a report: EXIT_PUBLISHED_DIFFERS (with a line on stderr naming how
+ * many and the first) when a figure of the spec's published: list is not
+ * reproduced; model is NULL for a bench spec. 0 otherwise (also when none
+ * is listed). A figure that cannot be evaluated counts as not reproduced. */
+int cli_published_exit(const char *cmd, const iso_spec *spec, const iso_model *model);
 
 /* ---- The one option parser -------------------------------------------- */
 

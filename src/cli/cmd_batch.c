@@ -299,7 +299,7 @@ static int write_error(const batch *B, const bcase *c, const char *status, int e
  * (out of memory, a crash, a timeout, a signal) are tried again. */
 static int final_code(int rc)
 {
-    return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_INPUT || rc == EXIT_UNSOLVABLE ||
+    return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_INPUT || rc == EXIT_UNSOLVABLE ||
            rc == EXIT_UNSUPPORTED || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED;
 }
 
@@ -384,7 +384,7 @@ static int run_case(size_t t, void *user)
     /* The report: for a success, and for optimize's infeasible/failed
      * outcomes, which print it too. */
     struct stat sb;
-    int have_report = (rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED) &&
+    int have_report = (rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED) &&
                       fstat(ofd, &sb) == 0 &&
                       sb.st_size > 0;
     if (have_report) {
@@ -410,7 +410,7 @@ static int run_case(size_t t, void *user)
         /* The command stopped on the batch's own stop (pareto's chains catch
          * it): not finished, nothing recorded; the pool sees the worker die
          * by that signal and a resume computes the case again. */
-    } else if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN) {
+    } else if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS) {
         if (write_error(B, c, batch_status_name(rc), rc, msg && *msg ? msg : default_message(rc))) {
             free(msg);
             return EXIT_OUTPUT;
@@ -525,7 +525,7 @@ static void on_done(size_t t, int rc, size_t n_done, size_t n_total, void *user)
     }
     /* A feasible optimum without a proof is done, not failed: its report
      * is the result, and summary.csv gives its status. */
-    if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && !(rc == CLI_TASK_KILLED && cli_pool_stopping())) B->n_failed++;
+    if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS && !(rc == CLI_TASK_KILLED && cli_pool_stopping())) B->n_failed++;
     refresh_row(B, c);
     write_summary(B, 0);
     progress(B, n_done, n_total);
@@ -672,7 +672,7 @@ int cmd_batch(int argc, char **argv)
             struct stat sb;
             case_path(res, sizeof res, B.dir, c->stem, ".json");
             int finished = c->hash_ok && batch_read_done(B.dir, c->stem, &d) == 0 && d.hash == c->hash &&
-                           (!(d.exit_code == EXIT_OK || d.exit_code == EXIT_NOT_PROVEN ||
+                           (!(d.exit_code == EXIT_OK || d.exit_code == EXIT_NOT_PROVEN || d.exit_code == EXIT_PUBLISHED_DIFFERS ||
                               d.exit_code == EXIT_INFEASIBLE || d.exit_code == EXIT_FAILED) ||
                             stat(res, &sb) == 0);
             if (c->mine && !finished) B.todo[B.n_todo++] = (long)i;
@@ -732,7 +732,8 @@ int cmd_batch(int argc, char **argv)
         bcase *c = &B.cases[i];
         refresh_row(&B, c);
         /* not_proven: done, with its report (a feasible optimum without a proof) */
-        if (c->mine && strcmp(c->status, "ok") && strcmp(c->status, "not_proven")) n_bad++;
+        if (c->mine && strcmp(c->status, "ok") && strcmp(c->status, "not_proven") && strcmp(c->status, "published_differs"))
+            n_bad++;
     }
     rc = write_summary(&B, 1);
     if (B.progress && B.n_todo && stop) fputc('\n', stderr);

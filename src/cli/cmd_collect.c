@@ -82,6 +82,7 @@ const char *batch_status_name(int rc)
     case EXIT_INFEASIBLE: return "infeasible";
     case EXIT_FAILED: return "failed";
     case EXIT_NOT_PROVEN: return "not_proven";
+    case EXIT_PUBLISHED_DIFFERS: return "published_differs";
     case EXIT_UNSUPPORTED: return "unsupported";
     case -1: return "pending";
     case -2: return "killed";

@@ -36,6 +36,7 @@ static int solve_bench(const iso_spec *spec)
         st = json ? iso_report_bench_json(out.f, spec, tr, &r) : iso_report_bench_text(out.f, spec, tr, &r);
         rc = cli_out_finish(&out, "solve", st);
     }
+    if (!rc) rc = cli_published_exit("solve", spec, NULL);
     iso_tr_destroy(tr);
     return rc;
 }
@@ -69,6 +70,7 @@ int cmd_solve(int argc, char **argv)
             rc = cli_out_finish(&out, "solve", st);
         }
         if (!rc && plot) rc = cli_plot_solve(plot, spec, model, &sol);
+        if (!rc) rc = cli_published_exit("solve", spec, model);
     }
     iso_solution_free(&sol);
     iso_model_destroy(model);

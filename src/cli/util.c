@@ -30,6 +30,8 @@ const char cli_exit_help[] =
     "     the report and --out are written as for 0\n"
     "  9  the requested method does not apply to this model (the modal method on a model\n"
     "     with non-proportional damping) or is not available (ipopt without libipopt)\n"
+    "  10 solve: a figure of the spec's published: list is not reproduced (the report,\n"
+    "     with DIFFERS on that row, is written)\n"
     "  130, 143  stopped by SIGINT, SIGTERM (128 + signal). optimize, pareto: the best point\n"
     "     so far (pareto: the points done so far) printed with status interrupted; batch:\n"
     "     the finished cases kept, a rerun resumes. A second signal exits at once\n";
@@ -65,6 +67,30 @@ int cli_outcome_exit(iso_opt_outcome outcome, const char *reason)
     case ISO_OPT_FAILED:
     default: return EXIT_FAILED;
     }
+}
+
+int cli_published_exit(const char *cmd, const iso_spec *spec, const iso_model *model)
+{
+    size_t n = iso_spec_n_published(spec), bad = 0, first = 0;
+    double first_obs = NAN;
+    for (size_t i = 0; i < n; i++) {
+        double obs = NAN;
+        int pass = 0;
+        char m[256];
+        if (iso_published_evaluate(spec, model, iso_spec_published(spec, i), &obs, &pass, m, sizeof m) != ISO_OK)
+            pass = 0;
+        if (!pass && bad++ == 0) {
+            first = i;
+            first_obs = obs;
+        }
+    }
+    if (!bad) return EXIT_OK;
+    const iso_published *p = iso_spec_published(spec, first);
+    int eff = !strcmp(p->figure, "effectivity");
+    fprintf(stderr, "isotune %s: %zu of %zu published figures not reproduced (first: %s%s%s%s%s at line %d, computed %.6g)\n",
+            cmd, bad, n, p->figure, eff ? " " : "", eff ? iso_direction_name(p->direction) : "",
+            p->at_label[0] ? " at " : "", p->at_label, p->line, first_obs);
+    return EXIT_PUBLISHED_DIFFERS;
 }
 
 /* ---- Option parser ------------------------------------------------------ */
