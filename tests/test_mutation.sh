@@ -78,7 +78,9 @@ def run(args):
 def judge(rc, out, err):
     if rc >= 128:
         return "signal or timeout (exit %d)" % rc
-    if rc == 0:
+    if rc == 10 and "published figures not reproduced" not in err:
+        return "exit 10 without its message: %s" % err.strip()[:160]
+    if rc in (0, 10):  # 10: the report is written, a published figure differs
         m = WORD.search(out)
         if m:
             a = max(0, m.start() - 40)
@@ -88,7 +90,7 @@ def judge(rc, out, err):
         if not LOCATED.search(err):
             return "exit 2 without file:line:col: %s" % err.strip()[:160]
         return None
-    if rc in (1, 3, 4):
+    if rc in (1, 3, 4, 9):
         if not err.strip():
             return "exit %d with no message" % rc
         m = WORD.search(err)
