@@ -526,6 +526,18 @@ check "solve: a published figure not reproduced: exit 10" $? "$rc ($err)" "10, D
 run solve "$SRC/problems/iris/bo105.yaml"
 [ "$rc" = 0 ] && [[ $out != *"DIFFERS"* ]]
 check "solve: the bundled published figures reproduce: exit 0" $? "$rc ($err)" 0
+# A transient in z/pitch of a model with an in-plane (x) mechanism runs: the
+# plane model has no in-plane members. Its figures equal case 33's. In all
+# DOF the mechanism is refused at the isolators (3).
+run transient "$SRC/tests/data/cli/case33_no_longitudinal.yaml" --input sin2 --duration 0.6 --load-g 3
+a=$(printf '%s\n' "$out" | grep '^Steady deflection' | awk '{print $3}')
+run transient "$SRC/problems/kaman1968/case33.yaml" --input sin2 --duration 0.6 --load-g 3
+b=$(printf '%s\n' "$out" | grep '^Steady deflection' | awk '{print $3}')
+[ -n "$a" ] && [ "$a" = "$b" ]
+check "transient z,pitch without longitudinal springs: runs, case 33's figures" $? "'$a' vs '$b'" "equal"
+run transient "$SRC/tests/data/cli/case33_no_longitudinal.yaml" --input sin2 --duration 0.6 --load-g 3 --dofs all
+[ "$rc" = 3 ] && [[ $err == *"case33_no_longitudinal.yaml:"*": isolators: the model has 1 mechanism"* ]]
+check "transient all DOF without longitudinal springs: exit 3 at the isolators" $? "$rc ($err)" "3, mechanism"
 # The mechanism message's advice works: the single-bar model with the springs
 # it names has no mechanism.
 run solve "$SRC/tests/data/cli/mechanism_advice_followed.yaml"

@@ -93,6 +93,12 @@ void cli_print_help(const cli_command *cmd, FILE *f);
  * failure print the message to stderr and return the exit code (0 on
  * success). */
 int cli_load(const char *path, iso_spec **spec, iso_model **model);
+/* The same without the mechanism check (transient: its z/pitch model has
+ * no in-plane members, so an in-plane mechanism of the full model is not
+ * one of the run's); cli_check_mechanisms makes it for the full model:
+ * EXIT_UNSOLVABLE with the message at the spec's isolators, else 0. */
+int cli_load_unchecked(const char *path, iso_spec **spec, iso_model **model);
+int cli_check_mechanisms(const char *path, const iso_spec *spec, const iso_model *model);
 
 /* The design problem of a loaded spec, set up (and its start evaluated).
  * On failure prints "isotune CMD: PATH: why" on stderr, sets *rc to the exit

@@ -47,7 +47,7 @@ int cmd_transient(int argc, char **argv)
     if (load_g == 0) return cli_usage_error(&cli_transient_cmd, "--load-g must not be 0");
     iso_spec *spec;
     iso_model *model;
-    if ((rc = cli_load(path, &spec, &model))) return rc;
+    if ((rc = cli_load_unchecked(path, &spec, &model))) return rc;
     if (!model) {
         fprintf(stderr, "isotune transient: %s is a bench rig; a transient needs an aircraft spec "
                         "(two bodies and their isolators)\n", path);
@@ -85,6 +85,14 @@ int cmd_transient(int argc, char **argv)
         iso_model_destroy(model);
         iso_spec_destroy(spec);
         return cli_usage_error(&cli_transient_cmd, "the load factor must not be 0");
+    }
+    /* All DOF: the full model's mechanisms, named and located as for every
+     * other command. z/pitch: the run checks its own (reduced) model, so an
+     * x mechanism (no longitudinal springs) does not stop it. */
+    if (s.dofs == ISO_TRANSIENT_DOF_ALL && (rc = cli_check_mechanisms(path, spec, model))) {
+        iso_model_destroy(model);
+        iso_spec_destroy(spec);
+        return rc;
     }
     s.histories = json || csv || plot;
     iso_transient *t = iso_transient_create();

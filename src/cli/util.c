@@ -273,7 +273,28 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
 
 /* ---- Input -------------------------------------------------------------- */
 
-int cli_load(const char *path, iso_spec **specp, iso_model **modelp)
+static int load(const char *path, iso_spec **specp, iso_model **modelp, int mechanisms);
+
+int cli_load(const char *path, iso_spec **specp, iso_model **modelp) { return load(path, specp, modelp, 1); }
+
+int cli_load_unchecked(const char *path, iso_spec **specp, iso_model **modelp) { return load(path, specp, modelp, 0); }
+
+int cli_check_mechanisms(const char *path, const iso_spec *spec, const iso_model *model)
+{
+    /* A mechanism is a property of the spec's isolator layout: say so at
+     * the isolators list, for every command alike, before any analysis. */
+    size_t n_mech = 0;
+    int dirs[ISO_NDIR];
+    char msg[1024];
+    if (iso_model_mechanisms(model, NULL, &n_mech, dirs, msg, sizeof msg) == ISO_OK && n_mech > 0) {
+        int col, line = iso_spec_isolators_line(spec, &col);
+        fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, msg);
+        return EXIT_UNSOLVABLE;
+    }
+    return EXIT_OK;
+}
+
+static int load(const char *path, iso_spec **specp, iso_model **modelp, int mechanisms)
 {
     *specp = NULL;
     *modelp = NULL;
@@ -304,14 +325,7 @@ int cli_load(const char *path, iso_spec **specp, iso_model **modelp)
         iso_model_destroy(model);
         return cli_exit_code(st);
     }
-    /* A mechanism is a property of the spec's isolator layout: say so at
-     * the isolators list, for every command alike, before any analysis. */
-    size_t n_mech = 0;
-    int dirs[ISO_NDIR];
-    char msg[1024];
-    if (iso_model_mechanisms(model, NULL, &n_mech, dirs, msg, sizeof msg) == ISO_OK && n_mech > 0) {
-        int col, line = iso_spec_isolators_line(spec, &col);
-        fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, msg);
+    if (mechanisms && cli_check_mechanisms(path, spec, model)) {
         iso_spec_destroy(spec);
         iso_model_destroy(model);
         return EXIT_UNSOLVABLE;
