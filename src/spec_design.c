@@ -14,6 +14,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 
 
@@ -400,22 +401,39 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
      * mass (M, R/r, j, the tuning target, or K of a tuned bar) or the point
      * of one of them moves the other too. Selecting only one would give the
      * two bars different masses, of which the isolator weight counts one. */
+    unsigned char *sel = spec_el_marks(c, en);
+    long *sharer = c->el_sharer; /* element -> the later bar that shares its mass, or -1 */
+    for (size_t k = 0; k < v->n_el; k++) sel[v->el[k]] = 1;
     for (size_t k = 0; k < v->n_el; k++) {
         const iso_element *e = &s->el[v->el[k]];
         int moves = v->field == DV_RHO || v->field == DV_J || v->field == DV_MASS || v->field == DV_TUNE ||
                     DV_IS_COORD(v->field) || (v->field == DV_K && e->tune_omega > 0);
         if (!moves || e->kind == ISO_ELEMENT_SPRING) continue;
-        for (size_t o = 0; o < s->n_el; o++) {
-            int pair = (e->shares_mass_with >= 0 && (size_t)e->shares_mass_with == o) ||
-                       (s->el[o].shares_mass_with >= 0 && (size_t)s->el[o].shares_mass_with == v->el[k]);
-            if (!pair) continue;
-            int selected = 0;
-            for (size_t q = 0; q < v->n_el; q++) selected |= v->el[q] == o;
-            if (!selected)
+        long partner[2] = {e->shares_mass_with, sharer[v->el[k]]};
+        for (int q = 0; q < 2; q++)
+            if (partner[q] >= 0 && !sel[partner[q]])
                 SPEC_FAILK(c, en, "elements", "\"%s\" shares its tuning mass with \"%s\", which is not selected: "
-                           "%s of one of them must move the other too (select both)", e->name, s->el[o].name, f);
-        }
+                           "%s of one of them must move the other too (select both)", e->name,
+                           s->el[partner[q]].name, f);
     }
+    for (size_t k = 0; k < v->n_el; k++) sel[v->el[k]] = 0;
+}
+
+/* The context's per-element marks (all 0 on return; the callers clear what
+ * they set) and its sharer table, allocated on first use. */
+unsigned char *spec_el_marks(spec_ctx *c, const ynode *at)
+{
+    iso_spec *s = c->sp;
+    if (!c->el_mark) {
+        size_t n = s->n_el ? s->n_el : 1;
+        c->el_mark = calloc(n, 1);
+        c->el_sharer = malloc(n * sizeof *c->el_sharer);
+        if (!c->el_mark || !c->el_sharer) SPEC_NOMEM(c, at);
+        for (size_t e = 0; e < n; e++) c->el_sharer[e] = -1;
+        for (size_t e = 0; e < s->n_el; e++)
+            if (s->el[e].shares_mass_with >= 0) c->el_sharer[s->el[e].shares_mass_with] = (long)e;
+    }
+    return c->el_mark;
 }
 
 static int parse_dir_name(const char *d)
@@ -862,15 +880,19 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
                 int same = a->field == b->field || (a->field == DV_J && b->field == DV_RHO && b->j_uniform) ||
                            (b->field == DV_J && a->field == DV_RHO && a->j_uniform);
                 if (!same) continue;
-                for (size_t p = 0; p < a->n_el; p++)
-                    for (size_t q = 0; q < b->n_el; q++)
-                        if (a->el[p] == b->el[q]) {
-                            ynode *en = ymap_get(vars->items[i], "elements");
-                            SPEC_FAILK(c, en ? en : vars->items[i], "elements",
-                                       "\"%s\" is also set by variable \"%s\" (%s): one value, one variable",
-                                       c->sp->el[a->el[p]].name, a->name,
-                                       a->field == b->field ? "the same field" : "rho with j: uniform sets j");
-                        }
+                unsigned char *mk = spec_el_marks(c, vars->items[i]);
+                for (size_t p = 0; p < a->n_el; p++) mk[a->el[p]] = 1;
+                size_t hit = SIZE_MAX;
+                for (size_t q = 0; q < b->n_el && hit == SIZE_MAX; q++)
+                    if (mk[b->el[q]]) hit = b->el[q];
+                for (size_t p = 0; p < a->n_el; p++) mk[a->el[p]] = 0;
+                if (hit != SIZE_MAX) {
+                    ynode *en = ymap_get(vars->items[i], "elements");
+                    SPEC_FAILK(c, en ? en : vars->items[i], "elements",
+                               "\"%s\" is also set by variable \"%s\" (%s): one value, one variable",
+                               c->sp->el[hit].name, a->name,
+                               a->field == b->field ? "the same field" : "rho with j: uniform sets j");
+                }
             }
             spec_path_pop(c, o3);
         }

@@ -50,6 +50,11 @@ typedef struct {
     int pa_diagonal; /* aircraft.parallel_axis: diagonal */
     size_t n_dual;   /* dual bars so far (ISO_MAX_DUAL_BARS) */
     long pt_index;   /* the at: list index of the element being added, -1: one point */
+    /* Per-element scratch of the design section (its checks are O(n), so a
+     * 99,004-element spec loads in time): freed with the context, also when
+     * a check leaves through spec_fail_at. */
+    unsigned char *el_mark;
+    long *el_sharer;
 } spec_ctx;
 
 /* The magnitudes a quantity may have in SI (0 aside): docs/spec.md, "Limits". */
@@ -77,6 +82,8 @@ void spec_fail_at(spec_ctx *c, const ynode *n, iso_status st, const char *fmt, .
 #define SPEC_FAILK(c, n, key, ...) (spec_path_push((c), (key)), SPEC_FAIL((c), (n), __VA_ARGS__))
 /* Out of memory at node n. */
 #define SPEC_NOMEM(c, n) spec_fail_at((c), (n), ISO_ERR_NOMEM, "out of memory")
+/* spec_design.c: per-element marks, all 0 (callers clear what they set). */
+unsigned char *spec_el_marks(spec_ctx *c, const ynode *at);
 
 /* Key path: push returns the old length, pop restores it. */
 size_t spec_path_push(spec_ctx *c, const char *key);
