@@ -184,8 +184,8 @@ iso_status iso_newac_settings_validate(const iso_newac_settings *s, char *msg, s
         iso_fmt(msg, ms, "gross_weight must be from 1 lbf to 1e9 lbf (got %.6g lbf)", s->gross_weight / ISO_LBF);
         return ISO_ERR_INVALID;
     }
-    if (s->blades < 1 || s->blades > 100) {
-        iso_fmt(msg, ms, "blades must be an integer from 1 to 100 (got %d)", s->blades);
+    if (s->blades < 1 || s->blades > 64) {
+        iso_fmt(msg, ms, "blades must be an integer from 1 to 64 (the spec's rotor.blades range) (got %d)", s->blades);
         return ISO_ERR_INVALID;
     }
     if (!(s->rotor_omega == 0 || (s->rotor_omega >= 1 * ISO_RPM && s->rotor_omega <= 1e5 * ISO_RPM))) {

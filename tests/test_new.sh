@@ -111,6 +111,9 @@ usage "gross weight -5 lbf, echoed as given" "--gross-weight '-5 lbf': gross_wei
 usage "gross weight 100 lbf: the relations give no model" "below about 127 lbf the 1968 relations, extrapolated, give a model that does not build" --gross-weight "100 lbf" --blades 3
 usage "gross weight negative" "--gross-weight" --gross-weight "-5 kN" --blades 4
 usage "blades 0" "--blades" --gross-weight 16800 --blades 0
+usage "blades 65 (the spec allows 1 to 64)" "an integer from 1 to 64" --gross-weight 16800 --blades 65
+"$BIN" new --gross-weight 16800 --blades 64 2>/dev/null | "$BIN" check - >/dev/null 2>"$TMP/err"
+expect_rc "blades 64: the spec new writes passes check" 0 $?
 usage "blades not an integer" "--blades" --gross-weight 16800 --blades four
 usage "rpm negative" "--rpm" --gross-weight 16800 --blades 4 --rpm -3
 usage "config unknown" "--config" --gross-weight 16800 --blades 4 --config RTE

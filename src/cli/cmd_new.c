@@ -15,7 +15,7 @@ static const char *const configs[] = {"RT", "RET", NULL};
 
 static const cli_opt opts[] = {
     {"--gross-weight", CLI_STRING, &gw_text, 0, 0, 0, NULL, NULL},
-    {"--blades", CLI_INT, &blades, 1, 100, 0, NULL, "an integer from 1 to 100"},
+    {"--blades", CLI_INT, &blades, 1, 64, 0, NULL, "an integer from 1 to 64"},
     {"--rpm", CLI_DOUBLE, &rpm, 1, 1e5, 0, NULL, "a rotor speed in rpm from 1 to 100000"},
     {"--config", CLI_CHOICE, &config_name, 0, 0, 0, configs, "RT or RET"},
     {"--compound", CLI_FLAG, &compound, 0, 0, 0, NULL, NULL},
@@ -38,7 +38,7 @@ int cmd_new(int argc, char **argv)
     int rc = cli_parse(&cli_new_cmd, argc, argv, NULL);
     if (rc) return rc < 0 ? EXIT_OK : rc;
     if (!gw_text) return cli_usage_error(&cli_new_cmd, "--gross-weight is required (e.g. --gross-weight \"16800 lbf\")");
-    if (blades < 0) return cli_usage_error(&cli_new_cmd, "--blades is required (an integer from 1 to 100)");
+    if (blades < 0) return cli_usage_error(&cli_new_cmd, "--blades is required (an integer from 1 to 64)");
     iso_newac_settings s;
     iso_newac_settings_default(&s);
     char msg[512];
