@@ -155,6 +155,28 @@ EOF
     check "collect --json -o: 5 cases, status, exit code, files, numbers" $? "$msg" "5 rows as expected"
 fi
 
+# A directory with solve and optimize cases: each row fills its own task's
+# columns only (the optimize row had its optimum in the solve columns too,
+# and the solve row its figures in the opt_ columns).
+MIX="$TMP/mix"
+run batch "$SRC/problems/kaman1968/case01.yaml" --task solve --out "$MIX"
+run batch "$SRC/problems/kaman1968/tune-case01.yaml" --task optimize --out "$MIX"
+run collect "$MIX"
+printf '%s\n' "$out" >"$TMP/mix.csv"
+if [ $have_python = 1 ]; then
+    msg=$(python3 - "$TMP/mix.csv" <<'EOF'
+import csv, sys
+r = {x["case"]: x for x in csv.DictReader(open(sys.argv[1]))}
+s, o = r["case01"], r["tune-case01"]
+e = []
+if not s["isolator_weight_n"] or s["opt_isolator_weight_n"] or s["opt_E_z_Nrev_ratio"]: e.append("solve row: %s / %s" % (s["isolator_weight_n"], s["opt_isolator_weight_n"]))
+if o["isolator_weight_n"] or o["E_z_Nrev_ratio"] or not o["opt_isolator_weight_n"]: e.append("optimize row: %s / %s" % (o["isolator_weight_n"], o["opt_isolator_weight_n"]))
+if e: print("; ".join(e)); sys.exit(1)
+EOF
+    )
+    check "collect, solve and optimize mixed: each row its own task's columns" $? "$msg" "solve: plain columns; optimize: opt_ columns"
+fi
+
 # ------------------------------------------------------------------------
 # Resume
 

@@ -250,8 +250,12 @@ void batch_row_load(const char *dir, batch_row *r, unsigned mask)
     json_object *root = json_object_from_file(path);
     if (root) {
         r->has_result = 1;
+        /* Only the row's own task's columns: in a mixed directory a solve
+         * case has no opt_ figures, an optimize case no solve figures. */
+        unsigned own = r->task ? (unsigned)batch_task_bit(r->task) : 0;
+        if (!own) own = mask;
         for (size_t i = 0; i < N_FIGURES && r->cells; i++)
-            if (figures[i].task & mask) cell_of(root, figures[i].path, &r->cells[i]);
+            if (figures[i].task & mask & own) cell_of(root, figures[i].path, &r->cells[i]);
         json_object_put(root);
     }
     snprintf(path, sizeof path, "%s/%s.error.json", dir, r->stem);
