@@ -539,6 +539,11 @@ typedef struct {
      *  (TR at the notch, bucket width at TR = 0.1) across the first bar that
      *  has it. Default 1. */
     int tr_figures;
+    /** Lengths in messages (the mechanism advice: axis points, offsets):
+     *  the unit's name and the SI value of one, e.g. "ft" and 0.3048 (what
+     *  iso_spec_display_unit(spec, "length", &f) gives). Default "m", 1. */
+    const char *length_unit;
+    double length_factor;
 } iso_analysis_settings;
 
 void iso_analysis_settings_default(iso_analysis_settings *settings);

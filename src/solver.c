@@ -16,6 +16,8 @@ void iso_analysis_settings_default(iso_analysis_settings *s)
     s->excitation_tol = 1e-12;
     s->effectivity_max = 1e12;
     s->tr_figures = 1;
+    s->length_unit = "m";
+    s->length_factor = 1;
 }
 
 iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *msg, size_t ms)
@@ -30,13 +32,18 @@ iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *
     } f[] = {{"rigid_mode_tol", s->rigid_mode_tol, 0, 1e-2},
              {"proportional_tol", s->proportional_tol, 0, 1},
              {"excitation_tol", s->excitation_tol, 0, 1},
-             {"effectivity_max", s->effectivity_max, 1, INFINITY}};
+             {"effectivity_max", s->effectivity_max, 1, INFINITY},
+             {"length_factor", s->length_factor, 0, INFINITY}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         if (!(f[i].v > f[i].lo) || !(f[i].v <= f[i].hi) || isnan(f[i].v)) {
             iso_fmt(msg, ms, "setting %s = %g is out of range (%g, %g]", f[i].name, f[i].v,
                     f[i].lo, f[i].hi);
             return ISO_ERR_INVALID;
         }
+    if (!s->length_unit) {
+        iso_fmt(msg, ms, "setting length_unit is NULL");
+        return ISO_ERR_INVALID;
+    }
     return ISO_OK;
 }
 
@@ -390,8 +397,11 @@ static int nearest_axis(const double v[3])
  * O)) != 0: for a translation along v, any element with e . v != 0; for a
  * rotation about an axis through A, a spring along r x (P - A) at a point P
  * off the axis. */
-static void mechanism_message(const iso_model *m, const mech_set *ms, char *buf, size_t size)
+static void mechanism_message(const iso_model *m, const mech_set *ms, const iso_analysis_settings *set, char *buf,
+                              size_t size)
 {
+    const char *lu = set->length_unit;
+    const double lf = set->length_factor;
     static const char *const ax[3] = {"x", "y", "z"};
     size_t len = 0;
     buf[0] = 0;
@@ -444,7 +454,7 @@ static void mechanism_message(const iso_model *m, const mech_set *ms, char *buf,
                 }
             }
         }
-        cat(buf, size, &len, " (about the axis through (%.3g, %.3g, %.3g) m)", A[0], A[1], A[2]);
+        cat(buf, size, &len, " (about the axis through (%.3g, %.3g, %.3g) %s)", A[0] / lf, A[1] / lf, A[2] / lf, lu);
         if (dsel < 0) {
             cat(buf, size, &len, ", add springs off that axis");
             continue;
@@ -478,11 +488,11 @@ static void mechanism_message(const iso_model *m, const mech_set *ms, char *buf,
         const char *pair = also_free ? " (a pair also restrains the translation along it)" : "";
         if (!also_free && fabs(sbest) > 1e-3 * fmax(scale, 1e-300)) {
             const char *nm = m->el[eb].name[0] ? m->el[eb].name : "(unnamed)";
-            cat(buf, size, &len, ", add a spring along %s off that axis, e.g. at element %zu (%s), %.3g m from it along %s",
-                ax[dsel], eb, nm, fabs(sbest), ax[ua]);
+            cat(buf, size, &len, ", add a spring along %s off that axis, e.g. at element %zu (%s), %.3g %s from it along %s",
+                ax[dsel], eb, nm, fabs(sbest) / lf, lu, ax[ua]);
         } else if (span > 0) {
-            cat(buf, size, &len, ", add springs along %s offset from that axis along %s, e.g. a pair at %s = +-%.3g m "
-                "from it%s", ax[dsel], ax[ua], ax[ua], span, pair);
+            cat(buf, size, &len, ", add springs along %s offset from that axis along %s, e.g. a pair at %s = +-%.3g %s "
+                "from it%s", ax[dsel], ax[ua], ax[ua], span / lf, lu, pair);
         } else {
             cat(buf, size, &len, ", add springs along %s offset from that axis along %s%s", ax[dsel], ax[ua], pair);
         }
@@ -548,7 +558,7 @@ iso_status iso_model_mechanisms(const iso_model *m, const iso_analysis_settings 
     }
     *count = mset.count;
     for (size_t i = 0; i < mset.count; i++) directions[i] = mset.dir[i];
-    if (mset.count && msg && ms) mechanism_message(m, &mset, msg, ms);
+    if (mset.count && msg && ms) mechanism_message(m, &mset, &set, msg, ms);
 out:
     free(Phi);
     free(Mc);
@@ -694,7 +704,7 @@ iso_status iso_solver_refresh(iso_solver *s)
             mech_set mset;
             if (mechanisms_from_modes(model, s->Phi, nr, s->work, s->Mc, s->work + 6 * n,
                                       &mset) == ISO_OK && mset.count > 0)
-                mechanism_message(model, &mset, s->msg, sizeof s->msg);
+                mechanism_message(model, &mset, &s->set, s->msg, sizeof s->msg);
             else
                 iso_fmt(s->msg, sizeof s->msg,
                         "the model has %zu mechanism(s): zero-frequency modes beyond the six "

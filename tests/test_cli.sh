@@ -538,6 +538,10 @@ check "transient z,pitch without longitudinal springs: runs, case 33's figures" 
 run transient "$SRC/tests/data/cli/case33_no_longitudinal.yaml" --input sin2 --duration 0.6 --load-g 3 --dofs all
 [ "$rc" = 3 ] && [[ $err == *"case33_no_longitudinal.yaml:"*": isolators: the model has 1 mechanism"* ]]
 check "transient all DOF without longitudinal springs: exit 3 at the isolators" $? "$rc ($err)" "3, mechanism"
+# The mechanism message is in the spec's length unit (ft here, was m).
+run solve "$SRC/tests/data/cli/mechanism_imperial.yaml"
+[ "$rc" = 3 ] && [[ $err == *"yaw (about the axis through (0, 0, 0) ft)"*"a pair at x = +-2.06 ft from it"* ]]
+check "mechanism message in ft for an imperial spec" $? "$rc ($err)" "3, ... ft"
 # The mechanism message's advice works: the single-bar model with the springs
 # it names has no mechanism.
 run solve "$SRC/tests/data/cli/mechanism_advice_followed.yaml"

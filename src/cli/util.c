@@ -286,7 +286,10 @@ int cli_check_mechanisms(const char *path, const iso_spec *spec, const iso_model
     size_t n_mech = 0;
     int dirs[ISO_NDIR];
     char msg[1024];
-    if (iso_model_mechanisms(model, NULL, &n_mech, dirs, msg, sizeof msg) == ISO_OK && n_mech > 0) {
+    iso_analysis_settings as;
+    iso_analysis_settings_default(&as);
+    as.length_unit = iso_spec_display_unit(spec, "length", &as.length_factor);
+    if (iso_model_mechanisms(model, &as, &n_mech, dirs, msg, sizeof msg) == ISO_OK && n_mech > 0) {
         int col, line = iso_spec_isolators_line(spec, &col);
         fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, msg);
         return EXIT_UNSOLVABLE;
