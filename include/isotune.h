@@ -2047,6 +2047,12 @@ iso_status iso_report_sweep_text(FILE *out, const iso_spec *spec, iso_method met
 iso_status iso_report_tr_json(FILE *out, const char *element, const iso_tr_result *r, size_t n,
                               const double *omega, const double *tr);
 iso_status iso_report_tr_csv(FILE *out, size_t n, const double *omega, const double *tr);
+/** The same two with the frequency column given in Hz as asked for (the
+ *  CLI's grid: `--to 30` ends on 30, not on 2 pi 30 / 2 pi); omega is still
+ *  what TR was computed at and what the figures use. */
+iso_status iso_report_tr_csv_hz(FILE *out, size_t n, const double *hz, const double *tr);
+iso_status iso_report_tr_json_hz(FILE *out, const char *element, const iso_tr_result *r, size_t n,
+                                 const double *hz, const double *tr);
 iso_status iso_report_tr_text(FILE *out, const iso_spec *spec, const char *element,
                               const iso_tr_result *r, size_t n, const double *omega,
                               const double *tr);

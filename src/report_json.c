@@ -354,18 +354,18 @@ json_object *iso_json_tr_figures(int *oom, const iso_tr_result *r)
     return o;
 }
 
-iso_status iso_report_tr_json(FILE *out, const char *element, const iso_tr_result *r, size_t n,
-                              const double *omega, const double *tr)
+static iso_status tr_json(FILE *out, const char *element, const iso_tr_result *r, size_t n, const double *omega,
+                          const double *hz, const double *tr)
 {
     int oom_ = 0, *oom = &oom_;
-    if (!out || !r || (n && (!omega || !tr)) || n > INT32_MAX) return ISO_ERR_INVALID;
+    if (!out || !r || (n && ((!omega && !hz) || !tr)) || n > INT32_MAX) return ISO_ERR_INVALID;
     json_object *o = iso_json_tr_figures(oom, r);
     if (!o) return ISO_ERR_NOMEM;
     if (element) ADD(o, "element", STR(element));
     json_object *fr = ARRN(n), *ta = ARRN(n),
                 *ph = ARRN(n);
     for (size_t k = 0; k < n; k++) {
-        PUSH(fr, NUM(omega[k] / ISO_HZ));
+        PUSH(fr, NUM(hz ? hz[k] : omega[k] / ISO_HZ));
         PUSH(ta, NUM(hypot(tr[2 * k], tr[2 * k + 1])));
         PUSH(ph, NUM(atan2(tr[2 * k + 1], tr[2 * k]) * 180 / ISO_PI));
     }
@@ -373,6 +373,18 @@ iso_status iso_report_tr_json(FILE *out, const char *element, const iso_tr_resul
     ADD(o, "tr", ta);
     ADD(o, "phase_deg", ph);
     return iso_json_emit(out, o, oom_, 0);
+}
+
+iso_status iso_report_tr_json(FILE *out, const char *element, const iso_tr_result *r, size_t n,
+                              const double *omega, const double *tr)
+{
+    return tr_json(out, element, r, n, omega, NULL, tr);
+}
+
+iso_status iso_report_tr_json_hz(FILE *out, const char *element, const iso_tr_result *r, size_t n,
+                                 const double *hz, const double *tr)
+{
+    return tr_json(out, element, r, n, NULL, hz, tr);
 }
 
 iso_status iso_report_bench_json(FILE *out, const iso_spec *spec, const iso_tr *tr,

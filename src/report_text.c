@@ -246,14 +246,14 @@ static void tr_figures_text(FILE *out, const iso_tr_result *r, double lo_hz, dou
     }
 }
 
-iso_status iso_report_tr_csv(FILE *out, size_t n, const double *omega, const double *tr)
+static iso_status tr_csv(FILE *out, size_t n, const double *omega, const double *hz, const double *tr)
 {
-    if (!out || (n && (!omega || !tr))) return ISO_ERR_INVALID;
+    if (!out || (n && ((!omega && !hz) || !tr))) return ISO_ERR_INVALID;
     fputs("frequency_hz,tr,phase_deg\n", out);
     char line[128];
     for (size_t k = 0; k < n; k++) {
         char *p = line;
-        p += iso_fmt_g9(p, omega[k] / ISO_HZ);
+        p += iso_fmt_g9(p, hz ? hz[k] : omega[k] / ISO_HZ);
         *p++ = ',';
         p += iso_fmt_g9(p, hypot(tr[2 * k], tr[2 * k + 1]));
         *p++ = ',';
@@ -262,6 +262,16 @@ iso_status iso_report_tr_csv(FILE *out, size_t n, const double *omega, const dou
         if (fwrite(line, 1, (size_t)(p - line), out) != (size_t)(p - line)) return ISO_ERR_IO;
     }
     return iso_report_status(out);
+}
+
+iso_status iso_report_tr_csv(FILE *out, size_t n, const double *omega, const double *tr)
+{
+    return tr_csv(out, n, omega, NULL, tr);
+}
+
+iso_status iso_report_tr_csv_hz(FILE *out, size_t n, const double *hz, const double *tr)
+{
+    return tr_csv(out, n, NULL, hz, tr);
 }
 
 iso_status iso_report_tr_text(FILE *out, const iso_spec *spec, const char *element,

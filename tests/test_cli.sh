@@ -538,6 +538,12 @@ check "transient z,pitch without longitudinal springs: runs, case 33's figures" 
 run transient "$SRC/tests/data/cli/case33_no_longitudinal.yaml" --input sin2 --duration 0.6 --load-g 3 --dofs all
 [ "$rc" = 3 ] && [[ $err == *"case33_no_longitudinal.yaml:"*": isolators: the model has 1 mechanism"* ]]
 check "transient all DOF without longitudinal springs: exit 3 at the isolators" $? "$rc ($err)" "3, mechanism"
+# transmissibility's frequency column is the grid asked for, --to exactly
+# (it was 2 pi f / 2 pi: 21.999999999999996, 29.999999999999996).
+run tr "$CASE01" --from 2 --to 30 --points 15 --csv
+col=$(printf '%s\n' "$out" | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
+[ "$rc" = 0 ] && [ "$col" = "2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 " ]
+check "tr --csv: the frequency column is the grid, ending on --to" $? "$rc '$col'" "2 4 ... 30"
 # The mechanism message is in the spec's length unit (ft here, was m).
 run solve "$SRC/tests/data/cli/mechanism_imperial.yaml"
 [ "$rc" = 3 ] && [[ $err == *"yaw (about the axis through (0, 0, 0) ft)"*"a pair at x = +-2.06 ft from it"* ]]

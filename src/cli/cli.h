@@ -127,8 +127,11 @@ double cli_freq_hz(const cli_freq *f, const iso_case *cs);
  * and returns EXIT_USAGE. 0 if fine. */
 int cli_check_freq(const cli_command *cmd, const char *opt, const char *text, double hz);
 
-/* Frequencies of a sweep: n points from f0 to f1 Hz (linear, or geometric
- * with logsp; the last is f1), as rad/s. NULL when out of memory. */
+/* The n frequencies (Hz) of a sweep from f0 to f1 (linear, or geometric
+ * with logsp), the last exactly f1: sweep's and transmissibility's
+ * frequency column. cli_sweep_omegas: the same as rad/s (malloc'd; NULL
+ * when out of memory). */
+void cli_sweep_hz(double f0, double f1, size_t n, int logsp, double *hz);
 double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp);
 
 /* ---- Output: stdout, or a file written atomically ---------------------- */

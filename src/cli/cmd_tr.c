@@ -94,9 +94,18 @@ int cmd_tr(int argc, char **argv)
     }
     cli_out out;
     if ((rc = cli_out_open(&out, "transmissibility", opath))) goto done;
-    st = json  ? iso_report_tr_json(out.f, which, &r, n, w, v)
-         : csv ? iso_report_tr_csv(out.f, n, w, v)
+    /* The frequency column as asked for: the grid in Hz, --to exactly. */
+    double *hz = malloc((n ? n : 1) * sizeof *hz);
+    if (!hz) {
+        fprintf(stderr, "isotune: out of memory\n");
+        rc = EXIT_OUTPUT;
+        goto done;
+    }
+    cli_sweep_hz(f0, f1, n, logsp, hz);
+    st = json  ? iso_report_tr_json_hz(out.f, which, &r, n, hz, v)
+         : csv ? iso_report_tr_csv_hz(out.f, n, hz, v)
                : iso_report_tr_text(out.f, spec, which, &r, n, w, v);
+    free(hz);
     rc = cli_out_finish(&out, "transmissibility", st);
     if (!rc && plot) rc = cli_plot_tr(plot, spec, which, &r, n, w, v);
 done:

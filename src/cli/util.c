@@ -404,15 +404,20 @@ int cli_check_freq(const cli_command *cmd, const char *opt, const char *text, do
                            opt ? opt : "the default frequency", what, CLI_FREQ_MIN_HZ, CLI_FREQ_MAX_HZ);
 }
 
+void cli_sweep_hz(double f0, double f1, size_t n, int logsp, double *hz)
+{
+    for (size_t k = 0; k < n; k++) {
+        double t = n > 1 ? (double)k / (double)(n - 1) : 0.0;
+        hz[k] = k + 1 == n && n > 1 ? f1 : logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
+    }
+}
+
 double *cli_sweep_omegas(double f0, double f1, size_t n, int logsp)
 {
     double *w = malloc((n ? n : 1) * sizeof *w);
     if (!w) return NULL;
-    for (size_t k = 0; k < n; k++) {
-        double t = n > 1 ? (double)k / (double)(n - 1) : 0.0;
-        double f = k + 1 == n && n > 1 ? f1 : logsp ? f0 * pow(f1 / f0, t) : f0 + (f1 - f0) * t;
-        w[k] = ISO_HZ * f;
-    }
+    cli_sweep_hz(f0, f1, n, logsp, w);
+    for (size_t k = 0; k < n; k++) w[k] *= ISO_HZ;
     return w;
 }
 
