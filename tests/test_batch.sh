@@ -155,6 +155,11 @@ EOF
     check "collect --json -o: 5 cases, status, exit code, files, numbers" $? "$msg" "5 rows as expected"
 fi
 
+# Standard input is no batch case (it could be neither hashed nor read
+# again: a result without a record, lost by collect).
+run batch - --task solve --out "$TMP/bstdin" <"$SRC/problems/kaman1968/case01.yaml"
+[ "$rc" = 1 ] && [[ $err == *"'-' (standard input) cannot be a batch case"* ]] && [ ! -e "$TMP/bstdin/-.json" ]
+check "batch -: refused, exit 1, nothing written" $? "$rc ($err)" "1"
 # A directory with solve and optimize cases: each row fills its own task's
 # columns only (the optimize row had its optimum in the solve columns too,
 # and the solve row its figures in the opt_ columns).

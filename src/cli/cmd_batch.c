@@ -606,6 +606,15 @@ int cmd_batch(int argc, char **argv)
     /* The cases: the specs given, each once, in sorted order. */
     size_t np = 0;
     while (np < (size_t)cmd.npos_max && pos[np]) np++;
+    /* A case is read again to resume it and hashed to know it is the same:
+     * standard input can be neither (it wrote a result and no record, so
+     * collect lost it and every rerun computed it again). */
+    for (size_t i = 0; i < np; i++)
+        if (!strcmp(pos[i], "-")) {
+            free(pos);
+            return cli_usage_error(&cli_batch_cmd, "'-' (standard input) cannot be a batch case: a batch reads its "
+                                                   "cases again to resume them; save the spec to a file");
+        }
     B.cases = calloc(np, sizeof *B.cases);
     if (!B.cases) {
         free(pos);
