@@ -876,7 +876,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         opt_ctx_evaluations(&c) <= (size_t)set.stall_evaluations &&
         memcmp(c.have_feas ? c.feas_x : c.any_x, x0, n * sizeof *x0) == 0) {
         out->stalled = 1;
-        opt_reason_add(reason, sizeof reason, "; stalled at the start point after %zu evaluations",
+        opt_reason_add(reason, sizeof reason, "; stalled at the start point after %zu optimizer evaluations (the total adds the certification)",
                        opt_ctx_evaluations(&c));
     }
 

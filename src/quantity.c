@@ -58,7 +58,9 @@ static void name_instability(const design_item *it, int index, const char *eleme
                              size_t size)
 {
     (void)element, (void)nu;
-    iso_fmt(buf, size, "mode %d (in-plane) + %g/rev >= %g/rev + %g", index + 1, it->lag_per_rev, it->range_top,
+    /* Whether a mode is in-plane depends on the design: the name says the
+     * condition, and the report's value for another mode is 2 x the limit. */
+    iso_fmt(buf, size, "mode %d (if in-plane) + %g/rev >= %g/rev + %g", index + 1, it->lag_per_rev, it->range_top,
             it->limit);
 }
 
