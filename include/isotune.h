@@ -1128,8 +1128,13 @@ void iso_problem_bounds(const iso_problem *p, double *lo, double *hi);
 void iso_problem_start(const iso_problem *p, double *x0);
 
 /** Evaluate (see iso_problem_fn). Counts evaluations. No allocation for
- *  spec problems after setup. Errors: ISO_ERR_SINGULAR (a design the model
- *  cannot solve), ISO_ERR_INVALID. */
+ *  spec problems after setup. x must be finite (ISO_ERR_INVALID, with the
+ *  variable named in the message, otherwise). A spec problem evaluates at x
+ *  projected onto the bounds [0, 1] of its scaled variables (an optimizer
+ *  may step a rounding past a bound): f, g and their gradients are all those
+ *  of the projected point. Errors: ISO_ERR_SINGULAR (a design the model
+ *  cannot solve), ISO_ERR_INVALID (NULL p, x or f; x not finite; the
+ *  problem not set up). */
 iso_status iso_problem_eval(iso_problem *p, const double *x, double *f, double *grad, double *g,
                             double *jac);
 size_t iso_problem_evaluations(const iso_problem *p);
@@ -1374,7 +1379,8 @@ typedef struct {
                                       reported point (iso_opt_result.kkt_residual)
                                       is at most this, else "feasible" with the
                                       residual in the reason; (0, 1), default 1e-6
-                                      (multistart's optima use multistart_kkt_tol) */
+                                      (multistart's optima use multistart_kkt_tol;
+                                      derivative-free runs get no check) */
     /* Result flags (iso_opt_result.vars, flat directions) */
     double bound_tol;            /**< a variable is "at" a bound when |x - bound| <=
                                       bound_tol (hi - lo) (scaled); [0, 1),
@@ -1401,7 +1407,11 @@ int iso_opt_ipopt_available(char *msg, size_t msg_size);
 /** How a run ended (it ran: this is not a status). */
 typedef enum {
     ISO_OPT_OPTIMAL = 0, /**< feasible, the optimizer reports convergence and the
-                              point passes the KKT check (settings.kkt_tol) */
+                              point passes the KKT check (settings.kkt_tol);
+                              a derivative-free run (COBYLA, or a global method
+                              polished by it) asks for no gradients and is
+                              optimal on its convergence claim alone
+                              (kkt_residual NAN) */
     ISO_OPT_FEASIBLE,    /**< feasible, but stopped on a limit or without a proof
                               (including a convergence claim that fails the KKT
                               check) */

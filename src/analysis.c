@@ -103,6 +103,23 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
                 ISO_MAX_HARMONICS);
         return ISO_ERR_INVALID;
     }
+    /* The fields the instability and per-rev figures divide by: an
+     * unchecked 0 or NaN gave ISO_OK with NaN figures (and a reversed
+     * speed range a margin far too safe). */
+    if (c->blades < 1 || !(c->rotor_omega > 0) || !isfinite(c->rotor_omega)) {
+        iso_fmt(msg, ms, "case: blades must be >= 1 (got %d) and rotor_omega positive and finite (got %g rad/s)",
+                c->blades, c->rotor_omega);
+        return ISO_ERR_INVALID;
+    }
+    if (!(c->lag_omega >= 0) || !isfinite(c->lag_omega)) {
+        iso_fmt(msg, ms, "case: lag_omega must be 0 (the 0.200/rev default) or positive (got %g rad/s)", c->lag_omega);
+        return ISO_ERR_INVALID;
+    }
+    if (!(c->speed_range[0] >= 0) || !(c->speed_range[1] >= c->speed_range[0]) || !isfinite(c->speed_range[1])) {
+        iso_fmt(msg, ms, "case: speed_range must be 0 0 (not given) or 0 <= low <= high, finite (got %g %g rad/s)",
+                c->speed_range[0], c->speed_range[1]);
+        return ISO_ERR_INVALID;
+    }
     iso_status st = ISO_OK;
     iso_solver *sv = iso_solver_create(model, settings, &c->excitation, &st, msg, ms);
     if (!sv) return st;

@@ -110,7 +110,19 @@ void iso_problem_start(const iso_problem *p, double *x0)
 iso_status iso_problem_eval(iso_problem *p, const double *x, double *f, double *grad, double *g,
                             double *jac)
 {
-    if (!p || !x || !f) return ISO_ERR_INVALID;
+    if (!p) return ISO_ERR_INVALID;
+    if (!x || !f) {
+        iso_fmt(p->msg, sizeof p->msg, "iso_problem_eval: %s is NULL", !x ? "x" : "f");
+        return ISO_ERR_INVALID;
+    }
+    /* NaN would be clipped to the lower bound below (fmax(NaN, 0) is 0):
+     * values for another point, with no word said. */
+    for (size_t k = 0; k < p->n; k++)
+        if (!isfinite(x[k])) {
+            iso_fmt(p->msg, sizeof p->msg, "iso_problem_eval: x[%zu] (%s) is %g: not a finite value", k,
+                    iso_problem_var_name(p, k), x[k]);
+            return ISO_ERR_INVALID;
+        }
     p->evals++;
     if (p->mode == PROBLEM_CALLBACK) {
         if (p->fn(p->user, x, f, grad, g, jac) != 0) {

@@ -1057,6 +1057,10 @@ iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega
         if (s) iso_fmt(s->msg, sizeof s->msg, "%s", omega_needed);
         return ISO_ERR_INVALID;
     }
+    if (method != ISO_METHOD_DIRECT && method != ISO_METHOD_MODAL) {
+        iso_fmt(s->msg, sizeof s->msg, "method %d is neither ISO_METHOD_DIRECT nor ISO_METHOD_MODAL", (int)method);
+        return ISO_ERR_INVALID;
+    }
     if (excited)
         for (int d = 0; d < ISO_NDIR; d++) excited[d] = s->excited[d];
     if (method != ISO_METHOD_DIRECT) {

@@ -544,6 +544,19 @@ run tr "$CASE01" --from 2 --to 30 --points 15 --csv
 col=$(printf '%s\n' "$out" | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
 [ "$rc" = 0 ] && [ "$col" = "2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 " ]
 check "tr --csv: the frequency column is the grid, ending on --to" $? "$rc '$col'" "2 4 ... 30"
+# A figure whose files (FILE.svg, FILE.gp, FILE.dat) include the input is
+# refused (exit 1) and the input is kept: solve foo.dat --plot foo.svg wrote
+# gnuplot data over the spec, and plot r.dat its own data over the result.
+cp "$CASE01" "$TMP/foo.dat"
+sum0=$(cksum <"$TMP/foo.dat")
+run solve "$TMP/foo.dat" --plot "$TMP/foo.svg"
+[ "$rc" = 1 ] && [[ $err == *"is the input"* ]] && [ "$(cksum <"$TMP/foo.dat")" = "$sum0" ]
+check "solve --plot over its own input: refused, the spec kept" $? "$rc ($err)" "1, spec unchanged"
+"$BIN" solve "$CASE01" --json >"$TMP/r.dat" 2>/dev/null
+sum0=$(cksum <"$TMP/r.dat")
+run plot "$TMP/r.dat"
+[ "$rc" = 1 ] && [ "$(cksum <"$TMP/r.dat")" = "$sum0" ]
+check "plot RESULT.dat: refused (its FILE.dat is the result), the result kept" $? "$rc ($err)" "1, result unchanged"
 # The mechanism message is in the spec's length unit (ft here, was m).
 run solve "$SRC/tests/data/cli/mechanism_imperial.yaml"
 [ "$rc" = 3 ] && [[ $err == *"yaw (about the axis through (0, 0, 0) ft)"*"a pair at x = +-2.06 ft from it"* ]]

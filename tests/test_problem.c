@@ -513,9 +513,53 @@ static void table(void)
     tu_check(iso_quantity_json_key("no_such") == NULL, "json key of an unknown quantity: NULL");
 }
 
+/* x must be finite: NaN was clipped to the lower bound (fmax(NaN, 0) = 0)
+ * and evaluated there with ISO_OK. Out of the box, the values and gradients
+ * are those of the projected point, as documented. */
+static void eval_contract(void)
+{
+    char *t = tu_read_file(tu_path("problems/kaman1968/tune-case06.yaml"));
+    loaded L;
+    if (!t || !load(t, "tune-case06", &L)) {
+        free(t);
+        return;
+    }
+    size_t n = iso_problem_n_vars(L.p), m = iso_problem_n_constraints(L.p);
+    double *x = malloc(n * sizeof *x), *g = malloc((m + 1) * sizeof *g), *gr = malloc(n * sizeof *gr);
+    double *gr0 = malloc(n * sizeof *gr0), f, f0;
+    iso_problem_start(L.p, x);
+    double bad[3] = {NAN, INFINITY, -INFINITY};
+    for (int b = 0; b < 3; b++) {
+        double keep = x[1];
+        x[1] = bad[b];
+        size_t e0 = iso_problem_evaluations(L.p);
+        iso_status st = iso_problem_eval(L.p, x, &f, gr, g, NULL);
+        tu_check(st == ISO_ERR_INVALID && strstr(iso_problem_message(L.p), "x[1]") &&
+                     strstr(iso_problem_message(L.p), "not a finite value") && iso_problem_evaluations(L.p) == e0,
+                 "eval at x[1] = %g: ISO_ERR_INVALID naming x[1], not counted (%d: %s)", bad[b], (int)st,
+                 iso_problem_message(L.p));
+        x[1] = keep;
+    }
+    x[1] = 0;
+    iso_problem_eval(L.p, x, &f0, gr0, g, NULL);
+    x[1] = -0.5;
+    tu_check(iso_problem_eval(L.p, x, &f, gr, g, NULL) == ISO_OK && f == f0 && gr[1] == gr0[1],
+             "eval at x[1] = -0.5: the projected point's values and gradient (f %.17g vs %.17g)", f, f0);
+    tu_check(iso_problem_eval(L.p, NULL, &f, NULL, NULL, NULL) == ISO_ERR_INVALID &&
+                 strstr(iso_problem_message(L.p), "x is NULL"),
+             "eval with x NULL: ISO_ERR_INVALID, said (%s)", iso_problem_message(L.p));
+    free(x);
+    free(g);
+    free(gr);
+    free(gr0);
+    unload(&L);
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
+    eval_contract();
     sizes();
     updates();
     copies();

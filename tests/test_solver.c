@@ -667,9 +667,62 @@ static void mechanisms(void)
     iso_model_destroy(empty);
 }
 
+/* iso_solve checks the case fields it divides by (iso_case's documented
+ * ranges): blades 0, a rotor speed of 0, -43, NaN or inf, a negative lag
+ * frequency and a reversed speed range gave ISO_OK with NaN or wrong
+ * instability figures. And a method outside the enum is refused. */
+static void case_contract(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_model("problems/kaman1968/case01.yaml", &sp, &m)) {
+        iso_model_destroy(m);
+        iso_spec_destroy(sp);
+        return;
+    }
+    const iso_case *c0 = iso_spec_case(sp);
+    struct {
+        const char *what;
+        int blades;
+        double omega, lag, lo, hi;
+    } bad[] = {{"blades 0", 0, 0, 0, 0, 0},          {"rotor_omega 0", 2, 0, 0, 0, 0},
+               {"rotor_omega -43.25", 2, -43.25, 0, 0, 0}, {"rotor_omega NaN", 2, NAN, 0, 0, 0},
+               {"rotor_omega inf", 2, INFINITY, 0, 0, 0}, {"lag_omega -5", 2, 43.25, -5, 0, 0},
+               {"speed_range 50 10", 2, 43.25, 0, 50, 10}};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        iso_case c = *c0;
+        c.blades = bad[k].blades;
+        c.rotor_omega = bad[k].omega;
+        c.lag_omega = bad[k].lag;
+        c.speed_range[0] = bad[k].lo;
+        c.speed_range[1] = bad[k].hi;
+        iso_solution sol;
+        char msg[256] = "";
+        iso_status st = iso_solve(m, &c, NULL, &sol, msg, sizeof msg);
+        tu_check(st == ISO_ERR_INVALID && strstr(msg, "case: "), "iso_solve with %s: ISO_ERR_INVALID (%d: %s)",
+                 bad[k].what, (int)st, msg);
+        iso_solution_free(&sol);
+    }
+    iso_solution sol;
+    char msg[256] = "";
+    tu_check(iso_solve(m, c0, NULL, &sol, msg, sizeof msg) == ISO_OK, "iso_solve with the spec's own case (%s)", msg);
+    iso_solution_free(&sol);
+    iso_status st = ISO_OK;
+    iso_solver *sv = iso_solver_create(m, NULL, &c0->excitation, &st, msg, sizeof msg);
+    double E[ISO_NDIR];
+    if (tu_check(sv != NULL, "solver (%s)", msg))
+        tu_check(iso_solver_effectivity(sv, (iso_method)7, c0->rotor_omega, E, NULL) == ISO_ERR_INVALID &&
+                     strstr(iso_solver_message(sv), "method 7"),
+                 "effectivity with method 7: ISO_ERR_INVALID (%s)", iso_solver_message(sv));
+    iso_solver_destroy(sv);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
+    case_contract();
     char rel[64];
     for (int k = 1; k <= 38; k++) {
         snprintf(rel, sizeof rel, "problems/kaman1968/case%02d.yaml", k);

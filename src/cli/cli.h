@@ -93,6 +93,9 @@ void cli_print_help(const cli_command *cmd, FILE *f);
  * failure print the message to stderr and return the exit code (0 on
  * success). */
 int cli_load(const char *path, iso_spec **spec, iso_model **model);
+/* 1 when a and b name one existing file (device and inode: symlinks and hard
+ * links too). */
+int cli_same_file(const char *a, const char *b);
 /* The same without the mechanism check (transient: its z/pitch model has
  * no in-plane members, so an in-plane mechanism of the full model is not
  * one of the run's); cli_check_mechanisms makes it for the full model:

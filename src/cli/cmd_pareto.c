@@ -229,7 +229,7 @@ int cmd_pareto(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_pareto_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
-    if (plot && (rc = cli_plot_check(&cli_pareto_cmd, plot))) return rc;
+    if (plot && (rc = cli_plot_check_input(&cli_pareto_cmd, plot, path))) return rc;
     if (json && csv) return cli_usage_error(&cli_pareto_cmd, "give --json or --csv, not both");
     iso_spec *spec;
     iso_model *model;

@@ -90,7 +90,7 @@ int cmd_plot(int argc, char **argv)
     int is_dir = stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
     char *out = NULL;
     if (opath) {
-        if ((rc = cli_plot_check(&cli_plot_cmd, opath))) return rc;
+        if ((rc = cli_plot_check_input(&cli_plot_cmd, opath, path))) return rc;
     } else {
         /* RESULT.json -> RESULT.svg; DIR -> DIR/summary.svg */
         size_t n = strlen(path);
@@ -102,6 +102,10 @@ int cmd_plot(int argc, char **argv)
             const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
             size_t stem = dot && (!slash || dot > slash + 1) ? (size_t)(dot - path) : n;
             snprintf(out, n + 16, "%.*s.svg", (int)stem, path);
+        }
+        if ((rc = cli_plot_check_input(&cli_plot_cmd, out, path))) {
+            free(out);
+            return rc;
         }
     }
     json_object *res = is_dir ? dir_rows(path) : json_object_from_file(path);

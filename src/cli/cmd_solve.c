@@ -46,7 +46,7 @@ int cmd_solve(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_solve_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
-    if (plot && (rc = cli_plot_check(&cli_solve_cmd, plot))) return rc;
+    if (plot && (rc = cli_plot_check_input(&cli_solve_cmd, plot, path))) return rc;
     iso_spec *spec;
     iso_model *model;
     if ((rc = cli_load(path, &spec, &model))) return rc;

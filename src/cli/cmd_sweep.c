@@ -385,7 +385,7 @@ int cmd_sweep(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_sweep_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
-    if (plot && (rc = cli_plot_check(&cli_sweep_cmd, plot))) return rc;
+    if (plot && (rc = cli_plot_check_input(&cli_sweep_cmd, plot, path))) return rc;
     cli_freq ff, ft;
     const char *from_opt = from_text ? "--from" : NULL, *to_opt = to_text ? "--to" : NULL;
     if (!from_text && !to_text && !linear) logsp = 1;

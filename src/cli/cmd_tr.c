@@ -37,7 +37,7 @@ int cmd_tr(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_tr_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
-    if (plot && (rc = cli_plot_check(&cli_tr_cmd, plot))) return rc;
+    if (plot && (rc = cli_plot_check_input(&cli_tr_cmd, plot, path))) return rc;
     if (!f0 || !f1 || !npoints)
         return cli_usage_error(&cli_tr_cmd, "needs --from, --to and --points");
     if (!(f1 >= f0)) return cli_usage_error(&cli_tr_cmd, "--to (%g) must not be below --from (%g)", f1, f0);

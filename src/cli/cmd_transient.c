@@ -42,7 +42,7 @@ int cmd_transient(int argc, char **argv)
     const char *path;
     int rc = cli_parse(&cli_transient_cmd, argc, argv, &path);
     if (rc) return rc < 0 ? EXIT_OK : rc;
-    if (plot && (rc = cli_plot_check(&cli_transient_cmd, plot))) return rc;
+    if (plot && (rc = cli_plot_check_input(&cli_transient_cmd, plot, path))) return rc;
     if (csv && json) return cli_usage_error(&cli_transient_cmd, "--csv and --json exclude each other");
     if (load_g == 0) return cli_usage_error(&cli_transient_cmd, "--load-g must not be 0");
     iso_spec *spec;

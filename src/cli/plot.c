@@ -39,6 +39,21 @@ int cli_plot_check(const cli_command *cmd, const char *path)
     return 0;
 }
 
+static char *path_with(const char *path, const char *ext);
+
+int cli_plot_check_input(const cli_command *cmd, const char *path, const char *input)
+{
+    int rc = cli_plot_check(cmd, path);
+    if (rc || !input || !strcmp(input, "-")) return rc;
+    char *gp = path_with(path, ".gp"), *dat = path_with(path, ".dat");
+    const char *hit = cli_same_file(path, input) ? path : gp && cli_same_file(gp, input) ? gp
+                      : dat && cli_same_file(dat, input) ? dat : NULL;
+    if (hit) rc = cli_usage_error(cmd, "the figure's file %s is the input %s (the same file): choose another figure name", hit, input);
+    free(gp);
+    free(dat);
+    return rc;
+}
+
 /* ---- JSON access -------------------------------------------------------- */
 
 static json_object *jget(json_object *o, const char *key)

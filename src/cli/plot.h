@@ -16,6 +16,10 @@
 /* A --plot path: .svg, .png or .pdf (case-insensitive). 0 when it is one of
  * them, else prints why and returns EXIT_USAGE. Called before any work. */
 int cli_plot_check(const cli_command *cmd, const char *path);
+/* cli_plot_check, and none of the figure's files (FILE, FILE.gp, FILE.dat)
+ * is the command's input (input may be NULL or "-"): the figure would
+ * destroy the spec or result it is drawn from. */
+int cli_plot_check_input(const cli_command *cmd, const char *path, const char *input);
 
 /* Draw the figure of a command's JSON result res (kind detected from its
  * keys, or its "command" member) into path, in units (lengths in in or mm,

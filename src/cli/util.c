@@ -190,7 +190,7 @@ static int parse_value(const cli_command *cmd, const cli_opt *o, const char *s)
 
 /* Both paths name one existing file (st_dev, st_ino: symbolic links and
  * other spellings too). */
-static int same_file(const char *a, const char *b)
+int cli_same_file(const char *a, const char *b)
 {
     struct stat sa, sb;
     return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
@@ -265,7 +265,7 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **pos)
     /* An output over its own input would destroy the spec it came from. */
     if (outp && strcmp(outp, "-") && !force)
         for (int k = 0; k < npos; k++)
-            if (strcmp(pos[k], "-") && same_file(outp, pos[k]))
+            if (strcmp(pos[k], "-") && cli_same_file(outp, pos[k]))
                 return cli_usage_error(cmd, "%s %s is the input spec %s (the same file); give --force to "
                                        "overwrite it", oopt->name, outp, pos[k]);
     return 0;
