@@ -364,6 +364,22 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
             hi = fmax(a, bb);
         }
         if (!(hi >= lo)) SPEC_FAIL(c, bn, "expected low <= high");
+        /* Bounds inside the field's own range (docs/spec.md, the isolator
+         * fields): a K down to -1000 lbf/ft passed check and then failed
+         * 305 evaluations of optimize ("spring rate K must be positive"). */
+        {
+            int pos = v->field == DV_K || v->field == DV_MASS || v->field == DV_TUNE || v->field == DV_M3;
+            int nonneg = v->field == DV_C || v->field == DV_ETA || v->field == DV_J || v->field == DV_ETA3;
+            if ((pos && !(lo > 0)) || (nonneg && !(lo >= 0))) {
+                char b0[64];
+                su_kind q = v->field == DV_K ? SU_STIFF : v->field == DV_C ? SU_DAMP
+                            : v->field == DV_MASS || v->field == DV_M3 ? SU_MASS : SU_NKIND;
+                const char *shown = q == SU_NKIND ? (iso_fmt(b0, sizeof b0, "%g", v->field == DV_TUNE ? lo / ISO_HZ : lo), b0)
+                                                  : spec_fmt_qty(c, q, lo, b0, sizeof b0);
+                SPEC_FAIL(c, bn, "the lower bound of %s is %s%s: %s must be %s", f, shown,
+                          v->field == DV_TUNE ? " Hz" : "", f, pos ? "positive" : "zero or more");
+            }
+        }
         /* Bounds the optimizer can work in (issue 10). A variable is scaled to
          * x in [0, 1]: v = lo + x (hi - lo), or v = lo (hi/lo)^x with scale: log.
          * The bounds themselves (a range multiplies the start) must stay within
@@ -722,14 +738,14 @@ static void objective_term(spec_ctx *c, ynode *it, design_desc *d, size_t *cap)
         o->band_points = 7;
         if (pts) SPEC_WITH_KEY(c, "points", o->band_points = (int)spec_integer(c, pts, 2, 200));
         item_over(c, it, o);
-        spec_finish_map_list(c, it, "minimize, maximize, weight, at, direction, speed_band, points, notch, target, "
-                             "element, over, aggregate");
-    }
-    if (it->type == YN_MAP) {
+        /* Read before the key check below, which refuses every key not read
+         * (notch: was read after it, so the documented key was refused). */
         ynode *nt = ymap_get(it, "notch");
         if (nt) SPEC_WITH_KEY(c, "notch", o->notch = (int)spec_integer(c, nt, 1, 2));
         if (nt && c->sp->is_bench && o->notch > design_notches(c->sp))
             SPEC_FAILK(c, nt, "notch", "the unit has %d notch%s", design_notches(c->sp), design_notches(c->sp) > 1 ? "es" : "");
+        spec_finish_map_list(c, it, "minimize, maximize, weight, at, direction, speed_band, points, notch, target, "
+                             "element, over, aggregate");
     }
     const iso_quantity *qd = iso_quantity_find(q);
     if (!qd || !qd->obj_sense) {
@@ -745,6 +761,13 @@ static void objective_term(spec_ctx *c, ynode *it, design_desc *d, size_t *cap)
                 if (c->sp->el[e].kind == ISO_ELEMENT_BAR) o->element = (int)e;
         if (o->element < 0 || c->sp->el[o->element].kind != ISO_ELEMENT_BAR)
             SPEC_FAIL(c, it, "%s needs a single-frequency bar (element:)", q);
+        /* A tuned bar's notch is pinned to its tune: target; the objective
+         * would be a constant that the optimizer calls optimal. */
+        if (c->sp->el[o->element].tune_omega > 0) {
+            ynode *el = ymap_get(it, "element");
+            SPEC_FAILK(c, el ? el : it, "element", "%s needs an untuned bar: \"%s\" is tuned (tune:), so its notch "
+                       "stays at its tuning target whatever the design", q, c->sp->el[o->element].name);
+        }
     }
     int bench = c->sp->is_bench;
     if (!(qd->obj_forms & (bench ? QF_BENCH : QF_AIRCRAFT)))

@@ -94,6 +94,21 @@ void spec_parse_published(spec_ctx *c, ynode *list)
         if ((v = spec_get(c, it, T, "source")))
             SPEC_WITH_KEY(c, "source",
                           iso_fmt(p->source, sizeof p->source, "%s", spec_scalar(c, v, "text")));
+        /* What the figure is of must exist: an unknown element, a spring, a
+         * spec without a bar or a bench effectivity passed check and then
+         * computed NaN in solve, without a location. */
+        if (s->is_bench && !strcmp(fig, "effectivity"))
+            SPEC_FAILK(c, f, "figure", "effectivity is a figure of an aircraft spec (a bench unit has TR figures)");
+        if (!s->is_bench && strcmp(fig, "effectivity")) {
+            ynode *en = spec_get(c, it, T, "element");
+            long e = iso_element_find(s->el, s->n_el, p->element);
+            if (e < 0 && p->element[0])
+                SPEC_FAILK(c, en, "element", "no isolator element is named \"%s\"", p->element);
+            if (e < 0) SPEC_FAILK(c, f, "figure", "%s needs a bar, and the spec has none", fig);
+            if (s->el[e].kind == ISO_ELEMENT_SPRING)
+                SPEC_FAILK(c, en ? en : f, en ? "element" : "figure", "\"%s\" is a spring: %s is a figure of a bar",
+                           s->el[e].name, fig);
+        }
         spec_finish(c, it, T);
         spec_path_pop(c, old);
     }

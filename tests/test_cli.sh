@@ -557,6 +557,9 @@ sum0=$(cksum <"$TMP/r.dat")
 run plot "$TMP/r.dat"
 [ "$rc" = 1 ] && [ "$(cksum <"$TMP/r.dat")" = "$sum0" ]
 check "plot RESULT.dat: refused (its FILE.dat is the result), the result kept" $? "$rc ($err)" "1, result unchanged"
+# An objective term on one notch (notch: 1, docs/spec.md) is accepted.
+run check "$SRC/tests/data/cli/objective_notch_key.yaml"
+check "objective notch: 1 accepted by check" "$rc" "$rc ($err)" 0
 # The mechanism message is in the spec's length unit (ft here, was m).
 run solve "$SRC/tests/data/cli/mechanism_imperial.yaml"
 [ "$rc" = 3 ] && [[ $err == *"yaw (about the axis through (0, 0, 0) ft)"*"a pair at x = +-2.06 ft from it"* ]]

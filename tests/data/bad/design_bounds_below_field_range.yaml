@@ -1,0 +1,37 @@
+# expect-status: ISO_ERR_SPEC
+# expect-exit: 2
+# expect-where: 33:76
+# expect-key: design.variables[0].bounds
+# expect-message: K must be positive
+# defect: design-variable bounds below the field's range (K down to -1000 lbf/ft) passed check and failed 305 evaluations of optimize
+isotune: 1
+name: "t"
+units: imperial
+gravity: "32.2 ft/s^2"
+rotor: {blades: 2, speed: "413 rpm"}
+aircraft:
+  mass: "62.11 slug"
+  inertia: {xx: 140, yy: 524, zz: 492}
+  parallel_axis: diagonal
+upper:
+  mass: "12.42 slug"
+  inertia: {xx: 3.56, yy: 3.6, zz: 0.13}
+  cg: [0, 0, 1.5]
+hub: [0, 0, 2]
+isolators:
+  - type: davi2d
+    name: DAVI
+    relative_to: upper_cg
+    at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]
+    K: "95996.375 lbf/ft"
+    Kx: "5000000 lbf/ft"
+    rho: -8
+    j: 27
+    tune: N/rev
+design:
+  variables:
+    - {name: K, field: K, elements: ["DAVI-* vert", "DAVI-* lat"], bounds: [-1000, "1000000 lbf/ft"]}
+objective: isolator_weight
+constraints:
+  []
+optimizer: {algorithm: "nlopt:LD_SLSQP", xtol_rel: 1e-10, ftol_rel: 1e-12, constraint_tol: 1e-6}
