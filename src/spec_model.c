@@ -65,13 +65,14 @@ static double spec_blade_lag(spec_ctx *c, ynode *bl)
     spec_keys T = SPEC_KEYS(blade_keys);
     spec_need_map(c, bl, "a blade {mass, hinge_offset, cg_from_hinge, inertia}");
     double m, a, b, I;
-    SPEC_WITH_KEY(c, "mass", m = spec_positive(c, spec_get(c, bl, T, "mass"), SPEC_D_MASS));
-    SPEC_WITH_KEY(c, "hinge_offset",
-                  a = spec_nonneg(c, spec_get(c, bl, T, "hinge_offset"), SPEC_D_LEN));
-    SPEC_WITH_KEY(c, "cg_from_hinge",
-                  b = spec_positive(c, spec_get(c, bl, T, "cg_from_hinge"), SPEC_D_LEN));
-    SPEC_WITH_KEY(c, "inertia",
-                  I = spec_positive(c, spec_get(c, bl, T, "inertia"), SPEC_D_INERTIA));
+    /* spec_get names a missing key itself: called inside SPEC_WITH_KEY the
+     * path said "rotor.blade.mass.mass". */
+    ynode *vm = spec_get(c, bl, T, "mass"), *va = spec_get(c, bl, T, "hinge_offset"),
+          *vb = spec_get(c, bl, T, "cg_from_hinge"), *vi = spec_get(c, bl, T, "inertia");
+    SPEC_WITH_KEY(c, "mass", m = spec_positive(c, vm, SPEC_D_MASS));
+    SPEC_WITH_KEY(c, "hinge_offset", a = spec_nonneg(c, va, SPEC_D_LEN));
+    SPEC_WITH_KEY(c, "cg_from_hinge", b = spec_positive(c, vb, SPEC_D_LEN));
+    SPEC_WITH_KEY(c, "inertia", I = spec_positive(c, vi, SPEC_D_INERTIA));
     double r = iso_lag_frequency_ratio(a, b, m, I);
     if (!isfinite(r) || !(r > 0)) SPEC_FAIL(c, bl, "the blade gives no lag frequency");
     spec_finish(c, bl, T);
