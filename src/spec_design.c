@@ -295,8 +295,10 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
     }
     if ((x = ymap_get(it, "j"))) {
         size_t old = spec_path_push(c, "j");
-        if (v->field != DV_RHO || strcmp(spec_scalar(c, x, "uniform"), "uniform"))
-            SPEC_FAIL(c, x, "j: uniform links j = (1 - rho)^2/3 to a rho variable");
+        if (v->field != DV_RHO) SPEC_FAIL(c, x, "j: uniform links j = (1 - rho)^2/3 to a rho variable (this one is %s)", f);
+        const char *jt = spec_scalar(c, x, "uniform");
+        if (strcmp(jt, "uniform"))
+            SPEC_FAIL(c, x, "expected uniform (j = (1 - rho)^2/3 follows rho), got \"%s\"", jt);
         v->j_uniform = 1;
         spec_path_pop(c, old);
     }

@@ -557,6 +557,10 @@ static void dual_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, yn
             spec_path_pop(c, o2);
         }
     } else {
+        ynode *abx = ymap_get(item, "absorber");
+        if (abx)
+            SPEC_FAILK(c, abx, "absorber", "absorber: chooses the root of a bar tuned by its notches: give notches: "
+                       "[low, high] too (without them M, K3 and M3 are given and there is no choice)");
         if (!(p->m3 > 0)) {
             spec_missing_typo(c, item, T, "M3");
             spec_missing_typo(c, item, T, "weight3");
