@@ -418,6 +418,24 @@ typedef struct {
     const double *tol;
 } opt_run;
 
+/* One rerun of the local method from x on what is left of the budget: the
+ * requested method when it is local (Ipopt included), else the
+ * local_algorithm of its polish (ra). After the feasibility phase, and
+ * after a convergence claim that fails the KKT check. */
+static iso_status local_restart(opt_ctx *c, const iso_opt_settings *set, const opt_alg_info *ra, int left,
+                                double tleft, const double *tol, double *x, double *mult, opt_rc *cls,
+                                const char *label, char *reason, size_t rsize, char *err, size_t esize)
+{
+    if (ra->id == ALG_IPOPT) {
+        iso_opt_settings rs = *set;
+        rs.max_evaluations = left;
+        rs.max_seconds = tleft;
+        return opt_ipopt_run(c, &rs, x, mult, cls, reason, rsize, err, esize);
+    }
+    *cls = opt_nlopt_local(c, set, ra, left, tleft, tol, x, label, reason, rsize);
+    return ISO_OK;
+}
+
 /* No feasible point seen: minimise the violation from the optimizer's last
  * point x, from the start x0 and over the bounds (DIRECT-L), stopping at the
  * first feasible point; from it, rerun the local method once with what is
@@ -472,16 +490,10 @@ static iso_status feasibility_and_restart(const opt_run *run, double *x, const d
      * else the local_algorithm of its polish. */
     out->restarts++;
     memcpy(x, c->feas_x, n * sizeof *x);
-    if (run->alg->id == ALG_IPOPT) {
-        iso_opt_settings rs = *set;
-        rs.max_evaluations = left;
-        rs.max_seconds = tleft;
-        iso_status st = opt_ipopt_run(c, &rs, x, out->multipliers, cls, reason, rsize, err, esize);
-        if (st != ISO_OK) return st;
-    } else {
-        const opt_alg_info *ra = run->alg->local_ok ? run->alg : run->loc;
-        *cls = opt_nlopt_local(c, set, ra, left, tleft, run->tol, x, "restart", reason, rsize);
-    }
+    const opt_alg_info *ra = run->alg->local_ok || run->alg->id == ALG_IPOPT ? run->alg : run->loc;
+    iso_status st = local_restart(c, set, ra, left, tleft, run->tol, x, out->multipliers, cls, "restart", reason,
+                                  rsize, err, esize);
+    if (st != ISO_OK) return st;
     c->log_every = 0;
     if (opt_in_bounds(c, x)) opt_ctx_eval(c, x, 0);
     return ISO_OK;
@@ -963,15 +975,9 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
             c.has_deriv = 1;
             c.ok = 1;
         }
-        if (ra->id == ALG_IPOPT) {
-            iso_opt_settings rs = set;
-            rs.max_evaluations = left;
-            rs.max_seconds = tleft;
-            st = opt_ipopt_run(&c, &rs, x, out->multipliers, &cls, reason, sizeof reason, err, sizeof err);
-            if (st != ISO_OK) goto could_not_run;
-        } else {
-            cls = opt_nlopt_local(&c, &set, ra, left, tleft, tol, x, "KKT restart", reason, sizeof reason);
-        }
+        st = local_restart(&c, &set, ra, left, tleft, tol, x, out->multipliers, &cls, "KKT restart", reason,
+                           sizeof reason, err, sizeof err);
+        if (st != ISO_OK) goto could_not_run;
         c.log_every = 0;
         if (opt_in_bounds(&c, x)) opt_ctx_eval(&c, x, 0);
     }

@@ -68,6 +68,16 @@ static void gradient_check(const char *rel)
 
 /* Optimise; return the weight (lbf) or NAN. Checks the tuned spec re-solves
  * feasibly to the same weight. */
+/* iso_optimize on L's problem with the spec's settings (returned in *s)
+ * and algorithm alg. */
+static iso_status optimize_alg(loaded *L, const char *alg, iso_opt_settings *s, iso_opt_result *r, char *msg,
+                               size_t ms)
+{
+    iso_spec_optimizer_settings(L->spec, s);
+    snprintf(s->algorithm, sizeof s->algorithm, "%s", alg);
+    return iso_optimize(L->p, s, r, msg, ms);
+}
+
 static double run(const char *text, const char *name, const char *alg, iso_opt_outcome *outcome,
                   double *rho, int recheck)
 {
@@ -247,11 +257,9 @@ static void dual_iris(void)
             continue;
         }
         iso_opt_settings s;
-        iso_spec_optimizer_settings(L.spec, &s);
-        snprintf(s.algorithm, sizeof s.algorithm, "%s", algs[a]);
         iso_opt_result r;
         char msg[512];
-        if (tu_check(iso_optimize(L.p, &s, &r, msg, sizeof msg) == ISO_OK, "dual %s: %s", algs[a], msg)) {
+        if (tu_check(optimize_alg(&L, algs[a], &s, &r, msg, sizeof msg) == ISO_OK, "dual %s: %s", algs[a], msg)) {
             tu_check(r.outcome <= ISO_OPT_FEASIBLE, "dual %s: %s", algs[a], iso_opt_outcome_name(r.outcome));
             double f;
             iso_problem_eval(L.p, r.x, &f, NULL, NULL, NULL);
@@ -315,11 +323,9 @@ static void compound_mma_claim(void)
             break;
         }
         iso_opt_settings s;
-        iso_spec_optimizer_settings(L.spec, &s);
-        snprintf(s.algorithm, sizeof s.algorithm, "%s", algs[a]);
         iso_opt_result r;
         char msg[512];
-        if (tu_check(iso_optimize(L.p, &s, &r, msg, sizeof msg) == ISO_OK, "compound %s: %s", algs[a], msg)) {
+        if (tu_check(optimize_alg(&L, algs[a], &s, &r, msg, sizeof msg) == ISO_OK, "compound %s: %s", algs[a], msg)) {
             if (a == 0) fs = r.f;
             printf("compound %s: %s, f %.9g, KKT residual %.3g, %zu evaluations\n", algs[a],
                    iso_opt_outcome_name(r.outcome), r.f, r.kkt_residual, r.evaluations);
