@@ -666,12 +666,14 @@ static void design_constraints(spec_ctx *c, ynode *list, design_desc *d)
             SPEC_WITH_KEY(c, "duration", ci->duration = spec_positive(c, v, (iso_dimension){0, 0, 1}));
         }
         if (keys & QK_LAG) {
-            /* instability_margin: the blade lag frequency per rev (0.200: the 1968
-             * uniform blade, 3.5 % hinge offset) and the top of the operating
-             * range per rev (the rotor's speed_range, else 1) */
+            /* instability_margin: the blade lag frequency per rev (the rotor's
+             * lag_frequency or blade when given, which is what solve's
+             * mechanical_instability uses; else 0.200, the 1968 uniform blade
+             * with a 3.5 % hinge offset) and the top of the operating range per
+             * rev (the rotor's speed_range, else 1) */
             ynode *v;
-            ci->lag_per_rev = 0.2;
             const iso_case *cs = &c->sp->cas;
+            ci->lag_per_rev = cs->lag_omega > 0 ? cs->lag_omega / cs->rotor_omega : ISO_LAG_PER_REV_DEFAULT;
             ci->range_top = cs->speed_range[1] > 0 ? cs->speed_range[1] / cs->rotor_omega : 1.0;
             if ((v = ymap_get(it, "lag_per_rev"))) SPEC_WITH_KEY(c, "lag_per_rev", ci->lag_per_rev = spec_nonneg(c, v, SPEC_D_NONE));
             if ((v = ymap_get(it, "range_top"))) SPEC_WITH_KEY(c, "range_top", ci->range_top = spec_positive(c, v, SPEC_D_NONE));
@@ -849,7 +851,7 @@ static void optimizer_section(spec_ctx *c, ynode *n, iso_opt_settings *o)
                      "multistart_stall_starts, multistart_x_tol, multistart_f_tol, multistart_kkt_tol, "
                      "kkt_tol, bound_tol, flat_tol");
     char m[256];
-    if (iso_opt_settings_validate(o, m, sizeof m) != ISO_OK) SPEC_FAIL(c, n, "%s", m);
+    if (iso_opt_settings_validate(o, m, sizeof m) != ISO_OK) spec_fail_setting(c, n, m);
 }
 
 void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)

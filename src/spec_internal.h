@@ -78,6 +78,14 @@ void spec_fail_at(spec_ctx *c, const ynode *n, iso_status st, const char *fmt, .
     ;
 
 #define SPEC_FAIL(c, n, ...) spec_fail_at((c), (n), ISO_ERR_SPEC, __VA_ARGS__)
+/* A settings validator's message (msg) about map n: the failure is placed at
+ * the key the message names first ("setting KEY = ...", "KEY[...", "KEY: ...",
+ * "KEY must ..."), when n has that key, else at n. */
+void spec_fail_setting(spec_ctx *c, ynode *n, const char *msg)
+#if defined(__GNUC__)
+    __attribute__((noreturn))
+#endif
+    ;
 /* Fail naming key (appended to the current path) at node n. */
 #define SPEC_FAILK(c, n, key, ...) (spec_path_push((c), (key)), SPEC_FAIL((c), (n), __VA_ARGS__))
 /* Out of memory at node n. */

@@ -459,6 +459,22 @@ static const char *echo_qty(const spec_ctx *c, const ynode *n, iso_dimension d, 
     return buf;
 }
 
+void spec_fail_setting(spec_ctx *c, ynode *n, const char *msg)
+{
+    /* The validators (iso_opt_settings_validate, iso_pareto_settings_validate)
+     * name the setting at the start of their message; the reader holds the
+     * node, so the error points at the value the user wrote. */
+    const char *k = strncmp(msg, "setting ", 8) ? msg : msg + 8;
+    size_t len = strspn(k, "abcdefghijklmnopqrstuvwxyz_0123456789");
+    if (n && n->type == YN_MAP && len > 0)
+        for (size_t i = 0; i < n->n; i++) {
+            const ynode *key = n->items[2 * i];
+            if (key->type == YN_SCALAR && key->len == len && !strncmp(key->str, k, len))
+                SPEC_FAILK(c, n->items[2 * i + 1], key->str, "%s", msg);
+        }
+    SPEC_FAIL(c, n, "%s", msg);
+}
+
 double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);

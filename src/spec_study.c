@@ -78,7 +78,7 @@ static void parse_pareto(spec_ctx *c, ynode *n, iso_pareto_settings *ps)
     }
     if ((v = spec_get(c, n, T, "reference"))) pair(c, v, "reference", dA, dB, ps->reference);
     char msg[512];
-    if (iso_pareto_settings_validate(ps, msg, sizeof msg) != ISO_OK) SPEC_FAIL(c, n, "%s", msg);
+    if (iso_pareto_settings_validate(ps, msg, sizeof msg) != ISO_OK) spec_fail_setting(c, n, msg);
     spec_finish(c, n, T);
 }
 

@@ -600,6 +600,49 @@ static void instability_published(void)
     }
 }
 
+/* instability_margin's lag_per_rev defaults to the rotor's lag_frequency
+ * when the spec gives one, so the constraint and solve's
+ * mechanical_instability use the same lag frequency: case 1 with
+ * rotor.lag_frequency 0.3/rev, the constraint's center against iso_solve's
+ * center (in-plane + 0.3), and an explicit lag_per_rev still overriding it. */
+static void instability_rotor_lag(void)
+{
+    char *base = case_text("problems/kaman1968/case01.yaml");
+    if (!tu_check(base != NULL, "case 1")) return;
+    char *rot = replace_all(base, "rotor: {blades: 2, speed: \"413 rpm\"}",
+                            "rotor: {blades: 2, speed: \"413 rpm\", lag_frequency: 0.3/rev}");
+    tu_check(strstr(rot, "lag_frequency: 0.3/rev") != NULL, "case 1 with a rotor lag frequency");
+    for (int explicit_lag = 0; explicit_lag < 2; explicit_lag++) {
+        size_t len = strlen(rot) + 1024;
+        char *t = malloc(len);
+        snprintf(t, len, "%s%s  - {quantity: instability_margin, min: 0.05, range_top: 1.0%s}\n", rot, design_of_case,
+                 explicit_lag ? ", lag_per_rev: 0.25" : "");
+        loaded L;
+        double v[64];
+        size_t m = 0;
+        if (values_at_start(t, "case 1, lag 0.3/rev", v, 64, &m, &L)) {
+            double c = INFINITY;
+            for (size_t i = 0; i < m; i++)
+                if (v[i] != 0.1) c = fmin(c, v[i] + 1.0);
+            iso_solution sol;
+            memset(&sol, 0, sizeof sol);
+            const iso_case *cs = iso_spec_case(L.spec);
+            if (tu_check(iso_solve(iso_problem_model(L.p), cs, NULL, &sol, NULL, 0) == ISO_OK, "solve")) {
+                tu_close(sol.lag_frequency_per_rev, 0.3, 1e-12, 0, "solve's lag frequency per rev");
+                tu_check(!sol.lag_default, "solve: the lag frequency is the rotor's, not the default");
+                double want = explicit_lag ? sol.instability_center_per_rev - 0.3 + 0.25 : sol.instability_center_per_rev;
+                tu_close(c, want, 1e-9, 0, "constraint center (lag_per_rev %s) vs iso_solve's center",
+                         explicit_lag ? "0.25 given" : "default: the rotor's 0.3");
+            }
+            iso_solution_free(&sol);
+        }
+        unload(&L);
+        free(t);
+    }
+    free(rot);
+    free(base);
+}
+
 /* Every aggregation form on one problem (tune-case01 plus conditions): a
  * scalar over:, a weighted objective term, a worst-case effectivity term,
  * weighted effectivity and instability constraints, frequency separation
@@ -708,6 +751,7 @@ int main(int argc, char **argv)
     compound_goal();
     travel_case33();
     instability_published();
+    instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);
     return tu_done();
 }
