@@ -114,6 +114,7 @@ OUTCMDS=(
     "collect $TMP/batch -o"
     "collect $TMP/batch --json -o"
     "optimize $TUNE --out"
+    "new --gross-weight 16800 --blades 4 --out"
 )
 mkdir -p "$TMP/o"
 for c in "${OUTCMDS[@]}"; do
@@ -138,6 +139,24 @@ for c in "${OUTCMDS[@]}"; do
     [ "$rc" = 4 ] && [[ $err == *"writing $TMP/o/f.out: File too large"* ]] && [ "$kept" = old ] && [ "$left" = 0 ]
     check "isotune $name FILE that cannot grow" $? "$rc, file \"${kept:0:20}\", $left temporary (stderr: ${err:0:200})" \
         "4, \"writing FILE: File too large\", \"old\" kept, none left"
+done
+
+# A figure whose data or script cannot be written: exit 4 and the reason,
+# the old figure kept (it was exit 0 with no figure and no message).
+for c in "solve $CASE01 --plot" "plot $TMP/o/sweep.json --out"; do
+    [ -s "$TMP/o/sweep.json" ] || "$BIN" sweep "$CASE01" --json >"$TMP/o/sweep.json"
+    printf 'old\n' >"$TMP/o/fig.svg"
+    # shellcheck disable=SC2086
+    err=$(
+        trap '' XFSZ
+        ulimit -f 0
+        "$BIN" $c "$TMP/o/fig.svg" 2>&1 >/dev/null
+    )
+    rc=$?
+    kept=$(cat "$TMP/o/fig.svg")
+    [ "$rc" = 4 ] && [[ $err == *"writing $TMP/o/fig."*": File too large"* ]] && [ "$kept" = old ]
+    check "isotune ${c%% *} figure that cannot be written" $? "$rc, figure \"${kept:0:20}\" (stderr: ${err:0:200})" \
+        "4, \"writing FILE.gp/.dat: File too large\", the old figure kept"
 done
 
 # ------------------------------------------------------------------------

@@ -71,5 +71,35 @@ rc=$?
 check "pareto uh16800 text: repair notes per point and in the summary, no stale 'limit not active'" $? \
     "$rc $(printf '%s' "$out" | grep -c repaired) lines with 'repaired'" "0, notes"
 
+# --out DIR: each point's spec holds that point's design, the repaired ones
+# too (the repair runs in the parent after the workers wrote their specs):
+# solve of DIR/point-NNN.yaml gives the report's weight and deflection.
+"$BIN" pareto "$UH" --points 11 --json -j 2 --out "$TMP/out" >"$TMP/jo.json" 2>"$TMP/erro"
+ro=$?
+if [ "$ro" = 0 ] && command -v python3 >/dev/null 2>&1; then
+    msg=$(python3 - "$BIN" "$TMP/jo.json" <<'PY'
+import json, subprocess, sys
+d = json.load(open(sys.argv[2]))
+bad = []
+for p in d["points"]:
+    if p["status"] not in ("optimal", "feasible"): continue
+    r = subprocess.run([sys.argv[1], "solve", p["spec"], "--json"], capture_output=True, text=True)
+    if r.returncode != 0:
+        bad.append("point %d: solve exit %d" % (p["index"], r.returncode)); continue
+    s = json.loads(r.stdout)
+    for k in ("isolator_weight_n", "static_deflection_m"):
+        if abs(s[k] - p[k]) > 1e-9 * abs(p[k]):
+            bad.append("point %d%s: %s %.12g in its spec, %.12g in the report" %
+                       (p["index"], " (repaired)" if p["repaired"] else "", k, s[k], p[k]))
+print("; ".join(bad) if bad else "no complaint")
+PY
+)
+    [ "$msg" = "no complaint" ]
+    check "pareto uh16800 --out: every point's spec (repaired ones too) solves to its reported values" $? \
+        "$msg" "no complaint"
+else
+    check "pareto uh16800 --out -j 2" 1 "exit $ro $(cat "$TMP/erro")" "0"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

@@ -1,5 +1,6 @@
 /* isotune new: a commented starting spec for a new aircraft from its gross
  * weight and blade count (the library's iso_newac_*, docs/new.md). */
+#include <errno.h>
 #include "cli.h"
 
 #include <math.h>
@@ -72,6 +73,10 @@ int cmd_new(int argc, char **argv)
         return rc;
     }
     int ok = fwrite(text, 1, len, out.f) == len;
+    int err = errno;
     free(text);
-    return cli_out_commit(&out, "new", ok);
+    /* A failed write is reported with its reason and exit 4, like every
+     * other command's (cli_out_commit with ok = 0 would discard silently). */
+    errno = err;
+    return cli_out_finish(&out, "new", ok ? ISO_OK : ISO_ERR_IO);
 }

@@ -359,6 +359,11 @@ int cmd_pareto(int argc, char **argv)
         goto done;
     }
     size_t np = iso_pareto_n_points(pa);
+    /* The repair ran here, after the workers wrote their points' specs: a
+     * repaired point's spec is written again, with the repaired design. */
+    for (size_t i = 0; outdir && i < np && !rc; i++)
+        if (iso_pareto_point_at(pa, i)->repaired) rc = write_spec(pa, i);
+    if (rc) goto done;
     if (outdir) {
         paths = calloc(np, sizeof *paths);
         if (!paths) {

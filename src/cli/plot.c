@@ -333,7 +333,8 @@ static int fig_close(fig *F, int ok)
 {
     int rc = 0;
     if (F->open) {
-        if (ferror(F->gp.f) || ferror(F->dat.f)) ok = 0;
+        /* A failed write (ferror) is not a discard: the commit reports it
+         * with its reason and exit 4. */
         int r1 = cli_out_commit(&F->dat, F->cmd, ok);
         int r2 = cli_out_commit(&F->gp, F->cmd, ok && !r1);
         rc = r1 ? r1 : r2;
