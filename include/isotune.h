@@ -883,7 +883,8 @@ iso_status iso_transient_settings_validate(const iso_transient_settings *s, char
  * element's direction e_i (m). Positive = the upper attachment moves along
  * +e relative to the lower one: for a vertical element with e = +z under the
  * upper body, extension (the isolator stretches). Relative pitch
- * theta(t) = pitch_R - pitch_F (rad, positive nose up about +y).
+ * theta(t) = pitch_R - pitch_F (rad, about +y; a rotation theta moves a point
+ * p by theta x p, so positive theta lowers the +x end: nose down).
  * Per element i (arrays of n_elements) and for pitch:
  *   steady: SIN2: the signed value of the largest |d| while the input acts
  *     (0 <= t <= T); RAMP: the quasi-static value of the held load.

@@ -563,7 +563,7 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
     fprintf(out, "Steady deflection     %+.6g %s (%s)\n", r->steady_m / u.defl_f, u.defl,
             eg ? eg->name : "?");
     fprintf(out, "Vibratory deflection  %.6g %s\n", r->vibratory_m / u.defl_f, u.defl);
-    fprintf(out, "Relative pitch        %+.6g deg steady, %.6g deg vibratory\n\n",
+    fprintf(out, "Relative pitch        %+.6g deg steady, %.6g deg vibratory (+: upper body nose down)\n\n",
             r->steady_pitch_rad * deg, r->vibratory_pitch_rad * deg);
     fprintf(out, "  %-20s %11s %11s %11s %11s %11s %11s  (%s)\n", "isolator", "steady", "vibratory",
             "2 g static", "+3.0 g", "-0.5 g", "required", u.defl);

@@ -915,12 +915,63 @@ out:
     iso_spec_destroy(sp);
 }
 
+/* The sign of the relative pitch (docs/physics.md, "Axes"): a rotation
+ * theta moves a point p by theta x p, so for two vertical (e = +z) isolators
+ * i, j of the plane model d_i - d_j = -theta (x_i - x_j): positive theta is
+ * nose (+x) down. Case 17 (offset upper cg, isolators at x = -1 and +3 ft
+ * from it) under +3 g: the forward (+x) isolators extend more, so theta < 0
+ * (the upper body nose up relative to the fuselage), at every sample. */
+static void test_pitch_sign(void)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = iso_model_create();
+    iso_transient *t = iso_transient_create();
+    iso_transient_result r;
+    memset(&r, 0, sizeof r);
+    const char *rel = "problems/kaman1968/case17.yaml";
+    if (!tu_check(iso_spec_load_file(sp, tu_path(rel), NULL) == ISO_OK, "%s: %s", rel, iso_spec_message(sp)) ||
+        !tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "%s: %s", rel, iso_model_message(m)))
+        goto out;
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.6;
+    s.load_factor_g = 3.0;
+    s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    if (run(t, m, iso_spec_case(sp), &s, &r, "case 17 +3 g z/pitch") != ISO_OK) goto out;
+    size_t fwd = SIZE_MAX, aft = SIZE_MAX;
+    for (size_t i = 0; i < r.n_elements; i++) {
+        const iso_element *e = iso_model_element(m, i);
+        if (!r.in_model[i] || e->dir[2] != 1) continue;
+        if (fwd == SIZE_MAX || e->point[0] > iso_model_element(m, fwd)->point[0]) fwd = i;
+        if (aft == SIZE_MAX || e->point[0] < iso_model_element(m, aft)->point[0]) aft = i;
+    }
+    if (!tu_check(fwd != SIZE_MAX && aft != SIZE_MAX && fwd != aft, "case 17: a forward and an aft vertical isolator"))
+        goto out;
+    double dx = iso_model_element(m, fwd)->point[0] - iso_model_element(m, aft)->point[0];
+    tu_close(dx, 4 * 0.3048, 1e-12, 0, "case 17: the isolators 4 ft apart");
+    double worst = 0;
+    for (size_t k = 0; k < r.n_steps; k++) {
+        double th = -(r.deflection_m[fwd * r.n_steps + k] - r.deflection_m[aft * r.n_steps + k]) / dx;
+        worst = fmax(worst, fabs(r.pitch_rad[k] - th));
+    }
+    tu_close(worst, 0, 0, 1e-12 * fabs(r.steady_pitch_rad), "case 17: pitch = -(d_fwd - d_aft)/(x_fwd - x_aft) at every sample");
+    tu_check(r.steady_deflection_m[fwd] > r.steady_deflection_m[aft] && r.steady_pitch_rad < 0,
+             "case 17 +3 g: the forward isolators extend more (%g > %g in) and the pitch is negative, nose up (%g deg)",
+             r.steady_deflection_m[fwd] / IN, r.steady_deflection_m[aft] / IN, r.steady_pitch_rad * 180 / ISO_PI);
+out:
+    iso_transient_result_free(&r);
+    iso_transient_destroy(t);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
     test_single_mode();
     test_two_body();
     test_case33();
+    test_pitch_sign();
     test_energy_convergence();
     test_dual_bar();
     test_settings_and_api();
