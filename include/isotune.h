@@ -116,7 +116,12 @@ typedef struct iso_pareto iso_pareto;       /**< a Pareto front of two quantitie
 
 enum { ISO_X = 0, ISO_Y, ISO_Z, ISO_ROLL, ISO_PITCH, ISO_YAW, ISO_NDIR };
 
-/** "x", "y", "z", "roll", "pitch", "yaw"; "?" out of range. */
+/** The class of a mode whose kinetic energy lies mostly in the dual bars'
+ *  absorber coordinates, not in either body (iso_solver_mode_dominant). */
+#define ISO_MODE_ABSORBER ISO_NDIR
+
+/** "x", "y", "z", "roll", "pitch", "yaw"; "absorber" for ISO_MODE_ABSORBER;
+ *  "?" out of range. */
 const char *iso_direction_name(int direction);
 
 /* ------------------------------------------------------------------------ */
@@ -612,9 +617,14 @@ size_t iso_solver_n_rigid(const iso_solver *solver);
 double iso_solver_eigenvalue(const iso_solver *solver, size_t r);
 /** Mass-normalised mode shape r (length ndof, Phi^T M Phi = I). */
 const double *iso_solver_mode_shape(const iso_solver *solver, size_t r);
-/** Dominant direction of mode r (ISO_X..ISO_YAW) by kinetic energy summed
- *  over both bodies; fractions (may be NULL) receives the six energy
- *  fractions. Dual-bar coordinates are not counted. */
+/** Dominant class of mode r by kinetic energy (the diagonal terms M_ii
+ *  phi_i^2): the direction ISO_X..ISO_YAW whose energy, summed over both
+ *  bodies, is the largest, or ISO_MODE_ABSORBER when the dual bars' absorber
+ *  coordinates together hold more than that direction (a mode of the
+ *  absorbers, with the bodies nearly still). fractions (may be NULL)
+ *  receives the six directions' shares of the whole kinetic energy, bodies
+ *  and absorbers; they add to 1 less the absorbers' share (to 1 exactly on
+ *  a model without dual bars). */
 int iso_solver_mode_dominant(const iso_solver *solver, size_t r, double fractions[ISO_NDIR]);
 /** 1 if the modal method is available (undamped or proportionally damped). */
 int iso_solver_has_modal(const iso_solver *solver);
@@ -665,8 +675,10 @@ typedef struct {
     size_t n_rigid;               /**< 6 */
     size_t n_elastic;             /**< ndof - 6 */
     double *frequency_hz;         /**< n_elastic, ascending */
-    int *dominant;                /**< n_elastic, ISO_X..ISO_YAW */
-    double *energy_fraction;      /**< n_elastic x 6, row-major per mode */
+    int *dominant;                /**< n_elastic, ISO_X..ISO_YAW or ISO_MODE_ABSORBER */
+    double *energy_fraction;      /**< n_elastic x 6, row-major per mode: the
+                                       directions' shares of the whole kinetic
+                                       energy (the rest is the absorbers') */
     size_t n_harmonics;
     iso_harmonic harmonics[ISO_MAX_HARMONICS];
     /** effectivity[h][d]; INFINITY at an exact notch; 0 with excited = 0

@@ -41,6 +41,16 @@ typedef struct {
     double len_f, defl_f, force_f, mass_f, stiff_f, damp_f, inertia_f; /* SI value of one display unit */
 } iso_disp_units;
 iso_disp_units iso_display_units(const iso_spec *spec);
+/* Mode r's share of kinetic energy in its dominant class (a direction, or
+ * the absorbers: 1 less the directions' shares). */
+static inline double iso_mode_dominant_share(const iso_solution *s, size_t r)
+{
+    const double *f = s->energy_fraction + r * ISO_NDIR;
+    if (s->dominant[r] >= 0 && s->dominant[r] < ISO_NDIR) return f[s->dominant[r]];
+    double b = 0;
+    for (int d = 0; d < ISO_NDIR; d++) b += f[d];
+    return 1 - b;
+}
 /* Design variable k's display unit: the unit written at the key it varies
  * (its first element's), else the problem's (iso_problem_var_unit). */
 const char *iso_display_var_unit(const iso_spec *spec, iso_problem *p, size_t k, double *factor);

@@ -95,6 +95,23 @@ json_object *iso_json_effectivity_notches(int *oom, const iso_solution *s)
     return a;
 }
 
+static double dir_share_sum(const iso_solution *s, size_t r)
+{
+    double b = 0;
+    for (int d = 0; d < ISO_NDIR; d++) b += s->energy_fraction[r * ISO_NDIR + d];
+    return b;
+}
+
+/* A mode's kinetic energy fractions: the six directions, and on a model
+ * with dual bars the absorbers' share. */
+static json_object *energy_fractions(int *oom, const iso_solution *s, size_t r)
+{
+    json_object *ef = OBJ();
+    for (int d = 0; d < ISO_NDIR; d++) ADD(ef, iso_direction_name(d), NUM(s->energy_fraction[r * ISO_NDIR + d]));
+    if (s->ndof > 2 * ISO_BODY_DOF) ADD(ef, "absorber", NUM(1 - dir_share_sum(s, r)));
+    return ef;
+}
+
 json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solution *s)
 {
     json_object *o = OBJ();
@@ -110,10 +127,7 @@ json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solutio
         json_object *m = OBJ();
         ADD(m, "frequency_hz", NUM(s->frequency_hz[r]));
         ADD(m, "dominant", STR(iso_direction_name(s->dominant[r])));
-        json_object *ef = OBJ();
-        for (int d = 0; d < ISO_NDIR; d++)
-            ADD(ef, iso_direction_name(d), NUM(s->energy_fraction[r * ISO_NDIR + d]));
-        ADD(m, "energy_fraction", ef);
+        ADD(m, "energy_fraction", energy_fractions(oom, s, r));
         PUSH(modes, m);
     }
     ADD(o, "natural_frequencies_hz", nf);
@@ -228,6 +242,7 @@ iso_status iso_report_modes_json(FILE *out, const iso_solver *solver, const iso_
         json_object *m = OBJ();
         ADD(m, "frequency_hz", NUM(s->frequency_hz[r]));
         ADD(m, "dominant", STR(iso_direction_name(s->dominant[r])));
+        ADD(m, "energy_fraction", energy_fractions(oom, s, r));
         const double *phi = iso_solver_mode_shape(solver, s->n_rigid + r);
         json_object *sh = ARR();
         for (size_t i = 0; i < n; i++) PUSH(sh, NUM(phi[i]));

@@ -29,8 +29,7 @@ iso_status iso_report_solution_text(FILE *out, const iso_spec *spec, const iso_s
             s->n_elastic, s->n_rigid);
     for (size_t r = 0; r < s->n_elastic; r++)
         fprintf(out, "  %2zu  %10.4f Hz  %-5s (%.0f %% of kinetic energy)\n", r + 1,
-                s->frequency_hz[r], iso_direction_name(s->dominant[r]),
-                100 * s->energy_fraction[r * ISO_NDIR + s->dominant[r]]);
+                s->frequency_hz[r], iso_direction_name(s->dominant[r]), 100 * iso_mode_dominant_share(s, r));
     fprintf(out, "\nEffectivity (unisolated / isolated response at the response point)\n");
     fprintf(out, "  %-8s %9s", "harmonic", "Hz");
     for (int d = 0; d < ISO_NDIR; d++) fprintf(out, " %9s", iso_direction_name(d));
@@ -128,10 +127,18 @@ iso_status iso_report_modes_text(FILE *out, const iso_spec *spec, const iso_solu
 {
     if (!out || !s) return ISO_ERR_INVALID;
     fprintf(out, "%s\n", spec ? iso_spec_name(spec) : "");
-    fprintf(out, "  mode  frequency_hz  dominant   x     y     z     roll  pitch yaw  (kinetic energy fractions)\n");
+    /* A model with dual bars adds the absorbers' share. */
+    int abs_col = s->ndof > 2 * ISO_BODY_DOF;
+    fprintf(out, "  mode  frequency_hz  dominant   x     y     z     roll  pitch yaw  %s(kinetic energy fractions)\n",
+            abs_col ? "absorber " : "");
     for (size_t r = 0; r < s->n_elastic; r++) {
         fprintf(out, "  %4zu  %12.5f  %-8s", r + 1, s->frequency_hz[r], iso_direction_name(s->dominant[r]));
-        for (int d = 0; d < ISO_NDIR; d++) fprintf(out, " %5.3f", s->energy_fraction[r * ISO_NDIR + d]);
+        double b = 0;
+        for (int d = 0; d < ISO_NDIR; d++) {
+            fprintf(out, " %5.3f", s->energy_fraction[r * ISO_NDIR + d]);
+            b += s->energy_fraction[r * ISO_NDIR + d];
+        }
+        if (abs_col) fprintf(out, " %5.3f", 1 - b);
         fprintf(out, "\n");
     }
     return iso_report_status(out);

@@ -827,12 +827,20 @@ const double *iso_solver_mode_shape(const iso_solver *s, size_t r)
 int iso_solver_mode_dominant(const iso_solver *s, size_t r, double fr[ISO_NDIR])
 {
     if (!s || r >= s->n) return -1;
-    double e[ISO_NDIR], tot = 0;
-    mode_energy(s->model, s->Phi + s->n * r, e);
+    double e[ISO_NDIR], tot = 0, ea = 0;
+    const double *phi = s->Phi + s->n * r, *M = s->model->M;
+    mode_energy(s->model, phi, e);
     for (int d = 0; d < ISO_NDIR; d++) tot += e[d];
+    /* The absorbers' coordinates (after the 12 body ones): a mode in which
+     * they move and the bodies barely do has body shares of rounding size,
+     * and a direction label taken from those would be noise (and could pass
+     * for the in-plane hub mode of the instability check). */
+    for (size_t i = 2 * ISO_BODY_DOF; i < s->n; i++) ea += M[i + s->n * i] * phi[i] * phi[i];
+    tot += ea;
     if (fr)
         for (int d = 0; d < ISO_NDIR; d++) fr[d] = tot > 0 ? e[d] / tot : 0;
-    return argmax6(e);
+    int k = argmax6(e);
+    return ea > e[k] ? ISO_MODE_ABSORBER : k;
 }
 
 /* Direct method: factor A(omega) = K - omega^2 M + i (omega C + K_I) and solve

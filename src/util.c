@@ -28,8 +28,8 @@ const char *iso_version(void) { return ISOTUNE_VERSION_STRING; }
 
 const char *iso_direction_name(int d)
 {
-    static const char *const names[ISO_NDIR] = {"x", "y", "z", "roll", "pitch", "yaw"};
-    return (d >= 0 && d < ISO_NDIR) ? names[d] : "?";
+    static const char *const names[ISO_NDIR + 1] = {"x", "y", "z", "roll", "pitch", "yaw", "absorber"};
+    return (d >= 0 && d <= ISO_MODE_ABSORBER) ? names[d] : "?";
 }
 
 void iso_vfmt(char *buf, size_t size, const char *fmt, va_list ap)

@@ -310,10 +310,90 @@ static void test_damping_trade(void)
     iso_spec_destroy(sp);
 }
 
+/* s with the first occurrence of a replaced by b (new string; NULL if a is
+ * not in s). */
+static char *replace1(const char *s, const char *a, const char *b)
+{
+    const char *q = strstr(s, a);
+    if (!q) return NULL;
+    size_t la = strlen(a), lb = strlen(b), n = strlen(s);
+    char *r = malloc(n - la + lb + 1);
+    memcpy(r, s, (size_t)(q - s));
+    memcpy(r + (q - s), b, lb);
+    strcpy(r + (q - s) + lb, q + la);
+    return r;
+}
+
+/* Dual bars: the absorbers' own modes (bodies nearly still) are classed
+ * ISO_MODE_ABSORBER, not by the bodies' rounding-size shares, and the
+ * instability check takes its in-plane hub mode among the bodies' modes.
+ * bo105.yaml with its four vertical units made dual bars (K3 120 lbf/in,
+ * 12 lbf absorbers): four absorber modes near 9.85 Hz lie below every body
+ * mode; the lowest in-plane mode is the y mode at 15.09 Hz. Checks, per
+ * mode: the class is the largest of the six directions' shares and the
+ * absorbers' (1 less their sum); the directions' shares add to 1 on the
+ * model without dual bars. */
+static void test_absorber_modes(void)
+{
+    char *base = tu_read_file(tu_path("problems/iris/bo105.yaml"));
+    if (!tu_check(base != NULL, "bo105.yaml")) return;
+    char *a = replace1(base, "  - type: bar\n    name: vertical", "  - type: dual_bar\n    name: vertical");
+    char *b = a ? replace1(a, "    tune: 4/rev\n    eta: 0.0354",
+                           "    eta: 0.0354\n    lambda: 3\n    weight3: \"12 lbf\"\n    eta3: 0.01\n"
+                           "    K3: \"120 lbf/in\"\n    weight: \"31.19 lbf\"") : NULL;
+    iso_solution sol, s0;
+    memset(&sol, 0, sizeof sol);
+    memset(&s0, 0, sizeof s0);
+    if (tu_check(b != NULL, "bo105 with dual bars built") && solve_text(b, &sol, NULL) &&
+        solve_text(base, &s0, NULL)) {
+        size_t n_abs = 0;
+        long first_inplane = -1;
+        for (size_t r = 0; r < sol.n_elastic; r++) {
+            const double *f = sol.energy_fraction + r * ISO_NDIR;
+            double sum = 0, big = 0;
+            int k = 0;
+            for (int d = 0; d < ISO_NDIR; d++) {
+                sum += f[d];
+                if (f[d] > big) big = f[d], k = d;
+            }
+            int want = 1 - sum > big ? ISO_MODE_ABSORBER : k;
+            tu_check(sol.dominant[r] == want, "dual bo105 mode %zu (%.4f Hz): class %s, expected %s", r + 1,
+                     sol.frequency_hz[r], iso_direction_name(sol.dominant[r]), iso_direction_name(want));
+            n_abs += sol.dominant[r] == ISO_MODE_ABSORBER;
+            int d = sol.dominant[r];
+            if (first_inplane < 0 && (d == ISO_X || d == ISO_Y || d == ISO_ROLL || d == ISO_PITCH))
+                first_inplane = (long)r;
+        }
+        tu_check(n_abs == 4 && sol.dominant[0] == ISO_MODE_ABSORBER,
+                 "dual bo105: four absorber modes, the lowest among them (%zu; mode 1 %s)", n_abs,
+                 iso_direction_name(sol.dominant[0]));
+        tu_check(sol.inplane_hub_mode == first_inplane && first_inplane >= 0 &&
+                     sol.dominant[first_inplane] == ISO_Y,
+                 "dual bo105: the in-plane hub mode is the lowest body y mode (mode %ld, %s)",
+                 sol.inplane_hub_mode + 1,
+                 sol.inplane_hub_mode >= 0 ? iso_direction_name(sol.dominant[sol.inplane_hub_mode]) : "none");
+        if (sol.inplane_hub_mode >= 0)
+            tu_close(sol.frequency_hz[sol.inplane_hub_mode], 15.086, 1e-3, 0,
+                     "dual bo105: in-plane hub frequency (Hz), not an absorber mode's 9.84");
+        for (size_t r = 0; r < s0.n_elastic; r++) {
+            double sum = 0;
+            for (int d = 0; d < ISO_NDIR; d++) sum += s0.energy_fraction[r * ISO_NDIR + d];
+            tu_close(sum, 1, 1e-15, 0, "bo105 (no dual bars) mode %zu: the shares add to 1", r + 1);
+            tu_check(s0.dominant[r] >= 0 && s0.dominant[r] < ISO_NDIR, "bo105 mode %zu: a direction", r + 1);
+        }
+    }
+    iso_solution_free(&sol);
+    iso_solution_free(&s0);
+    free(a);
+    free(b);
+    free(base);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
     test_table23();
+    test_absorber_modes();
     test_lag_formula();
     test_spec_keys();
     test_damping_trade();
