@@ -854,7 +854,8 @@ typedef struct {
     iso_transient_method method; /**< default ISO_TRANSIENT_AUTO */
     /** Structural damping K_I has no exact time-domain form: it enters as the
      *  equivalent viscous damping K_I / eta_omega, rad/s (0, the default:
-     *  the lowest elastic mode's frequency). */
+     *  the frequency of the elastic mode that carries the largest share of
+     *  the load's static deflection; the result's eta_omega_rad_s). */
     double eta_omega;
     double rigid_mode_tol;     /**< lambda <= tol lambda_max is rigid; default 1e-9 */
     double proportional_tol;   /**< off-diagonal Phi^T C Phi relative limit; default 1e-9 */
@@ -916,6 +917,11 @@ typedef struct {
     iso_transient_input input;
     size_t ndof, n_rigid, n_elastic; /**< of the retained system */
     double lowest_hz, highest_hz; /**< elastic modes retained */
+    /** The equivalent frequency omega_eq of structural damping, C += K_I /
+     *  omega_eq (rad/s): settings.eta_omega, or by default the elastic mode
+     *  with the largest share (phi_r . f)^2 / omega_r^2 of the load's static
+     *  deflection. NAN when the retained system has no structural damping. */
+    double eta_omega_rad_s;
     double duration_s, sim_time_s, dt_s;
     size_t n_steps;               /**< samples, t_k = k dt, k = 0 .. n_steps - 1 */
     size_t pulse_steps;           /**< t_k = T at k = pulse_steps */
@@ -982,6 +988,9 @@ typedef struct {
     iso_transient_dofs dofs;
     iso_transient_method method;
     double steps_per_period;
+    /** eta_frequency: omega_eq of structural damping in the time domain
+     *  (rad/s, > 0; iso_transient_settings.eta_omega); 0: not given. */
+    double eta_omega;
     /** Allowed travel (stroke to the stops) of each isolator, m, either way
      *  from its unloaded (0 g) position; 0: not given. */
     double allowed_travel_m;

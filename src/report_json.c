@@ -644,6 +644,8 @@ iso_status iso_report_transient_json(FILE *out, const iso_spec *spec, const iso_
     ADD(set, "dt_s", NUM(r->dt_s));
     ADD(set, "steps", INT64((int64_t)r->n_steps));
     ADD(set, "sim_time_s", NUM(r->sim_time_s));
+    /* null: no structural damping in the retained system */
+    ADD(set, "eta_frequency_hz", isfinite(r->eta_omega_rad_s) ? NUM(r->eta_omega_rad_s / ISO_HZ) : NULL);
     ADD(o, "settings", set);
     ADD(o, "ndof", INT64((int64_t)r->ndof));
     ADD(o, "rigid_body_modes", INT64((int64_t)r->n_rigid));

@@ -562,10 +562,14 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
             r->input == ISO_TRANSIENT_RAMP ? "ramp (held)" : "1/2 sin^2", r->duration_s, n,
             r->load_n / u.force_f, u.force, r->gross_weight_n / u.force_f, u.force);
     fprintf(out, "  DOF %s (%zu, %zu rigid), method %s, dt %.4g s, %zu steps to %.4g s; elastic "
-                 "modes %.4g to %.4g Hz\n\n",
+                 "modes %.4g to %.4g Hz\n",
             r->dofs == ISO_TRANSIENT_DOF_Z_PITCH ? "z,pitch (the 1968 plane model)" : "all",
             r->ndof, r->n_rigid, r->method == ISO_TRANSIENT_NEWMARK ? "newmark" : "modal (exact)",
             r->dt_s, r->n_steps, r->sim_time_s, r->lowest_hz, r->highest_hz);
+    if (isfinite(r->eta_omega_rad_s))
+        fprintf(out, "  Structural damping (eta) enters as viscous K_I / omega_eq, omega_eq = %.4g Hz "
+                     "(transient.eta_frequency sets it)\n", r->eta_omega_rad_s / ISO_HZ);
+    fprintf(out, "\n");
     const iso_element *eg = iso_model_element(model, r->governing);
     fprintf(out, "Steady deflection     %+.6g %s (%s)\n", r->steady_m / u.defl_f, u.defl,
             eg ? eg->name : "?");

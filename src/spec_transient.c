@@ -12,6 +12,7 @@ static const spec_key transient_keys[] = {
     {"dofs", 0, "all or z,pitch"},
     {"method", 0, "auto, modal or newmark"},
     {"steps_per_period", 0, "steps per shortest period, >= 2"},
+    {"eta_frequency", 0, "the frequency at which a loss factor eta becomes viscous damping (a frequency)"},
     {"allowed_travel", 0, "each isolator's allowed travel (a length)"},
 };
 
@@ -69,6 +70,12 @@ void spec_parse_transient(spec_ctx *c, ynode *t)
         if (!(tr->steps_per_period >= 2) || !isfinite(tr->steps_per_period))
             SPEC_FAILK(c, v, "steps_per_period", "must be at least 2 (got %s)", v->str);
         tr->steps_given = 1;
+    }
+    if ((v = spec_get(c, t, T, "eta_frequency")))
+    {
+        SPEC_WITH_KEY(c, "eta_frequency", tr->eta_omega = spec_rev_frequency(c, v, ISO_HZ, NULL, 0));
+        if (!(tr->eta_omega > 0) || !isfinite(tr->eta_omega))
+            SPEC_FAILK(c, v, "eta_frequency", "must be a positive frequency (got %s)", v->str);
     }
     if ((v = spec_get(c, t, T, "allowed_travel")))
         SPEC_WITH_KEY(c, "allowed_travel", tr->allowed_travel_m = spec_positive(c, v, SPEC_D_LEN));

@@ -315,6 +315,12 @@ typedef struct {
     int n;
     double val[TR_CAND];
     size_t idx[TR_CAND];
+    /* The range's first and last samples when they are local maxima: their
+     * lobe can peak beyond the range's edge sample (a free vibration whose
+     * first lobe straddles t = T), where no parabola ranks them, so they are
+     * always refined. */
+    int n_edge;
+    size_t edge[2];
 } cand_list;
 
 /* ------------------------------------------------------------------------ */
@@ -443,7 +449,7 @@ static void rank1(double *X, size_t n, double s, const double *u)
 static iso_status build_system(iso_transient *t, const iso_model *m,
                                const iso_transient_settings *s, int *in_model)
 {
-    size_t N = m->n, ne = m->n_el, nd = N - 2 * ISO_BODY_DOF;
+    size_t N = m->n, ne = m->n_el;
     const double *cR = m->def.upper.cg, *cF = m->def.lower.cg;
     if (s->dofs == ISO_TRANSIENT_DOF_ALL) {
         iso_status st = workspace(t, N, ne);
@@ -467,9 +473,12 @@ static iso_status build_system(iso_transient *t, const iso_model *m,
         t->prow[ISO_BODY_DOF + ISO_PITCH] = -1;
         return ISO_OK;
     }
-    /* z/pitch: q_r = [z_R, pitch_R, z_F, pitch_F, z3 ...]. A body row of the
-     * vertical component of e at offset p: e_z [1, -p_x] over (z, pitch). */
-    size_t n = 4 + nd;
+    /* z/pitch: q_r = [z_R, pitch_R, z_F, pitch_F, z3 ...], the z3 of the dual
+     * bars the plane model keeps. A body row of the vertical component of e
+     * at offset p: e_z [1, -p_x] over (z, pitch). */
+    size_t n = 4;
+    for (size_t i = 0; i < ne; i++)
+        n += m->el[i].kind == ISO_ELEMENT_DUAL_BAR && fabs(m->el[i].dir[2]) > s->vertical_tol;
     iso_status st = workspace(t, n, ne);
     if (st != ISO_OK) return st;
     t->M[0] = m->def.upper.mass;
@@ -477,25 +486,20 @@ static iso_status build_system(iso_transient *t, const iso_model *m,
     t->M[2 + 2 * n] = m->def.lower.mass;
     t->M[3 + 3 * n] = m->def.lower.inertia[4];
     double *ga = t->ga, *gb = t->gb, *td = t->td, *t1 = t->t1;
+    size_t z3_next = 4;
     for (size_t i = 0; i < ne; i++) {
         const iso_element *e = &m->el[i];
         double ez = e->dir[2], *row = t->rows + i * n;
-        size_t z3 = e->kind == ISO_ELEMENT_DUAL_BAR ? 4 + (m->dual_dof[i] - 2 * ISO_BODY_DOF) : 0;
         memset(ga, 0, n * sizeof *ga);
         memset(gb, 0, n * sizeof *gb);
         in_model[i] = fabs(ez) > s->vertical_tol;
-        if (!in_model[i]) {
-            /* Dropped: not in the plane model (its row stays 0, so its
-             * history and figures are 0). A dual bar's own z3 stays as a
-             * decoupled oscillator. */
-            if (z3) {
-                t->M[z3 + n * z3] += e->m3;
-                t->K[z3 + n * z3] += e->k3;
-                t->C[z3 + n * z3] += e->c3;
-                t->KI[z3 + n * z3] += e->eta3 * e->k3;
-            }
-            continue;
-        }
+        /* Dropped: not in the plane model (its row stays 0, so its history
+         * and figures are 0), and neither is its absorber: kept, it would be
+         * a decoupled oscillator that the load never moves, yet its
+         * frequency would set the step, the free time and the damping's
+         * equivalent frequency. */
+        if (!in_model[i]) continue;
+        size_t z3 = e->kind == ISO_ELEMENT_DUAL_BAR ? z3_next++ : 0;
         ga[0] = ez;
         ga[1] = -ez * (e->point[0] - cR[0]);
         gb[2] = ez;
@@ -629,8 +633,9 @@ static void cand_sample(cand_list *c, double y, size_t k)
         if (c->seen > 1) {
             double den = 2 * c->y1 - c->y2 - y;
             if (den > 0) est += (y - c->y2) * (y - c->y2) / (8 * den);
-        }
-        cand_add(c, est, k - 1);
+            cand_add(c, est, k - 1);
+        } else if (c->n_edge < 2 && c->y1 > 0)
+            c->edge[c->n_edge++] = k - 1;
     }
     c->rising = !c->seen || y >= c->y1;
     c->y2 = c->y1;
@@ -641,7 +646,7 @@ static void cand_sample(cand_list *c, double y, size_t k)
 /* The range's last sample k closes it. */
 static void cand_end(cand_list *c, size_t k)
 {
-    if (c->seen && c->rising) cand_add(c, c->y1, k);
+    if (c->seen && c->rising && c->n_edge < 2 && c->y1 > 0) c->edge[c->n_edge++] = k;
 }
 
 /* The largest refined |row - off| over the candidates within window of the
@@ -653,9 +658,10 @@ static double refine_all(const iso_transient *t, const double *coef, double off,
 {
     double top = 0, out = best;
     for (int j = 0; j < c->n; j++) top = fmax(top, c->val[j]);
-    for (int j = 0; j < c->n; j++) {
-        if (c->val[j] < top * (1 - window) || c->val[j] == 0) continue;
-        double tk = (double)c->idx[j] * dt;
+    for (int j = 0; j < c->n + c->n_edge; j++) {
+        int edge = j >= c->n;
+        if (!edge && (c->val[j] < top * (1 - window) || c->val[j] == 0)) continue;
+        double tk = (double)(edge ? c->edge[j - c->n] : c->idx[j]) * dt;
         double v = refine(t, coef, off, in, T, nr, fmax(lo, tk - dt), fmin(hi, tk + dt), 0, tol);
         if (fabs(v) > fabs(out)) out = v;
     }
@@ -779,12 +785,27 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
 
     /* Total viscous damping C + K_I / eta_omega; modal damping when
      * Phi^T C Phi is diagonal to proportional_tol. */
-    double w_eq = s.eta_omega > 0 ? s.eta_omega : om_lo;
-    int damped = 0;
+    /* The default omega_eq is the frequency of the elastic mode that carries
+     * the most of the load's static deflection, (phi_r . f)^2 / lambda_r: the
+     * mode that dominates the response. A mode the load does not move (an
+     * in-plane mode of the full model under a vertical load) has no share,
+     * so the DOF set and modes that stay still do not change the damping. */
+    double w_eq = s.eta_omega;
+    if (!(w_eq > 0)) {
+        double best = -1;
+        w_eq = om_lo;
+        for (size_t r = nr; r < n; r++) {
+            double p = dot(t->Phi + n * r, t->f, n), share = p * p / t->lam[r];
+            if (share > best) best = share, w_eq = sqrt(t->lam[r]);
+        }
+    }
+    int damped = 0, structural = 0;
     for (size_t i = 0; i < n * n; i++) {
+        structural |= t->KI[i] != 0;
         if (t->KI[i] != 0 && isfinite(w_eq)) t->C[i] += t->KI[i] / w_eq;
         damped |= t->C[i] != 0;
     }
+    out->eta_omega_rad_s = structural ? w_eq : NAN;
     double *cr = t->eta0, *tmp = t->rhs; /* modal damping, scratch (free before the loop) */
     int proportional = 1;
     if (damped) {

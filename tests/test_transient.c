@@ -965,6 +965,162 @@ out:
     iso_spec_destroy(sp);
 }
 
+/* s with the first occurrence of a replaced by b (new string; NULL if a is
+ * not in s). */
+static char *replace1(const char *s, const char *a, const char *b)
+{
+    const char *q = s ? strstr(s, a) : NULL;
+    if (!q) return NULL;
+    size_t la = strlen(a), lb = strlen(b), n = strlen(s);
+    char *r = malloc(n - la + lb + 1);
+    memcpy(r, s, (size_t)(q - s));
+    memcpy(r + (q - s), b, lb);
+    strcpy(r + (q - s) + lb, q + la);
+    return r;
+}
+
+static iso_status run_text(const char *yaml, const iso_transient_settings *s, iso_transient_result *r,
+                           const char *what)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = iso_model_create();
+    iso_transient *t = iso_transient_create();
+    iso_status st = ISO_ERR_INVALID;
+    if (tu_check(yaml && iso_spec_load_string(sp, yaml, strlen(yaml), what, NULL) == ISO_OK, "%s: %s", what,
+                 iso_spec_message(sp)) &&
+        tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "%s: %s", what, iso_model_message(m)))
+        st = run(t, m, iso_spec_case(sp), s, r, what);
+    iso_transient_destroy(t);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+    return st;
+}
+
+/* Structural damping in the time domain, C += K_I / omega_eq, with omega_eq
+ * by default the mode carrying the largest share of the load's static
+ * deflection: the DOF set does not move it.
+ *  - Case 33 with eta 0.05 on its DAVIs: the all-DOF model's lowest elastic
+ *    mode is the 11.95 Hz pitch mode, which a vertical load on the axis
+ *    never moves; omega_eq is the vertical mode in both DOF sets, and the
+ *    vibratory deflections agree (they differed by 0.9 % when omega_eq was
+ *    the lowest mode); a given eta_omega is used as given.
+ *  - bo105 with its lateral bar a dual bar: the plane model drops the bar
+ *    and its absorber (a kept absorber was a decoupled 9.9 Hz oscillator
+ *    that set omega_eq, the free time and the step), so it has 4 DOF and
+ *    the same figures as with the lateral element a plain bar. */
+static void test_eta_frequency(void)
+{
+    char *base = tu_read_file(tu_path("problems/kaman1968/case33.yaml"));
+    char *e = replace1(base, "    j: 27\n", "    j: 27\n    eta: 0.05\n");
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.6;
+    s.load_factor_g = 3.0;
+    iso_transient_result ra, rz, rg;
+    memset(&ra, 0, sizeof ra);
+    memset(&rz, 0, sizeof rz);
+    memset(&rg, 0, sizeof rg);
+    s.dofs = ISO_TRANSIENT_DOF_ALL;
+    iso_status s1 = run_text(e, &s, &ra, "case 33, eta 0.05, all DOF");
+    s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    iso_status s2 = run_text(e, &s, &rz, "case 33, eta 0.05, z/pitch");
+    s.eta_omega = 2 * ISO_PI * 20;
+    iso_status s3 = run_text(e, &s, &rg, "case 33, eta 0.05, z/pitch, eta_omega 20 Hz");
+    if (s1 == ISO_OK && s2 == ISO_OK && s3 == ISO_OK) {
+        printf("case 33, eta 0.05: omega_eq %.4f Hz (all DOF, lowest elastic %.4f Hz) and %.4f Hz (z/pitch); "
+               "vibratory %.7f / %.7f in\n", ra.eta_omega_rad_s / ISO_HZ, ra.lowest_hz, rz.eta_omega_rad_s / ISO_HZ,
+               ra.vibratory_m / IN, rz.vibratory_m / IN);
+        tu_check(ra.lowest_hz < 12.0, "case 33 all DOF: the lowest elastic mode (%g Hz) is the pitch mode",
+                 ra.lowest_hz);
+        tu_close(ra.eta_omega_rad_s, rz.eta_omega_rad_s, 1e-9, 0, "case 33: omega_eq the same in both DOF sets");
+        tu_close(rz.eta_omega_rad_s / ISO_HZ, rz.lowest_hz, 1e-12, 0, "case 33 z/pitch: omega_eq the vertical mode");
+        tu_close(ra.vibratory_m, rz.vibratory_m, 1e-3, 0, "case 33, eta 0.05: vibratory, all DOF vs z/pitch");
+        tu_close(ra.steady_m, rz.steady_m, 1e-4, 0, "case 33, eta 0.05: steady, all DOF vs z/pitch");
+        tu_close(rg.eta_omega_rad_s, 2 * ISO_PI * 20, 1e-15, 0, "case 33: eta_omega used as given");
+        tu_check(fabs(rg.vibratory_m - rz.vibratory_m) > 1e-3 * rz.vibratory_m,
+                 "case 33: eta_omega changes the damped response (%g vs %g)", rg.vibratory_m, rz.vibratory_m);
+    }
+    iso_transient_result_free(&ra);
+    iso_transient_result_free(&rz);
+    iso_transient_result_free(&rg);
+    free(e);
+    free(base);
+
+    char *b0 = tu_read_file(tu_path("problems/iris/bo105.yaml"));
+    char *b1 = replace1(b0, "  - type: bar\n    name: lateral", "  - type: dual_bar\n    name: lateral");
+    char *b2 = replace1(b1, "    tune: 4/rev\n    eta: 0.03\npublished:",
+                        "    eta: 0.03\n    lambda: 3\n    K3: \"60 lbf/in\"\n    weight3: \"6 lbf\"\n"
+                        "    weight: \"18 lbf\"\npublished:");
+    char *b3 = replace1(b0, "    tune: 4/rev\n    eta: 0.03\npublished:", "    eta: 0.03\n    weight: \"18 lbf\"\npublished:");
+    iso_transient_result rd, rb;
+    memset(&rd, 0, sizeof rd);
+    memset(&rb, 0, sizeof rb);
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.6;
+    s.load_factor_g = 3.0;
+    s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    if (tu_check(b2 && b3, "bo105 variants built") &&
+        run_text(b2, &s, &rd, "bo105, lateral dual bar, z/pitch") == ISO_OK &&
+        run_text(b3, &s, &rb, "bo105, lateral plain bar, z/pitch") == ISO_OK) {
+        tu_check(rd.ndof == 4 && rb.ndof == 4, "bo105 z/pitch: 4 DOF with the lateral dual bar dropped (%zu, %zu)",
+                 rd.ndof, rb.ndof);
+        tu_close(rd.lowest_hz, rb.lowest_hz, 1e-12, 0, "bo105 z/pitch: lowest elastic mode, dual vs plain lateral");
+        tu_close(rd.vibratory_m, rb.vibratory_m, 1e-12, 0, "bo105 z/pitch: vibratory, dual vs plain lateral");
+        tu_close(rd.steady_m, rb.steady_m, 1e-12, 0, "bo105 z/pitch: steady, dual vs plain lateral");
+    }
+    iso_transient_result_free(&rd);
+    iso_transient_result_free(&rb);
+    free(b0);
+    free(b1);
+    free(b2);
+    free(b3);
+}
+
+/* Modal peaks between samples: case 17 (+3 g, 0.6 s), whose largest
+ * free-vibration peak at DAVI-1 is 4 ms after T, in a lobe that straddles
+ * t = T. The first and last samples of each range are always refined, so
+ * the figures are the same from 5 steps per period up (they were 1.5 % low
+ * at 5-10 steps per period: the edge sample had no parabola to rank it). */
+static void test_edge_peaks(void)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = iso_model_create();
+    iso_transient *t = iso_transient_create();
+    const char *rel = "problems/kaman1968/case17.yaml";
+    if (tu_check(iso_spec_load_file(sp, tu_path(rel), NULL) == ISO_OK, "%s", rel) &&
+        tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "%s model", rel)) {
+        static const double S[] = {400, 40, 20, 10, 5};
+        double ref[2] = {0, 0};
+        for (size_t k = 0; k < sizeof S / sizeof S[0]; k++) {
+            iso_transient_settings s;
+            iso_transient_settings_default(&s);
+            s.duration_s = 0.6;
+            s.load_factor_g = 3.0;
+            s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+            s.method = ISO_TRANSIENT_MODAL;
+            s.histories = 0;
+            s.steps_per_period = S[k];
+            iso_transient_result r;
+            memset(&r, 0, sizeof r);
+            if (run(t, m, iso_spec_case(sp), &s, &r, "case 17 modal") == ISO_OK) {
+                double v = fabs(r.vibratory_deflection_m[0]), p = fabs(r.vibratory_pitch_rad);
+                if (k == 0) {
+                    ref[0] = v, ref[1] = p;
+                    printf("case 17 modal, 400 steps per period: DAVI-1 vibratory %.8f in, pitch %.8f deg\n", v / IN,
+                           p * 180 / ISO_PI);
+                } else {
+                    tu_close(v, ref[0], 1e-9, 0, "case 17 DAVI-1 vibratory at %g steps per period vs 400", S[k]);
+                    tu_close(p, ref[1], 1e-9, 0, "case 17 vibratory pitch at %g steps per period vs 400", S[k]);
+                }
+            }
+            iso_transient_result_free(&r);
+        }
+    }
+    iso_transient_destroy(t);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -972,6 +1128,8 @@ int main(int argc, char **argv)
     test_two_body();
     test_case33();
     test_pitch_sign();
+    test_eta_frequency();
+    test_edge_peaks();
     test_energy_convergence();
     test_dual_bar();
     test_settings_and_api();

@@ -63,6 +63,7 @@ int cmd_transient(int argc, char **argv)
     if (st_spec->dofs_given) s.dofs = st_spec->dofs;
     if (st_spec->method_given) s.method = st_spec->method;
     if (st_spec->steps_given) s.steps_per_period = st_spec->steps_per_period;
+    if (st_spec->eta_omega > 0) s.eta_omega = st_spec->eta_omega;
     int have_T = st_spec->duration_given, have_n = st_spec->load_given;
     if (have_T) s.duration_s = st_spec->duration_s;
     if (have_n) s.load_factor_g = st_spec->load_factor_g;
@@ -109,6 +110,10 @@ int cmd_transient(int argc, char **argv)
         rc = cli_exit_code(st);
         goto done;
     }
+    if (r.method == ISO_TRANSIENT_MODAL && s.refine_peaks && s.steps_per_period < 5)
+        fprintf(stderr, "isotune transient: warning: %g steps per period: below 5, a peak of the response "
+                        "can fall between samples, and the figures come out low (docs/transient.md)\n",
+                s.steps_per_period);
     cli_out out;
     if ((rc = cli_out_open(&out, "transient", opath))) goto done;
     double travel = st_spec->allowed_travel_m;
