@@ -85,9 +85,15 @@ iso_status iso_report_published_text(FILE *out, const iso_spec *spec, const iso_
         else if (isinf(row.observed)) /* an exact notch, an undamped resonance */
             fprintf(out, "  %-44s %-16s computed %-10s %s\n", row.what, row.stmt, "unbounded",
                     row.pass ? "ok" : "DIFFERS");
-        else
-            fprintf(out, "  %-44s %-16s computed %-10.4g %s\n", row.what, row.stmt, row.observed,
-                    row.pass ? "ok" : "DIFFERS");
+        else if (row.pass)
+            fprintf(out, "  %-44s %-16s computed %-10.4g ok\n", row.what, row.stmt, row.observed);
+        else {
+            /* Every digit: 4 could round a value just outside the statement
+             * onto its bound (0.1169977 shown as 0.117 beside ">= 0.117"). */
+            char num[40];
+            iso_fmt_num(num, row.observed);
+            fprintf(out, "  %-44s %-16s computed %-10s DIFFERS\n", row.what, row.stmt, num);
+        }
         const iso_published *p = iso_spec_published(spec, i);
         if (p->source[0]) fprintf(out, "      source: %s\n", p->source);
     }

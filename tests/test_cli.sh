@@ -523,6 +523,14 @@ sed 's|^    min: 10$|    min: 1000|' "$SRC/problems/iris/bo105.yaml" >"$TMP/pub.
 run solve "$TMP/pub.yaml"
 [ "$rc" = 10 ] && [[ $out == *"effectivity z at 4/rev"*"DIFFERS"* ]] && [[ $err == *"1 of 2 published figures not reproduced (first: effectivity z at 4/rev"* ]]
 check "solve: a published figure not reproduced: exit 10" $? "$rc ($err)" "10, DIFFERS, stderr"
+# A value just outside its statement is shown with every digit: with 4 it
+# read "computed 0.117 DIFFERS" beside ">= 0.117" (bucket width 0.1169977).
+sed 's|^    value: 0.117$|    min: 0.117|; /^    tolerance: 0.003$/d' "$SRC/problems/iris/bo105-bench.yaml" >"$TMP/pubmin.yaml"
+run solve "$TMP/pubmin.yaml"
+row=$(printf '%s\n' "$out" | grep '^  bucket_width_fraction')
+[ "$rc" = 10 ] && [[ $row == *">= 0.117"*"computed 0.11699"*"DIFFERS"* ]]
+check "solve: a published figure just outside its bound shows its digits" $? "$rc '$row'" \
+    "10, '>= 0.117 computed 0.11699... DIFFERS'"
 run solve "$SRC/problems/iris/bo105.yaml"
 [ "$rc" = 0 ] && [[ $out != *"DIFFERS"* ]]
 check "solve: the bundled published figures reproduce: exit 0" $? "$rc ($err)" 0

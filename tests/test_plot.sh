@@ -163,6 +163,17 @@ n9=$(awk '/^# index/ {b = /Table IX/} b && !/^#/ && NF' "$TMP/p.dat" | wc -l)
 [ "$n9" = 4 ] && grep -q '^0.05 91.602' "$TMP/p.dat" && grep -q '^0.125 36.64' "$TMP/p.dat"
 check "Table IX points in p.dat: 4, from 0.05 in 91.602 lb to 0.125 in 36.64 lb" $? "$n9" 4
 
+# A sweep with no feasible point: exit 5 (no front), and the figure draws its
+# points as "limit not met", not as feasible points off the front.
+run pareto "$TABLE9" --objectives static_deflection,isolator_weight --points 3 --range "10 lb:40 lb" \
+    --plot "$TMP/pinf.svg"
+nbad=$(awk '/^# index/ {b = /without a feasible design/} b && !/^#/ && NF' "$TMP/pinf.dat" | wc -l)
+[ "$rc" = 5 ] && [[ $err == *"no front"* ]] && [ "$nbad" = 3 ] && ! grep -q 'not on the front' "$TMP/pinf.gp"
+check "pareto, no feasible point: exit 5, its 3 points drawn as 'limit not met'" $? "$rc, $nbad points ($err)" \
+    "5, 3 points"
+svg "infeasible sweep figure: one series, limit not met" "$TMP/pinf.svg" --series 1 \
+    --titles 'limit not met (no feasible design)'
+
 "$BIN" "${TRANS[@]}" >"$TMP/tran.txt" 2>/dev/null
 run "${TRANS[@]}" --plot "$TMP/t.svg"
 [ "$rc" = 0 ]

@@ -388,6 +388,13 @@ int cmd_pareto(int argc, char **argv)
                : iso_report_pareto_text(out.f, spec, pa, cp);
     rc = cli_out_finish(&out, "pareto", st);
     if (!rc && plot) rc = cli_plot_pareto(plot, spec, pa);
+    /* A sweep in which no point found a feasible design has no front: that
+     * is the outcome optimize calls infeasible, not a front. */
+    if (!rc && !sig && !iso_pareto_summary_of(pa)->interrupted && iso_pareto_summary_of(pa)->n_front == 0) {
+        fprintf(stderr, "isotune pareto: %s: none of the %zu points has a feasible design: no front (exit %d)\n",
+                path, np, EXIT_INFEASIBLE);
+        rc = EXIT_INFEASIBLE;
+    }
     if (!rc && (sig || iso_pareto_summary_of(pa)->interrupted)) {
         int sg = sig ? sig : cli_signal_pending() ? cli_signal_pending() : SIGINT;
         fprintf(stderr, "isotune pareto: interrupted by signal %d: the points computed so far are reported "

@@ -620,20 +620,30 @@ static int draw_pareto(const char *cmd, const char *path, json_object *res, cons
     char head[320];
     snprintf(head, sizeof head, "%s %s (points on the front, by the swept quantity)", lx, ly);
     /* Front points sorted by x: the chains are in limit order already. */
-    int ifr = -1, ioff = -1, iknee = -1, it9 = -1;
-    for (int pass = 0; pass < 2; pass++) {
+    /* Three series: the front, the feasible points off it (dominated or
+     * duplicates), and the points whose run ended without a feasible design
+     * (infeasible, failed): those violate their limit, so drawing them as
+     * "not on the front" would show an unmet limit as a met one. */
+    int ifr = -1, ioff = -1, ibad = -1, iknee = -1, it9 = -1;
+    static const char *const series[3] = {NULL, "the feasible points not on the front",
+                                          "the points without a feasible design (limit not met)"};
+    for (int pass = 0; pass < 3; pass++) {
         int open = -1;
         for (size_t i = 0; i < jlen(pts); i++) {
             json_object *p = json_object_array_get_idx(pts, i);
             json_object *on = jget(p, "on_front");
             int front = on && json_object_get_boolean(on);
+            const char *st = jstr(p, "status");
+            int feasible = st && (!strcmp(st, "optimal") || !strcmp(st, "feasible"));
+            int cls = front ? 0 : feasible ? 1 : 2;
             double x = jnum(p, kx), y = jnum(p, ky);
-            if (!isfinite(x) || !isfinite(y) || front != (pass == 0)) continue;
-            if (open < 0) open = fig_block(&F, pass == 0 ? head : "the points not on the front");
+            if (!isfinite(x) || !isfinite(y) || cls != pass) continue;
+            if (open < 0) open = fig_block(&F, pass == 0 ? head : series[pass]);
             fprintf(F.dat.f, "%.10g %.10g\n", x * sx, y * sy);
         }
         if (pass == 0) ifr = open;
-        else ioff = open;
+        else if (pass == 1) ioff = open;
+        else ibad = open;
     }
     json_object *knee = jget(res, "knee");
     double kidx = jnum(knee, "index");
@@ -651,8 +661,8 @@ static int draw_pareto(const char *cmd, const char *path, json_object *res, cons
         for (size_t i = 0; i < sizeof table9_in / sizeof table9_in[0]; i++)
             fprintf(F.dat.f, "%.10g %.10g\n", table9_in[i] * ISO_IN * sx, table9_lb[i] * ISO_LBF * sy);
     }
-    if (ifr < 0 && ioff < 0) {
-        fprintf(stderr, "isotune %s: %s: the front has no feasible point to draw\n", cmd, path);
+    if (ifr < 0 && ioff < 0 && ibad < 0) {
+        fprintf(stderr, "isotune %s: %s: the front has no point to draw\n", cmd, path);
         fig_close(&F, 0);
         return EXIT_INPUT;
     }
@@ -667,6 +677,9 @@ static int draw_pareto(const char *cmd, const char *path, json_object *res, cons
     if (ioff >= 0)
         fprintf(g, "%s  dat index %d using 1:2 with points pt 6 ps 1.1 lc rgb '#7f7f7f' title 'not on the front'", SEP,
                 ioff);
+    if (ibad >= 0)
+        fprintf(g, "%s  dat index %d using 1:2 with points pt 2 ps 1.3 lw 2 lc rgb '#d62728' title 'limit not met "
+                   "(no feasible design)'", SEP, ibad);
     if (it9 >= 0)
         fprintf(g, "%s  dat index %d using 1:2 with points pt 4 ps 2.2 lw 2 lc rgb '#ff7f0e' title 'Kaman 1968, Table IX'",
                 SEP, it9);

@@ -23,7 +23,7 @@ const char cli_exit_help[] =
     "     be set up\n"
     "  3  the model cannot be solved: a mechanism, a singular matrix, a LAPACK failure\n"
     "  4  output could not be written, or out of memory\n"
-    "  5  optimize: infeasible (no feasible point found)\n"
+    "  5  optimize: infeasible (no feasible point found); pareto: no point feasible, no front\n"
     "  6  optimize: failed (the optimizer broke down)\n"
     "  7  batch: some cases failed (each has DIR/<stem>.error.json; the others are done)\n"
     "  8  optimize: feasible, but not proven optimal (a limit, or the KKT check failed);\n"
