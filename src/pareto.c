@@ -836,7 +836,13 @@ iso_status iso_pareto_write_point_spec(iso_pareto *pa, size_t i, FILE *out)
             iso_opt_outcome_name(pt->outcome));
     fprintf(out, "# at this design: %s = %.17g, %s = %.17g (SI)\n", pa->set.objectives[0], pt->value[0],
             pa->set.objectives[1], pt->value[1]);
-    iso_status st = iso_problem_write_spec(pa->p, pt->x, out);
+    /* The spec carries the point's limit on B (its constraint's max where
+     * the source states it), so that it re-optimizes at this point; the
+     * problem's own limit is put back after. */
+    double keep = iso_problem_constraint_limit(pa->p, pa->con);
+    iso_status st = iso_problem_update_constraint_limit(pa->p, pa->con, pt->limit);
+    if (st == ISO_OK) st = iso_problem_write_spec(pa->p, pt->x, out);
     if (st != ISO_OK) iso_fmt(pa->msg, sizeof pa->msg, "%s", iso_problem_message(pa->p));
-    return st;
+    iso_status s2 = iso_problem_update_constraint_limit(pa->p, pa->con, keep);
+    return st != ISO_OK ? st : s2;
 }

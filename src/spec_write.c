@@ -314,6 +314,12 @@ static int reload_matches(const iso_design_view *o, const char *text, size_t len
                     ok = 0;
                 }
             }
+        const design_desc *db = iso_spec_design(b);
+        for (size_t k = 0; ok && db && k < db->n_con && k < o->d->n_con; k++)
+            if (!same(db->con[k].limit, o->d->con[k].limit, 0)) {
+                iso_fmt(why, wn, "the edited text reloads with the limit of constraints[%zu] different", k);
+                ok = 0;
+            }
     }
     iso_spec_destroy(b);
     return ok;
@@ -354,6 +360,22 @@ static void copy_aligned(wbuf *w, const char *s, size_t n, long *grow)
 
 /* 1: the user's text with the design's values written to buf; 0: why says
  * why not (the full form is written instead); -1: out of memory. */
+/* The note of constraint k's limit (its max: or min: scalar): the first
+ * such note from the item's mark up to the next item's; -1 if none. */
+static long con_limit_note(const spec_units *u, const design_desc *d0, size_t k)
+{
+    const design_item *it = &d0->con[k], *nx = k + 1 < d0->n_con ? &d0->con[k + 1] : NULL;
+    const char *key = it->is_min ? "min" : "max";
+    for (size_t i = 0; i < u->n; i++) {
+        const su_note *t = &u->notes[i];
+        if (t->item != -1 || strcmp(t->key, key)) continue;
+        if (t->line < it->line || (t->line == it->line && t->col < it->col)) continue;
+        if (nx && (t->line > nx->line || (t->line == nx->line && t->col >= nx->col))) continue;
+        return (long)i;
+    }
+    return -1;
+}
+
 static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn, int *renamed)
 {
     const iso_spec *sp = o->spec;
@@ -427,6 +449,23 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn,
                 break;
             }
         }
+    }
+    /* Constraint limits the problem changed (a Pareto point's limit on its
+     * swept quantity): written where the source states them, so the spec
+     * re-optimizes at that point. A limit that is not one noted value of the
+     * source (a limit the problem added) is named in the header instead. */
+    const design_desc *d0 = iso_spec_design(sp);
+    for (size_t k = 0; d0 && rc == 1 && k < d0->n_con && k < o->d->n_con; k++) {
+        double l0 = d0->con[k].limit, l1 = o->d->con[k].limit;
+        if (l0 == l1) continue;
+        long i = con_limit_note(u, d0, k);
+        if (i < 0 || !same(u->notes[i].si, l0, 0)) {
+            iso_fmt(why, wn, "the limit of constraints[%zu] is not one value of the source", k);
+            rc = 0;
+            break;
+        }
+        newv[i] = l1;
+        chg[i] = 1;
     }
     for (size_t i = 0; i < u->n && rc == 1; i++) {
         if (!chg[i]) continue;
@@ -557,6 +596,12 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
         fmt_value(num, sizeof num, o->v[k], uf);
         wfmt(out, "#   %q = %s%s%s\n", o->d->vars[k].name, num, un[0] ? " " : "", un);
     }
+    /* A constraint the problem added has no place in the source's text. */
+    const design_desc *d0 = iso_spec_design(sp);
+    for (size_t k = d0 ? d0->n_con : 0; k < o->d->n_con; k++)
+        wfmt(out, "# Not in the constraints below: %s %s %.17g (SI), a constraint of the problem that wrote\n"
+                  "# this spec; add it to re-optimize at this design.\n",
+             o->d->con[k].qd->name, o->d->con[k].is_min ? ">=" : "<=", o->d->con[k].limit);
     size_t wr = fwrite(w.b, 1, w.n, out);
     free(w.b);
     if (wr != w.n || ferror(out)) {

@@ -299,6 +299,18 @@ static void resolve(void)
             tu_close(sol.static_deflection_m, q->value[1], 1e-9, 0, "point %zu re-solves: deflection", i);
             worst = fmax(worst, fmax(rel_err(sol.isolator_weight_n, q->value[0]),
                                      rel_err(sol.static_deflection_m, q->value[1])));
+            /* The spec's static_deflection constraint carries the point's
+             * limit (it kept the source's 0.10 in), so optimize on it
+             * re-optimizes at this point. */
+            iso_problem *pp = iso_problem_create();
+            if (tu_check(iso_problem_setup(pp, sp) == ISO_OK, "point %zu: problem: %s", i, iso_problem_message(pp))) {
+                size_t c = iso_problem_find_constraint(pp, "static_deflection");
+                tu_check(c != ISO_NOT_FOUND, "point %zu: a static_deflection constraint", i);
+                if (c != ISO_NOT_FOUND)
+                    tu_close(iso_problem_constraint_limit(pp, c), q->limit, 1e-14, 0,
+                             "point %zu: its spec's static_deflection limit is the point's", i);
+            }
+            iso_problem_destroy(pp);
         }
         iso_solution_free(&sol);
         iso_model_destroy(m);
