@@ -752,6 +752,10 @@ typedef struct {
      *  springs); 1: to every element, springs too. Each value replaces the
      *  element's own eta (or c). */
     int all_elements;
+    /** 1: each value also replaces every dual bar's absorber damping (eta3,
+     *  or c3 when viscous), so the unit's whole damping is traded; 0
+     *  (default): the absorbers keep the spec's eta3 and c3. */
+    int absorbers;
     int direction;     /**< ISO_X..ISO_YAW; default ISO_Z */
     /** rad/s: the frequency of the notch-depth figure; 0 (default): N/rev. */
     double omega_notch;

@@ -328,6 +328,10 @@ iso_status iso_damping_trade(const iso_model_def *def, const iso_case *c,
             if (!ds->all_elements && el[i].kind == ISO_ELEMENT_SPRING) continue;
             if (ds->viscous) el[i].c = values[v];
             else el[i].eta = values[v];
+            if (ds->absorbers && el[i].kind == ISO_ELEMENT_DUAL_BAR) {
+                if (ds->viscous) el[i].c3 = values[v];
+                else el[i].eta3 = values[v];
+            }
         }
         iso_damping_point *p = &out[v];
         memset(p, 0, sizeof *p);

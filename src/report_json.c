@@ -732,6 +732,7 @@ iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_ca
     json_object *set = OBJ();
     ADD(set, "damping", STR(s->viscous ? "viscous" : "loss_factor"));
     ADD(set, "applied_to", STR(s->all_elements ? "all_elements" : "bars"));
+    ADD(set, "absorbers", BOOL(s->absorbers));
     ADD(set, "direction", STR(iso_direction_name(s->direction)));
     ADD(set, "notch_frequency_hz", NUM((s->omega_notch > 0 ? s->omega_notch : wn) / ISO_HZ));
     ADD(set, "from_hz", NUM(s->f_lo_hz > 0 ? s->f_lo_hz : 0.1 * wn / ISO_HZ));

@@ -660,7 +660,8 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
                  "%.5g to %.5g Hz (%zu points)\n",
             iso_direction_name(s->direction),
             s->viscous ? "viscous C (" : "loss factor eta", s->viscous ? u.damp : "", s->viscous ? ")" : "",
-            s->all_elements ? "every element" : "every bar",
+            s->absorbers ? (s->all_elements ? "every element and absorber" : "every bar and absorber")
+                         : (s->all_elements ? "every element" : "every bar"),
             (s->omega_notch > 0 ? s->omega_notch : wn) / ISO_HZ,
             s->f_lo_hz > 0 ? s->f_lo_hz : 0.1 * wn / ISO_HZ,
             s->f_hi_hz > 0 ? s->f_hi_hz : 3.0 * wn / ISO_HZ, s->n_points);

@@ -389,6 +389,58 @@ static void test_absorber_modes(void)
     free(base);
 }
 
+/* The damping trade on dual bars: bo105's vertical units as dual bars
+ * tuned to 4/rev (N/rev) and 8/rev, with a damped absorber (eta3 0.01).
+ * eta = 0 on the bars alone leaves the absorber's damping: a finite notch
+ * (about 700); with absorbers = 1 the value goes to eta3 too, and eta = 0
+ * gives back the exact notch; the spec's eta3 is not changed either way. */
+static void test_damping_absorbers(void)
+{
+    char *base = tu_read_file(tu_path("problems/iris/bo105.yaml"));
+    char *a = base ? replace1(base, "  - type: bar\n    name: vertical", "  - type: dual_bar\n    name: vertical") : NULL;
+    char *b = a ? replace1(a, "    tune: 4/rev\n    eta: 0.0354",
+                           "    eta: 0.0354\n    lambda: 3\n    weight3: \"12 lbf\"\n    eta3: 0.01\n"
+                           "    notches: [4/rev, 8/rev]") : NULL;
+    iso_spec *sp = iso_spec_create();
+    char msg[512] = "";
+    if (tu_check(b && iso_spec_load_string(sp, b, strlen(b), "dual bo105", NULL) == ISO_OK, "dual bo105: %s",
+                 iso_spec_message(sp))) {
+        iso_damping_settings ds;
+        iso_damping_settings_default(&ds);
+        ds.n_points = 200;
+        const double vals[2] = {0, 0.02};
+        iso_damping_point p0[2], p1[2];
+        ds.absorbers = 0;
+        iso_status s0 = iso_damping_trade(iso_spec_model_def(sp), iso_spec_case(sp), NULL, &ds, 2, vals, p0, msg,
+                                          sizeof msg);
+        tu_check(s0 == ISO_OK, "dual bo105 trade: %s", msg);
+        ds.absorbers = 1;
+        iso_status s1 = iso_damping_trade(iso_spec_model_def(sp), iso_spec_case(sp), NULL, &ds, 2, vals, p1, msg,
+                                          sizeof msg);
+        tu_check(s1 == ISO_OK, "dual bo105 trade, absorbers: %s", msg);
+        if (s0 == ISO_OK && s1 == ISO_OK) {
+            printf("dual bo105 damping trade: eta 0: E(N/rev) %g (absorbers keep eta3 0.01), %g (absorbers too)\n",
+                   p0[0].effectivity_notch, p1[0].effectivity_notch);
+            tu_check(isfinite(p0[0].effectivity_notch) && p0[0].effectivity_notch > 100 &&
+                         p0[0].effectivity_notch < 1e4,
+                     "eta 0 on the bars, eta3 0.01 kept: a finite notch (%g)", p0[0].effectivity_notch);
+            tu_check(isinf(p1[0].effectivity_notch), "eta 0 on bars and absorbers: the exact notch (%g)",
+                     p1[0].effectivity_notch);
+            tu_check(p1[1].effectivity_notch < p0[1].effectivity_notch,
+                     "eta 0.02 on the absorbers too (eta3 0.02 > 0.01): a shallower notch (%g < %g)",
+                     p1[1].effectivity_notch, p0[1].effectivity_notch);
+        }
+        const iso_model_def *d = iso_spec_model_def(sp);
+        for (size_t i = 0; i < d->n_elements; i++)
+            if (d->elements[i].kind == ISO_ELEMENT_DUAL_BAR)
+                tu_check(d->elements[i].eta3 == 0.01, "the spec's eta3 unchanged (%g)", d->elements[i].eta3);
+    }
+    iso_spec_destroy(sp);
+    free(a);
+    free(b);
+    free(base);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -397,5 +449,6 @@ int main(int argc, char **argv)
     test_lag_formula();
     test_spec_keys();
     test_damping_trade();
+    test_damping_absorbers();
     return tu_done();
 }

@@ -12,13 +12,14 @@
 
 static double f0, f1;
 static long npoints;
-static int linear, csv, json, all_elements;
+static int linear, csv, json, all_elements, absorbers;
 static const char *eta_list, *c_list, *dir_name, *opath;
 static const char *const dirs[] = {"x", "y", "z", "roll", "pitch", "yaw", NULL};
 static const cli_opt opts[] = {
     {"--eta", CLI_STRING, &eta_list, 0, 0, 0, NULL, NULL},
     {"--c", CLI_STRING, &c_list, 0, 0, 0, NULL, NULL},
     {"--all-elements", CLI_FLAG, &all_elements, 0, 0, 0, NULL, NULL},
+    {"--absorbers", CLI_FLAG, &absorbers, 0, 0, 0, NULL, NULL},
     {"--direction", CLI_CHOICE, &dir_name, 0, 0, 0, dirs, "x, y, z, roll, pitch or yaw"},
     {"--from", CLI_DOUBLE, &f0, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
     {"--to", CLI_DOUBLE, &f1, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
@@ -29,12 +30,12 @@ static const cli_opt opts[] = {
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_damping_cmd = {
-    "damping", "SPEC --eta LIST | --c LIST [--all-elements] [--direction D]\n"
+    "damping", "SPEC --eta LIST | --c LIST [--all-elements] [--absorbers] [--direction D]\n"
                "             [--from HZ --to HZ] [--points N] [--linear] [--csv|--json] [-o FILE]",
     "damping trade (1968 Figure 29): for each loss factor (--eta 0,0.01,0.05) or viscous C\n"
     "      (--c, in the unit the table shows: the spec's own C unit, else lb s/ft or N s/m)\n"
-    "      applied to every bar (--all-elements:\n"
-    "      every element), the effectivity at N/rev (notch depth), the minimum over the sweep\n"
+    "      applied to every bar (--all-elements: every element; --absorbers: the dual bars'\n"
+    "      absorbers too, eta3 or C3, which otherwise keep the spec's), the effectivity at N/rev (notch depth), the minimum over the sweep\n"
     "      and the resonance peaks (local minima with E < 1). Defaults: --direction z, sweep\n"
     "      0.1 to 3 x N/rev, 2000 log-spaced points",
     opts, sizeof opts / sizeof opts[0], 1, 1};
@@ -102,6 +103,7 @@ int cmd_damping(int argc, char **argv)
     iso_damping_settings_default(&s);
     s.viscous = c_list != NULL;
     s.all_elements = all_elements;
+    s.absorbers = absorbers;
     if (dir_name)
         for (int d = 0; d < ISO_NDIR; d++)
             if (!strcmp(dir_name, iso_direction_name(d))) s.direction = d;
