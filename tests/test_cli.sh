@@ -227,6 +227,11 @@ check "check on a bad spec: exit code" $? "$rc (stderr: $err)" 2
 
 # ------------------------------------------------------------------------
 # transmissibility: bench rigs and aircraft elements
+# A load that does not deflect the element (z on the lateral bar): exit 1
+# naming the cause, not a frequency "beyond the model".
+run transmissibility "$SRC/problems/iris/bo105.yaml" --from 20 --to 30 --points 11 --element lateral --load z
+[ "$rc" = 1 ] && [[ $err == *"does not deflect \"lateral\""*"choose --load"* ]] && [[ $err != *"beyond"* ]]
+check "transmissibility: a load that does not deflect the element" $? "$rc ($err)" "1, 'does not deflect'"
 
 DUAL="$SRC/problems/iris/bo105-dual-bench.yaml"
 run transmissibility "$DUAL" --from 10 --to 80 --points 200 --csv

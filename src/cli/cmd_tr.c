@@ -76,6 +76,18 @@ int cmd_tr(int argc, char **argv)
         if (!w || !v) st = ISO_ERR_NOMEM;
     }
     if (st == ISO_OK) st = iso_tr_sweep(tr, n, w, v);
+    /* TR not a number at every frequency: the load does not deflect the
+     * element at all (0/0), which no frequency range mends. */
+    size_t n_nan = 0;
+    for (size_t k = 0; k < n && st == ISO_OK; k++) n_nan += isnan(v[2 * k]) || isnan(v[2 * k + 1]);
+    if (st == ISO_OK && n_nan == n && !iso_spec_bench(spec)) {
+        const iso_element *e = iso_model_element(model, (size_t)iso_model_find_element(model, elname));
+        rc = cli_usage_error(&cli_tr_cmd, "a hub load along %s does not deflect \"%s\" (dir [%g, %g, %g]): TR is 0/0 at "
+                                          "every frequency; choose --load along the element's direction",
+                             load ? load : "the element's axis", which, e ? e->dir[0] : NAN, e ? e->dir[1] : NAN,
+                             e ? e->dir[2] : NAN);
+        goto done;
+    }
     /* An end where TR is not a number is beyond the model: the command
      * line's fault (exit 1), not the spec's. */
     for (int e = 0; e < 2 && st == ISO_OK; e++) {
