@@ -415,9 +415,18 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
         (dd->obj[0].qd->unit == QU_LENGTH || dd->obj[0].qd->unit == QU_FORCE)) {
         ou = dd->obj[0].qd->unit == QU_LENGTH ? du.defl : du.force;
         of = dd->obj[0].qd->unit == QU_LENGTH ? du.defl_f : du.force_f;
+    } else if (dd && dd->n_obj >= 1) {
+        /* Terms of one plain kind (-ln E, a ratio) have no unit: say none
+         * rather than "SI", as the JSON's objective_unit "" does. */
+        int plain = 1;
+        for (size_t i = 0; i < dd->n_obj; i++) plain &= dd->obj[i].qd && dd->obj[i].qd->unit == QU_NONE;
+        if (plain) ou = "(a plain number)";
     }
-    fprintf(out, "\n  %-26s %16.7g %16.7g (scaled: 1 at the start; unscaled %.7g -> %.7g %s)\n",
-            "objective", v.f0, r->f, v.obj0 / of, v.obj1 / of, ou);
+    /* Only weight-like terms are scaled by their start value; -ln E terms
+     * are not, so "1 at the start" holds only when the start reads 1. */
+    int scaled1 = fabs(fabs(v.f0) - 1) <= 1e-12;
+    fprintf(out, "\n  %-26s %16.7g %16.7g (%s; unscaled %.7g -> %.7g %s)\n", "objective", v.f0, r->f,
+            scaled1 ? "scaled: 1 at the start" : "as the optimizer sees it", v.obj0 / of, v.obj1 / of, ou);
     const iso_disp_units cu = iso_display_units(spec);
     fprintf(out, "\n  %-44s %12s %12s %10s  (deflections in %s, forces in %s)\n", "constraint", "value", "limit",
             "margin", cu.defl, cu.force);
