@@ -366,6 +366,15 @@ iso_status iso_newac_design_make(const iso_newac_settings *s, iso_newac_design *
     if (s->blades < bmin || s->blades > bmax)
         add_warning(d, "%d blades is outside the 1968 %s family's %d-%d", s->blades,
                     s->compound ? "compound" : "helicopter", bmin, bmax);
+    /* A given rpm far from the family's moves N/rev, and the bar mass goes
+     * as 1 / (N Omega)^2: at 1 rpm the bars would weigh 300 x the aircraft. */
+    if (d->rotor_omega_given && (d->rotor_omega < 0.5 * d->rotor_omega_fit || d->rotor_omega > 2 * d->rotor_omega_fit))
+        add_warning(d, "%.6g rpm is %.3g x the family's %.6g rpm at this weight: the bars scale as 1/rpm^2",
+                    d->rotor_omega / ISO_RPM, d->rotor_omega / d->rotor_omega_fit, d->rotor_omega_fit / ISO_RPM);
+    double bars_w = 4 * d->bar_mass * d->gravity;
+    if (bars_w > 0.1 * d->gross_weight_n)
+        add_warning(d, "the four bars weigh %.4g lb, %.3g %% of the gross weight: no practical isolator",
+                    bars_w / ISO_LBF, 100 * bars_w / d->gross_weight_n);
     return ISO_OK;
 }
 

@@ -251,12 +251,20 @@ static void tr_figures_text(FILE *out, const iso_tr_result *r, double lo_hz, dou
             fprintf(out, "            bucket at TR 0.1: open (TR stays under 0.1 from %s to %s)\n", lo, hi);
         }
     }
+    size_t outside = 0;
     for (size_t i = 0; i < r->n_resonances; i++) {
-        if (r->resonance_hz[i] < lo_hz || r->resonance_hz[i] > hi_hz) continue;
+        if (r->resonance_hz[i] < lo_hz || r->resonance_hz[i] > hi_hz) {
+            outside++;
+            continue;
+        }
         fprintf(out, "  resonance %10.4f Hz   TR ", r->resonance_hz[i]);
         if (isfinite(r->tr_at_resonance[i])) fprintf(out, "%.4g\n", r->tr_at_resonance[i]);
         else fprintf(out, "unbounded (undamped)\n");
     }
+    /* The JSON lists every resonance; the text those of the sweep. */
+    if (outside)
+        fprintf(out, "  (%zu more resonance%s outside the sweep; --json lists them all)\n", outside,
+                outside > 1 ? "s" : "");
 }
 
 static iso_status tr_csv(FILE *out, size_t n, const double *omega, const double *hz, const double *tr)

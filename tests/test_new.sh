@@ -92,6 +92,12 @@ expect_grep "500 lb: warning in the header" "# WARNING: gross weight 500 lb is o
 expect_rc "500 lb: check" 0 $?
 "$BIN" new --gross-weight 300000 --blades 9 >/dev/null 2>"$TMP/err"
 expect_grep "9 blades: warning" "9 blades is outside the 1968 helicopter family's 2-7" "$TMP/err"
+# A given rpm far from the family's: the bars (1/rpm^2) outweigh the aircraft.
+"$BIN" new --gross-weight 16800 --blades 4 --rpm 1 >/dev/null 2>"$TMP/err"
+expect_grep "--rpm 1: rpm warning" "1 rpm is 0.00442 x the family's 226.142 rpm" "$TMP/err"
+expect_grep "--rpm 1: bar weight warning" "the four bars weigh 5.074e+06 lb" "$TMP/err"
+"$BIN" new --gross-weight 16800 --blades 4 --rpm 258 >/dev/null 2>"$TMP/err"
+[ -s "$TMP/err" ] && bad "--rpm 258 (1.14 x the family's): unexpected warning: $(cat "$TMP/err")" || ok
 
 # --- usage errors: exit 1, the option named ----------------------------------
 usage() { # DESCRIPTION PATTERN ARGS...
