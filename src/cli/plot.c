@@ -30,12 +30,16 @@ static plot_format format_of(const char *path)
     return FMT_BAD;
 }
 
+/* The option that named the figure: `isotune plot --out`, else --plot. */
+#define FIG_OPT(cmd) (strcmp((cmd), "plot") ? "--plot" : "--out")
+
 int cli_plot_check(const cli_command *cmd, const char *path)
 {
-    if (!path || !path[0]) return cli_usage_error(cmd, "--plot needs a file name (FILE.svg, .png or .pdf)");
+    const char *opt = FIG_OPT(cmd->name);
+    if (!path || !path[0]) return cli_usage_error(cmd, "%s needs a file name (FILE.svg, .png or .pdf)", opt);
     if (format_of(path) == FMT_BAD)
-        return cli_usage_error(cmd, "--plot %s: the figure's format is given by its extension: .svg, .png or .pdf",
-                               path);
+        return cli_usage_error(cmd, "%s %s: the figure's format is given by its extension: .svg, .png or .pdf",
+                               opt, path);
     return 0;
 }
 
@@ -192,8 +196,8 @@ static int fig_open(fig *F, const char *cmd, const char *path, const char *what,
     F->path = path;
     F->fmt = format_of(path);
     if (F->fmt == FMT_BAD) {
-        fprintf(stderr, "isotune %s: --plot %s: the figure's format is given by its extension: .svg, .png or .pdf\n",
-                cmd, path);
+        fprintf(stderr, "isotune %s: %s %s: the figure's format is given by its extension: .svg, .png or .pdf\n",
+                cmd, FIG_OPT(cmd), path);
         return EXIT_USAGE;
     }
     F->gp_path = path_with(path, ".gp");
@@ -203,7 +207,7 @@ static int fig_open(fig *F, const char *cmd, const char *path, const char *what,
         return nomem(cmd);
     }
     if (!strcmp(F->gp_path, path)) {
-        fprintf(stderr, "isotune %s: --plot %s: the figure would overwrite its script\n", cmd, path);
+        fprintf(stderr, "isotune %s: %s %s: the figure would overwrite its script\n", cmd, FIG_OPT(cmd), path);
         fig_free(F);
         return EXIT_USAGE;
     }
