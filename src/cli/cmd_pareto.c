@@ -164,14 +164,24 @@ static int parse_range(const iso_spec *spec, const char *q, double out[2])
     return 0;
 }
 
+/* 1 when the chains spread over MPI ranks. Never inside a pool task (a
+ * batch case, in a forked worker or in a rank's own process): the other
+ * ranks are not running this command, so a collective call would hang and
+ * a rank > 0 would print nothing; nested, the command is the plain one. */
+static int mpi_world(void)
+{
+    if (cli_pool_in_task()) return 0;
+    cli_mpi_init();
+    return cli_mpi_size() > 1;
+}
+
 /* The work directory of this run: DIR/.pareto-work-ID, or a new one under
  * $TMPDIR. ID is this process's pid, or under MPI rank 0's, so that every
  * rank writes its chains where rank 0 reads them (a shared file system). */
 static long run_id(void)
 {
     long id = (long)getpid();
-    cli_mpi_init();
-    if (cli_mpi_size() > 1) {
+    if (mpi_world()) {
         size_t one = 1;
         long *v = cli_mpi_bcast_list(&id, &one);
         if (cli_mpi_rank() > 0 && v) {
@@ -198,7 +208,7 @@ static int make_work(char *work, size_t size)
         return 0;
     }
     const char *t = getenv("TMPDIR");
-    if (cli_mpi_size() > 1) {
+    if (mpi_world()) {
         snprintf(work, size, "%s/isotune-pareto-%ld", t && t[0] ? t : "/tmp", id);
         if (mkdir(work, 0700) == 0 || errno == EEXIST) return 0;
         fprintf(stderr, "isotune pareto: cannot create a work directory %s: %s\n", work, strerror(errno));
@@ -316,7 +326,7 @@ int cmd_pareto(int argc, char **argv)
      * through its chain file and exit code only. */
     cli_pool_opts po = {(int)jobs, 0, isatty(STDERR_FILENO) ? progress : NULL, NULL, 1};
     int sig = cli_pool_run(n_chains, run_chain_task, &ctx, &po, trc);
-    if (cli_mpi_rank() > 0) {
+    if (mpi_world() && cli_mpi_rank() > 0) {
         /* Rank 0 reads the chains and prints the front; the others are done
          * (and must not remove the work directory under it). */
         free(trc);

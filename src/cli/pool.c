@@ -17,8 +17,11 @@ static volatile sig_atomic_t g_signal;  /* the first stopping signal */
 static volatile sig_atomic_t g_count;   /* how many arrived */
 static int g_interrupted;
 /* Inside a task (a forked child, or a rank's in-process task): a pool run
- * there (pareto's chains inside a batch case) is local, never MPI. */
+ * there (pareto's chains inside a batch case) is local, never MPI.
+ * 2: a rank's in-process task (mpi_serve). */
 static int g_in_task;
+/* The stop signal a rank > 0 received while serving (0: none). */
+static volatile sig_atomic_t g_worker_sig;
 
 static void on_signal(int sig)
 {
@@ -28,7 +31,9 @@ static void on_signal(int sig)
 
 int cli_pool_interrupted(void) { return g_interrupted; }
 int cli_pool_stopping(void) { return g_signal; }
-int cli_pool_in_task(void) { return g_in_task; }
+int cli_pool_in_task(void) { return g_in_task != 0; }
+int cli_pool_in_rank_task(void) { return g_in_task == 2; }
+int cli_pool_worker_signal(void) { return g_worker_sig; }
 int cli_pool_signals(void) { return g_count; }
 
 /* A child's end: its task's exit code, or, for a task that stopped on our
@@ -101,9 +106,11 @@ static int run_forked(size_t task, cli_task_fn fn, void *user, double timeout_s)
  * (in-process, or forked when there is a time limit), report its exit code. */
 static void on_worker_signal(int sig)
 {
-    /* The first signal lets the task in process finish (rank 0 stops
-     * handing out work, and mpirun forwards the signal to every rank); a
+    /* The first signal is noted: the task in process stops at its next
+     * check if its command can (signals.c), else finishes, and rank 0
+     * stops handing out work (mpirun forwards the signal to every rank); a
      * second one ends the rank at once. */
+    if (!g_worker_sig) g_worker_sig = sig;
     if (g_count++) {
         signal(sig, SIG_DFL);
         raise(sig);
@@ -117,6 +124,7 @@ static void mpi_serve(cli_task_fn fn, void *user, const cli_pool_opts *opts)
     sa.sa_handler = on_worker_signal;
     sigemptyset(&sa.sa_mask);
     g_count = 0;
+    g_worker_sig = 0;
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
     cli_mpi_send(0, CLI_MPI_READY, 0, 0);
@@ -131,7 +139,7 @@ static void mpi_serve(cli_task_fn fn, void *user, const cli_pool_opts *opts)
         }
         if (tag == CLI_MPI_STOP) break;
         if (tag != CLI_MPI_TASK) continue;
-        g_in_task = 1;
+        g_in_task = opts->timeout_s > 0 ? 1 : 2;
         int r = opts->timeout_s > 0 ? run_forked((size_t)a, fn, user, opts->timeout_s) : fn((size_t)a, user);
         g_in_task = 0;
         fflush(NULL);
@@ -176,10 +184,12 @@ int cli_pool_run(size_t n, cli_task_fn fn, void *user, const cli_pool_opts *opts
     size_t done = 0;
     if (opts->jobs <= 0 && nranks == 1) {
         /* In-process: no isolation, for debugging. */
+        /* Restored, not cleared: this run may itself be inside a task. */
+        int outer = g_in_task;
         for (size_t t = 0; t < n && !g_signal; t++) {
             g_in_task = 1;
             rc[t] = fn(t, user);
-            g_in_task = 0;
+            g_in_task = outer;
             done++;
             if (opts->done) opts->done(t, rc[t], done, n, opts->done_user);
         }

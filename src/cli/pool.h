@@ -78,6 +78,10 @@ int cli_pool_interrupted(void);
 int cli_pool_stopping(void);
 /* 1 inside a task (a forked worker, or a rank's in-process task). */
 int cli_pool_in_task(void);
+/* 1 inside a rank's in-process task (a rank > 0 under MPI, no time limit). */
+int cli_pool_in_rank_task(void);
+/* On a rank > 0: the first stop signal it received while serving, or 0. */
+int cli_pool_worker_signal(void);
 /* Stop signals the last (or current) cli_pool_run received: 2 or more means
  * the user asked twice (the children got SIGKILL). */
 int cli_pool_signals(void);

@@ -28,7 +28,15 @@ int cli_signals_begin(int mode)
 {
     g_sig = 0;
     g_mode = mode;
-    if (mode == CLI_SIG_TOP && cli_pool_in_task()) return 0;
+    if (mode == CLI_SIG_TOP && cli_pool_in_task()) {
+        if (!cli_pool_in_rank_task()) return 0;
+        /* A rank's in-process batch case: it cannot be killed alone, and
+         * mpirun SIGKILLs the whole job about 2 s after forwarding a signal
+         * (rank 0 would then write no summary). So it stops at its next
+         * check, as a pool task does, also on a signal that came before. */
+        g_mode = mode = CLI_SIG_TASK;
+        g_sig = cli_pool_worker_signal();
+    }
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;

@@ -12,7 +12,9 @@
  *     chain, a multistart start): every signal only sets the flag; the pool's
  *     parent escalates to SIGKILL on the user's second signal.
  * Inside a pool task, CLI_SIG_TOP installs nothing: a batch case dies by the
- * signal and is computed again when the batch resumes. */
+ * signal and is computed again when the batch resumes. In a rank's
+ * in-process task (a batch case on a rank > 0 under MPI) it is CLI_SIG_TASK
+ * instead: the case stops at its next check and is computed again. */
 #ifndef ISO_CLI_SIGNALS_H
 #define ISO_CLI_SIGNALS_H
 
