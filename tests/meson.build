@@ -55,8 +55,6 @@ benchmark('pareto51', isotune_exe, args : ['pareto', srcroot / 'problems/kaman19
 bench_robust = executable('bench_robust', 'bench_robust.c',
   link_with : [libisotune, test_util], include_directories : [inc], dependencies : [m_dep])
 benchmark('robust', bench_robust, args : [srcroot])
-test('batch', find_program('test_batch.sh'), args : [isotune_exe.full_path(), srcroot],
-  depends : isotune_exe, timeout : 300, is_parallel : false)
 benchmark('batch', find_program('../scripts/bench_batch.sh'), args : [isotune_exe.full_path(), srcroot],
   depends : isotune_exe, timeout : 600)
 
@@ -90,6 +88,10 @@ test('readme', find_program('python3'), args : [files('test_readme.py'), isotune
 # issue 10: SIGINT / SIGTERM during optimize, pareto and batch (a slowed
 # objective by LD_PRELOAD, so that the signal lands mid-run).
 slow_nlopt = shared_module('slow_nlopt', 'slow_nlopt.c', dependencies : [nlopt_dep, dl_dep])
+# batch: the slowed objective for a SIGTERM to mpirun while ranks are mid-case
+test('batch', find_program('test_batch.sh'), args : [isotune_exe.full_path(), srcroot],
+  env : ['SLOW_NLOPT=' + slow_nlopt.full_path()],
+  depends : [isotune_exe, slow_nlopt], timeout : 300, is_parallel : false)
 test('signals', find_program('test_signals.sh'), args : [isotune_exe.full_path(), srcroot],
   env : ['SLOW_NLOPT=' + slow_nlopt.full_path()],
   depends : [isotune_exe, slow_nlopt], timeout : 300, is_parallel : false)

@@ -13,9 +13,19 @@
 #   is left, no finished result is rewritten, summary.csv always parses;
 # - SIGTERM / SIGINT (twice): exit 143 / 130, nothing partial left;
 # - --case-timeout: a timeout record, no case record, a rerun finishes it;
-# - collect: CSV and JSON over the directory;
-# - mpirun -n 2: the same results as the local batch, spread over both ranks
-#   (skipped with a message where mpirun or MPI support is missing).
+# - collect: CSV and JSON over the directory, the same rows in the same
+#   order as summary.csv, interrupted cases listed, objective_unit;
+# - stale results: a changed spec that then times out, or is another
+#   shard's (pending), shows no old figures in summary.csv or collect;
+# - stems: unique (a/dup b/dup a-dup a-dup-2), stable across runs given
+#   other specs, "X.error" reserved (and no phantom case in collect);
+# - a spec named "-x.yaml"; --plot refused up front for --task optimize;
+#   published_differs keeps the command's stderr as the message;
+# - mpirun -n 2: the same results as the local batch, spread over both ranks;
+#   --task pareto cases on both ranks give the plain command's reports;
+#   SIGTERM mid-case on both ranks (slowed by $SLOW_NLOPT): the summary,
+#   the message, no temporary, then a resume (skipped with a message where
+#   mpirun, MPI support or the hook is missing).
 # Ends with "N passed, N failed"; exits 1 if anything failed.
 set -u
 
@@ -176,6 +186,7 @@ s, o = r["case01"], r["tune-case01"]
 e = []
 if not s["isolator_weight_n"] or s["opt_isolator_weight_n"] or s["opt_E_z_Nrev_ratio"]: e.append("solve row: %s / %s" % (s["isolator_weight_n"], s["opt_isolator_weight_n"]))
 if o["isolator_weight_n"] or o["E_z_Nrev_ratio"] or not o["opt_isolator_weight_n"]: e.append("optimize row: %s / %s" % (o["isolator_weight_n"], o["opt_isolator_weight_n"]))
+if o.get("objective_unit") != "N": e.append("objective_unit %r, want 'N' (tune-case01.json's)" % o.get("objective_unit"))
 if e: print("; ".join(e)); sys.exit(1)
 EOF
     )
@@ -258,6 +269,101 @@ run batch "$TMP/b/dup.yaml" "$TMP/a/dup.yaml" "$S/case02.yaml" --task solve --ou
 r1=$?
 [ "$rc" = 0 ] && [ -e "$TMP/dup/a-dup.json" ] && [ $r1 = 0 ] && [ -e "$TMP/dup/case02.json" ]
 check "same stem in two folders: a-dup.json, b-dup.json (each its own spec's)" $? "$rc, $(ls "$TMP/dup" | tr '\n' ' ')" "a-dup.json b-dup.json case02.json"
+
+# A stem is stable: given b/dup.yaml alone, the same DIR keeps b-dup for it
+# (it was "dup": recomputed under a second name, listed twice by collect).
+before=$(stamps "$TMP/dup")
+run batch "$TMP/b/dup.yaml" --task solve --out "$TMP/dup"
+n=$("$BIN" collect "$TMP/dup" | tail -n +2 | wc -l)
+[ "$rc" = 0 ] && [ "$(stamps "$TMP/dup")" = "$before" ] && [ "$n" = 3 ] && [ ! -e "$TMP/dup/dup.json" ]
+check "rerun with b/dup.yaml alone: its stem b-dup kept, nothing recomputed, 3 cases" $? "$rc, $n cases, $(ls "$TMP/dup" | tr '\n' ' ')" "0, 3 cases, no dup.json"
+# and the other way round: dup first, then both: b keeps "dup", a gets a-dup
+run batch "$TMP/b/dup.yaml" --task solve --out "$TMP/dup2"
+run batch "$TMP/a/dup.yaml" "$TMP/b/dup.yaml" --task solve --out "$TMP/dup2"
+"$BIN" solve "$TMP/a/dup.yaml" --json | cmp -s - "$TMP/dup2/a-dup.json"
+r1=$?
+"$BIN" solve "$TMP/b/dup.yaml" --json | cmp -s - "$TMP/dup2/dup.json"
+[ "$rc" = 0 ] && [ $r1 = 0 ] && [ $? = 0 ] && [ "$(ls "$TMP/dup2"/*.done | wc -l)" = 2 ]
+check "b/dup.yaml first (dup), then with a/dup.yaml: dup.json is b's, a-dup.json a's" $? "$rc, $(ls "$TMP/dup2" | tr '\n' ' ')" "0, a-dup dup"
+
+# De-duplication never gives two cases one stem (a/dup -> a-dup, taken by
+# a-dup.yaml; a-dup-2 taken by a-dup-2.yaml).
+U="$TMP/uniq"
+mkdir -p "$U/a" "$U/b"
+cp "$S/case01.yaml" "$U/a/dup.yaml"
+cp "$S/case02.yaml" "$U/b/dup.yaml"
+cp "$S/case03.yaml" "$U/a-dup.yaml"
+cp "$S/case04.yaml" "$U/a-dup-2.yaml"
+(cd "$U" && "$BIN" batch a/dup.yaml b/dup.yaml a-dup.yaml a-dup-2.yaml --task solve --out out >/dev/null 2>&1)
+rc=$?
+if [ $have_python = 1 ]; then
+    msg=$(cd "$U" && python3 - "$BIN" <<'EOF2'
+import csv, subprocess, sys
+rows = list(csv.DictReader(open("out/summary.csv")))
+stems = [r["case"] for r in rows]
+bad = []
+if len(set(stems)) != 4: bad.append("stems %s" % stems)
+for r in rows:
+    want = subprocess.run([sys.argv[1], "solve", r["spec"], "--json"], capture_output=True).stdout
+    if open("out/" + r["case"] + ".json", "rb").read() != want: bad.append(r["case"] + " is not " + r["spec"])
+if bad: print("; ".join(bad)); sys.exit(1)
+EOF2
+    )
+    [ "$rc" = 0 ] && [ -z "$msg" ]
+    check "a/dup b/dup a-dup a-dup-2: four stems, each result its own spec's" $? "$rc, $msg" "0, 4 distinct"
+    "$BIN" collect "$U/out" >"$TMP/uniq-collect.csv"
+    cmp -s "$U/out/summary.csv" "$TMP/uniq-collect.csv"
+    check "summary.csv and collect in the same order (by case)" $? "$(diff "$U/out/summary.csv" "$TMP/uniq-collect.csv" | head -4)" "identical"
+fi
+
+# "X.error" is reserved: foo.error.yaml's result would be foo's error file.
+E="$TMP/errstem"
+mkdir -p "$E"
+cp "$S/case01.yaml" "$E/foo.yaml"
+cp "$S/case02.yaml" "$E/foo.error.yaml"
+run batch "$E/foo.yaml" "$E/foo.error.yaml" --task solve --out "$E/out"
+"$BIN" solve "$E/foo.yaml" --json | cmp -s - "$E/out/foo.json"
+r1=$?
+"$BIN" solve "$E/foo.error.yaml" --json | cmp -s - "$E/out/foo_error.json"
+r2=$?
+n=$("$BIN" collect "$E/out" | tail -n +2 | wc -l)
+[ "$rc" = 0 ] && [ $r1 = 0 ] && [ $r2 = 0 ] && [ ! -e "$E/out/foo.error.json" ] && [ "$n" = 2 ]
+check "foo.yaml + foo.error.yaml: stems foo and foo_error, each its own result, 2 cases" $? \
+    "$rc, $r1$r2, $n cases, $(ls "$E/out" | tr '\n' ' ')" "0, 00, 2 cases"
+# an older directory where case foo.error's result is foo.error.json: no
+# phantom case foo
+mkdir -p "$E/old"
+mv "$E/out/foo_error.json" "$E/old/foo.error.json"
+mv "$E/out/foo_error.done" "$E/old/foo.error.done"
+got=$("$BIN" collect "$E/old" | tail -n +2 | cut -d, -f1,4 | tr '\n' ' ')
+[ "$got" = "foo.error,ok " ]
+check "collect: a result named X.error.json with X.error's record is no case X" $? "$got" "foo.error,ok"
+
+# A spec path starting with '-' is a spec for the nested command too.
+mkdir -p "$TMP/dash"
+cp "$S/case01.yaml" "$TMP/dash/-x.yaml"
+(cd "$TMP/dash" && "$BIN" batch --task solve --out d -- -x.yaml >/dev/null 2>"$TMP/err")
+rc=$?
+(cd "$TMP/dash" && "$BIN" solve --json -- -x.yaml) | cmp -s - "$TMP/dash/d/-x.json"
+r1=$?
+check "batch -- -x.yaml: exit 0, the result is solve's" $([ "$rc" = 0 ] && [ $r1 = 0 ]; echo $?) "$rc ($(cat "$TMP/err"), $(ls "$TMP/dash/d" | tr '\n' ' '))" "0, -x.json"
+
+# --plot draws solve cases only: refused before any case runs
+run batch "$SRC/problems/kaman1968/tune-case01.yaml" --task optimize --out "$TMP/plotopt" --plot "$TMP/plotopt.svg"
+[ "$rc" = 1 ] && [ ! -e "$TMP/plotopt" ] && [[ $err == *"--task solve"* ]]
+check "batch --task optimize --plot: exit 1 up front, nothing run" $? "$rc ($err), $(ls "$TMP/plotopt" 2>&1 | head -c 80)" "1, no directory"
+
+# published_differs keeps the command's line on stderr in the message column
+cp "$S/case01.yaml" "$TMP/pd.yaml"
+printf 'published:\n  - {figure: effectivity, at: N/rev, direction: z, min: 1.0e9}\n' >>"$TMP/pd.yaml"
+run batch "$TMP/pd.yaml" --task solve --out "$TMP/pd"
+if [ $have_python = 1 ]; then
+    "$BIN" collect "$TMP/pd" >"$TMP/pd-collect.csv"
+    got="$(field "$TMP/pd/summary.csv" pd status)|$(field "$TMP/pd/summary.csv" pd message)"
+    got2="$(field "$TMP/pd-collect.csv" pd message)"
+    [ "$rc" = 0 ] && [[ $got == "published_differs|"*"not reproduced"* ]] && [ "$got2" = "${got#*|}" ]
+    check "published_differs: the command's stderr in the message column (summary and collect)" $? "$rc, $got / $got2" "0, published_differs|...not reproduced..."
+fi
 
 # ------------------------------------------------------------------------
 # Shards
@@ -344,7 +450,7 @@ kill -TERM "$pid"
 wait "$pid"
 rc=$?
 left=$(temporaries "$T")
-nres=$(ls "$T"/*.json 2>/dev/null | wc -l | tr -d ' ')
+nres=$(ls "$T"/*.json 2>/dev/null | grep -cv '\.error\.json$')
 ndone=$(ls "$T"/*.done 2>/dev/null | wc -l | tr -d ' ')
 if [ "$rc" = 0 ]; then
     echo "  (the batch finished before SIGTERM)"
@@ -353,6 +459,22 @@ else
     [ "$rc" = 143 ] && [ "$left" = 0 ] && [ "$nres" = "$ndone" ] && grep -q "signal 15" "$TMP/term.err"
     check "SIGTERM: exit 143, no temporary, a record for each result, a message" $? \
         "$rc, $left temporaries, $nres results / $ndone records, \"$(cat "$TMP/term.err")\"" "143, 0, equal"
+fi
+# collect and summary.csv agree on every case collect lists, and an
+# interrupted case is among them (it was dropped: no file told of it).
+if [ $have_python = 1 ] && [ "$rc" != 0 ]; then
+    "$BIN" collect "$T" >"$TMP/term-collect.csv" 2>/dev/null
+    msg=$(python3 - "$T/summary.csv" "$TMP/term-collect.csv" <<'EOF2'
+import csv, sys
+s = {r["case"]: r for r in csv.DictReader(open(sys.argv[1]))}
+c = {r["case"]: r for r in csv.DictReader(open(sys.argv[2]))}
+bad = [k for k in c if c[k] != s.get(k)]
+intr = [k for k in s if s[k]["status"] == "interrupted"]
+missing = [k for k in intr if k not in c]
+if bad or missing: print("rows differ: %s; interrupted not in collect: %s" % (bad, missing)); sys.exit(1)
+EOF2
+    )
+    check "after SIGTERM: collect lists the interrupted cases, its rows are the summary's" $? "$msg" "the same rows"
 fi
 run batch "${TUNE[@]}" --task optimize --out "$T" -j 2
 msg=$(same_results "$REF" "$T")
@@ -392,6 +514,38 @@ check "--case-timeout: exit 7, status timeout, an error file, no record, no temp
 run batch "$SEP" "$SRC/problems/kaman1968/tune-case04.yaml" --task optimize --out "$TMP/to"
 [ "$rc" = 0 ] && [ -e "$TMP/to/tune-case06-separation.done" ] && [ ! -e "$TMP/to/tune-case06-separation.error.json" ]
 check "after a timeout, a rerun without the limit finishes the case" $? "$rc, $(ls "$TMP/to" | tr '\n' ' ')" "0"
+
+# Stale results: the spec changes, and the rerun ends the case as a timeout
+# (or, for another shard's case, leaves it pending): neither summary.csv nor
+# collect may show the old result's figures.
+ST="$TMP/stale"
+mkdir -p "$TMP/stale-specs"
+cp "$SEP" "$SRC/problems/kaman1968/tune-case01.yaml" "$TMP/stale-specs/"
+STS=("$TMP/stale-specs/tune-case01.yaml" "$TMP/stale-specs/tune-case06-separation.yaml")
+run batch "${STS[@]}" --task optimize --out "$ST"
+r0=$rc
+echo "# changed" >>"$TMP/stale-specs/tune-case06-separation.yaml"
+run batch "${STS[@]}" --task optimize --out "$ST" --case-timeout 0.002
+if [ $have_python = 1 ]; then
+    "$BIN" collect "$ST" >"$TMP/stale-collect.csv"
+    got="$(field "$ST/summary.csv" tune-case06-separation status)/$(field "$ST/summary.csv" tune-case06-separation objective_value)/$(field "$TMP/stale-collect.csv" tune-case06-separation status)/$(field "$TMP/stale-collect.csv" tune-case06-separation objective_value)"
+    [ "$r0" = 0 ] && [ "$got" = "timeout//timeout/" ] && [ ! -e "$ST/tune-case06-separation.json" ]
+    check "changed spec, rerun times out: no old result or figures (summary/collect)" $? \
+        "$r0, $got, $(ls "$ST" | tr '\n' ' ')" "0, timeout//timeout/, no tune-case06-separation.json"
+fi
+# the same for another shard's case: pending in the summary and in collect
+SH="$TMP/stale-shard"
+run batch "${STS[@]}" --task optimize --out "$SH"
+echo "# changed" >>"$TMP/stale-specs/tune-case06-separation.yaml"
+run batch "${STS[@]}" --task optimize --out "$SH" --shard 0/2
+if [ $have_python = 1 ]; then
+    "$BIN" collect "$SH" >"$TMP/stale-collect.csv"
+    got="$(field "$SH/summary.csv" tune-case06-separation status)/$(field "$SH/summary.csv" tune-case06-separation objective_value)/$(field "$TMP/stale-collect.csv" tune-case06-separation status)/$(field "$TMP/stale-collect.csv" tune-case06-separation objective_value)"
+    [ "$got" = "pending//pending/" ]
+    check "changed spec of another shard: pending, no old figures (summary/collect)" $? "$got" "pending//pending/"
+    cmp -s "$SH/summary.csv" "$TMP/stale-collect.csv"
+    check "summary.csv and collect: the same rows in the same order" $? "$(diff "$SH/summary.csv" "$TMP/stale-collect.csv" | head -4)" "identical"
+fi
 
 # ------------------------------------------------------------------------
 # MPI
@@ -463,6 +617,51 @@ else
     rc=$?
     [ "$rc" = 0 ] && cmp -s "$TMP/pareto-local.json" "$TMP/pareto-mpi.json"
     check "mpirun -n 2 pareto: the local front, byte for byte" $? "$rc ($(head -c 300 "$TMP/mpi.out"))" "0, identical"
+    # pareto as a batch case, on rank 0 (forked) and on rank 1 (in-process):
+    # the plain command's report, never MPI inside (it hung in a collective,
+    # and rank 1's case was "ok" with no result).
+    MP="$TMP/mpi-pareto"
+    PS=("$PF" "$SRC/problems/kaman1968/tune-case01.yaml" "$SRC/problems/kaman1968/tune-case04.yaml")
+    ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 timeout 120 "${MPIRUN[@]}" "$BIN" batch "${PS[@]}" \
+        --task pareto --out "$MP" >"$TMP/mpi.out" 2>&1
+    rc=$?
+    same=0
+    for p in "${PS[@]}"; do
+        b=$(basename "$p" .yaml)
+        "$BIN" pareto "$p" --json 2>/dev/null | cmp -s - "$MP/$b.json" && same=$((same + 1))
+    done
+    r1=$(grep -l "rank 1 " "$MP"/*.done 2>/dev/null | wc -l | tr -d ' ')
+    [ "$rc" = 0 ] && [ $same = 3 ] && [ "$r1" -gt 0 ]
+    check "mpirun -n 2 batch --task pareto: exit 0, each report the plain command's, rank 1 ran some" $? \
+        "$rc, $same of 3 equal, rank 1 ran $r1 ($(head -c 300 "$TMP/mpi.out"))" "0, 3 of 3, > 0"
+    # SIGTERM to mpirun while both ranks are mid-case (each NLopt evaluation
+    # slowed): rank 1 stops its case too, and rank 0 writes the final summary
+    # and its message before mpirun's kill; nothing partial is left.
+    if [ -n "${SLOW_NLOPT:-}" ] && [ -e "${SLOW_NLOPT:-}" ]; then
+        MS="$TMP/mpi-slow"
+        rm -f "$TMP/marker"
+        SLOW_NLOPT_US=300000 SLOW_NLOPT_MARKER="$TMP/marker" ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0:verify_asan_link_order=0 \
+            "${MPIRUN[@]}" -x LD_PRELOAD="$SLOW_NLOPT" -x SLOW_NLOPT_US -x SLOW_NLOPT_MARKER -x ASAN_OPTIONS \
+            "$BIN" batch "${TUNE[@]:0:4}" --task optimize --out "$MS" >/dev/null 2>"$TMP/mpi-slow.err" &
+        pid=$!
+        for k in $(seq 600); do [ -e "$TMP/marker" ] && break; sleep 0.05; done
+        sleep 0.7
+        kill -TERM "$pid"
+        wait "$pid"
+        left=$(temporaries "$MS")
+        nint=$(grep -c ',interrupted,' "$MS/summary.csv" 2>/dev/null)
+        grep -q "stopped by signal 15" "$TMP/mpi-slow.err" && [ "$left" = 0 ] && [ "$nint" -ge 2 ]
+        check "mpirun, SIGTERM mid-case on both ranks: the stop message, both cases interrupted, no temporary" $? \
+            "\"$(head -c 300 "$TMP/mpi-slow.err")\", $nint interrupted, $left temporaries" "the message, >= 2, 0"
+        ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "${MPIRUN[@]}" "$BIN" batch "${TUNE[@]:0:4}" \
+            --task optimize --out "$MS" >/dev/null 2>&1
+        rc=$?
+        n=$(ls "$MS"/*.done | wc -l | tr -d ' ')
+        [ "$rc" = 0 ] && [ "$n" = 4 ] && [ "$(temporaries "$MS")" = 0 ]
+        check "mpirun: after that SIGTERM, a rerun resumes and finishes" $? "$rc, $n records" "0, 4"
+    else
+        echo "  SLOW_NLOPT not set: the MPI mid-case SIGTERM test skipped"
+    fi
 fi
 
 echo "$pass passed, $fail failed"

@@ -46,7 +46,10 @@ const cli_command cli_batch_cmd = {
 
 typedef struct {
     const char *spec;
+    char *id; /* batch_spec_id: what a record names the spec by */
     char *stem;
+    int fixed;   /* the stem DIR's files already give this spec */
+    int dropped; /* the same file as an earlier case (another path to it) */
     uint64_t hash;
     int hash_ok;
     int mine;          /* in this shard */
@@ -66,7 +69,8 @@ typedef struct {
     int progress;
     double t0;
     size_t n_failed;
-    pid_t pid; /* of the batch process (its rank), not of the worker */
+    pid_t pid;     /* of the batch process (its rank), not of the worker */
+    size_t *order; /* case indices sorted by stem: the summary's row order */
 } batch;
 
 static volatile sig_atomic_t g_sig, g_nsig;
@@ -125,58 +129,292 @@ static char *make_stem(const char *spec, int with_dir)
               *c == '-' || *c == '_'))
             *c = '_';
     if (s[0] == '.' || s[0] == 0) s[0] = '_'; /* never a hidden file (those are our temporaries) */
+    /* "<X>.error" is reserved: its result <X>.error.json would be case X's
+     * error file. Deterministically "<X>_error" (made unique below). */
+    size_t sl = strlen(s);
+    if (sl >= 6 && !strcmp(s + sl - 6, ".error")) s[sl - 6] = '_';
     return s;
 }
 
-/* Case indices ordered by stem, then by spec path (for finding the shared
- * stems in n log n). */
-static const bcase *g_sort_cases;
-static int by_stem(const void *a, const void *b)
+/* A set of strings (the stems taken), open addressing; it only grows. */
+typedef struct {
+    const char **v;
+    size_t cap, n;
+} strset;
+
+static int set_init(strset *S, size_t n)
 {
-    const bcase *x = &g_sort_cases[*(const size_t *)a], *y = &g_sort_cases[*(const size_t *)b];
-    int c = strcmp(x->stem, y->stem);
-    return c ? c : strcmp(x->spec, y->spec);
+    S->cap = 16;
+    while (S->cap < 4 * n + 16) S->cap *= 2;
+    S->n = 0;
+    S->v = calloc(S->cap, sizeof *S->v);
+    return S->v ? 0 : -1;
 }
 
-/* Unique stems: a stem shared by several specs becomes "<folder>-<stem>" for
- * each of them; any that are still shared get "-2", "-3", ... in the sorted
- * order of their paths (the first keeps its name). */
-static int assign_stems(bcase *c, size_t n)
+static size_t set_slot(const strset *S, const char *x)
+{
+    size_t i = (size_t)batch_fnv1a(BATCH_FNV_INIT, x, strlen(x)) & (S->cap - 1);
+    while (S->v[i] && strcmp(S->v[i], x)) i = (i + 1) & (S->cap - 1);
+    return i;
+}
+
+static int set_has(const strset *S, const char *x) { return S->v[set_slot(S, x)] != NULL; }
+
+/* x must outlive the set. Capacity: set_init's n covers every insertion. */
+static void set_add(strset *S, const char *x)
+{
+    size_t i = set_slot(S, x);
+    if (!S->v[i] && 2 * (S->n + 1) < S->cap) {
+        S->v[i] = x;
+        S->n++;
+    }
+}
+
+/* A stem that DIR's files (a record or the case's own error file) give to
+ * a spec identity. */
+typedef struct {
+    char *stem, *id;
+} known_stem;
+
+static int by_known(const void *a, const void *b)
+{
+    const known_stem *x = a, *y = b;
+    int c = strcmp(x->id, y->id);
+    return c ? c : strcmp(x->stem, y->stem);
+}
+
+static void free_known(known_stem *k, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        free(k[i].stem);
+        free(k[i].id);
+    }
+    free(k);
+}
+
+/* Every stem in DIR with the spec it belongs to (sorted by identity), so
+ * that a spec keeps its stem whatever else a later batch is given. */
+static known_stem *read_known(const char *dir, size_t *nk)
+{
+    *nk = 0;
+    size_t cap = 16;
+    known_stem *k = malloc(cap * sizeof *k);
+    DIR *d = k ? opendir(dir) : NULL;
+    if (!d) return k; /* no directory yet: nothing known */
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *nm = e->d_name;
+        size_t len = strlen(nm), sl;
+        if (nm[0] == '.') continue;
+        if (len > 5 && !strcmp(nm + len - 5, ".done")) sl = len - 5;
+        else if (len > 11 && !strcmp(nm + len - 11, ".error.json")) sl = len - 11;
+        else continue;
+        char stem[4096], id[4096] = "";
+        if (sl >= sizeof stem) continue;
+        memcpy(stem, nm, sl);
+        stem[sl] = 0;
+        /* a stem of the old collision (see make_stem) is never given again */
+        if (sl >= 6 && !strcmp(stem + sl - 6, ".error")) continue;
+        batch_done dn;
+        json_object *err, *v;
+        if (nm[sl + 1] == 'd') {
+            if (batch_read_done(dir, stem, &dn) != 0) continue;
+            if (dn.path[0]) snprintf(id, sizeof id, "%s", dn.path);
+            else if (dn.spec[0]) batch_spec_id(dn.spec, id, sizeof id); /* an older record */
+        } else if ((err = batch_read_error(dir, stem))) {
+            if (json_object_object_get_ex(err, "path", &v) && json_object_is_type(v, json_type_string))
+                snprintf(id, sizeof id, "%s", json_object_get_string(v));
+            else if (json_object_object_get_ex(err, "spec", &v) && json_object_is_type(v, json_type_string))
+                batch_spec_id(json_object_get_string(v), id, sizeof id);
+            json_object_put(err);
+        }
+        if (!id[0]) continue;
+        if (*nk == cap) {
+            known_stem *t = realloc(k, (cap *= 2) * sizeof *k);
+            if (!t) break;
+            k = t;
+        }
+        if (!(k[*nk].stem = strdup(stem)) || !(k[*nk].id = strdup(id))) {
+            free(k[*nk].stem);
+            break;
+        }
+        (*nk)++;
+    }
+    closedir(d);
+    if (*nk) qsort(k, *nk, sizeof *k, by_known);
+    return k;
+}
+
+static const bcase *g_sort_cases;
+static int by_stem_ix(const void *a, const void *b)
+{
+    return strcmp(g_sort_cases[*(const size_t *)a].stem, g_sort_cases[*(const size_t *)b].stem);
+}
+
+/* Case indices ordered by a name, then by spec path. */
+static char **g_sort_names;
+static int by_name_ix(const void *a, const void *b)
+{
+    size_t i = *(const size_t *)a, j = *(const size_t *)b;
+    int c = strcmp(g_sort_names[i], g_sort_names[j]);
+    return c ? c : strcmp(g_sort_cases[i].spec, g_sort_cases[j].spec);
+}
+
+/* How many of the cases not fixed have each name: cnt[i] for case i. */
+static void count_names(const bcase *c, size_t n, char **names, size_t *ix, size_t *cnt)
+{
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (!c[i].fixed && !c[i].dropped) ix[m++] = i;
+    g_sort_cases = c;
+    g_sort_names = names;
+    qsort(ix, m, sizeof *ix, by_name_ix);
+    for (size_t a = 0, b; a < m; a = b) {
+        for (b = a + 1; b < m && !strcmp(names[ix[a]], names[ix[b]]); b++) {}
+        for (size_t k = a; k < b; k++) cnt[ix[k]] = b - a;
+    }
+}
+
+/* Unique stems, stable across runs into the same DIR:
+ * - a spec that DIR's files already name (by its absolute path) keeps
+ *   that stem, whatever else this batch is given;
+ * - any other takes its file name's stem, or "<folder>-<stem>" when that is
+ *   shared by several of them or already taken in DIR;
+ * - a name still shared or taken gets "-2", "-3", ... (the first free one,
+ *   in the order of the paths; the first keeps the bare name if free).
+ * Every stem is checked against every other before it is given, so no two
+ * cases ever share one. */
+static int assign_stems(bcase *c, size_t n, const known_stem *k, size_t nk)
+{
+    size_t *ix = malloc((n ? n : 1) * sizeof *ix), *cnt = calloc(n ? n : 1, sizeof *cnt);
+    char **names = calloc(n ? n : 1, sizeof *names);
+    strset U = {0};
+    int rc = -1;
+    if (!ix || !cnt || !names || set_init(&U, n + nk)) goto out;
+    for (size_t i = 0; i < nk; i++) set_add(&U, k[i].stem); /* every stem DIR holds is taken */
+    for (size_t i = 0; i < n; i++) {
+        if (c[i].dropped) continue;
+        known_stem key = {"", c[i].id};
+        /* the first of this identity's stems (by_known: then by stem) */
+        size_t lo = 0, hi = nk;
+        while (lo < hi) {
+            size_t mid = (lo + hi) / 2;
+            if (by_known(&k[mid], &key) < 0) lo = mid + 1;
+            else hi = mid;
+        }
+        if (lo < nk && !strcmp(k[lo].id, c[i].id)) {
+            if (!(c[i].stem = strdup(k[lo].stem))) goto out;
+            c[i].fixed = 1;
+        } else if (!(names[i] = make_stem(c[i].spec, 0))) {
+            goto out;
+        }
+    }
+    count_names(c, n, names, ix, cnt);
+    for (size_t i = 0; i < n; i++) {
+        if (c[i].fixed || c[i].dropped || (cnt[i] < 2 && !set_has(&U, names[i]))) continue;
+        free(names[i]);
+        if (!(names[i] = make_stem(c[i].spec, 1))) goto out;
+    }
+    count_names(c, n, names, ix, cnt);
+    /* the names that are unique and free first, so that a "-2" never takes
+     * a name that a spec has of its own */
+    for (size_t i = 0; i < n; i++)
+        if (!c[i].fixed && !c[i].dropped && cnt[i] < 2 && !set_has(&U, names[i])) {
+            c[i].stem = names[i];
+            names[i] = NULL;
+            set_add(&U, c[i].stem);
+        }
+    for (size_t i = 0; i < n; i++) { /* in path order */
+        if (c[i].fixed || c[i].dropped || c[i].stem) continue;
+        if (!set_has(&U, names[i])) {
+            c[i].stem = names[i];
+            names[i] = NULL;
+        } else {
+            size_t len = strlen(names[i]) + 24;
+            if (!(c[i].stem = malloc(len))) goto out;
+            for (size_t j = 2;; j++) {
+                snprintf(c[i].stem, len, "%s-%zu", names[i], j);
+                if (!set_has(&U, c[i].stem)) break;
+            }
+        }
+        set_add(&U, c[i].stem);
+    }
+    rc = 0;
+out:
+    for (size_t i = 0; names && i < n; i++) free(names[i]);
+    free(names);
+    free(ix);
+    free(cnt);
+    free(U.v);
+    return rc;
+}
+
+static int by_id(const void *a, const void *b)
+{
+    size_t i = *(const size_t *)a, j = *(const size_t *)b;
+    int c = strcmp(g_sort_cases[i].id, g_sort_cases[j].id);
+    return c ? c : strcmp(g_sort_cases[i].spec, g_sort_cases[j].spec);
+}
+
+/* Identities, and one case per file: "a.yaml" and "./a.yaml" are one case
+ * (the first path in sorted order), as they are one record. */
+static int identify(bcase *c, size_t n)
 {
     size_t *ix = malloc((n ? n : 1) * sizeof *ix);
     if (!ix) return -1;
-    for (size_t i = 0; i < n; i++)
-        if (!(c[i].stem = make_stem(c[i].spec, 0))) {
+    for (size_t i = 0; i < n; i++) {
+        char id[4096];
+        batch_spec_id(c[i].spec, id, sizeof id);
+        if (!(c[i].id = strdup(id))) {
             free(ix);
             return -1;
         }
+        ix[i] = i;
+    }
     g_sort_cases = c;
-    for (int pass = 0; pass < 2; pass++) {
-        for (size_t i = 0; i < n; i++) ix[i] = i;
-        qsort(ix, n, sizeof *ix, by_stem);
-        for (size_t a = 0, b; a < n; a = b) {
-            for (b = a + 1; b < n && !strcmp(c[ix[a]].stem, c[ix[b]].stem); b++) {}
-            if (b - a < 2) continue;
-            for (size_t k = a; k < b; k++) {
-                bcase *x = &c[ix[k]];
-                char *s;
-                if (pass == 0) {
-                    s = make_stem(x->spec, 1);
-                } else {
-                    if (k == a) continue;
-                    size_t len = strlen(x->stem) + 24;
-                    if ((s = malloc(len))) snprintf(s, len, "%s-%zu", x->stem, k - a + 1);
-                }
-                if (!s) {
-                    free(ix);
-                    return -1;
-                }
-                free(x->stem);
-                x->stem = s;
-            }
+    qsort(ix, n, sizeof *ix, by_id);
+    for (size_t a = 1; a < n; a++)
+        if (!strcmp(c[ix[a]].id, c[ix[a - 1]].id)) c[ix[a]].dropped = 1;
+    free(ix);
+    return 0;
+}
+
+/* Rank 0's stems to every rank (packed into longs, "" for a dropped case):
+ * the other ranks do not read DIR, which another shard may be changing, so
+ * every rank names each case's files alike. */
+static int share_stems(bcase *c, size_t n, int rank)
+{
+    if (cli_mpi_size() < 2) return 0;
+    size_t len = 0, nl;
+    long *v = NULL;
+    if (rank == 0) {
+        for (size_t i = 0; i < n; i++) len += (c[i].dropped ? 0 : strlen(c[i].stem)) + 1;
+        nl = (len + sizeof(long) - 1) / sizeof(long);
+        if (!(v = calloc(nl ? nl : 1, sizeof *v))) return -1;
+        char *p = (char *)v;
+        for (size_t i = 0; i < n; i++) {
+            const char *t = c[i].dropped ? "" : c[i].stem;
+            memcpy(p, t, strlen(t) + 1);
+            p += strlen(t) + 1;
         }
     }
-    free(ix);
+    long *r = cli_mpi_bcast_list(v, &nl);
+    if (!r) return -1;
+    if (rank != 0) {
+        const char *p = (const char *)r, *end = p + nl * sizeof(long);
+        for (size_t i = 0; i < n; i++) {
+            size_t l = p < end ? strnlen(p, (size_t)(end - p)) : 0;
+            c[i].stem = NULL;
+            c[i].dropped = !l || p + l >= end;
+            if (!c[i].dropped && !(c[i].stem = strndup(p, l))) {
+                free(r);
+                return -1;
+            }
+            p += l + 1;
+        }
+    }
+    free(r == v ? v : r);
+    if (rank != 0) free(v);
     return 0;
 }
 
@@ -282,6 +520,8 @@ static int write_error(const batch *B, const bcase *c, const char *status, int e
     if (!o) return EXIT_OUTPUT;
     json_object_object_add(o, "case", json_object_new_string(c->stem));
     json_object_object_add(o, "spec", json_object_new_string(c->spec));
+    /* the stem's owner: a rerun given other specs keeps this stem for it */
+    json_object_object_add(o, "path", json_object_new_string(c->id));
     json_object_object_add(o, "task", json_object_new_string(B->task));
     json_object_object_add(o, "status", json_object_new_string(status));
     json_object_object_add(o, "exit_code", exit_code != INT_MIN ? json_object_new_int(exit_code) : NULL);
@@ -329,10 +569,16 @@ static int run_case(size_t t, void *user)
     batch *B = user;
     bcase *c = &B->cases[B->todo[t]];
     char res[8192], done[8192], otmp[8192], etmp[8192];
+    char err[8192];
     case_path(res, sizeof res, B->dir, c->stem, ".json");
     case_path(done, sizeof done, B->dir, c->stem, ".done");
-    /* Not finished until the new record is written. */
+    case_path(err, sizeof err, B->dir, c->stem, ".error.json");
+    /* Not finished until the new record is written; and nothing of an
+     * earlier run stays (a result of the spec before it changed would be
+     * shown for a case that now times out, is interrupted or crashes). */
     unlink(done);
+    unlink(res);
+    unlink(err);
     uint64_t h = 0;
     int hash_ok = batch_spec_hash(c->spec, B->task, &h) == 0;
 
@@ -362,8 +608,9 @@ static int run_case(size_t t, void *user)
         int save1 = dup(STDOUT_FILENO), save2 = dup(STDERR_FILENO);
         dup2(ofd, STDOUT_FILENO);
         dup2(efd, STDERR_FILENO);
-        char *argv[] = {(char *)c->spec, "--json", NULL};
-        rc = B->run(2, argv);
+        /* "--": a spec named "-x.yaml" is a spec, not an option */
+        char *argv[] = {"--json", "--", (char *)c->spec, NULL};
+        rc = B->run(3, argv);
         if (fflush(stdout) != 0 && rc == 0) rc = EXIT_OUTPUT;
         fflush(stderr);
         clearerr(stdout);
@@ -382,11 +629,24 @@ static int run_case(size_t t, void *user)
     if (msg) trim(msg);
 
     /* The report: for a success, and for optimize's infeasible/failed
-     * outcomes, which print it too. */
-    struct stat sb;
-    int have_report = (rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED) &&
-                      fstat(ofd, &sb) == 0 &&
-                      sb.st_size > 0;
+     * outcomes, which print it too. It must be one JSON object: a command
+     * that exits 0 with an empty or broken report (a rank that printed
+     * nothing) is a crash, never a success. */
+    int success = rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS;
+    int have_report = 0;
+    if (success || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED) {
+        json_object *rep = json_object_from_file(otmp);
+        have_report = rep && json_object_is_type(rep, json_type_object);
+        json_object_put(rep);
+    }
+    if (success && !have_report) {
+        char m[9000];
+        snprintf(m, sizeof m, "the command exited %d but printed no valid JSON report%s%s", rc,
+                 msg && *msg ? "; stderr: " : "", msg && *msg ? msg : "");
+        free(msg);
+        msg = strdup(m);
+        rc = BATCH_RC_CRASHED;
+    }
     if (have_report) {
         /* The directory is synced with the final summary. */
         if (fsync(ofd) != 0 || close(ofd) != 0 || rename(otmp, res) != 0) {
@@ -404,29 +664,41 @@ static int run_case(size_t t, void *user)
         unlink(otmp);
         unlink(res); /* an older result of a spec that changed */
     }
-    char err[8192];
-    case_path(err, sizeof err, B->dir, c->stem, ".error.json");
     if (rc > EXIT_SIGNAL && rc < EXIT_SIGNAL + 65) {
         /* The command stopped on the batch's own stop (pareto's chains catch
          * it): not finished, nothing recorded; the pool sees the worker die
          * by that signal and a resume computes the case again. */
     } else if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS) {
-        if (write_error(B, c, batch_status_name(rc), rc, msg && *msg ? msg : default_message(rc))) {
+        if (write_error(B, c, batch_status_name(rc), rc == BATCH_RC_CRASHED ? INT_MIN : rc,
+                        msg && *msg ? msg : default_message(rc))) {
             free(msg);
             return EXIT_OUTPUT;
         }
-    } else {
-        unlink(err);
+    }
+    /* 8 and 10 are done, with no error file: the line on stderr that says
+     * why goes into the record (one line), for the message column. */
+    char why[4200] = "";
+    if ((rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS) && msg) {
+        size_t k = 0;
+        for (const char *q = msg; *q && k + 3 < sizeof why; q++) {
+            if (*q == '\n') {
+                why[k++] = ';';
+                why[k++] = ' ';
+            } else if (*q != '\r') {
+                why[k++] = *q;
+            }
+        }
+        why[k] = 0;
     }
     free(msg);
     if (final_code(rc) && hash_ok) {
-        char rec[9000], host[256] = "";
+        char rec[17000], host[256] = "";
         if (gethostname(host, sizeof host - 1) != 0) snprintf(host, sizeof host, "?");
         snprintf(rec, sizeof rec,
-                 "isotune-batch 1\nhash %016llx\ntask %s\nversion %s\nstatus %s\nexit_code %d\nspec %s\n"
-                 "ran_on %s rank %d pid %ld\n",
-                 (unsigned long long)h, B->task, iso_version(), batch_status_name(rc), rc, c->spec, host,
-                 cli_mpi_rank(), (long)B->pid);
+                 "isotune-batch 1\nhash %016llx\ntask %s\nversion %s\nstatus %s\nexit_code %d\nspec %s\npath %s\n"
+                 "ran_on %s rank %d pid %ld\n%s%s%s",
+                 (unsigned long long)h, B->task, iso_version(), batch_status_name(rc), rc, c->spec, c->id, host,
+                 cli_mpi_rank(), (long)B->pid, why[0] ? "message " : "", why, why[0] ? "\n" : "");
         /* One fsync per case, the report's (before its rename: a report
          * is never partial). The record is renamed without one: lost or
          * torn by a crash of the machine, it does not parse or is missing,
@@ -439,34 +711,33 @@ static int run_case(size_t t, void *user)
 
 /* ---- The parent: summary and progress ----------------------------------- */
 
-/* A case's row from the files in DIR: finished (a record whose hash is the
- * spec's today), else what this run saw, else pending. */
+/* Stopped by our own SIGINT/SIGTERM: a forked worker that died of it, or a
+ * rank's in-process case whose command stopped on it (128 + N). */
+static int interrupted_rc(int rc)
+{
+    return (rc == CLI_TASK_KILLED && (g_sig || cli_pool_stopping())) || (rc > EXIT_SIGNAL && rc < EXIT_SIGNAL + 65);
+}
+
+/* A case's row: what DIR's files say (batch_row_from_dir, as collect reads
+ * them), else what this run saw, else pending. */
 static void refresh_row(batch *B, bcase *c)
 {
-    batch_done d;
     const char *status = "pending";
-    c->row.exit_code = INT_MIN;
-    if (c->hash_ok && batch_read_done(B->dir, c->stem, &d) == 0 && d.hash == c->hash) {
-        status = d.status;
-        c->row.exit_code = d.exit_code;
-    } else if (c->rc != CLI_TASK_NOT_RUN) {
-        status = c->rc == CLI_TASK_KILLED && (g_sig || cli_pool_stopping()) ? "interrupted"
-                                                                             : batch_status_name(c->rc);
-        if (c->rc >= 0) c->row.exit_code = c->rc;
-    }
+    if (c->rc != CLI_TASK_NOT_RUN) status = interrupted_rc(c->rc) ? "interrupted" : batch_status_name(c->rc);
     snprintf(c->status, sizeof c->status, "%s", status);
     c->row.stem = c->stem;
     c->row.spec = c->spec;
     c->row.task = B->task;
     c->row.status = c->status;
-    batch_row_load(B->dir, &c->row, B->mask);
+    c->row.exit_code = c->rc >= 0 && !interrupted_rc(c->rc) && c->rc != BATCH_RC_CRASHED ? c->rc : INT_MIN;
+    batch_row_from_dir(B->dir, &c->row, B->mask, c->hash_ok ? &c->hash : NULL);
 }
 
 static int write_summary(batch *B, int durable)
 {
     batch_row *rows = malloc((B->n ? B->n : 1) * sizeof *rows);
     if (!rows) return EXIT_OUTPUT;
-    for (size_t i = 0; i < B->n; i++) rows[i] = B->cases[i].row;
+    for (size_t i = 0; i < B->n; i++) rows[i] = B->cases[B->order[i]].row;
     char path[8192];
     snprintf(path, sizeof path, "%s/summary.csv", B->dir);
     int rc = batch_write_summary(path, "batch", rows, B->n, B->mask, 0, durable);
@@ -517,15 +788,23 @@ static void on_done(size_t t, int rc, size_t n_done, size_t n_total, void *user)
         if (rc == CLI_TASK_TIMEOUT) {
             snprintf(m, sizeof m, "ran past --case-timeout %g s and was killed", case_timeout);
             write_error(B, c, "timeout", INT_MIN, m);
-        } else if (rc == CLI_TASK_KILLED && !cli_pool_stopping()) {
+        } else if (rc == CLI_TASK_KILLED && !interrupted_rc(rc)) {
             write_error(B, c, "killed", INT_MIN, "the worker was killed by a signal");
         } else if (rc == CLI_TASK_FORK_FAILED) {
             write_error(B, c, "fork_failed", INT_MIN, "the worker process could not be started");
         }
     }
+    if (interrupted_rc(rc)) {
+        /* No record (a rerun computes it), but an error file: collect lists
+         * the case as summary.csv does, not as if it never was. */
+        int sg = g_sig ? (int)g_sig : cli_pool_stopping() ? cli_pool_stopping() : rc - EXIT_SIGNAL;
+        char m[256];
+        snprintf(m, sizeof m, "stopped by signal %d before it finished; a rerun computes it", sg);
+        write_error(B, c, "interrupted", INT_MIN, m);
+    }
     /* A feasible optimum without a proof is done, not failed: its report
      * is the result, and summary.csv gives its status. */
-    if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS && !(rc == CLI_TASK_KILLED && cli_pool_stopping())) B->n_failed++;
+    if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS && !interrupted_rc(rc)) B->n_failed++;
     refresh_row(B, c);
     write_summary(B, 0);
     progress(B, n_done, n_total);
@@ -535,10 +814,12 @@ static void free_batch(batch *B)
 {
     for (size_t i = 0; i < B->n; i++) {
         free(B->cases[i].stem);
+        free(B->cases[i].id);
         batch_row_free(&B->cases[i].row);
     }
     free(B->cases);
     free(B->todo);
+    free(B->order);
 }
 
 static int mkdirs(const char *dir)
@@ -584,6 +865,11 @@ int cmd_batch(int argc, char **argv)
     if (!task_name) rc = cli_usage_error(&cmd, "--task solve|optimize|pareto is required");
     else if (!outdir) rc = cli_usage_error(&cmd, "--out DIR is required");
     else if (plot && cli_plot_check(&cmd, plot)) rc = EXIT_USAGE;
+    /* Refused before any case runs: the figure is of solve's gross weight
+     * and weight fraction (docs/plots.md), which the other tasks lack. */
+    else if (plot && strcmp(task_name, "solve"))
+        rc = cli_usage_error(&cmd, "--plot draws the isolator weight fraction against the gross weight of "
+                                   "--task solve cases; --task %s has no such figure", task_name);
     else if (sh == -1) rc = cli_usage_error(&cmd, "--shard expects I/N with 0 <= I < N, got '%s'", shard_arg);
     else if (sh == -2)
         rc = cli_usage_error(&cmd, "SLURM_ARRAY_TASK_ID=%s is outside the array (SLURM_ARRAY_TASK_MIN, _COUNT, _STEP)",
@@ -626,14 +912,41 @@ int cmd_batch(int argc, char **argv)
     qsort(B.cases, np, sizeof *B.cases, by_spec);
     for (size_t i = 0; i < np; i++)
         if (!B.n || strcmp(B.cases[B.n - 1].spec, B.cases[i].spec)) B.cases[B.n++] = B.cases[i];
-    if (assign_stems(B.cases, B.n)) {
-        fprintf(stderr, "isotune batch: out of memory\n");
-        free_batch(&B);
-        return EXIT_OUTPUT;
-    }
 
     cli_mpi_init();
     int rank = cli_mpi_rank();
+    /* The stems: rank 0 reads DIR, the others get them from it. */
+    int bad = identify(B.cases, B.n);
+    if (!bad && rank == 0) {
+        size_t nk;
+        known_stem *known = read_known(B.dir, &nk);
+        bad = !known || assign_stems(B.cases, B.n, known, nk);
+        free_known(known, nk);
+    }
+    if (!bad) bad = share_stems(B.cases, B.n, rank);
+    if (!bad) { /* one case per file */
+        size_t m = 0;
+        for (size_t i = 0; i < B.n; i++) {
+            if (B.cases[i].dropped) {
+                free(B.cases[i].stem);
+                free(B.cases[i].id);
+            } else {
+                B.cases[m++] = B.cases[i];
+            }
+        }
+        B.n = m;
+        bad = !(B.order = malloc((B.n ? B.n : 1) * sizeof *B.order));
+    }
+    if (bad) {
+        fprintf(stderr, "isotune batch: out of memory\n");
+        free_batch(&B);
+        if (cli_mpi_size() > 1) cli_mpi_abort(EXIT_OUTPUT);
+        return EXIT_OUTPUT;
+    }
+    /* summary.csv in the order of the stems, as collect prints them */
+    for (size_t i = 0; i < B.n; i++) B.order[i] = i;
+    g_sort_cases = B.cases;
+    qsort(B.order, B.n, sizeof *B.order, by_stem_ix);
     /* `srun -n K isotune batch` without MPI (no --mpi=pmix, or an isotune
      * built without it) starts K independent copies: each takes its slice,
      * as if given --shard PROCID/K, instead of all running every case. */
@@ -684,7 +997,19 @@ int cmd_batch(int argc, char **argv)
                            (!(d.exit_code == EXIT_OK || d.exit_code == EXIT_NOT_PROVEN || d.exit_code == EXIT_PUBLISHED_DIFFERS ||
                               d.exit_code == EXIT_INFEASIBLE || d.exit_code == EXIT_FAILED) ||
                             stat(res, &sb) == 0);
-            if (c->mine && !finished) B.todo[B.n_todo++] = (long)i;
+            if (c->mine && !finished) {
+                /* To be computed: what an earlier run left of it goes now,
+                 * in the parent, not in the worker (one killed at once by
+                 * --case-timeout never gets that far), so that a timeout,
+                 * an interrupt or a crash never shows the old result. */
+                static const char *const old[] = {".done", ".json", ".error.json"};
+                for (size_t k = 0; k < 3; k++) {
+                    case_path(res, sizeof res, B.dir, c->stem, old[k]);
+                    unlink(res);
+                }
+                refresh_row(&B, c);
+                B.todo[B.n_todo++] = (long)i;
+            }
         }
     }
     size_t nt = B.n_todo;
@@ -741,8 +1066,8 @@ int cmd_batch(int argc, char **argv)
         bcase *c = &B.cases[i];
         refresh_row(&B, c);
         /* not_proven: done, with its report (a feasible optimum without a proof) */
-        if (c->mine && strcmp(c->status, "ok") && strcmp(c->status, "not_proven") && strcmp(c->status, "published_differs"))
-            n_bad++;
+        const char *st = c->row.status ? c->row.status : c->status;
+        if (c->mine && strcmp(st, "ok") && strcmp(st, "not_proven") && strcmp(st, "published_differs")) n_bad++;
     }
     rc = write_summary(&B, 1);
     if (B.progress && B.n_todo && stop) fputc('\n', stderr);

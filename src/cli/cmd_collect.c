@@ -1,5 +1,7 @@
 /* isotune collect: one CSV or JSON over the cases of a batch directory; and
  * what batch shares with it (batch.h): hashes, case records, figures, rows. */
+/* realpath */
+#define _XOPEN_SOURCE 700
 #include "batch.h"
 #include "cli.h"
 
@@ -24,6 +26,18 @@ uint64_t batch_fnv1a(uint64_t h, const void *p, size_t n)
 
 int batch_spec_hash(const char *spec, const char *task, uint64_t *out)
 {
+    return batch_spec_hash_version(spec, task, iso_version(), out);
+}
+
+void batch_spec_id(const char *spec, char *buf, size_t n)
+{
+    char *r = realpath(spec, NULL);
+    snprintf(buf, n, "%s", r ? r : spec);
+    free(r);
+}
+
+int batch_spec_hash_version(const char *spec, const char *task, const char *version, uint64_t *out)
+{
     FILE *f = fopen(spec, "rb");
     if (!f) return -1;
     uint64_t h = BATCH_FNV_INIT;
@@ -36,7 +50,7 @@ int batch_spec_hash(const char *spec, const char *task, uint64_t *out)
     h = batch_fnv1a(h, "", 1);
     h = batch_fnv1a(h, task, strlen(task));
     h = batch_fnv1a(h, "", 1);
-    h = batch_fnv1a(h, iso_version(), strlen(iso_version()));
+    h = batch_fnv1a(h, version, strlen(version));
     *out = h;
     return 0;
 }
@@ -66,9 +80,24 @@ int batch_read_done(const char *dir, const char *stem, batch_done *d)
         else if (!strcmp(line, "status")) snprintf(d->status, sizeof d->status, "%s", v);
         else if (!strcmp(line, "exit_code")) d->exit_code = atoi(v);
         else if (!strcmp(line, "spec")) snprintf(d->spec, sizeof d->spec, "%s", v);
+        else if (!strcmp(line, "path")) snprintf(d->path, sizeof d->path, "%s", v);
+        else if (!strcmp(line, "version")) snprintf(d->version, sizeof d->version, "%s", v);
+        else if (!strcmp(line, "message")) snprintf(d->message, sizeof d->message, "%s", v);
     }
     fclose(f);
     return have_magic && have_hash && d->task[0] && d->status[0] ? 0 : -1;
+}
+
+void *batch_read_error(const char *dir, const char *stem)
+{
+    char path[8192];
+    snprintf(path, sizeof path, "%s/%s.error.json", dir, stem);
+    json_object *o = json_object_from_file(path), *c;
+    if (o && json_object_is_type(o, json_type_object) && json_object_object_get_ex(o, "case", &c) &&
+        json_object_is_type(c, json_type_string) && !strcmp(json_object_get_string(c), stem))
+        return o;
+    json_object_put(o);
+    return NULL;
 }
 
 const char *batch_status_name(int rc)
@@ -88,7 +117,7 @@ const char *batch_status_name(int rc)
     case -2: return "killed";
     case -3: return "timeout";
     case -4: return "fork_failed";
-    default: return "crashed";
+    default: return "crashed"; /* BATCH_RC_CRASHED, or a code no command gives */
     }
 }
 
@@ -120,6 +149,9 @@ static const figure figures[] = {
     {2, "algorithm", "algorithm"},
     {2, "objective_value", "objective_value"},
     {2, "objective_value_start", "objective_value_start"},
+    /* the two objective columns are in the objective's own unit (N, m, or
+     * none for a ratio): a column of mixed units needs its unit beside it */
+    {2, "objective_unit", "objective_unit"},
     {2, "opt_isolator_weight_n", "isolator_weight_n"},
     {2, "opt_static_deflection_m", "static_deflection_m"},
     {2, "max_violation", "max_violation"},
@@ -238,34 +270,94 @@ void batch_row_free(batch_row *r)
     free(r->message);
     r->cells = NULL;
     r->message = NULL;
+    for (int k = 0; k < 3; k++) {
+        if (r->own[k] && r->spec == r->own[k]) r->spec = NULL;
+        if (r->own[k] && r->task == r->own[k]) r->task = NULL;
+        if (r->own[k] && r->status == r->own[k]) r->status = NULL;
+        free(r->own[k]);
+        r->own[k] = NULL;
+    }
 }
 
-void batch_row_load(const char *dir, batch_row *r, unsigned mask)
+static const char *own(batch_row *r, int k, const char *s)
+{
+    free(r->own[k]);
+    r->own[k] = strdup(s);
+    return r->own[k];
+}
+
+static int has_report(int code)
+{
+    return code == EXIT_OK || code == EXIT_NOT_PROVEN || code == EXIT_PUBLISHED_DIFFERS || code == EXIT_INFEASIBLE ||
+           code == EXIT_FAILED;
+}
+
+int batch_row_from_dir(const char *dir, batch_row *r, unsigned mask, const uint64_t *hash)
 {
     batch_row_free(r);
     r->has_result = r->has_error = 0;
     r->cells = calloc(N_FIGURES, sizeof *r->cells);
+    batch_done d;
+    int told = 0, load_result = 0;
+    json_object *err = NULL, *v;
+    if (batch_read_done(dir, r->stem, &d) == 0) {
+        uint64_t today;
+        int stale;
+        if (hash) {
+            stale = *hash != d.hash;
+        } else {
+            const char *spec = d.path[0] ? d.path : d.spec;
+            stale = d.version[0] && spec[0] && batch_spec_hash_version(spec, d.task, d.version, &today) == 0 &&
+                    today != d.hash;
+        }
+        if (!r->spec && d.spec[0]) r->spec = own(r, 0, d.spec);
+        if (!r->task) r->task = own(r, 1, d.task);
+        told = 1;
+        if (stale) {
+            /* Not this spec's result: as if never computed. */
+            r->status = own(r, 2, "pending");
+            r->exit_code = INT_MIN;
+            return told;
+        }
+        r->status = own(r, 2, d.status);
+        r->exit_code = d.exit_code;
+        load_result = has_report(d.exit_code);
+        if (d.message[0]) r->message = strdup(d.message);
+        err = batch_read_error(dir, r->stem); /* a failure that is final (2, 3, 5, 6, 9) */
+    } else if ((err = batch_read_error(dir, r->stem))) {
+        told = 1;
+        r->exit_code = INT_MIN;
+        if (json_object_object_get_ex(err, "status", &v) && json_object_is_type(v, json_type_string))
+            r->status = own(r, 2, json_object_get_string(v));
+        if (!r->task && json_object_object_get_ex(err, "task", &v) && json_object_is_type(v, json_type_string))
+            r->task = own(r, 1, json_object_get_string(v));
+        if (!r->spec && json_object_object_get_ex(err, "spec", &v) && json_object_is_type(v, json_type_string))
+            r->spec = own(r, 0, json_object_get_string(v));
+        if (json_object_object_get_ex(err, "exit_code", &v) && json_object_is_type(v, json_type_int))
+            r->exit_code = json_object_get_int(v);
+    }
+    if (err) {
+        r->has_error = 1;
+        if (json_object_object_get_ex(err, "message", &v) && json_object_is_type(v, json_type_string)) {
+            free(r->message);
+            r->message = strdup(json_object_get_string(v));
+        }
+        json_object_put(err);
+    }
     char path[8192];
     snprintf(path, sizeof path, "%s/%s.json", dir, r->stem);
-    json_object *root = json_object_from_file(path);
+    json_object *root = load_result ? json_object_from_file(path) : NULL;
     if (root) {
         r->has_result = 1;
         /* Only the row's own task's columns: in a mixed directory a solve
          * case has no opt_ figures, an optimize case no solve figures. */
-        unsigned own = r->task ? (unsigned)batch_task_bit(r->task) : 0;
-        if (!own) own = mask;
+        unsigned own_bit = r->task ? (unsigned)batch_task_bit(r->task) : 0;
+        if (!own_bit) own_bit = mask;
         for (size_t i = 0; i < N_FIGURES && r->cells; i++)
-            if (figures[i].task & mask & own) cell_of(root, figures[i].path, &r->cells[i]);
+            if (figures[i].task & mask & own_bit) cell_of(root, figures[i].path, &r->cells[i]);
         json_object_put(root);
     }
-    snprintf(path, sizeof path, "%s/%s.error.json", dir, r->stem);
-    json_object *err = json_object_from_file(path), *m;
-    if (err) {
-        r->has_error = 1;
-        if (json_object_object_get_ex(err, "message", &m) && json_object_is_type(m, json_type_string))
-            r->message = strdup(json_object_get_string(m));
-        json_object_put(err);
-    }
+    return told;
 }
 
 /* ---- CSV and JSON -------------------------------------------------------- */
@@ -487,13 +579,14 @@ int cmd_collect(int argc, char **argv)
     const char *dir;
     int rc = cli_parse(&cli_collect_cmd, argc, argv, &dir);
     if (rc) return rc < 0 ? EXIT_OK : rc;
+    size_t n_rows = 0;
     DIR *d = opendir(dir);
     if (!d) {
         fprintf(stderr, "isotune collect: cannot read %s: %s\n", dir, strerror(errno));
         return EXIT_INPUT;
     }
     /* The cases: every <stem>.done, and every <stem>.error.json without one
-     * (a case that timed out or was killed). */
+     * (a case that timed out, crashed, was killed or interrupted). */
     char **stems = NULL;
     size_t n = 0, cap = 0;
     struct dirent *e;
@@ -526,6 +619,7 @@ int cmd_collect(int argc, char **argv)
         free(stems);
         return rc;
     }
+    /* Sorted by case (bytewise), as summary.csv is. */
     if (n) qsort(stems, n, sizeof *stems, by_name);
     size_t m = 0; /* drop the duplicates (a .done and an .error.json) */
     for (size_t i = 0; i < n; i++) {
@@ -534,56 +628,38 @@ int cmd_collect(int argc, char **argv)
     }
     n = m;
     batch_row *rows = calloc(n ? n : 1, sizeof *rows);
-    batch_done *dn = calloc(n ? n : 1, sizeof *dn);
-    char (*status)[32] = calloc(n ? n : 1, sizeof *status);
-    char (*task)[16] = calloc(n ? n : 1, sizeof *task);
     unsigned mask = 0;
-    if (!rows || !dn || !status || !task) {
+    if (!rows) {
         fprintf(stderr, "isotune collect: out of memory\n");
         rc = EXIT_OUTPUT;
         goto done;
     }
+    /* A row for each stem that a record or its own error file tells: an
+     * X.error.json that is not case X's (the result of a case "X.error"
+     * written by an older isotune) is no case. Twice: the figures' columns
+     * are known once every row's task is. */
+    m = 0;
     for (size_t i = 0; i < n; i++) {
-        batch_row *r = &rows[i];
+        batch_row *r = &rows[m];
+        memset(r, 0, sizeof *r);
         r->stem = stems[i];
-        r->exit_code = INT_MIN;
-        if (batch_read_done(dir, stems[i], &dn[i]) == 0) {
-            snprintf(status[i], sizeof status[i], "%s", dn[i].status);
-            snprintf(task[i], sizeof task[i], "%s", dn[i].task);
-            r->spec = dn[i].spec;
-            r->exit_code = dn[i].exit_code;
+        if (batch_row_from_dir(dir, r, 0, NULL) && r->task && r->status) {
+            mask |= (unsigned)batch_task_bit(r->task);
+            m++;
         } else {
-            /* No record: what the error file says. */
-            char path[8192];
-            snprintf(path, sizeof path, "%s/%s.error.json", dir, stems[i]);
-            json_object *err = json_object_from_file(path), *v;
-            snprintf(status[i], sizeof status[i], "unfinished");
-            if (err) {
-                if (json_object_object_get_ex(err, "status", &v) && json_object_is_type(v, json_type_string))
-                    snprintf(status[i], sizeof status[i], "%s", json_object_get_string(v));
-                if (json_object_object_get_ex(err, "task", &v) && json_object_is_type(v, json_type_string))
-                    snprintf(task[i], sizeof task[i], "%s", json_object_get_string(v));
-                if (json_object_object_get_ex(err, "spec", &v) && json_object_is_type(v, json_type_string))
-                    snprintf(dn[i].spec, sizeof dn[i].spec, "%s", json_object_get_string(v));
-                if (json_object_object_get_ex(err, "exit_code", &v) && json_object_is_type(v, json_type_int))
-                    r->exit_code = json_object_get_int(v);
-                json_object_put(err);
-            }
-            r->spec = dn[i].spec[0] ? dn[i].spec : NULL;
+            batch_row_free(r);
         }
-        r->status = status[i];
-        r->task = task[i];
-        mask |= (unsigned)batch_task_bit(task[i]);
     }
-    for (size_t i = 0; i < n; i++) batch_row_load(dir, &rows[i], mask);
-    rc = batch_write_summary(outp, "collect", rows, n, mask, json, 1);
+    for (size_t i = 0; i < m; i++) {
+        rows[i].spec = rows[i].task = rows[i].status = NULL;
+        batch_row_from_dir(dir, &rows[i], mask, NULL);
+    }
+    rc = batch_write_summary(outp, "collect", rows, m, mask, json, 1);
+    n_rows = m;
 done:
-    for (size_t i = 0; rows && i < n; i++) batch_row_free(&rows[i]);
+    for (size_t i = 0; rows && i < n_rows; i++) batch_row_free(&rows[i]);
     for (size_t i = 0; i < n; i++) free(stems[i]);
     free(stems);
     free(rows);
-    free(dn);
-    free(status);
-    free(task);
     return rc;
 }
