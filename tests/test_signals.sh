@@ -199,7 +199,9 @@ for i in $(seq 2400); do
 done
 kill -INT "$pid"
 finish
-stamps() { (cd "$1" && for f in *.json *.done; do [ -e "$f" ] && stat -c '%n %i %y' "$f"; done) | sort; }
+# results and records (an interrupted case's error file goes when it is
+# computed again)
+stamps() { (cd "$1" && for f in *.json *.done; do [[ $f == *.error.json ]] && continue; [ -e "$f" ] && stat -c '%n %i %y' "$f"; done) | sort; }
 ndone=$(ls "$B"/*.done 2>/dev/null | wc -l | tr -d ' ')
 before=$(stamps "$B")
 [ "$rc" = 130 ] && [ "$ndone" -ge 1 ] && [ "$ndone" -lt ${#TUNE[@]} ] && grep -q "not marked done" "$TMP/err" &&
