@@ -1314,18 +1314,18 @@ typedef struct {
     double constraint_tol;    /**< feasibility tolerance on g (scaled), (0, 1),
                                    default 1e-8 */
     int max_evaluations;      /**< the optimizer's evaluations, restarts included
-                                   (Ipopt: its iterations); > 0, default 2000
-                                   (see global_max_evaluations) */
+                                   (Ipopt: its iterations); >= 0, default 0:
+                                   the method's own, 2000 for a local method,
+                                   global_max_evaluations for a global one */
     double max_seconds;       /**< > 0, default 60 */
     unsigned seed;            /**< for stochastic algorithms, default 1 */
     int population;           /**< GN_ISRES / MLSL population, >= 0, 0 = NLopt default */
     FILE *log;                /**< progress lines (one per iteration), or NULL */
     int verbose;              /**< Ipopt print level 5 into log when set */
     /* Thresholds of the layer (each validated by iso_opt_settings_validate). */
-    int global_max_evaluations; /**< a global algorithm (GN_ISRES, GN_DIRECT_L, MLSL)
-                                     whose max_evaluations is left at the default
-                                     2000 gets this budget instead; default 20000,
-                                     > 0 */
+    int global_max_evaluations; /**< the budget of a global algorithm (GN_ISRES,
+                                     GN_DIRECT_L, MLSL) whose max_evaluations is
+                                     0 (not given); default 20000, > 0 */
     double polish_fraction;   /**< global algorithms: share of the budget and of
                                    max_seconds kept for the local polish, in
                                    (0, 1); default 0.1 */

@@ -1886,6 +1886,14 @@ size_t iso_problem_n_objective_terms(const iso_problem *p)
     return p && p->mode == PROBLEM_SPEC ? p->obj->d->n_obj : 0;
 }
 
+double iso_objective_size(const iso_problem *p)
+{
+    double s = 0;
+    if (p && p->mode == PROBLEM_SPEC)
+        for (size_t i = 0; i < p->obj->d->n_obj; i++) s += fabs(p->obj->d->obj[i].weight);
+    return s > 0 && isfinite(s) ? s : 1;
+}
+
 size_t iso_problem_find_objective_term(const iso_problem *p, const char *quantity)
 {
     const iso_quantity *qd = iso_quantity_find(quantity);

@@ -9,6 +9,7 @@
  * own option file (./ipopt.opt) is never read.
  */
 #include "optimize_internal.h"
+#include "problem.h"
 
 #include <coin/IpStdCInterface.h>
 #include <dlfcn.h>
@@ -297,6 +298,11 @@ iso_status opt_ipopt_run(opt_ctx *c, const iso_opt_settings *s, double *x, doubl
     IP_NUM("nlp_lower_bound_inf", -1e19);
     IP_NUM("nlp_upper_bound_inf", 1e19);
     IP_NUM("tol", s->ipopt_tol);
+    /* Ipopt's tol is absolute on the dual infeasibility: an objective made
+     * small by its weights (1e-7 x the weight) converged anywhere. Scaled
+     * to size 1 (iso_objective_size), its test matches the KKT check's;
+     * 1 for every objective whose weights sum to 1 (no change there). */
+    if (iso_objective_size(c->p) != 1) IP_NUM("obj_scaling_factor", 1 / iso_objective_size(c->p));
     IP_NUM("constr_viol_tol", s->constraint_tol);
     IP_NUM("bound_relax_factor", relax);
     IP_INT("max_iter", s->max_evaluations);

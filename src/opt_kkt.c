@@ -66,12 +66,14 @@ static void ls_on(const double *A, size_t n, const double *b, const int *inP, si
  *          + sum_{hi active} mu_k e_k = 0,   lambda, mu >= 0,
  * with the multipliers from nonnegative least squares (Lawson-Hanson) on
  * A = [grad g_i | -e_k | e_k], b = -grad f. Returns
- *   ||A lambda - b||_inf / max(1, ||grad f||_inf)
+ *   ||A lambda - b||_inf / max(fsize, ||grad f||_inf)
+ * (fsize: the objective's size; with a fixed 1 in its place a small weight
+ * made the test absolute, and any gradient below kkt_tol passed anywhere)
  * (scaled objective and variables), or NAN out of memory or when grad is
  * not finite. Active: g_i >= -1e-5 (scaled), x_k within 1e-8 of the bound's
  * width. */
 double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, const double *hi,
-                        const double *grad, const double *g, const double *jac)
+                        const double *grad, const double *g, const double *jac, double fsize)
 {
     double res = NAN;
     size_t pmax = m + 2 * n;
@@ -157,7 +159,7 @@ double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, c
         for (size_t j = 0; j < np; j++) t -= A[j * n + k] * l[j];
         res = fmax(res, fabs(t));
     }
-    res /= fmax(1, gn);
+    res /= fmax(fsize > 0 && isfinite(fsize) ? fsize : 1, gn);
 out:
     free(wk);
     free(inP);

@@ -61,7 +61,7 @@ void iso_opt_settings_default(iso_opt_settings *s)
     s->xtol_rel = 1e-8;
     s->ftol_rel = 1e-10;
     s->constraint_tol = 1e-8;
-    s->max_evaluations = OPT_DEFAULT_EVALS;
+    s->max_evaluations = 0; /* the method's: OPT_DEFAULT_EVALS, or global_max_evaluations */
     s->max_seconds = 60;
     s->seed = 1;
     s->population = 0;
@@ -177,7 +177,7 @@ iso_status iso_opt_settings_validate(const iso_opt_settings *s, char *msg, size_
     struct {
         const char *name;
         int v, min;
-    } k[] = {{"max_evaluations", s->max_evaluations, 1},
+    } k[] = {{"max_evaluations", s->max_evaluations, 0},
              {"global_max_evaluations", s->global_max_evaluations, 1},
              {"global_log_every", s->global_log_every, 1},
              {"feasibility_max_evaluations", s->feasibility_max_evaluations, 1},
@@ -848,8 +848,13 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     c.interrupt = set.interrupt;
     c.interrupt_ctx = set.interrupt_ctx;
     c.evals0 = iso_problem_evaluations(p);
-    int maxeval = set.max_evaluations;
-    if (alg->global && maxeval == OPT_DEFAULT_EVALS) maxeval = set.global_max_evaluations;
+    /* 0: the method's own budget. A value given (even 2000) is the budget:
+     * "left at the default" was once read as "equal to 2000", so an explicit
+     * --max-evaluations 2000 gave a global run 18005 evaluations. */
+    int maxeval = set.max_evaluations > 0 ? set.max_evaluations
+                  : alg->global           ? set.global_max_evaluations
+                                          : OPT_DEFAULT_EVALS;
+    set.max_evaluations = maxeval;
     double t0 = opt_now_seconds();
 
     /* The start is always a point seen (and the first evaluation of every
@@ -881,16 +886,14 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     c.log_every = 0;
     if (opt_in_bounds(&c, x)) opt_ctx_eval(&c, x, 0);
 
+    size_t stall_evals = (size_t)-1;
     /* A local method that ends within stall_evaluations without improving
      * on its start has stalled (SLSQP whose linearised constraints are
      * incompatible at the start ends so): say so, whatever its code says. */
     if (alg->local_ok && !c.interrupted && (c.have_feas || c.have_any) &&
         opt_ctx_evaluations(&c) <= (size_t)set.stall_evaluations &&
-        memcmp(c.have_feas ? c.feas_x : c.any_x, x0, n * sizeof *x0) == 0) {
-        out->stalled = 1;
-        opt_reason_add(reason, sizeof reason, "; stalled at the start point after %zu optimizer evaluations (the total adds the certification)",
-                       opt_ctx_evaluations(&c));
-    }
+        memcmp(c.have_feas ? c.feas_x : c.any_x, x0, n * sizeof *x0) == 0)
+        stall_evals = opt_ctx_evaluations(&c);
 
     /* Never "infeasible" before the feasibility phase has failed. */
     if (set.feasibility_phase && m > 0 && !c.have_feas && cls != RC_ERROR && !c.interrupted) {
@@ -900,10 +903,13 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         if (st != ISO_OK) goto could_not_run;
     }
 
-    /* The KKT check needs gradients: a derivative-free run (COBYLA, and
-     * global methods polished by it) asks for none, not even here. */
+    /* Every "optimal" is a KKT point, whatever the method: a derivative-free
+     * run (COBYLA, and global methods polished by it) asks for no
+     * gradients while it runs, but the certified point is evaluated with
+     * them (the problem always has them), so that its xtol stop is checked
+     * as SLSQP's is (COBYLA at xtol_rel 0.3 ended "optimal" 5 % heavier). */
     const opt_alg_info *ra = alg->local_ok || alg->id == ALG_IPOPT ? alg : loc;
-    int check_kkt = ra->deriv;
+    int check_kkt = 1;
     const double *best;
     int optimizer_point, evaluated, feasible, not_kkt;
     double f;
@@ -944,7 +950,8 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         not_kkt = 0;
         if (evaluated && feasible && check_kkt) {
             out->kkt_residual =
-                opt_kkt_residual(n, m, out->x, c.lo, c.hi, c.cgrad, m ? out->g : NULL, m ? c.cjac : NULL);
+                opt_kkt_residual(n, m, out->x, c.lo, c.hi, c.cgrad, m ? out->g : NULL, m ? c.cjac : NULL,
+                                 iso_objective_size(p));
             if (oc == ISO_OPT_OPTIMAL && !(out->kkt_residual <= set.kkt_tol)) {
                 oc = ISO_OPT_FEASIBLE;
                 not_kkt = 1;
@@ -982,6 +989,16 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         if (opt_in_bounds(&c, x)) opt_ctx_eval(&c, x, 0);
     }
     out->outcome = oc;
+    /* No step from the start improved on it: a stall, unless the start
+     * itself passed the KKT check (an optimal start is not a stall). */
+    if (stall_evals != (size_t)-1 && oc == ISO_OPT_OPTIMAL && memcmp(out->x, x0, n * sizeof *x0) == 0)
+        opt_reason_add(reason, sizeof reason, "; the start is already a KKT point (no step improved on it)");
+    else if (stall_evals != (size_t)-1) {
+        out->stalled = 1;
+        opt_reason_add(reason, sizeof reason,
+                       "; stalled at the start point after %zu optimizer evaluations (the total adds the certification)",
+                       stall_evals);
+    }
 
     iso_fmt(out->reason, sizeof out->reason, "%s", reason);
     if (c.interrupted)

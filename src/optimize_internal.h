@@ -141,12 +141,15 @@ iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt
  * constraints g (m) and their Jacobian jac (m x n, row-major; g, jac may be
  * NULL when m = 0), bounds lo, hi (all scaled):
  *   min over lambda, mu >= 0 of ||grad f + J_A^T lambda -+ mu||_inf
- *       / max(1, ||grad f||_inf),
+ *       / max(fsize, ||grad f||_inf),
  * over the active constraints (g_i >= -1e-5) and bounds (within 1e-8 of the
- * width). NAN out of memory or when grad is not finite. Allocates (it runs
- * once per certified point, not in an optimizer's loop). */
+ * width). fsize (> 0) is the objective's own size (iso_objective_size: the
+ * sum of the terms' weights), so that scaling the objective by a constant
+ * scales the residual's unit with it. NAN out of memory or when grad is not
+ * finite. Allocates (it runs once per certified point, not in an
+ * optimizer's loop). */
 double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, const double *hi,
-                        const double *grad, const double *g, const double *jac);
+                        const double *grad, const double *g, const double *jac, double fsize);
 
 /* opt_multistart.c: point `index` (>= 1) of the scrambled Halton sequence
  * in [0, 1)^n for `seed`; primes holds the first n primes. No allocation. */

@@ -49,6 +49,10 @@ typedef struct {
     const iso_bench_def *bench; /* the rig (bench problems) */
 } iso_design_view;
 void iso_objective_view(const iso_problem *p, iso_design_view *v);
+/* The size of the scaled objective, sum_t |w_t| (each term is O(1) in its
+ * scaled form: 1 at the start for weights, ln E for effectivities): the
+ * KKT check's unit for the objective's gradient. 1 for callback problems. */
+double iso_objective_size(const iso_problem *p);
 void iso_objective_constraint_report(const iso_problem *p, size_t i, const double *g,
                                      double *value, double *limit, int *is_lower);
 

@@ -404,6 +404,114 @@ static void determinism(void)
     free(text);
 }
 
+/* The certification's unit and the budgets (review of 2026-12-24):
+ *  - the objective times a constant (weight 1e-7) has the same optimum,
+ *    and "optimal" still means a KKT point: tune-case04-envelope with Ipopt
+ *    and SLSQP, against the unweighted run (Ipopt stopped at 424.96 N for
+ *    403.88 N when the KKT test was absolute below a gradient of 1);
+ *  - COBYLA's "optimal" is checked too (gradients at the end only): at
+ *    xtol_rel 0.3 on tune-case08-envelope it is not a KKT point;
+ *  - an explicit max_evaluations equal to the old default (2000) bounds a
+ *    global run; 0 gives it global_max_evaluations;
+ *  - a start that is already optimal (tune-case12-fixed-rho) is not a stall. */
+static void certification_and_budgets(void)
+{
+    char *t = tu_read_file(tu_path("problems/kaman1968/tune-case04-envelope.yaml"));
+    if (!tu_check(t != NULL, "tune-case04-envelope")) return;
+    const char *key = "\nobjective: isolator_weight";
+    char *at = strstr(t, key);
+    if (tu_check(at != NULL, "tune-case04-envelope: objective line")) {
+        char *eol = strchr(at + 1, '\n');
+        size_t len = strlen(t) + 128;
+        char *w = malloc(len);
+        snprintf(w, len, "%.*s\nobjective: [{minimize: isolator_weight, weight: 1e-7}]%s", (int)(at - t), t, eol);
+        static const char *algs[2] = {"ipopt", "nlopt:LD_SLSQP"};
+        for (int k = 0; k < 2; k++) {
+            double W[2] = {NAN, NAN};
+            for (int weighted = 0; weighted < 2; weighted++) {
+                loaded L;
+                if (load_text(weighted ? w : t, weighted ? "case04 weight 1e-7" : "case04", &L)) {
+                    iso_opt_settings s;
+                    iso_opt_result r;
+                    char msg[512];
+                    if (tu_check(optimize_alg(&L, algs[k], &s, &r, msg, sizeof msg) == ISO_OK, "%s: %s", algs[k], msg)) {
+                        tu_check(r.outcome == ISO_OPT_OPTIMAL && r.kkt_residual <= 1e-6,
+                                 "case04-envelope%s %s: optimal, KKT %.3g (%s)", weighted ? " weight 1e-7" : "",
+                                 algs[k], r.kkt_residual, iso_opt_outcome_name(r.outcome));
+                        double f;
+                        iso_problem_eval(L.p, r.x, &f, NULL, NULL, NULL);
+                        W[weighted] = iso_model_isolator_mass(iso_problem_model(L.p));
+                    }
+                    iso_opt_result_free(&r);
+                }
+                unload(&L);
+            }
+            tu_close(W[1], W[0], 1e-6, 0, "case04-envelope %s: the bars' mass with weight 1e-7 vs 1", algs[k]);
+        }
+        free(w);
+    }
+    free(t);
+
+    char *c8 = tu_read_file(tu_path("problems/kaman1968/tune-case08-envelope.yaml"));
+    char *xt = c8 ? strstr(c8, "xtol_rel: ") : NULL;
+    if (tu_check(xt != NULL, "tune-case08-envelope: xtol_rel")) {
+        size_t len = strlen(c8) + 32;
+        char *v = malloc(len);
+        const char *rest = xt + strcspn(xt, ",}\n");
+        snprintf(v, len, "%.*sxtol_rel: 0.3%s", (int)(xt - c8), c8, rest);
+        loaded L;
+        if (load_text(v, "case08 xtol 0.3", &L)) {
+            iso_opt_settings s;
+            iso_opt_result r;
+            char msg[512];
+            if (tu_check(optimize_alg(&L, "nlopt:LN_COBYLA", &s, &r, msg, sizeof msg) == ISO_OK, "COBYLA: %s", msg))
+                tu_check(r.outcome == ISO_OPT_FEASIBLE && r.kkt_residual > 1e-6,
+                         "COBYLA at xtol_rel 0.3: feasible, not a KKT point (%s, KKT %.3g)",
+                         iso_opt_outcome_name(r.outcome), r.kkt_residual);
+            iso_opt_result_free(&r);
+        }
+        unload(&L);
+        free(v);
+    }
+    free(c8);
+
+    loaded L;
+    memset(&L, 0, sizeof L);
+    if (load_path("problems/kaman1968/tune-case01.yaml", &L)) {
+        for (int given = 0; given < 2; given++) {
+            iso_opt_settings s;
+            iso_spec_optimizer_settings(L.spec, &s);
+            snprintf(s.algorithm, sizeof s.algorithm, "nlopt:GN_ISRES");
+            s.max_evaluations = given ? 2000 : 0;
+            iso_opt_result r;
+            char msg[512];
+            if (tu_check(iso_optimize(L.p, &s, &r, msg, sizeof msg) == ISO_OK, "ISRES: %s", msg)) {
+                if (given)
+                    tu_check(r.evaluations <= 2001, "ISRES, max_evaluations 2000 given: %zu evaluations",
+                             r.evaluations);
+                else
+                    tu_check(r.evaluations > 2001 && r.evaluations <= 20001 + 10,
+                             "ISRES, max_evaluations 0: global_max_evaluations (20000): %zu evaluations", r.evaluations);
+            }
+            iso_opt_result_free(&r);
+        }
+    }
+    unload(&L);
+
+    memset(&L, 0, sizeof L);
+    if (load_path("problems/kaman1968/tune-case12-fixed-rho.yaml", &L)) {
+        iso_opt_settings s;
+        iso_opt_result r;
+        char msg[512];
+        if (tu_check(optimize_alg(&L, "nlopt:LD_SLSQP", &s, &r, msg, sizeof msg) == ISO_OK, "%s", msg))
+            tu_check(r.outcome == ISO_OPT_OPTIMAL && !r.stalled && strstr(r.reason, "already a KKT point"),
+                     "an optimal start: optimal, not stalled (%s, stalled %d: %s)", iso_opt_outcome_name(r.outcome),
+                     r.stalled, r.reason);
+        iso_opt_result_free(&r);
+    }
+    unload(&L);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -435,5 +543,6 @@ int main(int argc, char **argv)
     compound_band();
     compound_mma_claim();
     determinism();
+    certification_and_budgets();
     return tu_done();
 }

@@ -36,7 +36,11 @@ static int is_stochastic(const char *a)
  * restart in its reason. A derivative-free run (COBYLA) has no check. */
 static int outcome_ok(const char *alg, const iso_opt_result *r)
 {
-    if (strcmp(alg, "nlopt:LN_COBYLA") == 0) return r->outcome == ISO_OPT_OPTIMAL && isnan(r->kkt_residual);
+    /* COBYLA too is checked at its end (with gradients, there only): its
+     * xtol stop passes or fails the KKT test on its merits. */
+    if (strcmp(alg, "nlopt:LN_COBYLA") == 0)
+        return (r->outcome == ISO_OPT_OPTIMAL && r->kkt_residual <= 1e-6) ||
+               (r->outcome == ISO_OPT_FEASIBLE && r->kkt_residual > 1e-6 && strstr(r->reason, "not a KKT point"));
     if (r->outcome == ISO_OPT_OPTIMAL) return r->kkt_residual <= 1e-6;
     if (is_stochastic(alg)) return r->outcome == ISO_OPT_FEASIBLE;
     return strcmp(alg, "nlopt:LD_MMA") == 0 && r->outcome == ISO_OPT_FEASIBLE && r->kkt_residual > 1e-6 &&
@@ -244,8 +248,9 @@ static void test_qp(void)
                 tu_check(isnan(r.multipliers[0]) && isnan(r.multipliers[1]),
                          "QP %s: NLopt multipliers are NAN", alg);
             if (strcmp(alg, "nlopt:LN_COBYLA") == 0)
-                tu_check(rec.n_grad == 0, "QP %s: derivative-free, yet %zu gradient requests",
-                         alg, rec.n_grad);
+                tu_check(rec.n_grad >= 1 && rec.n_grad <= 2,
+                         "QP %s: derivative-free: gradients only at the certified point(s), %zu requests", alg,
+                         rec.n_grad);
         }
         iso_opt_result_free(&r);
         iso_problem_destroy(p);
@@ -438,7 +443,7 @@ static void test_invalid(void)
              msg);
     tu_check(strcmp(d.algorithm, "nlopt:LD_SLSQP") == 0 &&
                  strcmp(d.local_algorithm, "nlopt:LD_SLSQP") == 0 && d.xtol_rel == 1e-8 &&
-                 d.ftol_rel == 1e-10 && d.constraint_tol == 1e-8 && d.max_evaluations == 2000 &&
+                 d.ftol_rel == 1e-10 && d.constraint_tol == 1e-8 && d.max_evaluations == 0 &&
                  d.max_seconds == 60 && d.seed == 1 && d.population == 0 && d.log == NULL &&
                  d.verbose == 0,
              "defaults as documented");
@@ -472,8 +477,8 @@ static void test_invalid(void)
     s.constraint_tol = 0;
     expect_invalid(p, &s, "constraint_tol 0");
     s = d;
-    s.max_evaluations = 0;
-    expect_invalid(p, &s, "max_evaluations 0");
+    s.max_evaluations = -1;
+    expect_invalid(p, &s, "max_evaluations -1");
     s = d;
     s.max_seconds = 0;
     expect_invalid(p, &s, "max_seconds 0");

@@ -20,7 +20,7 @@ static const cli_opt opts[] = {
     {"--out", CLI_STRING, &outp, 0, 0, 0, NULL, NULL},
     {"--out-always", CLI_FLAG, &out_always, 0, 0, 0, NULL, NULL},
     {"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
-    {"--max-evaluations", CLI_INT, &maxev, 1, INT_MAX, 0, NULL, NULL},
+    {"--max-evaluations", CLI_INT, &maxev, 1, 100000000, 0, NULL, NULL},
     {"--seed", CLI_INT, &seed, 0, UINT_MAX, 0, NULL, NULL},
     {"-j", CLI_INT, &jobs, 1, 256, 0, NULL, NULL},
     {"--jobs", CLI_INT, &jobs, 1, 256, 0, NULL, NULL},
