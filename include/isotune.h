@@ -757,9 +757,10 @@ typedef struct {
      *  (default): the absorbers keep the spec's eta3 and c3. */
     int absorbers;
     int direction;     /**< ISO_X..ISO_YAW; default ISO_Z */
-    /** rad/s: the frequency of the notch-depth figure; 0 (default): N/rev. */
+    /** rad/s: the frequency of the notch-depth figure, 0 < omega <= 1e100;
+     *  0 (default): N/rev. NaN or negative: ISO_ERR_INVALID. */
     double omega_notch;
-    /** The sweep for the minimum and the resonance peaks: n_points >= 2
+    /** The sweep for the minimum and the resonance peaks: 2 <= n_points <= 1e8
      *  frequencies from f_lo_hz to f_hi_hz (> 0), geometric when log_spacing.
      *  0 0 (default): 0.1 to 3 x N/rev. Default 2000 points, log. */
     double f_lo_hz, f_hi_hz;
@@ -859,12 +860,14 @@ typedef struct {
     /** Structural damping K_I has no exact time-domain form: it enters as the
      *  equivalent viscous damping K_I / eta_omega, rad/s (0, the default:
      *  the frequency of the elastic mode that carries the largest share of
-     *  the load's static deflection; the result's eta_omega_rad_s). */
+     *  the load's static deflection; the result's eta_omega_rad_s); at most
+     *  1e100. A small one makes the modes over-damped, which the modal
+     *  method integrates exactly. */
     double eta_omega;
     double rigid_mode_tol;     /**< lambda <= tol lambda_max is rigid; default 1e-9 */
     double proportional_tol;   /**< off-diagonal Phi^T C Phi relative limit; default 1e-9 */
     double vertical_tol;       /**< DOF_Z_PITCH: |e_z| <= tol drops an element; default 1e-9 */
-    size_t max_steps;          /**< refuse longer runs; default 10,000,000 */
+    size_t max_steps;          /**< refuse longer runs; 2 to 1e9, default 10,000,000 */
     /** 1 (default): store the histories (time, deflections, pitch, energies);
      *  0: only the figures (for design loops). */
     int histories;
@@ -1831,7 +1834,9 @@ iso_problem *iso_pareto_problem(iso_pareto *pa);
  *  (plain). Written into buf (size bytes). */
 void iso_pareto_var_key(const iso_pareto *pa, size_t k, char *buf, size_t size);
 /** Point i's tuned spec (a header comment, then iso_problem_write_spec of
- *  its design), which `isotune solve` reproduces. Errors as write_spec. */
+ *  its design, with the point's limit on B), which `isotune solve`
+ *  reproduces. Errors as write_spec, and ISO_ERR_INVALID for a point that
+ *  did not run or was interrupted (it has no design). */
 iso_status iso_pareto_write_point_spec(iso_pareto *pa, size_t i, FILE *out);
 
 /* ------------------------------------------------------------------------ */
@@ -1896,11 +1901,11 @@ typedef struct {
 iso_status iso_newac_fit_relation(iso_newac_relation r, iso_newac_config config, int compound,
                                   iso_newac_fit *out, char *msg, size_t msg_size);
 /** coefficient * gw_lb^exponent. */
-double iso_newac_fit_eval(const iso_newac_fit *fit, double gw_lb);
+double iso_newac_fit_eval(const iso_newac_fit *fit, double gw_lb); /* NAN for a NULL fit */
 
 typedef struct {
     double gross_weight;      /**< N, 1 lbf ... 1e9 lbf; no default (0: unset, invalid) */
-    int blades;               /**< 1 ... 100; no default (0: unset, invalid) */
+    int blades;               /**< 1 ... 64 (the spec's range); no default (0: unset, invalid) */
     double rotor_omega;       /**< rad/s; 0 (default): the family's rpm relation */
     iso_newac_config config;  /**< upper body: RT (default) or RET */
     int compound;             /**< 0 (default) helicopter; 1 compound (the 1968 CS cases) */

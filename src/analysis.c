@@ -284,9 +284,16 @@ iso_status iso_damping_trade(const iso_model_def *def, const iso_case *c,
         iso_fmt(msg, ms, "iso_damping_trade needs a design, a case, values and out");
         return ISO_ERR_INVALID;
     }
-    if (ds->direction < 0 || ds->direction >= ISO_NDIR || ds->n_points < 2 ||
-        !(c->rotor_omega > 0) || c->blades < 1) {
-        iso_fmt(msg, ms, "damping trade: bad direction, points (>= 2) or rotor");
+    /* n_points at most 1e8: np * 6 doubles must not wrap (it did at 2^61). */
+    if (ds->direction < 0 || ds->direction >= ISO_NDIR || ds->n_points < 2 || ds->n_points > 100000000 ||
+        !(c->rotor_omega > 0) || !(c->rotor_omega <= ISO_OMEGA_MAX) || c->blades < 1) {
+        iso_fmt(msg, ms, "damping trade: bad direction, points (2 to 1e8) or rotor");
+        return ISO_ERR_INVALID;
+    }
+    /* 0 is N/rev; anything else not a frequency is an error, not N/rev. */
+    if (!(ds->omega_notch >= 0) || !(ds->omega_notch <= ISO_OMEGA_MAX)) {
+        iso_fmt(msg, ms, "damping trade: omega_notch must be 0 (N/rev) or 0 < omega <= 1e100 rad/s (got %g)",
+                ds->omega_notch);
         return ISO_ERR_INVALID;
     }
     double wn = c->blades * c->rotor_omega;
@@ -296,7 +303,7 @@ iso_status iso_damping_trade(const iso_model_def *def, const iso_case *c,
         f0 = 0.1 * wn / ISO_HZ;
         f1 = 3.0 * wn / ISO_HZ;
     }
-    if (!(f0 > 0) || !(f1 > f0) || !isfinite(f1)) {
+    if (!(f0 > 0) || !(f1 > f0) || !(f1 * ISO_HZ <= ISO_OMEGA_MAX)) {
         iso_fmt(msg, ms, "damping trade: the sweep needs 0 < f_lo_hz < f_hi_hz");
         return ISO_ERR_INVALID;
     }

@@ -9,6 +9,9 @@
 
 #define ISO_MSG_MAX 1024
 #define ISO_BODY_DOF 6
+/* The largest frequency the solvers take (rad/s): omega^2 M must stay
+ * finite (above ~1e154 omega^2 overflows and the response is NaN). */
+#define ISO_OMEGA_MAX 1e100
 
 /* printf into a bounded buffer (no-op when buf is NULL). */
 void iso_fmt(char *buf, size_t size, const char *fmt, ...)

@@ -163,6 +163,7 @@ iso_status iso_newac_fit_relation(iso_newac_relation r, iso_newac_config config,
 
 double iso_newac_fit_eval(const iso_newac_fit *fit, double gw_lb)
 {
+    if (!fit) return NAN;
     return fit->coefficient * pow(gw_lb, fit->exponent);
 }
 

@@ -522,6 +522,12 @@ iso_status iso_pareto_chain_read(iso_pareto *pa, size_t c, FILE *in)
              oc <= ISO_OPT_INTERRUPTED && tok_size(in, &ev) && tok_double(in, &pt->value[0]) &&
              tok_double(in, &pt->value[1]) && tok_double(in, &pt->g_limit);
         for (size_t k = 0; ok && k < pa->n; k++) ok = tok_double(in, &pt->x[k]);
+        /* A point with a design (optimal or feasible) has finite values and
+         * x: a NaN one would go on the front, no dominance test being true. */
+        if (ok && ran && (oc == ISO_OPT_OPTIMAL || oc == ISO_OPT_FEASIBLE)) {
+            ok = isfinite(pt->value[0]) && isfinite(pt->value[1]);
+            for (size_t k = 0; ok && k < pa->n; k++) ok = isfinite(pt->x[k]);
+        }
         if (ok) {
             pt->ran = (int)ran;
             pt->outcome = (iso_opt_outcome)oc;
@@ -828,9 +834,20 @@ void iso_pareto_var_key(const iso_pareto *pa, size_t k, char *buf, size_t size)
 
 iso_status iso_pareto_write_point_spec(iso_pareto *pa, size_t i, FILE *out)
 {
-    if (!pa || !pa->p || !pa->anchored || i >= pa->sum.n_points || !out) return ISO_ERR_INVALID;
+    if (!pa) return ISO_ERR_INVALID;
     pa->msg[0] = 0;
+    if (!pa->p || !pa->anchored || i >= pa->sum.n_points || !out) {
+        iso_fmt(pa->msg, sizeof pa->msg, "write_point_spec: needs the anchors, a point index below %zu and a stream",
+                pa->sum.n_points);
+        return ISO_ERR_INVALID;
+    }
     const iso_pareto_point *pt = &pa->pt[i];
+    /* A point that did not run (or stopped before a design) has none. */
+    if (!pt->ran || pt->outcome == ISO_OPT_INTERRUPTED) {
+        iso_fmt(pa->msg, sizeof pa->msg, "write_point_spec: point %zu has no design (it %s)", i,
+                pt->ran ? "was interrupted" : "did not run");
+        return ISO_ERR_INVALID;
+    }
     fprintf(out, "# isotune %s pareto point %zu of %zu: minimise %s subject to %s <= %.17g (SI), %s\n",
             iso_version(), i, pa->sum.n_points, pa->set.objectives[0], pa->set.objectives[1], pt->limit,
             iso_opt_outcome_name(pt->outcome));

@@ -859,8 +859,8 @@ iso_status iso_solver_response(iso_solver *s, iso_method method, double omega, c
                                double *q)
 {
     if (s) s->msg[0] = 0;
-    if (!s || !f || !q || !(omega > 0) || !isfinite(omega)) {
-        if (s) iso_fmt(s->msg, sizeof s->msg, "response needs omega > 0 and non-NULL vectors");
+    if (!s || !f || !q || !(omega > 0) || !(omega <= ISO_OMEGA_MAX)) {
+        if (s) iso_fmt(s->msg, sizeof s->msg, "response needs 0 < omega <= 1e100 rad/s and non-NULL vectors");
         return ISO_ERR_INVALID;
     }
     size_t n = s->n;
@@ -1054,8 +1054,8 @@ static modal_kernel modal_kernel_for_cpu(void)
 }
 
 /* A frequency the effectivity takes: finite and > 0. */
-static const char omega_needed[] = "effectivity needs omega > 0";
-static inline int omega_ok(double omega) { return omega > 0 && isfinite(omega); }
+static const char omega_needed[] = "effectivity needs 0 < omega <= 1e100 rad/s";
+static inline int omega_ok(double omega) { return omega > 0 && omega <= ISO_OMEGA_MAX; }
 
 iso_status iso_solver_effectivity(iso_solver *s, iso_method method, double omega,
                                   double E[ISO_NDIR], int excited[ISO_NDIR])
@@ -1096,6 +1096,10 @@ iso_status iso_solver_sweep(iso_solver *s, iso_method method, size_t npts, const
 {
     if (n_done) *n_done = 0;
     if (!s || (npts && (!omega || !E))) return ISO_ERR_INVALID;
+    if (method != ISO_METHOD_DIRECT && method != ISO_METHOD_MODAL) {
+        iso_fmt(s->msg, sizeof s->msg, "method %d is neither ISO_METHOD_DIRECT nor ISO_METHOD_MODAL", (int)method);
+        return ISO_ERR_INVALID;
+    }
     if (method == ISO_METHOD_DIRECT || !s->has_modal) {
         for (size_t k = 0; k < npts; k++) {
             iso_status st = iso_solver_effectivity(s, method, omega[k], E + k * ISO_NDIR, NULL);

@@ -6,6 +6,7 @@
 #include "transient_internal.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -68,7 +69,7 @@ iso_status iso_transient_settings_validate(const iso_transient_settings *s, char
         {"free_periods", s->free_periods, 0, 1e6, 0},
         {"steps_per_period", s->steps_per_period, 2, 1e6, 0},
         {"fixed_dt_s", s->fixed_dt_s, 0, 1e6, 0},
-        {"eta_omega", s->eta_omega, 0, INFINITY, 0},
+        {"eta_omega", s->eta_omega, 0, ISO_OMEGA_MAX, 0},
         {"rigid_mode_tol", s->rigid_mode_tol, 0, 1e-2, 1},
         {"proportional_tol", s->proportional_tol, 0, 1, 1},
         {"vertical_tol", s->vertical_tol, 0, 1, 0},
@@ -97,8 +98,10 @@ iso_status iso_transient_settings_validate(const iso_transient_settings *s, char
                 s->sim_time_s, s->duration_s);
         return ISO_ERR_INVALID;
     }
-    if (s->max_steps < 2) {
-        iso_fmt(msg, ms, "transient setting max_steps = %zu must be at least 2", s->max_steps);
+    /* At most 1e9 samples: the histories (n_elements + 6 arrays of them)
+     * must not wrap size_t (max_steps = SIZE_MAX let them, at 2^61). */
+    if (s->max_steps < 2 || s->max_steps > 1000000000) {
+        iso_fmt(msg, ms, "transient setting max_steps = %zu must be 2 to 1e9", s->max_steps);
         return ISO_ERR_INVALID;
     }
     return ISO_OK;
@@ -144,7 +147,9 @@ static void free_vib(const tr_mode *m, double x0, double v0, double s, double *x
         C = E * cos(m->wq * s);
         S = E * sin(m->wq * s) / m->wq;
     } else if (m->w2 < 0) {
-        double e1 = exp((m->wq - m->a) * s), e2 = exp(-(m->wq + m->a) * s);
+        /* wq - a = -omega^2 / (a + wq): without the cancellation of a - wq
+         * when a >> omega (a strongly over-damped mode). */
+        double e1 = exp(-m->om * m->om / (m->a + m->wq) * s), e2 = exp(-(m->wq + m->a) * s);
         C = 0.5 * (e1 + e2);
         S = 0.5 * (e1 - e2) / m->wq;
     } else {
@@ -301,7 +306,9 @@ static double free_amplitude(const tr_mode *m, double x0, double v0)
         double y = (v0 + m->a * x0) / m->wq;
         return sqrt(x0 * x0 + y * y);
     }
-    return fabs(x0) + fabs(v0 + m->a * x0) / (exp(1.0) * (m->a - m->wq));
+    /* a - wq = omega^2 / (a + wq), without its cancellation (a >> omega
+     * made it 0 and the bound NaN) */
+    return fabs(x0) + fabs(v0 + m->a * x0) * (m->a + m->wq) / (exp(1.0) * m->om * m->om);
 }
 
 /* The sampled local maxima of one figure's |y_k| (over its own range of
@@ -884,6 +891,10 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
     out->sim_time_s = (double)(ns - 1) * dt;
     out->gross_weight_n = GW;
     out->load_n = F0;
+    if (s.histories && ns > SIZE_MAX / sizeof(double) / (ne ? ne : 1)) {
+        iso_fmt(t->msg, sizeof t->msg, "out of memory");
+        return fail(out, ISO_ERR_NOMEM);
+    }
     if (s.histories) {
         out->time_s = iso_malloc(ns * sizeof(double));
         out->deflection_m = iso_malloc((ne ? ne : 1) * ns * sizeof(double));

@@ -441,6 +441,34 @@ static void test_damping_absorbers(void)
     free(base);
 }
 
+/* The damping trade's settings: n_points past 1e8 (np * 6 doubles wrapped
+ * at 2^61) and an omega_notch that is not 0 or a frequency are refused. */
+static void test_damping_limits(void)
+{
+    iso_spec *sp = NULL;
+    if (load_def("problems/kaman1968/case11.yaml", &sp)) {
+        iso_damping_settings ds;
+        char msg[256];
+        const double v = 0.01;
+        iso_damping_point p;
+        iso_damping_settings_default(&ds);
+        ds.n_points = ((size_t)1 << 61) + 1;
+        tu_check(iso_damping_trade(iso_spec_model_def(sp), iso_spec_case(sp), NULL, &ds, 1, &v, &p, msg, sizeof msg) ==
+                     ISO_ERR_INVALID,
+                 "damping trade: 2^61 points refused");
+        iso_damping_settings_default(&ds);
+        ds.omega_notch = NAN;
+        tu_check(iso_damping_trade(iso_spec_model_def(sp), iso_spec_case(sp), NULL, &ds, 1, &v, &p, msg, sizeof msg) ==
+                     ISO_ERR_INVALID,
+                 "damping trade: omega_notch NaN refused");
+        ds.omega_notch = -5;
+        tu_check(iso_damping_trade(iso_spec_model_def(sp), iso_spec_case(sp), NULL, &ds, 1, &v, &p, msg, sizeof msg) ==
+                     ISO_ERR_INVALID,
+                 "damping trade: omega_notch -5 refused");
+    }
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -450,5 +478,6 @@ int main(int argc, char **argv)
     test_spec_keys();
     test_damping_trade();
     test_damping_absorbers();
+    test_damping_limits();
     return tu_done();
 }

@@ -410,6 +410,11 @@ done:
     free(text);
 }
 
+static void test_api_null(void)
+{
+    tu_check(isnan(iso_newac_fit_eval(NULL, 16800)), "fit_eval(NULL): NAN, not a crash");
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -443,5 +448,6 @@ int main(int argc, char **argv)
      * optimizer restores E >= 1) and 500 lb with 3 blades (extrapolated). */
     tu_check(start_below_one == 4, "starts with E(N/rev) <= 1 in x or pitch: %d (expected 4: 2000 lb 2 blades x 3, "
              "500 lb 3 blades)", start_below_one);
+    test_api_null();
     return tu_done();
 }

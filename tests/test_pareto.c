@@ -821,6 +821,48 @@ static void repair(void)
              "chain_start 7 refused: %s", msg);
 }
 
+/* A point that did not run has no design to write (it wrote an
+ * uninitialised one, headed "optimal"); a chain file with a NaN design on
+ * a feasible point is malformed (it went on the front). */
+static void api_misuse(void)
+{
+    sweep s;
+    if (open_sweep(&s, "problems/kaman1968/pareto-case06-table9.yaml", NULL) &&
+        tu_check(iso_pareto_anchors(s.pa) == ISO_OK, "anchors: %s", iso_pareto_message(s.pa))) {
+        FILE *f = tmpfile();
+        tu_check(f && iso_pareto_write_point_spec(s.pa, 0, f) == ISO_ERR_INVALID && iso_pareto_message(s.pa)[0],
+                 "write_point_spec of a point that did not run: ISO_ERR_INVALID with a message");
+        if (f) fclose(f);
+        if (tu_check(iso_pareto_run_chain(s.pa, 0) == ISO_OK, "chain 0: %s", iso_pareto_message(s.pa))) {
+            FILE *t = tmpfile();
+            iso_pareto_chain_write(s.pa, 0, t);
+            rewind(t);
+            char buf[65536];
+            size_t n = fread(buf, 1, sizeof buf - 1, t);
+            buf[n] = 0;
+            fclose(t);
+            /* the first point line: "i ran outcome evals value0 ..." -> value0 = nan */
+            char *nl = strchr(buf, '\n');
+            char *sp1 = nl ? strchr(nl + 1, ' ') : NULL;
+            for (int k = 0; sp1 && k < 3; k++) sp1 = strchr(sp1 + 1, ' ');
+            if (tu_check(sp1 != NULL, "chain text has a point line")) {
+                char *end = strchr(sp1 + 1, ' ');
+                char out[65600];
+                snprintf(out, sizeof out, "%.*s nan%s", (int)(sp1 - buf), buf, end);
+                FILE *u = tmpfile();
+                fputs(out, u);
+                rewind(u);
+                const iso_pareto_point *q = iso_pareto_point_at(s.pa, 0);
+                int feas = q->outcome == ISO_OPT_OPTIMAL || q->outcome == ISO_OPT_FEASIBLE;
+                tu_check(!feas || iso_pareto_chain_read(s.pa, 0, u) == ISO_ERR_IO,
+                         "chain_read: a NaN value on a feasible point is malformed");
+                fclose(u);
+            }
+        }
+    }
+    close_sweep(&s);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -836,5 +878,6 @@ int main(int argc, char **argv)
     chains_text();
     interrupted();
     repair();
+    api_misuse();
     return tu_done();
 }

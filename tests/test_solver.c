@@ -719,6 +719,42 @@ static void case_contract(void)
     iso_spec_destroy(sp);
 }
 
+/* Frequencies beyond 1e100 rad/s (omega^2 overflows near 1.3e154, and the
+ * response was NaN with ISO_OK) and an unknown method are refused. */
+static void api_limits(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (load_model("problems/kaman1968/case01.yaml", &sp, &m)) {
+        iso_status st;
+        iso_solver *s = iso_solver_create(m, NULL, NULL, &st, NULL, 0);
+        double E[ISO_NDIR], q[2 * ISO_MAX_DOF], f[2 * ISO_MAX_DOF] = {0};
+        f[2] = 1;
+        if (tu_check(s != NULL, "solver")) {
+            tu_check(iso_solver_effectivity(s, ISO_METHOD_DIRECT, 1e155, E, NULL) == ISO_ERR_INVALID,
+                     "effectivity at 1e155 rad/s: ISO_ERR_INVALID");
+            tu_check(iso_solver_effectivity(s, ISO_METHOD_MODAL, 1e155, E, NULL) == ISO_ERR_INVALID,
+                     "modal effectivity at 1e155 rad/s: ISO_ERR_INVALID");
+            tu_check(iso_solver_response(s, ISO_METHOD_DIRECT, 1e300, f, q) == ISO_ERR_INVALID,
+                     "response at 1e300 rad/s: ISO_ERR_INVALID");
+            tu_check(iso_solver_effectivity(s, ISO_METHOD_DIRECT, 1e100, E, NULL) == ISO_OK && isfinite(E[ISO_Z]),
+                     "effectivity at 1e100 rad/s: finite (%g)", E[ISO_Z]);
+            double w = 50;
+            tu_check(iso_solver_sweep(s, (iso_method)7, 1, &w, E, NULL) == ISO_ERR_INVALID,
+                     "sweep with method 7: ISO_ERR_INVALID");
+        }
+        iso_solver_destroy(s);
+        iso_case c = *iso_spec_case(sp);
+        c.harmonics[0].omega = 1e300;
+        iso_solution sol;
+        memset(&sol, 0, sizeof sol);
+        tu_check(iso_solve(m, &c, NULL, &sol, NULL, 0) == ISO_ERR_INVALID, "solve with a harmonic at 1e300 rad/s");
+        iso_solution_free(&sol);
+    }
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -745,5 +781,6 @@ int main(int argc, char **argv)
     iso_solver_destroy(NULL);
     printf("direct vs modal over 38 problems x 200 points: worst response %.3g, worst "
            "effectivity %.3g (relative)\n", g_worst_q, g_worst_e);
+    api_limits();
     return tu_done();
 }

@@ -9,6 +9,7 @@
 
 #include <json-c/json.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1121,6 +1122,41 @@ static void test_edge_peaks(void)
     iso_spec_destroy(sp);
 }
 
+/* Settings at their limits: a tiny eta_omega over-damps every mode (the
+ * free-vibration bound was NaN from a - wq = 0); eta_omega = inf and
+ * max_steps past 1e9 (the histories' sizes wrapped) are refused. */
+static void test_api_limits(void)
+{
+    char *base = tu_read_file(tu_path("problems/kaman1968/case33.yaml"));
+    char *e = replace1(base, "    j: 27\n", "    j: 27\n    eta: 0.05\n");
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.6;
+    s.load_factor_g = 3.0;
+    s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    s.eta_omega = 1e-8;
+    iso_transient_result r;
+    memset(&r, 0, sizeof r);
+    if (run_text(e, &s, &r, "case 33, eta 0.05, eta_omega 1e-8") == ISO_OK) {
+        tu_check(r.method == ISO_TRANSIENT_MODAL, "over-damped: modal");
+        for (size_t i = 0; i < r.n_elements; i++)
+            if (r.in_model[i])
+                tu_check(isfinite(r.vibratory_bound_m[i]) && r.vibratory_bound_m[i] >= fabs(r.vibratory_deflection_m[i]) &&
+                             r.steady_deflection_m[i] >= 0,
+                         "over-damped element %zu: bound %g >= vibratory %g, steady %g >= 0", i, r.vibratory_bound_m[i],
+                         r.vibratory_deflection_m[i], r.steady_deflection_m[i]);
+    }
+    iso_transient_result_free(&r);
+    char msg[256];
+    s.eta_omega = INFINITY;
+    tu_check(iso_transient_settings_validate(&s, msg, sizeof msg) == ISO_ERR_INVALID, "eta_omega inf refused");
+    s.eta_omega = 0;
+    s.max_steps = SIZE_MAX;
+    tu_check(iso_transient_settings_validate(&s, msg, sizeof msg) == ISO_ERR_INVALID, "max_steps SIZE_MAX refused");
+    free(e);
+    free(base);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1134,5 +1170,6 @@ int main(int argc, char **argv)
     test_dual_bar();
     test_settings_and_api();
     test_travel_and_reports();
+    test_api_limits();
     return tu_done();
 }
