@@ -98,6 +98,12 @@ void spec_rotor(spec_ctx *c, ynode *rot)
             s->cas.speed_range[i] = spec_quantity_f(c, v->items[i], SPEC_D_FREQ, ISO_RPM);
         if (!(s->cas.speed_range[0] > 0) || !(s->cas.speed_range[1] >= s->cas.speed_range[0]))
             SPEC_FAIL(c, v, "expected 0 < low <= high");
+        /* The operating range holds the operating speed: the margins are
+         * taken over it (a range of 100-200 rpm at 413 rpm read +300 %). */
+        double w = s->cas.rotor_omega, lo = s->cas.speed_range[0], hi = s->cas.speed_range[1];
+        if (lo > w * (1 + 1e-12) || hi < w * (1 - 1e-12))
+            SPEC_FAIL(c, v, "the range %.6g-%.6g rpm does not contain the speed, %.6g rpm", lo / ISO_RPM, hi / ISO_RPM,
+                      w / ISO_RPM);
         spec_path_pop(c, o2);
     }
     ynode *lag = spec_get(c, rot, T, "lag_frequency"), *bl = spec_get(c, rot, T, "blade");
@@ -204,6 +210,17 @@ static void body(spec_ctx *c, ynode *n, iso_body *b, int need_cg, const char *wh
         spec_path_pop(c, old);
     }
     ynode *cg = spec_get(c, n, T, "cg");
+    /* A body's cg is in the datum frame: the frames of the cgs are not
+     * known yet while the bodies are read (relative_to: upper_cg here was
+     * silently measured from the datum), and one cg relative to another is
+     * circular. */
+    ynode *rt = cg && cg->type == YN_MAP ? ymap_get(cg, "relative_to") : NULL;
+    if (rt && !(rt->type == YN_SCALAR && !strcmp(rt->str, "datum"))) {
+        spec_path_push(c, "cg");
+        SPEC_FAILK(c, rt, "relative_to",
+                   "a body's cg is a point in the datum frame ([x, y, z], or relative_to: datum); "
+                   "relative_to is for the isolators' points");
+    }
     if (cg)
         SPEC_WITH_KEY(c, "cg", spec_point(c, cg, SPEC_FR_DATUM, b->cg));
     else if (need_cg && (spec_missing_typo(c, n, T, "cg"), 1))

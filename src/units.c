@@ -2,6 +2,7 @@
 #include "internal.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,11 +90,12 @@ static int parse_term(const char **p, int sign, double *factor, iso_dimension *d
             iso_fmt(msg, ms, "exponent expected after '^'");
             return 0;
         }
-        ex = (int)strtol(s, (char **)&s, 10);
-        if (ex > 9) {
-            iso_fmt(msg, ms, "unit exponent %d is too large", ex);
+        long lx = strtol(s, (char **)&s, 10); /* as long: (int) of 4294967297 was 1 */
+        if (lx > 9) {
+            iso_fmt(msg, ms, "unit exponent %ld is too large", lx);
             return 0;
         }
+        ex = (int)lx;
         if (neg) ex = -ex;
     } else if (isdigit((unsigned char)*s)) {
         ex = *s - '0';
@@ -160,7 +162,14 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
         return ISO_ERR_SPEC;
     }
     char *end;
+    errno = 0;
     double v = strtod(s, &end);
+    /* A number below the doubles' range reads as 0 (or a subnormal): out
+     * of range, not a silent 0 ("1e-400 lbf*s/ft" was no damping). */
+    if (errno == ERANGE && v == 0) {
+        iso_fmt(msg, ms, "number \"%s\" is out of the range isotune accepts (it underflows to 0)", text);
+        return ISO_ERR_SPEC;
+    }
     if (end == s || (end > s + 1 && (end[-1] == 'x' || end[-1] == 'X'))) {
         iso_fmt(msg, ms, "expected a number, got \"%s\"", text);
         return ISO_ERR_SPEC;
@@ -188,6 +197,14 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
     }
     if (d.m != expected.m || d.l != expected.l || d.t != expected.t) {
         iso_fmt(msg, ms, "expected %s, got %s (\"%s\")", dim_name(expected), dim_name(d), text);
+        return ISO_ERR_SPEC;
+    }
+    /* A frequency written as 1/s (s^-1, /min) does not say cycles or
+     * radians: it was read as rad/s, 2 pi from what "413 /min" means. */
+    if (expected.m == 0 && expected.l == 0 && expected.t == -1 && !strstr(end, "Hz") && !strstr(end, "cps") &&
+        !strstr(end, "rpm") && !strstr(end, "rad")) {
+        iso_fmt(msg, ms, "a frequency needs Hz, cps, rpm or rad/s: \"%s\" (an inverse time) could be cycles or "
+                "radians per unit time", text);
         return ISO_ERR_SPEC;
     }
     *si = v * f;
