@@ -109,6 +109,33 @@ void spec_parse_published(spec_ctx *c, ynode *list)
                 SPEC_FAILK(c, en ? en : f, en ? "element" : "figure", "\"%s\" is a spring: %s is a figure of a bar",
                            s->el[e].name, fig);
         }
+        /* Keys that the figure does not read are refused, not ignored
+         * (tr_at_notch with at: N/rev was labelled "at N/rev" and gave the
+         * notch's TR). */
+        int is_notch = !strcmp(fig, "tr_at_notch") || !strcmp(fig, "bucket_width_fraction");
+        int is_eff = !strcmp(fig, "effectivity");
+        static const struct {
+            const char *key;
+            int need; /* 1: notch figures, 2: tr_at and effectivity, 3: effectivity, 4: not effectivity */
+        } keyuse[] = {{"notch", 1}, {"at", 2}, {"direction", 3}, {"element", 4}};
+        for (size_t k = 0; k < sizeof keyuse / sizeof keyuse[0]; k++) {
+            ynode *kn = ymap_get(it, keyuse[k].key);
+            int ok = keyuse[k].need == 1 ? is_notch : keyuse[k].need == 2 ? !is_notch : keyuse[k].need == 3 ? is_eff : !is_eff;
+            if (kn && !ok) SPEC_FAILK(c, kn, keyuse[k].key, "%s does not apply to %s", keyuse[k].key, fig);
+        }
+        /* A second notch needs a dual bar (notch 2 of a bar computed NaN in
+         * solve, after check passed). */
+        if (is_notch && p->notch == 2) {
+            const iso_element *e = NULL;
+            if (s->is_bench)
+                e = &s->bench.unit;
+            else {
+                long ei = iso_element_find(s->el, s->n_el, p->element);
+                if (ei >= 0) e = &s->el[ei];
+            }
+            if (e && e->kind != ISO_ELEMENT_DUAL_BAR)
+                SPEC_FAILK(c, ymap_get(it, "notch"), "notch", "\"%s\" has one notch (a dual bar has two)", e->name);
+        }
         spec_finish(c, it, T);
         spec_path_pop(c, old);
     }
