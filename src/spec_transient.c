@@ -35,6 +35,7 @@ void spec_parse_transient(spec_ctx *c, ynode *t)
     }
     if ((v = spec_get(c, t, T, "duration"))) {
         SPEC_WITH_KEY(c, "duration", tr->duration_s = spec_positive(c, v, (iso_dimension){0, 0, 1}));
+        if (!(tr->duration_s <= 1e6)) SPEC_FAILK(c, v, "duration", "must be at most 1e6 s (got %s)", v->str);
         tr->duration_given = 1;
     }
     if ((v = spec_get(c, t, T, "load_factor"))) {
@@ -67,8 +68,10 @@ void spec_parse_transient(spec_ctx *c, ynode *t)
     }
     if ((v = spec_get(c, t, T, "steps_per_period"))) {
         SPEC_WITH_KEY(c, "steps_per_period", tr->steps_per_period = spec_quantity(c, v, SPEC_D_NONE));
-        if (!(tr->steps_per_period >= 2) || !isfinite(tr->steps_per_period))
-            SPEC_FAILK(c, v, "steps_per_period", "must be at least 2 (got %s)", v->str);
+        /* iso_transient_settings_validate's range, here at the key (the
+         * run refused it later without a location) */
+        if (!(tr->steps_per_period >= 2 && tr->steps_per_period <= 1e6))
+            SPEC_FAILK(c, v, "steps_per_period", "must be 2 to 1e6 (got %s)", v->str);
         tr->steps_given = 1;
     }
     if ((v = spec_get(c, t, T, "eta_frequency")))
