@@ -73,6 +73,13 @@ static double spec_blade_lag(spec_ctx *c, ynode *bl)
     SPEC_WITH_KEY(c, "hinge_offset", a = spec_nonneg(c, va, SPEC_D_LEN));
     SPEC_WITH_KEY(c, "cg_from_hinge", b = spec_positive(c, vb, SPEC_D_LEN));
     SPEC_WITH_KEY(c, "inertia", I = spec_positive(c, vi, SPEC_D_INERTIA));
+    /* About the hinge I_b = I_cg + m b^2 >= m b^2: less is no blade (3 slug at
+     * 5 ft with 1 slug ft^2 gave 2.74/rev). */
+    if (I < m * b * b * (1 - 1e-12)) {
+        char q0[96], q1[96];
+        SPEC_FAILK(c, vi, "inertia", "the inertia about the hinge must be at least mass x cg_from_hinge^2 = %s (got %s)",
+                   spec_fmt_qty(c, SU_INERTIA, m * b * b, q0, sizeof q0), spec_fmt_qty(c, SU_INERTIA, I, q1, sizeof q1));
+    }
     double r = iso_lag_frequency_ratio(a, b, m, I);
     if (!isfinite(r) || !(r > 0)) SPEC_FAIL(c, bl, "the blade gives no lag frequency");
     spec_finish(c, bl, T);
@@ -126,6 +133,11 @@ void spec_harmonics(spec_ctx *c, ynode *v)
         size_t o2 = spec_path_index(c, i);
         iso_harmonic *h = &s->cas.harmonics[i];
         h->omega = spec_rev_frequency(c, v->items[i], ISO_HZ, h->label, sizeof h->label);
+        /* The reports key each harmonic by its label: a repeated one lost
+         * a row of the JSON. */
+        for (size_t k = 0; k < i; k++)
+            if (!strcmp(s->cas.harmonics[k].label, h->label))
+                SPEC_FAIL(c, v->items[i], "harmonic %s is listed twice (items %zu and %zu)", h->label, k, i);
         spec_path_pop(c, o2);
     }
 }

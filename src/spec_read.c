@@ -583,6 +583,9 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
         if (per_n) head[--hl] = 0;
         if (hl > 0) {
             char *end;
+            /* decimal only, as every other number (strtod takes 0x2 too) */
+            if (strpbrk(head, "xXpP") || !strchr("0123456789.", head[0]))
+                SPEC_FAIL(c, n, "bad harmonic \"%s\" (expected 1/rev, N/rev, 2N/rev, 8/rev, ...)", es);
             mult = strtod(head, &end);
             if (*end || !(mult > 0) || !isfinite(mult))
                 SPEC_FAIL(c, n, "bad harmonic \"%s\" (expected 1/rev, N/rev, 2N/rev, 8/rev, ...)",
