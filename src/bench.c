@@ -32,7 +32,11 @@ void iso_tr_settings_default(iso_tr_settings *s)
 
 iso_status iso_tr_settings_validate(const iso_tr_settings *s, char *msg, size_t ms)
 {
-    if (!s) return ISO_ERR_INVALID;
+    if (msg && ms) msg[0] = 0; /* no stale text on success, as the other validators */
+    if (!s) {
+        iso_fmt(msg, ms, "settings are NULL");
+        return ISO_ERR_INVALID;
+    }
     if (!(s->tr_level > 0) || !isfinite(s->tr_level)) {
         iso_fmt(msg, ms, "tr_level must be positive (got %g)", s->tr_level);
         return ISO_ERR_INVALID;

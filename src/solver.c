@@ -22,6 +22,7 @@ void iso_analysis_settings_default(iso_analysis_settings *s)
 
 iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *msg, size_t ms)
 {
+    if (msg && ms) msg[0] = 0; /* no stale text on success, as the other validators */
     if (!s) {
         iso_fmt(msg, ms, "settings are NULL");
         return ISO_ERR_INVALID;

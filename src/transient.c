@@ -42,6 +42,7 @@ void iso_transient_settings_default(iso_transient_settings *s)
 
 iso_status iso_transient_settings_validate(const iso_transient_settings *s, char *msg, size_t ms)
 {
+    if (msg && ms) msg[0] = 0; /* no stale text on success, as the other validators */
     if (!s) {
         iso_fmt(msg, ms, "transient settings are NULL");
         return ISO_ERR_INVALID;
