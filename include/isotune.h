@@ -549,6 +549,13 @@ typedef struct {
      *  iso_spec_display_unit(spec, "length", &f) gives). Default "m", 1. */
     const char *length_unit;
     double length_factor;
+    /** A mode whose dual-bar absorber coordinates hold more than this
+     *  fraction of its kinetic energy (diagonal terms) is an absorber mode
+     *  (ISO_MODE_ABSORBER): the bodies nearly still. Below it the mode is
+     *  labelled by its largest body direction, so a hub mode that an
+     *  absorber splits (half absorber) stays an in-plane hub mode for the
+     *  instability check. (0.5, 1], default 0.9. */
+    double absorber_mode_fraction;
 } iso_analysis_settings;
 
 void iso_analysis_settings_default(iso_analysis_settings *settings);
@@ -620,8 +627,8 @@ const double *iso_solver_mode_shape(const iso_solver *solver, size_t r);
 /** Dominant class of mode r by kinetic energy (the diagonal terms M_ii
  *  phi_i^2): the direction ISO_X..ISO_YAW whose energy, summed over both
  *  bodies, is the largest, or ISO_MODE_ABSORBER when the dual bars' absorber
- *  coordinates together hold more than that direction (a mode of the
- *  absorbers, with the bodies nearly still). fractions (may be NULL)
+ *  coordinates hold more than absorber_mode_fraction (0.9) of the whole (a
+ *  mode of the absorbers, with the bodies nearly still). fractions (may be NULL)
  *  receives the six directions' shares of the whole kinetic energy, bodies
  *  and absorbers; they add to 1 less the absorbers' share (to 1 exactly on
  *  a model without dual bars). */

@@ -61,7 +61,7 @@ typedef struct {
     double any_viol, any_f, *any_x;
     /* failures */
     size_t n_fail;
-    char fail_msg[160];
+    char fail_msg[512]; /* the first failure's message, whole (160 cut a unit in half) */
     /* progress */
     FILE *log;
     size_t log_every;  /* 0: no per-evaluation lines (Ipopt logs per iteration) */

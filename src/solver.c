@@ -18,6 +18,7 @@ void iso_analysis_settings_default(iso_analysis_settings *s)
     s->tr_figures = 1;
     s->length_unit = "m";
     s->length_factor = 1;
+    s->absorber_mode_fraction = 0.9;
 }
 
 iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *msg, size_t ms)
@@ -34,7 +35,8 @@ iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *
              {"proportional_tol", s->proportional_tol, 0, 1},
              {"excitation_tol", s->excitation_tol, 0, 1},
              {"effectivity_max", s->effectivity_max, 1, INFINITY},
-             {"length_factor", s->length_factor, 0, INFINITY}};
+             {"length_factor", s->length_factor, 0, INFINITY},
+             {"absorber_mode_fraction", s->absorber_mode_fraction, 0.5, 1}};
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
         if (!(f[i].v > f[i].lo) || !(f[i].v <= f[i].hi) || isnan(f[i].v)) {
             iso_fmt(msg, ms, "setting %s = %g is out of range (%g, %g]", f[i].name, f[i].v,
@@ -841,7 +843,7 @@ int iso_solver_mode_dominant(const iso_solver *s, size_t r, double fr[ISO_NDIR])
     if (fr)
         for (int d = 0; d < ISO_NDIR; d++) fr[d] = tot > 0 ? e[d] / tot : 0;
     int k = argmax6(e);
-    return ea > e[k] ? ISO_MODE_ABSORBER : k;
+    return tot > 0 && ea > s->set.absorber_mode_fraction * tot ? ISO_MODE_ABSORBER : k;
 }
 
 /* Direct method: factor A(omega) = K - omega^2 M + i (omega C + K_I) and solve

@@ -324,6 +324,13 @@ static char *replace1(const char *s, const char *a, const char *b)
     return r;
 }
 
+static double iso_mode_share_absorber(const iso_solution *s, size_t r)
+{
+    double b = 0;
+    for (int d = 0; d < ISO_NDIR; d++) b += s->energy_fraction[r * ISO_NDIR + d];
+    return 1 - b;
+}
+
 /* Dual bars: the absorbers' own modes (bodies nearly still) are classed
  * ISO_MODE_ABSORBER, not by the bodies' rounding-size shares, and the
  * instability check takes its in-plane hub mode among the bodies' modes.
@@ -356,7 +363,7 @@ static void test_absorber_modes(void)
                 sum += f[d];
                 if (f[d] > big) big = f[d], k = d;
             }
-            int want = 1 - sum > big ? ISO_MODE_ABSORBER : k;
+            int want = 1 - sum > 0.9 ? ISO_MODE_ABSORBER : k; /* absorber_mode_fraction's default */
             tu_check(sol.dominant[r] == want, "dual bo105 mode %zu (%.4f Hz): class %s, expected %s", r + 1,
                      sol.frequency_hz[r], iso_direction_name(sol.dominant[r]), iso_direction_name(want));
             n_abs += sol.dominant[r] == ISO_MODE_ABSORBER;
@@ -375,6 +382,41 @@ static void test_absorber_modes(void)
         if (sol.inplane_hub_mode >= 0)
             tu_close(sol.frequency_hz[sol.inplane_hub_mode], 15.086, 1e-3, 0,
                      "dual bo105: in-plane hub frequency (Hz), not an absorber mode's 9.84");
+        /* The lateral bar a dual bar too (notches 2/rev and 4/rev, absorber
+         * below): the lateral hub mode splits into two modes about half
+         * absorber (52 %). They stay y modes (below absorber_mode_fraction
+         * 0.9), and the lower, 13.32 Hz, is the in-plane hub mode: margin
+         * +108 %, not the +214 % of the pitch mode that a class 'absorber'
+         * left as the first in-plane one. */
+        char *c2 = replace1(b, "  - type: bar\n    name: lateral", "  - type: dual_bar\n    name: lateral");
+        char *c3 = c2 ? replace1(c2, "    tune: 4/rev\n    eta: 0.03\npublished:",
+                                 "    eta: 0.03\n    lambda: 3\n    weight3: \"12 lbf\"\n    notches: [2/rev, 4/rev]\n"
+                                 "    absorber: below\npublished:") : NULL;
+        iso_solution s2;
+        memset(&s2, 0, sizeof s2);
+        if (tu_check(c3 != NULL, "bo105 with a lateral dual bar built") && solve_text(c3, &s2, NULL)) {
+            /* the lowest mode with a y share above 0.3: the split hub mode */
+            long split = -1;
+            for (size_t r = 0; r < s2.n_elastic && split < 0; r++)
+                if (s2.energy_fraction[r * ISO_NDIR + ISO_Y] > 0.3) split = (long)r;
+            if (tu_check(split >= 0, "lateral dual bar: a mode with y share > 0.3")) {
+                double ab = iso_mode_share_absorber(&s2, (size_t)split);
+                printf("lateral dual bar: split hub mode %ld at %.4f Hz, y %.3f, absorber %.3f; margin %+.1f %%\n",
+                       split + 1, s2.frequency_hz[split], s2.energy_fraction[split * ISO_NDIR + ISO_Y], ab,
+                       100 * s2.instability_margin);
+                tu_check(ab > 0.3 && ab < 0.9 && s2.dominant[split] == ISO_Y,
+                         "lateral dual bar: the split mode is about half absorber (%.3f) and labelled y (%s)", ab,
+                         iso_direction_name(s2.dominant[split]));
+                tu_check(s2.inplane_hub_mode == split, "lateral dual bar: the in-plane hub mode is the split one (%ld, %ld)",
+                         s2.inplane_hub_mode + 1, split + 1);
+            }
+            tu_close(s2.instability_margin, s2.instability_center_per_rev - 1, 1e-12, 0, "margin = center - 1");
+            tu_check(s2.instability_margin < 1.2, "lateral dual bar: margin %.3f, from the split y mode (not +2.14)",
+                     s2.instability_margin);
+        }
+        iso_solution_free(&s2);
+        free(c2);
+        free(c3);
         for (size_t r = 0; r < s0.n_elastic; r++) {
             double sum = 0;
             for (int d = 0; d < ISO_NDIR; d++) sum += s0.energy_fraction[r * ISO_NDIR + d];
