@@ -13,8 +13,11 @@
 # targets stay reachable with a margin, 1 - 4 s1 s2 / B^2 >= 0.02 (the bar's
 # own notch and the absorber's frequency apart; at 0 they meet at
 # sqrt(s1 s2) and no design exists beyond).
-# Found (every algorithm, within 0.01 %): R/r on its -8 bound, the weight
-# and the reachability margin active, buckets summing to 23.9 % (start 13.8 %).
+# Found: buckets summing to 23.9 % (start 13.8 %), every algorithm within
+# 0.01 % of the objective. Ipopt and multistart end optimal with R/r on its
+# -8 bound and the weight and the reachability margin active; SLSQP (this
+# file's) and MMA end feasible, not proven optimal (exit 8), at 15.9 and
+# 17.9 lb: the objective is nearly flat in the weight there (docs/tuning.md).
 isotune: 1
 name: "BO-105 dual-frequency IRIS unit: widest 4/rev and 8/rev buckets under a weight limit"
 units: imperial
