@@ -135,9 +135,13 @@ void spec_harmonics(spec_ctx *c, ynode *v)
         h->omega = spec_rev_frequency(c, v->items[i], ISO_HZ, h->label, sizeof h->label);
         /* The reports key each harmonic by its label: a repeated one lost
          * a row of the JSON. */
+        /* ... and one frequency written two ways (1/rev and 1.0/rev, 2/rev
+         * and N/rev on two blades) is the same row twice. */
         for (size_t k = 0; k < i; k++)
-            if (!strcmp(s->cas.harmonics[k].label, h->label))
-                SPEC_FAIL(c, v->items[i], "harmonic %s is listed twice (items %zu and %zu)", h->label, k, i);
+            if (!strcmp(s->cas.harmonics[k].label, h->label) ||
+                fabs(s->cas.harmonics[k].omega - h->omega) <= 1e-12 * h->omega)
+                SPEC_FAIL(c, v->items[i], "harmonic %s is listed twice (items %zu and %zu: %s, %.6g Hz)", h->label, k, i,
+                          s->cas.harmonics[k].label, h->omega / ISO_HZ);
         spec_path_pop(c, o2);
     }
 }
@@ -231,7 +235,7 @@ static void body(spec_ctx *c, ynode *n, iso_body *b, int need_cg, const char *wh
         spec_path_push(c, "cg");
         SPEC_FAILK(c, rt, "relative_to",
                    "a body's cg is a point in the datum frame ([x, y, z], or relative_to: datum); "
-                   "relative_to is for the isolators' points");
+                   "relative_to is for the other points (isolators, hub, response_point)");
     }
     if (cg)
         SPEC_WITH_KEY(c, "cg", spec_point(c, cg, SPEC_FR_DATUM, b->cg));

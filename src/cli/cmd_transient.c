@@ -16,11 +16,11 @@ static const char *const dofs_choices[] = {"all", "z,pitch", NULL};
 static const char *const methods[] = {"auto", "modal", "newmark", NULL};
 static const cli_opt opts[] = {
     {"--input", CLI_CHOICE, &input_name, 0, 0, 0, inputs, "sin2 or ramp"},
-    {"--duration", CLI_DOUBLE, &duration, 0, 1e6, 1, NULL, "a duration in s > 0"},
+    {"--duration", CLI_DOUBLE, &duration, 0, 1e6, 1, NULL, "a duration in s, > 0 and at most 1e6"},
     {"--load-g", CLI_DOUBLE, &load_g, -1e6, 1e6, 0, NULL, "a load factor in g (non-zero)"},
     {"--dofs", CLI_CHOICE, &dofs_name, 0, 0, 0, dofs_choices, "all or z,pitch"},
     {"--method", CLI_CHOICE, &method_name, 0, 0, 0, methods, "auto, modal or newmark"},
-    {"--steps-per-period", CLI_DOUBLE, &steps, 2, 1e7, 0, NULL, "a number from 2 to 1e7"},
+    {"--steps-per-period", CLI_DOUBLE, &steps, 2, 1e6, 0, NULL, "a number from 2 to 1e6"},
     {"--csv", CLI_FLAG, &csv, 0, 0, 0, NULL, NULL},
     {"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
@@ -112,7 +112,7 @@ int cmd_transient(int argc, char **argv)
     }
     if (r.method == ISO_TRANSIENT_MODAL && s.refine_peaks && s.steps_per_period < 5)
         fprintf(stderr, "isotune transient: warning: %g steps per period: below 5, a peak of the response "
-                        "can fall between samples, and the figures come out low (docs/transient.md)\n",
+                        "can fall between samples, and the figures can be off by up to 20 %% (docs/transient.md)\n",
                 s.steps_per_period);
     cli_out out;
     if ((rc = cli_out_open(&out, "transient", opath))) goto done;
