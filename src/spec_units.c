@@ -234,8 +234,11 @@ int spec_units_var(const iso_spec *s, size_t k, const char **unit, double *facto
     case DV_X: case DV_Y: case DV_Z: key = "at"; comp = (int)(v->field - DV_X); break;
     default: return 0;
     }
-    if (!def || e >= def->n_elements) return 0;
-    long i = spec_units_find(u, e, spec_units_key(u, &def->elements[e], e, key), comp);
+    /* A bench rig's one unit is element 0 (its notes are item 0). */
+    const iso_bench_def *bd = def ? NULL : iso_spec_bench(s);
+    const iso_element *el = def && e < def->n_elements ? &def->elements[e] : bd && e == 0 ? &bd->unit : NULL;
+    if (!el) return 0;
+    long i = spec_units_find(u, e, spec_units_key(u, el, e, key), comp);
     if (i < 0 || !u->notes[i].unit || !isfinite(u->notes[i].factor)) return 0;
     *unit = u->units[u->notes[i].unit - 1];
     *factor = u->notes[i].factor;

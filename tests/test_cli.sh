@@ -323,6 +323,14 @@ check "optimize a bench design: exit code 8 (feasible, not proven)" $? "$rc (std
 run solve "$TMP/dual.yaml"
 [ "$rc" = 0 ] && [[ $out == *"notch 2"* ]]
 check "tuned dual bench solves" $? "$rc \"${out:0:100}\"" "0 and two notches"
+# A bench unit's K variable is shown in the unit its spec writes (lbf/in;
+# it was lbf/ft, the unit system's).
+sed 's/^  variables:$/  variables:\n    - {name: K, field: K, elements: iris, range: [0.8, 1.25]}/' \
+    "$SRC/problems/iris/bo105-dual-tune.yaml" >"$TMP/dualk.yaml"
+run optimize "$TMP/dualk.yaml"
+row=$(printf '%s\n' "$out" | grep '^  K ')
+[[ $row == *" 59210 "*"lbf/in"* ]]
+check "optimize a bench K variable: shown in lbf/in as the spec writes it" $? "'$row' ($rc $err)" "K 59210 ... lbf/in"
 
 # The feasibility phase: the default SLSQP stalls infeasible on the UH-60-class
 # problem; the layer's phase finds a feasible point and the restart the optimum
