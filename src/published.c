@@ -32,9 +32,17 @@ iso_status iso_published_evaluate(const iso_spec *spec, const iso_model *model,
                                            msg, ms);
         if (!sv) return st;
         double E[ISO_NDIR];
-        st = iso_solver_effectivity(sv, ISO_METHOD_DIRECT, p->at_omega, E, NULL);
+        int ex[ISO_NDIR];
+        st = iso_solver_effectivity(sv, ISO_METHOD_DIRECT, p->at_omega, E, ex);
         if (st != ISO_OK) iso_fmt(msg, ms, "%s", iso_solver_message(sv));
-        else *observed = E[p->direction];
+        else if (!ex[p->direction]) {
+            /* Not excited: there is no effectivity to compare (it read
+             * "computed 0 DIFFERS", as if the isolation were nil). */
+            iso_fmt(msg, ms, "direction %s is not excited by the spec's excitation: it has no effectivity",
+                    iso_direction_name(p->direction));
+            st = ISO_ERR_INVALID;
+        } else
+            *observed = E[p->direction];
         iso_solver_destroy(sv);
     } else {
         iso_tr *tr = iso_tr_create();

@@ -96,8 +96,13 @@ void spec_rotor(spec_ctx *c, ynode *rot)
     SPEC_WITH_KEY(c, "blades", s->cas.blades = (int)spec_integer(c, b, 1, 64));
     ynode *sp = spec_get(c, rot, T, "speed");
     SPEC_WITH_KEY(c, "speed", s->cas.rotor_omega = spec_quantity_f(c, sp, SPEC_D_FREQ, ISO_RPM));
-    if (!(s->cas.rotor_omega > 0))
-        SPEC_WITH_KEY(c, "speed", SPEC_FAIL(c, sp, "must be positive (got %s)", sp->str));
+    if (!(s->cas.rotor_omega > 0)) {
+        /* echoed with the unit a bare number means here (rpm) */
+        char *end;
+        (void)strtod(sp->str, &end);
+        while (*end == ' ') end++;
+        SPEC_WITH_KEY(c, "speed", SPEC_FAIL(c, sp, "must be positive (got %s%s)", sp->str, *end ? "" : " rpm"));
+    }
     if ((v = spec_get(c, rot, T, "speed_range"))) {
         size_t o2 = spec_path_push(c, "speed_range");
         if (v->type != YN_SEQ || v->n != 2) SPEC_FAIL(c, v, "expected [low, high]");

@@ -544,6 +544,14 @@ row=$(printf '%s\n' "$out" | grep '^  bucket_width_fraction')
 [ "$rc" = 10 ] && [[ $row == *">= 0.117"*"computed 0.11699"*"DIFFERS"* ]]
 check "solve: a published figure just outside its bound shows its digits" $? "$rc '$row'" \
     "10, '>= 0.117 computed 0.11699... DIFFERS'"
+# A published effectivity of a direction the excitation does not drive has
+# nothing to compare: "could not evaluate", not "computed 0 DIFFERS".
+sed 's|^published:$|published:\n  - {figure: effectivity, at: 4/rev, direction: yaw, min: 10}|' \
+    "$SRC/problems/iris/bo105.yaml" >"$TMP/pubyaw.yaml"
+run solve "$TMP/pubyaw.yaml"
+row=$(printf '%s\n' "$out" | grep '^  effectivity yaw')
+[ "$rc" = 10 ] && [[ $row == *"could not evaluate: direction yaw is not excited"* ]]
+check "solve: a published effectivity of an unexcited direction" $? "$rc '$row'" "10, 'not excited'"
 run solve "$SRC/problems/iris/bo105.yaml"
 [ "$rc" = 0 ] && [[ $out != *"DIFFERS"* ]]
 check "solve: the bundled published figures reproduce: exit 0" $? "$rc ($err)" 0

@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 10:27
 # expect-key: rotor.speed
-# expect-message: must be positive
+# expect-message: must be positive (got -413 rpm)
 # defect: rotor speed negative
 isotune: 1
 units: imperial
