@@ -302,7 +302,8 @@ iso_status opt_ipopt_run(opt_ctx *c, const iso_opt_settings *s, double *x, doubl
      * small by its weights (1e-7 x the weight) converged anywhere. Scaled
      * to size 1 (iso_objective_size), its test matches the KKT check's;
      * 1 for every objective whose weights sum to 1 (no change there). */
-    if (iso_objective_size(c->p) != 1) IP_NUM("obj_scaling_factor", 1 / iso_objective_size(c->p));
+    double fsize = iso_objective_size(c->p);
+    if (fsize != 1) IP_NUM("obj_scaling_factor", 1 / fsize);
     IP_NUM("constr_viol_tol", s->constraint_tol);
     IP_NUM("bound_relax_factor", relax);
     IP_INT("max_iter", s->max_evaluations);

@@ -909,7 +909,6 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
      * them (the problem always has them), so that its xtol stop is checked
      * as SLSQP's is (COBYLA at xtol_rel 0.3 ended "optimal" 5 % heavier). */
     const opt_alg_info *ra = alg->local_ok || alg->id == ALG_IPOPT ? alg : loc;
-    int check_kkt = 1;
     const double *best;
     int optimizer_point, evaluated, feasible, not_kkt;
     double f;
@@ -924,8 +923,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         f = NAN;
         /* With derivatives when the KKT check reads them (c's cache arrays
          * are free here: the certified point is evaluated directly). */
-        est = iso_problem_eval(p, out->x, &f, check_kkt ? c.cgrad : NULL, m ? out->g : NULL,
-                               check_kkt && m ? c.cjac : NULL);
+        est = iso_problem_eval(p, out->x, &f, c.cgrad, m ? out->g : NULL, m ? c.cjac : NULL);
         evaluated = est == ISO_OK && !isnan(f);
         for (size_t i = 0; i < m; i++) evaluated = evaluated && !isnan(out->g[i]);
         out->f = evaluated ? f : NAN;
@@ -948,7 +946,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
          * first-order conditions as well. */
         out->kkt_residual = NAN;
         not_kkt = 0;
-        if (evaluated && feasible && check_kkt) {
+        if (evaluated && feasible) {
             out->kkt_residual =
                 opt_kkt_residual(n, m, out->x, c.lo, c.hi, c.cgrad, m ? out->g : NULL, m ? c.cjac : NULL,
                                  iso_objective_size(p));

@@ -101,6 +101,17 @@ fi
 # ------------------------------------------------------------------------
 # -o / --out FILE: /dev/full, and a file that cannot grow
 
+# isotune ARGS... with no file allowed to grow (ulimit -f 0): sets rc and
+# err (stderr through a pipe: the file size limit would stop it too).
+run_nogrow() {
+    err=$(
+        trap '' XFSZ
+        ulimit -f 0
+        "$BIN" "$@" 2>&1 >/dev/null
+    )
+    rc=$?
+}
+
 OUTCMDS=(
     "sweep $CASE01 -o"
     "sweep $CASE01 --json -o"
@@ -126,14 +137,8 @@ for c in "${OUTCMDS[@]}"; do
         check "isotune $name /dev/full" $? "$rc (stderr: ${err:0:200})" "4, \"writing /dev/full: No space left on device\""
     fi
     printf 'old\n' >"$TMP/o/f.out"
-    # stderr through a pipe: the file size limit would stop it too.
     # shellcheck disable=SC2086
-    err=$(
-        trap '' XFSZ
-        ulimit -f 0
-        "$BIN" $c "$TMP/o/f.out" 2>&1 >/dev/null
-    )
-    rc=$?
+    run_nogrow $c "$TMP/o/f.out"
     kept=$(cat "$TMP/o/f.out")
     left=$(find "$TMP/o" -name '.*' -type f | wc -l | tr -d ' ')
     [ "$rc" = 4 ] && [[ $err == *"writing $TMP/o/f.out: File too large"* ]] && [ "$kept" = old ] && [ "$left" = 0 ]
@@ -147,12 +152,7 @@ for c in "solve $CASE01 --plot" "plot $TMP/o/sweep.json --out"; do
     [ -s "$TMP/o/sweep.json" ] || "$BIN" sweep "$CASE01" --json >"$TMP/o/sweep.json"
     printf 'old\n' >"$TMP/o/fig.svg"
     # shellcheck disable=SC2086
-    err=$(
-        trap '' XFSZ
-        ulimit -f 0
-        "$BIN" $c "$TMP/o/fig.svg" 2>&1 >/dev/null
-    )
-    rc=$?
+    run_nogrow $c "$TMP/o/fig.svg"
     kept=$(cat "$TMP/o/fig.svg")
     [ "$rc" = 4 ] && [[ $err == *"writing $TMP/o/fig."*": File too large"* ]] && [ "$kept" = old ]
     check "isotune ${c%% *} figure that cannot be written" $? "$rc, figure \"${kept:0:20}\" (stderr: ${err:0:200})" \

@@ -310,20 +310,6 @@ static void test_damping_trade(void)
     iso_spec_destroy(sp);
 }
 
-/* s with the first occurrence of a replaced by b (new string; NULL if a is
- * not in s). */
-static char *replace1(const char *s, const char *a, const char *b)
-{
-    const char *q = strstr(s, a);
-    if (!q) return NULL;
-    size_t la = strlen(a), lb = strlen(b), n = strlen(s);
-    char *r = malloc(n - la + lb + 1);
-    memcpy(r, s, (size_t)(q - s));
-    memcpy(r + (q - s), b, lb);
-    strcpy(r + (q - s) + lb, q + la);
-    return r;
-}
-
 static double iso_mode_share_absorber(const iso_solution *s, size_t r)
 {
     double b = 0;
@@ -344,8 +330,8 @@ static void test_absorber_modes(void)
 {
     char *base = tu_read_file(tu_path("problems/iris/bo105.yaml"));
     if (!tu_check(base != NULL, "bo105.yaml")) return;
-    char *a = replace1(base, "  - type: bar\n    name: vertical", "  - type: dual_bar\n    name: vertical");
-    char *b = a ? replace1(a, "    tune: 4/rev\n    eta: 0.0354",
+    char *a = tu_replace(base, "  - type: bar\n    name: vertical", "  - type: dual_bar\n    name: vertical");
+    char *b = a ? tu_replace(a, "    tune: 4/rev\n    eta: 0.0354",
                            "    eta: 0.0354\n    lambda: 3\n    weight3: \"12 lbf\"\n    eta3: 0.01\n"
                            "    K3: \"120 lbf/in\"\n    weight: \"31.19 lbf\"") : NULL;
     iso_solution sol, s0;
@@ -388,8 +374,8 @@ static void test_absorber_modes(void)
          * 0.9), and the lower, 13.32 Hz, is the in-plane hub mode: margin
          * +108 %, not the +214 % of the pitch mode that a class 'absorber'
          * left as the first in-plane one. */
-        char *c2 = replace1(b, "  - type: bar\n    name: lateral", "  - type: dual_bar\n    name: lateral");
-        char *c3 = c2 ? replace1(c2, "    tune: 4/rev\n    eta: 0.03\npublished:",
+        char *c2 = tu_replace(b, "  - type: bar\n    name: lateral", "  - type: dual_bar\n    name: lateral");
+        char *c3 = c2 ? tu_replace(c2, "    tune: 4/rev\n    eta: 0.03\npublished:",
                                  "    eta: 0.03\n    lambda: 3\n    weight3: \"12 lbf\"\n    notches: [2/rev, 4/rev]\n"
                                  "    absorber: below\npublished:") : NULL;
         iso_solution s2;
@@ -439,8 +425,8 @@ static void test_absorber_modes(void)
 static void test_damping_absorbers(void)
 {
     char *base = tu_read_file(tu_path("problems/iris/bo105.yaml"));
-    char *a = base ? replace1(base, "  - type: bar\n    name: vertical", "  - type: dual_bar\n    name: vertical") : NULL;
-    char *b = a ? replace1(a, "    tune: 4/rev\n    eta: 0.0354",
+    char *a = base ? tu_replace(base, "  - type: bar\n    name: vertical", "  - type: dual_bar\n    name: vertical") : NULL;
+    char *b = a ? tu_replace(a, "    tune: 4/rev\n    eta: 0.0354",
                            "    eta: 0.0354\n    lambda: 3\n    weight3: \"12 lbf\"\n    eta3: 0.01\n"
                            "    notches: [4/rev, 8/rev]") : NULL;
     iso_spec *sp = iso_spec_create();

@@ -562,6 +562,17 @@ static void travel_case33(void)
     free(base);
 }
 
+/* The center of instability from the instability_margin constraints at
+ * range_top 1 and min 0.05: in-plane modes give center - 1, the others 2 x
+ * the limit (0.1); the lowest in-plane one. */
+static double center_of(const double *v, size_t m)
+{
+    double c = INFINITY;
+    for (size_t i = 0; i < m; i++)
+        if (v[i] != 0.1) c = fmin(c, v[i] + 1.0);
+    return c;
+}
+
 static void instability_published(void)
 {
     static const char *files[3] = {"problems/kaman1968/case01.yaml", "problems/kaman1968/case02.yaml",
@@ -577,10 +588,7 @@ static void instability_published(void)
         double v[64];
         size_t m = 0;
         if (values_at_start(t, files[k], v, 64, &m, &L)) {
-            /* In-plane modes give center - 1; the others 2 x the limit (0.1). */
-            double c = INFINITY;
-            for (size_t i = 0; i < m; i++)
-                if (v[i] != 0.1) c = fmin(c, v[i] + 1.0);
+            double c = center_of(v, m);
             iso_solution sol;
             memset(&sol, 0, sizeof sol);
             const iso_case *cs = iso_spec_case(L.spec);
@@ -621,9 +629,7 @@ static void instability_rotor_lag(void)
         double v[64];
         size_t m = 0;
         if (values_at_start(t, "case 1, lag 0.3/rev", v, 64, &m, &L)) {
-            double c = INFINITY;
-            for (size_t i = 0; i < m; i++)
-                if (v[i] != 0.1) c = fmin(c, v[i] + 1.0);
+            double c = center_of(v, m);
             iso_solution sol;
             memset(&sol, 0, sizeof sol);
             const iso_case *cs = iso_spec_case(L.spec);

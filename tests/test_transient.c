@@ -272,16 +272,19 @@ static void test_two_body(void)
 /* ------------------------------------------------------------------------ */
 /* Case 33 and its variants */
 
-static int load33(iso_spec **sp, iso_model **m)
+/* A bundled spec and its model (both created, to destroy, whatever the
+ * outcome). */
+static int load_case(const char *rel, iso_spec **sp, iso_model **m)
 {
     *sp = iso_spec_create();
     *m = iso_model_create();
-    const char *rel = "problems/kaman1968/case33.yaml";
     return tu_check(iso_spec_load_file(*sp, tu_path(rel), NULL) == ISO_OK, "%s: %s", rel,
                     iso_spec_message(*sp)) &&
            tu_check(iso_model_build(*m, iso_spec_model_def(*sp)) == ISO_OK, "%s: %s", rel,
                     iso_model_message(*m));
 }
+
+static int load33(iso_spec **sp, iso_model **m) { return load_case("problems/kaman1968/case33.yaml", sp, m); }
 
 static iso_status run(iso_transient *t, const iso_model *m, const iso_case *c,
                       const iso_transient_settings *s, iso_transient_result *r, const char *what)
@@ -924,15 +927,12 @@ out:
  * (the upper body nose up relative to the fuselage), at every sample. */
 static void test_pitch_sign(void)
 {
-    iso_spec *sp = iso_spec_create();
-    iso_model *m = iso_model_create();
+    iso_spec *sp;
+    iso_model *m;
     iso_transient *t = iso_transient_create();
     iso_transient_result r;
     memset(&r, 0, sizeof r);
-    const char *rel = "problems/kaman1968/case17.yaml";
-    if (!tu_check(iso_spec_load_file(sp, tu_path(rel), NULL) == ISO_OK, "%s: %s", rel, iso_spec_message(sp)) ||
-        !tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "%s: %s", rel, iso_model_message(m)))
-        goto out;
+    if (!load_case("problems/kaman1968/case17.yaml", &sp, &m)) goto out;
     iso_transient_settings s;
     iso_transient_settings_default(&s);
     s.duration_s = 0.6;
@@ -964,20 +964,6 @@ out:
     iso_transient_destroy(t);
     iso_model_destroy(m);
     iso_spec_destroy(sp);
-}
-
-/* s with the first occurrence of a replaced by b (new string; NULL if a is
- * not in s). */
-static char *replace1(const char *s, const char *a, const char *b)
-{
-    const char *q = s ? strstr(s, a) : NULL;
-    if (!q) return NULL;
-    size_t la = strlen(a), lb = strlen(b), n = strlen(s);
-    char *r = malloc(n - la + lb + 1);
-    memcpy(r, s, (size_t)(q - s));
-    memcpy(r + (q - s), b, lb);
-    strcpy(r + (q - s) + lb, q + la);
-    return r;
 }
 
 static iso_status run_text(const char *yaml, const iso_transient_settings *s, iso_transient_result *r,
@@ -1012,7 +998,7 @@ static iso_status run_text(const char *yaml, const iso_transient_settings *s, is
 static void test_eta_frequency(void)
 {
     char *base = tu_read_file(tu_path("problems/kaman1968/case33.yaml"));
-    char *e = replace1(base, "    j: 27\n", "    j: 27\n    eta: 0.05\n");
+    char *e = tu_replace(base, "    j: 27\n", "    j: 27\n    eta: 0.05\n");
     iso_transient_settings s;
     iso_transient_settings_default(&s);
     s.duration_s = 0.6;
@@ -1048,11 +1034,11 @@ static void test_eta_frequency(void)
     free(base);
 
     char *b0 = tu_read_file(tu_path("problems/iris/bo105.yaml"));
-    char *b1 = replace1(b0, "  - type: bar\n    name: lateral", "  - type: dual_bar\n    name: lateral");
-    char *b2 = replace1(b1, "    tune: 4/rev\n    eta: 0.03\npublished:",
+    char *b1 = tu_replace(b0, "  - type: bar\n    name: lateral", "  - type: dual_bar\n    name: lateral");
+    char *b2 = tu_replace(b1, "    tune: 4/rev\n    eta: 0.03\npublished:",
                         "    eta: 0.03\n    lambda: 3\n    K3: \"60 lbf/in\"\n    weight3: \"6 lbf\"\n"
                         "    weight: \"18 lbf\"\npublished:");
-    char *b3 = replace1(b0, "    tune: 4/rev\n    eta: 0.03\npublished:", "    eta: 0.03\n    weight: \"18 lbf\"\npublished:");
+    char *b3 = tu_replace(b0, "    tune: 4/rev\n    eta: 0.03\npublished:", "    eta: 0.03\n    weight: \"18 lbf\"\npublished:");
     iso_transient_result rd, rb;
     memset(&rd, 0, sizeof rd);
     memset(&rb, 0, sizeof rb);
@@ -1084,12 +1070,10 @@ static void test_eta_frequency(void)
  * at 5-10 steps per period: the edge sample had no parabola to rank it). */
 static void test_edge_peaks(void)
 {
-    iso_spec *sp = iso_spec_create();
-    iso_model *m = iso_model_create();
+    iso_spec *sp;
+    iso_model *m;
     iso_transient *t = iso_transient_create();
-    const char *rel = "problems/kaman1968/case17.yaml";
-    if (tu_check(iso_spec_load_file(sp, tu_path(rel), NULL) == ISO_OK, "%s", rel) &&
-        tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "%s model", rel)) {
+    if (load_case("problems/kaman1968/case17.yaml", &sp, &m)) {
         static const double S[] = {400, 40, 20, 10, 5};
         double ref[2] = {0, 0};
         for (size_t k = 0; k < sizeof S / sizeof S[0]; k++) {
@@ -1128,7 +1112,7 @@ static void test_edge_peaks(void)
 static void test_api_limits(void)
 {
     char *base = tu_read_file(tu_path("problems/kaman1968/case33.yaml"));
-    char *e = replace1(base, "    j: 27\n", "    j: 27\n    eta: 0.05\n");
+    char *e = tu_replace(base, "    j: 27\n", "    j: 27\n    eta: 0.05\n");
     iso_transient_settings s;
     iso_transient_settings_default(&s);
     s.duration_s = 0.6;
