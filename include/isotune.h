@@ -527,8 +527,24 @@ typedef enum { ISO_METHOD_DIRECT = 0, ISO_METHOD_MODAL = 1 } iso_method;
 
 typedef struct {
     /** An eigenvalue lambda <= rigid_mode_tol * lambda_max is a rigid-body
-     *  (zero-frequency) mode. Default 1e-9. */
+     *  (zero-frequency) mode, or a mechanism, if its motion also strains no
+     *  element (strain_tol). Default 1e-9. */
     double rigid_mode_tol;
+    /** A mode strains no element when every element's stretch (and every
+     *  dual bar's K3 stretch) is at most strain_tol times the size of the
+     *  mode's motion (rotations times the aircraft's radius of gyration).
+     *  A mode below rigid_mode_tol that strains an element is elastic, however
+     *  low: a near-rigid link (K 1e15 N/m) beside soft mounts, or a very heavy
+     *  bar, puts real modes 1e-10 below the highest, and they are not
+     *  mechanisms. Dimensionless; (0, 1), default 1e-4 (rigid-body modes strain
+     *  the elements by 1e-7 or less even then, real modes by 1e-2 or more). */
+    double strain_tol;
+    /** The solver (and iso_model_mechanisms) refuse a model whose lowest
+     *  elastic eigenvalue is below min_mode_ratio * lambda_max, with
+     *  ISO_ERR_SINGULAR and a message that gives both frequencies: LAPACK's
+     *  error on it, about 1e-16 lambda_max, would be over 1e-4 of it.
+     *  Dimensionless; (0, 1e-2], default 1e-12. */
+    double min_mode_ratio;
     /** The modal method is used only when Phi^T C Phi and Phi^T K_I Phi are
      *  diagonal to this relative tolerance (proportional damping). Default
      *  1e-9. */
@@ -597,7 +613,7 @@ const char *iso_solver_message(const iso_solver *solver);
  * a model that has one): the relative motions of the upper body R with
  * respect to the lower body F that no isolator resists. They are the
  * zero-frequency modes (K v = omega^2 M v, lambda <= rigid_mode_tol
- * lambda_max) left after the six rigid-body modes of the whole aircraft
+ * lambda_max, straining no element: strain_tol) left after the six rigid-body modes of the whole aircraft
  * (both bodies moving as one) are projected out, read as R's rotation
  * relative to F and R's translation relative to F at the aircraft cg, and
  * named by axis: pure translations x/y/z, rotations roll/pitch/yaw (about an
@@ -872,6 +888,10 @@ typedef struct {
      *  method integrates exactly. */
     double eta_omega;
     double rigid_mode_tol;     /**< lambda <= tol lambda_max is rigid; default 1e-9 */
+    double strain_tol;         /**< ... and strains no element beyond this (as
+                                    iso_analysis_settings); (0, 1), default 1e-4 */
+    double min_mode_ratio;     /**< lowest elastic lambda >= this lambda_max, else
+                                    refused (as iso_analysis_settings); default 1e-12 */
     double proportional_tol;   /**< off-diagonal Phi^T C Phi relative limit; default 1e-9 */
     double vertical_tol;       /**< DOF_Z_PITCH: |e_z| <= tol drops an element; default 1e-9 */
     size_t max_steps;          /**< refuse longer runs; 2 to 1e9, default 10,000,000 */

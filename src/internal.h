@@ -75,6 +75,24 @@ void iso_bench_tr_dual(const iso_bench_def *b, const iso_element *u, double w, c
 /* Notches (rad/s) of a prepared element; returns how many (0-2). */
 int iso_element_notches(const iso_element *e, double out[2]);
 
+/* solver.c: the zero-frequency modes of K phi = lambda M phi (lambda
+ * ascending, Phi column-major M-orthonormal n x n): the leading modes with
+ * lambda <= tol lambda_max whose motion strains no element, strain(ctx, phi)
+ * <= strain_tol. A low mode that strains an element is elastic, however low.
+ * *spread != 0 when the modes cannot be trusted: 1, the lowest elastic one
+ * is below min_ratio lambda_max; 2, a later mode is again below tol and
+ * unstrained. iso_spread_message says which (nr: the count returned). */
+size_t iso_zero_modes(const double *lambda, const double *Phi, size_t n, double tol,
+                      double strain_tol, double min_ratio,
+                      double (*strain)(const void *ctx, const double *phi), const void *ctx,
+                      int *spread);
+void iso_spread_message(int spread, const double *lambda, size_t n, size_t nr, double tol,
+                        double min_ratio, char *msg, size_t ms);
+/* solver.c: the largest stretch of model m's elements (and of its dual
+ * bars' K3) in motion q, over the size of q (rotations times the reference
+ * radius of gyration): iso_zero_modes' strain for a model (ctx = m). */
+double iso_model_strain(const void *m, const double *q);
+
 /* element.c: the rows of element e on the two bodies, for cg's cR (upper)
  * and cF (lower): ga = G(P - c_R, e) over q_R, gb = G(P - c_F, e) over q_F,
  * so the element's stretch is ga q_R - gb q_F. */

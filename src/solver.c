@@ -12,6 +12,8 @@
 void iso_analysis_settings_default(iso_analysis_settings *s)
 {
     s->rigid_mode_tol = 1e-9;
+    s->strain_tol = 1e-4;
+    s->min_mode_ratio = 1e-12;
     s->proportional_tol = 1e-9;
     s->excitation_tol = 1e-12;
     s->effectivity_max = 1e12;
@@ -32,6 +34,8 @@ iso_status iso_analysis_settings_validate(const iso_analysis_settings *s, char *
         const char *name;
         double v, lo, hi;
     } f[] = {{"rigid_mode_tol", s->rigid_mode_tol, 0, 1e-2},
+             {"strain_tol", s->strain_tol, 0, 1 - 1e-16},
+             {"min_mode_ratio", s->min_mode_ratio, 0, 1e-2},
              {"proportional_tol", s->proportional_tol, 0, 1},
              {"excitation_tol", s->excitation_tol, 0, 1},
              {"effectivity_max", s->effectivity_max, 1, INFINITY},
@@ -502,13 +506,74 @@ static void mechanism_message(const iso_model *m, const mech_set *ms, const iso_
     }
 }
 
-/* Zero-frequency modes: lambda <= tol lambda_max (all of them when K = 0). */
-static size_t count_zero_modes(const double *lambda, size_t n, double tol)
+double iso_model_strain(const void *mv, const double *q)
+{
+    const iso_model *m = mv;
+    const iso_body *S = &m->def.reference;
+    double L = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass);
+    size_t n = m->n;
+    double size2 = 0, smax = 0;
+    for (size_t i = 0; i < n; i++) {
+        int rot = i < 2 * ISO_BODY_DOF && i % ISO_BODY_DOF >= 3;
+        size2 += (rot ? L * L : 1.0) * q[i] * q[i];
+    }
+    for (size_t e = 0; e < m->n_el; e++) {
+        const iso_element *el = &m->el[e];
+        double ga[6], gb[6], d = 0;
+        /* stretch = G(P - c_R, e) q_R - G(P - c_F, e) q_F; a dual bar's K3
+         * stretches by z3 */
+        iso_element_rows(el, m->def.upper.cg, m->def.lower.cg, ga, gb);
+        for (int k = 0; k < 6; k++) d += ga[k] * q[k] - gb[k] * q[ISO_BODY_DOF + k];
+        if (el->k > 0) smax = fmax(smax, fabs(d));
+        if (el->kind == ISO_ELEMENT_DUAL_BAR && el->k3 > 0) smax = fmax(smax, fabs(q[m->dual_dof[e]]));
+    }
+    return size2 > 0 ? smax / sqrt(size2) : 0;
+}
+
+/* Why strain and not lambda alone: lambda / lambda_max measures a mode
+ * against the stiffest one, so a near-rigid link (K 1e15 N/m) beside
+ * 1e6 N/m mounts puts the mounts' modes at 2e-10 of lambda_max, and a bar of
+ * j = 1e7 its modes at 3e-11; by lambda alone they were "mechanisms" that "no
+ * isolator resists". Geometry tells them apart: rigid-body modes and
+ * mechanisms stretch no element (1e-7 of their motion at most in those
+ * cases), real modes stretch one by 1e-2 or more. An elastic mode below
+ * min_ratio lambda_max is refused (*spread = 1): dsygv's error, about
+ * eps lambda_max, would be over 1e-4 of it; and rigid and elastic modes
+ * below tol that mix (*spread = 2) cannot be counted. */
+size_t iso_zero_modes(const double *lambda, const double *Phi, size_t n, double tol,
+                      double strain_tol, double min_ratio,
+                      double (*strain)(const void *ctx, const double *phi), const void *ctx,
+                      int *spread)
 {
     double lmax = fabs(lambda[n - 1]);
     size_t nr = 0;
-    while (nr < n && fabs(lambda[nr]) <= tol * lmax) nr++;
+    *spread = 0;
+    while (nr < n && fabs(lambda[nr]) <= tol * lmax && strain(ctx, Phi + nr * n) <= strain_tol) nr++;
+    for (size_t r = nr; r < n && fabs(lambda[r]) <= tol * lmax; r++)
+        if (strain(ctx, Phi + r * n) <= strain_tol) *spread = 2;
+    if (!*spread && nr < n && !(lambda[nr] >= min_ratio * lmax)) *spread = 1;
     return nr;
+}
+
+void iso_spread_message(int spread, const double *lambda, size_t n, size_t nr, double tol,
+                        double min_ratio, char *msg, size_t ms)
+{
+    double lmax = fabs(lambda[n - 1]), lo = nr < n ? lambda[nr] : 0;
+    const char *tail = "; an extreme stiffness or mass sets it (a near-rigid link, a very heavy "
+                       "bar): soften or lighten it";
+    if (spread == 1)
+        iso_fmt(msg, ms,
+                "the model's modes span too wide a range to be solved: its lowest elastic mode, "
+                "%.4g Hz, is %.3g of the highest eigenvalue (%.4g Hz), below min_mode_ratio %g, "
+                "where the low modes would carry fewer than 4 digits%s",
+                sqrt(fmax(lo, 0)) / (2 * ISO_PI), lo / lmax, sqrt(lmax) / (2 * ISO_PI), min_ratio,
+                tail);
+    else
+        iso_fmt(msg, ms,
+                "the model's modes span too wide a range to be solved: among the modes below "
+                "rigid_mode_tol %g of the highest eigenvalue (%.4g Hz), some strain the isolators "
+                "and some do not, so the rigid-body modes cannot be told from the elastic ones%s",
+                tol, sqrt(lmax) / (2 * ISO_PI), tail);
 }
 
 iso_status iso_model_mechanisms(const iso_model *m, const iso_analysis_settings *settings,
@@ -552,7 +617,14 @@ iso_status iso_model_mechanisms(const iso_model *m, const iso_analysis_settings 
         }
         goto out;
     }
-    size_t nr = count_zero_modes(lambda, n, set.rigid_mode_tol);
+    int spread;
+    size_t nr = iso_zero_modes(lambda, Phi, n, set.rigid_mode_tol, set.strain_tol, set.min_mode_ratio,
+                               iso_model_strain, m, &spread);
+    if (spread) {
+        iso_spread_message(spread, lambda, n, nr, set.rigid_mode_tol, set.min_mode_ratio, msg, ms);
+        st = ISO_ERR_SINGULAR;
+        goto out;
+    }
     mech_set mset;
     st = mechanisms_from_modes(m, Phi, nr, work, Mc, work + 6 * n, &mset);
     if (st != ISO_OK) {
@@ -698,7 +770,14 @@ iso_status iso_solver_refresh(iso_solver *s)
         iso_fmt(s->msg, sizeof s->msg, "the stiffness matrix is zero or not finite");
         return ISO_ERR_SINGULAR;
     }
-    size_t nr = count_zero_modes(s->lambda, n, s->set.rigid_mode_tol);
+    int spread;
+    size_t nr = iso_zero_modes(s->lambda, s->Phi, n, s->set.rigid_mode_tol, s->set.strain_tol,
+                               s->set.min_mode_ratio, iso_model_strain, model, &spread);
+    if (spread) {
+        iso_spread_message(spread, s->lambda, n, nr, s->set.rigid_mode_tol, s->set.min_mode_ratio, s->msg,
+                           sizeof s->msg);
+        return ISO_ERR_SINGULAR;
+    }
     s->n_rigid = nr;
     if (nr != ISO_BODY_DOF) {
         if (nr > ISO_BODY_DOF) {

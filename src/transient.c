@@ -29,6 +29,8 @@ void iso_transient_settings_default(iso_transient_settings *s)
     s->method = ISO_TRANSIENT_AUTO;
     s->eta_omega = 0;
     s->rigid_mode_tol = 1e-9;
+    s->strain_tol = 1e-4;
+    s->min_mode_ratio = 1e-12;
     s->proportional_tol = 1e-9;
     s->vertical_tol = 1e-9;
     s->max_steps = 10000000;
@@ -72,6 +74,8 @@ iso_status iso_transient_settings_validate(const iso_transient_settings *s, char
         {"fixed_dt_s", s->fixed_dt_s, 0, 1e6, 0},
         {"eta_omega", s->eta_omega, 0, ISO_OMEGA_MAX, 0},
         {"rigid_mode_tol", s->rigid_mode_tol, 0, 1e-2, 1},
+        {"strain_tol", s->strain_tol, 0, 1 - 1e-16, 1},
+        {"min_mode_ratio", s->min_mode_ratio, 0, 1e-2, 1},
         {"proportional_tol", s->proportional_tol, 0, 1, 1},
         {"vertical_tol", s->vertical_tol, 0, 1, 0},
         {"peak_tol_s", s->peak_tol_s, 0, 1, 1},
@@ -705,6 +709,35 @@ static void candidates(cand_list *c, double d, double held, size_t k, size_t kT,
     }
 }
 
+/* iso_zero_modes' strain for the retained system: the elements' rows
+ * (0 for a dropped one) and the absorbers' z3 DOFs after the bodies' DOFs
+ * (6 each for all DOF, z and pitch each for z/pitch), over the size of q
+ * with rotations times the reference radius of gyration (as
+ * iso_model_strain). */
+typedef struct {
+    const iso_transient *t;
+    const iso_model *m;
+    int all;
+} plane_strain_ctx;
+
+static double plane_strain(const void *cv, const double *q)
+{
+    const plane_strain_ctx *c = cv;
+    const iso_transient *t = c->t;
+    const iso_body *S = &c->m->def.reference;
+    double L = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass);
+    size_t n = t->n, nb = c->all ? 2 * ISO_BODY_DOF : 4;
+    double size2 = 0, smax = 0;
+    for (size_t i = 0; i < n; i++) {
+        int rot = i < nb && (c->all ? i % ISO_BODY_DOF >= 3 : i % 2 == 1);
+        size2 += (rot ? L * L : 1.0) * q[i] * q[i];
+    }
+    for (size_t e = 0; e < c->m->n_el; e++)
+        if (c->m->el[e].k > 0) smax = fmax(smax, fabs(dot(t->rows + e * n, q, n)));
+    for (size_t i = nb; i < n; i++) smax = fmax(smax, fabs(q[i])); /* K3 > 0 */
+    return size2 > 0 ? smax / sqrt(size2) : 0;
+}
+
 static iso_status fail(iso_transient_result *out, iso_status st)
 {
     iso_transient_result_free(out);
@@ -777,9 +810,18 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
         iso_fmt(t->msg, sizeof t->msg, "transient: the stiffness matrix is zero or not finite");
         return fail(out, ISO_ERR_SINGULAR);
     }
-    size_t nr = 0;
-    while (nr < n && t->lam[nr] <= s.rigid_mode_tol * lmax) nr++;
+    plane_strain_ctx sc = {t, m, s.dofs == ISO_TRANSIENT_DOF_ALL};
+    int spread;
+    size_t nr = iso_zero_modes(t->lam, t->Phi, n, s.rigid_mode_tol, s.strain_tol, s.min_mode_ratio,
+                               plane_strain, &sc, &spread);
     size_t expect = s.dofs == ISO_TRANSIENT_DOF_ALL ? 6 : 2;
+    if (spread) {
+        char why[400];
+        iso_spread_message(spread, t->lam, n, nr, s.rigid_mode_tol, s.min_mode_ratio, why, sizeof why);
+        iso_fmt(t->msg, sizeof t->msg, "transient (%s DOF): %s",
+                s.dofs == ISO_TRANSIENT_DOF_ALL ? "all" : "z/pitch", why);
+        return fail(out, ISO_ERR_SINGULAR);
+    }
     if (nr != expect) {
         iso_fmt(t->msg, sizeof t->msg,
                 "transient (%s DOF): %zu zero-frequency modes, expected the %zu rigid-body "

@@ -667,6 +667,125 @@ static void mechanisms(void)
     iso_model_destroy(empty);
 }
 
+/* A mode below rigid_mode_tol is a rigid-body mode or a mechanism only if
+ * it strains no element (strain_tol). Case 1 with its Kx springs made a
+ * near-rigid link (7.3e14 N/m, 5e13 lbf/ft) puts the mounts' modes at 2e-10
+ * of the highest eigenvalue, and bars of j = 1e7 put theirs at 3e-11: by
+ * the eigenvalue alone both were "mechanisms that no isolator resists".
+ * Expected by hand:
+ * - the soft modes do not depend on Kx once it is this stiff: the same
+ *   frequencies as with Kx = 7.3e11 N/m (where the spread is within
+ *   rigid_mode_tol), to 1e-6;
+ * - with j = 1e7 each bar's relative motion carries M j = 1.9e7 kg, beside
+ *   which the bodies (about 1e3 kg) do not count, and each bar's spring
+ *   has the same K, so every motion the bars restrain (z, y, roll, pitch)
+ *   has omega^2 = K / (M j) (to the body/bar mass ratio, 1e-5);
+ * - a real mechanism stays one under the same spread (no lateral bars: y);
+ * - past min_mode_ratio (j = 1e12: 3e-13; Kx = 7.3e18 N/m: 2e-14) the model
+ *   is refused, with both frequencies: too few digits would be left. */
+static void wide_spread(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_model("problems/kaman1968/case01.yaml", &sp, &m)) return;
+    iso_model_destroy(m);
+    const iso_model_def *d1 = iso_spec_model_def(sp);
+    size_t ne = d1->n_elements;
+    iso_element *el = malloc(ne * sizeof *el);
+    iso_model_def dd = *d1;
+    dd.elements = el;
+    double f_ref[4] = {0}, f[4] = {0};
+    for (int pass = 0; pass < 6; pass++) {
+        memcpy(el, d1->elements, ne * sizeof *el);
+        double Kbar = 0, Mbar = 0;
+        size_t k = 0;
+        for (size_t i = 0; i < ne; i++) {
+            iso_element *e = &el[i];
+            if (e->kind == ISO_ELEMENT_SPRING && fabs(e->dir[0]) > 0.5 && pass != 2 && pass != 4)
+                e->k = pass == 0 ? 7.3e11 : pass == 5 ? 7.3e18 : 7.3e14;
+            if (e->kind != ISO_ELEMENT_SPRING) {
+                if (pass == 2) e->j = 1e7;
+                if (pass == 4) e->j = 1e12;
+                Kbar = e->k;
+                Mbar = e->mass;
+            }
+            if (pass == 3 && fabs(e->dir[1]) > 0.5) continue; /* no lateral bars */
+            el[k++] = *e;
+        }
+        if (pass == 2) {
+            /* case 1's bars already share K and M */
+            for (size_t i = 0; i < k; i++)
+                if (el[i].kind != ISO_ELEMENT_SPRING)
+                    tu_check(el[i].k == Kbar && el[i].mass == Mbar, "wide spread: case 1's bars alike");
+        }
+        dd.n_elements = k;
+        m = iso_model_create();
+        tu_check(iso_model_build(m, &dd) == ISO_OK, "wide spread %d: builds", pass);
+        size_t cnt = 99;
+        int dirs[ISO_NDIR];
+        char msg[1024];
+        iso_status st = iso_model_mechanisms(m, NULL, &cnt, dirs, msg, sizeof msg);
+        size_t want_mech = pass == 3 ? 1 : 0;
+        if (pass >= 4)
+            tu_check(st == ISO_ERR_SINGULAR && strstr(msg, "too wide a range") &&
+                         strstr(msg, pass == 4 ? "min_mode_ratio 1e-12" : "some strain the isolators and some do not"),
+                     "wide spread %d: iso_model_mechanisms refuses: %s", pass, msg);
+        else
+            tu_check(st == ISO_OK && cnt == want_mech && (cnt == 0 || dirs[0] == ISO_Y),
+                     "wide spread %d: %zu mechanisms (expected %zu): %s", pass, cnt, want_mech, msg);
+        iso_status sst;
+        char smsg[1024] = "";
+        iso_solver *s = iso_solver_create(m, NULL, NULL, &sst, smsg, sizeof smsg);
+        if (pass >= 4) {
+            tu_check(s == NULL && sst == ISO_ERR_SINGULAR && strcmp(smsg, msg) == 0,
+                     "wide spread %d: the solver refuses with the same message: %s", pass, smsg);
+        } else if (pass == 3) {
+            tu_check(s == NULL && sst == ISO_ERR_SINGULAR && strstr(smsg, "in y and") != NULL,
+                     "wide spread: a y mechanism beside a 7.3e14 N/m link is still one: %s", smsg);
+        } else if (tu_check(s != NULL, "wide spread %d: solves (%s)", pass, smsg)) {
+            tu_check(iso_solver_n_rigid(s) == 6, "wide spread %d: 6 rigid modes (%zu)", pass,
+                     iso_solver_n_rigid(s));
+            for (int r = 0; r < 4; r++) {
+                double w = sqrt(iso_solver_eigenvalue(s, 6 + (size_t)r));
+                if (pass == 0) f_ref[r] = w;
+                if (pass == 1) f[r] = w;
+                if (pass == 2) {
+                    double w0 = sqrt(Kbar / (Mbar * 1e7));
+                    tu_check(fabs(w / w0 - 1) < 1e-5,
+                             "j = 1e7: mode %d at %.9g rad/s, expected sqrt(K/(M j)) = %.9g", r + 7, w, w0);
+                }
+            }
+            if (pass == 1)
+                for (int r = 0; r < 4; r++)
+                    tu_check(fabs(f[r] / f_ref[r] - 1) < 1e-6,
+                             "Kx 7.3e14 N/m: mode %d at %.9g rad/s, expected %.9g (Kx 7.3e11)", r + 7, f[r],
+                             f_ref[r]);
+        }
+        iso_solver_destroy(s);
+        iso_model_destroy(m);
+    }
+    free(el);
+    iso_spec_destroy(sp);
+    /* The setting is validated. */
+    iso_analysis_settings as;
+    iso_analysis_settings_default(&as);
+    tu_check(as.strain_tol == 1e-4, "strain_tol defaults to 1e-4 (%g)", as.strain_tol);
+    char msg[128];
+    as.strain_tol = 0;
+    tu_check(iso_analysis_settings_validate(&as, msg, sizeof msg) == ISO_ERR_INVALID &&
+                 strstr(msg, "strain_tol") != NULL,
+             "strain_tol = 0 refused: %s", msg);
+    as.strain_tol = 1;
+    tu_check(iso_analysis_settings_validate(&as, msg, sizeof msg) == ISO_ERR_INVALID,
+             "strain_tol = 1 refused");
+    iso_analysis_settings_default(&as);
+    tu_check(as.min_mode_ratio == 1e-12, "min_mode_ratio defaults to 1e-12 (%g)", as.min_mode_ratio);
+    as.min_mode_ratio = 0.5;
+    tu_check(iso_analysis_settings_validate(&as, msg, sizeof msg) == ISO_ERR_INVALID &&
+                 strstr(msg, "min_mode_ratio") != NULL,
+             "min_mode_ratio = 0.5 refused: %s", msg);
+}
+
 /* iso_solve checks the case fields it divides by (iso_case's documented
  * ranges): blades 0, a rotor speed of 0, -43, NaN or inf, a negative lag
  * frequency and a reversed speed range gave ISO_OK with NaN or wrong
@@ -778,6 +897,7 @@ int main(int argc, char **argv)
     rigid_limit();
     large_model();
     mechanisms();
+    wide_spread();
     iso_solver_destroy(NULL);
     printf("direct vs modal over 38 problems x 200 points: worst response %.3g, worst "
            "effectivity %.3g (relative)\n", g_worst_q, g_worst_e);

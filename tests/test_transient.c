@@ -1141,6 +1141,111 @@ static void test_api_limits(void)
     free(base);
 }
 
+/* Modes below rigid_mode_tol that strain an isolator are elastic (strain_tol):
+ * case 33's bars at j = 1e9 put the plane model's two elastic modes at 3e-13
+ * of the highest eigenvalue, and the run counted them as rigid and refused a
+ * "mechanism". By hand, each bar's relative motion then carries M j (1.9e9
+ * kg, the bodies do not count beside it) on its spring K, so z and pitch
+ * both have omega^2 = K / (M j). */
+static void test_heavy_bars(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    iso_transient *t = iso_transient_create();
+    iso_transient_result r;
+    memset(&r, 0, sizeof r);
+    if (!load33(&sp, &m)) goto out;
+    const iso_model_def *d = iso_spec_model_def(sp);
+    iso_element *el = malloc(d->n_elements * sizeof *el);
+    memcpy(el, d->elements, d->n_elements * sizeof *el);
+    double K = 0, M = 0;
+    for (size_t i = 0; i < d->n_elements; i++)
+        if (el[i].kind != ISO_ELEMENT_SPRING) {
+            el[i].j = 1e9;
+            K = el[i].k;
+            M = el[i].mass;
+        }
+    iso_model_def dd = *d;
+    dd.elements = el;
+    tu_check(iso_model_build(m, &dd) == ISO_OK, "heavy bars: builds");
+    free(el);
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.6;
+    s.load_factor_g = 3.0;
+    s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    s.histories = 0;
+    tu_check(s.strain_tol == 1e-4, "strain_tol defaults to 1e-4 (%g)", s.strain_tol);
+    if (run(t, m, iso_spec_case(sp), &s, &r, "heavy bars, z/pitch") != ISO_OK) goto out;
+    double f0 = sqrt(K / (M * 1e9)) / (2 * PI);
+    tu_check(r.n_rigid == 2, "heavy bars: 2 rigid modes (%zu)", r.n_rigid);
+    tu_close(r.lowest_hz, f0, 1e-5, 0, "heavy bars: the lowest elastic mode at sqrt(K/(M j))");
+    tu_close(r.highest_hz, f0, 1e-5, 0, "heavy bars: the highest elastic mode at sqrt(K/(M j))");
+    iso_transient_result_free(&r);
+    s.strain_tol = 1;
+    tu_check(iso_transient_run(t, m, iso_spec_case(sp), &s, &r) == ISO_ERR_INVALID &&
+                 strstr(iso_transient_message(t), "strain_tol") != NULL,
+             "strain_tol = 1 refused: %s", iso_transient_message(t));
+out:
+    iso_transient_result_free(&r);
+    iso_transient_destroy(t);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+/* The same in all DOF: case 33's longitudinal springs made a near-rigid
+ * link (7.3e14 N/m) put the vertical and pitch modes at 2e-10 of the
+ * highest eigenvalue, and the run refused them as a mechanism. Once Kx is
+ * this stiff the vertical response hardly depends on it: the steady and
+ * vibratory deflections equal those with Kx = 7.3e11 N/m (within
+ * rigid_mode_tol's spread), to 1e-6 and 1e-5. The reference link is not
+ * quite rigid: it moves the modes by about K / Kx = 2e-6, and the
+ * vibratory residual, which goes as sin(pi f T), by as much. */
+static void test_stiff_link(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    iso_transient *t = iso_transient_create();
+    iso_transient_result r[2];
+    memset(r, 0, sizeof r);
+    iso_element *el = NULL;
+    if (!load33(&sp, &m)) goto out;
+    const iso_model_def *d = iso_spec_model_def(sp);
+    el = malloc(d->n_elements * sizeof *el);
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.6;
+    s.load_factor_g = 3.0;
+    s.histories = 0;
+    s.method = ISO_TRANSIENT_MODAL;
+    s.fixed_dt_s = 0.6 / 200; /* the same steps whatever the x modes' frequency */
+    for (int pass = 0; pass < 2; pass++) {
+        memcpy(el, d->elements, d->n_elements * sizeof *el);
+        for (size_t i = 0; i < d->n_elements; i++)
+            if (el[i].kind == ISO_ELEMENT_SPRING && fabs(el[i].dir[0]) > 0.5) el[i].k = pass ? 7.3e14 : 7.3e11;
+        iso_model_def dd = *d;
+        dd.elements = el;
+        tu_check(iso_model_build(m, &dd) == ISO_OK, "stiff link: builds");
+        if (run(t, m, iso_spec_case(sp), &s, &r[pass], pass ? "Kx 7.3e14 N/m" : "Kx 7.3e11 N/m") != ISO_OK)
+            goto out;
+    }
+    tu_check(r[1].n_rigid == 6, "stiff link: 6 rigid modes (%zu)", r[1].n_rigid);
+    for (size_t i = 0; i < r[0].n_elements; i++) {
+        if (fabs(iso_model_element(m, i)->dir[2]) < 0.5) continue;
+        tu_close(r[1].steady_deflection_m[i], r[0].steady_deflection_m[i], 1e-6, 0,
+                 "stiff link: element %zu steady deflection as with Kx 7.3e11", i);
+        tu_close(r[1].vibratory_deflection_m[i], r[0].vibratory_deflection_m[i], 1e-5, 0,
+                 "stiff link: element %zu vibratory deflection as with Kx 7.3e11", i);
+    }
+out:
+    free(el);
+    iso_transient_result_free(&r[0]);
+    iso_transient_result_free(&r[1]);
+    iso_transient_destroy(t);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1148,6 +1253,8 @@ int main(int argc, char **argv)
     test_two_body();
     test_case33();
     test_pitch_sign();
+    test_heavy_bars();
+    test_stiff_link();
     test_eta_frequency();
     test_edge_peaks();
     test_energy_convergence();

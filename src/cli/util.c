@@ -21,7 +21,8 @@ const char cli_exit_help[] =
     "  1  bad command line\n"
     "  2  invalid input: the spec cannot be read, is invalid, or its design problem cannot\n"
     "     be set up\n"
-    "  3  the model cannot be solved: a mechanism, a singular matrix, a LAPACK failure\n"
+    "  3  the model cannot be solved: a mechanism, modes spread too wide, a singular\n"
+    "     matrix, a LAPACK failure\n"
     "  4  output could not be written, or out of memory\n"
     "  5  optimize: infeasible (no feasible point found); pareto: no point feasible, no front\n"
     "  6  optimize: failed (the optimizer broke down)\n"
@@ -289,7 +290,11 @@ int cli_check_mechanisms(const char *path, const iso_spec *spec, const iso_model
     iso_analysis_settings as;
     iso_analysis_settings_default(&as);
     as.length_unit = iso_spec_display_unit(spec, "length", &as.length_factor);
-    if (iso_model_mechanisms(model, &as, &n_mech, dirs, msg, sizeof msg) == ISO_OK && n_mech > 0) {
+    /* So are a mass matrix that is not numerically positive definite and
+     * modes spread too wide to solve: the bodies are checked at their keys,
+     * so what is left comes from the isolators' stiffnesses and bars. */
+    iso_status st = iso_model_mechanisms(model, &as, &n_mech, dirs, msg, sizeof msg);
+    if ((st == ISO_OK && n_mech > 0) || st == ISO_ERR_SINGULAR) {
         int col, line = iso_spec_isolators_line(spec, &col);
         fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, msg);
         return EXIT_UNSOLVABLE;
