@@ -1831,6 +1831,36 @@ double iso_problem_var_unit_factor(const iso_problem *p, size_t k)
     return p->obj->d->vars[k].unit_factor;
 }
 
+/* After an evaluation: constraint item ITEM's quantity (the item of scalar s)
+ * over all of its scalars, one per operating condition taken (or the
+ * weighted mean's one): the largest value in SI, evaluated from the
+ * quantity itself (no cancellation through g at a far limit), and the
+ * largest g; *count the number of scalars (value and gmax NULL: the count
+ * alone, with no evaluation needed). Aircraft problems only
+ * (ISO_ERR_INVALID otherwise). */
+iso_status iso_objective_constraint_item_worst(iso_problem *p, size_t s, double *value, double *gmax, size_t *count)
+{
+    if (!p || p->mode != PROBLEM_SPEC || s >= p->m || p->obj->bench_mode) return ISO_ERR_INVALID;
+    iso_objective *o = p->obj;
+    size_t i = o->con_item[s], first = o->con_first[i], cnt = o->con_first[i + 1] - first;
+    double vmax = -INFINITY, gm = -INFINITY;
+    if (count) *count = cnt;
+    if (!value && !gmax) return ISO_OK; /* the count alone: needs no evaluation */
+    for (size_t t = first; t < first + cnt; t++) {
+        const qty_slot *sl = &o->slot[o->d->n_obj + t];
+        double v;
+        if (sl->weighted) weighted_value(o, sl, sl->index, &v, NULL);
+        else sl->qd->value(o, sl, sl->index, &v, NULL);
+        /* NaN-propagating: a NaN anywhere makes the worst NaN. */
+        vmax = isnan(v) || v > vmax ? v : vmax;
+        double gt = o->fv[o->d->n_obj + t];
+        gm = isnan(gt) || gt > gm ? gt : gm;
+    }
+    if (value) *value = vmax;
+    if (gmax) *gmax = gm;
+    return ISO_OK;
+}
+
 void iso_objective_constraint_report(const iso_problem *p, size_t s, const double *g, double *value,
                                      double *limit, int *is_lower)
 {

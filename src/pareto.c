@@ -177,24 +177,30 @@ static iso_status weights(iso_pareto *pa, iso_problem *p, size_t on)
     return ISO_OK;
 }
 
-/* A and B at x (SI) and the sweep constraint's g. Each value is its own
- * term alone as the objective (f_SI = the term), so B is exact also where
- * its limit is far away (B = eps (1 + g) would lose digits to cancellation
- * at the anchors' loose limit). Leaves p weighted for A. */
+/* A and B at x (SI) and the sweep constraint's g. A is its own term alone
+ * as the objective (f_SI = the term). B is what the sweep's limit holds:
+ * the quantity of the sweep's constraint item, the worst over its scalars
+ * (one per operating condition it is taken over), and g the largest of
+ * theirs. B's objective term is not B here: over conditions it is a
+ * soft-max above the worst (or a mean, or the nominal value alone). B comes
+ * from the quantity, not from eps (1 + g), so it is exact also where its
+ * limit is far away (the anchors' loose limit would cancel digits). Bench
+ * problems: B's term alone. Leaves p weighted for A. */
 static iso_status values_at(iso_pareto *pa, iso_problem *p, const double *x, double v[2], double *gb)
 {
     double f;
     v[0] = v[1] = *gb = NAN;
-    iso_status st = weights(pa, p, pa->term[1]);
-    if (st == ISO_OK) st = iso_problem_eval(p, x, &f, NULL, NULL, NULL);
-    if (st != ISO_OK) return st;
-    v[1] = iso_problem_objective_si(p);
-    st = weights(pa, p, pa->term[0]);
+    iso_status st = weights(pa, p, pa->term[0]);
     if (st == ISO_OK) st = iso_problem_eval(p, x, &f, NULL, pa->g, NULL);
     if (st != ISO_OK) return st;
     v[0] = iso_problem_objective_si(p);
+    if (iso_objective_constraint_item_worst(p, pa->con, &v[1], gb, NULL) == ISO_OK) return ISO_OK;
     *gb = pa->g[pa->con];
-    return ISO_OK;
+    st = weights(pa, p, pa->term[1]);
+    if (st == ISO_OK) st = iso_problem_eval(p, x, &f, NULL, NULL, NULL);
+    if (st == ISO_OK) v[1] = iso_problem_objective_si(p);
+    if (st == ISO_OK) st = weights(pa, p, pa->term[0]);
+    return st;
 }
 
 iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_pareto_settings *s)
@@ -226,6 +232,17 @@ iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_par
     pa->sum.replaced_limit = NAN;
     if (pa->con != ISO_NOT_FOUND) {
         iso_fmt(pa->sum.replaced, sizeof pa->sum.replaced, "%s", iso_problem_constraint_name(p, pa->con));
+        /* An item over operating conditions is one scalar per condition,
+         * each named "... [condition]": the sweep's limit replaces them all,
+         * and B is their worst (values_at). */
+        size_t cnt = 1;
+        char *br = strrchr(pa->sum.replaced, '[');
+        if (iso_objective_constraint_item_worst(p, pa->con, NULL, NULL, &cnt) == ISO_OK && cnt > 1 && br &&
+            br > pa->sum.replaced && br[-1] == ' ') {
+            br[-1] = 0;
+            size_t len = strlen(pa->sum.replaced);
+            iso_fmt(pa->sum.replaced + len, sizeof pa->sum.replaced - len, " [worst of %zu conditions]", cnt);
+        }
         pa->sum.replaced_limit = iso_problem_constraint_limit(p, pa->con);
     } else if ((st = iso_problem_add_constraint(p, s->objectives[1], 1.0, &pa->con))) {
         iso_fmt(why, sizeof why, "pareto: a limit on %s: %s", s->objectives[1], iso_problem_message(p));
