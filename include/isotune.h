@@ -1750,8 +1750,10 @@ typedef struct {
                                    evaluation at x */
     double g_limit;           /**< scaled g of the sweep constraint at x */
     int duplicate;            /**< the limit is not active (g_limit < -active_tol):
-                                   the unconstrained optimum again */
-    int on_front;             /**< feasible, not dominated, first of equal points */
+                                   usually the unconstrained optimum again */
+    int on_front;             /**< feasible, not dominated, and first of equal
+                                   points (binding ones, then the best
+                                   duplicate, then the others, each by index) */
     int repaired;             /**< 1: the repair replaced the chain's result (the
                                    chain's optimum was worse than a computed
                                    design feasible for this limit) */

@@ -736,16 +736,24 @@ iso_status iso_pareto_finish(iso_pareto *pa)
     }
     for (size_t i = 0; i < np; i++) {
         if (!P[i].ran || !feasible(P[i].outcome)) continue;
-        /* Duplicates are one design: only the best of them may stand. */
-        if (P[i].duplicate && i != best_dup) continue;
+        /* Equal points count once: the one that comes first with the
+         * points whose limit binds and the best duplicate ahead of the other
+         * duplicates (the unconstrained optimum again, where the rule is
+         * "only the best of them"), then by index. A duplicate that no
+         * point dominates or equals stays: where the optimizer ends at
+         * different designs with the limit inactive (a chain in another
+         * basin, a run stopped "feasible"), each such design is a point of
+         * the front. */
+        int rank_i = P[i].duplicate && i != best_dup;
         int dominated = 0;
         for (size_t j = 0; j < np && !dominated; j++) {
             if (j == i || !P[j].ran || !feasible(P[j].outcome)) continue;
             double da = P[j].value[0] - P[i].value[0], db = P[j].value[1] - P[i].value[1];
             int le = da <= tol[0] && db <= tol[1];
             int lt = da < -tol[0] || db < -tol[1];
-            /* Dominated, or equal to an earlier point (kept once). */
-            if (le && (lt || (j < i && (!P[j].duplicate || j == best_dup)))) dominated = 1;
+            int rank_j = P[j].duplicate && j != best_dup;
+            /* Dominated, or equal to a point ahead of it (kept once). */
+            if (le && (lt || rank_j < rank_i || (rank_j == rank_i && j < i))) dominated = 1;
         }
         if (!dominated) {
             P[i].on_front = 1;

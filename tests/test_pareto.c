@@ -329,6 +329,50 @@ static void conditions(void)
     close_sweep(&s);
 }
 
+/* The front over duplicates (points whose limit is not active) that are
+ * different designs: four points read through the chain text form, with
+ * the repair off. Point 0 binds (10 N, 1 mm); point 1 is point 0 again with
+ * its limit not active; points 2 (8 N, 2 mm) and 3 (5 N, 3 mm) are two
+ * other designs with their limits not active, as the compound rotor's
+ * sweep (tune-case27-compound.yaml) ends: a chain stopped "feasible" at
+ * 109.1 lb and 87.2 lb before it reached 65.4 lb. No point dominates point 2,
+ * so it is on the front; the rule "only the best duplicate" dropped it. */
+static void duplicate_designs(void)
+{
+    iso_pareto_settings set = file_settings("problems/kaman1968/pareto-case06-table9.yaml", 1e-3, 4e-3, 4);
+    set.repair_passes = 0;
+    sweep s;
+    if (open_sweep(&s, "problems/kaman1968/pareto-case06-table9.yaml", &set) &&
+        tu_check(iso_pareto_anchors(s.pa) == ISO_OK, "anchors: %s", iso_pareto_message(s.pa))) {
+        const iso_pareto_summary *S = iso_pareto_summary_of(s.pa);
+        size_t n = iso_problem_n_vars(iso_pareto_problem(s.pa));
+        FILE *f = tmpfile();
+        if (tu_check(f != NULL, "tmpfile")) {
+            const double A[4] = {10, 10, 8, 5}, B[4] = {1e-3, 1e-3, 2e-3, 3e-3}, g[4] = {0, -0.5, -0.2, -0.1};
+            fprintf(f, "isotune-pareto-chain 1 4 %zu 0 0 4 %a %a\n", n, S->range[0], S->range[1]);
+            for (int i = 0; i < 4; i++) {
+                fprintf(f, "%d 1 %d 10 %a %a %a", i, (int)ISO_OPT_OPTIMAL, A[i], B[i], g[i]);
+                for (size_t k = 0; k < n; k++) fprintf(f, " %a", 0.5);
+                fputc('\n', f);
+            }
+            fprintf(f, "end\n");
+            rewind(f);
+            if (tu_check(iso_pareto_chain_read(s.pa, 0, f) == ISO_OK, "read: %s", iso_pareto_message(s.pa)) &&
+                tu_check(iso_pareto_finish(s.pa) == ISO_OK, "finish: %s", iso_pareto_message(s.pa))) {
+                const int front[4] = {1, 0, 1, 1};
+                for (size_t i = 0; i < 4; i++) {
+                    const iso_pareto_point *q = iso_pareto_point_at(s.pa, i);
+                    tu_check(q->on_front == front[i], "point %zu: on_front %d, expected %d", i, q->on_front, front[i]);
+                    tu_check(q->duplicate == (i > 0), "point %zu: duplicate %d", i, q->duplicate);
+                }
+                tu_check(S->n_front == 3, "3 points on the front (%zu)", S->n_front);
+            }
+            fclose(f);
+        }
+    }
+    close_sweep(&s);
+}
+
 static double rel_err(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 
 /* Each point's spec re-solves to its values. */
@@ -935,6 +979,7 @@ int main(int argc, char **argv)
     table9(W);
     closed_form();
     duplicates();
+    duplicate_designs();
     hypervolume_knee();
     resolve();
     conditions();
