@@ -832,8 +832,9 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
                 "limit, re-run from that design (%zu re-run%s); each point is a local optimum\n", S->n_repaired,
                 S->n_repaired == 1 ? "" : "s", S->repair_runs, S->repair_runs == 1 ? "" : "s");
     if (S->interrupted)
-        fprintf(out, "  interrupted: the points computed so far; the point marked interrupted is the best of its run so "
-                     "far, not an optimum, and the points marked not run were not computed\n");
+        fprintf(out, "  interrupted: the points computed so far, as their chains left them (the repair did not run, so "
+                     "the front need not be monotone); the point marked interrupted is the best of its run so far, not "
+                     "an optimum, and the points marked not run were not computed\n");
     if (isfinite(S->hypervolume))
         fprintf(out, "  hypervolume %.9g %s x %s against the reference point (%.6g %s, %.6g %s): %s\n",
                 S->hypervolume / (fa * fb), ua, ub, S->reference[0] / fa, ua, S->reference[1] / fb, ub,
