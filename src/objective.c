@@ -1831,6 +1831,34 @@ double iso_problem_var_unit_factor(const iso_problem *p, size_t k)
     return p->obj->d->vars[k].unit_factor;
 }
 
+/* After an evaluation: objective term t's value in SI, sense x the
+ * quantity, as the term stands; a worst-case term over conditions gives
+ * the true worst, max_c sense v_c, where the term itself is the soft-max
+ * above it (over_conditions). Aircraft problems only. */
+iso_status iso_objective_term_worst(iso_problem *p, size_t t, double *value)
+{
+    if (!p || p->mode != PROBLEM_SPEC || t >= p->obj->d->n_obj || p->obj->bench_mode) return ISO_ERR_INVALID;
+    iso_objective *o = p->obj;
+    const qty_slot *sl = &o->slot[t];
+    const design_item *it = sl->it;
+    if (!(it->nc > 1 && it->agg == COND_WORST)) {
+        *value = o->fv[t];
+        return ISO_OK;
+    }
+    double mx = -INFINITY;
+    for (size_t j = 0; j < it->nc; j++) {
+        qty_slot c = *sl;
+        c.h = it->h0 + (sl->qd->harmonics ? j : 0);
+        c.cond = it->c0 + j;
+        double v;
+        sl->qd->value(o, &c, 0, &v, NULL);
+        v *= sl->qd->obj_sense;
+        mx = isnan(v) || v > mx ? v : mx;
+    }
+    *value = mx;
+    return ISO_OK;
+}
+
 /* After an evaluation: constraint item ITEM's quantity (the item of scalar s)
  * over all of its scalars, one per operating condition taken (or the
  * weighted mean's one): the largest value in SI, evaluated from the

@@ -178,7 +178,8 @@ static iso_status weights(iso_pareto *pa, iso_problem *p, size_t on)
 }
 
 /* A and B at x (SI) and the sweep constraint's g. A is its own term alone
- * as the objective (f_SI = the term). B is what the sweep's limit holds:
+ * as the objective (f_SI = the term; over conditions at its worst case, the
+ * true worst, not the soft-max). B is what the sweep's limit holds:
  * the quantity of the sweep's constraint item, the worst over its scalars
  * (one per operating condition it is taken over), and g the largest of
  * theirs. B's objective term is not B here: over conditions it is a
@@ -194,6 +195,9 @@ static iso_status values_at(iso_pareto *pa, iso_problem *p, const double *x, dou
     if (st == ISO_OK) st = iso_problem_eval(p, x, &f, NULL, pa->g, NULL);
     if (st != ISO_OK) return st;
     v[0] = iso_problem_objective_si(p);
+    /* A worst-case term over conditions: its true worst, not the soft-max
+     * the optimizer minimises (which lies up to s ln(n)/20 above it). */
+    if (iso_objective_term_worst(p, pa->term[0], &f) == ISO_OK) v[0] = f;
     if (iso_objective_constraint_item_worst(p, pa->con, &v[1], gb, NULL) == ISO_OK) return ISO_OK;
     *gb = pa->g[pa->con];
     st = weights(pa, p, pa->term[1]);

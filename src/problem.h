@@ -53,6 +53,10 @@ void iso_objective_view(const iso_problem *p, iso_design_view *v);
  * scaled form: 1 at the start for weights, ln E for effectivities): the
  * KKT check's unit for the objective's gradient. 1 for callback problems. */
 double iso_objective_size(const iso_problem *p);
+/* After an evaluation: objective term t's value in SI (sense x quantity);
+ * for a worst-case term over conditions the true worst, not its soft-max.
+ * ISO_ERR_INVALID for bench and callback problems. */
+iso_status iso_objective_term_worst(iso_problem *p, size_t t, double *value);
 /* After an evaluation: the largest value (SI) and g over the scalars of the
  * constraint item that scalar s belongs to (its operating conditions), and
  * their count; ISO_ERR_INVALID for bench and callback problems. */

@@ -266,6 +266,35 @@ static void duplicates(void)
     close_sweep(&s);
 }
 
+/* Point i's tuned spec, re-solved (nominal model): its weight and static
+ * deflection. */
+static int point_solve(iso_pareto *pa, size_t i, double *W, double *delta)
+{
+    char path[64];
+    snprintf(path, sizeof path, "test_pareto_cond_%d_%zu.yaml", (int)getpid(), i);
+    FILE *f = fopen(path, "w");
+    if (!tu_check(f != NULL, "open %s", path)) return 0;
+    int ok = tu_check(iso_pareto_write_point_spec(pa, i, f) == ISO_OK, "write point %zu", i);
+    fclose(f);
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = iso_model_create();
+    iso_solution sol;
+    memset(&sol, 0, sizeof sol);
+    char msg[512];
+    ok = ok && tu_check(iso_spec_load_file(sp, path, NULL) == ISO_OK, "reload %zu", i) &&
+         tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "build %zu", i) &&
+         tu_check(iso_solve(m, iso_spec_case(sp), NULL, &sol, msg, sizeof msg) == ISO_OK, "solve %zu", i);
+    if (ok) {
+        *W = sol.isolator_weight_n;
+        *delta = sol.static_deflection_m;
+    }
+    iso_solution_free(&sol);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+    remove(path);
+    return ok;
+}
+
 /* A spec over operating conditions (tune-case01-robust.yaml: its
  * static_deflection constraint is taken over 4 variants, its objective has
  * a worst-case soft-max deflection term). B is what the sweep's limit
@@ -273,60 +302,54 @@ static void duplicates(void)
  * 49.69 slug lower body), so the nominal re-solve times (49.69 + 3)/49.69.
  * It was the objective term's soft-max (up to 20 % above the limit), and
  * the limit's g was the nominal scalar's alone: every point but the last
- * was reported above its own limit and marked "limit not active". */
+ * was reported above its own limit and marked "limit not active". With the
+ * deflection as A (the objective), A is the payload's deflection too, not
+ * the soft-max the optimizer minimises (28 % above it at the stiff end). */
 static void conditions(void)
 {
-    iso_pareto_settings set = file_settings("problems/kaman1968/tune-case01-robust.yaml", NAN, NAN, 4);
-    sweep s;
-    if (open_sweep(&s, "problems/kaman1968/tune-case01-robust.yaml", &set) &&
-        tu_check(iso_pareto_run(s.pa) == ISO_OK, "robust sweep: %s", iso_pareto_message(s.pa))) {
-        print_front("over operating conditions", s.pa);
-        const iso_pareto_summary *S = iso_pareto_summary_of(s.pa);
-        tu_check(strstr(S->replaced, "[worst of 4 conditions]") != NULL, "replaced names the item: \"%s\"",
-                 S->replaced);
-        /* Point 1's chain run stays at point 0's design ("feasible", the
-         * limit not active: a local method's miss, not the report's); the
-         * other three are optimal with their limit active. */
-        size_t n_opt = 0;
-        const double mF = 62.11 - 12.42, dm = 3;
-        for (size_t i = 0; i < S->n_points; i++) {
-            const iso_pareto_point *q = iso_pareto_point_at(s.pa, i);
-            if (!tu_check(q->outcome == ISO_OPT_OPTIMAL || q->outcome == ISO_OPT_FEASIBLE, "point %zu feasible (%s)", i,
-                          iso_opt_outcome_name(q->outcome)))
-                continue;
-            tu_check(q->value[1] <= q->limit * (1 + 1e-6), "point %zu: B %.9g within its limit %.9g", i, q->value[1],
-                     q->limit);
-            if (q->outcome == ISO_OPT_OPTIMAL) {
-                n_opt++;
-                tu_check(q->g_limit > -1e-6 && !q->duplicate && q->on_front, "optimal point %zu: its limit active "
-                         "(g %.3g), on the front", i, q->g_limit);
-            }
-            char path[64];
-            snprintf(path, sizeof path, "test_pareto_cond_%d_%zu.yaml", (int)getpid(), i);
-            FILE *f = fopen(path, "w");
-            if (!tu_check(f != NULL, "open %s", path)) continue;
-            tu_check(iso_pareto_write_point_spec(s.pa, i, f) == ISO_OK, "write point %zu", i);
-            fclose(f);
-            iso_spec *sp = iso_spec_create();
-            iso_model *m = iso_model_create();
-            iso_solution sol;
-            memset(&sol, 0, sizeof sol);
-            char msg[512];
-            if (tu_check(iso_spec_load_file(sp, path, NULL) == ISO_OK, "reload %zu", i) &&
-                tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "build %zu", i) &&
-                tu_check(iso_solve(m, iso_spec_case(sp), NULL, &sol, msg, sizeof msg) == ISO_OK, "solve %zu", i)) {
-                tu_close(sol.isolator_weight_n, q->value[0], 1e-9, 0, "point %zu: weight re-solves", i);
-                tu_close(sol.static_deflection_m * (mF + dm) / mF, q->value[1], 1e-9, 0,
-                         "point %zu: B is the payload condition's deflection", i);
-            }
-            iso_solution_free(&sol);
-            iso_model_destroy(m);
-            iso_spec_destroy(sp);
-            remove(path);
+    const double mF = 62.11 - 12.42, dm = 3;
+    for (int swap = 0; swap < 2; swap++) {
+        iso_pareto_settings set = file_settings("problems/kaman1968/tune-case01-robust.yaml", NAN, NAN, swap ? 3 : 4);
+        if (swap) {
+            snprintf(set.objectives[0], sizeof set.objectives[0], "static_deflection");
+            snprintf(set.objectives[1], sizeof set.objectives[1], "isolator_weight");
         }
-        tu_check(n_opt >= 3, "at least 3 of the 4 points optimal (%zu)", n_opt);
+        int kd = swap ? 0 : 1; /* the deflection's index in value[] */
+        sweep s;
+        if (open_sweep(&s, "problems/kaman1968/tune-case01-robust.yaml", &set) &&
+            tu_check(iso_pareto_run(s.pa) == ISO_OK, "robust sweep: %s", iso_pareto_message(s.pa))) {
+            print_front(swap ? "over operating conditions, deflection minimised" : "over operating conditions", s.pa);
+            const iso_pareto_summary *S = iso_pareto_summary_of(s.pa);
+            if (!swap)
+                tu_check(strstr(S->replaced, "[worst of 4 conditions]") != NULL, "replaced names the item: \"%s\"",
+                         S->replaced);
+            /* Point 1's chain run stays at point 0's design ("feasible", the
+             * limit not active: a local method's miss, not the report's); the
+             * other three are optimal with their limit active. */
+            size_t n_opt = 0;
+            for (size_t i = 0; i < S->n_points; i++) {
+                const iso_pareto_point *q = iso_pareto_point_at(s.pa, i);
+                if (!tu_check(q->outcome == ISO_OPT_OPTIMAL || q->outcome == ISO_OPT_FEASIBLE,
+                              "point %zu feasible (%s)", i, iso_opt_outcome_name(q->outcome)))
+                    continue;
+                tu_check(q->value[1] <= q->limit * (1 + 1e-6), "point %zu: B %.9g within its limit %.9g", i,
+                         q->value[1], q->limit);
+                if (q->outcome == ISO_OPT_OPTIMAL && !swap) {
+                    n_opt++;
+                    tu_check(q->g_limit > -1e-6 && !q->duplicate && q->on_front, "optimal point %zu: its limit "
+                             "active (g %.3g), on the front", i, q->g_limit);
+                }
+                double W, d;
+                if (point_solve(s.pa, i, &W, &d)) {
+                    tu_close(W, q->value[1 - kd], 1e-9, 0, "point %zu: weight re-solves", i);
+                    tu_close(d * (mF + dm) / mF, q->value[kd], 1e-9, 0,
+                             "point %zu: the deflection is the payload condition's", i);
+                }
+            }
+            if (!swap) tu_check(n_opt >= 3, "at least 3 of the 4 points optimal (%zu)", n_opt);
+        }
+        close_sweep(&s);
     }
-    close_sweep(&s);
 }
 
 /* The front over duplicates (points whose limit is not active) that are
