@@ -739,7 +739,13 @@ typedef struct {
      *     given, else 1;
      *   margin = center_per_rev / operating_top_per_rev - 1: how far
      *     (fraction) the center lies above the top of the operating range;
-     *     negative: inside or below it. */
+     *     negative: inside or below it;
+     *   operating_bottom_per_rev: speed_range[0] / rotor_omega if a range
+     *     is given, else 1: the center lies inside the range when margin
+     *     <= 0 and center_per_rev >= operating_bottom_per_rev, below it
+     *     (crossed on run-up and shut-down, not at an operating speed)
+     *     when center_per_rev < operating_bottom_per_rev
+     *     (iso_instability_position). */
     double inplane_hub_frequency_per_rev;
     long inplane_hub_mode;
     double lag_frequency_per_rev;
@@ -747,7 +753,14 @@ typedef struct {
     double instability_center_per_rev;
     double operating_top_per_rev;
     double instability_margin;
+    double operating_bottom_per_rev;
 } iso_solution;
+
+/** Where the center of mechanical instability of a solution lies against
+ *  the operating range: "above" (margin > 0), "inside" (from the bottom of
+ *  the range to its top), "below" (under the bottom: crossed on run-up),
+ *  or NULL when there is no center (no in-plane mode, no rotor speed). */
+const char *iso_instability_position(const iso_solution *s);
 
 /**
  * Full analysis of a built model: modes, effectivity at every harmonic of

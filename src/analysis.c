@@ -73,7 +73,7 @@ static void mechanical_instability(iso_solution *out, const iso_case *c)
         /* No operating speed to normalise on (a case built without a rotor). */
         out->inplane_hub_frequency_per_rev = out->lag_frequency_per_rev = NAN;
         out->instability_center_per_rev = out->operating_top_per_rev = NAN;
-        out->instability_margin = NAN;
+        out->instability_margin = out->operating_bottom_per_rev = NAN;
         out->lag_default = !(c->lag_omega > 0);
         return;
     }
@@ -86,6 +86,21 @@ static void mechanical_instability(iso_solution *out, const iso_case *c)
     out->operating_top_per_rev =
         c->speed_range[1] > 0 ? c->speed_range[1] / c->rotor_omega : 1.0;
     out->instability_margin = out->instability_center_per_rev / out->operating_top_per_rev - 1.0;
+    out->operating_bottom_per_rev =
+        c->speed_range[0] > 0 ? c->speed_range[0] / c->rotor_omega : 1.0;
+}
+
+const char *iso_instability_position(const iso_solution *s)
+{
+    if (!s || !isfinite(s->instability_center_per_rev) || !isfinite(s->instability_margin)) return NULL;
+    if (s->instability_margin > 0) return "above";
+    /* A center under the bottom of the range is crossed on run-up and
+     * shut-down, not at an operating speed: not the same finding as one
+     * inside it. */
+    if (isfinite(s->operating_bottom_per_rev) &&
+        s->instability_center_per_rev < s->operating_bottom_per_rev)
+        return "below";
+    return "inside";
 }
 
 iso_status iso_solve(const iso_model *model, const iso_case *c,

@@ -206,6 +206,9 @@ json_object *iso_json_mechanical_instability(int *oom, const iso_solution *s)
     ADD(o, "center_per_rev", NUM(s->instability_center_per_rev));
     ADD(o, "operating_top_per_rev", NUM(s->operating_top_per_rev));
     ADD(o, "margin", NUM(s->instability_margin));
+    ADD(o, "operating_bottom_per_rev", NUM(s->operating_bottom_per_rev));
+    const char *pos = iso_instability_position(s);
+    ADD(o, "center_position", pos ? STR(pos) : NULL);
     return o;
 }
 

@@ -101,6 +101,16 @@ iso_status iso_report_published_text(FILE *out, const iso_spec *spec, const iso_
     return iso_report_status(out);
 }
 
+/* The flag after the margin: none above the range; a center under its
+ * bottom is crossed on run-up, not run at, and says so. */
+static const char *position_flag(const iso_solution *s)
+{
+    const char *pos = iso_instability_position(s);
+    if (!pos || !strcmp(pos, "above")) return "";
+    if (!strcmp(pos, "below")) return "  BELOW THE RANGE (crossed on run-up and shut-down)";
+    return "  INSIDE THE RANGE";
+}
+
 /* The 1968 Table XXIII line of a solution. */
 static void mechanical_instability_text(FILE *out, const iso_solution *s)
 {
@@ -116,7 +126,7 @@ static void mechanical_instability_text(FILE *out, const iso_solution *s)
             iso_direction_name(s->dominant[s->inplane_hub_mode]),
             s->frequency_hz[s->inplane_hub_mode], s->lag_frequency_per_rev,
             s->lag_default ? ", the 1968 default" : "", 100 * s->instability_margin,
-            s->operating_top_per_rev, s->instability_margin > 0 ? "" : "  INSIDE THE RANGE");
+            s->operating_top_per_rev, position_flag(s));
 }
 
 iso_status iso_report_solve_text(FILE *out, const iso_spec *spec, const iso_model *model,

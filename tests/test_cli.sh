@@ -920,6 +920,20 @@ fi
 run solve "$CASE01"
 [ "$rc" = 0 ] && [[ $out == *"Mechanical instability  center at 1.9359 x operating rpm"* ]]
 check "solve text: the mechanical instability line" $? "$rc \"$(printf '%s\n' "$out" | grep -A1 Mechanical)\"" "center at 1.9359"
+# A center under the bottom of the range is not one inside it: case 1 at
+# 1000 rpm has its center at 0.917/rev, under 950-1050 rpm (below) and
+# inside 900-1050 rpm.
+sed 's/^rotor:.*/rotor: {blades: 2, speed: "1000 rpm", speed_range: ["950 rpm", "1050 rpm"]}/' "$CASE01" >"$TMP/mi_below.yaml"
+sed 's/^rotor:.*/rotor: {blades: 2, speed: "1000 rpm", speed_range: ["900 rpm", "1050 rpm"]}/' "$CASE01" >"$TMP/mi_inside.yaml"
+run solve "$TMP/mi_below.yaml"
+[ "$rc" = 0 ] && [[ $out == *"BELOW THE RANGE (crossed on run-up and shut-down)"* ]] && [[ $out != *"INSIDE THE RANGE"* ]]
+check "solve text: a center under the range reads BELOW THE RANGE" $? "$rc \"$(printf '%s\n' "$out" | grep -A1 Mechanical)\"" "BELOW THE RANGE"
+run solve --json "$TMP/mi_below.yaml"
+[ "$rc" = 0 ] && [[ $out == *'"center_position": "below"'* ]] && [[ $out == *'"operating_bottom_per_rev": 0.95'* ]]
+check "solve --json: center_position below, operating_bottom_per_rev" $? "$rc $(printf '%s\n' "$out" | grep -E 'center_position|operating_bottom')" "below, 0.95"
+run solve "$TMP/mi_inside.yaml"
+[ "$rc" = 0 ] && [[ $out == *"INSIDE THE RANGE"* ]] && [[ $out != *"BELOW THE RANGE"* ]]
+check "solve text: a center inside the range reads INSIDE THE RANGE" $? "$rc \"$(printf '%s\n' "$out" | grep -A1 Mechanical)\"" "INSIDE THE RANGE"
 
 # isotune damping: the Figure 29 family on the exactly tuned case 11.
 CASE11="$SRC/problems/kaman1968/case11.yaml"

@@ -182,7 +182,33 @@ static void test_spec_keys(void)
         tu_close(s.instability_margin, s.instability_center_per_rev / 1.1 - 1, 1e-14, 0,
                  "margin over the top of the range");
     }
+    tu_check(s.instability_margin > 0 && !strcmp(iso_instability_position(&s), "above"),
+             "center 1.94/rev over a range topping at 1.1: above (%s)", iso_instability_position(&s));
     iso_solution_free(&s);
+    /* At 1000 rpm the in-plane 11.95 Hz mode is 0.717/rev: the center
+     * 0.917/rev is under the operating speed. Below the bottom of the range
+     * (or under a single operating speed) it is crossed on run-up, not run
+     * at, and is told apart from one inside the range (both read "INSIDE
+     * THE RANGE" before). */
+    static const struct {
+        const char *rotor, *pos;
+        double bottom;
+    } pcase[] = {
+        {"rotor: {blades: 2, speed: \"1000 rpm\"}\n", "below", 1.0},
+        {"rotor: {blades: 2, speed: \"1000 rpm\", speed_range: [\"950 rpm\", \"1050 rpm\"]}\n", "below", 0.95},
+        {"rotor: {blades: 2, speed: \"1000 rpm\", speed_range: [\"900 rpm\", \"1050 rpm\"]}\n", "inside", 0.9},
+    };
+    for (size_t k = 0; k < sizeof pcase / sizeof pcase[0]; k++) {
+        if (solve_text(case01_with(pcase[k].rotor, buf, sizeof buf), &s, NULL)) {
+            const char *pos = iso_instability_position(&s);
+            tu_check(s.instability_margin < 0 && pos && !strcmp(pos, pcase[k].pos),
+                     "center %.4f/rev, range bottom %.4f: %s (got %s)", s.instability_center_per_rev,
+                     s.operating_bottom_per_rev, pcase[k].pos, pos ? pos : "NULL");
+            tu_close(s.operating_bottom_per_rev, pcase[k].bottom, 1e-14, 0, "bottom of the range %g",
+                     pcase[k].bottom);
+        }
+        iso_solution_free(&s);
+    }
     iso_spec *sp = iso_spec_create();
     case01_with("rotor: {blades: 2, speed: \"413 rpm\", lag_frequency: 0.2/rev, blade: {mass: 1, "
                 "hinge_offset: 1, cg_from_hinge: 1, inertia: 1}}\n",
