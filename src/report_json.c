@@ -112,6 +112,27 @@ static json_object *energy_fractions(int *oom, const iso_solution *s, size_t r)
     return ef;
 }
 
+/* The rotor the harmonics are multiples of: a reader that wants N/rev or
+ * 1/rev finds it by frequency (N x speed_hz, speed_hz) in harmonics_hz,
+ * however the spec wrote it ("2/rev" on two blades, "28 Hz"). */
+static json_object *rotor_json(int *oom, const iso_spec *spec)
+{
+    const iso_case *c = spec ? iso_spec_case(spec) : NULL;
+    if (!c || !(c->rotor_omega > 0)) return NULL;
+    json_object *r = OBJ();
+    ADD(r, "blades", INT(c->blades));
+    ADD(r, "speed_hz", NUM(c->rotor_omega / ISO_HZ));
+    return r;
+}
+
+static json_object *harmonics_hz_json(int *oom, const iso_solution *s)
+{
+    json_object *hz = OBJ();
+    for (size_t h = 0; h < s->n_harmonics; h++)
+        ADD(hz, s->harmonics[h].label, NUM(s->harmonics[h].omega / ISO_HZ));
+    return hz;
+}
+
 json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solution *s)
 {
     json_object *o = OBJ();
@@ -132,10 +153,9 @@ json_object *iso_json_solution(int *oom, const iso_spec *spec, const iso_solutio
     }
     ADD(o, "natural_frequencies_hz", nf);
     ADD(o, "modes", modes);
-    json_object *hz = OBJ();
-    for (size_t h = 0; h < s->n_harmonics; h++)
-        ADD(hz, s->harmonics[h].label, NUM(s->harmonics[h].omega / ISO_HZ));
-    ADD(o, "harmonics_hz", hz);
+    json_object *rj = rotor_json(oom, spec);
+    if (rj) ADD(o, "rotor", rj);
+    ADD(o, "harmonics_hz", harmonics_hz_json(oom, s));
     ADD(o, "effectivity", iso_json_effectivity(oom, s));
     ADD(o, "effectivity_notches", iso_json_effectivity_notches(oom, s));
     ADD(o, "static_deflection_m", NUM(s->static_deflection_m));
@@ -600,6 +620,9 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         json_object *nf = ARR();
         for (size_t k = 0; k < v.after.n_elastic; k++) PUSH(nf, NUM(v.after.frequency_hz[k]));
         ADD(o, "natural_frequencies_hz", nf);
+        json_object *rj = rotor_json(oom, spec);
+        if (rj) ADD(o, "rotor", rj);
+        ADD(o, "harmonics_hz", harmonics_hz_json(oom, &v.after));
         ADD(o, "effectivity", iso_json_effectivity(oom, &v.after));
         ADD(o, "effectivity_notches", iso_json_effectivity_notches(oom, &v.after));
         ADD(o, "static_deflection_m", NUM(v.after.static_deflection_m));

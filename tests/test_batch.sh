@@ -136,6 +136,20 @@ EOF
     want=$(python3 -c "import json; print(repr(json.load(open('$OUT/case01.json'))['effectivity']['N/rev']['z']))")
     [ -n "$got" ] && python3 -c "import sys; sys.exit(0 if float('$got') == $want else 1)"
     check "summary E_z_Nrev_ratio = the result's effectivity N/rev z" $? "$got" "$want"
+    # N/rev written as "2/rev" on case 1's two blades (and 1/rev as
+    # "1.0/rev"): the columns are the harmonic's, found by frequency, not
+    # left empty (an empty cell reads "not excited").
+    H="$TMP/harm"
+    mkdir -p "$H"
+    { cat "$SRC/problems/kaman1968/case01.yaml"; echo 'harmonics: ["1.0/rev", "2/rev", "4/rev"]'; } >"$H/nrev2.yaml"
+    run batch "$H/nrev2.yaml" --task solve --out "$H/out"
+    got="$(field "$H/out/summary.csv" nrev2 E_z_Nrev_ratio) $(field "$H/out/summary.csv" nrev2 E_pitch_Nrev_ratio) $(field "$H/out/summary.csv" nrev2 E_z_1rev_ratio)"
+    want=$(python3 -c "import json; e = json.load(open('$H/out/nrev2.json'))['effectivity']; print(repr(e['2/rev']['z']), repr(e['2/rev']['pitch']), repr(e['1.0/rev']['z']))")
+    [ "$rc" = 0 ] && python3 -c "import sys; g, w = '$got'.split(), '$want'.split(); sys.exit(0 if len(g) == 3 and all(float(a) == float(b) for a, b in zip(g, w)) else 1)"
+    check "summary: N/rev written 2/rev, 1/rev written 1.0/rev on two blades give the N/rev and 1/rev columns" $? "$rc \"$got\"" "$want"
+    got=$("$BIN" collect "$H/out" | python3 -c "import csv, sys; r = next(csv.DictReader(sys.stdin)); print(r['E_z_Nrev_ratio'])")
+    [ "$got" = "$(field "$H/out/summary.csv" nrev2 E_z_Nrev_ratio)" ]
+    check "collect: the same N/rev column as summary.csv" $? "$got" "$(field "$H/out/summary.csv" nrev2 E_z_Nrev_ratio)"
     head -n 1 "$OUT/summary.csv" | grep -q "isolator_weight_n" && head -n 1 "$OUT/summary.csv" | grep -q "static_deflection_m"
     check "summary header: units in the names" $? "$(head -n 1 "$OUT/summary.csv")" "isolator_weight_n, static_deflection_m"
 fi

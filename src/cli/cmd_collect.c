@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <json-c/json.h>
 #include <limits.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -199,10 +200,47 @@ static json_object *walk(json_object *o, const char *path)
     return o;
 }
 
+/* "effectivity.N/rev.z" and "effectivity.1/rev.z" name the harmonic by
+ * what it is, not by how the spec wrote it: a spec may list N/rev as
+ * "2/rev" (two blades), "4/rev" (four) or "28 Hz", and 1/rev as "1.0/rev".
+ * When the effectivity has no key of that name, the harmonic is the one in
+ * harmonics_hz whose frequency is N x (or 1 x) rotor.speed_hz, so the
+ * column is not left empty (which reads "not excited") for a harmonic the
+ * report has. Returns that harmonic's effectivity object and sets *rest to
+ * the path below it (the label itself may hold a '.'), or NULL. */
+static json_object *resolve_harmonic(json_object *root, const char *path, const char **rest)
+{
+    static const char pre[] = "effectivity.";
+    size_t lp = sizeof pre - 1;
+    if (strncmp(path, pre, lp)) return NULL;
+    const char *h = path + lp, *dot = strchr(h, '.');
+    int nrev = !strncmp(h, "N/rev.", 6), onerev = !strncmp(h, "1/rev.", 6);
+    if (!dot || (!nrev && !onerev)) return NULL;
+    json_object *eff, *hz, *rot, *v, *jb, *js;
+    char lab[8];
+    snprintf(lab, sizeof lab, "%.*s", (int)(dot - h), h);
+    if (!json_object_object_get_ex(root, "effectivity", &eff) || json_object_object_get_ex(eff, lab, &v) ||
+        !json_object_object_get_ex(root, "harmonics_hz", &hz) || !json_object_is_type(hz, json_type_object) ||
+        !json_object_object_get_ex(root, "rotor", &rot) || !json_object_object_get_ex(rot, "blades", &jb) ||
+        !json_object_object_get_ex(rot, "speed_hz", &js))
+        return NULL;
+    double want = (nrev ? json_object_get_double(jb) : 1.0) * json_object_get_double(js);
+    if (!(want > 0)) return NULL;
+    json_object_object_foreach(hz, key, val)
+    {
+        if (fabs(json_object_get_double(val) - want) <= 1e-9 * want && json_object_object_get_ex(eff, key, &v)) {
+            *rest = dot + 1;
+            return v;
+        }
+    }
+    return NULL;
+}
+
 static void cell_of(json_object *root, const char *path, batch_cell *c)
 {
     c->text = NULL;
     c->is_string = 0;
+
     if (path[0] == '#') {
         char arr[128];
         const char *key = strchr(path, '.');
@@ -222,7 +260,9 @@ static void cell_of(json_object *root, const char *path, batch_cell *c)
         c->text = strdup(num);
         return;
     }
-    json_object *v = walk(root, path);
+    const char *rest = NULL;
+    json_object *hv = resolve_harmonic(root, path, &rest);
+    json_object *v = hv ? walk(hv, rest) : walk(root, path);
     if (!v) return;
     switch (json_object_get_type(v)) {
     case json_type_string:
