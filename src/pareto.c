@@ -18,6 +18,7 @@ struct iso_pareto {
     size_t term[2];          /* objective terms of A and B */
     size_t con;              /* the sweep constraint (on B) */
     size_t n, m, n_terms;
+    size_t src_terms; /* the source objective's terms (before B's is added) */
     double loose;            /* B's limit in the anchors: far above any design */
     double *g;               /* m */
     double *xs;              /* n: a start */
@@ -252,6 +253,7 @@ iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_par
         iso_fmt(why, sizeof why, "pareto: a limit on %s: %s", s->objectives[1], iso_problem_message(p));
         goto bad;
     }
+    pa->src_terms = iso_problem_n_objective_terms(p);
     /* B's own term, off except in its anchor. */
     pa->term[1] = iso_problem_find_objective_term(p, s->objectives[1]);
     if (pa->term[1] == ISO_NOT_FOUND && (st = iso_problem_add_objective_term(p, s->objectives[1], 0.0, &pa->term[1]))) {
@@ -882,6 +884,12 @@ iso_status iso_pareto_write_point_spec(iso_pareto *pa, size_t i, FILE *out)
             iso_opt_outcome_name(pt->outcome));
     fprintf(out, "# at this design: %s = %.17g, %s = %.17g (SI)\n", pa->set.objectives[0], pt->value[0],
             pa->set.objectives[1], pt->value[1]);
+    /* The point minimised A alone, but a spec cannot state a zero weight:
+     * the source's objective stays, and optimize minimises that. */
+    if (pa->src_terms > 1)
+        fprintf(out, "# this point minimised %s alone; the objective below is the source's (%zu terms), so\n"
+                     "# `isotune optimize` on this spec minimises that sum and can move the design a little\n",
+                pa->set.objectives[0], pa->src_terms);
     /* The spec carries the point's limit on B (its constraint's max where
      * the source states it), so that it re-optimizes at this point; the
      * problem's own limit is put back after. */

@@ -266,6 +266,20 @@ static void duplicates(void)
     close_sweep(&s);
 }
 
+/* Whether the point spec at path says that the point minimised A alone
+ * (a source objective of several terms keeps them all in the spec). */
+static int says_a_alone(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    char line[512];
+    int found = 0;
+    for (int k = 0; f && k < 8 && fgets(line, sizeof line, f); k++)
+        found |= !strncmp(line, "# this point minimised ", 23) &&
+                 strstr(line, " alone; the objective below is the source's (2 terms)") != NULL;
+    if (f) fclose(f);
+    return found;
+}
+
 /* Point i's tuned spec, re-solved (nominal model): its weight and static
  * deflection. */
 static int point_solve(iso_pareto *pa, size_t i, double *W, double *delta)
@@ -276,6 +290,9 @@ static int point_solve(iso_pareto *pa, size_t i, double *W, double *delta)
     if (!tu_check(f != NULL, "open %s", path)) return 0;
     int ok = tu_check(iso_pareto_write_point_spec(pa, i, f) == ISO_OK, "write point %zu", i);
     fclose(f);
+    /* tune-case01-robust's objective has two terms: the header says the
+     * point minimised A alone (optimize on the spec minimises both). */
+    tu_check(says_a_alone(path), "point %zu's spec says that it minimised A alone (two source terms)", i);
     iso_spec *sp = iso_spec_create();
     iso_model *m = iso_model_create();
     iso_solution sol;
@@ -416,6 +433,7 @@ static void resolve(void)
         if (!tu_check(f != NULL, "open %s", path)) continue;
         tu_check(iso_pareto_write_point_spec(s.pa, i, f) == ISO_OK, "write point %zu: %s", i, iso_pareto_message(s.pa));
         fclose(f);
+        tu_check(!says_a_alone(path), "point %zu: a one-term source needs no note on the objective", i);
         iso_spec *sp = iso_spec_create();
         iso_model *m = iso_model_create();
         iso_solution sol;
