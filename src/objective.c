@@ -2103,10 +2103,31 @@ iso_status iso_problem_add_constraint(iso_problem *p, const char *quantity, doub
     }
     iso_objective *o = p->obj;
     unsigned form = o->bench_mode ? QF_BENCH : QF_AIRCRAFT;
-    if (!(qd->con_forms & form) || (qd->keys & (QK_AT_DIRECTION | QK_OF | QK_LOAD_FACTOR | QK_GUST | QK_LAG)) ||
+    /* Say which of the reasons it is, and what can be constrained instead:
+     * a bench rig has no static deflection, and "it is not a constraint of
+     * this problem's form" told the user neither. */
+    const unsigned needs_keys = QK_AT_DIRECTION | QK_OF | QK_LOAD_FACTOR | QK_GUST | QK_LAG;
+    if (!(qd->con_forms & form) || (qd->keys & needs_keys) ||
         ((qd->keys & QK_PIVOT) && !(o->d->pivot_spacing > 0)) || ((qd->keys & QK_BARS) && o->n_bars == 0)) {
-        iso_fmt(p->msg, sizeof p->msg, "add_constraint: %s cannot be constrained here by a limit alone (it is not a "
-                "constraint of this problem's form, or it needs keys: give it in the spec)", qd->name);
+        char alt[256] = "";
+        size_t len = 0;
+        for (size_t i = 0; i < iso_quantity_count(); i++) {
+            const iso_quantity *q = iso_quantity_at(i);
+            if (!(q->con_forms & form) || (q->keys & needs_keys) || ((q->keys & QK_PIVOT) && !(o->d->pivot_spacing > 0)) ||
+                ((q->keys & QK_BARS) && o->n_bars == 0))
+                continue;
+            int w = snprintf(alt + len, sizeof alt - len, "%s%s", len ? ", " : "", q->name);
+            if (w < 0 || (size_t)w >= sizeof alt - len) break;
+            len += (size_t)w;
+        }
+        const char *why = !(qd->con_forms & form)
+                              ? (o->bench_mode ? "a bench rig (bench:) has no such quantity"
+                                               : "it is a quantity of bench rigs, not of an aircraft")
+                          : (qd->keys & needs_keys) ? "it needs keys that a limit alone does not give (state it in the spec's constraints)"
+                          : (qd->keys & QK_PIVOT) ? "it needs design.pivot_spacing"
+                                                  : "the model has no bar";
+        iso_fmt(p->msg, sizeof p->msg, "add_constraint: %s cannot be constrained here by a limit alone: %s; this problem "
+                "can limit %s", qd->name, why, alt[0] ? alt : "none by a limit alone");
         return ISO_ERR_INVALID;
     }
     if (!isfinite(limit_si) || !(limit_si > 0) || ((qd->keys & QK_BELOW_HALF) && !(limit_si < 0.5))) {

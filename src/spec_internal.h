@@ -160,6 +160,9 @@ double spec_bare(const spec_ctx *c, iso_dimension d);
  * bare_factor (spec_quantity: the unit system's factor). */
 double spec_quantity_f(spec_ctx *c, const ynode *n, iso_dimension d, double bare_factor);
 double spec_quantity(spec_ctx *c, const ynode *n, iso_dimension d);
+/* A refused value as written, with the unit a bare number means in this
+ * spec ("0" -> "0 slug ft^2"), in buf (or n's own text). */
+const char *spec_echo_qty(const spec_ctx *c, const ynode *n, iso_dimension d, char *buf, size_t bs);
 double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d);
 double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d);
 long spec_integer(spec_ctx *c, const ynode *n, long lo, long hi);

@@ -221,8 +221,10 @@ static void body(spec_ctx *c, ynode *n, iso_body *b, int need_cg, const char *wh
             if (!v) continue;
             double x;
             SPEC_WITH_KEY(c, key, x = spec_quantity(c, v, SPEC_D_INERTIA));
+            char eb[96];
             if (k < 3 && !(x > 0))
-                SPEC_FAILK(c, v, key, "moment of inertia must be positive (got %s)", v->str);
+                SPEC_FAILK(c, v, key, "moment of inertia must be positive (got %s)",
+                           spec_echo_qty(c, v, SPEC_D_INERTIA, eb, sizeof eb));
             b->inertia[idx[k][0] + 3 * idx[k][1]] = x;
             b->inertia[idx[k][1] + 3 * idx[k][0]] = x;
         }

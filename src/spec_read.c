@@ -448,7 +448,7 @@ double spec_quantity(spec_ctx *c, const ynode *n, iso_dimension d)
 
 /* A refused value as written, with the unit a bare number means in this
  * spec ("0" -> "0 slug"), so that the message says what was read. */
-static const char *echo_qty(const spec_ctx *c, const ynode *n, iso_dimension d, char *buf, size_t bs)
+const char *spec_echo_qty(const spec_ctx *c, const ynode *n, iso_dimension d, char *buf, size_t bs)
 {
     const char *s = spec_echo(n->str, buf, bs), *u = spec_bare_unit(c, d);
     char *end;
@@ -479,7 +479,7 @@ double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
     char eb[96];
-    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", echo_qty(c, n, d, eb, sizeof eb));
+    if (!(v > 0)) SPEC_FAIL(c, n, "must be positive (got %s)", spec_echo_qty(c, n, d, eb, sizeof eb));
     return v;
 }
 
@@ -487,7 +487,7 @@ double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d)
 {
     double v = spec_quantity(c, n, d);
     char eb[96];
-    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", echo_qty(c, n, d, eb, sizeof eb));
+    if (!(v >= 0)) SPEC_FAIL(c, n, "must not be negative (got %s)", spec_echo_qty(c, n, d, eb, sizeof eb));
     return v;
 }
 

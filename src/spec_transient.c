@@ -35,7 +35,10 @@ void spec_parse_transient(spec_ctx *c, ynode *t)
     }
     if ((v = spec_get(c, t, T, "duration"))) {
         SPEC_WITH_KEY(c, "duration", tr->duration_s = spec_positive(c, v, (iso_dimension){0, 0, 1}));
-        if (!(tr->duration_s <= 1e6)) SPEC_FAILK(c, v, "duration", "must be at most 1e6 s (got %s)", v->str);
+        char eb[96];
+        if (!(tr->duration_s <= 1e6))
+            SPEC_FAILK(c, v, "duration", "must be at most 1e6 s (got %s)",
+                       spec_echo_qty(c, v, (iso_dimension){0, 0, 1}, eb, sizeof eb));
         tr->duration_given = 1;
     }
     if ((v = spec_get(c, t, T, "load_factor"))) {

@@ -739,6 +739,12 @@ check "pareto --range: bare numbers in the spec's units (ft)" $? "$rc \"$lim\"" 
 run pareto "$T9" --objectives static_deflection,isolator_weight --points 3 --csv
 [ "$rc" = 0 ] && [[ $(printf '%s\n' "$out" | head -n 1) == "index,status,limit_n,"* ]]
 check "pareto --objectives static_deflection,isolator_weight: limits in N" $? "$rc \"$(printf '%s\n' "$out" | head -n 1)\"" "0, limit_n"
+# A bench rig has no static deflection: the message says so and names what
+# the problem can limit (it said "not a constraint of this problem's form").
+run pareto "$SRC/problems/iris/bo105-dual-tune.yaml"
+[ "$rc" = 2 ] && [[ $err == *"a bench rig (bench:) has no such quantity; this problem can limit isolator_weight, bucket_width, tr_at_notch"* ]]
+check "pareto on a bench rig: no static deflection, the limitable quantities named (exit 2)" $? "$rc ($err)" \
+    "2, a bench rig has no such quantity"
 # Bad command lines (1) and bad input (2).
 for args in "--objectives isolator_weight" "--objectives isolator_weight,effectivity" "--range 0.1in" \
     "--range 0.2_in:0.1_in" "--points 1" "--json --csv" "-j 0"; do

@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 16:27
 # expect-key: upper.inertia.yy
-# expect-message: moment of inertia must be positive
+# expect-message: moment of inertia must be positive (got -3.6 slug ft^2)
 # defect: negative moment of inertia
 isotune: 1
 units: imperial
