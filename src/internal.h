@@ -88,6 +88,9 @@ size_t iso_zero_modes(const double *lambda, const double *Phi, size_t n, double 
                       int *spread);
 void iso_spread_message(int spread, const double *lambda, size_t n, size_t nr, double tol,
                         double min_ratio, char *msg, size_t ms);
+/* solver.c: the message for dsygv's info > n on model m's M, after
+ * prefix: names the bar whose mass terms dwarf the bodies, if one does. */
+void iso_mass_not_pd_message(const iso_model *m, const char *prefix, int info, char *msg, size_t ms);
 /* solver.c: the largest stretch of model m's elements (and of its dual
  * bars' K3) in motion q, over the size of q (rotations times the reference
  * radius of gyration): iso_zero_modes' strain for a model (ctx = m). */

@@ -506,6 +506,31 @@ static void mechanism_message(const iso_model *m, const mech_set *ms, const iso_
     }
 }
 
+void iso_mass_not_pd_message(const iso_model *m, const char *prefix, int info, char *msg, size_t ms)
+{
+    /* Each body is positive definite (the reader checks it), so what breaks
+     * the assembled M is a bar whose mass terms dwarf the bodies: its
+     * relative-motion mass M (rho^2 + j) and M ((1 - rho)^2 + j) enter with
+     * an off-diagonal that nearly cancels them, and rounding leaves a
+     * negative pivot. Name the largest against the lighter body. */
+    double mb = fmin(m->def.upper.mass, m->def.lower.mass), big = 0;
+    size_t eb = 0;
+    for (size_t e = 0; e < m->n_el; e++) {
+        const iso_element *el = &m->el[e];
+        if (el->kind == ISO_ELEMENT_SPRING) continue;
+        double r = el->rho, a = el->mass * (fmax(r * r, (1 - r) * (1 - r)) + el->j);
+        if (a > big) big = a, eb = e;
+    }
+    if (big > 1e6 * mb)
+        iso_fmt(msg, ms,
+                "%sthe assembled mass matrix is not numerically positive definite (dsygv info %d): bar \"%s\" "
+                "adds M (rho^2 + j) = %.3g kg, %.3g times the lighter body's mass, and rounding loses the "
+                "bodies beside it; check its j (or I0), rho and mass",
+                prefix, info, m->el[eb].name[0] ? m->el[eb].name : "(unnamed)", big, big / mb);
+    else
+        iso_fmt(msg, ms, "%sthe assembled mass matrix is not positive definite (dsygv info %d)", prefix, info);
+}
+
 double iso_model_strain(const void *mv, const double *q)
 {
     const iso_model *m = mv;
@@ -608,8 +633,7 @@ iso_status iso_model_mechanisms(const iso_model *m, const iso_analysis_settings 
     dsygv_(&itype, "V", "U", &ni, Phi, &ni, Mc, &ni, lambda, work, &lwork, &info);
     if (info != 0) {
         if (info > ni) {
-            iso_fmt(msg, ms, "the assembled mass matrix is not positive definite (dsygv info %d)",
-                    info);
+            iso_mass_not_pd_message(m, "", info, msg, ms);
             st = ISO_ERR_SINGULAR;
         } else {
             iso_fmt(msg, ms, "dsygv failed (info %d)", info);
@@ -758,8 +782,7 @@ iso_status iso_solver_refresh(iso_solver *s)
     if (info != 0) {
         iso_status st = ISO_ERR_LAPACK;
         if (info > ni) {
-            iso_fmt(s->msg, sizeof s->msg,
-                    "the assembled mass matrix is not positive definite (dsygv info %d)", info);
+            iso_mass_not_pd_message(model, "", info, s->msg, sizeof s->msg);
             st = ISO_ERR_SINGULAR;
         } else
             iso_fmt(s->msg, sizeof s->msg, "dsygv failed to converge (info %d)", info);

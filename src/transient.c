@@ -798,8 +798,7 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
     dsygv_(&itype, "V", "U", &ni, t->Phi, &ni, t->Mc, &ni, t->lam, t->work, &t->lwork, &info);
     if (info != 0) {
         if (info > ni) {
-            iso_fmt(t->msg, sizeof t->msg,
-                    "transient: the mass matrix is not positive definite (dsygv info %d)", info);
+            iso_mass_not_pd_message(m, "transient: ", info, t->msg, sizeof t->msg);
             return fail(out, ISO_ERR_SINGULAR);
         }
         iso_fmt(t->msg, sizeof t->msg, "transient: dsygv failed to converge (info %d)", info);
