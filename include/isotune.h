@@ -793,8 +793,10 @@ typedef struct {
      *  (default): the absorbers keep the spec's eta3 and c3. */
     int absorbers;
     int direction;     /**< ISO_X..ISO_YAW; default ISO_Z */
-    /** rad/s: the frequency of the notch-depth figure, 0 < omega <= 1e100;
-     *  0 (default): N/rev. NaN or negative: ISO_ERR_INVALID. */
+    /** rad/s: the frequency of the effectivity figure (effectivity_notch),
+     *  0 < omega <= 1e100; 0 (default): N/rev. It is the notch depth only
+     *  where the bars notch: for bars tuned off N/rev, give their notch here
+     *  (the CLI's --at). NaN or negative: ISO_ERR_INVALID. */
     double omega_notch;
     /** The sweep for the minimum and the resonance peaks: 2 <= n_points <= 1e8
      *  frequencies from f_lo_hz to f_hi_hz (> 0), geometric when log_spacing.
@@ -809,7 +811,10 @@ void iso_damping_settings_default(iso_damping_settings *s);
 /** One damping value's figures (direction s->direction). */
 typedef struct {
     double value;             /**< the loss factor or C (N s/m) applied */
-    double effectivity_notch; /**< E at omega_notch; INFINITY above effectivity_max */
+    /** E at omega_notch (N/rev by default), whether or not the bars notch
+     *  there; INFINITY above effectivity_max (an exact notch there). The
+     *  reports call it effectivity_at_frequency. */
+    double effectivity_notch;
     double min_effectivity;   /**< the smallest E over the sweep */
     double min_hz;            /**< where */
     /** The resonance peaks: local minima of E over the sweep with E < 1

@@ -760,7 +760,7 @@ iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_ca
     ADD(set, "applied_to", STR(s->all_elements ? "all_elements" : "bars"));
     ADD(set, "absorbers", BOOL(s->absorbers));
     ADD(set, "direction", STR(iso_direction_name(s->direction)));
-    ADD(set, "notch_frequency_hz", NUM((s->omega_notch > 0 ? s->omega_notch : wn) / ISO_HZ));
+    ADD(set, "effectivity_frequency_hz", NUM((s->omega_notch > 0 ? s->omega_notch : wn) / ISO_HZ));
     ADD(set, "from_hz", NUM(s->f_lo_hz > 0 ? s->f_lo_hz : 0.1 * wn / ISO_HZ));
     ADD(set, "to_hz", NUM(s->f_hi_hz > 0 ? s->f_hi_hz : 3.0 * wn / ISO_HZ));
     ADD(set, "points", INT64((int64_t)s->n_points));
@@ -770,10 +770,11 @@ iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_ca
     for (size_t v = 0; v < n; v++) {
         json_object *x = OBJ();
         ADD(x, s->viscous ? "c_n_s_per_m" : "loss_factor", NUM(p[v].value));
-        /* An exact notch of an undamped bar (above effectivity_max): the
-         * cap, with "notch": true. */
+        /* E at settings.effectivity_frequency_hz (N/rev by default). An
+         * exact notch there (above effectivity_max): the cap, with
+         * "notch": true. */
         int capped = isinf(p[v].effectivity_notch) && p[v].effectivity_notch > 0;
-        ADD(x, "effectivity_notch", NUM(capped ? effectivity_cap() : p[v].effectivity_notch));
+        ADD(x, "effectivity_at_frequency", NUM(capped ? effectivity_cap() : p[v].effectivity_notch));
         ADD(x, "notch", BOOL(capped));
         ADD(x, "min_effectivity", NUM(p[v].min_effectivity));
         ADD(x, "min_hz", NUM(p[v].min_hz));

@@ -651,7 +651,7 @@ iso_status iso_report_damping_csv(FILE *out, const iso_damping_settings *s, size
     if (!out || !s || (n && !p)) return ISO_ERR_INVALID;
     size_t np = 0;
     for (size_t v = 0; v < n; v++) np = p[v].n_peaks > np ? p[v].n_peaks : np;
-    fprintf(out, "%s,effectivity_notch,min_effectivity,min_hz", s->viscous ? "c_n_s_per_m" : "loss_factor");
+    fprintf(out, "%s,effectivity_at_frequency,min_effectivity,min_hz", s->viscous ? "c_n_s_per_m" : "loss_factor");
     for (size_t k = 0; k < np; k++) fprintf(out, ",peak%zu_hz,peak%zu_effectivity", k + 1, k + 1);
     fputc('\n', out);
     char b[32];
@@ -683,17 +683,25 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
     iso_disp_units u = iso_display_units(spec);
     double wn = c->blades * c->rotor_omega;
     if (spec && iso_spec_name(spec)[0]) fprintf(out, "%s\n\n", iso_spec_name(spec));
-    fprintf(out, "Damping trade, direction %s: %s%s%s applied to %s; notch figure at %.5g Hz, sweep "
+    /* The figure is E at one frequency (N/rev unless omega_notch says
+     * otherwise): the notch depth only when the bars notch there, so the
+     * column names the frequency, not "the notch". */
+    double w_at = s->omega_notch > 0 ? s->omega_notch : wn;
+    int at_nrev = fabs(w_at - wn) <= 1e-12 * wn;
+    char col[40];
+    if (at_nrev) snprintf(col, sizeof col, "E at N/rev");
+    else snprintf(col, sizeof col, "E at %.4g Hz", w_at / ISO_HZ);
+    fprintf(out, "Damping trade, direction %s: %s%s%s applied to %s; E at %.5g Hz%s, sweep "
                  "%.5g to %.5g Hz (%zu points)\n",
             iso_direction_name(s->direction),
             s->viscous ? "viscous C (" : "loss factor eta", s->viscous ? u.damp : "", s->viscous ? ")" : "",
             s->absorbers ? (s->all_elements ? "every element and absorber" : "every bar and absorber")
                          : (s->all_elements ? "every element" : "every bar"),
-            (s->omega_notch > 0 ? s->omega_notch : wn) / ISO_HZ,
+            w_at / ISO_HZ, at_nrev ? " (N/rev)" : "",
             s->f_lo_hz > 0 ? s->f_lo_hz : 0.1 * wn / ISO_HZ,
             s->f_hi_hz > 0 ? s->f_hi_hz : 3.0 * wn / ISO_HZ, s->n_points);
     fprintf(out, "  %12s %14s %12s %10s  resonance peaks (Hz: E)\n", s->viscous ? "C" : "eta",
-            "E at notch", "min E", "at Hz");
+            col, "min E", "at Hz");
     for (size_t v = 0; v < n; v++) {
         char eb[32];
         if (isinf(p[v].effectivity_notch)) snprintf(eb, sizeof eb, "notch");

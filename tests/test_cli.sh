@@ -950,8 +950,9 @@ if [ "$rc" = 0 ] && [ $have_python = 1 ]; then
 p = d["points"]
 e = []
 if [x["loss_factor"] for x in p] != [0, 0.001, 0.01, 0.05, 0.1]: e.append("values")
-if p[0]["effectivity_notch"] != 1e12 or p[0]["notch"] is not True or p[1]["notch"] is not False: e.append("undamped tuned bar: E at N/rev %s, notch %s, expected the cap 1e12, notch true (null is only: not excited)" % (p[0]["effectivity_notch"], p[0]["notch"]))
-E = [x["effectivity_notch"] for x in p[1:]]
+if p[0]["effectivity_at_frequency"] != 1e12 or p[0]["notch"] is not True or p[1]["notch"] is not False: e.append("undamped tuned bar: E at N/rev %s, notch %s, expected the cap 1e12, notch true (null is only: not excited)" % (p[0]["effectivity_at_frequency"], p[0]["notch"]))
+if abs(d["settings"]["effectivity_frequency_hz"] - 7 * 177 / 60) > 1e-9: e.append("effectivity_frequency_hz %s, expected N/rev 20.65" % d["settings"]["effectivity_frequency_hz"])
+E = [x["effectivity_at_frequency"] for x in p[1:]]
 if any(b >= a for a, b in zip(E, E[1:])): e.append("E at N/rev not falling with damping: %s" % E)
 if abs(E[0] * 0.001 / (E[1] * 0.01) - 1) > 0.01: e.append("E not ~ 1/eta: %s" % E)
 m = [x["min_effectivity"] for x in p]
@@ -967,7 +968,7 @@ fi
 run damping "$CASE01" --c 0,10,100 --csv --points 200
 hdr=$(printf '%s\n' "$out" | head -n 1)
 nrow=$(printf '%s\n' "$out" | tail -n +2 | wc -l | tr -d ' ')
-[ "$rc" = 0 ] && [[ $hdr == "c_n_s_per_m,effectivity_notch,min_effectivity,min_hz,peak1_hz,peak1_effectivity"* ]] && [ "$nrow" = 3 ]
+[ "$rc" = 0 ] && [[ $hdr == "c_n_s_per_m,effectivity_at_frequency,min_effectivity,min_hz,peak1_hz,peak1_effectivity"* ]] && [ "$nrow" = 3 ]
 check "damping --csv: header with units, one row per value" $? "$rc \"$hdr\" $nrow rows" "0, c_n_s_per_m,..., 3 rows"
 # --c is read in the unit the table shows: a spec whose own C is in
 # lbf*s/in takes --c 10 as 10 lbf*s/in (1751.268 N s/m: 4.4482216152605 N
@@ -992,6 +993,34 @@ done
 run damping "$SRC/problems/iris/bo105-bench.yaml" --eta 0
 [ "$rc" = 1 ] && [[ $err == *"bench rig"* ]]
 check "damping on a bench spec: exit 1" $? "$rc ($err)" 1
+# The figure is E at N/rev (or --at F), named so: case 11 with its bars
+# tuned to 15 Hz (N/rev 20.65 Hz) has its notch at 15 Hz, not at N/rev. The
+# column read "E at notch" and gave E at N/rev (2.2063 at eta 0.01); now it
+# reads "E at N/rev", and --at 15 gives the notch depth (56.41, infinite at
+# eta 0). Both must be sweep's E_z at that frequency for the spec with the
+# same eta on its bars.
+sed 's|tune: N/rev .*|tune: "15 Hz"|' "$CASE11" >"$TMP/damp_off.yaml"
+sed 's|^    j: 8.333$|    j: 8.333\n    eta: 0.01|' "$TMP/damp_off.yaml" >"$TMP/damp_off_eta.yaml"
+run sweep "$TMP/damp_off_eta.yaml" --from 15 --to N/rev --points 2 --linear
+sw15=$(printf '%s\n' "$out" | sed -n 2p | cut -d, -f4)
+swn=$(printf '%s\n' "$out" | sed -n 3p | cut -d, -f4)
+run damping "$TMP/damp_off.yaml" --eta 0,0.01 --points 50
+txt=$out
+run damping "$TMP/damp_off.yaml" --eta 0.01 --points 50 --csv
+dn=$(printf '%s\n' "$out" | sed -n 2p | cut -d, -f2)
+run damping "$TMP/damp_off.yaml" --eta 0,0.01 --points 50 --csv --at "15 Hz"
+d0=$(printf '%s\n' "$out" | sed -n 2p | cut -d, -f2)
+d15=$(printf '%s\n' "$out" | sed -n 3p | cut -d, -f2)
+run damping "$TMP/damp_off.yaml" --eta 0,0.01 --points 50 --at "15 Hz"
+[ -n "$sw15" ] && [ "$dn" = "$swn" ] && [ "$d15" = "$sw15" ] && [ "$d0" = inf ] &&
+    [[ $txt == *"E at N/rev"* ]] && [[ $txt == *"E at 20.65 Hz (N/rev)"* ]] && [[ $txt != *"E at notch"* ]] &&
+    [[ $out == *"E at 15 Hz"* ]] && printf '%s\n' "$out" | grep -qE '^ +0 +notch '
+check "damping: E at N/rev (or --at F) is sweep's E_z there, and the column says which" $? \
+    "N/rev: damping $dn sweep $swn; 15 Hz: damping $d15 sweep $sw15, eta 0 $d0; text '${txt:0:300}'" \
+    "equal, inf at eta 0, 'E at N/rev' / 'E at 15 Hz'"
+run damping "$CASE01" --eta 0 --at 5x
+[ "$rc" = 1 ] && [[ $err == *"--at expects"* ]]
+check "damping --at 5x: exit 1 with a message" $? "$rc ($err)" 1
 run damping --help
 [ "$rc" = 0 ] && [[ $out == *"usage: isotune damping SPEC --eta LIST | --c LIST"* ]]
 check "damping --help" $? "$rc" 0

@@ -13,13 +13,14 @@
 static double f0, f1;
 static long npoints;
 static int linear, csv, json, all_elements, absorbers;
-static const char *eta_list, *c_list, *dir_name, *opath;
+static const char *eta_list, *c_list, *dir_name, *opath, *at_text;
 static const char *const dirs[] = {"x", "y", "z", "roll", "pitch", "yaw", NULL};
 static const cli_opt opts[] = {
     {"--eta", CLI_STRING, &eta_list, 0, 0, 0, NULL, NULL},
     {"--c", CLI_STRING, &c_list, 0, 0, 0, NULL, NULL},
     {"--all-elements", CLI_FLAG, &all_elements, 0, 0, 0, NULL, NULL},
     {"--absorbers", CLI_FLAG, &absorbers, 0, 0, 0, NULL, NULL},
+    {"--at", CLI_STRING, &at_text, 0, 0, 0, NULL, NULL},
     {"--direction", CLI_CHOICE, &dir_name, 0, 0, 0, dirs, "x, y, z, roll, pitch or yaw"},
     {"--from", CLI_DOUBLE, &f0, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
     {"--to", CLI_DOUBLE, &f1, 0, INFINITY, 1, NULL, "a frequency in Hz > 0"},
@@ -31,12 +32,14 @@ static const cli_opt opts[] = {
 };
 const cli_command cli_damping_cmd = {
     "damping", "SPEC --eta LIST | --c LIST [--all-elements] [--absorbers] [--direction D]\n"
-               "             [--from HZ --to HZ] [--points N] [--linear] [--csv|--json] [-o FILE]",
+               "             [--at F] [--from HZ --to HZ] [--points N] [--linear] [--csv|--json] [-o FILE]",
     "damping trade (1968 Figure 29): for each loss factor (--eta 0,0.01,0.05) or viscous C\n"
     "      (--c, in the unit the table shows: the spec's own C unit, else lb s/ft or N s/m)\n"
     "      applied to every bar (--all-elements: every element; --absorbers: the dual bars'\n"
-    "      absorbers too, eta3 or C3, which otherwise keep the spec's), the effectivity at N/rev (notch depth), the minimum over the sweep\n"
-    "      and the resonance peaks (local minima with E < 1). Defaults: --direction z, sweep\n"
+    "      absorbers too, eta3 or C3, which otherwise keep the spec's), the effectivity at one frequency (--at F: Hz, rpm,\n"
+    "      rad/s or a harmonic; default N/rev, the notch depth of bars tuned to N/rev; bars\n"
+    "      tuned elsewhere need --at their notch), the minimum over the sweep and the\n"
+    "      resonance peaks (local minima with E < 1). Defaults: --direction z, sweep\n"
     "      0.1 to 3 x N/rev, 2000 log-spaced points",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
@@ -87,6 +90,19 @@ int cmd_damping(int argc, char **argv)
         return EXIT_USAGE;
     }
     iso_model_destroy(model);
+    double at_hz = 0;
+    if (at_text) {
+        cli_freq fa;
+        if (cli_freq_parse(at_text, &fa)) {
+            iso_spec_destroy(spec);
+            return cli_usage_error(&cli_damping_cmd, "--at expects %s, got '%s'", cli_freq_expects, at_text);
+        }
+        at_hz = cli_freq_hz(&fa, iso_spec_case(spec));
+        if ((rc = cli_check_freq(&cli_damping_cmd, "--at", at_text, at_hz))) {
+            iso_spec_destroy(spec);
+            return rc;
+        }
+    }
     /* --c is in the unit the table shows C in: the spec's own damping unit
      * (its first C, "30 lbf*s/in"), else lb s/ft or N s/m. */
     double cscale = 1.0;
@@ -107,6 +123,7 @@ int cmd_damping(int argc, char **argv)
     if (dir_name)
         for (int d = 0; d < ISO_NDIR; d++)
             if (!strcmp(dir_name, iso_direction_name(d))) s.direction = d;
+    if (at_hz > 0) s.omega_notch = at_hz * ISO_HZ;
     if (f0 > 0) s.f_lo_hz = f0, s.f_hi_hz = f1;
     if (npoints) s.n_points = (size_t)npoints;
     s.log_spacing = !linear;
