@@ -150,6 +150,27 @@ EOF
     got=$("$BIN" collect "$H/out" | python3 -c "import csv, sys; r = next(csv.DictReader(sys.stdin)); print(r['E_z_Nrev_ratio'])")
     [ "$got" = "$(field "$H/out/summary.csv" nrev2 E_z_Nrev_ratio)" ]
     check "collect: the same N/rev column as summary.csv" $? "$got" "$(field "$H/out/summary.csv" nrev2 E_z_Nrev_ratio)"
+    # An exact notch (case 11, tuned exactly at N/rev: y, z and roll) is
+    # inf in the CSVs, as sweep --csv writes it (docs/output.md), also with
+    # N/rev written "7/rev"; collect --json keeps the JSON cap 1e12. The
+    # summary wrote 1000000000000 where sweep --csv wrote inf.
+    N="$TMP/notch"
+    mkdir -p "$N"
+    cp "$SRC/problems/kaman1968/case11.yaml" "$N/c11.yaml"
+    { cat "$N/c11.yaml"; echo 'harmonics: ["1/rev", "7/rev"]'; } >"$N/c11r.yaml"
+    run batch "$N/c11.yaml" "$N/c11r.yaml" --task solve --out "$N/out"
+    brc=$rc
+    sw=$("$BIN" sweep "$N/c11.yaml" --from N/rev --to 2N/rev --points 2 --linear | sed -n 2p | cut -d, -f3,4,2)
+    got="$(field "$N/out/summary.csv" c11 E_x_Nrev_ratio),$(field "$N/out/summary.csv" c11 E_y_Nrev_ratio),$(field "$N/out/summary.csv" c11 E_z_Nrev_ratio)"
+    gotr="$(field "$N/out/summary.csv" c11r E_z_Nrev_ratio) $(field "$N/out/summary.csv" c11r E_roll_Nrev_ratio) $(field "$N/out/summary.csv" c11r E_pitch_Nrev_ratio)"
+    gotc=$("$BIN" collect "$N/out" | python3 -c "import csv, sys; print(' '.join(r['E_z_Nrev_ratio'] for r in csv.DictReader(sys.stdin)))")
+    gotj=$("$BIN" collect "$N/out" --json | python3 -c "import json, sys; d = json.load(sys.stdin); d = d['cases'] if isinstance(d, dict) else d; print(' '.join(repr(r['E_z_Nrev_ratio']) for r in d))")
+    [ "$brc" = 0 ] && [ "${got#*,}" = "inf,inf" ] && [ "${sw#*,}" = "inf,inf" ] &&
+        python3 -c "import sys; sys.exit(0 if abs(float('${got%%,*}') / float('${sw%%,*}') - 1) < 1e-12 else 1)" &&
+        [[ $gotr == "inf inf "* ]] && [ "${gotr##* }" != inf ] && [ "$gotc" = "inf inf" ] && [ "$gotj" = "1000000000000 1000000000000" ]
+    check "summary.csv and collect: an exact notch is inf, as in sweep --csv; collect --json the cap" $? \
+        "rc $brc, summary x,y,z $got (sweep $sw), 7/rev z roll pitch $gotr, collect $gotc, collect --json $gotj" \
+        "inf,inf as sweep, inf inf <finite>, inf inf, 1000000000000 x2"
     head -n 1 "$OUT/summary.csv" | grep -q "isolator_weight_n" && head -n 1 "$OUT/summary.csv" | grep -q "static_deflection_m"
     check "summary header: units in the names" $? "$(head -n 1 "$OUT/summary.csv")" "isolator_weight_n, static_deflection_m"
 fi

@@ -65,6 +65,9 @@ const char *batch_status_name(int rc);
 typedef struct {
     char *text; /* NULL: no value (null / empty cell) */
     int is_string;
+    /* an effectivity at an exact notch: text is the JSON cap (1e12), which
+     * the JSON summary keeps and the CSV writes as inf (docs/output.md) */
+    int is_notch;
 } batch_cell;
 
 typedef struct {

@@ -208,7 +208,8 @@ static json_object *walk(json_object *o, const char *path)
  * column is not left empty (which reads "not excited") for a harmonic the
  * report has. Returns that harmonic's effectivity object and sets *rest to
  * the path below it (the label itself may hold a '.'), or NULL. */
-static json_object *resolve_harmonic(json_object *root, const char *path, const char **rest)
+static json_object *resolve_harmonic(json_object *root, const char *path, const char **rest,
+                                     const char **label)
 {
     static const char pre[] = "effectivity.";
     size_t lp = sizeof pre - 1;
@@ -230,16 +231,46 @@ static json_object *resolve_harmonic(json_object *root, const char *path, const 
     {
         if (fabs(json_object_get_double(val) - want) <= 1e-9 * want && json_object_object_get_ex(eff, key, &v)) {
             *rest = dot + 1;
+            *label = key;
             return v;
         }
     }
     return NULL;
 }
 
+/* Whether "effectivity.H.D" (H the harmonic's label in the JSON: label
+ * when resolve_harmonic found it, else the path's) is an exact notch, one
+ * the command lists in effectivity_notches ({"harmonic": H, "direction":
+ * D}); its value is then the cap 1e12. */
+static int is_notch(json_object *root, const char *path, const char *label)
+{
+    static const char pre[] = "effectivity.";
+    size_t lp = sizeof pre - 1;
+    const char *dir = strrchr(path, '.');
+    json_object *list;
+    if (strncmp(path, pre, lp) || !dir || dir < path + lp ||
+        !json_object_object_get_ex(root, "effectivity_notches", &list) ||
+        !json_object_is_type(list, json_type_array))
+        return 0;
+    char lab[128];
+    if (label) snprintf(lab, sizeof lab, "%s", label);
+    else snprintf(lab, sizeof lab, "%.*s", (int)(dir - path - lp), path + lp);
+    dir++;
+    for (size_t i = 0, n = json_object_array_length(list); i < n; i++) {
+        json_object *e = json_object_array_get_idx(list, i), *h, *d;
+        if (json_object_object_get_ex(e, "harmonic", &h) && json_object_object_get_ex(e, "direction", &d) &&
+            json_object_is_type(h, json_type_string) && json_object_is_type(d, json_type_string) &&
+            !strcmp(json_object_get_string(h), lab) && !strcmp(json_object_get_string(d), dir))
+            return 1;
+    }
+    return 0;
+}
+
 static void cell_of(json_object *root, const char *path, batch_cell *c)
 {
     c->text = NULL;
     c->is_string = 0;
+    c->is_notch = 0;
 
     if (path[0] == '#') {
         char arr[128];
@@ -260,10 +291,11 @@ static void cell_of(json_object *root, const char *path, batch_cell *c)
         c->text = strdup(num);
         return;
     }
-    const char *rest = NULL;
-    json_object *hv = resolve_harmonic(root, path, &rest);
+    const char *rest = NULL, *label = NULL;
+    json_object *hv = resolve_harmonic(root, path, &rest, &label);
     json_object *v = hv ? walk(hv, rest) : walk(root, path);
     if (!v) return;
+    c->is_notch = is_notch(root, path, label);
     switch (json_object_get_type(v)) {
     case json_type_string:
         c->text = strdup(json_object_get_string(v));
@@ -450,7 +482,8 @@ void batch_csv_row(FILE *f, const batch_row *r, unsigned mask)
     for (size_t i = 0; i < N_FIGURES; i++)
         if (figures[i].task & mask) {
             fputc(',', f);
-            if (r->cells) csv_field(f, r->cells[i].text);
+            /* an exact notch is inf, as in sweep --csv (docs/output.md) */
+            if (r->cells) csv_field(f, r->cells[i].text && r->cells[i].is_notch ? "inf" : r->cells[i].text);
         }
     fputc('\n', f);
 }
