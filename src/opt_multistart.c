@@ -546,15 +546,31 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
     else if (ms->interrupted) out->outcome = ISO_OPT_INTERRUPTED;
     out->evaluations = ms->evals;
     out->seconds = opt_now_seconds() - ms->t0;
-    if (n_opt)
+    if (n_opt) {
+        /* The best value as the text report's row 1 counts it: every
+         * optimum within multistart_f_tol of the best (value_index 0), the
+         * starts that ended at any of them and the first such start; and
+         * the reported design's own count, which is one of those optima
+         * (it said "the best found 1 times, first by start 15" where row 1
+         * read 10 optima, found 10, first 0). */
+        size_t nb = 0, found = 0, first = out->optima[0].first_start;
+        for (size_t j = 0; j < n_opt && out->optima[j].value_index == 0; j++, nb++) {
+            found += out->optima[j].count;
+            if (out->optima[j].first_start < first) first = out->optima[j].first_start;
+        }
+        char own[96] = "";
+        if (nb > 1)
+            iso_fmt(own, sizeof own, "; the design reported was reached by %zu start%s, first start %zu",
+                    out->optima[0].count, out->optima[0].count == 1 ? "" : "s", out->optima[0].first_start);
         iso_fmt(out->reason, sizeof out->reason,
                 "multistart with %.*s: best of %zu starts, %zu distinct optima with %zu distinct "
-                "values (the best found %zu times, first by start %zu), %zu starts infeasible, %zu "
+                "values (the best value reached by %zu start%s at %zu distinct optim%s, first by start %zu%s), "
+                "%zu starts infeasible, %zu "
                 "ends that a local run did not re-solve to themselves; stopped: %s",
                 (int)sizeof s->local_algorithm - 1, s->local_algorithm, out->starts, n_opt, out->n_values,
-                out->optima[0].count, out->optima[0].first_start, out->starts_infeasible,
+                found, found == 1 ? "" : "s", nb, nb == 1 ? "um" : "a", first, own, out->starts_infeasible,
                 out->starts_unconfirmed, out->stop_rule);
-    else
+    } else
         iso_fmt(out->reason, sizeof out->reason,
                 "multistart with %.*s: no start of %zu ended feasible; the least infeasible: %s",
                 (int)sizeof s->local_algorithm - 1, s->local_algorithm, out->starts,

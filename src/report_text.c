@@ -487,6 +487,8 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
         fprintf(out, "\n  best of %zu starts: %zu distinct optima, %zu distinct values, %zu starts "
                      "infeasible; stopped: %s; objective in %s\n",
                 r->starts, r->n_optima, r->n_values, r->starts_infeasible, r->stop_rule, ou);
+        fprintf(out, "  one row per distinct value, as the reason counts the best: optima = distinct designs at it,\n"
+                     "  found = starts that ended at them, first = the first of those starts; design: the row's best\n");
         fprintf(out, "  %3s %-9s %14s %12s %9s %7s %6s %6s", "#", "status", "objective", "scaled", "KKT res", "optima",
                 "found", "first");
         for (size_t k = 0; k < n; k++) fprintf(out, " %12.12s", iso_problem_var_name(p, k));

@@ -368,6 +368,37 @@ check "optimize multistart: -j 2 output equals -j 1" $? "exit $rc1 / $rc2, $(dif
 left=$(ls -A "$TMP/mstmp")
 [ -z "$left" ]
 check "optimize multistart -j 2: no temporary file left" $? "\"$left\"" "nothing"
+# The reason's count of the best and the text table's row 1 are one count:
+# the optima at the best value (value_index 0), the starts that ended at
+# them and the first of those starts, as the JSON's optima sum to; the
+# reported design's own count is said apart. The reason read "the best
+# found 1 times, first by start 15" (one optimum's) where row 1 read
+# "optima 10, found 10, first 0" (the value's).
+run optimize "$SEP" --algorithm multistart
+if [ "$rc" = 0 ] && [ $have_python = 1 ]; then
+    printf '%s\n' "$out" >"$TMP/ms1_text"
+    msg=$(py '
+import re
+t = open(sys.argv[1] + "_text").read()
+o = [q for q in d["multistart"]["optima"] if q["value_index"] == 0]
+want = (sum(q["found"] for q in o), len(o), min(q["first_start"] for q in o))
+m = re.search(r"the best value reached by (\d+) starts? at (\d+) distinct optim(?:um|a), first by start (\d+)", d["reason"])
+row = re.search(r"^ +1 +\S+ +\S+ +\S+ +\S+ +(\d+) +(\d+) +(\d+) ", t, re.M)
+e = []
+if not m: e.append("reason lacks the best value count: %s" % d["reason"][:300])
+elif (int(m.group(1)), int(m.group(2)), int(m.group(3))) != want: e.append("reason %s, JSON %s" % (m.groups(), want))
+if not row: e.append("no row 1 in the text")
+elif (int(row.group(2)), int(row.group(1)), int(row.group(3))) != want: e.append("row 1 optima/found/first %s, JSON %s" % (row.groups(), want))
+if "the best found" in t or "times," in d["reason"]: e.append("old wording")
+own = o[0]
+if len(o) > 1 and ("the design reported was reached by %d start" % own["found"]) not in d["reason"]: e.append("the reported design count missing")
+if e: print("; ".join(e)); sys.exit(1)
+print("reason and row 1: found %d at %d optima, first %d" % want)
+' "$TMP/ms1")
+    check "optimize multistart: the reason and row 1 count the best alike (found, optima, first)" $? "$msg" "equal to the JSON optima at value 0"
+else
+    check "optimize multistart --algorithm multistart exits 0" "$rc" "$rc ($err)" 0
+fi
 usage_case "optimize -j 0" optimize "$SEP" -j 0
 
 # Non-regular inputs: a FIFO with no writer is refused at once (it used to
