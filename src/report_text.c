@@ -593,8 +593,11 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
     const double deg = 180 / ISO_PI;
     double n = r->gross_weight_n > 0 ? r->load_n / r->gross_weight_n : NAN;
     if (spec && iso_spec_name(spec)[0]) fprintf(out, "%s\n\n", iso_spec_name(spec));
-    fprintf(out, "Transient: %s pulse of %g s at %+g g (hub load %.6g %s on GW %.6g %s)\n",
-            r->input == ISO_TRANSIENT_RAMP ? "ramp (held)" : "1/2 sin^2", r->duration_s, n,
+    /* "ramp of 0.6 s to +3 g, then held"; "1/2 sin^2 pulse of 0.6 s at +3 g"
+     * (the ramp read "ramp (held) pulse of 0.6 s at +3 g"). */
+    fprintf(out, r->input == ISO_TRANSIENT_RAMP ? "Transient: ramp of %g s to %+g g, then held (hub load %.6g %s on GW %.6g %s)\n"
+                                                : "Transient: 1/2 sin^2 pulse of %g s at %+g g (hub load %.6g %s on GW %.6g %s)\n",
+            r->duration_s, n,
             r->load_n / u.force_f, u.force, r->gross_weight_n / u.force_f, u.force);
     fprintf(out, "  DOF %s (%zu, %zu rigid), method %s, dt %.4g s, %zu steps to %.4g s; elastic "
                  "modes %.4g to %.4g Hz\n",

@@ -888,6 +888,14 @@ run transient "$CASE33" --input sin2 --duration 0.6 --load-g 3
 [ "$rc" = 0 ] && [[ $out == *"Steady deflection     +0.137859 in (DAVI-1 vert)"* ]] && [[ $out == *"z,pitch (the 1968 plane model)"* ]] &&
     [[ $out == *"Allowed travel        not given"* ]]
 check "transient text: steady in inches, the 1968 plane model by default" $? "$rc \"${out:0:300}\"" "0, +0.137859 in, z,pitch"
+[[ $out == *"Transient: 1/2 sin^2 pulse of 0.6 s at +3 g (hub load "* ]]
+check "transient text: the sin^2 pulse header" $? "$(printf '%s\n' "$out" | grep '^Transient')" "Transient: 1/2 sin^2 pulse of 0.6 s at +3 g"
+# The ramp's header reads as a ramp that is then held (it read "ramp (held)
+# pulse of 0.6 s at +3 g").
+run transient "$CASE33" --input ramp --duration 0.6 --load-g 3
+hl=$(printf '%s\n' "$out" | grep '^Transient')
+[ "$rc" = 0 ] && [[ $hl == "Transient: ramp of 0.6 s to +3 g, then held (hub load "* ]] && [[ $out != *"(held) pulse"* ]]
+check "transient text: the ramp header reads 'ramp of 0.6 s to +3 g, then held'" $? "$rc \"$hl\"" "ramp of 0.6 s to +3 g, then held"
 # Allowed travel from the spec: bottoms at 0.1 in, clear at 0.2 in.
 for tv in "0.1 in:bottoms" "0.2 in:clear"; do
     sed -e '/^isotune: 1/a transient: {input: sin2, duration: "0.6 s", load_factor: 3, allowed_travel: "'"${tv%%:*}"'"}' "$CASE33" >"$TMP/t33_travel.yaml"
