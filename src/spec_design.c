@@ -358,7 +358,6 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         double fb = v->field == DV_TUNE ? ISO_HZ : spec_bare(c, dim);
         double lo = b ? spec_quantity_f(c, bn->items[0], dim, fb) : spec_quantity(c, bn->items[0], SPEC_D_NONE);
         double hi = b ? spec_quantity_f(c, bn->items[1], dim, fb) : spec_quantity(c, bn->items[1], SPEC_D_NONE);
-        if (b && DV_IS_COORD(v->field) && v->mirror) { /* bounds are on |coordinate| */ }
         if (r) {
             if (!(lo > 0) || !(hi >= lo)) SPEC_FAIL(c, bn, "range factors must satisfy 0 < low <= high");
             double a = lo * v->v0, bb = hi * v->v0;
@@ -366,6 +365,17 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
             hi = fmax(a, bb);
         }
         if (!(hi >= lo)) SPEC_FAIL(c, bn, "expected low <= high");
+        /* mirror: the value is each element's distance from the frame's
+         * origin, on the side it starts on. A negative value put every
+         * element on the other side (bounds [-1, 2] ft: the optimum -0.154 ft
+         * moved DAVI-1 from x = -1 ft to +0.154 ft and was reported as a
+         * distance). Range factors (> 0) of a distance are never negative. */
+        if (v->mirror && lo < 0) {
+            char b0[64];
+            SPEC_FAIL(c, bn, "the lower bound is %s: with mirror: true the value is a distance (each element "
+                      "keeps the side it starts on), so the bounds must be 0 or more",
+                      spec_fmt_qty(c, SU_LEN, lo, b0, sizeof b0));
+        }
         /* Bounds inside the field's own range (docs/spec.md, the isolator
          * fields): a K down to -1000 lbf/ft passed check and then failed
          * 305 evaluations of optimize ("spring rate K must be positive"). */
