@@ -360,6 +360,14 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         double hi = b ? spec_quantity_f(c, bn->items[1], dim, fb) : spec_quantity(c, bn->items[1], SPEC_D_NONE);
         if (r) {
             if (!(lo > 0) || !(hi >= lo)) SPEC_FAIL(c, bn, "range factors must satisfy 0 < low <= high");
+            /* Factors of a start of 0 give [0, 0]: the variable was silently
+             * fixed (x of isolators on the centre line, range [0.5, 2]:
+             * "fixed: equal bounds", and optimize reported infeasible). */
+            if (v->v0 == 0 && hi > lo)
+                SPEC_FAIL(c, bn, "range factors multiply the start value, which is 0%s%s%s: [%g, %g] would "
+                          "fix %s at 0; give bounds: [low, high] instead", DV_IS_COORD(v->field) ? " " : "",
+                          DV_IS_COORD(v->field) ? v->unit : "",
+                          DV_IS_COORD(v->field) && v->origin != 0 ? " in its relative_to frame" : "", lo, hi, f);
             double a = lo * v->v0, bb = hi * v->v0;
             lo = fmin(a, bb);
             hi = fmax(a, bb);
