@@ -356,8 +356,14 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         size_t old = spec_path_push(c, b ? "bounds" : "range");
         if (bn->type != YN_SEQ || bn->n != 2) SPEC_FAIL(c, bn, "expected [low, high]");
         double fb = v->field == DV_TUNE ? ISO_HZ : spec_bare(c, dim);
-        double lo = b ? spec_quantity_f(c, bn->items[0], dim, fb) : spec_quantity(c, bn->items[0], SPEC_D_NONE);
-        double hi = b ? spec_quantity_f(c, bn->items[1], dim, fb) : spec_quantity(c, bn->items[1], SPEC_D_NONE);
+        /* A tuning target's bounds read as the tune: key does: a harmonic
+         * ("0.9N/rev", "4/rev") too, not only a frequency. */
+        double lo = !b ? spec_quantity(c, bn->items[0], SPEC_D_NONE)
+                    : v->field == DV_TUNE ? spec_rev_frequency(c, bn->items[0], fb, NULL, 0)
+                                          : spec_quantity_f(c, bn->items[0], dim, fb);
+        double hi = !b ? spec_quantity(c, bn->items[1], SPEC_D_NONE)
+                    : v->field == DV_TUNE ? spec_rev_frequency(c, bn->items[1], fb, NULL, 0)
+                                          : spec_quantity_f(c, bn->items[1], dim, fb);
         if (r) {
             if (!(lo > 0) || !(hi >= lo)) SPEC_FAIL(c, bn, "range factors must satisfy 0 < low <= high");
             /* Factors of a start of 0 give [0, 0]: the variable was silently

@@ -241,6 +241,39 @@ static void infeasible(void)
     free(text);
 }
 
+/* A tuning target's bounds read like the tune: key: "0.9N/rev" was refused
+ * ("unknown unit \"rev\"") though tune: N/rev is how the bars are tuned.
+ * The harmonic bounds give the same problem as the same bounds in Hz. */
+static void tune_bounds_harmonic(void)
+{
+    char *text = tu_read_file(tu_path("problems/kaman1968/tune-case01.yaml"));
+    if (!text) return;
+    const char *var = "    - {name: K, field: K, elements: [\"DAVI-* vert\", \"DAVI-* lat\"], range: [0.2, 5], scale: log}";
+    char *th = tu_replace(text, var, "    - {name: t, field: tune, elements: [\"DAVI-* vert\", \"DAVI-* lat\"], "
+                                     "bounds: [\"0.9N/rev\", \"1.1N/rev\"]}");
+    /* N/rev = 2 x 413 rpm = 13.7667 Hz */
+    char *tz = tu_replace(text, var, "    - {name: t, field: tune, elements: [\"DAVI-* vert\", \"DAVI-* lat\"], "
+                                     "bounds: [\"12.39 Hz\", \"15.143333333333333 Hz\"]}");
+    if (!tu_check(th && tz, "tune bounds: variants")) return;
+    loaded A, B;
+    int okA = load_text(th, "tune bounds N/rev", &A), okB = load_text(tz, "tune bounds Hz", &B);
+    if (okA && okB) {
+        size_t k = 1;
+        tu_check(!strcmp(iso_problem_var_name(A.p, k), "t"), "tune bounds: variable t");
+        double wN = 2 * 413 * 2 * 3.14159265358979323846 / 60;
+        tu_close(iso_problem_var_value(A.p, k, 0), 0.9 * wN, 1e-12, 0, "tune bounds: 0.9N/rev (rad/s)");
+        tu_close(iso_problem_var_value(A.p, k, 1), 1.1 * wN, 1e-12, 0, "tune bounds: 1.1N/rev (rad/s)");
+        tu_close(iso_problem_var_value(B.p, k, 1), iso_problem_var_value(A.p, k, 1), 1e-12, 0,
+                 "tune bounds: N/rev and Hz agree");
+        worst_grad = fmax(worst_grad, tu_gradient_check(A.p, "tune bounds N/rev"));
+    }
+    unload(&A);
+    unload(&B);
+    free(th);
+    free(tz);
+    free(text);
+}
+
 /* The dual-frequency IRIS problem: algorithms agree; the tuned unit keeps its
  * notches on 4/rev and 8/rev and its figures read back identically. */
 static void dual_iris(void)
@@ -539,6 +572,7 @@ int main(int argc, char **argv)
     designs_1968();
     tuning_problems();
     infeasible();
+    tune_bounds_harmonic();
     dual_iris();
     compound_band();
     compound_mma_claim();
