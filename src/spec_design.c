@@ -345,6 +345,23 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
                   spec_fmt_qty(c, q, val, b[1], sizeof b[1]));
         }
     }
+    /* A coordinate along the line of action of every selected element
+     * moves none of them: G(P, e) = [e, P x e] is the same for P + t e, so
+     * no matrix, weight or deflection of the model depends on it (z of the
+     * vertical bars alone was accepted, and optimize could only report it
+     * flat after the run). */
+    if (DV_IS_COORD(v->field)) {
+        int a = (int)(v->field - DV_X), along = 1;
+        for (size_t k = 0; k < v->n_el && along; k++) {
+            const double *d = s->el[v->el[k]].dir;
+            double nd = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            along = nd > 0 && fabs(d[a]) >= nd * (1 - 1e-12);
+        }
+        if (along)
+            SPEC_FAILK(c, fn, "field", "every selected element acts along %s (e.g. \"%s\"): moving it along its own "
+                       "line of action changes nothing in the model, so %s would have no effect; select elements "
+                       "across that axis or design another coordinate", f, s->el[v->el[0]].name, f);
+    }
     ynode *b = ymap_get(it, "bounds"), *r = ymap_get(it, "range");
     if (!b && !r) {
         spec_missing_typo_list(c, it, DV_KEYS, "bounds");
