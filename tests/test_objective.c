@@ -564,10 +564,31 @@ int main(int argc, char **argv)
             files++;
         }
     }
+    /* Designs the bundled problems do not exercise (tests/data/design): every
+     * field of an aircraft variable, frames, mirrors, totals, log and linear
+     * scales, damped models, conditions, and every aircraft quantity. */
+    DIR *dd = opendir(tu_path("tests/data/design"));
+    int dfiles = 0;
+    if (tu_check(dd != NULL, "tests/data/design")) {
+        struct dirent *e;
+        char names[64][64];
+        int nn = 0;
+        while ((e = readdir(dd)) && nn < 64)
+            if (!strncmp(e->d_name, "grad-", 5)) snprintf(names[nn++], 64, "%.60s", e->d_name);
+        closedir(dd);
+        for (int i = 0; i < nn; i++) {
+            char rel[128];
+            snprintf(rel, sizeof rel, "tests/data/design/%.64s", names[i]);
+            gradient_check(rel);
+            dfiles++;
+        }
+    }
+    tu_check(dfiles >= 8, "gradient check on tests/data/design (%d files)", dfiles);
+    files += dfiles;
     gradient_check("problems/iris/bo105-dual-tune.yaml");
     gradient_check("problems/iris/yuh61a-tune.yaml"); /* damped: the complex path */
     files += 2;
-    tu_check(files >= 17, "gradient check on every design problem (%d files)", files);
+    tu_check(files >= 25, "gradient check on every design problem (%d files)", files);
     printf("gradients vs finite differences on %d files: worst relative %.3g\n", files, worst_grad);
     designs_1968();
     tuning_problems();
