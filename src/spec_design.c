@@ -266,6 +266,17 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
                 }
             }
         if (v->n_el == 0) SPEC_FAIL(c, en, "no isolator element matches (names look like \"%s\")", s->n_el ? s->el[0].name : "");
+        /* Every pattern of a list must select something: a misspelt one
+         * (["DAVI-* vert", "DAVI-* latt"]) left the variable on the other
+         * pattern's elements alone, and check said ok. */
+        for (size_t k = 0; en->type == YN_SEQ && k < np; k++) {
+            const char *pat = spec_scalar(c, en->items[k], "a name pattern");
+            size_t e = 0;
+            while (e < s->n_el && fnmatch(pat, s->el[e].name, 0) != 0) e++;
+            if (e == s->n_el)
+                SPEC_FAIL(c, en->items[k], "no isolator element matches \"%s\" (names look like \"%s\"): every "
+                          "pattern of the list must select at least one element", pat, s->el[0].name);
+        }
         spec_path_pop(c, old);
     }
     ynode *x;
