@@ -975,6 +975,46 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             }
             spec_path_pop(c, o3);
         }
+        /* The box of the bounds must hold only bars with an antiresonance,
+         * rho(rho - 1) + j > 0, as every start does: R/r bounds [-12, 0.9]
+         * with j = 0.01 passed check, and a design with R/r in (0.01, 0.99)
+         * does not build (each such evaluation failed). The least value of
+         * rho(rho - 1) + j over the box, with j the bar's, a j variable's
+         * lower bound, or (1 - rho)^2/3 (j: uniform), must be positive. */
+        for (size_t e = 0; e < c->sp->n_el; e++) {
+            const iso_element *el = &c->sp->el[e];
+            if (el->kind == ISO_ELEMENT_SPRING) continue;
+            const design_var *vr = NULL, *vj = NULL;
+            size_t ir = 0, ij = 0;
+            for (size_t i = 0; i < d->n_vars; i++)
+                for (size_t q = 0; q < d->vars[i].n_el; q++)
+                    if (d->vars[i].el[q] == e) {
+                        if (d->vars[i].field == DV_RHO) vr = &d->vars[i], ir = i;
+                        if (d->vars[i].field == DV_J) vj = &d->vars[i], ij = i;
+                    }
+            if (!vr && !vj) continue;
+            double rlo = vr ? vr->lo : el->rho, rhi = vr ? vr->hi : el->rho, least;
+            if (vr && vr->j_uniform) { /* (4 rho - 1)(rho - 1)/3, least at 5/8 */
+                double r = fmin(fmax(0.625, rlo), rhi);
+                least = (4 * r - 1) * (r - 1) / 3;
+            } else {
+                double r = fmin(fmax(0.5, rlo), rhi);
+                least = r * (r - 1) + (vj ? vj->lo : el->j);
+            }
+            if (least > 0) continue;
+            size_t iv = vr ? ir : ij;
+            ynode *bn = ymap_get(vars->items[iv], "bounds");
+            if (!bn) bn = ymap_get(vars->items[iv], "range");
+            size_t o3 = spec_path_index(c, iv);
+            size_t o4 = spec_path_push(c, ymap_get(vars->items[iv], "bounds") ? "bounds" : "range");
+            SPEC_FAIL(c, bn ? bn : vars->items[iv],
+                      "the bounds let \"%s\" reach rho(rho-1) + j = %.6g (R/r from %g to %g, j %s): a bar "
+                      "needs rho(rho-1) + j > 0 for an antiresonance; keep R/r out of [0, 1] (with j: uniform, "
+                      "out of [0.25, 1]) or j higher", el->name, least, rlo, rhi,
+                      vr && vr->j_uniform ? "(1 - R/r)^2/3" : vj ? "from its lower bound" : "fixed");
+            spec_path_pop(c, o4);
+            spec_path_pop(c, o3);
+        }
         spec_path_pop(c, o2);
         spec_finish_map_list(c, dn, "variables, pivot_spacing, structure_weight_per_length, conditions");
         spec_path_pop(c, old);
