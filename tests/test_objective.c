@@ -241,6 +241,69 @@ static void infeasible(void)
     free(text);
 }
 
+/* tests/data/design: SLSQP's result, written as a tuned spec and read back,
+ * solves to the figures of the optimizer's own model (the written values in
+ * the right unit, frame and place: mirrored and relative_to coordinates,
+ * totals, weights for masses, mixed units). */
+static void design_roundtrip(void)
+{
+    static const char *const files[] = {"grad-bars-untuned", "grad-davi-damped-tune", "grad-si-conditions",
+                                        "grad-explicit-bodies", "grad-bar-I0", "grad-mixed-frames",
+                                        "grad-si-mixed-units"};
+    for (size_t fi = 0; fi < sizeof files / sizeof files[0]; fi++) {
+        char rel[128];
+        snprintf(rel, sizeof rel, "tests/data/design/%s.yaml", files[fi]);
+        loaded L;
+        if (!load_path(rel, &L)) {
+            unload(&L);
+            continue;
+        }
+        iso_opt_settings s;
+        iso_opt_result r;
+        char msg[512];
+        iso_status st = optimize_alg(&L, "nlopt:LD_SLSQP", &s, &r, msg, sizeof msg);
+        if (tu_check(st == ISO_OK && r.outcome <= ISO_OPT_FEASIBLE, "%s: SLSQP ends feasible (%s)", rel, msg)) {
+            double f;
+            iso_problem_eval(L.p, r.x, &f, NULL, NULL, NULL);
+            iso_solution a, b;
+            memset(&a, 0, sizeof a);
+            memset(&b, 0, sizeof b);
+            tu_check(iso_solve(iso_problem_model(L.p), iso_spec_case(L.spec), NULL, &a, NULL, 0) == ISO_OK,
+                     "%s: the optimum solves", rel);
+            char *buf = NULL;
+            size_t len = 0;
+            FILE *mem = open_memstream(&buf, &len);
+            tu_check(iso_problem_write_spec(L.p, r.x, mem) == ISO_OK, "%s: write tuned spec", rel);
+            fclose(mem);
+            iso_spec *t = iso_spec_create();
+            iso_model *tm = iso_model_create();
+            if (tu_check(iso_spec_load_string(t, buf, len, "tuned", NULL) == ISO_OK, "%s: tuned spec loads: %s", rel,
+                         iso_spec_message(t)) &&
+                tu_check(iso_model_build(tm, iso_spec_model_def(t)) == ISO_OK, "%s: tuned builds", rel) &&
+                tu_check(iso_solve(tm, iso_spec_case(t), NULL, &b, NULL, 0) == ISO_OK, "%s: tuned solves", rel)) {
+                tu_close(b.isolator_weight_n, a.isolator_weight_n, 1e-12, 0, "%s: weight read back", rel);
+                tu_close(b.static_deflection_m, a.static_deflection_m, 1e-12, 0, "%s: deflection read back", rel);
+                tu_check(a.n_elastic == b.n_elastic && a.n_harmonics == b.n_harmonics, "%s: same modes, harmonics",
+                         rel);
+                for (size_t k = 0; k < a.n_elastic && k < b.n_elastic; k++)
+                    tu_close(b.frequency_hz[k], a.frequency_hz[k], 1e-11, 0, "%s: mode %zu read back", rel, k + 1);
+                /* Near a notch E is ill-conditioned (1e-8 relative at E ~ 3e8). */
+                for (size_t h = 0; h < a.n_harmonics && h < b.n_harmonics; h++)
+                    for (int d = 0; d < ISO_NDIR; d++)
+                        if (isfinite(a.effectivity[h][d]) && a.effectivity[h][d] < 1e6)
+                            tu_close(b.effectivity[h][d], a.effectivity[h][d], 1e-9, 1e-15,
+                                     "%s: E_%s(%s) read back", rel, iso_direction_name(d), a.harmonics[h].label);
+            }
+            iso_solution_free(&a);
+            iso_solution_free(&b);
+            iso_model_destroy(tm);
+            iso_spec_destroy(t);
+            free(buf);
+        }
+        unload(&L);
+    }
+}
+
 /* A tuning target's bounds read like the tune: key: "0.9N/rev" was refused
  * ("unknown unit \"rev\"") though tune: N/rev is how the bars are tuned.
  * The harmonic bounds give the same problem as the same bounds in Hz. */
@@ -594,6 +657,7 @@ int main(int argc, char **argv)
     tuning_problems();
     infeasible();
     tune_bounds_harmonic();
+    design_roundtrip();
     dual_iris();
     compound_band();
     compound_mma_claim();
