@@ -1794,6 +1794,10 @@ typedef struct {
     double anchor_value[2][2]; /**< anchor k's (A, B), SI */
     char replaced[96];         /**< the constraint the sweep replaced ("" none) */
     double replaced_limit;     /**< its limit, SI (NAN none) */
+    size_t n_kept;             /**< other constraints of the spec on B, which
+                                    stay in force (the front stops where they
+                                    bind): how many scalars */
+    char kept[4][96];          /**< the first min(n_kept, 4) of their names */
     double reference[2];       /**< SI */
     int reference_default;     /**< 1: 1.1 x the worst over the front */
     double hypervolume;        /**< exact 2-D, of the front against reference,
@@ -2166,7 +2170,8 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
 /** A Pareto front (after iso_pareto_finish) as `isotune pareto` prints it.
  *  spec_paths (may be NULL; n_points entries, NULL entries allowed) are the
  *  points' tuned specs. JSON: "objectives", "range", "anchors",
- *  "replaced_constraint" (null if none), "reference_point", "hypervolume"
+ *  "replaced_constraint" (null if none), "kept_constraints" (the other
+ *  constraints on B, in force; [] if none), "reference_point", "hypervolume"
  *  (SI product, "hypervolume_units"), "knee" (null if none) and "points",
  *  each with "status", "limit_<unit>" (SI), "on_front", "duplicate", the two
  *  values under solve's keys, "g_limit", "design" (SI, unit in each key) and

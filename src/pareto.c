@@ -18,7 +18,8 @@ struct iso_pareto {
     size_t term[2];          /* objective terms of A and B */
     size_t con;              /* the sweep constraint (on B) */
     size_t n, m, n_terms;
-    size_t src_terms; /* the source objective's terms (before B's is added) */
+    size_t src_terms; /* the source objective's terms (before A's or B's is added) */
+    int a_in_source;  /* A is one of them */
     double loose;            /* B's limit in the anchors: far above any design */
     double *g;               /* m */
     double *xs;              /* n: a start */
@@ -226,7 +227,9 @@ iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_par
     iso_problem *p = pa->p;
     char why[ISO_MSG_MAX];
     /* A: the spec's own term, or a new one. */
+    pa->src_terms = iso_problem_n_objective_terms(p);
     pa->term[0] = iso_problem_find_objective_term(p, s->objectives[0]);
+    pa->a_in_source = pa->term[0] != ISO_NOT_FOUND;
     if (pa->term[0] == ISO_NOT_FOUND && (st = iso_problem_add_objective_term(p, s->objectives[0], 1.0, &pa->term[0]))) {
         iso_fmt(why, sizeof why, "pareto: %s as the objective: %s", s->objectives[0], iso_problem_message(p));
         goto bad;
@@ -249,11 +252,19 @@ iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_par
             iso_fmt(pa->sum.replaced + len, sizeof pa->sum.replaced - len, " [worst of %zu conditions]", cnt);
         }
         pa->sum.replaced_limit = iso_problem_constraint_limit(p, pa->con);
+        /* Another item on B (a second limit, other conditions) is not the
+         * sweep's: it stays, and the front ends where it binds. Say so. */
+        for (size_t k = 0; k < iso_problem_n_constraints(p); k++) {
+            if (k >= pa->con && k < pa->con + cnt) continue;
+            if (strcmp(iso_problem_constraint_quantity(p, k), s->objectives[1])) continue;
+            if (pa->sum.n_kept < 4)
+                iso_fmt(pa->sum.kept[pa->sum.n_kept], sizeof pa->sum.kept[0], "%s", iso_problem_constraint_name(p, k));
+            pa->sum.n_kept++;
+        }
     } else if ((st = iso_problem_add_constraint(p, s->objectives[1], 1.0, &pa->con))) {
         iso_fmt(why, sizeof why, "pareto: a limit on %s: %s", s->objectives[1], iso_problem_message(p));
         goto bad;
     }
-    pa->src_terms = iso_problem_n_objective_terms(p);
     /* B's own term, off except in its anchor. */
     pa->term[1] = iso_problem_find_objective_term(p, s->objectives[1]);
     if (pa->term[1] == ISO_NOT_FOUND && (st = iso_problem_add_objective_term(p, s->objectives[1], 0.0, &pa->term[1]))) {
@@ -886,10 +897,11 @@ iso_status iso_pareto_write_point_spec(iso_pareto *pa, size_t i, FILE *out)
             pa->set.objectives[1], pt->value[1]);
     /* The point minimised A alone, but a spec cannot state a zero weight:
      * the source's objective stays, and optimize minimises that. */
-    if (pa->src_terms > 1)
-        fprintf(out, "# this point minimised %s alone; the objective below is the source's (%zu terms), so\n"
-                     "# `isotune optimize` on this spec minimises that sum and can move the design a little\n",
-                pa->set.objectives[0], pa->src_terms);
+    if (pa->src_terms > 1 || !pa->a_in_source)
+        fprintf(out, "# this point minimised %s alone; the objective below is the source's (%zu term%s%s), so\n"
+                     "# `isotune optimize` on this spec minimises that and can move the design%s\n",
+                pa->set.objectives[0], pa->src_terms, pa->src_terms == 1 ? "" : "s",
+                pa->a_in_source ? "" : ", without it", pa->a_in_source ? " a little" : "");
     /* The spec carries the point's limit on B (its constraint's max where
      * the source states it), so that it re-optimizes at this point; the
      * problem's own limit is put back after. */

@@ -770,6 +770,24 @@ check "pareto --range: bare numbers in the spec's units (ft)" $? "$rc \"$lim\"" 
 run pareto "$T9" --objectives static_deflection,isolator_weight --points 3 --csv
 [ "$rc" = 0 ] && [[ $(printf '%s\n' "$out" | head -n 1) == "index,status,limit_n,"* ]]
 check "pareto --objectives static_deflection,isolator_weight: limits in N" $? "$rc \"$(printf '%s\n' "$out" | head -n 1)\"" "0, limit_n"
+# A second constraint on B is not the sweep's: it stays in force, the front
+# ends at it (the anchors' range tops at 0.05 in), and the report says so.
+sed 's|  - {quantity: static_deflection, max: "0.10 in"}|&\n  - {quantity: static_deflection, max: "0.05 in"}|' \
+    "$SRC/problems/kaman1968/tune-case01.yaml" >"$TMP/two-deflection.yaml"
+run pareto "$TMP/two-deflection.yaml" --points 2 --json
+if [ $have_python -eq 1 ]; then
+    printf '%s\n' "$out" >"$TMP/two.json"
+    msg=$(py '
+if d.get("kept_constraints") != ["static_deflection <= 0.05 in"]: print("kept", d.get("kept_constraints")); sys.exit(1)
+if d["replaced_constraint"]["name"] != "static_deflection <= 0.1 in": print("replaced", d["replaced_constraint"]); sys.exit(1)
+top = max(p["limit_m"] for p in d["points"])
+if abs(top - 0.05 * 0.0254) > 1e-9: print("top limit", top); sys.exit(1)
+' "$TMP/two.json")
+    check "pareto: a second constraint on B is kept, named, and ends the front at 0.05 in" $? "$rc \"$msg\"" "0 \"\""
+fi
+run pareto "$TMP/two-deflection.yaml" --points 2
+[ "$rc" = 0 ] && [[ $out == *'another constraint on static_deflection stays in force, and the front stops where it binds: "static_deflection <= 0.05 in"'* ]]
+check "pareto text: the kept constraint is named" $? "$rc \"${out:0:400}\"" "0, another constraint ... stays in force"
 # A bench rig has no static deflection: the message says so and names what
 # the problem can limit (it said "not a constraint of this problem's form").
 run pareto "$SRC/problems/iris/bo105-dual-tune.yaml"
