@@ -678,6 +678,17 @@ static void check_model(spec_ctx *c, ynode *root)
     SPEC_FAIL(c, iso ? iso : root, "the model does not build: %s", why);
 }
 
+/* Does n, or a node under it (not through an alias), carry an anchor that is used? */
+static int holds_used_anchor(const ynode *n, int depth)
+{
+    if (n->anchor && n->aliased) return 1;
+    if (n->type == YN_SCALAR || depth > 8) return 0;
+    size_t m = n->type == YN_MAP ? 2 * n->n : n->n;
+    for (size_t i = 0; i < m; i++)
+        if (holds_used_anchor(n->items[i], depth + 1)) return 1;
+    return 0;
+}
+
 static void parse_root(spec_ctx *c, ynode *root)
 {
     iso_spec *s = c->sp;
@@ -758,6 +769,12 @@ static void parse_root(spec_ctx *c, ynode *root)
     if ((v = spec_get(c, root, T, "study"))) {
         if (!dsn) SPEC_FAILK(c, v, "study", "study needs a design: section (the variables)");
         SPEC_WITH_KEY(c, "study", spec_parse_study(c, v));
+    }
+    /* A top-level key of another name whose value is an anchor that an alias
+     * or a merge key uses ("defaults: {davi: &davi {...}}", "x-rate: &k ..."):
+     * it holds definitions, it is not a typo. */
+    for (size_t i = 0; i < root->n; i++) {
+        if (!root->used[i] && holds_used_anchor(root->items[2 * i + 1], 0)) root->used[i] = 1;
     }
     spec_finish(c, root, T);
     if (!is_bench) {

@@ -51,6 +51,77 @@ static char *dupstr(const char *s, size_t len)
 
 #define MAX_DEPTH 256
 
+static int has_key(ynode **slots, size_t nslots, const char *key)
+{
+    for (size_t i = 0; i < nslots; i += 2)
+        if (slots[i]->type == YN_SCALAR && strcmp(slots[i]->str, key) == 0) return 1;
+    return 0;
+}
+
+static int is_merge_key(const ynode *k) { return k->type == YN_SCALAR && k->plain && strcmp(k->str, "<<") == 0; }
+
+/* Resolve the merge keys of map m (its n still counts slots, its sources
+ * are complete: their n counts pairs). Returns 0, 2 (an error at *bad: not
+ * a mapping or a list of mappings), 3 (out of memory) or 4 (too large). */
+static int merge_map(ynode *m, const ynode **bad)
+{
+    size_t nm = 0;
+    for (size_t i = 0; i + 1 < m->n; i += 2) nm += is_merge_key(m->items[i]);
+    if (!nm) return 0;
+    size_t extra = 0;
+    for (size_t i = 0; i + 1 < m->n; i += 2) {
+        if (!is_merge_key(m->items[i])) continue;
+        ynode *v = m->items[i + 1];
+        if (v->type == YN_MAP) extra += v->n;
+        else if (v->type == YN_SEQ) {
+            for (size_t k = 0; k < v->n; k++) {
+                if (v->items[k]->type != YN_MAP) {
+                    *bad = v->items[k];
+                    return 2;
+                }
+                extra += v->items[k]->n;
+            }
+        } else {
+            *bad = v;
+            return 2;
+        }
+    }
+    /* Each merged key is looked up among the pairs so far: bound the work
+     * (a spec's mappings have tens of keys). */
+    if ((double)extra * (double)(m->n / 2 + extra) > 1e8) {
+        *bad = m;
+        return 4;
+    }
+    ynode **out = iso_malloc((m->n + 2 * extra + 1) * sizeof *out);
+    if (!out) return 3;
+    size_t o = 0;
+    for (size_t i = 0; i + 1 < m->n; i += 2)
+        if (!is_merge_key(m->items[i])) {
+            out[o++] = m->items[i];
+            out[o++] = m->items[i + 1];
+        }
+    for (size_t i = 0; i + 1 < m->n; i += 2) {
+        if (!is_merge_key(m->items[i])) continue;
+        ynode *v = m->items[i + 1];
+        size_t ns = v->type == YN_MAP ? 1 : v->n;
+        for (size_t k = 0; k < ns; k++) {
+            ynode *src = v->type == YN_MAP ? v : v->items[k];
+            src->aliased = 1;
+            for (size_t j = 0; j < src->n; j++) {
+                ynode *key = src->items[2 * j];
+                if (key->type == YN_SCALAR && has_key(out, o, key->str)) continue;
+                out[o++] = key;
+                out[o++] = src->items[2 * j + 1];
+            }
+        }
+    }
+    free(m->items);
+    m->items = out;
+    m->n = o;
+    m->cap = m->n + 2 * extra + 1;
+    return 0;
+}
+
 /* Is there, within the five lines before line `before` (0-based), a line with
  * an odd number of double quotes outside comments? Sets *line, *col (1-based)
  * to its last quote. */
@@ -212,6 +283,27 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
         case YAML_MAPPING_END_EVENT: {
             made = stack[--depth];
             if (made->type == YN_MAP) {
+                const ynode *bad = NULL;
+                int mr = merge_map(made, &bad);
+                if (mr == 2) {
+                    *line = bad->line;
+                    *col = bad->col;
+                    iso_fmt(msg, ms, "a merge key (<<) takes a mapping or a list of mappings (e.g. <<: *base), "
+                            "got a %s", bad->type == YN_SCALAR ? "scalar" : "list");
+                    rc = 2;
+                    break;
+                }
+                if (mr == 4) {
+                    *line = bad->line;
+                    *col = bad->col;
+                    iso_fmt(msg, ms, "document too large: the merge keys (<<) of this mapping merge too many keys");
+                    rc = 2;
+                    break;
+                }
+                if (mr == 3) {
+                    rc = 3;
+                    break;
+                }
                 made->n /= 2; /* slots -> pairs */
                 made->used = iso_calloc(made->n ? made->n : 1, 1);
                 if (!made->used) rc = 3;
@@ -234,6 +326,7 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
                 rc = 2;
                 break;
             }
+            target->aliased = 1;
             made = target;
             break;
         }

@@ -21,6 +21,7 @@ typedef struct ynode {
     unsigned char *used;    /* map: one flag per pair */
     size_t weight;          /* nodes in the subtree, aliases expanded */
     char *anchor;
+    int aliased;            /* an alias (or a merge key) refers to it */
 } ynode;
 
 typedef struct {
@@ -29,7 +30,11 @@ typedef struct {
     size_t n_all, cap_all;
 } ydoc;
 
-/* Parse text. Returns 0 on success; otherwise 1 (syntax), 2 (structure:
+/* YAML 1.1 merge keys are resolved while parsing: a mapping with "<<: *base"
+ * (or "<<: [*a, *b]") gets every pair of the merged mappings whose key it
+ * does not have itself, earlier sources first; the "<<" pair goes.
+ *
+ * Parse text. Returns 0 on success; otherwise 1 (syntax), 2 (structure:
  * empty, several documents, unknown alias, too large) or 3 (out of memory:
  * ours or libyaml's), with msg, *line and *col set. */
 int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *msg, size_t ms,

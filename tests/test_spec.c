@@ -1195,6 +1195,81 @@ static void test_error_units(void)
     }
 }
 
+/* text reads as case01 does: the same matrices and isolator mass (exactly,
+ * to 1e-14: one value written two ways, or by an alias or a merge key). */
+static void same_as_case01(const char *label, const char *text)
+{
+    iso_spec *a = iso_spec_create(), *b = iso_spec_create();
+    iso_model *ma = build_file(a, tu_path("problems/kaman1968/case01.yaml"));
+    iso_model *mb = build_mem(b, text, label);
+    if (ma && mb) {
+        size_t n = iso_model_ndof(ma);
+        if (tu_check(n == iso_model_ndof(mb), "%s: ndof observed %zu, expected %zu", label, iso_model_ndof(mb), n)) {
+            char what[256];
+            snprintf(what, sizeof what, "%s: mass matrix", label);
+            compare_matrices(what, iso_model_mass_matrix(mb), iso_model_mass_matrix(ma), n, 1e-14);
+            snprintf(what, sizeof what, "%s: stiffness matrix", label);
+            compare_matrices(what, iso_model_stiffness_matrix(mb), iso_model_stiffness_matrix(ma), n, 1e-14);
+        }
+        tu_close(iso_model_isolator_mass(mb), iso_model_isolator_mass(ma), 1e-14, 0, "%s: isolator mass", label);
+        tu_close(iso_spec_case(b)->rotor_omega, iso_spec_case(a)->rotor_omega, 1e-14, 0, "%s: rotor speed", label);
+        tu_close(iso_spec_case(b)->gravity, iso_spec_case(a)->gravity, 1e-14, 0, "%s: gravity", label);
+    }
+    iso_model_destroy(ma);
+    iso_model_destroy(mb);
+    iso_spec_destroy(a);
+    iso_spec_destroy(b);
+}
+
+/* case01's text with each (a, b) applied once (NULL, after a failed check,
+ * if one does not apply). */
+static char *case01_with(const char *const (*subs)[2], size_t n)
+{
+    char *s = tu_read_file(tu_path("problems/kaman1968/case01.yaml"));
+    for (size_t i = 0; s && i < n; i++) {
+        char *t = tu_replace(s, subs[i][0], subs[i][1]);
+        if (!t) tu_check(0, "edit %zu (\"%s\") of case01 applies", i, subs[i][0]);
+        free(s);
+        s = t;
+    }
+    return s;
+}
+
+#define CASE01_WITH(label, ...)                                                                                  \
+    do {                                                                                                         \
+        static const char *const subs_[][2] = {__VA_ARGS__};                                                     \
+        char *t_ = case01_with(subs_, sizeof subs_ / sizeof subs_[0]);                                           \
+        if (t_) same_as_case01(label, t_);                                                                       \
+        free(t_);                                                                                                \
+    } while (0)
+
+/* YAML 1.1 merge keys (<<: *base, <<: [*a, *b]): the merged pairs are read,
+ * a pair of the mapping itself wins, an earlier source wins over a later one;
+ * a top-level key that only holds anchors for them is not an unknown key.
+ * (They were refused: "isolators[0].type: missing required key".) */
+static void test_merge_keys(void)
+{
+    CASE01_WITH("merge key: one base",
+                {"isolators:\n  - type: davi2d\n",
+                 "defaults:\n  davi: &davi {type: davi2d, relative_to: upper_cg, rho: -8, j: 27}\n"
+                 "isolators:\n  - <<: *davi\n"},
+                {"    relative_to: upper_cg\n", ""}, {"    rho: -8\n    j: 27\n", ""});
+    CASE01_WITH("merge key: a list, own pairs and earlier sources win",
+                {"    rho: -8\n    j: 27\n", "    rho: -8\n    <<: [{rho: -9, j: 27}, {j: 28, rho: -7}]\n"});
+    CASE01_WITH("merge key: a base mapping with its own merge",
+                {"hub: [0, 0, 2]\n", "hub: [0, 0, 2]\nx-base: &b0 {rho: -8}\nx-bar: &b1 {<<: *b0, j: 27}\n"},
+                {"    rho: -8\n    j: 27\n", "    <<: *b1\n"});
+    /* A merged key is read as the mapping's own: an unknown one is refused. */
+    static const char *const bad[][2] = {{"rho: -8\n", "rho: -8\n    <<: {rho: -9, Kq: 3}\n"}};
+    char *t = case01_with(bad, 1);
+    iso_spec *sp = iso_spec_create();
+    iso_status st = t ? load_mem(sp, t, "<merge-unknown>", NULL) : ISO_ERR_INVALID;
+    tu_check(st == ISO_ERR_SPEC && strstr(iso_spec_message(sp), "unknown key \"Kq\""),
+             "a merged unknown key is an unknown key: observed %s \"%s\"", status_name(st), iso_spec_message(sp));
+    free(t);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1215,5 +1290,6 @@ int main(int argc, char **argv)
     test_dual_bar_limit();
     test_typos();
     test_error_units();
+    test_merge_keys();
     return tu_done();
 }
