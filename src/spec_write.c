@@ -500,6 +500,25 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn,
     }
     if (rc != 1) goto out;
     if (nr) qsort(rp, nr, sizeof *rp, repl_cmp); /* rp is NULL when nothing changed */
+    /* One scalar read by several elements (an alias *k, a merge key <<: *base)
+     * is one replacement: the same text once, different texts a conflict.
+     * Two replacements at one place crashed the copy below. */
+    size_t kept = 0;
+    for (size_t q = 0; q < nr; q++) {
+        if (kept && rp[q].off < rp[kept - 1].end) {
+            if (rp[q].off == rp[kept - 1].off && rp[q].end == rp[kept - 1].end &&
+                !strcmp(rp[q].text, rp[kept - 1].text))
+                continue;
+            int ln = 1;
+            for (size_t i = 0; i < rp[q].off && i < u->len; i++) ln += u->text[i] == '\n';
+            iso_fmt(why, wn, "the design gives the elements that share the value at line %d (an alias or a "
+                    "merge key) different values", ln);
+            rc = 0;
+            goto out;
+        }
+        rp[kept++] = rp[q];
+    }
+    nr = kept;
     /* The name gets " (tuned)" at the end of its scalar. */
     size_t name_at = (size_t)-1;
     if (u->name_line) {

@@ -268,11 +268,73 @@ done:
     iso_spec_destroy(sp);
 }
 
+/* text with each (a, b) of subs applied once; NULL if one does not apply. */
+static char *edited(const char *path, const char *const (*subs)[2], size_t n)
+{
+    char *s = tu_read_file(tu_path(path));
+    for (size_t i = 0; s && i < n; i++) {
+        char *t = tu_replace(s, subs[i][0], subs[i][1]);
+        if (!t) tu_check(0, "edit %zu of %s applies", i, path);
+        free(s);
+        s = t;
+    }
+    return s;
+}
+
+#define ALL_BARS                                                                                                 \
+    {"\"DAVI-* vert\", \"DAVI-* lat\"], bounds", "\"*-* vert\", \"*-* lat\"], bounds"},                      \
+        {"\"DAVI-* vert\", \"DAVI-* lat\"], range", "\"*-* vert\", \"*-* lat\"], range"},                    \
+        {"\"DAVI-* long\"", "\"*-* long\""}, {"\"DAVI-*\"]", "\"*-*\"]"}
+
+/* One scalar read by two isolators (an alias *k, or a merge key <<: *davi)
+ * and varied by the design: one value in place (the two replacements at one
+ * offset crashed the writer: optimize --out was a segmentation fault). */
+static void shared_scalar_tests(void)
+{
+    static const char *const alias[][2] = {
+        {"    at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]\n", "    at: [[-1, -1, -1], [1, -1, -1]]\n"},
+        {"    K: \"95996.375 lbf/ft\"", "    K: &k \"95996.375 lbf/ft\""},
+        {"    rho: -8\n", "    rho: &r -8\n"},
+        {"\ndesign:\n", "\n  - {type: davi2d, name: AFT, relative_to: upper_cg, at: [[1, 1, -1], [-1, 1, -1]], K: *k,\n"
+                        "     Kx: \"5000000 lbf/ft\", rho: *r, j: 27, tune: N/rev}\ndesign:\n"},
+        ALL_BARS,
+    };
+    char *src = edited("problems/kaman1968/tune-case01.yaml", alias, sizeof alias / sizeof alias[0]);
+    char *out = tuned_at("two isolators sharing K and rho by aliases", src, 0.37, 1e-12);
+    if (out) {
+        tu_check(strstr(out, "The full form") == NULL, "aliases: written in place");
+        tu_check(strstr(out, "K: *k,") != NULL && strstr(out, "rho: *r,") != NULL, "aliases: the aliases stay");
+        tu_check(count(out, "rho: &r -") == 1, "aliases: the anchored rho is written once");
+    }
+    free(out);
+    free(src);
+    static const char *const merge[][2] = {
+        {"isolators:\n  - type: davi2d\n", "defaults:\n  davi: &davi {type: davi2d, relative_to: upper_cg, K: \"95996.375 lbf/ft\",\n"
+                                           "    Kx: \"5000000 lbf/ft\", rho: -8, j: 27, tune: N/rev}\nisolators:\n  - <<: *davi\n"},
+        {"    at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]\n", "    at: [[-1, -1, -1], [1, -1, -1]]\n"},
+        {"    rho: -8\n    j: 27\n", ""}, /* DAVI's rho and j from the base too */
+        {"\ndesign:\n", "\n  - {<<: *davi, name: AFT, at: [[1, 1, -1], [-1, 1, -1]]}\ndesign:\n"},
+        ALL_BARS,
+    };
+    src = edited("problems/kaman1968/tune-case01.yaml", merge, sizeof merge / sizeof merge[0]);
+    out = tuned_at("two isolators merging one base", src, 0.37, 1e-12);
+    if (out) tu_check(strstr(out, "  - {<<: *davi, name: AFT,") != NULL, "merge: the merge key stays");
+    free(out);
+    free(src);
+    /* K shared, varied on one of the two only: not one value (the full form), no crash. */
+    char *part = src = edited("problems/kaman1968/tune-case01.yaml", alias, 4);
+    out = tuned_at("an alias varied on one of its users", part, 0.37, 1e-12);
+    if (out) tu_check(strstr(out, "The full form") != NULL, "one user varied: the full form");
+    free(out);
+    free(src);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
     inplace_tests();
     bench_inplace();
+    shared_scalar_tests();
     char *text = evil_spec();
     iso_spec *sp = iso_spec_create(), *back = iso_spec_create();
     iso_problem *p = iso_problem_create();
