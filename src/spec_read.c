@@ -421,7 +421,7 @@ static void units_fail(spec_ctx *c, const ynode *n, iso_dimension d, double bare
 double spec_quantity_f(spec_ctx *c, const ynode *n, iso_dimension d, double bare_factor)
 {
     const char *s = spec_scalar(c, n, "a number");
-    char m[256], eb[96];
+    char m[512], eb[96];
     double v;
     if (n->len == 0) SPEC_FAIL(c, n, "expected a number, got an empty value");
     if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) {

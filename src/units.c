@@ -35,7 +35,28 @@ static const unit_def units[] = {
     {"cps", ISO_HZ, 0, 0, -1},
     {"rpm", ISO_RPM, 0, 0, -1},
     {"rad", 1.0, 0, 0, 0},
+    /* Spellings engineers write for the same units. */
+    {"lbs", ISO_LBF, 1, 1, -2},
+    {"MN", 1e6, 1, 1, -2},
+    {"sec", 1.0, 0, 0, 1},
+    {"hz", ISO_HZ, 0, 0, -1},
+    {"RPM", ISO_RPM, 0, 0, -1},
+    {"rev", ISO_HZ, 0, 0, 0}, /* one revolution, 2 pi rad: rev/min is rpm */
 };
+
+#define KNOWN_UNITS                                                                                          \
+    "kg slug lbm m cm mm ft in s sec ms min N kN MN lbf lb lbs kip Hz hz cps rpm RPM rad rev"
+#define UNIT_FORMS                                                                                           \
+    "a unit is names joined by '*', a space, '-' or a middle dot, one '/', and powers ^2, ^-1, 2, ²: "       \
+    "lbf/in, N s/m, lbf-s/in, slug ft^2, kg*m^2"
+
+/* A superscript digit (¹ ² ³ in UTF-8) at s: its value, else 0. */
+static int superscript_at(const char *s)
+{
+    const unsigned char *u = (const unsigned char *)s;
+    if (u[0] != 0xC2) return 0;
+    return u[1] == 0xB9 ? 1 : u[1] == 0xB2 ? 2 : u[1] == 0xB3 ? 3 : 0;
+}
 
 static const char *dim_name(iso_dimension d)
 {
@@ -64,7 +85,7 @@ static int parse_term(const char **p, int sign, double *factor, iso_dimension *d
     size_t len = 0;
     while (isalpha((unsigned char)s[len])) len++;
     if (len == 0) {
-        iso_fmt(msg, ms, "unit expected at \"%s\"", s);
+        iso_fmt(msg, ms, "unit expected at \"%s\" (%s)", s, UNIT_FORMS);
         return 0;
     }
     const unit_def *u = NULL;
@@ -72,9 +93,7 @@ static int parse_term(const char **p, int sign, double *factor, iso_dimension *d
         if (strlen(units[i].name) == len && strncmp(units[i].name, s, len) == 0) u = &units[i];
     if (!u) {
         iso_fmt(msg, ms,
-                "unknown unit \"%.*s\" (known: kg slug lbm m cm mm ft in s ms min N kN lbf lb kip "
-                "Hz cps rpm rad)",
-                (int)len, s);
+                "unknown unit \"%.*s\" (known, case-sensitive: " KNOWN_UNITS ")", (int)len, s);
         return 0;
     }
     s += len;
@@ -100,9 +119,13 @@ static int parse_term(const char **p, int sign, double *factor, iso_dimension *d
     } else if (isdigit((unsigned char)*s)) {
         ex = *s - '0';
         s++;
-    } else if ((unsigned char)s[0] == 0xC2 && ((unsigned char)s[1] == 0xB2 || (unsigned char)s[1] == 0xB3)) {
-        ex = (unsigned char)s[1] == 0xB2 ? 2 : 3;
+    } else if (superscript_at(s)) {
+        ex = superscript_at(s);
         s += 2;
+    } else if ((unsigned char)s[0] == 0xE2 && (unsigned char)s[1] == 0x81 && (unsigned char)s[2] == 0xBB &&
+               superscript_at(s + 3)) { /* superscript minus: ft⁻¹, s⁻² */
+        ex = -superscript_at(s + 3);
+        s += 5;
     }
     ex *= sign;
     *factor *= pow(u->factor, ex);
@@ -136,6 +159,9 @@ static int parse_unit(const char *s, double *factor, iso_dimension *dim, char *m
         }
         if (!parse_term(&s, sign, factor, dim, msg, ms)) return 0;
         any = 1;
+        /* A hyphen between two names is a product, as in lbf-s/in or
+         * slug-ft^2 (a minus sign only ever follows '^'). */
+        if (*s == '-' && isalpha((unsigned char)s[1])) s++;
     }
     if (!any) {
         iso_fmt(msg, ms, "empty unit");
@@ -179,6 +205,10 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
             iso_fmt(msg, ms, "expected a decimal number, got \"%s\"", text);
             return ISO_ERR_SPEC;
         }
+    if (*end == '_' && isdigit((unsigned char)end[1]) && end > s && isdigit((unsigned char)end[-1])) {
+        iso_fmt(msg, ms, "expected a number without digit separators ('_'), got \"%s\"", text);
+        return ISO_ERR_SPEC;
+    }
     if (!isfinite(v)) {
         iso_fmt(msg, ms, "number \"%s\" is out of range", text);
         return ISO_ERR_SPEC;
@@ -201,9 +231,10 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
     }
     /* A frequency written as 1/s (s^-1, /min) does not say cycles or
      * radians: it was read as rad/s, 2 pi from what "413 /min" means. */
-    if (expected.m == 0 && expected.l == 0 && expected.t == -1 && !strstr(end, "Hz") && !strstr(end, "cps") &&
-        !strstr(end, "rpm") && !strstr(end, "rad")) {
-        iso_fmt(msg, ms, "a frequency needs Hz, cps, rpm or rad/s: \"%s\" (an inverse time) could be cycles or "
+    if (expected.m == 0 && expected.l == 0 && expected.t == -1 && !strstr(end, "Hz") && !strstr(end, "hz") &&
+        !strstr(end, "cps") && !strstr(end, "rpm") && !strstr(end, "RPM") && !strstr(end, "rad") &&
+        !strstr(end, "rev")) {
+        iso_fmt(msg, ms, "a frequency needs Hz, cps, rpm or rad/s (or rev/min, rev/s): \"%s\" (an inverse time) could be cycles or "
                 "radians per unit time", text);
         return ISO_ERR_SPEC;
     }

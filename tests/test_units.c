@@ -90,6 +90,29 @@ int main(int argc, char **argv)
         iso_units_parse("95996.375 lbf/ft", STIFF, 1, &v, NULL, 0);
         tu_close(v / (LBF / FT), 95996.375, 1e-15, 0, "lbf/ft round trip");
     }
+    /* The spellings engineers write (hyphen products, plurals, superscript
+     * minus): each the same value as the canonical form. */
+    ok("12 lbf-s/in", DAMP, 1, 12 * LBF / 0.0254);
+    ok("12 lbf*s/in", DAMP, 1, 12 * LBF / 0.0254);
+    ok("12 lbf s/in", DAMP, 1, 12 * LBF / 0.0254);
+    ok("524 slug-ft^2", INERTIA, 1, 524 * SLUG * FT * FT);
+    ok("524 slug-ft2", INERTIA, 1, 524 * SLUG * FT * FT);
+    ok("524 lb-ft-s^2", INERTIA, 1, 524 * LBF * FT);
+    ok("95996.375 lbf ft\xe2\x81\xbb\xc2\xb9", STIFF, 1, 95996.375 * LBF / FT);
+    ok("32.2 ft s\xe2\x81\xbb\xc2\xb2", ACC, 1, 32.2 * FT);
+    ok("2000 lbs", FORCE, 1, 2000 * LBF);
+    ok("8000 lbs/in", STIFF, 1, 8000 * LBF / 0.0254);
+    ok("1.4 MN/m", STIFF, 1, 1.4e6);
+    ok("386.4 in/sec^2", ACC, 1, 386.4 * 0.0254);
+    ok("413 RPM", FREQ, 1, 413 * 2 * PI / 60);
+    ok("413 rev/min", FREQ, 1, 413 * 2 * PI / 60);
+    ok("6.9 rev/s", FREQ, 1, 6.9 * 2 * PI);
+    ok("28 hz", FREQ, 1, 2 * PI * 28);
+    ok("8000 lbf / in", STIFF, 1, 8000 * LBF / 0.0254);
+    bad("95_996.375 lbf/ft", STIFF, "digit separators");
+    bad("12 lbf-", FORCE, "unit expected");
+    bad("12 %", NONE, "a unit is names joined by");
+    bad("413 /min", FREQ, "rev/min");
     bad("12 ft", STIFF, "expected a stiffness (force/length), got a length");
     bad("3 lbf/ft", MASS, "expected a mass");
     bad("12 furlong", LEN, "unknown unit \"furlong\"");

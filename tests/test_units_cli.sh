@@ -87,5 +87,23 @@ if not n or any(e[dd] != 1e12 for h, dd in n if h == "N/rev"): print("notches", 
     check "solve --json: null only where not excited, notches at 1e12 listed" $? "\"$msg\"" "yaw null, notches 1e12"
 fi
 
+# Units written the ways engineers write them read as the canonical ones:
+# solve --json gives the same bytes (each spelling is the same factor).
+CASE01="$SRC/problems/kaman1968/case01.yaml"
+"$BIN" solve --json "$CASE01" >"$TMP/ref.json" 2>/dev/null
+spell() { # DESCRIPTION SED-EXPRESSION
+    sed "$2" "$CASE01" >"$TMP/spell.yaml"
+    "$BIN" solve --json "$TMP/spell.yaml" >"$TMP/spell.json" 2>"$TMP/err"
+    cmp -s "$TMP/ref.json" "$TMP/spell.json"
+    check "units spelt $1: solve --json is case01's" $? "$(head -c 300 "$TMP/err")$(diff "$TMP/ref.json" "$TMP/spell.json" | head -3)" "the same bytes"
+}
+spell "lbs/ft" 's|"95996.375 lbf/ft"|"95996.375 lbs/ft"|'
+spell "lb-ft^-1 and lbf ft⁻¹" 's|K: "95996.375 lbf/ft"|K: "95996.375 lb-ft^-1"|; s|Kx: "5000000 lbf/ft"|Kx: "5000000 lbf ft⁻¹"|'
+spell "slug-ft^2, slug-ft2, lb-ft-s^2" 's|{xx: 140, yy: 524, zz: 492}|{xx: "140 slug-ft^2", yy: "524 slug-ft2", zz: "492 lb-ft-s^2"}|'
+spell "RPM" 's|"413 rpm"|"413 RPM"|'
+spell "rev/min" 's|"413 rpm"|"413 rev/min"|'
+spell "ft/sec^2" 's|"32.2 ft/s^2"|"32.2 ft/sec^2"|'
+spell "lbs" 's|"4.1699 lbf"|"4.1699 lbs"|'
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
