@@ -44,6 +44,8 @@ typedef struct {
     jmp_buf jb;
     iso_status st;
     char path[128];
+    const ydoc *doc;   /* the tree (its alias and merge records) ... */
+    const ynode *root; /* ... and its root: where an error's path went through an alias */
     double len_f, mass_f; /* SI value of one bare length / mass unit */
     double gravity;
     double cg_upper[3], cg_lower[3], cg_aircraft[3];

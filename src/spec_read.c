@@ -103,6 +103,47 @@ iso_unit_system iso_spec_units(const iso_spec *s) { return s ? s->units : ISO_UN
 /* ------------------------------------------------------------------------ */
 /* Parser context and its one error exit                                    */
 
+/* The key path's way from the root to n: the via record (alias or merge
+ * key) of the last step when it leads to n itself (*last), else of the
+ * first step that went through one (*first); NULL when the path was written
+ * out (or does not parse: a key with '.' or '[' in it, a cut path). */
+static void path_vias(const spec_ctx *c, const ynode *n, const yvia **first, const yvia **last)
+{
+    *first = *last = NULL;
+    const ynode *cur = c->root;
+    const char *p = c->path;
+    const yvia *lv = NULL;
+    while (cur && *p) {
+        size_t slot;
+        const ynode *next = NULL;
+        if (*p == '[') {
+            char *e;
+            unsigned long i = strtoul(p + 1, &e, 10);
+            if (*e != ']' || cur->type != YN_SEQ || i >= cur->n) return;
+            slot = i;
+            next = cur->items[i];
+            p = e + 1;
+        } else {
+            if (*p == '.') p++;
+            size_t kl = strcspn(p, ".[");
+            if (cur->type != YN_MAP || kl == 0) return;
+            for (size_t i = 0; i < cur->n && !next; i++) {
+                const ynode *k = cur->items[2 * i];
+                if (k->type == YN_SCALAR && k->len == kl && !strncmp(k->str, p, kl)) {
+                    slot = 2 * i + 1;
+                    next = cur->items[slot];
+                }
+            }
+            if (!next) return;
+            p += kl;
+        }
+        lv = ydoc_via(c->doc, cur, slot);
+        if (lv && !*first) *first = lv;
+        cur = next;
+    }
+    if (cur == n && lv) *last = lv;
+}
+
 void spec_fail_at(spec_ctx *c, const ynode *n, iso_status st, const char *fmt, ...)
 {
     char what[ISO_MSG_MAX / 2];
@@ -114,6 +155,31 @@ void spec_fail_at(spec_ctx *c, const ynode *n, iso_status st, const char *fmt, .
     iso_fmt(L->file, sizeof L->file, "%s", c->file);
     L->line = n ? n->line : 0;
     L->column = n ? n->col : 0;
+    /* A value read through an alias or a merge key is written elsewhere: an
+     * error at the value an alias stands for points at the alias (where the
+     * key of the message is) and names the anchor; an error inside an
+     * aliased or merged mapping stays at the value and names the alias. */
+    const yvia *first, *last;
+    if (n && st != ISO_ERR_NOMEM && c->doc) {
+        path_vias(c, n, &first, &last);
+        size_t wl = strlen(what);
+        if (last && !last->merge && last->name[0]) {
+            iso_fmt(what + wl, sizeof what - wl, " (the value of the alias *%s, whose anchor &%s is at %d:%d)",
+                    last->name, last->name, n->line, n->col);
+            L->line = last->line;
+            L->column = last->col;
+        } else if (last || first) {
+            const yvia *v = last ? last : first;
+            if (v->merge && v->name[0])
+                iso_fmt(what + wl, sizeof what - wl, " (read through the merge key <<: *%s at %d:%d)", v->name,
+                        v->line, v->col);
+            else if (v->merge)
+                iso_fmt(what + wl, sizeof what - wl, " (read through the merge key << at %d:%d)", v->line, v->col);
+            else
+                iso_fmt(what + wl, sizeof what - wl, " (read through the alias *%s at %d:%d)", v->name, v->line,
+                        v->col);
+        }
+    }
     iso_fmt(L->key, sizeof L->key, "%s", c->path);
     if (st == ISO_ERR_NOMEM)
         iso_fmt(c->sp->msg, sizeof c->sp->msg, "out of memory");
@@ -828,6 +894,8 @@ iso_status iso_spec_load_string(iso_spec *s, const char *text, size_t len, const
     c->file = name;
     c->set = settings;
     c->st = ISO_OK;
+    c->doc = &doc;
+    c->root = doc.root;
     if (setjmp(c->jb) == 0) {
         parse_root(c, doc.root);
     }

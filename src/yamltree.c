@@ -27,17 +27,47 @@ static ynode *node_new(ydoc *d, yn_type t, const yaml_mark_t *mk)
 
 /* Append child as the next item slot (for maps: key, value, key, ...). The
  * slot count is kept in cap's companion n while building: n counts slots. */
-static int push_slot(ynode *parent, ynode *child)
+static int push_slot(ynode *parent, ynode *child, int via)
 {
     if (parent->n == parent->cap) {
         size_t nc = parent->cap ? 2 * parent->cap : 8;
         ynode **ni = iso_realloc(parent->items, nc * sizeof *ni);
         if (!ni) return 0;
         parent->items = ni;
+        int *nv = iso_realloc(parent->via, nc * sizeof *nv);
+        if (!nv) return 0;
+        parent->via = nv;
         parent->cap = nc;
     }
+    parent->via[parent->n] = via;
     parent->items[parent->n++] = child;
     return 1;
+}
+
+/* A new via record; its index + 1, or 0 out of memory. */
+static int via_new(ydoc *d, int line, int col, int merge, const char *name)
+{
+    if (d->n_via == d->cap_via) {
+        size_t nc = d->cap_via ? 2 * d->cap_via : 16;
+        yvia *nv = iso_realloc(d->vias, nc * sizeof *nv);
+        if (!nv) return 0;
+        d->vias = nv;
+        d->cap_via = nc;
+    }
+    yvia *v = &d->vias[d->n_via++];
+    v->line = line;
+    v->col = col;
+    v->merge = merge;
+    iso_fmt(v->name, sizeof v->name, "%s", name ? name : "");
+    return (int)d->n_via;
+}
+
+const yvia *ydoc_via(const ydoc *doc, const ynode *n, size_t slot)
+{
+    if (!doc || !n || n->type == YN_SCALAR || !n->via) return NULL;
+    size_t ns = n->type == YN_MAP ? 2 * n->n : n->n;
+    if (slot >= ns || n->via[slot] <= 0 || (size_t)n->via[slot] > doc->n_via) return NULL;
+    return &doc->vias[n->via[slot] - 1];
 }
 
 static char *dupstr(const char *s, size_t len)
@@ -63,7 +93,7 @@ static int is_merge_key(const ynode *k) { return k->type == YN_SCALAR && k->plai
 /* Resolve the merge keys of map m (its n still counts slots, its sources
  * are complete: their n counts pairs). Returns 0, 2 (an error at *bad: not
  * a mapping or a list of mappings), 3 (out of memory) or 4 (too large). */
-static int merge_map(ynode *m, const ynode **bad)
+static int merge_map(ydoc *d, ynode *m, const ynode **bad)
 {
     size_t nm = 0;
     for (size_t i = 0; i + 1 < m->n; i += 2) nm += is_merge_key(m->items[i]);
@@ -92,12 +122,20 @@ static int merge_map(ynode *m, const ynode **bad)
         *bad = m;
         return 4;
     }
-    ynode **out = iso_malloc((m->n + 2 * extra + 1) * sizeof *out);
-    if (!out) return 3;
+    size_t cap = m->n + 2 * extra + 1;
+    ynode **out = iso_malloc(cap * sizeof *out);
+    int *ov = iso_malloc(cap * sizeof *ov);
+    if (!out || !ov) {
+        free(out);
+        free(ov);
+        return 3;
+    }
     size_t o = 0;
     for (size_t i = 0; i + 1 < m->n; i += 2)
         if (!is_merge_key(m->items[i])) {
+            ov[o] = m->via[i];
             out[o++] = m->items[i];
+            ov[o] = m->via[i + 1];
             out[o++] = m->items[i + 1];
         }
     for (size_t i = 0; i + 1 < m->n; i += 2) {
@@ -107,18 +145,32 @@ static int merge_map(ynode *m, const ynode **bad)
         for (size_t k = 0; k < ns; k++) {
             ynode *src = v->type == YN_MAP ? v : v->items[k];
             src->aliased = 1;
+            /* Where the merged pairs came from: the alias (*base) that names
+             * the source, else the merge key itself. */
+            const yvia *a = ydoc_via(d, v->type == YN_MAP ? m : v, v->type == YN_MAP ? i + 1 : k);
+            int rec = a ? via_new(d, a->line, a->col, 1, a->name)
+                        : via_new(d, m->items[i]->line, m->items[i]->col, 1, NULL);
+            if (!rec) {
+                free(out);
+                free(ov);
+                return 3;
+            }
             for (size_t j = 0; j < src->n; j++) {
                 ynode *key = src->items[2 * j];
                 if (key->type == YN_SCALAR && has_key(out, o, key->str)) continue;
+                ov[o] = rec;
                 out[o++] = key;
+                ov[o] = rec;
                 out[o++] = src->items[2 * j + 1];
             }
         }
     }
     free(m->items);
+    free(m->via);
     m->items = out;
+    m->via = ov;
     m->n = o;
-    m->cap = m->n + 2 * extra + 1;
+    m->cap = cap;
     return 0;
 }
 
@@ -229,6 +281,7 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
             break;
         }
         ynode *made = NULL;    /* a finished node to attach to the parent */
+        int alias_via = 0;     /* its via record + 1 when an alias put it here */
         const char *anchor = NULL;
         switch (ev.type) {
         case YAML_STREAM_END_EVENT:
@@ -284,7 +337,7 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
             made = stack[--depth];
             if (made->type == YN_MAP) {
                 const ynode *bad = NULL;
-                int mr = merge_map(made, &bad);
+                int mr = merge_map(doc, made, &bad);
                 if (mr == 2) {
                     *line = bad->line;
                     *col = bad->col;
@@ -328,6 +381,8 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
             }
             target->aliased = 1;
             made = target;
+            alias_via = via_new(doc, (int)ev.start_mark.line + 1, (int)ev.start_mark.column + 1, 0, nm);
+            if (!alias_via) rc = 3;
             break;
         }
         default:
@@ -357,7 +412,7 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
                     total = made->weight;
                 } else {
                     ynode *par = stack[depth - 1];
-                    if (!push_slot(par, made)) rc = 3;
+                    if (!push_slot(par, made, alias_via)) rc = 3;
                     par->weight += made->weight;
                     if (rc == 0 && par->weight > max_nodes) {
                         *line = (int)ev.start_mark.line + 1;
@@ -410,9 +465,11 @@ void ydoc_free(ydoc *doc)
         free(doc->all[i]->items);
         free(doc->all[i]->used);
         free(doc->all[i]->anchor);
+        free(doc->all[i]->via);
         free(doc->all[i]);
     }
     free(doc->all);
+    free(doc->vias);
     memset(doc, 0, sizeof *doc);
 }
 

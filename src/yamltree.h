@@ -22,12 +22,23 @@ typedef struct ynode {
     size_t weight;          /* nodes in the subtree, aliases expanded */
     char *anchor;
     int aliased;            /* an alias (or a merge key) refers to it */
+    int *via;               /* per item slot: the ydoc's via record + 1 that put it there, or 0 */
 } ynode;
+
+/* How a slot got its node when not written there: an alias (*name at
+ * line:col), or a merge key (<<) at line:col, through *name if it named one. */
+typedef struct {
+    int line, col;
+    int merge;
+    char name[64];
+} yvia;
 
 typedef struct {
     ynode *root;
     ynode **all;            /* every node, for freeing */
     size_t n_all, cap_all;
+    yvia *vias;
+    size_t n_via, cap_via;
 } ydoc;
 
 /* YAML 1.1 merge keys are resolved while parsing: a mapping with "<<: *base"
@@ -40,6 +51,10 @@ typedef struct {
 int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *msg, size_t ms,
                int *line, int *col);
 void ydoc_free(ydoc *doc);
+
+/* The via record of item slot `slot` of container n (for a map, 2 i + 1 is
+ * pair i's value), or NULL when the node was written there. */
+const yvia *ydoc_via(const ydoc *doc, const ynode *n, size_t slot);
 
 /* Map lookup by key (marks the pair used); NULL if absent. */
 ynode *ymap_get(ynode *map, const char *key);
