@@ -282,17 +282,13 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
     ynode *x;
     if ((x = ymap_get(it, "total"))) {
         size_t old = spec_path_push(c, "total");
-        const char *t = spec_scalar(c, x, "true or false");
-        v->total = !strcmp(t, "true");
-        if (!v->total && strcmp(t, "false")) SPEC_FAIL(c, x, "expected true or false");
+        v->total = spec_bool(c, x);
         if (v->total && v->field != DV_K && v->field != DV_C) SPEC_FAIL(c, x, "total applies to K and C only");
         spec_path_pop(c, old);
     }
     if ((x = ymap_get(it, "mirror"))) {
         size_t old = spec_path_push(c, "mirror");
-        const char *t = spec_scalar(c, x, "true or false");
-        v->mirror = !strcmp(t, "true");
-        if (!v->mirror && strcmp(t, "false")) SPEC_FAIL(c, x, "expected true or false");
+        v->mirror = spec_bool(c, x);
         if (v->mirror && !DV_IS_COORD(v->field)) SPEC_FAIL(c, x, "mirror applies to x, y and z only");
         spec_path_pop(c, old);
     }

@@ -167,6 +167,8 @@ double spec_quantity(spec_ctx *c, const ynode *n, iso_dimension d);
 const char *spec_echo_qty(const spec_ctx *c, const ynode *n, iso_dimension d, char *buf, size_t bs);
 double spec_positive(spec_ctx *c, const ynode *n, iso_dimension d);
 double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d);
+/* true/false (YAML 1.1: also yes/no, on/off, y/n, plain). */
+int spec_bool(spec_ctx *c, const ynode *n);
 long spec_integer(spec_ctx *c, const ynode *n, long lo, long hi);
 /* [x, y, z] of dimension d. */
 void spec_vec3(spec_ctx *c, const ynode *n, iso_dimension d, double out[3]);

@@ -449,6 +449,36 @@ const char *spec_scalar(spec_ctx *c, const ynode *n, const char *what)
     return n->str;
 }
 
+int spec_bool(spec_ctx *c, const ynode *n)
+{
+    /* YAML 1.1's booleans (a plain scalar; quoted, only true and false). */
+    static const char *const yes[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON", "y", "Y"};
+    static const char *const no[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF", "n", "N"};
+    const char *t = spec_scalar(c, n, "true or false");
+    for (size_t i = 0; i < sizeof yes / sizeof yes[0]; i++) {
+        if ((n->plain || i == 0) && !strcmp(t, yes[i])) return 1;
+        if ((n->plain || i == 0) && !strcmp(t, no[i])) return 0;
+    }
+    char eb[96];
+    SPEC_FAIL(c, n, "expected true or false (or yes/no, on/off), got \"%s\"", spec_echo(t, eb, sizeof eb));
+}
+
+/* A plain 010 is octal in YAML 1.1 (8) and decimal in YAML 1.2 (10): refused,
+ * not read one way when the writer meant the other. */
+static void no_octal(spec_ctx *c, const ynode *n)
+{
+    if (!n->plain) return;
+    const char *s = n->str;
+    if (*s == '+' || *s == '-') s++;
+    if (s[0] != '0' || !isdigit((unsigned char)s[1])) return;
+    const char *q = s;
+    while (isdigit((unsigned char)*q)) q++;
+    if (*q) return; /* 0.5, 01.5, 007e3: decimal either way */
+    char eb[96];
+    SPEC_FAIL(c, n, "\"%s\" has a leading zero, which YAML 1.1 reads as octal: write it without the zero "
+              "(or quote it)", spec_echo(n->str, eb, sizeof eb));
+}
+
 double spec_bare(const spec_ctx *c, iso_dimension d)
 {
     double time_f = 1.0;
@@ -490,6 +520,7 @@ double spec_quantity_f(spec_ctx *c, const ynode *n, iso_dimension d, double bare
     char m[512], eb[96];
     double v;
     if (n->len == 0) SPEC_FAIL(c, n, "expected a number, got an empty value");
+    no_octal(c, n);
     if (iso_units_parse(s, d, bare_factor, &v, m, sizeof m) != ISO_OK) {
         if (strlen(s) > SPEC_ECHO_MAX) units_fail(c, n, d, bare_factor);
         SPEC_FAIL(c, n, "%s", m);
@@ -560,6 +591,7 @@ double spec_nonneg(spec_ctx *c, const ynode *n, iso_dimension d)
 long spec_integer(spec_ctx *c, const ynode *n, long lo, long hi)
 {
     const char *s = spec_scalar(c, n, "an integer");
+    no_octal(c, n);
     char *end;
     errno = 0;
     long v = strtol(s, &end, 10);

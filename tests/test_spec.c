@@ -1270,6 +1270,81 @@ static void test_merge_keys(void)
     iso_spec_destroy(sp);
 }
 
+/* f and g of the problem of text at its start shifted by 0.3 of each range. */
+static int eval_shifted(const char *text, const char *label, double *f, double *g, size_t gmax, size_t *m)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_problem *p = iso_problem_create();
+    int ok = 0;
+    iso_status st = load_mem(sp, text, label, NULL);
+    if (tu_check(st == ISO_OK, "%s: load: observed %s \"%s\"", label, status_name(st), iso_spec_message(sp)) &&
+        tu_check(iso_problem_setup(p, sp) == ISO_OK, "%s: setup: %s", label, iso_problem_message(p))) {
+        size_t n = iso_problem_n_vars(p);
+        *m = iso_problem_n_constraints(p);
+        double x[64], lo[64], hi[64];
+        if (tu_check(n <= 64 && *m <= gmax, "%s: %zu variables, %zu constraints", label, n, *m)) {
+            iso_problem_start(p, x);
+            iso_problem_bounds(p, lo, hi);
+            for (size_t k = 0; k < n; k++) x[k] += 0.3 * (hi[k] - x[k]);
+            ok = iso_problem_eval(p, x, f, NULL, g, NULL) == ISO_OK;
+        }
+    }
+    iso_problem_destroy(p);
+    iso_spec_destroy(sp);
+    return ok;
+}
+
+/* YAML 1.1's booleans (mirror: yes, total: on) read as true and false do
+ * (they were refused: "expected true or false"), and a plain number with a
+ * leading zero (YAML 1.1 octal) is refused, not read as decimal. */
+static void test_yaml11_scalars(void)
+{
+    char *src = tu_read_file(tu_path("problems/kaman1968/tune-case01-layout.yaml"));
+    const char *forms[][2] = {{"mirror: true", "mirror: yes"}, {"mirror: true", "mirror: On"},
+                              {"mirror: true", "mirror: 'true'"}};
+    double f0 = 0, g0[256], f1 = 0, g1[256];
+    size_t m0 = 0, m1 = 0;
+    if (src && eval_shifted(src, "tune-case01-layout", &f0, g0, 256, &m0))
+        for (size_t i = 0; i < sizeof forms / sizeof forms[0]; i++) {
+            char *a = tu_replace(src, forms[i][0], forms[i][1]), *b = a ? tu_replace(a, forms[i][0], forms[i][1]) : NULL;
+            if (b && eval_shifted(b, forms[i][1], &f1, g1, 256, &m1)) {
+                int same = m1 == m0 && f1 == f0;
+                for (size_t k = 0; same && k < m0; k++) same = g1[k] == g0[k];
+                tu_check(same, "%s reads as mirror: true (f %.17g vs %.17g, %zu vs %zu constraints)", forms[i][1], f1,
+                         f0, m1, m0);
+            }
+            free(a);
+            free(b);
+        }
+    /* no reads as false: the same refusal (a linked x needs mirror). */
+    char *a = src ? tu_replace(src, "mirror: true", "mirror: no") : NULL;
+    char *b = src ? tu_replace(src, "mirror: true", "mirror: false") : NULL;
+    if (a && b) {
+        iso_spec *sa = iso_spec_create(), *sb = iso_spec_create();
+        iso_status sta = load_mem(sa, a, "<l>", NULL), stb = load_mem(sb, b, "<l>", NULL);
+        tu_check(sta == stb && !strcmp(iso_spec_message(sa), iso_spec_message(sb)),
+                 "mirror: no reads as mirror: false: observed %s \"%s\", expected %s \"%s\"", status_name(sta),
+                 iso_spec_message(sa), status_name(stb), iso_spec_message(sb));
+        iso_spec_destroy(sa);
+        iso_spec_destroy(sb);
+    }
+    free(a);
+    free(b);
+    free(src);
+    iso_spec *sp = iso_spec_create();
+    const char *octal[][2] = {{"j: 27", "j: 033"}, {"blades: 2,", "blades: 02,"}, {"rho: -8", "rho: -010"}};
+    for (size_t i = 0; i < sizeof octal / sizeof octal[0]; i++) {
+        char *t = case01_with(&octal[i], 1);
+        iso_status st = t ? load_mem(sp, t, octal[i][1], NULL) : ISO_ERR_INVALID;
+        tu_check(st == ISO_ERR_SPEC && strstr(iso_spec_message(sp), "leading zero"),
+                 "%s is refused (octal in YAML 1.1): observed %s \"%s\"", octal[i][1], status_name(st),
+                 iso_spec_message(sp));
+        free(t);
+    }
+    CASE01_WITH("quoted \"027\" and 0.5e2 forms", {"j: 27", "j: \"027\""}, {"rho: -8", "rho: -0008.0"});
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1291,5 +1366,6 @@ int main(int argc, char **argv)
     test_typos();
     test_error_units();
     test_merge_keys();
+    test_yaml11_scalars();
     return tu_done();
 }
