@@ -304,6 +304,11 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
             }
             made->len = ev.data.scalar.length;
             made->plain = ev.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+            /* A block scalar (| or >) keeps its final line break: "27\n" is
+             * no number, and a name or a value never means one. */
+            if (ev.data.scalar.style == YAML_LITERAL_SCALAR_STYLE || ev.data.scalar.style == YAML_FOLDED_SCALAR_STYLE)
+                while (made->len && (made->str[made->len - 1] == '\n' || made->str[made->len - 1] == '\r'))
+                    made->str[--made->len] = 0;
             anchor = (const char *)ev.data.scalar.anchor;
             break;
         }

@@ -1345,6 +1345,15 @@ static void test_yaml11_scalars(void)
     iso_spec_destroy(sp);
 }
 
+/* Block scalars (| and >) keep a final line break; a number written so is
+ * the number (j: |\n 27 was refused: 'unit expected at "\n"'). */
+static void test_block_scalars(void)
+{
+    CASE01_WITH("numbers as block scalars", {"j: 27", "j: |\n      27"}, {"rho: -8", "rho: >\n      -8\n"},
+                {"K: \"95996.375 lbf/ft\"                  # each, vertical and lateral; total 383985.5 lbf/ft over 4",
+                 "K: >  # folded\n      95996.375 lbf/ft"}, {"blades: 2,", "blades: !!int 2,"});
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1367,5 +1376,6 @@ int main(int argc, char **argv)
     test_error_units();
     test_merge_keys();
     test_yaml11_scalars();
+    test_block_scalars();
     return tu_done();
 }
