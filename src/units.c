@@ -182,6 +182,11 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
     /* Only plain decimal numbers: strtod would also take hex, "inf" and "nan". */
     const char *q = s;
     if (*q == '+' || *q == '-') q++;
+    if (!memcmp(q, "\xE2\x88\x92", 3) || !memcmp(q, "\xE2\x80\x93", 3)) { /* U+2212 minus, U+2013 en dash */
+        iso_fmt(msg, ms, "expected a number, got \"%s\": its minus sign is a typographic one (U+%s); write '-'", text,
+                q[1] == '\x88' ? "2212" : "2013");
+        return ISO_ERR_SPEC;
+    }
     if (!isdigit((unsigned char)*q) && !(*q == '.' && isdigit((unsigned char)q[1]))) {
         iso_fmt(msg, ms, "expected a number%s, got \"%s\"",
                 expected.m || expected.l || expected.t ? " with an optional unit" : "", text);
@@ -205,8 +210,8 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
             iso_fmt(msg, ms, "expected a decimal number, got \"%s\"", text);
             return ISO_ERR_SPEC;
         }
-    if (*end == '_' && isdigit((unsigned char)end[1]) && end > s && isdigit((unsigned char)end[-1])) {
-        iso_fmt(msg, ms, "expected a number without digit separators ('_'), got \"%s\"", text);
+    if ((*end == '_' || *end == ',') && isdigit((unsigned char)end[1]) && end > s && isdigit((unsigned char)end[-1])) {
+        iso_fmt(msg, ms, "expected a number without digit separators ('%c'), got \"%s\"", *end, text);
         return ISO_ERR_SPEC;
     }
     if (!isfinite(v)) {

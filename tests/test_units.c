@@ -110,6 +110,8 @@ int main(int argc, char **argv)
     ok("28 hz", FREQ, 1, 2 * PI * 28);
     ok("8000 lbf / in", STIFF, 1, 8000 * LBF / 0.0254);
     bad("95_996.375 lbf/ft", STIFF, "digit separators");
+    bad("95,996.375 lbf/ft", STIFF, "digit separators (',')");
+    bad("\xE2\x88\x92" "8", NONE, "write '-'");
     bad("12 lbf-", FORCE, "unit expected");
     bad("12 %", NONE, "a unit is names joined by");
     bad("413 /min", FREQ, "rev/min");
