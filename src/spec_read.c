@@ -677,8 +677,14 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
         head[L - 4] = 0;
         double mult = 1;
         size_t hl = strlen(head);
+        /* "4 /rev", "2 N/rev", "2*N/rev" as "4/rev" and "2N/rev". */
+        while (hl > 0 && head[hl - 1] == ' ') head[--hl] = 0;
         int per_n = hl > 0 && head[hl - 1] == 'N';
         if (per_n) head[--hl] = 0;
+        if (per_n && hl > 0 && (head[hl - 1] == ' ' || head[hl - 1] == '*')) {
+            while (hl > 0 && (head[hl - 1] == ' ' || head[hl - 1] == '*')) head[--hl] = 0;
+            if (hl == 0) SPEC_FAIL(c, n, "bad harmonic \"%s\" (expected 1/rev, N/rev, 2N/rev, 8/rev, ...)", es);
+        }
         if (hl > 0) {
             char *end;
             /* decimal only, as every other number (strtod takes 0x2 too) */
@@ -702,7 +708,15 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
         SPEC_FAIL(c, n, "\"%s\" is %s%.6g rad/s: out of the range isotune accepts (%g to %g rad/s)",
                   es, isfinite(omega) ? "" : "above ", isfinite(omega) ? omega : SPEC_MAG_MAX,
                   SPEC_MAG_MIN, SPEC_MAG_MAX);
-    if (label) iso_fmt(label, lsz, "%s", s);
+    if (label) {
+        /* A harmonic's label without the spaces and '*' written in it
+         * ("2 * N/rev" is 2N/rev, its JSON key too). */
+        int rev = L >= 4 && strcmp(s + L - 4, "/rev") == 0;
+        size_t o = 0;
+        for (const char *p = s; *p && lsz && o + 1 < lsz; p++)
+            if (!rev || (*p != ' ' && *p != '*')) label[o++] = *p;
+        if (lsz) label[o] = 0;
+    }
     return omega;
 }
 

@@ -1354,6 +1354,31 @@ static void test_block_scalars(void)
                  "K: >  # folded\n      95996.375 lbf/ft"}, {"blades: 2,", "blades: !!int 2,"});
 }
 
+/* Harmonics written with spaces or '*' ("2 N/rev", "3*N/rev", "1 /rev") are
+ * 2N/rev, 3N/rev and 1/rev, labels too (they were refused: "bad harmonic"). */
+static void test_harmonic_spellings(void)
+{
+    static const char *const subs[][2] = {
+        {"hub: [0, 0, 2]", "harmonics: [1 /rev, 1N/rev, 2 N/rev, 3*N/rev, \"4 * N/rev\"]\nhub: [0, 0, 2]"}};
+    static const char *const want[] = {"1/rev", "1N/rev", "2N/rev", "3N/rev", "4N/rev"};
+    char *t = case01_with(subs, 1);
+    iso_spec *a = iso_spec_create(), *b = iso_spec_create();
+    iso_status st = t ? load_mem(b, t, "<harmonics>", NULL) : ISO_ERR_INVALID;
+    if (tu_check(st == ISO_OK, "harmonics with spaces: observed %s \"%s\"", status_name(st), iso_spec_message(b)) &&
+        tu_check(iso_spec_load_file(a, tu_path("problems/kaman1968/case01.yaml"), NULL) == ISO_OK, "case01 loads")) {
+        const iso_case *ca = iso_spec_case(a), *cb = iso_spec_case(b);
+        if (tu_check(cb->n_harmonics == 5 && ca->n_harmonics == 5, "5 harmonics (observed %zu)", (size_t)cb->n_harmonics))
+            for (size_t k = 0; k < 5; k++) {
+                tu_close(cb->harmonics[k].omega, ca->harmonics[k].omega, 1e-15, 0, "harmonic %zu", k);
+                tu_check(!strcmp(cb->harmonics[k].label, want[k]), "harmonic %zu label: observed \"%s\", expected \"%s\"",
+                         k, cb->harmonics[k].label, want[k]);
+            }
+    }
+    free(t);
+    iso_spec_destroy(a);
+    iso_spec_destroy(b);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1377,5 +1402,6 @@ int main(int argc, char **argv)
     test_merge_keys();
     test_yaml11_scalars();
     test_block_scalars();
+    test_harmonic_spellings();
     return tu_done();
 }
