@@ -37,6 +37,8 @@ static const unit_def units[] = {
     {"rad", 1.0, 0, 0, 0},
     /* Spellings engineers write for the same units. */
     {"lbs", ISO_LBF, 1, 1, -2},
+    {"kips", 1e3 * ISO_LBF, 1, 1, -2},
+    {"slugs", ISO_SLUG, 1, 0, 0},
     {"MN", 1e6, 1, 1, -2},
     {"sec", 1.0, 0, 0, 1},
     {"hz", ISO_HZ, 0, 0, -1},
@@ -45,7 +47,7 @@ static const unit_def units[] = {
 };
 
 #define KNOWN_UNITS                                                                                          \
-    "kg slug lbm m cm mm ft in s sec ms min N kN MN lbf lb lbs kip Hz hz cps rpm RPM rad rev"
+    "kg slug slugs lbm m cm mm ft in s sec ms min N kN MN lbf lb lbs kip kips Hz hz cps rpm RPM rad rev"
 #define UNIT_FORMS                                                                                           \
     "a unit is names joined by '*', a space, '-' or a middle dot, one '/', and powers ^2, ^-1, 2, ²: "       \
     "lbf/in, N s/m, lbf-s/in, slug ft^2, kg*m^2"

@@ -101,6 +101,8 @@ int main(int argc, char **argv)
     ok("95996.375 lbf ft\xe2\x81\xbb\xc2\xb9", STIFF, 1, 95996.375 * LBF / FT);
     ok("32.2 ft s\xe2\x81\xbb\xc2\xb2", ACC, 1, 32.2 * FT);
     ok("2000 lbs", FORCE, 1, 2000 * LBF);
+    ok("3 kips", FORCE, 1, 3000 * LBF);
+    ok("62.11 slugs", MASS, 1, 62.11 * SLUG);
     ok("8000 lbs/in", STIFF, 1, 8000 * LBF / 0.0254);
     ok("1.4 MN/m", STIFF, 1, 1.4e6);
     ok("386.4 in/sec^2", ACC, 1, 386.4 * 0.0254);
