@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 void iso_spec_settings_default(iso_spec_settings *s)
@@ -830,8 +831,9 @@ static void parse_root(spec_ctx *c, ynode *root)
     if ((v = spec_get(c, root, T, "units"))) {
         size_t old = spec_path_push(c, "units");
         const char *u = spec_scalar(c, v, "imperial or si");
-        if (!strcmp(u, "imperial")) s->units = ISO_UNITS_IMPERIAL;
-        else if (!strcmp(u, "si")) s->units = ISO_UNITS_SI;
+        /* Any case: "SI" is how the system is usually written. */
+        if (!strcasecmp(u, "imperial")) s->units = ISO_UNITS_IMPERIAL;
+        else if (!strcasecmp(u, "si")) s->units = ISO_UNITS_SI;
         else SPEC_FAIL(c, v, "expected imperial or si, got \"%s\"", u);
         spec_path_pop(c, old);
     }

@@ -1341,6 +1341,7 @@ static void test_yaml11_scalars(void)
                  iso_spec_message(sp));
         free(t);
     }
+    CASE01_WITH("units: Imperial", {"units: imperial", "units: Imperial"});
     CASE01_WITH("quoted \"027\" and 0.5e2 forms", {"j: 27", "j: \"027\""}, {"rho: -8", "rho: -0008.0"});
     iso_spec_destroy(sp);
 }
