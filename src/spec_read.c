@@ -699,6 +699,13 @@ double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *labe
         if (per_n) mult *= c->sp->cas.blades;
         omega = mult * c->sp->cas.rotor_omega;
     } else {
+        /* Neither a harmonic nor a frequency: say that both were possible
+         * ("4/rv" is a harmonic misspelt more often than a unit). */
+        double w;
+        char um[256];
+        if (n->len > 0 && L <= SPEC_ECHO_MAX && iso_units_parse(s, SPEC_D_FREQ, bare_f, &w, um, sizeof um) != ISO_OK)
+            SPEC_FAIL(c, n, "expected a harmonic (1/rev, N/rev, 2N/rev, 8/rev, ...) or a frequency (\"28 Hz\", "
+                      "\"413 rpm\"): %s", um);
         omega = spec_quantity_f(c, n, SPEC_D_FREQ, bare_f);
     }
     if (!(omega > 0)) SPEC_FAIL(c, n, "frequency must be positive (got \"%s\")", es);

@@ -1,0 +1,29 @@
+# expect-status: ISO_ERR_SPEC
+# expect-exit: 2
+# expect-where: 18:27
+# expect-key: harmonics[2]
+# expect-message: expected a harmonic (1/rev, N/rev, 2N/rev, 8/rev, ...) or a frequency
+# defect: 4N/rv was refused with only 'unknown unit "rv"', as if a unit had been meant
+isotune: 1
+units: imperial
+gravity: "32.2 ft/s^2"
+rotor: {blades: 2, speed: "413 rpm"}
+aircraft:
+  mass: "62.11 slug"
+  inertia: {xx: 140, yy: 524, zz: 492}
+upper:
+  mass: "12.42 slug"
+  inertia: {xx: 3.56, yy: 3.6, zz: 0.13}
+  cg: [0, 0, 1.5]
+harmonics: [1/rev, N/rev, 4N/rv]
+hub: [0, 0, 2]
+isolators:
+  - type: davi2d
+    name: DAVI
+    relative_to: upper_cg
+    at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]
+    K: "95996.375 lbf/ft"
+    Kx: "5000000 lbf/ft"
+    rho: -8
+    j: 27
+    weight: "4.1699 lbf"
