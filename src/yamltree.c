@@ -93,7 +93,7 @@ static int is_merge_key(const ynode *k) { return k->type == YN_SCALAR && k->plai
 /* Resolve the merge keys of map m (its n still counts slots, its sources
  * are complete: their n counts pairs). Returns 0, 2 (an error at *bad: not
  * a mapping or a list of mappings), 3 (out of memory) or 4 (too large). */
-static int merge_map(ydoc *d, ynode *m, const ynode **bad)
+static int merge_map(ydoc *d, ynode *m, const ynode **bad, const char **bad_what)
 {
     size_t nm = 0;
     for (size_t i = 0; i + 1 < m->n; i += 2) nm += is_merge_key(m->items[i]);
@@ -102,17 +102,22 @@ static int merge_map(ydoc *d, ynode *m, const ynode **bad)
     for (size_t i = 0; i + 1 < m->n; i += 2) {
         if (!is_merge_key(m->items[i])) continue;
         ynode *v = m->items[i + 1];
+        /* An error is put at the "<<" key, where the merge is written (the
+         * value may be an alias of a node far away); *bad_what says what
+         * was found. */
         if (v->type == YN_MAP) extra += v->n;
         else if (v->type == YN_SEQ) {
             for (size_t k = 0; k < v->n; k++) {
                 if (v->items[k]->type != YN_MAP) {
-                    *bad = v->items[k];
+                    *bad = m->items[i];
+                    *bad_what = v->items[k]->type == YN_SCALAR ? "a list with a scalar in it" : "a list with a list in it";
                     return 2;
                 }
                 extra += v->items[k]->n;
             }
         } else {
-            *bad = v;
+            *bad = m->items[i];
+            *bad_what = "a scalar";
             return 2;
         }
     }
@@ -342,12 +347,13 @@ int ydoc_parse(ydoc *doc, const char *text, size_t len, size_t max_nodes, char *
             made = stack[--depth];
             if (made->type == YN_MAP) {
                 const ynode *bad = NULL;
-                int mr = merge_map(doc, made, &bad);
+                const char *bad_what = "";
+                int mr = merge_map(doc, made, &bad, &bad_what);
                 if (mr == 2) {
                     *line = bad->line;
                     *col = bad->col;
                     iso_fmt(msg, ms, "a merge key (<<) takes a mapping or a list of mappings (e.g. <<: *base), "
-                            "got a %s", bad->type == YN_SCALAR ? "scalar" : "list");
+                            "got %s", bad_what);
                     rc = 2;
                     break;
                 }

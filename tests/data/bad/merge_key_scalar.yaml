@@ -1,6 +1,6 @@
 # expect-status: ISO_ERR_SPEC
 # expect-exit: 2
-# expect-where: 20:9
+# expect-where: 20:5
 # expect-key:
 # expect-message: a merge key (<<) takes a mapping or a list of mappings
 # defect: a merge key whose value is a scalar (<<: davi2d), not a mapping (<<: *base)

@@ -1,0 +1,29 @@
+# expect-status: ISO_ERR_SPEC
+# expect-exit: 2
+# expect-where: 26:5
+# expect-key:
+# expect-message: a merge key (<<) takes a mapping or a list of mappings (e.g. <<: *base), got a list with a scalar in it
+# defect: <<: *h where &h is the hub's point list: reported at the << key where the merge is written, not at the anchored list
+isotune: 1
+units: imperial
+gravity: "32.2 ft/s^2"
+rotor: {blades: 2, speed: "413 rpm"}
+aircraft:
+  mass: "62.11 slug"
+  inertia: {xx: 140, yy: 524, zz: 492}
+upper:
+  mass: "12.42 slug"
+  inertia: {xx: 3.56, yy: 3.6, zz: 0.13}
+  cg: [0, 0, 1.5]
+hub: &h [0, 0, 2]
+isolators:
+  - type: davi2d
+    name: DAVI
+    relative_to: upper_cg
+    at: [[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1]]
+    K: "95996.375 lbf/ft"
+    Kx: "5000000 lbf/ft"
+    <<: *h
+    rho: -8
+    j: 27
+    weight: "4.1699 lbf"
