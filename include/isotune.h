@@ -995,6 +995,11 @@ typedef struct {
                                        model: its history and figures are 0) */
     double *steady_deflection_m, *vibratory_deflection_m, *vibratory_bound_m, *travel_m;
     double steady_pitch_rad, vibratory_pitch_rad, vibratory_bound_pitch_rad, travel_pitch_rad;
+    /** Per element: the signed deflection d at the largest |d| of the run
+     *  (travel_m = |excursion_m|). Its sign can differ from the steady
+     *  figure's: after a short pulse the ringing's largest lobe can be on
+     *  the other side. */
+    double *excursion_m;
     /** Overall: the element with the largest |steady| (in the model), and its
      *  figures; elements within tie_rel_tol of each other (symmetric twins) are
      *  ties, and the first of them governs. */
@@ -1064,8 +1069,8 @@ const iso_spec_transient *iso_spec_transient_section(const iso_spec *spec);
  *     static deflection of iso_solution);
  *   envelope_m = ISO_TRAVEL_ENVELOPE_G x static_1g_m: the top of the 0-2 g
  *     steady envelope (0 g gives 0);
- *   gust_up_m, gust_down_m: the run's largest excursion (the sign of its
- *     steady figure times its travel), scaled by the model's linearity from
+ *   gust_up_m, gust_down_m: the run's largest excursion (excursion_m, the
+ *     signed d at the largest |d|), scaled by the model's linearity from
  *     the run's load factor n to ISO_TRAVEL_GUST_UP_G / _DOWN_G (the 1968
  *     tables' +3.0 / -0.5 g, applied as the run's input shape);
  *   required_m: the largest |.| of the three;

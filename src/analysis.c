@@ -263,7 +263,11 @@ iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
     out->static_1g_m = ds * m->el[i].dir[2];
     if (m->el[i].dir[2] == 0) out->static_1g_m = 0;
     out->envelope_m = ISO_TRAVEL_ENVELOPE_G * out->static_1g_m;
-    double peak = r->travel_m[i] * (r->steady_deflection_m[i] < 0 ? -1.0 : 1.0);
+    /* The signed extreme of the run, not the steady figure's sign times the
+     * travel: the two differ where the largest lobe is the ringing's on the
+     * other side (a pulse short against the period). */
+    double peak = r->excursion_m ? r->excursion_m[i]
+                                 : r->travel_m[i] * (r->steady_deflection_m[i] < 0 ? -1.0 : 1.0);
     out->gust_up_m = ISO_TRAVEL_GUST_UP_G / n_run * peak;
     out->gust_down_m = ISO_TRAVEL_GUST_DOWN_G / n_run * peak;
     out->required_m = fmax(fabs(out->envelope_m), fmax(fabs(out->gust_up_m), fabs(out->gust_down_m)));

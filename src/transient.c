@@ -384,6 +384,7 @@ void iso_transient_result_free(iso_transient_result *r)
     free(r->vibratory_deflection_m);
     free(r->vibratory_bound_m);
     free(r->travel_m);
+    free(r->excursion_m);
     memset(r, 0, sizeof *r);
 }
 
@@ -778,8 +779,9 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
     out->vibratory_deflection_m = iso_calloc(ne ? ne : 1, sizeof(double));
     out->vibratory_bound_m = iso_calloc(ne ? ne : 1, sizeof(double));
     out->travel_m = iso_calloc(ne ? ne : 1, sizeof(double));
+    out->excursion_m = iso_calloc(ne ? ne : 1, sizeof(double));
     if (!out->in_model || !out->steady_deflection_m || !out->vibratory_deflection_m ||
-        !out->vibratory_bound_m || !out->travel_m) {
+        !out->vibratory_bound_m || !out->travel_m || !out->excursion_m) {
         iso_fmt(t->msg, sizeof t->msg, "out of memory");
         return fail(out, ISO_ERR_NOMEM);
     }
@@ -1146,8 +1148,8 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
                 if (vb_v != 0)
                     vb_v = refine_all(t, co, held, s.input, T, nr, dt, T, tmax, &cl[1], vb_v,
                                       window, tol);
-                if (s.input == ISO_TRANSIENT_SIN2)
-                    tr_v = fmax(fabs(st_v), fabs(vb_v)); /* the two ranges cover the run */
+                if (s.input == ISO_TRANSIENT_SIN2) /* the two ranges cover the run */
+                    tr_v = fabs(vb_v) > fabs(st_v) ? vb_v : st_v; /* signed (held = 0) */
                 else if (tr_v != 0)
                     tr_v = refine_all(t, co, 0, s.input, T, nr, dt, 0, tmax, &cl[2], tr_v,
                                       window, tol);
@@ -1164,6 +1166,7 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
             out->vibratory_deflection_m[i] = fabs(vb_v);
             out->vibratory_bound_m[i] = bound;
             out->travel_m[i] = fabs(tr_v);
+            out->excursion_m[i] = tr_v;
         } else {
             out->steady_pitch_rad = st_v;
             out->vibratory_pitch_rad = fabs(vb_v);

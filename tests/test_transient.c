@@ -1246,6 +1246,78 @@ out:
     iso_spec_destroy(sp);
 }
 
+/* The travel check's gusts take the sign of the run's largest excursion.
+ * Case 17 (offset cg), all DOF, a 0.02 s pulse (shorter than the periods):
+ * the longitudinal springs' steady figure is positive (+1.17e-6 m), but
+ * their largest lobe is the ringing's negative one (-1.42e-6 m against
+ * +1.34e-6 m). The gusts were the steady figure's sign times the travel,
+ * +1.42e-6 m at +3.0 g: a deflection of the wrong sign. */
+static void test_travel_sign(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load_case("problems/kaman1968/case17.yaml", &sp, &m)) goto out;
+    const iso_case *c = iso_spec_case(sp);
+    iso_transient *t = iso_transient_create();
+    for (int w = 0; w < 3; w++) {
+        iso_transient_settings s;
+        iso_transient_settings_default(&s);
+        s.duration_s = 0.02;
+        s.load_factor_g = 3.0;
+        s.dofs = ISO_TRANSIENT_DOF_ALL;
+        if (w == 1) s.refine_peaks = 0;
+        if (w == 2) {
+            s.method = ISO_TRANSIENT_NEWMARK;
+            s.steps_per_period = 80;
+        }
+        const char *lbl = w == 0 ? "modal" : w == 1 ? "modal, sampled" : "newmark";
+        iso_transient_result r;
+        if (run(t, m, c, &s, &r, "case 17 0.02 s pulse") != ISO_OK) {
+            iso_transient_result_free(&r);
+            continue;
+        }
+        long lg = iso_model_find_element(m, "DAVI-1 long");
+        int opposite = 0;
+        for (size_t i = 0; i < r.n_elements; i++) {
+            if (!r.in_model[i] || r.travel_m[i] < 1e-12) continue;
+            const double *h = r.deflection_m + i * r.n_steps;
+            double hi = 0, lo = 0;
+            for (size_t k = 0; k < r.n_steps; k++) {
+                hi = fmax(hi, h[k]);
+                lo = fmin(lo, h[k]);
+            }
+            double ex = r.excursion_m[i];
+            tu_close(fabs(ex), r.travel_m[i], 0, 0, "%s %s: |excursion| = travel", lbl,
+                     iso_model_element(m, i)->name);
+            /* Where the sampled lobes differ by 1 %, the excursion is on the larger side. */
+            if (fabs(hi + lo) > 0.01 * (hi - lo))
+                tu_check((ex > 0) == (hi > -lo), "%s %s: excursion %.4e on the side of the larger lobe "
+                         "(sampled %.4e, %.4e)", lbl, iso_model_element(m, i)->name, ex, hi, lo);
+            if ((ex < 0) != (r.steady_deflection_m[i] < 0)) opposite++;
+            iso_travel_check tc;
+            if (tu_check(iso_transient_travel(m, c, &r, i, 0, &tc) == ISO_OK, "travel check")) {
+                tu_close(tc.gust_up_m, ex, 1e-15, 0, "%s %s: +3.0 g gust = the excursion at +3 g", lbl,
+                         iso_model_element(m, i)->name);
+                tu_close(tc.gust_down_m, -ex / 6, 1e-15, 0, "%s %s: -0.5 g gust = -1/6 of it", lbl,
+                         iso_model_element(m, i)->name);
+            }
+        }
+        if (tu_check(lg >= 0, "DAVI-1 long")) {
+            size_t i = (size_t)lg;
+            tu_check(r.steady_deflection_m[i] > 0 && r.excursion_m[i] < 0,
+                     "%s DAVI-1 long: steady %+.4e m, largest excursion %+.4e m (the ringing's "
+                     "negative lobe)", lbl, r.steady_deflection_m[i], r.excursion_m[i]);
+        }
+        tu_check(opposite >= 4, "%s: %d elements whose extreme is opposite to their steady figure",
+                 lbl, opposite);
+        iso_transient_result_free(&r);
+    }
+    iso_transient_destroy(t);
+out:
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1261,6 +1333,7 @@ int main(int argc, char **argv)
     test_dual_bar();
     test_settings_and_api();
     test_travel_and_reports();
+    test_travel_sign();
     test_api_limits();
     return tu_done();
 }
