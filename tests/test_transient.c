@@ -1318,6 +1318,50 @@ out:
     iso_spec_destroy(sp);
 }
 
+/* The ramp's quasi-static deflection at 1 g is the travel quantity's
+ * delta_1 (docs/spec.md, "travel"; objective.c, iso_qv_travel), exactly:
+ *     delta_1 = g (m_S / m_z) (m_F + sum_bars M rho e_z^2) / K_v,
+ * m_z = m_R + m_F + sum_bars M e_z^2. Case 33: 0.045453 in (docs/transient.md
+ * printed 0.04544), against the static deflection's 0.050002 in. */
+static void test_ramp_quasi_static(void)
+{
+    iso_spec *sp;
+    iso_model *m;
+    if (!load33(&sp, &m)) goto out;
+    const iso_case *c = iso_spec_case(sp);
+    const iso_model_def *d = iso_spec_model_def(sp);
+    double mS = d->upper.mass + d->lower.mass, mz = mS, B = d->lower.mass, Kv = 0;
+    for (size_t e = 0; e < iso_model_n_elements(m); e++) {
+        const iso_element *el = iso_model_element(m, e);
+        double ez2 = el->dir[2] * el->dir[2];
+        Kv += el->k * ez2;
+        if (el->kind == ISO_ELEMENT_SPRING) continue;
+        mz += el->mass * ez2;
+        B += el->mass * el->rho * ez2;
+    }
+    double d1 = c->gravity * (mS / mz) * B / Kv;
+    tu_close(d1 / IN, 0.045453, 1e-5, 0, "case 33: delta_1 %.6f in", d1 / IN);
+    iso_transient *t = iso_transient_create();
+    for (int dofs = 0; dofs < 2; dofs++) {
+        iso_transient_settings s;
+        iso_transient_settings_default(&s);
+        s.input = ISO_TRANSIENT_RAMP;
+        s.duration_s = 0.6;
+        s.load_factor_g = 1.0;
+        s.dofs = (iso_transient_dofs)dofs;
+        s.histories = 0;
+        iso_transient_result r;
+        if (run(t, m, c, &s, &r, "case 33 ramp 1 g") == ISO_OK)
+            tu_close(r.steady_m, d1, 1e-12, 0, "case 33 ramp 1 g %s: quasi-static %.6f in = delta_1",
+                     dofs ? "z/pitch" : "all DOF", r.steady_m / IN);
+        iso_transient_result_free(&r);
+    }
+    iso_transient_destroy(t);
+out:
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1334,6 +1378,7 @@ int main(int argc, char **argv)
     test_settings_and_api();
     test_travel_and_reports();
     test_travel_sign();
+    test_ramp_quasi_static();
     test_api_limits();
     return tu_done();
 }
