@@ -697,6 +697,9 @@ iso_status iso_report_transient_json(FILE *out, const iso_spec *spec, const iso_
         ADD(x, "vibratory_deflection_m", NUM(r->vibratory_deflection_m[i]));
         ADD(x, "vibratory_bound_m", NUM(r->vibratory_bound_m[i]));
         ADD(x, "travel_m", NUM(r->travel_m[i]));
+        /* signed: after a short pulse the largest swing can be the ringing
+         * on the other side of zero from the steady figure */
+        ADD(x, "excursion_m", NUM(r->excursion_m[i]));
         iso_travel_check tc;
         if (r->in_model[i] && spec &&
             iso_transient_travel(model, iso_spec_case(spec), r, i, allowed_travel_m, &tc) == ISO_OK) {

@@ -852,6 +852,8 @@ for i in vert:
     if abs(t["gust_minus_0_5g_m"] + d["steady_deflection_m"] / 6) > 1e-15: e.append("gust -0.5 g != -1/6 of +3 g")
     if abs(t["envelope_2g_m"] - 2 * t["static_1g_m"]) > 1e-18: e.append("envelope != 2 x static")
     if t["status"] is not None or t["allowed_m"] is not None: e.append("a travel status without an allowed travel")
+for i in iso:
+    if abs(abs(i["excursion_m"]) - i["travel_m"]) > 0: e.append("|excursion_m| != travel_m at %s" % i["name"])
 h = d["history"]
 if len(h["time_s"]) != s["steps"] or len(h["isolators"]) != 4 or any(len(x["deflection_m"]) != s["steps"] for x in h["isolators"]):
     e.append("history sizes")
@@ -861,6 +863,23 @@ if e: print("; ".join(e)); sys.exit(1)
     check "transient case 33 +3 g JSON: published rows, library figures, travel, history" $? "$msg" "within tolerances"
 else
     check "transient case 33 +3 g --json exits 0" "$rc" "$rc ($err)" 0
+fi
+# After a short pulse the largest swing of case 17's DAVI-1 long is the
+# ringing on the other side of zero (steady +1.17e-6 m, history down to
+# -1.42e-6 m): excursion_m keeps that sign, and the +3 g gust takes it.
+run transient "$SRC/problems/kaman1968/case17.yaml" --input sin2 --duration 0.02 --load-g 3 --dofs all --json
+if [ "$rc" = 0 ] && [ $have_python = 1 ]; then
+    printf '%s\n' "$out" >"$TMP/t17.json"
+    msg=$(py '
+x = [i for i in d["isolators"] if i["name"] == "DAVI-1 long"][0]
+lo = min([h for h in d["history"]["isolators"] if h["name"] == "DAVI-1 long"][0]["deflection_m"])
+e = []
+if not (x["steady_deflection_m"] > 0 and x["excursion_m"] < 0): e.append("signs %g %g" % (x["steady_deflection_m"], x["excursion_m"]))
+if abs(x["excursion_m"] - lo) > 1e-3 * abs(lo): e.append("excursion %g vs history min %g" % (x["excursion_m"], lo))
+if x["travel_check"]["gust_plus_3g_m"] != x["excursion_m"]: e.append("gust %g" % x["travel_check"]["gust_plus_3g_m"])
+if e: print("; ".join(e)); sys.exit(1)
+' "$TMP/t17.json")
+    check "transient --json: excursion_m is signed (the ringing past zero), the +3 g gust takes it" $? "$msg" ""
 fi
 run transient "$CASE33" --input sin2 --duration 0.6 --load-g -0.5 --json
 echo "$out" >"$TMP/t33m.json"
