@@ -177,6 +177,20 @@ static double cobyla_ftol(nlopt_algorithm alg, const iso_opt_settings *s)
     return alg == NLOPT_LN_COBYLA ? 0.0 : s->ftol_rel;
 }
 
+/* NLopt 2.7.1's MMA solves a dual subproblem (one variable per constraint)
+ * at every outer iteration with up to 100,000 evaluations of its own
+ * (dual_maxeval) to ftol_rel 1e-14, and only max_seconds bounds the sum. On
+ * a design with many constraints that dual rarely converges: a compound
+ * from `isotune new` (12,000 lb, 5 blades, 58 constraints over two
+ * conditions) spent the whole 60 s max_seconds in it after about 400
+ * evaluations, and each run stopped elsewhere (725.0, 726.3, 726.4, 237.6 N
+ * of bar weight on five runs of the same spec). With 3000 dual evaluations
+ * it ends optimal at 81.770 N (SLSQP's optimum) in 732 evaluations and
+ * 3.4 s, the same every run; of the bundled tuning problems only
+ * tune-case04 changes (28 -> 13 evaluations, the same optimum to 10
+ * digits). */
+#define OPT_MMA_DUAL_MAXEVAL 3000.0
+
 /* One nlopt_optimize run from x (updated in place). Returns NLopt's code;
  * errmsg receives NLopt's own message, if any. */
 static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase *ph,
@@ -204,6 +218,7 @@ static nlopt_result nl_run(opt_ctx *c, const iso_opt_settings *s, const nl_phase
     NL_TRY(nlopt_set_ftol_rel(opt, cobyla_ftol(ph->alg, s)));
     NL_TRY(nlopt_set_maxeval(opt, ph->maxeval));
     NL_TRY(nlopt_set_maxtime(opt, ph->maxtime));
+    if (ph->alg == NLOPT_LD_MMA) NL_TRY(nlopt_set_param(opt, "dual_maxeval", OPT_MMA_DUAL_MAXEVAL));
     if (ph->feasibility) NL_TRY(nlopt_set_stopval(opt, 0.0)); /* v = 0: strictly feasible */
     if (s->population > 0 && (ph->alg == NLOPT_GN_ISRES || ph->alg == NLOPT_G_MLSL_LDS))
         NL_TRY(nlopt_set_population(opt, (unsigned)s->population));

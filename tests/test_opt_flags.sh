@@ -67,5 +67,17 @@ check "UH-60 class: no flat direction, Kx at its upper bound" $? "$msg" "none, u
 ! grep -q '^  flat' "$TMP/uh60.txt" && grep -Eq '^  Kx .*\(at upper bound\)$' "$TMP/uh60.txt"
 check "UH-60 class text: no flat line, Kx at upper bound" $? "$(sed -n 5,12p "$TMP/uh60.txt" | tr '\n' '|')" "no flat"
 
+# MMA on a design with many constraints ends on its own tests, not on the
+# wall clock: its dual subproblem is bounded (src/opt_nlopt.c), so the run
+# is deterministic. Before, it used the whole max_seconds (here 30 s) after
+# about 400 evaluations and stopped at 725-727 N, a different one each run.
+MMA="$SRC/tests/data/design/mma-compound-new12000.yaml"
+"$BIN" optimize "$MMA" --json >"$TMP/mma1.json" 2>/dev/null
+"$BIN" optimize "$MMA" --json >"$TMP/mma2.json" 2>/dev/null
+msg=$(json_check "$TMP/mma1.json" '"max_seconds" not in d["reason"]' 'd["seconds"] < 25' \
+    'd["status"] in ("optimal", "feasible")' 'abs(d["objective_value"] - 81.76998909552219) < 1e-4 * 81.77' \
+    '(lambda e: (e.pop("seconds"), e)[1])(json.load(open(sys.argv[1]))) == (lambda e: (e.pop("seconds"), e)[1])(json.load(open(sys.argv[1].replace("mma1", "mma2"))))')
+check "MMA, 58 constraints: no time-limit stop, SLSQP's optimum, the same on rerun" $? "$msg" "81.770 N twice"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
