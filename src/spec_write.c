@@ -467,6 +467,32 @@ static int inplace_text(const iso_design_view *o, wbuf *w, char *why, size_t wn,
         newv[i] = l1;
         chg[i] = 1;
     }
+    /* A range: [lo, hi] multiplies the start value, and the tuned spec starts
+     * at the optimum: its factors are rewritten, f * v0 / v, so that the
+     * bounds stay the source's. Kept as written, they scaled the tuned value,
+     * and a variable that ended on its range bound got a wider box: a_si's
+     * Kf on range [0.3, 1.05], 124.24 N at the bound, re-optimized to
+     * 113.33 N from its own --out spec. The factors keep the start inside
+     * (low <= 1 <= high) against rounding. */
+    for (size_t k = 0; d0 && rc == 1 && k < d0->n_vars && k < o->nv; k++) {
+        const design_var *dv = &d0->vars[k], *nx = k + 1 < d0->n_vars ? &d0->vars[k + 1] : NULL;
+        double x0 = dv->v0, x1 = o->v[k];
+        if (x1 == x0 || x0 == 0 || x1 == 0 || (x0 < 0) != (x1 < 0)) continue;
+        long ir[2] = {-1, -1};
+        for (size_t i = 0; i < u->n; i++) {
+            const su_note *t = &u->notes[i];
+            if (t->item != -1 || strcmp(t->key, "range")) continue;
+            if (t->line < dv->line || (t->line == dv->line && t->col < dv->col)) continue;
+            if (nx && (t->line > nx->line || (t->line == nx->line && t->col >= nx->col))) continue;
+            if (ir[0] < 0) ir[0] = (long)i; /* the low factor is read first */
+            else if (ir[1] < 0) ir[1] = (long)i;
+        }
+        if (ir[0] < 0 || ir[1] < 0) continue; /* bounds: absolute, nothing to do */
+        double g0 = u->notes[ir[0]].si * x0 / x1, g1 = u->notes[ir[1]].si * x0 / x1;
+        newv[ir[0]] = fmin(g0, 1.0);
+        newv[ir[1]] = fmax(g1, 1.0);
+        chg[ir[0]] = chg[ir[1]] = 1;
+    }
     for (size_t i = 0; i < u->n && rc == 1; i++) {
         if (!chg[i]) continue;
         const su_note *t = &u->notes[i];
@@ -604,8 +630,8 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
               "# it stands, in the unit written there, with the fewest digits (15 to 17)\n"
               "# that give it back to 1e-15. Comments, units and structure are the\n"
               "# source's%s.\n"
-              "# The design section is kept: a range: [lo, hi] now scales the tuned\n"
-              "# values. Design:\n",
+              "# The design section is kept, a range: [lo, hi] rewritten to the same\n"
+              "# bounds around the tuned values. Design:\n",
          renamed ? "; \" (tuned)\" ends the name" : ", the name as well");
     for (size_t k = 0; k < o->nv; k++) {
         const char *un = o->d->vars[k].unit;

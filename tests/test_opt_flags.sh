@@ -79,5 +79,20 @@ msg=$(json_check "$TMP/mma1.json" '"max_seconds" not in d["reason"]' 'd["seconds
     '(lambda e: (e.pop("seconds"), e)[1])(json.load(open(sys.argv[1]))) == (lambda e: (e.pop("seconds"), e)[1])(json.load(open(sys.argv[1].replace("mma1", "mma2"))))')
 check "MMA, 58 constraints: no time-limit stop, SLSQP's optimum, the same on rerun" $? "$msg" "81.770 N twice"
 
+# A range: [lo, hi] multiplies the start, and the --out spec starts at the
+# optimum: its factors are rewritten so the bounds stay where they were.
+# Before, Kf (range [0.3, 1.05], on its upper bound at 124.24 N) got a box
+# 1.05 times wider, and optimize on the --out spec went on to 113.33 N.
+RB="$SRC/tests/data/design/range-bound-tripod.yaml"
+"$BIN" optimize "$RB" --json --out "$TMP/rb-t.yaml" >"$TMP/rb1.json" 2>/dev/null
+"$BIN" optimize "$TMP/rb-t.yaml" --json >"$TMP/rb2.json" 2>/dev/null
+msg=$(json_check "$TMP/rb2.json" 'v["Kf"]["at_bound"] == "upper" and v["Kf"]["value"] == 4.2e6' \
+    'abs(d["objective_value"] - d["objective_value_start"]) <= 1e-12 * d["objective_value"]' \
+    'abs(d["objective_value"] - json.load(open(sys.argv[1].replace("rb2", "rb1")))["objective_value"]) <= 1e-12 * d["objective_value"]' \
+    'd["status"] == "optimal"')
+check "range bound: optimize on the --out spec ends where it starts (Kf on its bound 4.2e6 N/m)" $? "$msg" "124.24 N, unmoved"
+grep -q 'range: \[0.285714285714286, 1\]' "$TMP/rb-t.yaml"
+check "range bound: the --out spec's factors give the source's bounds" $? "$(grep -n 'name: Kf' "$TMP/rb-t.yaml")" "range: [0.285714285714286, 1]"
+
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]
