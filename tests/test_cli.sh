@@ -312,8 +312,8 @@ run optimize "$TUNE"
 [ "$rc" = 0 ] && [[ $out == *"design variable"* ]] && [[ $out == *"active"* ]]
 check "optimize (text): before/after table" $? "$rc \"${out:0:100}...\"" "0, a table with active constraints"
 run optimize "$CASE01"
-[ "$rc" = 2 ] && [[ $err == *"no design: section"* ]]
-check "optimize on a spec without design: exit 2" $? "$rc \"$err\"" "2 and a message"
+[ "$rc" = 2 ] && [[ $err == *"no design: section"* ]] && [ "$err" = "isotune optimize: $CASE01: the spec has no design: section" ]
+check "optimize on a spec without design: exit 2, the path once" $? "$rc \"$err\"" "2 and a message"
 usage_case "optimize: unknown algorithm" optimize "$TUNE" --algorithm nlopt:NOPE
 usage_case "optimize: no SPEC" optimize
 run optimize "$SRC/problems/iris/bo105-dual-tune.yaml" --json --out "$TMP/dual.yaml"

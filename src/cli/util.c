@@ -679,7 +679,12 @@ iso_problem *cli_problem_setup(const char *cmd, const char *path, const iso_spec
     iso_problem *p = iso_problem_create();
     iso_status st = p ? iso_problem_setup(p, spec) : ISO_ERR_NOMEM;
     if (st == ISO_OK) return p;
-    fprintf(stderr, "isotune %s: %s: %s\n", cmd, path, p ? iso_problem_message(p) : "out of memory");
+    /* The library names the spec's file in some messages ("case01.yaml: the
+     * spec has no design: section"): the path is printed once. */
+    const char *m = p ? iso_problem_message(p) : "out of memory";
+    size_t pl = strlen(path);
+    if (!strncmp(m, path, pl) && m[pl] == ':' && m[pl + 1] == ' ') m += pl + 2;
+    fprintf(stderr, "isotune %s: %s: %s\n", cmd, path, m);
     *rc = cli_exit_code(st);
     iso_problem_destroy(p);
     return NULL;
