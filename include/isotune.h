@@ -2174,13 +2174,18 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
                                     const iso_opt_result *r);
 /** A Pareto front (after iso_pareto_finish) as `isotune pareto` prints it.
  *  spec_paths (may be NULL; n_points entries, NULL entries allowed) are the
- *  points' tuned specs. JSON: "objectives", "range", "anchors",
+ *  points' tuned specs. JSON: "isotune_version", "name", "method",
+ *  "status" ("complete" or "interrupted"), "objectives", "range"
+ *  ("lo_<unit>", "hi_<unit>" SI, "from"), "anchors",
  *  "replaced_constraint" (null if none), "kept_constraints" (the other
  *  constraints on B, in force; [] if none), "reference_point", "hypervolume"
- *  (SI product, "hypervolume_units"), "knee" (null if none) and "points",
- *  each with "status", "limit_<unit>" (SI), "on_front", "duplicate", the two
- *  values under solve's keys, "g_limit", "design" (SI, unit in each key) and
- *  "spec". No timings: the document is the same for any process count.
+ *  (SI product, "hypervolume_units"), "knee" (null if none), the counts
+ *  "n_points", "n_front", "n_duplicates", "n_not_feasible", "n_repaired",
+ *  "repair_runs", "evaluations", and "points", each with "index", "status",
+ *  "limit_<unit>" (SI), "on_front", "duplicate", the two values under
+ *  solve's keys, "g_limit", "repaired", "repaired_from", "chain_result",
+ *  "evaluations", "design" (SI, unit in each key) and "spec". No timings:
+ *  the document is the same for any process count.
  *  CSV: one row per point, SI, units in the column names, shortest
  *  round-trip numbers (docs/output.md), empty where a value does not exist. Text: a table in the spec's
  *  units (deflections in in or mm, weights in lb or N). */
@@ -2188,8 +2193,11 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
 iso_status iso_report_pareto_csv(FILE *out, iso_pareto *pa, const char *const *spec_paths);
 iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *pa, const char *const *spec_paths);
 /** `isotune transient`: the run's settings and figures, one entry per
- *  element (with its travel check against allowed_travel_m, m, 0: none) and
- *  the histories (JSON, SI, the unit in each key); text in the spec's units;
+ *  element (with its travel check against allowed_travel_m, m, 0: none:
+ *  "static_1g_m", "envelope_2g_m", "gust_plus_3g_m", "gust_minus_0_5g_m",
+ *  "required_m", "allowed_m", "margin_m", "status") and the histories (JSON,
+ *  SI, the unit in each key; docs/transient.md lists every key); text in the
+ *  spec's units;
  *  CSV: the history (time_s, pitch_deg, one <name>_m column per element in
  *  the retained model). ISO_ERR_INVALID without histories for CSV. */
 iso_status iso_report_transient_json(FILE *out, const iso_spec *spec, const iso_model *model,
@@ -2202,7 +2210,12 @@ iso_status iso_report_transient_csv(FILE *out, const iso_model *model,
                                     const iso_transient_result *r);
 
 /** `isotune damping`: the damping trade's settings s and points p[0..n)
- *  (JSON in SI, the unit in each key; CSV one row per value; text a table). */
+ *  (JSON in SI, the unit in each key: "settings" with "damping", "applied_to",
+ *  "absorbers", "direction", "effectivity_frequency_hz", "from_hz", "to_hz",
+ *  "points", "log"; "points", each with "loss_factor" or "c_n_s_per_m",
+ *  "effectivity_at_frequency" (the cap 1e12 at an exact notch), "notch",
+ *  "min_effectivity", "min_hz", "resonance_peaks"; CSV one row per value,
+ *  inf at an exact notch; text a table). */
 iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_case *c,
                                    const iso_damping_settings *s, size_t n,
                                    const iso_damping_point *p);
