@@ -73,7 +73,7 @@ typedef enum {
     ISO_ERR_SYNTAX,      /**< the YAML is malformed */
     ISO_ERR_SPEC,        /**< the spec is well-formed YAML but invalid */
     ISO_ERR_INVALID,     /**< an invalid argument to an API function */
-    ISO_ERR_SINGULAR,    /**< the model cannot be solved (mechanism, singular matrix) */
+    ISO_ERR_SINGULAR,    /**< the model cannot be solved (mechanism, modes spread too wide, singular matrix) */
     ISO_ERR_LAPACK,      /**< LAPACK reported a failure */
     ISO_ERR_UNSUPPORTED, /**< the request is valid but not supported for this model */
     ISO_STATUS_COUNT
@@ -599,8 +599,12 @@ iso_status iso_analysis_settings_validate(const iso_analysis_settings *settings,
  * On failure returns NULL and, if status is non-NULL, the reason; msg (may
  * be NULL) receives the explanation. ISO_ERR_SINGULAR: the model has a
  * mechanism (more than six zero-frequency modes; the message names the free
- * relative motions, see iso_model_mechanisms) or M is not positive
- * definite; ISO_ERR_LAPACK; ISO_ERR_INVALID; ISO_ERR_NOMEM.
+ * relative motions, see iso_model_mechanisms), modes spread too wide to
+ * solve (the lowest elastic eigenvalue below min_mode_ratio lambda_max, or
+ * modes below rigid_mode_tol of which some strain an element and some do
+ * not; the message gives the frequencies), or M is not positive definite
+ * (the message names a bar that dwarfs the bodies); ISO_ERR_LAPACK;
+ * ISO_ERR_INVALID; ISO_ERR_NOMEM.
  */
 iso_solver *iso_solver_create(const iso_model *model, const iso_analysis_settings *settings,
                               const iso_excitation *excitation, iso_status *status,
@@ -1021,8 +1025,8 @@ const char *iso_transient_message(const iso_transient *t);
  * defaults). out is overwritten; free it with iso_transient_result_free
  * (also after a failure). Errors: ISO_ERR_INVALID (arguments, settings, a
  * run longer than max_steps), ISO_ERR_SINGULAR (a mechanism: more
- * zero-frequency modes than the rigid ones of the DOF set; M not positive
- * definite), ISO_ERR_UNSUPPORTED (MODAL asked for a non-proportionally
+ * zero-frequency modes than the rigid ones of the DOF set; modes spread too
+ * wide, as iso_solver_create; M not positive definite), ISO_ERR_UNSUPPORTED (MODAL asked for a non-proportionally
  * damped model), ISO_ERR_LAPACK, ISO_ERR_NOMEM. The time loop allocates
  * nothing.
  */
