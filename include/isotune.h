@@ -2182,7 +2182,7 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
  *  "status" ("complete" or "interrupted"), "objectives", "range"
  *  ("lo_<unit>", "hi_<unit>" SI, "from"), "anchors",
  *  "replaced_constraint" (null if none), "kept_constraints" (the other
- *  constraints on B, in force; [] if none), "reference_point", "hypervolume"
+ *  constraints on B, in force, the first 4 names; [] if none), "reference_point", "hypervolume"
  *  (SI product, "hypervolume_units"), "knee" (null if none), the counts
  *  "n_points", "n_front", "n_duplicates", "n_not_feasible", "n_repaired",
  *  "repair_runs", "evaluations", and "points", each with "index", "status",
