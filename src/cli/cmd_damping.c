@@ -36,11 +36,11 @@ const cli_command cli_damping_cmd = {
     "damping trade (1968 Figure 29): for each loss factor (--eta 0,0.01,0.05) or viscous C\n"
     "      (--c, in the unit the table shows: the spec's own C unit, else lb s/ft or N s/m)\n"
     "      applied to every bar (--all-elements: every element; --absorbers: the dual bars'\n"
-    "      absorbers too, eta3 or C3, which otherwise keep the spec's), the effectivity at one frequency (--at F: Hz, rpm,\n"
-    "      rad/s or a harmonic; default N/rev, the notch depth of bars tuned to N/rev; bars\n"
-    "      tuned elsewhere need --at their notch), the minimum over the sweep and the\n"
-    "      resonance peaks (local minima with E < 1). Defaults: --direction z, sweep\n"
-    "      0.1 to 3 x N/rev, 2000 log-spaced points",
+    "      absorbers too, eta3 or C3, which otherwise keep the spec's), the effectivity at\n"
+    "      one frequency (--at F: Hz, rpm, rad/s or a harmonic; default N/rev, the notch\n"
+    "      depth of bars tuned to N/rev; bars tuned elsewhere need --at their notch), the\n"
+    "      minimum over the sweep and the resonance peaks (local minima with E < 1).\n"
+    "      Defaults: --direction z, sweep 0.1 to 3 x N/rev, 2000 log-spaced points",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
 /* "0,0.01,0.05" -> values; NULL after a message when malformed. */
