@@ -2094,7 +2094,8 @@ iso_status iso_report_published_text(FILE *out, const iso_spec *spec, const iso_
 /** Natural frequencies and mass-normalised mode shapes (solver: of the
  *  solution's model, same ndof) with "dof_order" naming each coordinate of q. */
 iso_status iso_report_modes_json(FILE *out, const iso_solver *solver, const iso_solution *s);
-/** Natural frequencies with their six kinetic-energy fractions. */
+/** Natural frequencies with their kinetic-energy fractions (six, and the
+ *  dual bars' absorbers' share on a model with dual bars). */
 iso_status iso_report_modes_text(FILE *out, const iso_spec *spec, const iso_solution *s);
 /** `isotune modes` text: iso_report_modes_text, then the mode shapes (solver:
  *  of the solution's model, same ndof), one row per elastic mode over the
@@ -2168,9 +2169,11 @@ iso_status iso_report_bench_text(FILE *out, const iso_spec *spec, const iso_tr *
 
 /** An optimizer result r of problem p (set up from spec): outcome, reason,
  *  design at the start and at r->x in SI (JSON) or the spec's units (text),
- *  each constraint with value, limit, margin, g, activity and multiplier,
- *  and the natural frequencies, effectivities, static deflection and
- *  isolator weight at the result. The report evaluates p at its start and
+ *  each constraint with value, limit, margin, g, activity and multiplier
+ *  (JSON: value and limit in the report unit that its "unit" names, in/mm,
+ *  lbf/N, Hz or "" -- not SI), and the natural frequencies, effectivities,
+ *  static deflection and isolator weight at the result (docs/json.md lists
+ *  every key). The report evaluates p at its start and
  *  at r->x (p's model is then r->x's; the evaluation count grows). */
 iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem *p,
                                     const iso_opt_result *r);
