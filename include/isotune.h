@@ -2108,7 +2108,9 @@ iso_status iso_report_modes_shapes_text(FILE *out, const iso_spec *spec, const i
 /** An effectivity sweep: n frequencies omega (rad/s; written in Hz), E the
  *  n x 6 rows of iso_solver_sweep, excited the six flags of
  *  iso_solver_effectivity. JSON: "frequency_hz", "effectivity" (per direction,
- *  null where not excited or at an exact notch), "method". CSV: columns
+ *  null where not excited, the cap effectivity_max at an exact notch),
+ *  "effectivity_notches" ([{"index": k, "direction": d}], k the point),
+ *  "method". CSV: columns
  *  frequency_hz,E_x,...,E_yaw, each number the shortest decimal that reads
  *  back to the same double (docs/output.md), an empty field where not
  *  excited, "inf" at an exact notch. Text: a table in Hz. */
