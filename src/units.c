@@ -184,7 +184,9 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
     /* Only plain decimal numbers: strtod would also take hex, "inf" and "nan". */
     const char *q = s;
     if (*q == '+' || *q == '-') q++;
-    if (!memcmp(q, "\xE2\x88\x92", 3) || !memcmp(q, "\xE2\x80\x93", 3)) { /* U+2212 minus, U+2013 en dash */
+    /* strncmp, not memcmp: it stops at the terminator of a shorter text
+     * ("8"), where memcmp may read all 3 bytes past it. */
+    if (!strncmp(q, "\xE2\x88\x92", 3) || !strncmp(q, "\xE2\x80\x93", 3)) { /* U+2212 minus, U+2013 en dash */
         iso_fmt(msg, ms, "expected a number, got \"%s\": its minus sign is a typographic one (U+%s); write '-'", text,
                 q[1] == '\x88' ? "2212" : "2013");
         return ISO_ERR_SPEC;

@@ -6,6 +6,7 @@
 #include "testutil.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define LBF 4.4482216152605
@@ -36,6 +37,28 @@ static void bad(const char *text, iso_dimension d, const char *needle)
              needle);
 }
 
+/* Texts shorter than the 3-byte typographic minus, each in a buffer of its
+ * exact size (as the YAML reader's scalars are): the check for U+2212 must
+ * stop at the terminator. The ASan run reads past it otherwise (2a5aefe's
+ * memcmp did, on every spec: "-8", "1"). */
+static void test_short_texts(void)
+{
+    static const char *const texts[] = {"8", "-8", "+1", "1", ".5", "-", "", "\xE2", "-\xE2\x88"};
+    static const int valid[] = {1, 1, 1, 1, 1, 0, 0, 0, 0};
+    for (size_t k = 0; k < sizeof texts / sizeof texts[0]; k++) {
+        size_t n = strlen(texts[k]) + 1;
+        char *s = malloc(n);
+        if (!tu_check(s != NULL, "malloc")) return;
+        memcpy(s, texts[k], n);
+        double v = NAN;
+        char msg[256] = "";
+        iso_status st = iso_units_parse(s, NONE, 1, &v, msg, sizeof msg);
+        tu_check(valid[k] ? st == ISO_OK : st == ISO_ERR_SPEC, "\"%s\" in an exact buffer: status %d (%s)",
+                 texts[k], (int)st, msg);
+        free(s);
+    }
+}
+
 /* The unit constants of isotune.h against the definitions, written out independently here. */
 static void test_constants(void)
 {
@@ -58,6 +81,7 @@ int main(int argc, char **argv)
 {
     tu_init(argc, argv);
     test_constants();
+    test_short_texts();
     ok("383985.5 lbf/ft", STIFF, 1, 383985.5 * LBF / FT);
     ok("45000 lbf/in", STIFF, 1, 45000 * LBF / 0.0254);
     ok("1.2e5 N/m", STIFF, 1, 1.2e5);
