@@ -300,6 +300,7 @@ static void design_roundtrip(void)
             iso_spec_destroy(t);
             free(buf);
         }
+        iso_opt_result_free(&r);
         unload(&L);
     }
 }
