@@ -91,6 +91,9 @@ void iso_spread_message(int spread, const double *lambda, size_t n, size_t nr, d
 /* solver.c: the message for dsygv's info > n on model m's M, after
  * prefix: names the bar whose mass terms dwarf the bodies, if one does. */
 void iso_mass_not_pd_message(const iso_model *m, const char *prefix, int info, char *msg, size_t ms);
+/* solver.c: 1 and a note in buf naming the bar whose mass terms dwarf the
+ * bodies (over 1e6 times the lighter body), else 0 and "". */
+int iso_heavy_bar_note(const iso_model *m, char *buf, size_t bs);
 /* solver.c: the largest stretch of model m's elements (and of its dual
  * bars' K3) in motion q, over the size of q (rotations times the reference
  * radius of gyration): iso_zero_modes' strain for a model (ctx = m). */

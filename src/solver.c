@@ -506,27 +506,36 @@ static void mechanism_message(const iso_model *m, const mech_set *ms, const iso_
     }
 }
 
-void iso_mass_not_pd_message(const iso_model *m, const char *prefix, int info, char *msg, size_t ms)
+int iso_heavy_bar_note(const iso_model *m, char *buf, size_t bs)
 {
-    /* Each body is positive definite (the reader checks it), so what breaks
+    /* Each body is positive definite (the reader checks it), so what spoils
      * the assembled M is a bar whose mass terms dwarf the bodies: its
      * relative-motion mass M (rho^2 + j) and M ((1 - rho)^2 + j) enter with
-     * an off-diagonal that nearly cancels them, and rounding leaves a
-     * negative pivot. Name the largest against the lighter body. */
+     * an off-diagonal that nearly cancels them, and rounding leaves too few
+     * digits of the bodies. Name the largest against the lighter body. */
     double mb = fmin(m->def.upper.mass, m->def.lower.mass), big = 0;
     size_t eb = 0;
+    if (bs) buf[0] = 0;
     for (size_t e = 0; e < m->n_el; e++) {
         const iso_element *el = &m->el[e];
         if (el->kind == ISO_ELEMENT_SPRING) continue;
         double r = el->rho, a = el->mass * (fmax(r * r, (1 - r) * (1 - r)) + el->j);
         if (a > big) big = a, eb = e;
     }
-    if (big > 1e6 * mb)
-        iso_fmt(msg, ms,
-                "%sthe assembled mass matrix is not numerically positive definite (dsygv info %d): bar \"%s\" "
-                "adds M (rho^2 + j) = %.3g kg, %.3g times the lighter body's mass, and rounding loses the "
-                "bodies beside it; check its j (or I0), rho and mass",
-                prefix, info, m->el[eb].name[0] ? m->el[eb].name : "(unnamed)", big, big / mb);
+    if (!(big > 1e6 * mb)) return 0;
+    iso_fmt(buf, bs,
+            "bar \"%s\" adds M (rho^2 + j) = %.3g kg, %.3g times the lighter body's mass, and rounding "
+            "loses the bodies beside it; check its j (or I0), rho and mass",
+            m->el[eb].name[0] ? m->el[eb].name : "(unnamed)", big, big / mb);
+    return 1;
+}
+
+void iso_mass_not_pd_message(const iso_model *m, const char *prefix, int info, char *msg, size_t ms)
+{
+    char note[300];
+    if (iso_heavy_bar_note(m, note, sizeof note))
+        iso_fmt(msg, ms, "%sthe assembled mass matrix is not numerically positive definite (dsygv info %d): %s",
+                prefix, info, note);
     else
         iso_fmt(msg, ms, "%sthe assembled mass matrix is not positive definite (dsygv info %d)", prefix, info);
 }
@@ -586,7 +595,13 @@ void iso_spread_message(int spread, const double *lambda, size_t n, size_t nr, d
     double lmax = fabs(lambda[n - 1]), lo = nr < n ? lambda[nr] : 0;
     const char *tail = "; an extreme stiffness or mass sets it (a near-rigid link, a very heavy "
                        "bar): soften or lighten it";
-    if (spread == 1)
+    if (spread == 1 && lo < 0)
+        iso_fmt(msg, ms,
+                "the model's masses and stiffnesses span too wide a range to be solved: an eigenvalue "
+                "came out negative, %.3g of the highest (%.4g Hz), which only rounding makes here, so "
+                "the rigid-body modes cannot be told from the elastic ones%s",
+                lo / lmax, sqrt(lmax) / (2 * ISO_PI), tail);
+    else if (spread == 1)
         iso_fmt(msg, ms,
                 "the model's modes span too wide a range to be solved: its lowest elastic mode, "
                 "%.4g Hz, is %.3g of the highest eigenvalue (%.4g Hz), below min_mode_ratio %g, "

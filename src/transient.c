@@ -824,12 +824,18 @@ iso_status iso_transient_run(iso_transient *t, const iso_model *m, const iso_cas
         return fail(out, ISO_ERR_SINGULAR);
     }
     if (nr != expect) {
+        /* Fewer: the rigid-body modes' eigenvalues came out above
+         * rigid_mode_tol, which a bar that dwarfs the bodies does. */
+        char note[300];
+        const char *why = nr > expect ? "the model has a mechanism (isotune modes names it)"
+                          : iso_heavy_bar_note(m, note, sizeof note)
+                              ? note
+                              : "their eigenvalues came out above rigid_mode_tol of the highest (an extreme "
+                                "mass or stiffness, or rigid_mode_tol too small)";
         iso_fmt(t->msg, sizeof t->msg,
                 "transient (%s DOF): %zu zero-frequency modes, expected the %zu rigid-body "
                 "modes: %s",
-                s.dofs == ISO_TRANSIENT_DOF_ALL ? "all" : "z/pitch", nr, expect,
-                nr > expect ? "the model has a mechanism (isotune modes names it)"
-                            : "rigid_mode_tol is too small");
+                s.dofs == ISO_TRANSIENT_DOF_ALL ? "all" : "z/pitch", nr, expect, why);
         return fail(out, ISO_ERR_SINGULAR);
     }
     double om_lo = sqrt(t->lam[nr]), om_hi = sqrt(t->lam[n - 1]);

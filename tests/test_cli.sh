@@ -864,6 +864,15 @@ if e: print("; ".join(e)); sys.exit(1)
 else
     check "transient case 33 +3 g --json exits 0" "$rc" "$rc ($err)" 0
 fi
+# The plane model of bars that dwarf the bodies cannot be solved: said at the
+# isolators (23:3), naming the bar; it said "rigid_mode_tol is too small" and
+# "lowest elastic mode, 0 Hz", with no location.
+run transient "$SRC/tests/data/bad/mass_not_pd_heavy_bar.yaml" --input sin2 --duration 0.6 --load-g 3
+[ "$rc" = 3 ] && [[ $err == *"mass_not_pd_heavy_bar.yaml:23:3: isolators: transient (z/pitch DOF): 1 zero-frequency modes, expected the 2 rigid-body modes: bar \"DAVI-1 vert\" adds M (rho^2 + j) = 1.89e+18 kg"* ]]
+check "transient z/pitch, j = 1e18: exit 3 at the isolators, the bar named" $? "$rc ($err)" "3, bar DAVI-1 vert named"
+run transient "$SRC/tests/data/bad/spread_heavy_bar.yaml" --input sin2 --duration 0.6 --load-g 3
+[ "$rc" = 3 ] && [[ $err == *"spread_heavy_bar.yaml:23:3: isolators: transient (z/pitch DOF): the model's masses and stiffnesses span too wide a range to be solved: an eigenvalue came out negative"* ]]
+check "transient z/pitch, j = 1e12: exit 3 at the isolators, a negative eigenvalue said" $? "$rc ($err)" "3, came out negative"
 # After a short pulse the largest swing of case 17's DAVI-1 long is the
 # ringing on the other side of zero (steady +1.17e-6 m, history down to
 # -1.42e-6 m): excursion_m keeps that sign, and the +3 g gust takes it.

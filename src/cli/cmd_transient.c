@@ -105,6 +105,14 @@ int cmd_transient(int argc, char **argv)
         goto done;
     }
     iso_status st = iso_transient_run(t, model, iso_spec_case(spec), &s, &r);
+    if (st == ISO_ERR_SINGULAR) {
+        /* The retained system cannot be solved: as for a mechanism, a
+         * property of the isolators (their rates and bars), said there. */
+        int col, line = iso_spec_isolators_line(spec, &col);
+        fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, iso_transient_message(t));
+        rc = cli_exit_code(st);
+        goto done;
+    }
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, iso_transient_message(t));
         rc = cli_exit_code(st);
