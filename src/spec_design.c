@@ -977,17 +977,25 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
          * does not build (each such evaluation failed). The least value of
          * rho(rho - 1) + j over the box, with j the bar's, a j variable's
          * lower bound, or (1 - rho)^2/3 (j: uniform), must be positive. */
-        for (size_t e = 0; e < c->sp->n_el; e++) {
+        /* Which rho and j variable moves each element: one pass over the
+         * variables' element lists (a search per element was quadratic in
+         * the elements: 6 minutes of test_spec_write under ASan). The last
+         * variable of a field wins, as the search had it. */
+        size_t ne_sp = c->sp->n_el;
+        size_t *var_of = ne_sp ? malloc(2 * ne_sp * sizeof *var_of) : NULL;
+        if (ne_sp && !var_of) spec_fail_at(c, dn, ISO_ERR_NOMEM, "out of memory");
+        for (size_t e = 0; e < 2 * ne_sp; e++) var_of[e] = (size_t)-1;
+        for (size_t i = 0; i < d->n_vars; i++) {
+            int slot = d->vars[i].field == DV_RHO ? 0 : d->vars[i].field == DV_J ? 1 : -1;
+            if (slot < 0) continue;
+            for (size_t q = 0; q < d->vars[i].n_el; q++)
+                if (d->vars[i].el[q] < ne_sp) var_of[2 * d->vars[i].el[q] + (size_t)slot] = i;
+        }
+        for (size_t e = 0; e < ne_sp; e++) {
             const iso_element *el = &c->sp->el[e];
             if (el->kind == ISO_ELEMENT_SPRING) continue;
-            const design_var *vr = NULL, *vj = NULL;
-            size_t ir = 0, ij = 0;
-            for (size_t i = 0; i < d->n_vars; i++)
-                for (size_t q = 0; q < d->vars[i].n_el; q++)
-                    if (d->vars[i].el[q] == e) {
-                        if (d->vars[i].field == DV_RHO) vr = &d->vars[i], ir = i;
-                        if (d->vars[i].field == DV_J) vj = &d->vars[i], ij = i;
-                    }
+            size_t ir = var_of[2 * e], ij = var_of[2 * e + 1];
+            const design_var *vr = ir != (size_t)-1 ? &d->vars[ir] : NULL, *vj = ij != (size_t)-1 ? &d->vars[ij] : NULL;
             if (!vr && !vj) continue;
             double rlo = vr ? vr->lo : el->rho, rhi = vr ? vr->hi : el->rho, least;
             if (vr && vr->j_uniform) { /* (4 rho - 1)(rho - 1)/3, least at 5/8 */
@@ -999,6 +1007,8 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             }
             if (least > 0) continue;
             size_t iv = vr ? ir : ij;
+            free(var_of);
+            var_of = NULL;
             ynode *bn = ymap_get(vars->items[iv], "bounds");
             if (!bn) bn = ymap_get(vars->items[iv], "range");
             size_t o3 = spec_path_index(c, iv);
@@ -1011,6 +1021,7 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             spec_path_pop(c, o4);
             spec_path_pop(c, o3);
         }
+        free(var_of);
         spec_path_pop(c, o2);
         spec_finish_map_list(c, dn, "variables, pivot_spacing, structure_weight_per_length, conditions");
         spec_path_pop(c, old);
