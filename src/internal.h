@@ -50,6 +50,9 @@ int iso_spd3(const double a[9]);
 /* Combine two bodies into one rigid body (mass, cg, inertia about the
  * combined cg by the parallel-axis theorem). */
 void iso_body_combine(const iso_body *a, const iso_body *b, iso_body *out);
+/* A body's radius of gyration, sqrt(trace(I) / m) (m): the length that puts
+ * rotations beside translations in one norm. */
+double iso_body_gyration(const iso_body *b);
 
 /* Parallel axis: inertia of a point mass m at offset d, added to I. */
 void iso_parallel_axis_add(double I[9], double m, const double d[3]);

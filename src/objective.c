@@ -2091,6 +2091,21 @@ static iso_status resetup(iso_problem *dst, const iso_problem *src, const design
     return ISO_OK;
 }
 
+/* Why quantity qd cannot be a constraint of problem o by a limit alone
+ * (iso_problem_add_constraint), or NULL when it can. */
+static const char *limit_alone_refusal(const iso_objective *o, const iso_quantity *qd)
+{
+    unsigned form = o->bench_mode ? QF_BENCH : QF_AIRCRAFT;
+    if (!(qd->con_forms & form))
+        return o->bench_mode ? "a bench rig (bench:) has no such quantity"
+                             : "it is a quantity of bench rigs, not of an aircraft";
+    if (qd->keys & (QK_AT_DIRECTION | QK_OF | QK_LOAD_FACTOR | QK_GUST | QK_LAG))
+        return "it needs keys that a limit alone does not give (state it in the spec's constraints)";
+    if ((qd->keys & QK_PIVOT) && !(o->d->pivot_spacing > 0)) return "it needs design.pivot_spacing";
+    if ((qd->keys & QK_BARS) && o->n_bars == 0) return "the model has no bar";
+    return NULL;
+}
+
 iso_status iso_problem_add_constraint(iso_problem *p, const char *quantity, double limit_si, size_t *first)
 {
     if (!p) return ISO_ERR_INVALID;
@@ -2102,30 +2117,20 @@ iso_status iso_problem_add_constraint(iso_problem *p, const char *quantity, doub
         return ISO_ERR_INVALID;
     }
     iso_objective *o = p->obj;
-    unsigned form = o->bench_mode ? QF_BENCH : QF_AIRCRAFT;
     /* Say which of the reasons it is, and what can be constrained instead:
      * a bench rig has no static deflection, and "it is not a constraint of
      * this problem's form" told the user neither. */
-    const unsigned needs_keys = QK_AT_DIRECTION | QK_OF | QK_LOAD_FACTOR | QK_GUST | QK_LAG;
-    if (!(qd->con_forms & form) || (qd->keys & needs_keys) ||
-        ((qd->keys & QK_PIVOT) && !(o->d->pivot_spacing > 0)) || ((qd->keys & QK_BARS) && o->n_bars == 0)) {
+    const char *why = limit_alone_refusal(o, qd);
+    if (why) {
         char alt[256] = "";
         size_t len = 0;
         for (size_t i = 0; i < iso_quantity_count(); i++) {
             const iso_quantity *q = iso_quantity_at(i);
-            if (!(q->con_forms & form) || (q->keys & needs_keys) || ((q->keys & QK_PIVOT) && !(o->d->pivot_spacing > 0)) ||
-                ((q->keys & QK_BARS) && o->n_bars == 0))
-                continue;
+            if (limit_alone_refusal(o, q)) continue;
             int w = snprintf(alt + len, sizeof alt - len, "%s%s", len ? ", " : "", q->name);
             if (w < 0 || (size_t)w >= sizeof alt - len) break;
             len += (size_t)w;
         }
-        const char *why = !(qd->con_forms & form)
-                              ? (o->bench_mode ? "a bench rig (bench:) has no such quantity"
-                                               : "it is a quantity of bench rigs, not of an aircraft")
-                          : (qd->keys & needs_keys) ? "it needs keys that a limit alone does not give (state it in the spec's constraints)"
-                          : (qd->keys & QK_PIVOT) ? "it needs design.pivot_spacing"
-                                                  : "the model has no bar";
         iso_fmt(p->msg, sizeof p->msg, "add_constraint: %s cannot be constrained here by a limit alone: %s; this problem "
                 "can limit %s", qd->name, why, alt[0] ? alt : "none by a limit alone");
         return ISO_ERR_INVALID;

@@ -218,7 +218,7 @@ static iso_status mechanisms_from_modes(const iso_model *m, const double *Phi, s
     if (p > ISO_NDIR) p = ISO_NDIR;
     const iso_body *S = &m->def.reference;
     const double *O = S->cg;
-    double L = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass);
+    double L = iso_body_gyration(S);
 
     /* Rigid motions of the whole aircraft, unit translation or rotation about
      * O: u_B = u + w x (c_B - O), w_B = w, z3 = 0; then M-orthonormalised
@@ -544,7 +544,7 @@ double iso_model_strain(const void *mv, const double *q)
 {
     const iso_model *m = mv;
     const iso_body *S = &m->def.reference;
-    double L = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass);
+    double L = iso_body_gyration(S);
     size_t n = m->n;
     double size2 = 0, smax = 0;
     for (size_t i = 0; i < n; i++) {
@@ -874,7 +874,7 @@ iso_status iso_solver_refresh(iso_solver *s)
     memset(hre, 0, sizeof hre);
     double hmag[ISO_NDIR];
     const iso_body *S = &model->def.reference;
-    double rg = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass);
+    double rg = iso_body_gyration(S);
     if (s->exc.kind == ISO_EXCITATION_UNIT_HUB_FORCES) {
         for (int l = 0; l < 3; l++) {
             const double *f = model->hub_load + (size_t)l * n;

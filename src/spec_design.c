@@ -143,7 +143,7 @@ static int design_excited(const spec_ctx *c, int excited[ISO_NDIR], double ratio
     }
     static const int lod[ISO_NDIR] = {0, 1, 2, 1, 0, 1};
     const iso_body *S = &md.reference;
-    double rg = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass), hm[ISO_NDIR], big = 0;
+    double rg = iso_body_gyration(S), hm[ISO_NDIR], big = 0;
     for (int d = 0; d < ISO_NDIR; d++) {
         double F[3] = {0, 0, 0}, Mo[3] = {0, 0, 0}, h[ISO_NDIR];
         F[lod[d]] = 1;

@@ -726,7 +726,7 @@ static double plane_strain(const void *cv, const double *q)
     const plane_strain_ctx *c = cv;
     const iso_transient *t = c->t;
     const iso_body *S = &c->m->def.reference;
-    double L = sqrt((S->inertia[0] + S->inertia[4] + S->inertia[8]) / S->mass);
+    double L = iso_body_gyration(S);
     size_t n = t->n, nb = c->all ? 2 * ISO_BODY_DOF : 4;
     double size2 = 0, smax = 0;
     for (size_t i = 0; i < n; i++) {

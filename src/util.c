@@ -96,6 +96,8 @@ void iso_parallel_axis_add(double I[9], double m, const double d[3])
         for (int r = 0; r < 3; r++) I[r + 3 * c] += m * ((r == c ? d2 : 0.0) - d[r] * d[c]);
 }
 
+double iso_body_gyration(const iso_body *b) { return sqrt((b->inertia[0] + b->inertia[4] + b->inertia[8]) / b->mass); }
+
 void iso_body_combine(const iso_body *a, const iso_body *b, iso_body *out)
 {
     iso_body r;

@@ -609,44 +609,36 @@ static void certification_and_budgets(void)
     unload(&L);
 }
 
+/* gradient_check on every file of directory dir (relative to the source
+ * root) whose name begins with prefix; returns how many. */
+static int gradient_check_dir(const char *dir, const char *prefix)
+{
+    DIR *d = opendir(tu_path(dir));
+    int files = 0;
+    if (!tu_check(d != NULL, "%s", dir)) return 0;
+    struct dirent *e;
+    char names[64][64];
+    int nn = 0;
+    while ((e = readdir(d)) && nn < 64)
+        if (!strncmp(e->d_name, prefix, strlen(prefix))) snprintf(names[nn++], 64, "%.60s", e->d_name);
+    closedir(d);
+    for (int i = 0; i < nn; i++) {
+        char rel[192];
+        snprintf(rel, sizeof rel, "%.100s/%.64s", dir, names[i]);
+        gradient_check(rel);
+        files++;
+    }
+    return files;
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
-    DIR *d = opendir(tu_path("problems/kaman1968"));
-    int files = 0;
-    if (tu_check(d != NULL, "problems/kaman1968")) {
-        struct dirent *e;
-        char names[64][64];
-        int nn = 0;
-        while ((e = readdir(d)) && nn < 64)
-            if (!strncmp(e->d_name, "tune-", 5)) snprintf(names[nn++], 64, "%.60s", e->d_name);
-        closedir(d);
-        for (int i = 0; i < nn; i++) {
-            char rel[128];
-            snprintf(rel, sizeof rel, "problems/kaman1968/%.64s", names[i]);
-            gradient_check(rel);
-            files++;
-        }
-    }
+    int files = gradient_check_dir("problems/kaman1968", "tune-");
     /* Designs the bundled problems do not exercise (tests/data/design): every
      * field of an aircraft variable, frames, mirrors, totals, log and linear
      * scales, damped models, conditions, and every aircraft quantity. */
-    DIR *dd = opendir(tu_path("tests/data/design"));
-    int dfiles = 0;
-    if (tu_check(dd != NULL, "tests/data/design")) {
-        struct dirent *e;
-        char names[64][64];
-        int nn = 0;
-        while ((e = readdir(dd)) && nn < 64)
-            if (!strncmp(e->d_name, "grad-", 5)) snprintf(names[nn++], 64, "%.60s", e->d_name);
-        closedir(dd);
-        for (int i = 0; i < nn; i++) {
-            char rel[128];
-            snprintf(rel, sizeof rel, "tests/data/design/%.64s", names[i]);
-            gradient_check(rel);
-            dfiles++;
-        }
-    }
+    int dfiles = gradient_check_dir("tests/data/design", "grad-");
     tu_check(dfiles >= 8, "gradient check on tests/data/design (%d files)", dfiles);
     files += dfiles;
     gradient_check("problems/iris/bo105-dual-tune.yaml");

@@ -286,6 +286,22 @@ static int load_case(const char *rel, iso_spec **sp, iso_model **m)
 
 static int load33(iso_spec **sp, iso_model **m) { return load_case("problems/kaman1968/case33.yaml", sp, m); }
 
+/* A copy of d's elements for a test to change (the caller frees it). */
+static iso_element *elements_copy(const iso_model_def *d)
+{
+    iso_element *el = malloc(d->n_elements * sizeof *el);
+    if (el) memcpy(el, d->elements, d->n_elements * sizeof *el);
+    return el;
+}
+
+/* m rebuilt from d with the elements el (a changed elements_copy). */
+static int rebuild(iso_model *m, const iso_model_def *d, const iso_element *el, const char *what)
+{
+    iso_model_def dd = *d;
+    dd.elements = el;
+    return tu_check(iso_model_build(m, &dd) == ISO_OK, "%s: builds: %s", what, iso_model_message(m));
+}
+
 static iso_status run(iso_transient *t, const iso_model *m, const iso_case *c,
                       const iso_transient_settings *s, iso_transient_result *r, const char *what)
 {
@@ -632,8 +648,7 @@ static void test_dual_bar(void)
     iso_model *m0;
     if (!load33(&sp, &m0)) goto out0;
     const iso_model_def *d = iso_spec_model_def(sp);
-    iso_element *el = malloc(d->n_elements * sizeof *el);
-    memcpy(el, d->elements, d->n_elements * sizeof *el);
+    iso_element *el = elements_copy(d);
     size_t nd = 0;
     for (size_t i = 0; i < d->n_elements; i++)
         if (el[i].kind == ISO_ELEMENT_BAR && fabs(el[i].dir[2]) > 0.5) {
@@ -1156,8 +1171,7 @@ static void test_heavy_bars(void)
     memset(&r, 0, sizeof r);
     if (!load33(&sp, &m)) goto out;
     const iso_model_def *d = iso_spec_model_def(sp);
-    iso_element *el = malloc(d->n_elements * sizeof *el);
-    memcpy(el, d->elements, d->n_elements * sizeof *el);
+    iso_element *el = elements_copy(d);
     double K = 0, M = 0;
     for (size_t i = 0; i < d->n_elements; i++)
         if (el[i].kind != ISO_ELEMENT_SPRING) {
@@ -1165,9 +1179,7 @@ static void test_heavy_bars(void)
             K = el[i].k;
             M = el[i].mass;
         }
-    iso_model_def dd = *d;
-    dd.elements = el;
-    tu_check(iso_model_build(m, &dd) == ISO_OK, "heavy bars: builds");
+    rebuild(m, d, el, "heavy bars");
     free(el);
     iso_transient_settings s;
     iso_transient_settings_default(&s);
@@ -1211,7 +1223,7 @@ static void test_stiff_link(void)
     iso_element *el = NULL;
     if (!load33(&sp, &m)) goto out;
     const iso_model_def *d = iso_spec_model_def(sp);
-    el = malloc(d->n_elements * sizeof *el);
+    el = elements_copy(d);
     iso_transient_settings s;
     iso_transient_settings_default(&s);
     s.duration_s = 0.6;
@@ -1220,12 +1232,9 @@ static void test_stiff_link(void)
     s.method = ISO_TRANSIENT_MODAL;
     s.fixed_dt_s = 0.6 / 200; /* the same steps whatever the x modes' frequency */
     for (int pass = 0; pass < 2; pass++) {
-        memcpy(el, d->elements, d->n_elements * sizeof *el);
         for (size_t i = 0; i < d->n_elements; i++)
             if (el[i].kind == ISO_ELEMENT_SPRING && fabs(el[i].dir[0]) > 0.5) el[i].k = pass ? 7.3e14 : 7.3e11;
-        iso_model_def dd = *d;
-        dd.elements = el;
-        tu_check(iso_model_build(m, &dd) == ISO_OK, "stiff link: builds");
+        rebuild(m, d, el, "stiff link");
         if (run(t, m, iso_spec_case(sp), &s, &r[pass], pass ? "Kx 7.3e14 N/m" : "Kx 7.3e11 N/m") != ISO_OK)
             goto out;
     }

@@ -102,6 +102,11 @@ int cli_same_file(const char *a, const char *b);
  * EXIT_UNSOLVABLE with the message at the spec's isolators, else 0. */
 int cli_load_unchecked(const char *path, iso_spec **spec, iso_model **model);
 int cli_check_mechanisms(const char *path, const iso_spec *spec, const iso_model *model);
+/* A model that cannot be solved (a mechanism, modes spread too wide, M not
+ * positive definite) is a property of the isolators: msg on stderr at the
+ * spec's isolators list, "isotune: PATH:LINE:COL: isolators: msg".
+ * Returns EXIT_UNSOLVABLE. */
+int cli_isolators_error(const char *path, const iso_spec *spec, const char *msg);
 
 /* The design problem of a loaded spec, set up (and its start evaluated).
  * On failure prints "isotune CMD: PATH: why" on stderr, sets *rc to the exit

@@ -108,9 +108,7 @@ int cmd_transient(int argc, char **argv)
     if (st == ISO_ERR_SINGULAR) {
         /* The retained system cannot be solved: as for a mechanism, a
          * property of the isolators (their rates and bars), said there. */
-        int col, line = iso_spec_isolators_line(spec, &col);
-        fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, iso_transient_message(t));
-        rc = cli_exit_code(st);
+        rc = cli_isolators_error(path, spec, iso_transient_message(t));
         goto done;
     }
     if (st != ISO_OK) {

@@ -294,12 +294,15 @@ int cli_check_mechanisms(const char *path, const iso_spec *spec, const iso_model
      * modes spread too wide to solve: the bodies are checked at their keys,
      * so what is left comes from the isolators' stiffnesses and bars. */
     iso_status st = iso_model_mechanisms(model, &as, &n_mech, dirs, msg, sizeof msg);
-    if ((st == ISO_OK && n_mech > 0) || st == ISO_ERR_SINGULAR) {
-        int col, line = iso_spec_isolators_line(spec, &col);
-        fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, msg);
-        return EXIT_UNSOLVABLE;
-    }
+    if ((st == ISO_OK && n_mech > 0) || st == ISO_ERR_SINGULAR) return cli_isolators_error(path, spec, msg);
     return EXIT_OK;
+}
+
+int cli_isolators_error(const char *path, const iso_spec *spec, const char *msg)
+{
+    int col, line = iso_spec_isolators_line(spec, &col);
+    fprintf(stderr, "isotune: %s:%d:%d: isolators: %s\n", path, line, col, msg);
+    return EXIT_UNSOLVABLE;
 }
 
 static int load(const char *path, iso_spec **specp, iso_model **modelp, int mechanisms)
