@@ -1795,6 +1795,9 @@ typedef struct {
 /** repaired_from of a point repaired from anchor k (0: A alone, 1: B alone). */
 #define ISO_PARETO_FROM_ANCHOR(k) ((size_t)-2 - (size_t)(k))
 
+/** How many names iso_pareto_summary keeps of the other constraints on B. */
+#define ISO_PARETO_MAX_KEPT 8
+
 typedef struct {
     size_t n_points, n_chains, n_front, n_duplicates, n_not_feasible;
     double range[2];           /**< SI, as swept */
@@ -1803,10 +1806,14 @@ typedef struct {
     double anchor_value[2][2]; /**< anchor k's (A, B), SI */
     char replaced[96];         /**< the constraint the sweep replaced ("" none) */
     double replaced_limit;     /**< its limit, SI (NAN none) */
-    size_t n_kept;             /**< other constraints of the spec on B, which
-                                    stay in force (the front stops where they
-                                    bind): how many scalars */
-    char kept[4][96];          /**< the first min(n_kept, 4) of their names */
+    size_t n_kept;             /**< other constraint items of the spec on B,
+                                    which stay in force (the front stops where
+                                    they bind): how many (an item over
+                                    operating conditions counts once) */
+    char kept[ISO_PARETO_MAX_KEPT][96]; /**< the first min(n_kept,
+                                    ISO_PARETO_MAX_KEPT) of their names (an
+                                    item over conditions: "... [worst of N
+                                    conditions]") */
     double reference[2];       /**< SI */
     int reference_default;     /**< 1: 1.1 x the worst over the front */
     double hypervolume;        /**< exact 2-D, of the front against reference,

@@ -179,6 +179,24 @@ static iso_status weights(iso_pareto *pa, iso_problem *p, size_t on)
     return ISO_OK;
 }
 
+/* Constraint scalar k's item, named as the report shows it: an item over
+ * operating conditions is one scalar per condition, each named
+ * "... [condition]", and is named once as "... [worst of N conditions]".
+ * Returns the item's scalar count (k is taken to be its first scalar). */
+static size_t item_name(iso_problem *p, size_t k, char *out, size_t size)
+{
+    iso_fmt(out, size, "%s", iso_problem_constraint_name(p, k));
+    size_t cnt = 1;
+    char *br = strrchr(out, '[');
+    if (iso_objective_constraint_item_worst(p, k, NULL, NULL, &cnt) != ISO_OK) return 1;
+    if (cnt > 1 && br && br > out && br[-1] == ' ') {
+        br[-1] = 0;
+        size_t len = strlen(out);
+        iso_fmt(out + len, size - len, " [worst of %zu conditions]", cnt);
+    }
+    return cnt ? cnt : 1;
+}
+
 /* A and B at x (SI) and the sweep constraint's g. A is its own term alone
  * as the objective (f_SI = the term; over conditions at its worst case, the
  * true worst, not the soft-max). B is what the sweep's limit holds:
@@ -239,27 +257,20 @@ iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_par
     pa->con = iso_problem_find_constraint(p, s->objectives[1]);
     pa->sum.replaced_limit = NAN;
     if (pa->con != ISO_NOT_FOUND) {
-        iso_fmt(pa->sum.replaced, sizeof pa->sum.replaced, "%s", iso_problem_constraint_name(p, pa->con));
-        /* An item over operating conditions is one scalar per condition,
-         * each named "... [condition]": the sweep's limit replaces them all,
-         * and B is their worst (values_at). */
-        size_t cnt = 1;
-        char *br = strrchr(pa->sum.replaced, '[');
-        if (iso_objective_constraint_item_worst(p, pa->con, NULL, NULL, &cnt) == ISO_OK && cnt > 1 && br &&
-            br > pa->sum.replaced && br[-1] == ' ') {
-            br[-1] = 0;
-            size_t len = strlen(pa->sum.replaced);
-            iso_fmt(pa->sum.replaced + len, sizeof pa->sum.replaced - len, " [worst of %zu conditions]", cnt);
-        }
+        size_t cnt = item_name(p, pa->con, pa->sum.replaced, sizeof pa->sum.replaced);
         pa->sum.replaced_limit = iso_problem_constraint_limit(p, pa->con);
         /* Another item on B (a second limit, other conditions) is not the
-         * sweep's: it stays, and the front ends where it binds. Say so. */
+         * sweep's: it stays, and the front ends where it binds. Say so, an
+         * item over conditions once (its worst), as the replaced one. */
         for (size_t k = 0; k < iso_problem_n_constraints(p); k++) {
             if (k >= pa->con && k < pa->con + cnt) continue;
             if (strcmp(iso_problem_constraint_quantity(p, k), s->objectives[1])) continue;
-            if (pa->sum.n_kept < 4)
-                iso_fmt(pa->sum.kept[pa->sum.n_kept], sizeof pa->sum.kept[0], "%s", iso_problem_constraint_name(p, k));
+            char nm[sizeof pa->sum.kept[0]];
+            size_t kc = item_name(p, k, nm, sizeof nm);
+            if (pa->sum.n_kept < ISO_PARETO_MAX_KEPT)
+                memcpy(pa->sum.kept[pa->sum.n_kept], nm, sizeof nm);
             pa->sum.n_kept++;
+            k += kc - 1;
         }
     } else if ((st = iso_problem_add_constraint(p, s->objectives[1], 1.0, &pa->con))) {
         iso_fmt(why, sizeof why, "pareto: a limit on %s: %s", s->objectives[1], iso_problem_message(p));

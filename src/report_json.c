@@ -867,7 +867,7 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
         ADD(o, "replaced_constraint", NULL);
     }
     json_object *kept = ARR();
-    for (size_t k = 0; k < S->n_kept && k < 4; k++) PUSH(kept, STR(S->kept[k]));
+    for (size_t k = 0; k < S->n_kept && k < ISO_PARETO_MAX_KEPT; k++) PUSH(kept, STR(S->kept[k]));
     ADD(o, "kept_constraints", kept);
     json_object *ref = OBJ();
     pareto_values(oom, ref, set, S->reference);

@@ -823,8 +823,8 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
     if (S->n_kept) {
         fprintf(out, "  %s on %s stay%s in force, and the front stops where %s:", S->n_kept == 1 ? "another constraint" : "other constraints",
                 set->objectives[1], S->n_kept == 1 ? "s" : "", S->n_kept == 1 ? "it binds" : "they bind");
-        for (size_t k = 0; k < S->n_kept && k < 4; k++) fprintf(out, "%s \"%s\"", k ? "," : "", S->kept[k]);
-        fprintf(out, "%s\n", S->n_kept > 4 ? ", ..." : "");
+        for (size_t k = 0; k < S->n_kept && k < ISO_PARETO_MAX_KEPT; k++) fprintf(out, "%s \"%s\"", k ? "," : "", S->kept[k]);
+        fprintf(out, "%s\n", S->n_kept > ISO_PARETO_MAX_KEPT ? ", ..." : "");
     }
     for (int k = 0; k < 2; k++)
         fprintf(out, "  anchor, %s alone: %s, %s %.6g %s, %s %.6g %s\n", set->objectives[k],

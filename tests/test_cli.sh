@@ -788,6 +788,21 @@ fi
 run pareto "$TMP/two-deflection.yaml" --points 2
 [ "$rc" = 0 ] && [[ $out == *'another constraint on static_deflection stays in force, and the front stops where it binds: "static_deflection <= 0.05 in"'* ]]
 check "pareto text: the kept constraint is named" $? "$rc \"${out:0:400}\"" "0, another constraint ... stays in force"
+# Over operating conditions each other item on B is named once, by its worst
+# (it was one name per condition, and only the first 4 of them).
+sed -e 's|  - {quantity: static_deflection, max: "0.10 in", over: all}|&\n  - {quantity: static_deflection, max: "0.15 in", over: all}|' \
+    -e 's|  - {quantity: static_deflection, max: "0.15 in", over: all}|&\n  - {quantity: static_deflection, max: "0.16 in", over: [fuel]}|' \
+    "$SRC/problems/kaman1968/tune-case01-robust.yaml" >"$TMP/robust-kept.yaml"
+run pareto "$TMP/robust-kept.yaml" --points 2 --json
+if [ $have_python -eq 1 ]; then
+    printf '%s\n' "$out" >"$TMP/robust-kept.json"
+    msg=$(py '
+want = ["static_deflection <= 0.15 in [worst of 4 conditions]", "static_deflection <= 0.16 in [fuel]"]
+if d.get("kept_constraints") != want: print("kept", d.get("kept_constraints")); sys.exit(1)
+if d["replaced_constraint"]["name"] != "static_deflection <= 0.1 in [worst of 4 conditions]": print("replaced", d["replaced_constraint"]); sys.exit(1)
+' "$TMP/robust-kept.json")
+    check "pareto over conditions: each kept item named once, by its worst" $? "$rc \"$msg\"" "0 \"\""
+fi
 # A bench rig has no static deflection: the message says so and names what
 # the problem can limit (it said "not a constraint of this problem's form").
 run pareto "$SRC/problems/iris/bo105-dual-tune.yaml"
