@@ -594,6 +594,13 @@ out:
     return rc;
 }
 
+/* Whether a text's first line break is "\r\n". */
+static int crlf_text(const char *t, size_t n)
+{
+    const char *nl = t ? memchr(t, '\n', n) : NULL;
+    return nl && nl > t && nl[-1] == '\r';
+}
+
 /* The full form: every value of the model, in the unit system's units (the
  * fallback when the user's text cannot carry the design). */
 static iso_status full_write(iso_problem *p, const iso_design_view *o, FILE *out, const char *why);
@@ -625,6 +632,16 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
         return o->bench_mode ? bench_write(o, out, why) : full_write(p, o, out, why);
     }
     const iso_spec *sp = o->spec;
+    /* The header in the source's line breaks: a CRLF source gets a CRLF
+     * header (written to memory, then each "\n" as "\r\n"). */
+    FILE *dest = out;
+    char *hb = NULL;
+    size_t hn = 0;
+    if (crlf_text(w.b, w.n) && !(out = open_memstream(&hb, &hn))) {
+        free(w.b);
+        iso_fmt(p->msg, sizeof p->msg, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
     wfmt(out, "# Tuned by isotune optimize from \"%q\".\n", iso_spec_name(sp));
     wfmt(out, "# The source as written, with each design variable's value replaced where\n"
               "# it stands, in the unit written there, with the fewest digits (15 to 17)\n"
@@ -647,6 +664,20 @@ iso_status iso_problem_write_spec(iso_problem *p, const double *x, FILE *out)
         wfmt(out, "# Not in the constraints below: %s %s %.17g (SI), a constraint of the problem that wrote\n"
                   "# this spec; add it to re-optimize at this design.\n",
              o->d->con[k].qd->name, o->d->con[k].is_min ? ">=" : "<=", o->d->con[k].limit);
+    if (out != dest) {
+        int bad = fclose(out) != 0 || !hb;
+        out = dest;
+        for (size_t i = 0; !bad && i < hn; i++) {
+            if (hb[i] == '\n') fputc('\r', out);
+            fputc(hb[i], out);
+        }
+        free(hb);
+        if (bad) {
+            free(w.b);
+            iso_fmt(p->msg, sizeof p->msg, "out of memory");
+            return ISO_ERR_NOMEM;
+        }
+    }
     size_t wr = fwrite(w.b, 1, w.n, out);
     free(w.b);
     if (wr != w.n || ferror(out)) {

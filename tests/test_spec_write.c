@@ -179,6 +179,10 @@ static void inplace_tests(void)
         *q = 0;
     }
     out = tuned_at("CRLF, BOM, anchor", crlf, 0.42, 1e-12);
+    /* The header as well: it was LF over a CRLF body. */
+    size_t bare_lf = 0;
+    for (const char *c = out; c && *c; c++) bare_lf += *c == '\n' && (c == out || c[-1] != '\r');
+    tu_check(out && bare_lf == 0, "CRLF source: every line of the tuned spec ends in CRLF (%zu bare LF)", bare_lf);
     tu_check(out && strstr(out, "The full form") == NULL && strstr(out, "K: &k \"") && strstr(out, " over 4\r\n") &&
                  strstr(out, "\xEF\xBB\xBF") == NULL,
              "CRLF, BOM, anchor: in place, the anchor and the line breaks kept, the BOM dropped");
