@@ -1526,7 +1526,8 @@ typedef struct {
                                    best; see iso_opt_result.n_values) */
     double kkt_residual;      /**< first-order check at x (scaled variables and
                                    objective): ||grad f + sum lambda_i grad g_i
-                                   -+ mu_k e_k||_inf / max(1, ||grad f||_inf), the
+                                   -+ mu_k e_k||_inf / max(s, ||grad f||_inf), s
+                                   the objective's size (sum |w_t|), the
                                    multipliers >= 0 of the active constraints
                                    (g_i >= -1e-5) and bounds by nonnegative least
                                    squares; above multistart_kkt_tol the optimum
@@ -1536,7 +1537,7 @@ typedef struct {
 
 typedef struct {
     iso_opt_outcome outcome;
-    char reason[512];         /**< the optimizer's own return codes and texts, then
+    char reason[1024];        /**< the optimizer's own return codes and texts, then
                                    what the layer did (stall, feasibility phase,
                                    restart) and why the outcome is what it is */
     char algorithm[32];

@@ -584,6 +584,16 @@ iso_status iso_multistart_finish(iso_multistart *ms, iso_problem *p, iso_opt_res
                                !(out->optima[0].kkt_residual <= s->multistart_kkt_tol)
                            ? ", the best among them"
                            : "");
+    /* The best is not certified, but a worse optimum is: name it, so the
+     * proven design is not hidden behind a slightly better unproven one. */
+    if (n_opt && out->optima[0].outcome != ISO_OPT_OPTIMAL)
+        for (size_t j = 1; j < n_opt; j++)
+            if (out->optima[j].outcome == ISO_OPT_OPTIMAL) {
+                opt_reason_add(out->reason, sizeof out->reason,
+                               "; best certified: optima[%zu], scaled objective %.9g (the best %.9g)", j,
+                               out->optima[j].f, out->optima[0].f);
+                break;
+            }
     if (ms->interrupted)
         opt_reason_add(out->reason, sizeof out->reason, "; interrupted: %s", n_opt ? "the best optimum of the finished starts"
                        : out->max_violation <= s->constraint_tol ? "the interrupted start's best feasible point"

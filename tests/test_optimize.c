@@ -1054,6 +1054,58 @@ static void test_halton(void)
     tu_check(memcmp(a, c, sizeof a) != 0, "scrambled Halton: another seed, another point");
 }
 
+/* A kink below a smooth well: f = min(|x + 1|, (x - 1)^2 + 0.01) + y^2 on
+ * [-2, 2]^2. The kink's minimum f = 0 at (-1, 0) has no zero gradient (the
+ * KKT check fails there: "feasible"); the smooth well's f = 0.01 at (1, 0)
+ * is a certified optimum. g = x + y - 3 <= 0 never active. */
+static int kink_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
+{
+    (void)user;
+    double a = fabs(x[0] + 1), b = (x[0] - 1) * (x[0] - 1) + 0.01;
+    *f = fmin(a, b) + x[1] * x[1];
+    if (grad) {
+        grad[0] = a <= b ? (x[0] + 1 < 0 ? -1.0 : 1.0) : 2 * (x[0] - 1);
+        grad[1] = 2 * x[1];
+    }
+    if (g) g[0] = x[0] + x[1] - 3;
+    if (jac) jac[0] = jac[1] = 1;
+    return 0;
+}
+
+/* The best optimum is not certified and a worse one is: the reason names the
+ * certified one (it ended "feasible" with no word of it). */
+static void test_multistart_uncertified_best(void)
+{
+    printf("multistart, the best uncertified:\n");
+    double lo[2] = {-2, -2}, hi[2] = {2, 2}, x0[2] = {1.5, 0.5};
+    iso_problem *p = iso_problem_create();
+    tu_check(iso_problem_setup_callback(p, 2, 1, lo, hi, x0, kink_fn, NULL) == ISO_OK, "setup");
+    iso_opt_settings s;
+    iso_opt_settings_default(&s);
+    s.multistart_stall_starts = 6;
+    iso_opt_result r;
+    run(p, "multistart", &s, &r);
+    size_t cert = r.n_optima;
+    for (size_t j = 0; j < r.n_optima && cert == r.n_optima; j++)
+        if (r.optima[j].outcome == ISO_OPT_OPTIMAL) cert = j;
+    tu_check(r.n_optima >= 2 && r.optima[0].outcome == ISO_OPT_FEASIBLE, "the best (the kink) is not certified: %zu optima, %s",
+             r.n_optima, r.n_optima ? iso_opt_outcome_name(r.optima[0].outcome) : "-");
+    tu_check(r.outcome == ISO_OPT_FEASIBLE, "the run: feasible (%s)", iso_opt_outcome_name(r.outcome));
+    tu_check(r.n_optima > 0 && fabs(r.optima[0].x[0] + 1) < 1e-3, "the best at the kink, x = %g",
+             r.n_optima ? r.optima[0].x[0] : NAN);
+    tu_check(cert < r.n_optima, "a certified optimum is among the optima");
+    if (cert < r.n_optima) {
+        tu_close(r.optima[cert].x[0], 1, 0, 1e-5, "the certified optimum: the smooth well, x");
+        tu_close(r.optima[cert].f, 0.01, 0, 1e-9, "the certified optimum: f");
+        char want[128];
+        snprintf(want, sizeof want, "; best certified: optima[%zu], scaled objective 0.01 (the best ", cert);
+        tu_check(strstr(r.reason, want) != NULL,
+                 "the reason names the certified optimum: %s", r.reason);
+    }
+    iso_opt_result_free(&r);
+    iso_problem_destroy(p);
+}
+
 static void test_multistart_wells(void)
 {
     printf("multistart on two wells:\n");
@@ -1788,6 +1840,7 @@ int main(int argc, char **argv)
     test_halton();
     test_multistart_settings();
     test_multistart_wells();
+    test_multistart_uncertified_best();
     test_multistart_bundled();
     test_loader_threads();
     test_interrupt();

@@ -57,7 +57,7 @@ typedef struct {
     int32_t outcome, unconfirmed, infeasible, status;
     double f, max_violation;
     uint64_t evaluations, n, m;
-    char reason[512];
+    char reason[sizeof ((iso_opt_result *)0)->reason];
 } ms_record;
 
 static void ms_path(char *b, size_t size, const char *dir, size_t k, int tmp)
@@ -121,7 +121,7 @@ static iso_status ms_read(const char *dir, size_t k, iso_opt_result *r, char *ms
     h.reason[sizeof h.reason - 1] = 0;
     if (h.status != ISO_OK) {
         fclose(f);
-        snprintf(msg, ms, "multistart, start %zu: %s", k, h.reason);
+        snprintf(msg, ms, "multistart, start %zu: %.960s", k, h.reason);
         return (iso_status)h.status;
     }
     size_t n = (size_t)h.n, m1 = h.m ? (size_t)h.m : 1;
