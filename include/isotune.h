@@ -1648,6 +1648,37 @@ void iso_opt_result_free(iso_opt_result *r);
  *  failure only leaves n_flat = 0. */
 iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *r);
 
+/** How a certified optimum moves with each constraint's limit. */
+typedef struct {
+    double multiplier;      /**< lambda_i >= 0 of the KKT check (nonnegative
+                                 least squares on the scaled problem, as
+                                 kkt_residual); 0 for an inactive constraint */
+    double d_objective;     /**< d f* / d L_i: the scaled objective (as
+                                 iso_opt_result.f) per SI unit of the limit
+                                 L_i (iso_problem_constraint_limit) */
+    double d_objective_si;  /**< d F* / d L_i with F the objective in SI
+                                 (iso_problem_objective_si), when the
+                                 objective has one term; NAN otherwise */
+    double elasticity;      /**< (L_i / f*) d f* / d L_i: the fraction f*
+                                 changes by per fraction L_i grows (-0.8: 1 %
+                                 more L_i, 0.8 % less objective); NAN when
+                                 f* <= 0 */
+} iso_opt_sensitivity;
+
+/** The sensitivity of an optimal result's objective to each constraint's
+ *  limit (out: m entries), by the envelope theorem: at a KKT point x* of
+ *  min f s.t. g_i(x, L_i) <= 0, d f* / d L_i = lambda_i dg_i / dL_i, with
+ *  the multipliers of the KKT check. A first-order figure: it holds while
+ *  the active set stays the same. Where the active constraints' gradients
+ *  are dependent (the multipliers are not unique) it is one valid split:
+ *  the sum over the dependent constraints is what is determined. An item
+ *  over several operating conditions has one limit for all of its scalars:
+ *  its sensitivity is the sum over them.
+ *  Evaluates p at r->x with derivatives (leaves p's model there).
+ *  Errors: ISO_ERR_INVALID (not a spec problem, r not p's, r->outcome not
+ *  optimal, x does not evaluate), ISO_ERR_NOMEM. Allocates (once per call). */
+iso_status iso_opt_sensitivities(iso_problem *p, const iso_opt_result *r, iso_opt_sensitivity *out);
+
 /* Multistart in steps, for callers that run the starts elsewhere (the CLI's
  * worker processes, -j). iso_optimize with algorithm "multistart" is exactly
  *

@@ -1980,6 +1980,13 @@ double iso_problem_constraint_limit(const iso_problem *p, size_t i)
     return sl->it ? sl->it->limit : NAN;
 }
 
+double iso_problem_constraint_dg_dlnlimit(const iso_problem *p, size_t i, double g)
+{
+    if (!p || p->mode != PROBLEM_SPEC || i >= p->m) return NAN;
+    const qty_slot *sl = &p->obj->slot[p->obj->d->n_obj + i];
+    return sl->it && sl->qd ? iso_quantity_dg_dlnlimit(sl->qd, g) : NAN;
+}
+
 const char *iso_problem_constraint_quantity(const iso_problem *p, size_t i)
 {
     if (!p || p->mode != PROBLEM_SPEC || i >= p->m) return "";

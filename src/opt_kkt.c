@@ -3,6 +3,7 @@
  * multistart optimum (multistart_kkt_tol). Kept apart from both because the
  * two must agree on what "a KKT point" means. */
 #include "optimize_internal.h"
+#include "problem.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -73,8 +74,10 @@ static void ls_on(const double *A, size_t n, const double *b, const int *inP, si
  * not finite. Active: g_i >= -1e-5 (scaled), x_k within 1e-8 of the bound's
  * width. */
 double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, const double *hi,
-                        const double *grad, const double *g, const double *jac, double fsize)
+                        const double *grad, const double *g, const double *jac, double fsize, double *lambda)
 {
+    if (lambda)
+        for (size_t i = 0; i < m; i++) lambda[i] = 0;
     double res = NAN;
     size_t pmax = m + 2 * n;
     /* A (n pmax), Q (n pmax), b, y, r (n), s, l, w (pmax) */
@@ -159,6 +162,9 @@ double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, c
         for (size_t j = 0; j < np; j++) t -= A[j * n + k] * l[j];
         res = fmax(res, fabs(t));
     }
+    if (lambda) /* the constraints' columns come first, in their order */
+        for (size_t i = 0, j = 0; i < m; i++)
+            if (g[i] >= -1e-5) lambda[i] = l[j++];
     res /= fmax(fsize > 0 && isfinite(fsize) ? fsize : 1, gn);
 out:
     free(wk);
@@ -167,3 +173,60 @@ out:
     return res;
 }
 
+
+/* The envelope theorem at a KKT point: f*(L) = min f s.t. g(x, L) <= 0 has
+ *   d f* / d L_i = d/dL_i [f + sum_j lambda_j g_j] = lambda_i dg_i / dL_i,
+ * and L dg/dL depends only on g's form and its value
+ * (iso_problem_constraint_dg_dlnlimit). The multipliers are the KKT
+ * check's own, so a result certified "optimal" and its sensitivities rest on
+ * the same stationarity. */
+iso_status iso_opt_sensitivities(iso_problem *p, const iso_opt_result *r, iso_opt_sensitivity *out)
+{
+    if (!p || !r || !out || !r->x || r->n != iso_problem_n_vars(p) || r->m != iso_problem_n_constraints(p))
+        return ISO_ERR_INVALID;
+    size_t n = r->n, m = r->m, m1 = m ? m : 1;
+    if (p->mode != PROBLEM_SPEC) {
+        iso_fmt(p->msg, sizeof p->msg, "sensitivities: only spec problems have limits");
+        return ISO_ERR_INVALID;
+    }
+    if (r->outcome != ISO_OPT_OPTIMAL) {
+        iso_fmt(p->msg, sizeof p->msg, "sensitivities: the result is %s, not a certified optimum",
+                iso_opt_outcome_name(r->outcome));
+        return ISO_ERR_INVALID;
+    }
+    /* grad, lo, hi (n), g, lambda (m), jac (m n) */
+    double *b = malloc((3 * n + 2 * m1 + m1 * (n ? n : 1)) * sizeof *b);
+    if (!b) {
+        iso_fmt(p->msg, sizeof p->msg, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
+    double *grad = b, *lo = b + n, *hi = b + 2 * n, *g = b + 3 * n, *lam = g + m1, *jac = lam + m1;
+    double f;
+    iso_status st = iso_problem_eval(p, r->x, &f, grad, m ? g : NULL, m ? jac : NULL);
+    if (st != ISO_OK || !isfinite(f)) {
+        free(b);
+        if (st == ISO_OK) iso_fmt(p->msg, sizeof p->msg, "sensitivities: the objective is not finite at x");
+        return st == ISO_ERR_NOMEM ? st : ISO_ERR_INVALID;
+    }
+    iso_problem_bounds(p, lo, hi);
+    double res = opt_kkt_residual(n, m, r->x, lo, hi, grad, m ? g : NULL, m ? jac : NULL, iso_objective_size(p), lam);
+    if (isnan(res)) {
+        free(b);
+        iso_fmt(p->msg, sizeof p->msg, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
+    double F = iso_problem_objective_si(p);
+    int one = iso_problem_n_objective_terms(p) == 1 && f != 0 && isfinite(F);
+    for (size_t i = 0; i < m; i++) {
+        double L = iso_problem_constraint_limit(p, i), c = iso_problem_constraint_dg_dlnlimit(p, i, g[i]);
+        iso_opt_sensitivity *o = &out[i];
+        o->multiplier = lam[i];
+        /* lambda_i (L dg/dL) is d f* / d ln L_i */
+        double dln = lam[i] == 0 ? 0 : lam[i] * c;
+        o->d_objective = L > 0 && isfinite(dln) ? dln / L : NAN;
+        o->d_objective_si = one ? o->d_objective * (F / f) : NAN;
+        o->elasticity = f > 0 ? dln / f : NAN;
+    }
+    free(b);
+    return ISO_OK;
+}

@@ -160,7 +160,7 @@ static double kkt_residual(iso_problem *p, const double *x, const double *lo, co
     if (!wk) return NAN;
     double *grad = wk, *g = grad + n, *jac = g + (m ? m : 1), res = NAN;
     if (iso_problem_eval(p, x, &f, grad, m ? g : NULL, m ? jac : NULL) == ISO_OK && !isnan(f))
-        res = opt_kkt_residual(n, m, x, lo, hi, grad, g, jac, iso_objective_size(p));
+        res = opt_kkt_residual(n, m, x, lo, hi, grad, g, jac, iso_objective_size(p), NULL);
     free(wk);
     return res;
 }

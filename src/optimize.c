@@ -949,7 +949,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         if (evaluated && feasible) {
             out->kkt_residual =
                 opt_kkt_residual(n, m, out->x, c.lo, c.hi, c.cgrad, m ? out->g : NULL, m ? c.cjac : NULL,
-                                 iso_objective_size(p));
+                                 iso_objective_size(p), NULL);
             if (oc == ISO_OPT_OPTIMAL && !(out->kkt_residual <= set.kkt_tol)) {
                 oc = ISO_OPT_FEASIBLE;
                 not_kkt = 1;

@@ -146,10 +146,11 @@ iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt
  * width). fsize (> 0) is the objective's own size (iso_objective_size: the
  * sum of the terms' weights), so that scaling the objective by a constant
  * scales the residual's unit with it. NAN out of memory or when grad is not
- * finite. Allocates (it runs once per certified point, not in an
- * optimizer's loop). */
+ * finite. lambda (m, or NULL): the constraints' multipliers found (0 for
+ * the inactive ones). Allocates (it runs once per certified point, not in
+ * an optimizer's loop). */
 double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, const double *hi,
-                        const double *grad, const double *g, const double *jac, double fsize);
+                        const double *grad, const double *g, const double *jac, double fsize, double *lambda);
 
 /* opt_multistart.c: point `index` (>= 1) of the scrambled Halton sequence
  * in [0, 1)^n for `seed`; primes holds the first n primes. No allocation. */

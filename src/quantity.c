@@ -181,6 +181,20 @@ double iso_quantity_g(const iso_quantity *qd, double limit, double v, const doub
     return g;
 }
 
+/* From the forms of iso_quantity_g: g = v/L - 1 gives L dg/dL = -v/L =
+ * -(1 + g); g = 1 - v/L gives v/L = 1 - g; g = ln L - v gives 1;
+ * g = 1 - v/L^2 gives 2 v/L^2 = 2 (1 - g). */
+double iso_quantity_dg_dlnlimit(const iso_quantity *qd, double g)
+{
+    switch (qd->gform) {
+    case QG_UPPER: return -(1 + g);
+    case QG_LOWER: return 1 - g;
+    case QG_LOG_LOWER: return 1;
+    case QG_SQUARE_LOWER: return 2 * (1 - g);
+    }
+    return NAN;
+}
+
 void iso_quantity_name(const iso_quantity *qd, const design_item *it, int index, const char *element, const iso_name_units *nu,
                        char *buf, size_t size)
 {

@@ -125,6 +125,12 @@ void iso_quantity_names(int con, char *buf, size_t size);
 /* A lower limit? */
 static inline int iso_quantity_lower(const iso_quantity *qd) { return qd->gform != QG_UPPER; }
 
+/* L dg/dL of a constraint scalar of this form at the value g of its g (g is
+ * homogeneous of degree 0 in (v, L), so this needs g alone): -(1 + g) for an
+ * upper limit, 1 - g for a lower one, 1 for ln L - v, 2 (1 - g) for
+ * 1 - v / L^2. */
+double iso_quantity_dg_dlnlimit(const iso_quantity *qd, double g);
+
 /* g and its gradient from v and dv (in place: dg may be dv); dvdx (nv)
  * multiplies dg for QK_SI_GRADIENT quantities. */
 double iso_quantity_g(const iso_quantity *qd, double limit, double v, const double *dv, double *dg, size_t nv,

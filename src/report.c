@@ -256,6 +256,14 @@ iso_status iso_opt_view_take(iso_opt_view *v, const iso_spec *spec, iso_problem 
     iso_problem_start(p, v->x0);
     double f1;
     v->before_ok = snapshot(p, v->x0, spec, &v->before, &v->f0, &v->obj0);
+    if (r->outcome == ISO_OPT_OPTIMAL && r->m > 0) {
+        v->sens = malloc(r->m * sizeof *v->sens);
+        if (!v->sens) return ISO_ERR_NOMEM;
+        if (iso_opt_sensitivities(p, r, v->sens) != ISO_OK) {
+            free(v->sens);
+            v->sens = NULL;
+        }
+    }
     v->after_ok = snapshot(p, r->x, spec, &v->after, &f1, &v->obj1);
     return ISO_OK;
 }
@@ -263,6 +271,7 @@ iso_status iso_opt_view_take(iso_opt_view *v, const iso_spec *spec, iso_problem 
 void iso_opt_view_free(iso_opt_view *v)
 {
     free(v->x0);
+    free(v->sens);
     iso_solution_free(&v->before);
     iso_solution_free(&v->after);
     memset(v, 0, sizeof *v);

@@ -75,13 +75,16 @@ void iso_published_row(const iso_spec *spec, const iso_model *model, size_t i, i
 
 /* What the optimize reports show besides the result: the start x0 (n),
  * the objective at the start (scaled f0, SI obj0) and at the result (SI
- * obj1), and the solutions at both points (ok = 0 where it could not be
- * computed). Evaluates p at x0 and at r->x (the model of p is then r->x's). */
+ * obj1), the solutions at both points (ok = 0 where it could not be
+ * computed), and for a certified optimum the sensitivities to the limits
+ * (sens: m entries, NULL otherwise). Evaluates p at x0 and at r->x (the
+ * model of p is then r->x's). */
 typedef struct {
     double *x0;
     double f0, obj0, obj1;
     iso_solution before, after;
     int before_ok, after_ok;
+    iso_opt_sensitivity *sens;
 } iso_opt_view;
 iso_status iso_opt_view_take(iso_opt_view *v, const iso_spec *spec, iso_problem *p,
                              const iso_opt_result *r);

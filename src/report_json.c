@@ -555,6 +555,17 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         ADD(c, "g", NUM(r->g[i]));
         ADD(c, "active", BOOL(r->g[i] > -1e-6));
         ADD(c, "multiplier", NUM(r->multipliers ? r->multipliers[i] : NAN));
+        /* A certified optimum's sensitivity to this limit (null otherwise). */
+        if (v.sens) {
+            json_object *se = OBJ();
+            ADD(se, "kkt_multiplier", NUM(v.sens[i].multiplier));
+            ADD(se, "d_objective_d_limit_si", NUM(v.sens[i].d_objective));
+            ADD(se, "d_objective_si_d_limit_si", NUM(v.sens[i].d_objective_si));
+            ADD(se, "elasticity", NUM(v.sens[i].elasticity));
+            ADD(c, "sensitivity", se);
+        } else {
+            ADD(c, "sensitivity", NULL);
+        }
         PUSH(cs, c);
     }
     ADD(o, "constraints", cs);

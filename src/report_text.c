@@ -446,6 +446,7 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
     fprintf(out, "\n  %-26s %16.7g %16.7g (%s; unscaled %.7g -> %.7g %s)\n", "objective", v.f0, r->f,
             scaled1 ? "scaled: 1 at the start" : "as the optimizer sees it", v.obj0 / of, v.obj1 / of, ou);
     const iso_disp_units cu = iso_display_units(spec);
+    size_t n_sens = 0;
     fprintf(out, "\n  %-44s %12s %12s %10s  (deflections in %s, forces in %s)\n", "constraint", "value", "limit",
             "margin", cu.defl, cu.force);
     for (size_t i = 0; i < m; i++) {
@@ -453,9 +454,17 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
         int lower;
         (void)iso_display_constraint(spec, p, i, r->g, &val, &lim, &lower);
         double margin = lower ? (val - lim) / fabs(lim) : (lim - val) / fabs(lim);
-        fprintf(out, "  %-44s %12.6g %12.6g %+9.2f%%%s\n", iso_problem_constraint_name(p, i), val, lim,
+        fprintf(out, "  %-44s %12.6g %12.6g %+9.2f%%%s", iso_problem_constraint_name(p, i), val, lim,
                 100 * margin, r->g[i] > -1e-6 ? (r->g[i] > 1e-6 ? "  VIOLATED" : "  active") : "");
+        if (v.sens && v.sens[i].multiplier > 0 && isfinite(v.sens[i].elasticity)) {
+            fprintf(out, "  %+.4g %%/%%", v.sens[i].elasticity);
+            n_sens++;
+        }
+        fprintf(out, "\n");
     }
+    if (n_sens)
+        fprintf(out, "  (%%/%%: the optimum objective's change in %% per 1 %% rise of the limit, from the KKT\n"
+                     "   multipliers: first order, while the same constraints stay active)\n");
     if (v.before_ok && v.after_ok) {
         const iso_solution *b = &v.before, *a = &v.after;
         fprintf(out, "\n  %-26s", "natural frequencies, Hz");

@@ -8,6 +8,7 @@
  * called infeasible) and the Ipopt loader under concurrent first use. */
 #include "isotune.h"
 #include "optimize_internal.h"
+#include "problem.h"
 #include "testutil.h"
 
 #include <fcntl.h>
@@ -1820,6 +1821,101 @@ static void test_svd(void)
     tu_check(worst_av <= 1e-13, "svd: |A v_j| = sigma_j (worst %.3g sigma_max, expected <= 1e-13)", worst_av);
 }
 
+/* Sensitivities of the optimum to the limits (iso_opt_sensitivities):
+ * the envelope theorem's d f* / d L against central differences of the
+ * re-optimized objective at L (1 +- h), item by item (an item's limit moves
+ * all of its scalars, so its figure is the sum over them). Problems with
+ * each constraint form active: static deflection (an upper limit,
+ * g = v/L - 1), effectivity (g = ln L - v), over operating conditions. */
+static void test_sensitivities(void)
+{
+    printf("sensitivities to the limits:\n");
+    static const char *const files[] = {"problems/kaman1968/tune-case06-envelope.yaml",
+                                        "problems/kaman1968/tune-case01.yaml",
+                                        "problems/kaman1968/tune-case01-robust.yaml",
+                                        "problems/kaman1968/tune-case12-envelope.yaml"};
+    for (size_t fi = 0; fi < sizeof files / sizeof files[0]; fi++) {
+        iso_spec *spec;
+        iso_problem *p = load_problem(files[fi], &spec);
+        if (!p) continue;
+        iso_opt_settings s;
+        iso_spec_optimizer_settings(spec, &s);
+        s.xtol_rel = 1e-12;
+        s.ftol_rel = 1e-14;
+        iso_opt_result r;
+        if (run(p, s.algorithm, &s, &r) != ISO_OK) {
+            iso_problem_destroy(p);
+            iso_spec_destroy(spec);
+            continue;
+        }
+        size_t m = r.m, n = r.n, checked = 0;
+        iso_opt_sensitivity *sv = calloc(m ? m : 1, sizeof *sv);
+        double *x0 = malloc(n * sizeof *x0);
+        memcpy(x0, r.x, n * sizeof *x0);
+        iso_status st = iso_opt_sensitivities(p, &r, sv);
+        tu_check(r.outcome == ISO_OPT_OPTIMAL && st == ISO_OK, "%s: optimal (%s), sensitivities %s: %s", files[fi],
+                 iso_opt_outcome_name(r.outcome), iso_status_string(st), iso_problem_message(p));
+        double f0 = r.f, F0 = (iso_problem_eval(p, r.x, &f0, NULL, NULL, NULL), iso_problem_objective_si(p));
+        for (size_t i = 0; st == ISO_OK && i < m;) {
+            size_t cnt = 1;
+            (void)iso_objective_constraint_item_worst(p, i, NULL, NULL, &cnt);
+            double d = 0, dsi = 0, el = 0;
+            for (size_t k = i; k < i + cnt; k++) {
+                tu_check(sv[k].multiplier >= 0 && (r.g[k] >= -1e-5 || sv[k].multiplier == 0),
+                         "%s: %s: multiplier %g >= 0, 0 when inactive (g %g)", files[fi],
+                         iso_problem_constraint_name(p, k), sv[k].multiplier, r.g[k]);
+                d += sv[k].d_objective;
+                dsi += sv[k].d_objective_si;
+                el += sv[k].elasticity;
+            }
+            if (d != 0) {
+                double L0 = iso_problem_constraint_limit(p, i), h = 1e-4, fpm[2] = {NAN, NAN};
+                for (int sg = 0; sg < 2; sg++) {
+                    iso_problem_update_constraint_limit(p, i, L0 * (1 + (sg ? h : -h)));
+                    iso_problem_update_start(p, x0);
+                    iso_opt_result rp;
+                    if (run(p, s.algorithm, &s, &rp) == ISO_OK &&
+                        (rp.outcome == ISO_OPT_OPTIMAL || rp.outcome == ISO_OPT_FEASIBLE))
+                        fpm[sg] = rp.f;
+                    printf("    L (1 %+g): %s, f %.12g, %zu evaluations\n", sg ? h : -h, iso_opt_outcome_name(rp.outcome), rp.f, rp.evaluations);
+                    iso_opt_result_free(&rp);
+                }
+                iso_problem_update_constraint_limit(p, i, L0);
+                double fd = (fpm[1] - fpm[0]) / (2 * h * L0);
+                printf("  %-52s d f*/dL %+.6e  re-optimized %+.6e  elasticity %+.4f\n",
+                       iso_problem_constraint_name(p, i), d, fd, el);
+                tu_close(d, fd, 2e-3, 0, "%s: %s: d f*/d L by the multipliers against re-optimization", files[fi],
+                         iso_problem_constraint_name(p, i));
+                tu_close(el, d * L0 / f0, 1e-12, 0, "%s: elasticity = (L / f) d f*/dL", files[fi]);
+                if (iso_problem_n_objective_terms(p) == 1)
+                    tu_close(dsi, d * F0 / f0, 1e-12, 0, "%s: the SI figure = (F / f) d f*/dL", files[fi]);
+                else
+                    tu_check(isnan(dsi), "%s: no SI figure for %zu objective terms", files[fi],
+                             iso_problem_n_objective_terms(p));
+                checked++;
+            }
+            i += cnt;
+        }
+        tu_check(st != ISO_OK || checked > 0, "%s: at least one active limit checked", files[fi]);
+        free(sv);
+        free(x0);
+        iso_opt_result_free(&r);
+        iso_problem_destroy(p);
+        iso_spec_destroy(spec);
+    }
+    /* Refused where the figure means nothing: a result that is not a
+     * certified optimum, and a callback problem (no limits). */
+    iso_problem *q = make(qp_fn, 2, 0, 0);
+    iso_opt_result rq;
+    if (run(q, "nlopt:LD_SLSQP", NULL, &rq) == ISO_OK) {
+        iso_opt_sensitivity one;
+        tu_check(iso_opt_sensitivities(q, &rq, &one) == ISO_ERR_INVALID && strstr(iso_problem_message(q), "spec problems"),
+                 "callback problem refused: %s", iso_problem_message(q));
+        iso_opt_result_free(&rq);
+    }
+    iso_problem_destroy(q);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1841,6 +1937,7 @@ int main(int argc, char **argv)
     test_multistart_settings();
     test_multistart_wells();
     test_multistart_uncertified_best();
+    test_sensitivities();
     test_multistart_bundled();
     test_loader_threads();
     test_interrupt();
