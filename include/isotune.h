@@ -1823,6 +1823,14 @@ typedef struct {
                                    when it was not feasible); = value unless repaired */
     size_t evaluations;       /**< the chain's run and the point's repair runs */
     double *x;                /**< n scaled variables (owned by the handle) */
+    double trade;             /**< dA/dB along the front at the point, SI (A's
+                                   unit per B's: N/m for weight against
+                                   deflection), from the KKT multipliers of the
+                                   sweep's limit (iso_opt_sensitivities: dA* / dL
+                                   with B = L where the limit binds); NAN unless
+                                   the point is optimal with its limit active.
+                                   Over operating conditions A is the soft-max
+                                   the optimizer minimises */
 } iso_pareto_point;
 /** repaired_from of a point repaired from anchor k (0: A alone, 1: B alone). */
 #define ISO_PARETO_FROM_ANCHOR(k) ((size_t)-2 - (size_t)(k))

@@ -296,7 +296,10 @@ iso_status iso_pareto_setup(iso_pareto *pa, const iso_problem *p0, const iso_par
         st = ISO_ERR_NOMEM;
         goto bad;
     }
-    for (size_t i = 0; i < np; i++) pa->pt[i].x = pa->xbuf + i * pa->n;
+    for (size_t i = 0; i < np; i++) {
+        pa->pt[i].x = pa->xbuf + i * pa->n;
+        pa->pt[i].trade = NAN;
+    }
     /* The anchors' B limit: a million times B at the start, so that it
      * never binds (B/eps - 1 stays near -1, a well-scaled inactive g). */
     double v[2], gb, *x0 = pa->xa[0];
@@ -728,6 +731,52 @@ static iso_status repair(iso_pareto *pa)
     return st;
 }
 
+/* The front's slope at each optimal point whose limit binds: with A alone
+ * the objective (f = A / scale) and B <= L the sweep's item, B = L there and
+ *   dA/dB = dA* / dL = (A / f) sum over the item's scalars of df* / dL,
+ * the envelope theorem's figure (iso_opt_sensitivities). Leaves the sweep's
+ * limit where it was. */
+static iso_status trades(iso_pareto *pa)
+{
+    iso_problem *p = pa->p;
+    size_t n = pa->n, m = pa->m, cnt = 1;
+    for (size_t i = 0; i < pa->sum.n_points; i++) pa->pt[i].trade = NAN;
+    if (!m) return ISO_OK;
+    (void)iso_objective_constraint_item_worst(p, pa->con, NULL, NULL, &cnt);
+    iso_opt_sensitivity *sv = malloc(m * sizeof *sv);
+    double *gx = malloc(m * sizeof *gx);
+    if (!sv || !gx) {
+        free(sv);
+        free(gx);
+        return fail(pa, ISO_ERR_NOMEM, "");
+    }
+    double L0 = iso_problem_constraint_limit(p, pa->con);
+    iso_status st = weights(pa, p, pa->term[0]);
+    for (size_t i = 0; st == ISO_OK && i < pa->sum.n_points; i++) {
+        iso_pareto_point *q = &pa->pt[i];
+        if (!q->ran || q->outcome != ISO_OPT_OPTIMAL || q->duplicate || !q->x) continue;
+        if ((st = iso_problem_update_constraint_limit(p, pa->con, q->limit)) != ISO_OK) break;
+        double f;
+        if (iso_problem_eval(p, q->x, &f, NULL, gx, NULL) != ISO_OK || !(f != 0)) continue;
+        double A = iso_problem_objective_si(p);
+        iso_opt_result r;
+        memset(&r, 0, sizeof r);
+        r.outcome = ISO_OPT_OPTIMAL;
+        r.n = n;
+        r.m = m;
+        r.x = q->x;
+        r.g = gx;
+        if (iso_opt_sensitivities(p, &r, sv) != ISO_OK) continue;
+        double d = 0;
+        for (size_t k = pa->con; k < pa->con + cnt; k++) d += sv[k].d_objective;
+        q->trade = isfinite(A) ? d * A / f : NAN;
+    }
+    if (st == ISO_OK && isfinite(L0)) st = iso_problem_update_constraint_limit(p, pa->con, L0);
+    free(sv);
+    free(gx);
+    return st == ISO_OK ? ISO_OK : fail(pa, st, iso_problem_message(p));
+}
+
 iso_status iso_pareto_finish(iso_pareto *pa)
 {
     if (!pa) return ISO_ERR_INVALID;
@@ -846,7 +895,7 @@ iso_status iso_pareto_finish(iso_pareto *pa)
     free(f);
     S->evaluations = pa->anchor_evals;
     for (size_t i = 0; i < np; i++) S->evaluations += P[i].evaluations;
-    return ISO_OK;
+    return trades(pa);
 }
 
 iso_status iso_pareto_run(iso_pareto *pa)

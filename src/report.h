@@ -90,6 +90,12 @@ iso_status iso_opt_view_take(iso_opt_view *v, const iso_spec *spec, iso_problem 
                              const iso_opt_result *r);
 void iso_opt_view_free(iso_opt_view *v);
 
+/* The key of a Pareto point's slope dA/dB (iso_pareto_point.trade) in CSV
+ * and JSON: "slope_<A's unit>_per_<B's unit>" from the quantities' SI keys
+ * ("slope_n_per_m" for weight against deflection; a plain quantity's unit
+ * is "1"; "slope" when both are plain). */
+void iso_pareto_slope_key(const iso_pareto_settings *set, char *buf, size_t size);
+
 /* The one number writer of CSV, JSON and the transient histories: the
  * shortest decimal that reads back to v (src/dtoa.c, docs/output.md), in
  * printf's %.Pg notation with P = max(15, digits). buf holds at least 32

@@ -921,6 +921,8 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
         ADD(e, "on_front", BOOL(q->on_front));
         ADD(e, "duplicate", BOOL(q->duplicate));
         pareto_values(oom, e, set, q->value);
+        iso_pareto_slope_key(set, key, sizeof key);
+        ADD(e, key, NUM(q->trade));
         ADD(e, "g_limit", NUM(q->g_limit));
         ADD(e, "repaired", BOOL(q->repaired));
         if (!q->repaired) ADD(e, "repaired_from", NULL);

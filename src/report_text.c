@@ -779,6 +779,8 @@ iso_status iso_report_pareto_csv(FILE *out, iso_pareto *pa, const char *const *s
         const char *jk = iso_quantity_json_key(set->objectives[k]);
         fprintf(out, ",%s", jk ? jk : set->objectives[k]);
     }
+    iso_pareto_slope_key(set, key, sizeof key);
+    fprintf(out, ",%s", key);
     for (size_t k = 0; k < n; k++) {
         iso_pareto_var_key(pa, k, key, sizeof key);
         fprintf(out, ",%s", key);
@@ -793,6 +795,8 @@ iso_status iso_report_pareto_csv(FILE *out, iso_pareto *pa, const char *const *s
             fputc(',', out);
             pareto_csv_field(out, q->value[k]);
         }
+        fputc(',', out);
+        pareto_csv_field(out, q->trade);
         for (size_t k = 0; k < n; k++) {
             fputc(',', out);
             if (q->ran) pareto_csv_field(out, iso_problem_var_value(p, k, q->x[k]));
@@ -839,12 +843,13 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
         fprintf(out, "  anchor, %s alone: %s, %s %.6g %s, %s %.6g %s\n", set->objectives[k],
                 iso_opt_outcome_name(S->anchor_outcome[k]), A, S->anchor_value[k][0] / fa, ua, B,
                 S->anchor_value[k][1] / fb, ub);
-    fprintf(out, "\n  %3s %12s %18s %18s  %-10s %s\n", "#", "limit", A, B, "status", "");
-    char ul[32], ua2[32], ub2[32];
+    fprintf(out, "\n  %3s %12s %18s %18s %12s  %-10s %s\n", "#", "limit", A, B, "dA/dB", "status", "");
+    char ul[32], ua2[32], ub2[32], us[48];
     snprintf(ul, sizeof ul, "(%s)", ub);
     snprintf(ua2, sizeof ua2, "(%s)", ua);
     snprintf(ub2, sizeof ub2, "(%s)", ub);
-    fprintf(out, "  %3s %12s %18s %18s\n", "", ul, ua2, ub2);
+    snprintf(us, sizeof us, "(%s/%s)", ua[0] ? ua : "1", ub[0] ? ub : "1");
+    fprintf(out, "  %3s %12s %18s %18s %12s\n", "", ul, ua2, ub2, us);
     for (size_t i = 0; i < S->n_points; i++) {
         const iso_pareto_point *q = iso_pareto_point_at(pa, i);
         char rp[96] = "";
@@ -856,8 +861,10 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
             else
                 snprintf(rp, sizeof rp, "%srepaired from point %zu", sep, q->repaired_from);
         }
-        fprintf(out, "  %3zu %12.6g %18.8g %18.8g  %-10s %s%s%s%s\n", i, q->limit / fb, q->value[0] / fa,
-                q->value[1] / fb, q->ran ? iso_opt_outcome_name(q->outcome) : "not run",
+        char sl[24] = "-";
+        if (isfinite(q->trade)) snprintf(sl, sizeof sl, "%.6g", q->trade * fb / fa);
+        fprintf(out, "  %3zu %12.6g %18.8g %18.8g %12s  %-10s %s%s%s%s\n", i, q->limit / fb, q->value[0] / fa,
+                q->value[1] / fb, sl, q->ran ? iso_opt_outcome_name(q->outcome) : "not run",
                 q->on_front ? "front" : "", q->duplicate ? (q->on_front ? ", limit not active" : "limit not active (duplicate)") : "",
                 i == S->knee ? ", knee" : "", rp);
     }

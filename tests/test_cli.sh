@@ -754,7 +754,7 @@ run pareto "$T9" --csv
 hdr=$(printf '%s\n' "$out" | head -n 1)
 rows=$(printf '%s\n' "$out" | wc -l | tr -d ' ')
 [ "$rc" = 0 ] && [ "$rows" = 5 ] &&
-    [[ $hdr == "index,status,limit_m,on_front,duplicate,isolator_weight_n,static_deflection_m,K_n_per_m,Kx_n_per_m,z_m,spec" ]]
+    [[ $hdr == "index,status,limit_m,on_front,duplicate,isolator_weight_n,static_deflection_m,slope_n_per_m,K_n_per_m,Kx_n_per_m,z_m,spec" ]]
 check "pareto --csv: a header with units and one row per point" $? "$rc, $rows lines, \"$hdr\"" "0, 5 lines"
 # A limit no design reaches: that point is infeasible, the sweep goes on, exit 0.
 run pareto "$T9" --range "0.004 in:0.104 in" --points 6 --csv

@@ -7,6 +7,10 @@
  *    0.005-0.06 % off exact tuning: 45.82 vs 45.80).
  *  - The free-R/r front dominates the Table IX points (strictly lighter at
  *    each deflection) and its own points are mutually non-dominated.
+ *  - The slope dA/dB of each point (iso_pareto_point.trade, from the KKT
+ *    multipliers) is -W/delta on the Table IX front (W delta constant), and
+ *    on the free-R/r front equals the central difference of a three-point
+ *    sweep at L (1 +- 1e-4) around it.
  *  - Every point's tuned spec re-solves (iso_spec_load_file + iso_solve) to
  *    the point's weight and deflection to 1e-9 relative.
  *  - A point infeasible on its own (a limit below any reachable deflection)
@@ -122,6 +126,9 @@ static void table9(double W_free[4])
                 tu_close(q->value[0] * q->value[1], q0->value[0] * q0->value[1], 1e-6, 0,
                          "table9: W delta constant (point %d vs 0)", k);
             }
+            /* W = c / delta: the front's slope dW/d delta = -W / delta. */
+            tu_close(q->trade, -q->value[0] / q->value[1], 1e-6, 0,
+                     "table9 point %d: slope dA/dB from the multipliers = -W/delta (N/m)", k);
         }
         tu_check(S->n_front == 4, "table9: 4 points on the front (%zu)", S->n_front);
         tu_check(S->knee == 1 || S->knee == 2, "table9: the knee is interior (%zu)", S->knee);
@@ -1011,6 +1018,28 @@ static void api_misuse(void)
     close_sweep(&s);
 }
 
+/* The slope of the free-R/r front at 0.1 in: the multipliers' figure
+ * against the central difference of the front over L (1 +- 1e-4). */
+static void slope(void)
+{
+    printf("slope dA/dB:\n");
+    const double L = 0.1 * IN, h = 1e-4;
+    iso_pareto_settings set = file_settings("problems/kaman1968/pareto-case06-free.yaml", L * (1 - h), L * (1 + h), 3);
+    sweep s;
+    if (open_sweep(&s, "problems/kaman1968/pareto-case06-free.yaml", &set) &&
+        tu_check(iso_pareto_run(s.pa) == ISO_OK, "slope run: %s", iso_pareto_message(s.pa))) {
+        const iso_pareto_point *a = iso_pareto_point_at(s.pa, 0), *m = iso_pareto_point_at(s.pa, 1),
+                               *b = iso_pareto_point_at(s.pa, 2);
+        tu_check(a->outcome == ISO_OPT_OPTIMAL && m->outcome == ISO_OPT_OPTIMAL && b->outcome == ISO_OPT_OPTIMAL,
+                 "slope: three optimal points");
+        double fd = (b->value[0] - a->value[0]) / (b->value[1] - a->value[1]);
+        printf("  at %.6g m: multipliers %.9g N/m, central difference %.9g N/m\n", m->limit, m->trade, fd);
+        tu_close(m->trade, fd, 1e-4, 0, "slope at 0.1 in: multipliers against the front's central difference");
+        tu_close(a->trade, m->trade, 1e-3, 0, "slope: the neighbours' slopes within 1e-3");
+    }
+    close_sweep(&s);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1019,6 +1048,7 @@ int main(int argc, char **argv)
     double W[4];
     table9(W);
     closed_form();
+    slope();
     duplicates();
     duplicate_designs();
     hypervolume_knee();
