@@ -689,6 +689,8 @@ void spec_isolator_item(spec_ctx *c, ynode *item, size_t index, int bench)
     ynode *notches = is_dual ? spec_get(c, item, T, "notches") : NULL;
     if (!is_spring) bar_params(c, item, T, &p, is_dual ? (notches ? 2 : 0) : 1);
     int shares = -1;
+    const char *share_name = NULL;
+    int share_exact = 0;
     ynode *sh = is_bar && !bench ? spec_get(c, item, T, "shares_mass_with") : NULL;
     if (sh) {
         size_t o2 = spec_path_push(c, "shares_mass_with");
@@ -696,6 +698,8 @@ void spec_isolator_item(spec_ctx *c, ynode *item, size_t index, int bench)
         long e = iso_element_find(c->sp->el, c->sp->n_el, nm2);
         if (e >= 0 && c->sp->el[e].kind != ISO_ELEMENT_SPRING) shares = (int)e;
         if (shares < 0) SPEC_FAIL(c, sh, "no earlier bar is named \"%s\"", nm2);
+        share_name = nm2;
+        share_exact = !strcmp(c->sp->el[e].name, nm2);
         spec_path_pop(c, o2);
     }
     if (is_davi) {
@@ -751,7 +755,22 @@ void spec_isolator_item(spec_ctx *c, ynode *item, size_t index, int bench)
             iso_element_kind kind = is_spring ? ISO_ELEMENT_SPRING
                                     : is_bar  ? ISO_ELEMENT_BAR
                                               : ISO_ELEMENT_DUAL_BAR;
-            add_elem(c, item, pn, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, shares);
+            /* shares_mass_with on an item of several points names an earlier
+               item: point k shares the mass of that item's point k ("L" with
+               "V" pairs L-k with V-k), when that element exists. A name of
+               one element (exact) is that element for every point. */
+            int sh_k = shares;
+            if (share_name && list && !share_exact) {
+                char nk[ISO_NAME_MAX + 24];
+                iso_fmt(nk, sizeof nk, "%s-%zu", share_name, k + 1);
+                for (size_t i = 0; i < c->sp->n_el; i++)
+                    if (!strcmp(c->sp->el[i].name, nk) &&
+                        c->sp->el[i].kind != ISO_ELEMENT_SPRING) {
+                        sh_k = (int)i;
+                        break;
+                    }
+            }
+            add_elem(c, item, pn, kind, name, P, p.dir, &p, p.k, p.cdamp, p.eta, sh_k);
         }
     }
     spec_finish(c, item, T);

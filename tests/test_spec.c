@@ -848,6 +848,48 @@ static void test_davi_repetition(void)
     iso_spec_destroy(sp);
 }
 
+/* shares_mass_with on an item of several points pairs them point by point:
+   a hand-written two-dimensional DAVI (a vertical and a lateral bar item at
+   the same four points) shares each point's mass, as davi2d does. It read
+   "L" as the first element it prefixes (V-1) for every point, and the build
+   refused L-2 as "2 m apart" from V-1. */
+static void test_shares_per_point(void)
+{
+    static const char *const text =
+        "isotune: 1\nunits: si\nrotor: {blades: 4, speed: \"300 rpm\"}\n"
+        "upper: {mass: 1000, inertia: {xx: 300, yy: 400, zz: 100}, cg: [0, 0, 1.5]}\n"
+        "lower: {mass: 4000, inertia: {xx: 3000, yy: 9000, zz: 8000}, cg: [0, 0, 0]}\n"
+        "hub: [0, 0, 3]\nisolators:\n"
+        "  - {type: bar, name: V, dir: z, relative_to: upper_cg, at: [[1,1,-1],[1,-1,-1],"
+        "[-1,-1,-1],[-1,1,-1]], K: 3e6, rho: -6, j: 2, tune: N/rev}\n"
+        "  - {type: bar, name: L, dir: y, relative_to: upper_cg, at: [[1,1,-1],[1,-1,-1],"
+        "[-1,-1,-1],[-1,1,-1]], K: 3e6, rho: -6, j: 2, tune: N/rev, shares_mass_with: V}\n"
+        "  - {type: bar, name: W, dir: x, relative_to: upper_cg, at: [1,1,-1], K: 3e6, rho: -6,"
+        " j: 2, tune: N/rev, shares_mass_with: V-1}\n"
+        "  - {type: spring, name: X, dir: x, relative_to: upper_cg, at: [[1,1,-1],[-1,-1,-1]],"
+        " K: 3e7}\n";
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = build_mem(sp, text, "<shares-per-point>");
+    if (m) {
+        for (size_t k = 0; k < 4; k++) {
+            const iso_element *e = iso_model_element(m, 4 + k);
+            tu_check(e && e->shares_mass_with == (int)k,
+                     "L-%zu: shares_mass_with observed %d, expected %zu (V-%zu)", k + 1,
+                     e ? e->shares_mass_with : -9, k, k + 1);
+        }
+        const iso_element *w = iso_model_element(m, 8);
+        tu_check(w && w->shares_mass_with == 0,
+                 "W (one point, shares_mass_with: V-1): observed %d, expected 0",
+                 w ? w->shares_mass_with : -9);
+        double om = 40 * 3.14159265358979323846; /* N/rev: 4 x 300 rpm */
+        double M = 3e6 / (om * om * 44);  /* rho(rho - 1) + j = 42 + 2 */
+        tu_close(iso_model_isolator_mass(m), 4 * M, 1e-14, 0,
+                 "isolator mass: the four V masses, each shared by L-k (and V-1 by W)");
+    }
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 static void test_tune(void)
 {
     static const struct {
@@ -1393,6 +1435,7 @@ int main(int argc, char **argv)
     test_weight_vs_mass();
     test_relative_to();
     test_davi_repetition();
+    test_shares_per_point();
     test_tune();
     test_explicit_bodies();
     test_dual_below();

@@ -83,7 +83,10 @@ def check(exe, spec, rep, sweep=True):
         rep.add('mode shape normalisation |phi^T M phi - 1|', abs(phi @ m.M @ phi - 1), 'mode %d' % k)
     # effectivity at each harmonic
     ex = m.excitation()
-    for label, wh in m.harmonics():
+    labels = list(sol['harmonics_hz'].keys())
+    if len(labels) != len(m.harmonics()):
+        rep.add('harmonic count', float('inf'), '%r' % labels)
+    for label, (mine, wh) in zip(labels, m.harmonics()):
         E = m.effectivity(wh, ex)
         Ei = sol['effectivity'][label]
         for d in range(6):
