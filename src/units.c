@@ -235,7 +235,16 @@ iso_status iso_units_parse(const char *text, iso_dimension expected, double bare
         return ISO_ERR_SPEC;
     }
     if (d.m != expected.m || d.l != expected.l || d.t != expected.t) {
-        iso_fmt(msg, ms, "expected %s, got %s (\"%s\")", dim_name(expected), dim_name(d), text);
+        /* A mass in pounds is the natural slip: lb is lbf here. */
+        int mass_in_lb = expected.m == 1 && expected.l == 0 && expected.t == 0 && d.m == 1 && d.l == 1 &&
+                         d.t == -2 && strstr(end, "lb") && !strstr(end, "lbm");
+        int weight_in_mass = expected.m == 1 && expected.l == 1 && expected.t == -2 && d.m == 1 && d.l == 0 &&
+                             d.t == 0;
+        iso_fmt(msg, ms, "expected %s, got %s (\"%s\")%s", dim_name(expected), dim_name(d), text,
+                mass_in_lb ? ": lb and lbs are pounds-force here, as in the 1968 report; write a mass in "
+                             "pounds as lbm, or give the weight (weight:, weight3:) in lb"
+                : weight_in_mass ? ": a force (a weight too) is in lbf, lb or N; give a mass under mass: (or M3:)"
+                                 : "");
         return ISO_ERR_SPEC;
     }
     /* A frequency written as 1/s (s^-1, /min) does not say cycles or
