@@ -937,6 +937,20 @@ if e: print("; ".join(e)); sys.exit(1)
 else
     check "transient --dofs all exits 0" "$rc" "$rc ($err)" 0
 fi
+# Newmark on the z/pitch model lags its lowest mode's phase over the run: the
+# vibratory figures were 12-28 % off at the default step with nothing said.
+PHYS="$SRC/tests/data/phys/inclined6.yaml"
+run transient "$PHYS" --input sin2 --duration 0.3 --load-g 2
+[ "$rc" = 0 ] && [[ $err == *"warning: Newmark at dt = 0.003797 s lengthens the lowest elastic mode's period (12.7 Hz) by 0.77 %, a phase lag of 28 deg"* ]] &&
+    [[ $err == *"--steps-per-period 177 brings the lag under 0.36 deg"* ]]
+check "transient: Newmark's phase lag on the z/pitch model is warned, with the steps that remove it" $? "$rc ($err)" \
+    "0, the warning"
+run transient "$PHYS" --input sin2 --duration 0.3 --load-g 2 --steps-per-period 177
+[ "$rc" = 0 ] && [ -z "$err" ]
+check "transient: no Newmark warning at the suggested steps per period" $? "$rc ($err)" "0, no warning"
+run transient "$PHYS" --input sin2 --duration 0.3 --load-g 2 --dofs all
+[ "$rc" = 0 ] && [ -z "$err" ]
+check "transient --dofs all: a step fine enough for the lowest mode, no Newmark warning" $? "$rc ($err)" "0, no warning"
 run transient "$CASE33" --input ramp --duration 0.6 --load-g 1 --method newmark --steps-per-period 40 --csv
 hdr=$(printf '%s\n' "$out" | head -n 1)
 nrow=$(printf '%s\n' "$out" | tail -n +2 | wc -l | tr -d ' ')

@@ -120,6 +120,29 @@ int cmd_transient(int argc, char **argv)
         fprintf(stderr, "isotune transient: warning: %g steps per period: below 5, a peak of the response "
                         "can fall between samples, and the figures can be off by up to 20 %% (docs/transient.md)\n",
                 s.steps_per_period);
+    /* Newmark's average acceleration lengthens every period by (w dt)^2/12
+     * (docs/transient.md). The step rule resolves the shortest retained
+     * period; on the z/pitch model that is barely above the lowest, so the
+     * lowest mode's phase drifts over the run, and the vibratory figures
+     * (a ringing's phase at t = T) follow it: 12-28 % off at the default 20
+     * steps per period on a hand-written model, -6.4 % on case 33. Say so
+     * when the drift exceeds 1 % of a cycle, with the steps per period that
+     * bring it under 0.1 % (the drift goes as dt^2). */
+    if (r.method == ISO_TRANSIENT_NEWMARK && r.n_elastic > 0 && r.lowest_hz > 0) {
+        double w = 2 * 3.14159265358979323846 * r.lowest_hz, wdt = w * r.dt_s;
+        double cycles = r.lowest_hz * r.sim_time_s * wdt * wdt / 12; /* the lag, in cycles */
+        if (cycles > 0.01) {
+            double spp = s.steps_per_period * sqrt(cycles / 0.001);
+            fprintf(stderr,
+                    "isotune transient: warning: Newmark at dt = %.4g s lengthens the lowest elastic "
+                    "mode's period (%.4g Hz) by %.2g %%, a phase lag of %.0f deg over the %.3g s run; the "
+                    "vibratory figures depend on that phase and can be off by tens of %% (docs/transient.md): "
+                    "--steps-per-period %.0f brings the lag under 0.36 deg%s\n",
+                    r.dt_s, r.lowest_hz, 100 * wdt * wdt / 12, 360 * cycles, r.sim_time_s, ceil(spp),
+                    s.method == ISO_TRANSIENT_NEWMARK ? ", or --method modal if the damping is proportional"
+                                                      : "");
+        }
+    }
     cli_out out;
     if ((rc = cli_out_open(&out, "transient", opath))) goto done;
     double travel = st_spec->allowed_travel_m;
