@@ -234,7 +234,7 @@ class Model:
             e = np.array(e)
             e = e / np.linalg.norm(e)
             el = dict(kind={'spring': 'spring', 'bar': 'bar', 'dual_bar': 'dual'}[typ],
-                      name=nm, P=P, e=e, K=K, C=C, eta=eta, shared=False)
+                      name=nm, P=P, e=e, K=K, C=C, eta=eta, shared='shares_mass_with' in it)
             if typ in ('bar', 'dual_bar'):
                 el.update(self._bar_fields(it, K))
             if typ == 'dual_bar':
