@@ -637,7 +637,22 @@ static void design_constraints(spec_ctx *c, ynode *list, design_desc *d)
         const char *q;
         SPEC_WITH_KEY(c, "quantity", q = spec_scalar(c, qn, "a quantity"));
         ynode *mn = ymap_get(it, "min"), *mx = ymap_get(it, "max");
-        if ((mn != NULL) == (mx != NULL)) SPEC_FAILK(c, it, "min", "give min or max");
+        if (mn && mx) SPEC_FAILK(c, it, "min", "give min or max, not both");
+        if (!mn && !mx) {
+            /* Name what was written instead (limit:, upper:, ...). */
+            char keys[256];
+            size_t len = 0;
+            keys[0] = 0;
+            for (size_t k = 0; k < it->n && len + 1 < sizeof keys; k++) {
+                const ynode *kn = it->items[2 * k];
+                if (kn->type != YN_SCALAR || !strcmp(kn->str, "quantity")) continue;
+                iso_fmt(keys + len, sizeof keys - len, "%s\"%s\"", len ? ", " : "", kn->str);
+                len += strlen(keys + len);
+            }
+            if (len)
+                SPEC_FAILK(c, it, "min", "give min or max (the limit's key; this constraint has %s)", keys);
+            SPEC_FAILK(c, it, "min", "give min or max");
+        }
         ynode *lim = mn ? mn : mx;
         const char *limkey = mn ? "min" : "max";
         const iso_quantity *qd = iso_quantity_find(q);
