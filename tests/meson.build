@@ -139,3 +139,5 @@ benchmark('sweep_csv', find_program('../bench/sweep_csv.sh'), args : [isotune_ex
 test('dtoa_table', find_program('python3', required : false).found() ?
   find_program('python3') : find_program('true'),
   args : [srcroot / 'tools' / 'gen_dtoa_table.py', '--check', srcroot / 'src' / 'dtoa_table.h'])
+test('indep', find_program('test_indep.sh'), args : [isotune_exe.full_path(), srcroot],
+  depends : [isotune_exe], timeout : 120)
