@@ -57,6 +57,10 @@ typedef struct {
      * a check leaves through spec_fail_at. */
     unsigned char *el_mark;
     long *el_sharer;
+    /* The isolators' name check (unique element names, O(n)): each item's
+     * first element, and an open-addressing table of element indices. */
+    size_t *item_first;
+    long *name_tab;
 } spec_ctx;
 
 /* The magnitudes a quantity may have in SI (0 aside): docs/spec.md, "Limits". */

@@ -5,6 +5,7 @@
 #include "spec_units.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -830,6 +831,52 @@ static void excitation(spec_ctx *c, ynode *n, iso_excitation *x)
     if (!any) SPEC_FAIL(c, n, "the hub load is zero");
 }
 
+/* Element names are unique. Names find one element (transmissibility
+ * --element, a published figure's element:, shares_mass_with) by its first
+ * match, so two items of one name (a copy-paste) left the second unreachable
+ * there, and silently. Checked in O(n) by an open-addressing table. */
+static size_t item_of(const spec_ctx *c, size_t n_items, size_t e)
+{
+    size_t lo = 0, hi = n_items; /* item_first[lo] <= e < item_first[hi] */
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (c->item_first[mid] <= e) lo = mid;
+        else hi = mid;
+    }
+    return lo;
+}
+
+static void unique_names(spec_ctx *c, ynode *iso)
+{
+    const iso_spec *s = c->sp;
+    size_t cap = 16;
+    while (cap < 2 * s->n_el) cap *= 2;
+    c->name_tab = iso_malloc(cap * sizeof *c->name_tab);
+    if (!c->name_tab) SPEC_NOMEM(c, iso);
+    for (size_t i = 0; i < cap; i++) c->name_tab[i] = -1;
+    for (size_t e = 0; e < s->n_el; e++) {
+        const char *nm = s->el[e].name;
+        uint64_t h = 1469598103934665603u; /* FNV-1a */
+        for (const unsigned char *q = (const unsigned char *)nm; *q; q++) h = (h ^ *q) * 1099511628211u;
+        size_t k = (size_t)h & (cap - 1);
+        while (c->name_tab[k] >= 0 && strcmp(s->el[c->name_tab[k]].name, nm)) k = (k + 1) & (cap - 1);
+        if (c->name_tab[k] < 0) {
+            c->name_tab[k] = (long)e;
+            continue;
+        }
+        size_t first = item_of(c, iso->n, (size_t)c->name_tab[k]), item = item_of(c, iso->n, e);
+        ynode *it = iso->items[item];
+        ynode *nn = it->type == YN_MAP ? ymap_get(it, "name") : NULL;
+        spec_path_index(c, item);
+        if (nn) spec_path_push(c, "name");
+        SPEC_FAIL(c, nn ? nn : it,
+                  "element name \"%s\" is already taken by isolators[%zu]: names find elements "
+                  "(transmissibility --element, a published figure's element:, shares_mass_with), so "
+                  "each item needs a name of its own",
+                  nm, first);
+    }
+}
+
 /* ------------------------------------------------------------------------ */
 /* The aircraft: bodies, hub, response point, excitation, isolators         */
 
@@ -957,11 +1004,16 @@ void spec_parse_aircraft(spec_ctx *c, ynode *root, spec_keys T)
         if (iso->type != YN_SEQ)
             SPEC_FAIL(c, iso, "expected a list of isolators, got %s", spec_type_name(iso));
         if (iso->n == 0) SPEC_FAIL(c, iso, "at least one isolator is needed");
+        c->item_first = iso_malloc((iso->n + 1) * sizeof *c->item_first);
+        if (!c->item_first) SPEC_NOMEM(c, iso);
         for (size_t i = 0; i < iso->n; i++) {
             size_t o2 = spec_path_index(c, i);
+            c->item_first[i] = s->n_el;
             spec_isolator_item(c, iso->items[i], i, 0);
             spec_path_pop(c, o2);
         }
+        c->item_first[iso->n] = s->n_el;
+        unique_names(c, iso);
         spec_path_pop(c, old);
     }
 }

@@ -957,6 +957,8 @@ iso_status iso_spec_load_string(iso_spec *s, const char *text, size_t len, const
     iso_status st = c->st;
     free(c->el_mark);
     free(c->el_sharer);
+    free(c->item_first);
+    free(c->name_tab);
     free(c);
     ydoc_free(&doc);
     if (st != ISO_OK) {
