@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 PKGS=(meson ninja-build pkg-config gcc libc6-dev liblapack-dev liblapacke-dev
       libyaml-dev libjson-c-dev libnlopt-dev coinor-libipopt-dev python3
-      libopenmpi-dev openmpi-bin gnuplot-nox)
+      libopenmpi-dev openmpi-bin gnuplot-nox python3-numpy python3-scipy python3-yaml)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
