@@ -1069,8 +1069,11 @@ const iso_spec_transient *iso_spec_transient_section(const iso_spec *spec);
 /**
  * Travel of element i against its allowed stroke, at the stated load
  * factors, all signed deflections d = t_i . q (m) from the unloaded position:
- *   static_1g_m = delta_s e_z,i, delta_s = m_F g / sum_k k_k e_z,k^2 (the
- *     static deflection of iso_solution);
+ *   static_1g_m: element i's static deflection at 1 g, the lower body
+ *     hanging under its weight from the upper body: K_FF u = (0, 0, -m_F g,
+ *     0, 0, 0) over the lower body's 6 DOF (the upper fixed), d_i = -g_F,i . u;
+ *     delta_s e_z,i on a symmetric layout, delta_s = m_F g / sum_k k_k
+ *     e_z,k^2 the static deflection of iso_solution;
  *   envelope_m = ISO_TRAVEL_ENVELOPE_G x static_1g_m: the top of the 0-2 g
  *     steady envelope (0 g gives 0);
  *   gust_up_m, gust_down_m: the run's largest excursion (excursion_m, the
@@ -1082,7 +1085,8 @@ const iso_spec_transient *iso_spec_transient_section(const iso_spec *spec);
  *   bottoms: 1 when required_m > allowed_m, 0 when clear, -1 when no
  *     allowed travel is given or the element is not in the retained model.
  * r must come from iso_transient_run on m with c; n != 0. ISO_ERR_INVALID
- * for bad arguments.
+ * for bad arguments; ISO_ERR_SINGULAR when K_FF cannot be factored (a
+ * mechanism of the lower body, which iso_solve refuses first).
  */
 typedef struct {
     double static_1g_m, envelope_m, gust_up_m, gust_down_m, required_m;

@@ -4,6 +4,7 @@
  * model; the notches' TR figures from an iso_tr (bench.c). The solution owns
  * its arrays; iso_solution_free releases them. */
 #include "internal.h"
+#include "lapack.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -243,9 +244,39 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
     return ISO_OK;
 }
 
-/* The travel check. Static: delta_s = m_F g / sum_k k_k e_z,k^2 along each
- * element's e_z. Gusts: the model is linear in n, so the run at n scales to
- * any load factor: d(n') = (n'/n) d(n). */
+/* Each element's static deflection at 1 g: the lower body hangs under its
+ * weight on the isolators from the upper body, which the rotor holds (the
+ * 1968 static deflection, without the bars' inertia). With the upper body
+ * fixed, the lower body's 6 DOF u (at its cg) solve
+ *     K_FF u = f,   f = (0, 0, -m_F g, 0, 0, 0),
+ * K_FF the lower block of K, and element i deflects d_i = t_i . q = -gb_i . u
+ * (a = 0). Symmetric layouts give d_i = delta_s e_z,i with
+ * delta_s = m_F g / sum_k k_k e_z,k^2; an offset cg or an uneven layout
+ * splits the load, which the one delta_s did not resolve. 0 on a LAPACK
+ * failure (K_FF singular: a mechanism, which the model's checks refuse
+ * first). */
+static int static_share(const iso_model *m, double g, size_t i, double *d)
+{
+    size_t n = m->n, o = ISO_BODY_DOF;
+    double A[36], u[6] = {0, 0, -m->def.lower.mass * g, 0, 0, 0};
+    for (size_t c = 0; c < 6; c++)
+        for (size_t r = 0; r < 6; r++) A[r + 6 * c] = m->K[(o + r) + n * (o + c)];
+    int six = 6, one = 1, ipiv[6], info = 0;
+    dgetrf_(&six, &six, A, &six, ipiv, &info);
+    if (info != 0) return 0;
+    dgetrs_("N", &six, &one, A, &six, ipiv, u, &six, &info);
+    if (info != 0) return 0;
+    double ga[6], gb[6];
+    iso_element_rows(&m->el[i], m->def.upper.cg, m->def.lower.cg, ga, gb);
+    double s = 0;
+    for (int k = 0; k < 6; k++) s -= gb[k] * u[k];
+    *d = s;
+    return isfinite(s);
+}
+
+/* The travel check. Static: each element's share of the lower body's
+ * weight (static_share). Gusts: the model is linear in n, so the run at n
+ * scales to any load factor: d(n') = (n'/n) d(n). */
 iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
                                 const iso_transient_result *r, size_t i, double allowed_m,
                                 iso_travel_check *out)
@@ -258,10 +289,7 @@ iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
         !(r->gross_weight_n > 0) || r->load_n == 0 || !(allowed_m >= 0))
         return ISO_ERR_INVALID;
     double n_run = r->load_n / r->gross_weight_n;
-    double kz = iso_model_vertical_rate(m);
-    double ds = kz > 0 ? m->def.lower.mass * c->gravity / kz : INFINITY;
-    out->static_1g_m = ds * m->el[i].dir[2];
-    if (m->el[i].dir[2] == 0) out->static_1g_m = 0;
+    if (!static_share(m, c->gravity, i, &out->static_1g_m)) return ISO_ERR_SINGULAR;
     out->envelope_m = ISO_TRAVEL_ENVELOPE_G * out->static_1g_m;
     /* The signed extreme of the run, not the steady figure's sign times the
      * travel: the two differ where the largest lobe is the ringing's on the

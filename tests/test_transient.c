@@ -974,6 +974,34 @@ static void test_pitch_sign(void)
     tu_check(r.steady_deflection_m[fwd] > r.steady_deflection_m[aft] && r.steady_pitch_rad < 0,
              "case 17 +3 g: the forward isolators extend more (%g > %g in) and the pitch is negative, nose up (%g deg)",
              r.steady_deflection_m[fwd] / IN, r.steady_deflection_m[aft] / IN, r.steady_pitch_rad * 180 / ISO_PI);
+    /* The travel check's static share of each isolator: the lower body in
+     * equilibrium under its weight, -sum_i k_i d_i gb_i = (0, 0, -m_F g, 0,
+     * 0, 0) (K_FF = sum k gb gb^T), and split front to rear by the offset
+     * (one delta_s for all did not resolve it). */
+    {
+        double F[6] = {0}, dmin = INFINITY, dmax = -INFINITY;
+        const iso_case *c = iso_spec_case(sp);
+        int ok = 1;
+        for (size_t i = 0; i < r.n_elements && ok; i++) {
+            const iso_element *e = iso_model_element(m, i);
+            iso_travel_check tc;
+            if (!r.in_model[i]) continue;
+            ok = iso_transient_travel(m, c, &r, i, 0, &tc) == ISO_OK;
+            double ga[6], gb[6];
+            iso_element_rows(e, m->def.upper.cg, m->def.lower.cg, ga, gb);
+            for (int k = 0; k < 6; k++) F[k] -= e->k * tc.static_1g_m * gb[k];
+            if (e->dir[2] == 1) {
+                dmin = fmin(dmin, tc.static_1g_m);
+                dmax = fmax(dmax, tc.static_1g_m);
+            }
+        }
+        double W = m->def.lower.mass * c->gravity, worst = 0;
+        for (int k = 0; k < 6; k++) worst = fmax(worst, fabs(F[k] - (k == 2 ? -W : 0)));
+        tu_check(ok, "case 17: travel checks run");
+        tu_close(worst, 0, 0, 1e-12 * W, "case 17: the static shares hold the lower body's weight (force and moment)");
+        tu_check(dmax > 1.2 * dmin, "case 17: the static shares differ front to rear (%.6f to %.6f in)", dmin / IN,
+                 dmax / IN);
+    }
 out:
     iso_transient_result_free(&r);
     iso_transient_destroy(t);
