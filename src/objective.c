@@ -15,7 +15,11 @@
  *     d lambda_r / dp = v_r^T (dK/dp - lambda_r dM/dp) v_r,
  * the same element terms with l = q = v_r (undamped K).
  * Bars tuned to a target keep M = K / (w_t^2 [rho(rho-1) + j]), so every
- * design change moves M with it (exact tuning by construction). */
+ * design change moves M with it (exact tuning by construction); a dual bar
+ * tuned by its notches (M3 given) keeps both notches on their targets the
+ * same way, its M and K3 following K, rho, j, lambda and M3
+ * (dual_tune_partials), and its absorber M3 on K3 adds the DOF z3 and its
+ * terms to dA (dA_form). */
 #include "design.h"
 #include "frf.h"
 #include "problem.h"
@@ -30,9 +34,20 @@
 #include <string.h>
 
 
+/* d(element parameters)/dv: the bar's (k, c, eta, M, rho, j, point P) and
+ * a dual bar's absorber (lambda, M3, K3, eta3; C3 is not a design field). */
 typedef struct {
     double dk, dc, deta, dM, drho, dj, dP[3];
+    double dlam, dm3, dk3, deta3;
 } dpar;
+
+/* Some partial of t is not zero: the variable moves the element. */
+static int dpar_moves(const dpar *t)
+{
+    return t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 || t->dj != 0 ||
+           t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0 || t->dlam != 0 || t->dm3 != 0 || t->dk3 != 0 ||
+           t->deta3 != 0;
+}
 
 typedef struct {
     double omega;
@@ -276,6 +291,49 @@ static void apply(iso_objective *o)
     }
 }
 
+/* A dual bar tuned by its notches w1 <= w2 with M3 given keeps the closed
+ * form of iso_dual_bar_tune for every design: with s_i = w_i^2,
+ * S = s1 + s2, P = s1 s2 and c = lambda(lambda - 1),
+ *     B = S - c M3 P / K,
+ * the bar's own notch^2 a is the lower (absorber above) or upper root of
+ * x^2 - B x + P (iso_dual_bar_root), p = P / a is the absorber's, and
+ *     K3 = p M3,   M = K / (a f),   f = rho(rho - 1) + j.
+ * Along a direction with partials dK, df, dlambda and dM3 (the notches
+ * are fixed targets):
+ *     dB = -P (dc M3 / K + c dM3 / K - c M3 dK / K^2),  dc = (2 lambda - 1) dlambda,
+ *     da = (da/dB) dB,   dp = -P da / a^2,
+ *     dK3 = dp M3 + p dM3,   dM = M (dK / K - da / a - df / f).
+ * dual_tune_p gives P, dual_tune_b B and dB (a bench rig's reachability
+ * 1 - 4 P / B^2 reads them too), dual_tune_partials dM and dK3. u is the built element
+ * (M, M3 and K3 derived, the targets in tune_omega, tune_omega2). */
+static double dual_tune_p(const iso_element *u)
+{
+    double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;
+    return s1 * s2;
+}
+
+static double dual_tune_b(const iso_element *u, double dk, double dlam, double dm3, double *dB)
+{
+    double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;
+    double S = s1 + s2, P = s1 * s2, lam = u->lambda, c = lam * (lam - 1), dc = (2 * lam - 1) * dlam;
+    double K = u->k, M3 = u->m3;
+    *dB = -P * (dc * M3 / K + c * dm3 / K - c * M3 * dk / (K * K));
+    return S - c * M3 * P / K;
+}
+
+static void dual_tune_partials(const iso_element *u, double dk, double df, double dlam, double dm3, double *dM,
+                               double *dk3)
+{
+    double f = u->rho * (u->rho - 1) + u->j;
+    double P = dual_tune_p(u), dB;
+    double B = dual_tune_b(u, dk, dlam, dm3, &dB);
+    double a = 0, dadB = 0;
+    iso_dual_bar_root(B, P, u->absorber_below, &a, &dadB); /* the tuning's own closed form */
+    double da = dadB * dB, p = P / a, dp = -P * da / (a * a);
+    *dk3 = dp * u->m3 + p * dm3;
+    *dM = u->mass * (dk / u->k - da / a - df / f);
+}
+
 /* d(element parameters)/dv_k for every element (after the model is built:
  * tuned masses follow M = K / (w_t^2 f), f = rho(rho - 1) + j). */
 static void tangents(iso_objective *o)
@@ -308,6 +366,9 @@ static void tangents(iso_objective *o)
                 break;
             case DV_MASS: t->dM = 1; break;
             case DV_TUNE: t->dM = -2 * e->mass / e->tune_omega; break;
+            case DV_LAMBDA: t->dlam = 1; break;
+            case DV_M3: t->dm3 = 1; break;
+            case DV_ETA3: t->deta3 = 1; break;
             case DV_X: case DV_Y: case DV_Z: {
                 int a = (int)(dv->field - DV_X);
                 t->dP[a] = dv->mirror ? sgn(e0->point[a] - dv->origin) : 1.0;
@@ -315,6 +376,11 @@ static void tangents(iso_objective *o)
             }
             default: break;
             }
+            /* A dual bar tuned by its notches (M3 given: the setup refuses
+             * K3-given tuning and its tune field) moves M and K3 with K,
+             * rho, j, lambda and M3. */
+            if (e->kind == ISO_ELEMENT_DUAL_BAR && e->tune_omega2 > 0)
+                dual_tune_partials(e, t->dk, (2 * e->rho - 1) * t->drho + t->dj, t->dlam, t->dm3, &t->dM, &t->dk3);
         }
     }
 }
@@ -337,8 +403,7 @@ static void cache_rows(iso_objective *o)
         o->touched[ei] = 0;
         for (size_t k = 0; k < o->nv && !o->touched[ei]; k++) {
             const dpar *t = &o->tan[k * o->ne + ei];
-            o->touched[ei] = t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 ||
-                             t->dj != 0 || t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0;
+            o->touched[ei] = dpar_moves(t);
         }
         if (!o->touched[ei]) continue;
         /* The variables that move this element, and their point moves' dP x e. */
@@ -346,9 +411,7 @@ static void cache_rows(iso_objective *o)
         o->nevk[ei] = 0;
         for (size_t k = 0; k < o->nv; k++) {
             const dpar *t = &o->tan[k * o->ne + ei];
-            if (!(t->dk != 0 || t->dc != 0 || t->deta != 0 || t->dM != 0 || t->drho != 0 || t->dj != 0 ||
-                  t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0))
-                continue;
+            if (!dpar_moves(t)) continue;
             o->evk[ei * o->nv + o->nevk[ei]++] = k;
             if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0)
                 iso_cross(t->dP, el->dir, o->dpe + 3 * (ei * o->nv + k));
@@ -376,7 +439,15 @@ static double complex cdot6(const double *r, const double *z, size_t off)
 
 /* l^T (dA/dv_k) q summed over elements, for every k, at frequency w and
  * w2 = w^2, on a damped model (undamped ones and the eigenvalue form take
- * dA_form_re). l, q complex interleaved (length n). out: nv values. */
+ * dA_form_re). l, q complex interleaved (length n). out: nv values.
+ * A dual bar adds its absorber: M3 moves t3 = (1 - lambda) ga + lambda gb
+ * + e_z3 (z3 = the model's dual_dof, after the bodies' 12), so with
+ * lz = l[z3], l.t3 = (1 - lambda) la + lambda lb + lz and
+ *     d(l.t3) = dlambda (lb - la) + (1 - lambda) l.dga + lambda l.dgb,
+ *     l^T dA_3 q = [dK3 (1 + i eta3) + i K3 deta3] lz qz
+ *                  - w^2 [dM3 (l.t3)(q.t3) + M3 (d(l.t3)(q.t3) + (l.t3) d(q.t3))]
+ * (K_I gains eta3 K3 at z3; C3 is not a design field, so no i w dC3 lz qz).
+ * K3 acts on z3 alone, so a point move reaches the absorber through t3 only. */
 static void dA_form(iso_objective *o, const double *erows, const double *l, const double *q, double w, double w2,
                     double complex *out)
 {
@@ -392,6 +463,16 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
         double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
         double complex lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
         double complex kc = e->k * (1 + _Complex_I * e->eta) + _Complex_I * w * e->c;
+        /* A dual bar's absorber: l.t3 = (1 - lambda) la + lambda lb + l_z3. */
+        double lam = e->lambda;
+        double complex lz = 0, qz = 0, lt3 = 0, qt3 = 0;
+        if (e->kind == ISO_ELEMENT_DUAL_BAR) {
+            size_t z3 = o->model->dual_dof[ei];
+            lz = l[2 * z3] + _Complex_I * l[2 * z3 + 1];
+            qz = q[2 * z3] + _Complex_I * q[2 * z3 + 1];
+            lt3 = (1 - lam) * la + lam * lb + lz;
+            qt3 = (1 - lam) * qa + lam * qb + qz;
+        }
         /* A point move dP turns (P - c) x e by dP x e on both bodies' rotation
          * slots: l.dga = (dP x e).l_R,rot and l.dgb = (dP x e).l_F,rot. Only
          * the variables that move the element: the others add zeros. */
@@ -424,6 +505,13 @@ static void dA_form(iso_objective *o, const double *erows, const double *l, cons
             if (e->kind != ISO_ELEMENT_SPRING)
                 dMf = t->dM * (lu * qu + j * lt * qt) +
                       M * (ldu * qu + lu * qdu + t->dj * lt * qt + j * (ldt * qt + lt * qdt));
+            if (e->kind == ISO_ELEMENT_DUAL_BAR) {
+                /* d(l.t3) = dlambda (lb - la) + (1 - lambda) l.dga + lambda l.dgb */
+                double complex ldt3 = t->dlam * (lb - la) + (1 - lam) * ldga + lam * ldgb;
+                double complex qdt3 = t->dlam * (qb - qa) + (1 - lam) * qdga + lam * qdgb;
+                dK += (t->dk3 * (1 + _Complex_I * e->eta3) + _Complex_I * e->k3 * t->deta3) * lz * qz;
+                dMf += t->dm3 * lt3 * qt3 + e->m3 * (ldt3 * qt3 + lt3 * qdt3);
+            }
             out[k] += dK - w2 * dMf;
         }
     }
@@ -459,6 +547,16 @@ static void dA_form_re(iso_objective *o, const double *erows, const double *l, s
         double rho = e->rho, j = e->j, M = e->kind == ISO_ELEMENT_SPRING ? 0 : e->mass;
         double lu = (1 - rho) * la + rho * lb, qu = (1 - rho) * qa + rho * qb;
         double kc = e->k;
+        /* A dual bar's absorber (as in dA_form; the eigenvalue form and an
+         * undamped model have no K_I or C). */
+        double lam = e->lambda, lz = 0, qz = 0, lt3 = 0, qt3 = 0;
+        if (e->kind == ISO_ELEMENT_DUAL_BAR) {
+            size_t z3 = o->model->dual_dof[ei];
+            lz = l[ls * z3];
+            qz = q[qs * z3];
+            lt3 = (1 - lam) * la + lam * lb + lz;
+            qt3 = (1 - lam) * qa + lam * qb + qz;
+        }
         /* Only the variables that move the element: the others add zeros. */
         for (size_t kk = 0; kk < o->nevk[ei]; kk++) {
             size_t k = o->evk[ei * o->nv + kk];
@@ -482,6 +580,12 @@ static void dA_form_re(iso_objective *o, const double *erows, const double *l, s
             if (e->kind != ISO_ELEMENT_SPRING)
                 dMf = t->dM * (lu * qu + j * lt * qt) +
                       M * (ldu * qu + lu * qdu + t->dj * lt * qt + j * (ldt * qt + lt * qdt));
+            if (e->kind == ISO_ELEMENT_DUAL_BAR) {
+                double ldt3 = t->dlam * (lb - la) + (1 - lam) * ldga + lam * ldgb;
+                double qdt3 = t->dlam * (qb - qa) + (1 - lam) * qdga + lam * qdgb;
+                dK += t->dk3 * lz * qz;
+                dMf += t->dm3 * lt3 * qt3 + e->m3 * (ldt3 * qt3 + lt3 * qdt3);
+            }
             out[k] += dK - w2 * dMf;
         }
     }
@@ -807,9 +911,7 @@ static void tr_partials(const iso_objective *o, const iso_element *u, double w, 
 /* Derivatives of the prepared unit's parameters along design variable k:
  * the direct field, then the tuned masses. A tuned bar keeps
  * M = K / (w_t^2 f); a dual bar tuned by its notches with M3 given keeps the
- * closed form of iso_dual_bar_tune: with B = S - c M3 P / K, the bar's own
- * notch^2 a is the lower (or upper) root of x^2 - B x + P, p = P / a,
- * K3 = p M3, M = K / (a f). */
+ * closed form of iso_dual_bar_tune (dual_tune_partials). */
 static void bench_tangent(const iso_objective *o, size_t k, const iso_element *u, dparb *t)
 {
     const design_var *dv = &o->d->vars[k];
@@ -835,18 +937,8 @@ static void bench_tangent(const iso_objective *o, size_t k, const iso_element *u
         t->dM = u->mass * (t->dk / u->k - df / f);
         return;
     }
-    if (u->kind == ISO_ELEMENT_DUAL_BAR && u->tune_omega2 > 0) {
-        double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;
-        double S = s1 + s2, P = s1 * s2, lam = u->lambda, c = lam * (lam - 1), dc = (2 * lam - 1) * t->dlam;
-        double K = u->k, M3 = u->m3;
-        double B = S - c * M3 * P / K;
-        double dB = -P * (dc * M3 / K + c * t->dm3 / K - c * M3 * t->dk / (K * K));
-        double a = 0, dadB = 0;
-        iso_dual_bar_root(B, P, u->absorber_below, &a, &dadB); /* the tuning's own closed form */
-        double da = dadB * dB, p = P / a, dp = -P * da / (a * a);
-        t->dk3 = dp * M3 + p * t->dm3;
-        t->dM = u->mass * (t->dk / K - da / a - df / f);
-    }
+    if (u->kind == ISO_ELEMENT_DUAL_BAR && u->tune_omega2 > 0)
+        dual_tune_partials(u, t->dk, df, t->dlam, t->dm3, &t->dM, &t->dk3);
 }
 
 static void eval_functions(iso_problem *p, iso_objective *o, int want_grad, double *f, double *grad, double *g,
@@ -913,13 +1005,11 @@ static iso_status bench_eval(iso_problem *p, const double *x, double *f, double 
     double D = 1, *dD = o->dD;
     memset(dD, 0, nv * sizeof *dD);
     if (o->reach_con >= 0) {
-        double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;
-        double S = s1 + s2, P = s1 * s2, lam = u->lambda, c = lam * (lam - 1), K = u->k, M3 = u->m3;
-        double B = S - c * M3 * P / K;
+        double P = dual_tune_p(u), dB;
+        double B = dual_tune_b(u, 0, 0, 0, &dB);
         D = 1 - 4 * P / (B * B);
         for (size_t k = 0; k < nv; k++) {
-            double dc = (2 * lam - 1) * t[k].dlam;
-            double dB = -P * (dc * M3 / K + c * t[k].dm3 / K - c * M3 * t[k].dk / (K * K));
+            dual_tune_b(u, t[k].dk, t[k].dlam, t[k].dm3, &dB);
             dD[k] = 8 * P / (B * B * B) * dB * o->dvdx[k];
         }
     }
@@ -1077,14 +1167,24 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     o->gravity = o->cas->gravity;
     o->m_lower = o->def.lower.mass;
     iso_status st0;
+    /* Dual bars (the spec reader refuses these first): the notch targets
+     * are not design fields, and a dual bar tuned by its notches with K3
+     * given (M3 derived) has no closed-form tangent here (dual_tune_partials
+     * is the M3-given form). */
     for (size_t k = 0; k < o->nv; k++)
-        for (size_t s = 0; s < d->vars[k].n_el; s++)
-            if (o->def.elements[d->vars[k].el[s]].kind == ISO_ELEMENT_DUAL_BAR) {
+        for (size_t s = 0; s < d->vars[k].n_el; s++) {
+            const iso_element *e = &o->def.elements[d->vars[k].el[s]];
+            if (e->kind != ISO_ELEMENT_DUAL_BAR) continue;
+            if (d->vars[k].field == DV_TUNE || (e->tune_omega2 > 0 && !(e->m3 > 0))) {
                 st0 = spec_fail(p, spec, d->vars[k].line, d->vars[k].col, "design.variables",
-                                "%s: dual bars in an aircraft are not yet designable (their exact "
-                                "gradients are not implemented)", d->vars[k].name);
+                                "%s: \"%s\" %s", d->vars[k].name, e->name,
+                                d->vars[k].field == DV_TUNE ? "is a dual bar: its notches are fixed targets, not "
+                                                              "design fields"
+                                                            : "is tuned by its notches with K3 given: a designed "
+                                                              "dual bar gives M3 (or weight3)");
                 goto fail_st0;
             }
+        }
     o->el0 = malloc(o->ne * sizeof *o->el0);
     o->el = malloc(o->ne * sizeof *o->el);
     o->tan = calloc(o->nv * o->ne, sizeof *o->tan);
@@ -1761,6 +1861,7 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
             const dpar *t = &o->tan[k * o->ne + e];
             s += t->dk * el->dir[2] * el->dir[2];
             if (el->kind != ISO_ELEMENT_SPRING && el->shares_mass_with < 0) sw += t->dM;
+            if (el->kind == ISO_ELEMENT_DUAL_BAR && el->shares_mass_with < 0) sw += t->dm3; /* M + M3 */
         }
         ddelta[k] = -delta / Kv * s * o->dvdx[k];
         dW[k] = o->gravity * sw * o->dvdx[k];

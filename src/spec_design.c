@@ -322,14 +322,20 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         if ((v->field == DV_RHO || v->field == DV_J || v->field == DV_MASS || v->field == DV_TUNE) &&
             e->kind == ISO_ELEMENT_SPRING)
             SPEC_FAILK(c, en, "elements", "\"%s\" is a spring: %s applies to bars", e->name, f);
-        if (!s->is_bench && e->kind == ISO_ELEMENT_DUAL_BAR)
-            SPEC_FAILK(c, en, "elements", "\"%s\" is a dual bar: dual bars in an aircraft are not yet "
-                  "designable (their exact gradients are not implemented)", e->name);
         if ((v->field == DV_LAMBDA || v->field == DV_M3 || v->field == DV_ETA3) &&
             e->kind != ISO_ELEMENT_DUAL_BAR)
             SPEC_FAILK(c, en, "elements", "\"%s\" is not a dual bar: %s applies to dual bars", e->name, f);
         if (v->field == DV_M3 && e->tune_omega2 > 0 && !(e->m3 > 0))
             SPEC_FAILK(c, en, "elements", "\"%s\" derives M3 from its notches (K3 given): design K3's bar instead", e->name);
+        /* A dual bar tuned by its notches keeps them on their targets for
+         * every design (objective.c, dual_tune_partials: the closed form
+         * with M3 given); the targets themselves are not design fields. */
+        if (v->field == DV_TUNE && e->kind == ISO_ELEMENT_DUAL_BAR)
+            SPEC_FAILK(c, en, "elements", "\"%s\" is a dual bar: its notches are fixed targets, not design fields "
+                       "(tune applies to single-frequency bars)", e->name);
+        if (!s->is_bench && e->kind == ISO_ELEMENT_DUAL_BAR && e->tune_omega2 > 0 && !(e->m3 > 0))
+            SPEC_FAILK(c, en, "elements", "\"%s\" is tuned by its notches with K3 given (M3 derived): a designed "
+                       "dual bar tuned by its notches gives M3 (or weight3), and K3 follows", e->name);
         if (v->field == DV_TUNE && !(e->tune_omega > 0))
             SPEC_FAILK(c, en, "elements", "\"%s\" is not tuned (give it tune:) so it has no tuning target", e->name);
         if (v->field == DV_MASS && e->tune_omega > 0)

@@ -1,12 +1,13 @@
 # expect-status: ISO_ERR_SPEC
 # expect-exit: 2
-# expect-where: 45:46
+# expect-where: 46:42
 # expect-key: design.variables[0].elements
-# expect-message: dual bars in an aircraft are not yet designable
-# defect: a dual bar designed in an aircraft (was refused only by optimize)
+# expect-message: is tuned by its notches with K3 given (M3 derived)
+# a dual bar tuned by its notches is designable with M3 (weight3) given, the closed form the
+# objective differentiates (K3 follows); with K3 given M3 follows another root, not implemented
 
 isotune: 1
-name: "Kaman 1968 case 1 tuning (free)"
+name: "dual bar tuned with K3 given, designed in an aircraft"
 units: imperial
 gravity: "32.2 ft/s^2"
 rotor: {blades: 2, speed: "413 rpm"}
@@ -38,9 +39,9 @@ isolators:
     rho: -4
     j: 0
     lambda: 3
-    weight3: "2 lbf"
+    K3: "300 lbf/in"
     notches: [N/rev, 2N/rev]
 design:
   variables:
-    - {name: R_over_r, field: rho, elements: ["DAVI-* vert", iris], bounds: [-12, -2]}
+    - {name: rhoI, field: rho, elements: [iris], bounds: [-6, -2]}
 objective: isolator_weight
