@@ -323,6 +323,52 @@ check "optimize a bench design: exit code 8 (feasible, not proven)" $? "$rc (std
 run solve "$TMP/dual.yaml"
 [ "$rc" = 0 ] && [[ $out == *"notch 2"* ]]
 check "tuned dual bench solves" $? "$rc \"${out:0:100}\"" "0 and two notches"
+# A dual bar designed in an aircraft (grad-dual-weight.yaml: the Kaman case 1
+# DAVIs and a dual bar tuned by its notches to N/rev and 2N/rev): optimal;
+# the tuned spec re-solves within every constraint, to the optimum's weight,
+# with the dual bar's notches still on N/rev and 2N/rev.
+DUALAC="$SRC/tests/data/design/grad-dual-weight.yaml"
+run optimize "$DUALAC" --json --out "$TMP/dualac.yaml"
+check "optimize a dual-bar aircraft: exit 0" "$rc" "$rc (stderr: $err)" 0
+if [ $have_python = 1 ]; then
+    cp "$TMP/out" "$TMP/dualac-opt.json"
+    msg=$(py '
+if d["status"] != "optimal": print("status", d["status"]); sys.exit(1)
+if abs(d["objective_value"] / 4.4482216152605 - 55.255) > 0.01: print("weight", d["objective_value"]); sys.exit(1)
+bad = [c["name"] for c in d["constraints"] if c["g"] > 1e-6]
+if bad: print("violated", bad); sys.exit(1)
+if not any(c["active"] and c["name"].startswith("E_z(2N/rev)") for c in d["constraints"]): print("E_z(2N/rev) not active"); sys.exit(1)
+' "$TMP/out")
+    check "optimize a dual-bar aircraft --json: optimal, 55.255 lb, E_z(2N/rev) active" $? "\"$msg\"" "optimal within its constraints"
+fi
+run solve "$TMP/dualac.yaml" --json
+check "optimize a dual-bar aircraft --out: the tuned spec solves" "$rc" "$rc (stderr: $err)" 0
+if [ $have_python = 1 ]; then
+    msg=$(python3 - "$TMP/out" "$TMP/dualac-opt.json" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+o = json.load(open(sys.argv[2]))
+tol = 1e-6
+fail = []
+if abs(d["isolator_weight_n"] - o["objective_value"]) > 1e-9 * o["objective_value"]: fail.append("weight %r" % d["isolator_weight_n"])
+if d["static_deflection_m"] > 0.05 * 0.0254 * (1 + tol): fail.append("deflection %r" % d["static_deflection_m"])
+E = d["effectivity"]
+for k in ("x", "y", "z", "roll", "pitch"):
+    if E["1/rev"][k] < 0.85 * (1 - tol): fail.append("E_%s(1/rev) %r" % (k, E["1/rev"][k]))
+if E["2N/rev"]["z"] < 1.4 * (1 - tol): fail.append("E_z(2N/rev) %r" % E["2N/rev"]["z"])
+if E["2N/rev"]["pitch"] < 1.3 * (1 - tol): fail.append("E_pitch(2N/rev) %r" % E["2N/rev"]["pitch"])
+f1 = d["harmonics_hz"]["1/rev"]
+if min(d["natural_frequencies_hz"]) < 1.05 * f1 * (1 - tol): fail.append("modes %r" % d["natural_frequencies_hz"])
+iris = [e for e in d["elements"] if e["name"] == "iris"]
+want = [d["harmonics_hz"]["N/rev"], d["harmonics_hz"]["2N/rev"]]
+if len(iris) != 1 or iris[0]["kind"] != "dual_bar" or len(iris[0]["notch_hz"]) != 2 or \
+   any(abs(a - b) > 1e-12 * b for a, b in zip(iris[0]["notch_hz"], want)):
+    fail.append("iris notches %r, want %r" % (iris and iris[0].get("notch_hz"), want))
+if fail: print("; ".join(fail)); sys.exit(1)
+EOF
+)
+    check "tuned dual-bar aircraft: every constraint met, notches on N/rev and 2N/rev" $? "\"$msg\"" "all held"
+fi
 # A bench unit's K variable is shown in the unit its spec writes (lbf/in;
 # it was lbf/ft, the unit system's).
 sed 's/^  variables:$/  variables:\n    - {name: K, field: K, elements: iris, range: [0.8, 1.25]}/' \

@@ -631,6 +631,50 @@ static int gradient_check_dir(const char *dir, const char *prefix)
     return files;
 }
 
+/* A dual bar tuned by its notches in an aircraft keeps them on their
+ * targets at every design (its bar mass and K3 follow the closed form):
+ * across the box of grad-dual-damped.yaml (two dual bars, every dual-bar
+ * field designed), each built model's dual bars have their notches at
+ * N/rev and 2N/rev to rounding, while the bar masses and K3 move. */
+static void dual_aircraft_notches(void)
+{
+    loaded L;
+    if (!load_path("tests/data/design/grad-dual-damped.yaml", &L)) {
+        unload(&L);
+        return;
+    }
+    const double wN = 2 * 3.14159265358979323846 * 2 * 413 / 60.0;
+    size_t n = iso_problem_n_vars(L.p);
+    double x[32], m0 = NAN, m1 = NAN;
+    int seen = 0;
+    for (int pt = 0; pt < 5 && n <= 32; pt++) {
+        for (size_t k = 0; k < n; k++) x[k] = fmod(0.137 + 0.618 * (double)(pt * (int)n + (int)k), 1.0);
+        double f;
+        if (!tu_check(iso_problem_eval(L.p, x, &f, NULL, NULL, NULL) == ISO_OK, "dual aircraft point %d: %s", pt,
+                      iso_problem_message(L.p)))
+            continue;
+        const iso_model *m = iso_problem_model(L.p);
+        for (size_t e = 0; e < iso_model_n_elements(m); e++) {
+            const iso_element *el = iso_model_element(m, e);
+            if (el->kind != ISO_ELEMENT_DUAL_BAR) continue;
+            double nt[2];
+            if (!tu_check(iso_model_notches(m, e, nt) == 2, "dual aircraft point %d: %s has two notches", pt,
+                          el->name))
+                continue;
+            tu_close(nt[0], wN, 1e-12, 0, "dual aircraft point %d: %s notch 1 on N/rev", pt, el->name);
+            tu_close(nt[1], 2 * wN, 1e-12, 0, "dual aircraft point %d: %s notch 2 on 2N/rev", pt, el->name);
+            seen++;
+            if (!strcmp(el->name, "iris")) {
+                if (pt == 0) m0 = el->mass;
+                else m1 = el->mass;
+            }
+        }
+    }
+    tu_check(seen == 10, "dual aircraft: 2 dual bars x 5 designs checked (%d)", seen);
+    tu_check(fabs(m1 - m0) > 1e-3 * m0, "dual aircraft: the bar mass follows the design (%g, %g kg)", m0, m1);
+    unload(&L);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -652,6 +696,7 @@ int main(int argc, char **argv)
     tune_bounds_harmonic();
     design_roundtrip();
     dual_iris();
+    dual_aircraft_notches();
     compound_band();
     compound_mma_claim();
     determinism();
