@@ -1043,6 +1043,53 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             spec_path_pop(c, o3);
         }
         free(var_of);
+        /* The box must keep every dual bar tuned by its notches (M3 given)
+         * reachable, with the margin a bench rig's automatic constraint
+         * keeps: with B = S - c M3 P / K (iso_dual_bar_tune), the targets
+         * need B >= 2 sqrt(P), and 1 - 4 P / B^2 >= 0.02 keeps the bar's
+         * own notch and the absorber's apart (at 0 they meet at sqrt(P),
+         * and d a / d B, in every gradient, is unbounded). B is least where
+         * c M3 / K is largest: c = lambda(lambda - 1) is convex, so at an
+         * end of lambda's bounds; M3 at its upper bound, K at its lower (a
+         * total K is shared by its elements). An aircraft has no automatic
+         * constraint: a design beyond the box's reach would not build. */
+        for (size_t e = 0; e < ne_sp && !c->sp->is_bench; e++) {
+            const iso_element *el = &c->sp->el[e];
+            if (el->kind != ISO_ELEMENT_DUAL_BAR || !(el->tune_omega2 > 0) || !(el->m3 > 0)) continue;
+            double lam[2] = {el->lambda, el->lambda}, m3 = el->m3, k = el->k;
+            size_t iv = (size_t)-1;
+            for (size_t i = 0; i < d->n_vars; i++) {
+                const design_var *v = &d->vars[i];
+                if (v->field != DV_K && v->field != DV_LAMBDA && v->field != DV_M3) continue;
+                for (size_t q = 0; q < v->n_el; q++) {
+                    if (v->el[q] != e) continue;
+                    if (v->field == DV_K) k = v->total ? v->lo / (double)v->n_el : v->lo;
+                    if (v->field == DV_LAMBDA) lam[0] = v->lo, lam[1] = v->hi;
+                    if (v->field == DV_M3) m3 = v->hi;
+                    iv = i;
+                }
+            }
+            if (iv == (size_t)-1) continue;
+            double s1 = el->tune_omega * el->tune_omega, s2 = el->tune_omega2 * el->tune_omega2, P = s1 * s2;
+            double cmax = fmax(lam[0] * (lam[0] - 1), lam[1] * (lam[1] - 1));
+            double B = s1 + s2 - cmax * m3 * P / k, D = B > 0 ? 1 - 4 * P / (B * B) : -INFINITY;
+            if (!(cmax > 0) || D >= 0.02) continue;
+            ynode *bn = ymap_get(vars->items[iv], "bounds");
+            int has_b = bn != NULL;
+            if (!bn) bn = ymap_get(vars->items[iv], "range");
+            size_t o3 = spec_path_index(c, iv);
+            size_t o4 = spec_path_push(c, has_b ? "bounds" : "range");
+            char b0[64], b1[64];
+            SPEC_FAIL(c, bn ? bn : vars->items[iv],
+                      "the bounds let \"%s\"'s notch targets become unreachable: at lambda = %g, M3 = %s and K = %s "
+                      "(the box's worst corner), 1 - 4 s1 s2 / B^2 = %.4g with B = s1 + s2 - lambda(lambda-1) M3 s1 s2 "
+                      "/ K; a dual bar tuned by its notches needs at least 0.02 (bar and absorber frequencies apart): "
+                      "narrow the bounds of lambda, M3 (its upper) or K (its lower)", el->name,
+                      lam[0] * (lam[0] - 1) >= lam[1] * (lam[1] - 1) ? lam[0] : lam[1],
+                      spec_fmt_qty(c, SU_MASS, m3, b0, sizeof b0), spec_fmt_qty(c, SU_STIFF, k, b1, sizeof b1), D);
+            spec_path_pop(c, o4);
+            spec_path_pop(c, o3);
+        }
         spec_path_pop(c, o2);
         spec_finish_map_list(c, dn, "variables, pivot_spacing, structure_weight_per_length, conditions");
         spec_path_pop(c, old);

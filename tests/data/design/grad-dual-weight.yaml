@@ -1,6 +1,6 @@
 # Gradient-check and end-to-end problem (tests/test_objective.c, tests/test_cli.sh): the Kaman case 1 DAVIs and a vertical dual-frequency bar under the upper body, tuned by its notches to N/rev and 2N/rev with M3 given (its bar mass and K3 follow for every design, so both notches stay on their targets)
 # Lightest isolators (bars + M3) with E_z(2N/rev) raised to 1.4 (1.36 at the start), the static deflection, 1/rev isolation, modes and travel held.
-# Found (SLSQP, 16 evaluations, optimal): 55.255 lbf (start 30.49), E_z(2N/rev) active, lambda and M3 on their bounds; Ipopt the same.
+# Found (SLSQP, 18 evaluations, optimal): 55.255 lbf (start 30.49), E_z(2N/rev) active, lambda and M3 on their bounds; Ipopt the same.
 isotune: 1
 name: "Kaman case 1 DAVIs with a dual-frequency bar: lightest isolators with the 2N/rev response cut"
 units: imperial
@@ -40,9 +40,9 @@ design:
   variables:
     - {name: rhoD, field: rho, elements: ["DAVI-* vert", "DAVI-* lat"], bounds: [-12, -4]}
     - {name: rhoI, field: rho, elements: [iris], bounds: [-8, -2]}
-    - {name: KI, field: K, elements: [iris], range: [0.5, 2], scale: log}
+    - {name: KI, field: K, elements: [iris], range: [0.7, 2], scale: log}
     - {name: lam, field: lambda, elements: [iris], bounds: [1.5, 3.5]}
-    - {name: M3, field: M3, elements: [iris], bounds: ["0.03 slug", "0.2 slug"], scale: log}
+    - {name: M3, field: M3, elements: [iris], bounds: ["0.03 slug", "0.12 slug"], scale: log}
 objective: isolator_weight
 constraints:
   - {quantity: static_deflection, max: "0.05 in"}
