@@ -1558,7 +1558,11 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
  * and the lower body's equation under rigid acceleration,
  * (m_F + sum_bars M (rho^2 + rho (1 - rho)) e_z^2) a = K_v d, gives
  *     delta_1 = g (m_S / m_z) (m_F + sum_bars M rho e_z^2) / K_v,
- * K_v = sum k e_z^2 (the j terms cancel: t = 0 in a rigid motion). It
+ * K_v = sum k e_z^2 (the j terms cancel: t = 0 in a rigid motion). A dual
+ * bar's absorber M3 moves (1 - lambda) a + lambda b + z3 and rides on K3 at
+ * a constant z3 = -M3 a / K3 under a rigid acceleration, so it adds M3 e_z^2
+ * to m_z and M3 lambda e_z^2 to the lower side B = m_F + sum M rho e_z^2
+ * (the transient module's model holds the same absorbers). It
  * differs from static_deflection (m_F g / K_v, the 1968 figure) by the
  * bars' inertial reactions (-9.1 % for case 33's R/r = -8 bars).
  * The pulse's peak is that of the dominant vertical mode, the elastic mode
@@ -1575,8 +1579,7 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
  *     d DAF = -DAF^2 r^2 / lambda_r d lambda_r,
  *     d delta_1 / delta_1 = d m_S/m_S - d m_z / m_z + d B / B - d K_v / K_v.
  * The dominant mode is chosen anew each evaluation (a switch is a kink of
- * size |DAF_a - DAF_b| n_g delta_1, small where f T >> 1). Dual bars'
- * absorber masses are not in delta_1. */
+ * size |DAF_a - DAF_b| n_g delta_1, small where f T >> 1). */
 void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
     (void)index;
@@ -1591,6 +1594,9 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
         if (el->kind == ISO_ELEMENT_SPRING) continue;
         mz += el->mass * ez2;
         B += el->mass * el->rho * ez2;
+        if (el->kind != ISO_ELEMENT_DUAL_BAR) continue;
+        mz += el->m3 * ez2;
+        B += el->m3 * el->lambda * ez2;
     }
     double d1 = o->gravity * (mS / mz) * B / Kv;
     const double *fz = iso_model_hub_load(va->model, 2);
@@ -1623,6 +1629,9 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
             if (el->kind == ISO_ELEMENT_SPRING) continue;
             dmz += t->dM * ez2;
             dB += (t->dM * el->rho + el->mass * t->drho) * ez2;
+            if (el->kind != ISO_ELEMENT_DUAL_BAR) continue;
+            dmz += t->dm3 * ez2;
+            dB += (t->dm3 * el->lambda + el->m3 * t->dlam) * ez2;
         }
         double dd1 = d1 * (-dmz / mz + dB / B - dK / Kv) * o->dvdx[k];
         double dlam = dl[k] * o->dvdx[k], ddaf = -daf * daf * r2 / lam * dlam;

@@ -675,6 +675,71 @@ static void dual_aircraft_notches(void)
     unload(&L);
 }
 
+/* travel's quasi-static deflection with a dual bar's absorber: delta_1 =
+ * g (m_S / m_z)(m_F + sum M rho e_z^2 + sum M3 lambda e_z^2) / K_v (the
+ * absorber rides on K3 at a constant stretch under a rigid acceleration)
+ * against the free model itself: K q = f - M U U^T f under the hub's
+ * vertical m_S g, with the six rigid modes U (M-orthonormal) relieving the
+ * load, solved as (K + M U U^T M) q = f - M U U^T f (the rigid part of q is
+ * then 0 and the stretch is the same). grad-dual-weight.yaml is symmetric
+ * about its vertical axis: every vertical element stretches by z_R - z_F. */
+void dgesv_(int *n, int *nrhs, double *a, int *lda, int *ipiv, double *b, int *ldb, int *info);
+static void dual_travel_inertia_relief(void)
+{
+    char *t = tu_read_file(tu_path("tests/data/design/grad-dual-weight.yaml"));
+    if (!tu_check(t != NULL, "read grad-dual-weight.yaml")) return;
+    char *cut = strstr(t, "\nconstraints:");
+    if (!tu_check(cut != NULL, "grad-dual-weight.yaml has constraints")) {
+        free(t);
+        return;
+    }
+    strcpy(cut, "\nconstraints:\n  - {quantity: travel, max: \"0.5 in\", gust: 0, duration: \"0.5 s\"}\n");
+    loaded L;
+    int ok = load_text(t, "dual travel", &L);
+    free(t);
+    if (!ok) {
+        unload(&L);
+        return;
+    }
+    double x[8], f, g[1], value, limit;
+    int lower;
+    iso_problem_start(L.p, x);
+    if (tu_check(iso_problem_eval(L.p, x, &f, NULL, g, NULL) == ISO_OK, "dual travel: eval")) {
+        iso_problem_constraint_report(L.p, 0, g, &value, &limit, &lower);
+        const iso_model *m = iso_problem_model(L.p);
+        const iso_model_def *def = iso_spec_model_def(L.spec);
+        iso_status st;
+        char msg[256];
+        iso_solver *sv = iso_solver_create(m, NULL, NULL, &st, msg, sizeof msg);
+        int n = (int)iso_model_ndof(m), one = 1, info = -1, ip[ISO_MAX_DOF];
+        const double *M = iso_model_mass_matrix(m), *K = iso_model_stiffness_matrix(m);
+        double *A = malloc((size_t)(n * n) * sizeof *A), *MU = malloc((size_t)(6 * n) * sizeof *MU), b[ISO_MAX_DOF];
+        if (tu_check(sv && A && MU, "dual travel: solver %s", msg)) {
+            double mS = def->upper.mass + def->lower.mass, grav = iso_spec_case(L.spec)->gravity;
+            memcpy(A, K, (size_t)(n * n) * sizeof *A);
+            for (int i = 0; i < n; i++) b[i] = i == 2 ? mS * grav : 0; /* f: Fz on the upper body, hub on its axis */
+            for (int r = 0; r < 6; r++) {
+                const double *u = iso_solver_mode_shape(sv, (size_t)r);
+                for (int i = 0; i < n; i++) {
+                    MU[r * n + i] = 0;
+                    for (int j = 0; j < n; j++) MU[r * n + i] += M[i + n * j] * u[j];
+                }
+                for (int i = 0; i < n; i++) b[i] -= MU[r * n + i] * u[2] * mS * grav;
+                for (int i = 0; i < n; i++)
+                    for (int j = 0; j < n; j++) A[i + n * j] += MU[r * n + i] * MU[r * n + j];
+            }
+            dgesv_(&n, &one, A, &n, ip, b, &n, &info);
+            tu_check(info == 0, "dual travel: the relieved system solves (info %d)", info);
+            tu_close(value * 0.0254, b[2] - b[8], 1e-9, 0,
+                     "dual travel: delta_1 (gust 0) = the free model's quasi-static stretch (M3 included)");
+        }
+        iso_solver_destroy(sv);
+        free(A);
+        free(MU);
+    }
+    unload(&L);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -697,6 +762,7 @@ int main(int argc, char **argv)
     design_roundtrip();
     dual_iris();
     dual_aircraft_notches();
+    dual_travel_inertia_relief();
     compound_band();
     compound_mma_claim();
     determinism();
