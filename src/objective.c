@@ -16,9 +16,9 @@
  * the same element terms with l = q = v_r (undamped K).
  * Bars tuned to a target keep M = K / (w_t^2 [rho(rho-1) + j]), so every
  * design change moves M with it (exact tuning by construction); a dual bar
- * tuned by its notches (M3 given) keeps both notches on their targets the
- * same way, its M and K3 following K, rho, j, lambda and M3
- * (dual_tune_partials), and its absorber M3 on K3 adds the DOF z3 and its
+ * tuned by its notches keeps both notches on their targets the same way,
+ * its M and K3 (M3 given) or M and M3 (K3 given) following K, rho, j,
+ * lambda and M3 (dual_tune_partials, dual_tune_partials_k3), and its absorber M3 on K3 adds the DOF z3 and its
  * terms to dA (dA_form). */
 #include "design.h"
 #include "frf.h"
@@ -334,6 +334,26 @@ static void dual_tune_partials(const iso_element *u, double dk, double df, doubl
     *dM = u->mass * (dk / u->k - da / a - df / f);
 }
 
+/* The same with K3 given (M3 derived; K3 is not a design field): with
+ * A = 1 + c K3 / K, a is the root of A a^2 - S a + P = 0 that
+ * iso_dual_bar_tune takes, p = P / a, M3 = K3 / p = K3 a / P and
+ * M = K / (a f), so, differentiating the quadratic at fixed targets,
+ *     dA = (dc K3 - c K3 dK / K) / K,   da = -a^2 dA / (2 A a - S),
+ *     dM3 = K3 da / P,   dM = M (dK / K - da / a - df / f)
+ * (2 A a - S = -+sqrt(S^2 - 4 A P), not 0 while the targets are reachable:
+ * the spec reader keeps the bounds box there). a is read back from the
+ * built element, P M3 / K3. */
+static void dual_tune_partials_k3(const iso_element *u, double dk, double df, double dlam, double *dM, double *dm3)
+{
+    double f = u->rho * (u->rho - 1) + u->j;
+    double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2, S = s1 + s2, P = s1 * s2;
+    double lam = u->lambda, c = lam * (lam - 1), dc = (2 * lam - 1) * dlam, K = u->k, K3 = u->k3;
+    double A = 1 + c * K3 / K, dA = (dc * K3 - c * K3 * dk / K) / K;
+    double a = P * u->m3 / K3, da = -a * a * dA / (2 * A * a - S);
+    *dm3 = K3 * da / P;
+    *dM = u->mass * (dk / K - da / a - df / f);
+}
+
 /* d(element parameters)/dv_k for every element (after the model is built:
  * tuned masses follow M = K / (w_t^2 f), f = rho(rho - 1) + j). */
 static void tangents(iso_objective *o)
@@ -376,11 +396,14 @@ static void tangents(iso_objective *o)
             }
             default: break;
             }
-            /* A dual bar tuned by its notches (M3 given: the setup refuses
-             * K3-given tuning and its tune field) moves M and K3 with K,
-             * rho, j, lambda and M3. */
-            if (e->kind == ISO_ELEMENT_DUAL_BAR && e->tune_omega2 > 0)
-                dual_tune_partials(e, t->dk, (2 * e->rho - 1) * t->drho + t->dj, t->dlam, t->dm3, &t->dM, &t->dk3);
+            /* A dual bar tuned by its notches (its targets are not design
+             * fields: the setup refuses tune) moves M and K3 (M3 given) or
+             * M and M3 (K3 given) with K, rho, j, lambda and M3. */
+            if (e->kind == ISO_ELEMENT_DUAL_BAR && e->tune_omega2 > 0) {
+                double df = (2 * e->rho - 1) * t->drho + t->dj;
+                if (e0->m3 > 0) dual_tune_partials(e, t->dk, df, t->dlam, t->dm3, &t->dM, &t->dk3);
+                else dual_tune_partials_k3(e, t->dk, df, t->dlam, &t->dM, &t->dm3);
+            }
         }
     }
 }
@@ -1167,21 +1190,15 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     o->gravity = o->cas->gravity;
     o->m_lower = o->def.lower.mass;
     iso_status st0;
-    /* Dual bars (the spec reader refuses these first): the notch targets
-     * are not design fields, and a dual bar tuned by its notches with K3
-     * given (M3 derived) has no closed-form tangent here (dual_tune_partials
-     * is the M3-given form). */
+    /* Dual bars (the spec reader refuses this first): the notch targets
+     * are not design fields (tangents() holds them fixed). */
     for (size_t k = 0; k < o->nv; k++)
         for (size_t s = 0; s < d->vars[k].n_el; s++) {
             const iso_element *e = &o->def.elements[d->vars[k].el[s]];
-            if (e->kind != ISO_ELEMENT_DUAL_BAR) continue;
-            if (d->vars[k].field == DV_TUNE || (e->tune_omega2 > 0 && !(e->m3 > 0))) {
+            if (e->kind == ISO_ELEMENT_DUAL_BAR && d->vars[k].field == DV_TUNE) {
                 st0 = spec_fail(p, spec, d->vars[k].line, d->vars[k].col, "design.variables",
-                                "%s: \"%s\" %s", d->vars[k].name, e->name,
-                                d->vars[k].field == DV_TUNE ? "is a dual bar: its notches are fixed targets, not "
-                                                              "design fields"
-                                                            : "is tuned by its notches with K3 given: a designed "
-                                                              "dual bar gives M3 (or weight3)");
+                                "%s: \"%s\" is a dual bar: its notches are fixed targets, not design fields",
+                                d->vars[k].name, e->name);
                 goto fail_st0;
             }
         }

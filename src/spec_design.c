@@ -333,9 +333,6 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         if (v->field == DV_TUNE && e->kind == ISO_ELEMENT_DUAL_BAR)
             SPEC_FAILK(c, en, "elements", "\"%s\" is a dual bar: its notches are fixed targets, not design fields "
                        "(tune applies to single-frequency bars)", e->name);
-        if (!s->is_bench && e->kind == ISO_ELEMENT_DUAL_BAR && e->tune_omega2 > 0 && !(e->m3 > 0))
-            SPEC_FAILK(c, en, "elements", "\"%s\" is tuned by its notches with K3 given (M3 derived): a designed "
-                       "dual bar tuned by its notches gives M3 (or weight3), and K3 follows", e->name);
         if (v->field == DV_TUNE && !(e->tune_omega > 0))
             SPEC_FAILK(c, en, "elements", "\"%s\" is not tuned (give it tune:) so it has no tuning target", e->name);
         if (v->field == DV_MASS && e->tune_omega > 0)
@@ -1043,37 +1040,54 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             spec_path_pop(c, o3);
         }
         free(var_of);
-        /* The box must keep every dual bar tuned by its notches (M3 given)
-         * reachable, with the margin a bench rig's automatic constraint
-         * keeps: with B = S - c M3 P / K (iso_dual_bar_tune), the targets
-         * need B >= 2 sqrt(P), and 1 - 4 P / B^2 >= 0.02 keeps the bar's
-         * own notch and the absorber's apart (at 0 they meet at sqrt(P),
-         * and d a / d B, in every gradient, is unbounded). B is least where
-         * c M3 / K is largest: c = lambda(lambda - 1) is convex, so at an
-         * end of lambda's bounds; M3 at its upper bound, K at its lower (a
-         * total K is shared by its elements). An aircraft has no automatic
-         * constraint: a design beyond the box's reach would not build. */
+        /* The box must keep every dual bar tuned by its notches reachable,
+         * with the margin a bench rig's automatic constraint keeps: the
+         * bar's own notch^2 a and the absorber's p = P / a apart,
+         *     D = ((a - p) / (a + p))^2 >= 0.02
+         * (= 1 - 4 P / B^2 with M3 given, B = a + p = S - c M3 P / K; at
+         * D = 0 they meet at sqrt(P), and d a, in every gradient, is
+         * unbounded; past it, or past `absorber: below`'s bound with K3
+         * given, the tuning has no root and the design does not build). With
+         * M3 given a and p depend on x = c M3 / K, with K3 given on
+         * x = c K3 / K, c = lambda(lambda - 1), and both move toward sqrt(P)
+         * as x grows (docs/physics.md): the worst corner has lambda at the end
+         * of its bounds with the larger c (c is convex), and M3 high and K
+         * low when that c > 0 (low and high when c < 0). There the tuning
+         * itself (iso_dual_bar_tune) says whether the targets are reached,
+         * and a, p give D. An aircraft has no automatic constraint. */
         for (size_t e = 0; e < ne_sp && !c->sp->is_bench; e++) {
             const iso_element *el = &c->sp->el[e];
-            if (el->kind != ISO_ELEMENT_DUAL_BAR || !(el->tune_omega2 > 0) || !(el->m3 > 0)) continue;
-            double lam[2] = {el->lambda, el->lambda}, m3 = el->m3, k = el->k;
+            if (el->kind != ISO_ELEMENT_DUAL_BAR || !(el->tune_omega2 > 0)) continue;
+            double lam[2] = {el->lambda, el->lambda}, m3[2] = {el->m3, el->m3}, k[2] = {el->k, el->k};
             size_t iv = (size_t)-1;
             for (size_t i = 0; i < d->n_vars; i++) {
                 const design_var *v = &d->vars[i];
                 if (v->field != DV_K && v->field != DV_LAMBDA && v->field != DV_M3) continue;
                 for (size_t q = 0; q < v->n_el; q++) {
                     if (v->el[q] != e) continue;
-                    if (v->field == DV_K) k = v->total ? v->lo / (double)v->n_el : v->lo;
+                    double per = v->total ? 1.0 / (double)v->n_el : 1.0;
+                    if (v->field == DV_K) k[0] = v->lo * per, k[1] = v->hi * per;
                     if (v->field == DV_LAMBDA) lam[0] = v->lo, lam[1] = v->hi;
-                    if (v->field == DV_M3) m3 = v->hi;
+                    if (v->field == DV_M3) m3[0] = v->lo, m3[1] = v->hi;
                     iv = i;
                 }
             }
             if (iv == (size_t)-1) continue;
-            double s1 = el->tune_omega * el->tune_omega, s2 = el->tune_omega2 * el->tune_omega2, P = s1 * s2;
-            double cmax = fmax(lam[0] * (lam[0] - 1), lam[1] * (lam[1] - 1));
-            double B = s1 + s2 - cmax * m3 * P / k, D = B > 0 ? 1 - 4 * P / (B * B) : -INFINITY;
-            if (!(cmax > 0) || D >= 0.02) continue;
+            iso_element w = *el;
+            double c0 = lam[0] * (lam[0] - 1), c1 = lam[1] * (lam[1] - 1), cw = fmax(c0, c1);
+            w.lambda = c0 >= c1 ? lam[0] : lam[1];
+            w.k = cw > 0 ? k[0] : k[1];
+            if (el->m3 > 0) w.m3 = cw > 0 ? m3[1] : m3[0];
+            double M, m3w, k3w, D = -1;
+            char why[ISO_MSG_MAX / 2] = "";
+            if (iso_dual_bar_tune(&w, w.tune_omega, w.tune_omega2, &M, &m3w, &k3w, why, sizeof why) == ISO_OK) {
+                double s1 = w.tune_omega * w.tune_omega, s2 = w.tune_omega2 * w.tune_omega2;
+                double f = w.rho * (w.rho - 1) + w.j, a = w.k / (M * f), p = s1 * s2 / a;
+                D = (a - p) * (a - p) / ((a + p) * (a + p));
+                iso_fmt(why, sizeof why, "1 - 4 s1 s2 / (a + p)^2 = %.4g, a and p the bar's and the absorber's "
+                        "frequencies^2", D);
+            }
+            if (D >= 0.02) continue;
             ynode *bn = ymap_get(vars->items[iv], "bounds");
             int has_b = bn != NULL;
             if (!bn) bn = ymap_get(vars->items[iv], "range");
@@ -1081,12 +1095,13 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             size_t o4 = spec_path_push(c, has_b ? "bounds" : "range");
             char b0[64], b1[64];
             SPEC_FAIL(c, bn ? bn : vars->items[iv],
-                      "the bounds let \"%s\"'s notch targets become unreachable: at lambda = %g, M3 = %s and K = %s "
-                      "(the box's worst corner), 1 - 4 s1 s2 / B^2 = %.4g with B = s1 + s2 - lambda(lambda-1) M3 s1 s2 "
-                      "/ K; a dual bar tuned by its notches needs at least 0.02 (bar and absorber frequencies apart): "
-                      "narrow the bounds of lambda, M3 (its upper) or K (its lower)", el->name,
-                      lam[0] * (lam[0] - 1) >= lam[1] * (lam[1] - 1) ? lam[0] : lam[1],
-                      spec_fmt_qty(c, SU_MASS, m3, b0, sizeof b0), spec_fmt_qty(c, SU_STIFF, k, b1, sizeof b1), D);
+                      "the bounds let \"%s\"'s notch targets become unreachable: at its box's worst corner, "
+                      "lambda = %g, %s = %s and K = %s: %s; a dual bar tuned by its notches needs 1 - 4 s1 s2 / "
+                      "(a + p)^2 >= 0.02 over the box (bar and absorber frequencies apart): narrow the bounds of "
+                      "%s", el->name, w.lambda, el->m3 > 0 ? "M3" : "K3",
+                      spec_fmt_qty(c, el->m3 > 0 ? SU_MASS : SU_STIFF, el->m3 > 0 ? w.m3 : w.k3, b0, sizeof b0),
+                      spec_fmt_qty(c, SU_STIFF, w.k, b1, sizeof b1), why, el->m3 > 0 ? "lambda, M3 or K"
+                                                                            : "lambda or K");
             spec_path_pop(c, o4);
             spec_path_pop(c, o3);
         }

@@ -632,25 +632,26 @@ static int gradient_check_dir(const char *dir, const char *prefix)
 }
 
 /* A dual bar tuned by its notches in an aircraft keeps them on their
- * targets at every design (its bar mass and K3 follow the closed form):
- * across the box of grad-dual-damped.yaml (two dual bars, every dual-bar
- * field designed), each built model's dual bars have their notches at
- * N/rev and 2N/rev to rounding, while the bar masses and K3 move. */
-static void dual_aircraft_notches(void)
+ * targets at every design (its bar mass and K3, or M3, follow the closed
+ * form): across the box of grad-dual-damped.yaml (two dual bars with M3
+ * given, every dual-bar field designed) and grad-dual-k3.yaml (K3 given,
+ * absorber below), each built model's dual bars have their notches at
+ * N/rev and 2N/rev to rounding, while the derived masses move. */
+static void dual_aircraft_notches(const char *rel, int n_dual)
 {
     loaded L;
-    if (!load_path("tests/data/design/grad-dual-damped.yaml", &L)) {
+    if (!load_path(rel, &L)) {
         unload(&L);
         return;
     }
     const double wN = 2 * 3.14159265358979323846 * 2 * 413 / 60.0;
     size_t n = iso_problem_n_vars(L.p);
-    double x[32], m0 = NAN, m1 = NAN;
+    double x[32], m0[2] = {NAN, NAN}, m1[2] = {NAN, NAN};
     int seen = 0;
     for (int pt = 0; pt < 5 && n <= 32; pt++) {
         for (size_t k = 0; k < n; k++) x[k] = fmod(0.137 + 0.618 * (double)(pt * (int)n + (int)k), 1.0);
         double f;
-        if (!tu_check(iso_problem_eval(L.p, x, &f, NULL, NULL, NULL) == ISO_OK, "dual aircraft point %d: %s", pt,
+        if (!tu_check(iso_problem_eval(L.p, x, &f, NULL, NULL, NULL) == ISO_OK, "%s point %d: %s", rel, pt,
                       iso_problem_message(L.p)))
             continue;
         const iso_model *m = iso_problem_model(L.p);
@@ -658,20 +659,21 @@ static void dual_aircraft_notches(void)
             const iso_element *el = iso_model_element(m, e);
             if (el->kind != ISO_ELEMENT_DUAL_BAR) continue;
             double nt[2];
-            if (!tu_check(iso_model_notches(m, e, nt) == 2, "dual aircraft point %d: %s has two notches", pt,
-                          el->name))
+            if (!tu_check(iso_model_notches(m, e, nt) == 2, "%s point %d: %s has two notches", rel, pt, el->name))
                 continue;
-            tu_close(nt[0], wN, 1e-12, 0, "dual aircraft point %d: %s notch 1 on N/rev", pt, el->name);
-            tu_close(nt[1], 2 * wN, 1e-12, 0, "dual aircraft point %d: %s notch 2 on 2N/rev", pt, el->name);
+            tu_close(nt[0], wN, 1e-12, 0, "%s point %d: %s notch 1 on N/rev", rel, pt, el->name);
+            tu_close(nt[1], 2 * wN, 1e-12, 0, "%s point %d: %s notch 2 on 2N/rev", rel, pt, el->name);
             seen++;
             if (!strcmp(el->name, "iris")) {
-                if (pt == 0) m0 = el->mass;
-                else m1 = el->mass;
+                double *dst = pt == 0 ? m0 : m1;
+                dst[0] = el->mass;
+                dst[1] = el->m3;
             }
         }
     }
-    tu_check(seen == 10, "dual aircraft: 2 dual bars x 5 designs checked (%d)", seen);
-    tu_check(fabs(m1 - m0) > 1e-3 * m0, "dual aircraft: the bar mass follows the design (%g, %g kg)", m0, m1);
+    tu_check(seen == 5 * n_dual, "%s: %d dual bars x 5 designs checked (%d)", rel, n_dual, seen);
+    tu_check(fabs(m1[0] - m0[0]) > 1e-3 * m0[0] && fabs(m1[1] - m0[1]) > 1e-3 * m0[1],
+             "%s: the bar mass and M3 move with the design (%g, %g kg; %g, %g kg)", rel, m0[0], m1[0], m0[1], m1[1]);
     unload(&L);
 }
 
@@ -761,7 +763,8 @@ int main(int argc, char **argv)
     tune_bounds_harmonic();
     design_roundtrip();
     dual_iris();
-    dual_aircraft_notches();
+    dual_aircraft_notches("tests/data/design/grad-dual-damped.yaml", 2);
+    dual_aircraft_notches("tests/data/design/grad-dual-k3.yaml", 1);
     dual_travel_inertia_relief();
     compound_band();
     compound_mma_claim();
