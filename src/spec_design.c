@@ -1073,19 +1073,36 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
                 }
             }
             if (iv == (size_t)-1) continue;
+            /* Corner 0, the worst for D; corner 1, with K3 given and the
+             * absorber below, the least c K3 / K (c = -1/4 at lambda = 1/2 if
+             * the bounds hold it, K low), where c K3 / K <= -1 leaves no
+             * `below` root (iso_dual_bar_tune). */
             iso_element w = *el;
-            double c0 = lam[0] * (lam[0] - 1), c1 = lam[1] * (lam[1] - 1), cw = fmax(c0, c1);
-            w.lambda = c0 >= c1 ? lam[0] : lam[1];
-            w.k = cw > 0 ? k[0] : k[1];
-            if (el->m3 > 0) w.m3 = cw > 0 ? m3[1] : m3[0];
-            double M, m3w, k3w, D = -1;
+            double c0 = lam[0] * (lam[0] - 1), c1 = lam[1] * (lam[1] - 1), D = -1;
             char why[ISO_MSG_MAX / 2] = "";
-            if (iso_dual_bar_tune(&w, w.tune_omega, w.tune_omega2, &M, &m3w, &k3w, why, sizeof why) == ISO_OK) {
-                double s1 = w.tune_omega * w.tune_omega, s2 = w.tune_omega2 * w.tune_omega2;
-                double f = w.rho * (w.rho - 1) + w.j, a = w.k / (M * f), p = s1 * s2 / a;
-                D = (a - p) * (a - p) / ((a + p) * (a + p));
-                iso_fmt(why, sizeof why, "1 - 4 s1 s2 / (a + p)^2 = %.4g, a and p the bar's and the absorber's "
-                        "frequencies^2", D);
+            for (int corner = 0; corner < 2; corner++) {
+                w = *el;
+                if (corner == 0) {
+                    double cw = fmax(c0, c1);
+                    w.lambda = c0 >= c1 ? lam[0] : lam[1];
+                    w.k = cw > 0 ? k[0] : k[1];
+                    if (el->m3 > 0) w.m3 = cw > 0 ? m3[1] : m3[0];
+                } else {
+                    if (el->m3 > 0 || !el->absorber_below) break;
+                    w.lambda = lam[0] <= 0.5 && lam[1] >= 0.5 ? 0.5 : c0 <= c1 ? lam[0] : lam[1];
+                    if (!(w.lambda * (w.lambda - 1) < 0)) break;
+                    w.k = k[0];
+                }
+                double M, m3w, k3w;
+                D = -1;
+                if (iso_dual_bar_tune(&w, w.tune_omega, w.tune_omega2, &M, &m3w, &k3w, why, sizeof why) == ISO_OK) {
+                    double s1 = w.tune_omega * w.tune_omega, s2 = w.tune_omega2 * w.tune_omega2;
+                    double f = w.rho * (w.rho - 1) + w.j, a = w.k / (M * f), p = s1 * s2 / a;
+                    D = (a - p) * (a - p) / ((a + p) * (a + p));
+                    iso_fmt(why, sizeof why, "1 - 4 s1 s2 / (a + p)^2 = %.4g, a and p the bar's and the absorber's "
+                            "frequencies^2", D);
+                }
+                if (D < 0.02) break;
             }
             if (D >= 0.02) continue;
             ynode *bn = ymap_get(vars->items[iv], "bounds");
@@ -1095,7 +1112,7 @@ void spec_parse_design(spec_ctx *c, ynode *root, ynode *dn)
             size_t o4 = spec_path_push(c, has_b ? "bounds" : "range");
             char b0[64], b1[64];
             SPEC_FAIL(c, bn ? bn : vars->items[iv],
-                      "the bounds let \"%s\"'s notch targets become unreachable: at its box's worst corner, "
+                      "the bounds let \"%s\"'s notch targets become unreachable: at a worst corner of its box, "
                       "lambda = %g, %s = %s and K = %s: %s; a dual bar tuned by its notches needs 1 - 4 s1 s2 / "
                       "(a + p)^2 >= 0.02 over the box (bar and absorber frequencies apart): narrow the bounds of "
                       "%s", el->name, w.lambda, el->m3 > 0 ? "M3" : "K3",

@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 49:55
 # expect-key: design.variables[4].bounds
-# expect-message: notch targets become unreachable: at its box's worst corner, lambda = 3.5, M3 = 0.2 slug
+# expect-message: notch targets become unreachable: at a worst corner of its box, lambda = 3.5, M3 = 0.2 slug
 # defect: bounds on a dual bar tuned by its notches reaching designs whose targets have no real bar and absorber
 # frequencies (B < 2 sqrt(s1 s2)) passed check, and every such evaluation failed to build
 isotune: 1
