@@ -18,8 +18,8 @@
  * design change moves M with it (exact tuning by construction); a dual bar
  * tuned by its notches keeps both notches on their targets the same way,
  * its M and K3 (M3 given) or M and M3 (K3 given) following K, rho, j,
- * lambda and M3 (dual_tune_partials, dual_tune_partials_k3), and its absorber M3 on K3 adds the DOF z3 and its
- * terms to dA (dA_form). */
+ * lambda and M3 (dual_tune_partials, dual_tune_partials_k3), and its
+ * absorber M3 on K3 adds the DOF z3 and its terms to dA (dA_form). */
 #include "design.h"
 #include "frf.h"
 #include "problem.h"
@@ -304,8 +304,9 @@ static void apply(iso_objective *o)
  *     da = (da/dB) dB,   dp = -P da / a^2,
  *     dK3 = dp M3 + p dM3,   dM = M (dK / K - da / a - df / f).
  * dual_tune_p gives P, dual_tune_b B and dB (a bench rig's reachability
- * 1 - 4 P / B^2 reads them too), dual_tune_partials dM and dK3. u is the built element
- * (M, M3 and K3 derived, the targets in tune_omega, tune_omega2). */
+ * 1 - 4 P / B^2 reads them too), dual_tune_partials dM and dK3; bench and
+ * aircraft share them. u is the built element (M and K3 derived, the
+ * targets in tune_omega, tune_omega2). */
 static double dual_tune_p(const iso_element *u)
 {
     double s1 = u->tune_omega * u->tune_omega, s2 = u->tune_omega2 * u->tune_omega2;

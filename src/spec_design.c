@@ -328,8 +328,8 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
         if (v->field == DV_M3 && e->tune_omega2 > 0 && !(e->m3 > 0))
             SPEC_FAILK(c, en, "elements", "\"%s\" derives M3 from its notches (K3 given): design K3's bar instead", e->name);
         /* A dual bar tuned by its notches keeps them on their targets for
-         * every design (objective.c, dual_tune_partials: the closed form
-         * with M3 given); the targets themselves are not design fields. */
+         * every design (objective.c, dual_tune_partials and _k3: the closed
+         * form with M3 or K3 given); the targets are not design fields. */
         if (v->field == DV_TUNE && e->kind == ISO_ELEMENT_DUAL_BAR)
             SPEC_FAILK(c, en, "elements", "\"%s\" is a dual bar: its notches are fixed targets, not design fields "
                        "(tune applies to single-frequency bars)", e->name);
