@@ -1,5 +1,6 @@
 # Gradient-check problem (tests/test_objective.c): the Kaman case 1 DAVIs and a dual-frequency bar tuned by its notches (N/rev, 2N/rev; eta3 > 0: damped), under operating conditions (speed, lower_mass_fraction, lower_mass, cg_shift): model variants, worst-case and weighted items, a min_effectivity speed band
 # Variables on the dual bar's rho, K, lambda, M3, eta3 and x, and the DAVIs' rho.
+# A gradient check only: as an optimization it is infeasible (the DAVI roll mode at 13.0 Hz stays within 0.8 % of N/rev at the slow condition, below the 2 % separation asked).
 isotune: 1
 name: "dual bar tuned by its notches in an aircraft, under operating conditions"
 units: imperial
