@@ -39,10 +39,13 @@ if not get_option('static_deps').disabled()
       void dsygv_(void); void dsyev_(void); void dgetrf_(void); void dgetrs_(void);
       void zgetrf_(void); void zgetrs_(void); void dpotrf_(void); void dpotrs_(void);
       void dgebrd_(void); void dorgbr_(void); void dbdsqr_(void);
+      void dgebal_(void); void dgehrd_(void); void dorghr_(void); void dlahqr_(void);
+      void dtrevc_(void); void dgebak_(void);
       int main(int argc, char **argv) {
         (void)argv;
         if (argc > 99) { dsygv_(); dsyev_(); dgetrf_(); dgetrs_(); zgetrf_(); zgetrs_();
-                         dpotrf_(); dpotrs_(); dgebrd_(); dorgbr_(); dbdsqr_(); }
+                         dpotrf_(); dpotrs_(); dgebrd_(); dorgbr_(); dbdsqr_();
+                         dgebal_(); dgehrd_(); dorghr_(); dlahqr_(); dtrevc_(); dgebak_(); }
         return 0;
       }''', dependencies : [lapack_a, blas_a, m_dep],
       name : 'static reference LAPACK without the Fortran run time')
@@ -103,6 +106,7 @@ lib_src = files(
   'src/transient.c',
   'src/pareto.c',
   'src/newac.c',
+  'src/resonance.c',
 )
 
 # -fno-math-errno: the library never reads errno after a math call, and with

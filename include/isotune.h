@@ -2291,6 +2291,166 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
  *  iso_problem_write_spec's output in a tuned spec. Evaluates p at r->x. */
 iso_status iso_report_optimize_header(FILE *out, iso_problem *p, const iso_opt_result *r);
 
+/* ------------------------------------------------------------------------ */
+/* Ground resonance: the damped Coleman eigenproblem (docs/resonance.md)    */
+/* ------------------------------------------------------------------------ */
+
+typedef struct iso_resonance iso_resonance; /**< ground-resonance analyser */
+
+/** One landing-gear point on the lower body: a ground spring and damper in
+ *  each datum direction x, y, z (N/m, N s/m, >= 0). */
+typedef struct {
+    double point[3]; /**< m, datum frame */
+    double k[3];     /**< N/m */
+    double c[3];     /**< N s/m */
+} iso_gear;
+
+/** The rotor's lag inputs and the gear: what the Coleman analysis adds to a
+ *  model. Blades per blade: first moment S = blade_mass cg_from_hinge,
+ *  inertia I about the lag hinge, lag spring and damper at the hinge. */
+typedef struct {
+    int blades;            /**< N_b >= 3 */
+    double blade_mass;     /**< m_b, kg, > 0 */
+    double hinge_offset;   /**< e, m, >= 0 */
+    double cg_from_hinge;  /**< b, m, > 0 */
+    double inertia;        /**< I, kg m^2, about the lag hinge, >= m_b b^2 */
+    double lag_stiffness;  /**< K_zeta, N m/rad, >= 0 */
+    double lag_damping;    /**< C_zeta, N m s/rad, >= 0 */
+    size_t n_gear;         /**< 0: free-free (in flight) */
+    const iso_gear *gear;  /**< copied by iso_resonance_setup */
+} iso_resonance_def;
+
+typedef struct {
+    /** Rotor speeds of the sweep, as fractions of the operating speed:
+     *  default 0.3 to 1.5, points (>= 2) default 241, evenly spaced. */
+    double from, to;
+    size_t points;
+    /** An eigenvalue with |lambda| <= zero_tol max|lambda| is a rigid-body
+     *  mode (lambda = 0) and is left out; default 1e-7. */
+    double zero_tol;
+    /** Unstable: Re lambda > growth_tol |lambda|; default 1e-9. */
+    double growth_tol;
+    /** Edges of unstable ranges by bisection to edge_tol times the operating
+     *  speed; default 1e-7. */
+    double edge_tol;
+    /** > 0: the isolators' loss factors enter as viscous K_I / eta_omega
+     *  (eta_omega in rad/s); 0 (default): they are left out, which can only
+     *  lower the damping (conservative). */
+    double eta_omega;
+    /** A mode is a regressing-lag mode when 0 < Im lambda < Omega and its
+     *  lag coordinates hold at least lag_share of its kinetic norm; default
+     *  0.2. */
+    double lag_share;
+} iso_resonance_settings;
+
+void iso_resonance_settings_default(iso_resonance_settings *s);
+/** ISO_OK or ISO_ERR_INVALID with the bad field named in msg (may be NULL). */
+iso_status iso_resonance_settings_validate(const iso_resonance_settings *s, char *msg, size_t ms);
+
+/** New analyser; NULL only when out of memory. */
+iso_resonance *iso_resonance_create(void);
+void iso_resonance_destroy(iso_resonance *r);
+const char *iso_resonance_message(const iso_resonance *r);
+
+/**
+ * Set up the coupled (structure + cyclic lag) system of a built model m:
+ * M, C, K of the model plus the gear's ground springs and dampers on the
+ * lower body, the hub's in-plane rows, and the rotor def. Allocates once;
+ * iso_resonance_eigen and iso_resonance_sweep then allocate nothing per
+ * speed. Errors: ISO_ERR_INVALID (arguments, N_b < 3, blade out of range,
+ * settings), ISO_ERR_SINGULAR (the coupled mass matrix is not positive
+ * definite: the blades' N m_b must be in the upper body), ISO_ERR_NOMEM.
+ */
+iso_status iso_resonance_setup(iso_resonance *r, const iso_model *m, const iso_resonance_def *def,
+                               const iso_resonance_settings *s);
+/**
+ * The same for a structure given as matrices: n DOF, M, C, K (n x n,
+ * column-major, M symmetric positive definite), G_h (2 x n, row-major: the
+ * hub's x and y displacement rows). def's gear is ignored. No loss factors.
+ */
+iso_status iso_resonance_setup_system(iso_resonance *r, size_t n, const double *M,
+                                      const double *C, const double *K, const double *Gh,
+                                      const iso_resonance_def *def,
+                                      const iso_resonance_settings *s);
+/** The size of the coupled system, n + 2 (0 before a setup). */
+size_t iso_resonance_size(const iso_resonance *r);
+
+/** One rotor speed's eigen-summary. */
+typedef struct {
+    double omega;          /**< rotor speed, rad/s */
+    double max_re;         /**< max Re lambda over the non-rigid modes, 1/s */
+    double max_re_im;      /**< |Im lambda| of that mode, rad/s */
+    int unstable;          /**< max_re > growth_tol |lambda| */
+    double lag_zeta;       /**< least damping ratio -Re/|lambda| of the
+                                regressing-lag modes (NaN if none) */
+    double lag_freq;       /**< Im lambda of that mode, rad/s */
+    double lag_share;      /**< its lag share */
+    size_t n_rigid;        /**< eigenvalues left out as rigid */
+} iso_resonance_point;
+
+/**
+ * Eigenvalues at rotor speed omega (rad/s, > 0): lambda_re, lambda_im (each
+ * 2 (n + 2), may be NULL) and the summary pt (may be NULL). LAPACK dgeev on
+ * the first-order form. Errors: ISO_ERR_INVALID, ISO_ERR_LAPACK.
+ */
+iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re,
+                               double *lambda_im, iso_resonance_point *pt);
+
+#define ISO_RESONANCE_MAX_RANGES 16
+
+/** A rotor-speed sweep: points, unstable ranges, the operating range. */
+typedef struct {
+    size_t n_points;
+    iso_resonance_point *points;      /**< n_points, ascending omega */
+    size_t n_ranges;                  /**< unstable ranges (at most MAX) */
+    int ranges_truncated;             /**< more ranges than kept */
+    double range_lo[ISO_RESONANCE_MAX_RANGES], range_hi[ISO_RESONANCE_MAX_RANGES]; /**< rad/s */
+    /** 1: the edge is the sweep's end (unstable there), not a found edge */
+    int range_lo_open[ISO_RESONANCE_MAX_RANGES], range_hi_open[ISO_RESONANCE_MAX_RANGES];
+    double range_peak[ISO_RESONANCE_MAX_RANGES];     /**< max Re lambda in it, 1/s */
+    double range_peak_omega[ISO_RESONANCE_MAX_RANGES]; /**< where, rad/s */
+    double operating_omega;           /**< rad/s */
+    double operating_lo, operating_hi; /**< the operating range, rad/s */
+    int unstable_in_operating;        /**< a range meets the operating range */
+    /** The least regressing-lag damping ratio over the operating range and
+     *  where (rad/s), with its mode's frequency (rad/s); NaN if none. */
+    double operating_lag_zeta, operating_lag_zeta_omega, operating_lag_freq;
+    /** The nearest unstable range's distance from the operating range,
+     *  rad/s (0 when they meet; INFINITY when there is none), and that
+     *  range's index (-1: none). */
+    double margin_omega;
+    long margin_range;
+    double lag_nu;                    /**< nu at the operating speed (per rev) */
+    int ground;                       /**< landing gear given */
+    double eta_omega;                 /**< the setting used (see settings) */
+} iso_resonance_result;
+
+/** Sweep the rotor speed over [from, to] x c->rotor_omega, find the
+ *  unstable ranges' edges by bisection and the operating range's figures
+ *  (c->speed_range, else the operating speed). out is overwritten; free it
+ *  with iso_resonance_result_free (also after a failure). */
+iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonance_result *out);
+void iso_resonance_result_free(iso_resonance_result *out);
+
+/** The spec's ground-resonance inputs: rotor.blade (with lag_stiffness,
+ *  lag_damper) and landing_gear (docs/spec.md). present = 0 without
+ *  rotor.blade; NULL only for a NULL spec. */
+typedef struct {
+    int present;           /**< rotor.blade given */
+    iso_resonance_def def; /**< SI; gear owned by the spec */
+    int damper_given;      /**< rotor.blade.lag_damper written */
+} iso_spec_resonance;
+const iso_spec_resonance *iso_spec_resonance_section(const iso_spec *spec);
+
+/** `isotune resonance`: the sweep r of spec's model (JSON in SI, the unit in
+ *  each key, docs/json.md; text in the spec's units). */
+iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_resonance_def *def,
+                                     const iso_resonance_settings *s,
+                                     const iso_resonance_result *r);
+iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_resonance_def *def,
+                                     const iso_resonance_settings *s,
+                                     const iso_resonance_result *r);
+
 #ifdef __cplusplus
 }
 #endif

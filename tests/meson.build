@@ -23,6 +23,7 @@ tests = {
   'instability' : 'test_instability.c',
   'robust' : 'test_robust.c',
   'newac' : 'test_newac.c',
+  'resonance' : 'test_resonance.c',
 }
 foreach name, src : tests
   exe = executable('test_' + name, src,

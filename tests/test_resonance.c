@@ -1,0 +1,538 @@
+/* test_resonance: the damped Coleman ground-resonance eigenproblem
+ * (src/resonance.c, docs/physics.md §12).
+ *
+ *  1. No coupling: with G_h = 0 (an infinitely stiff hub, as a hand-made
+ *     2-DOF structure) the eigenvalues are the hub's -c/2m +- i w_d and the
+ *     lag's exact fixed-frame values -C_zeta/2I + i (Omega +- w_zeta),
+ *     w_zeta = sqrt(nu^2 Omega^2 - (C_zeta/2I)^2), and their conjugates; on
+ *     case01 with a vanishing blade mass the structure's eigenvalues are the
+ *     model's natural frequencies (iso_solver).
+ *  2. The classical isotropic case: a hub M_h, K_h, C_h in x and y reduces,
+ *     with w = x + i y and xi = zeta_c + i zeta_s, to 2 complex DOF whose
+ *     quartic's roots (found here by Durand-Kerner and Newton) and their
+ *     conjugates must be the eigenvalues to 1e-10; the undamped band's edges
+ *     against the quartic's, found by bisection here.
+ *  3. Damping: enough C_zeta and hub damping remove the band (quartic and
+ *     sweep agree); the growth rate of an unstable case against a time
+ *     integration (RK4) of N_b individual blades in the rotating frame on the
+ *     2-DOF hub: an independent check of the multiblade derivation.
+ *  4. Refusals: N_b < 3, the blade out of range, settings; the gear adds
+ *     its springs (a grounded model has no rigid modes left).
+ *
+ * argv[1] is the source root. Ends with "N passed, N failed".
+ */
+#include "isotune.h"
+#include "testutil.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+/* The classical rotor: 4 blades, uniform-ish. */
+static iso_resonance_def rotor(void)
+{
+    iso_resonance_def d;
+    memset(&d, 0, sizeof d);
+    d.blades = 4;
+    d.blade_mass = 100;
+    d.cg_from_hinge = 3;
+    d.hinge_offset = 0.3;
+    d.inertia = 1200; /* 4/3 m b^2 */
+    return d;
+}
+
+/* Hub of mass Mh on springs Kh and dampers Ch in x and y. */
+static void hub2(double Mh, double Kh, double Ch, double M[4], double K[4], double C[4], double Gh[4])
+{
+    memset(M, 0, 4 * sizeof *M);
+    memset(K, 0, 4 * sizeof *K);
+    memset(C, 0, 4 * sizeof *C);
+    M[0] = M[3] = Mh;
+    K[0] = K[3] = Kh;
+    C[0] = C[3] = Ch;
+    Gh[0] = 1, Gh[1] = 0; /* x row */
+    Gh[2] = 0, Gh[3] = 1; /* y row */
+}
+
+/* Worst distance of the eigenvalues (re, im)[0..n) to the set want[0..n),
+ * matched one to one (greedy on the nearest), over scale. */
+static double match(const double *re, const double *im, const double complex *want, size_t n, double scale)
+{
+    int used[64] = {0};
+    double worst = 0;
+    for (size_t i = 0; i < n; i++) {
+        double best = INFINITY;
+        size_t bj = 0;
+        for (size_t j = 0; j < n; j++) {
+            if (used[j]) continue;
+            double dd = cabs(re[i] + I * im[i] - want[j]);
+            if (dd < best) best = dd, bj = j;
+        }
+        used[bj] = 1;
+        worst = fmax(worst, best / scale);
+    }
+    return worst;
+}
+
+/* Roots of the monic-normalised polynomial c[0] s^d + ... + c[d] (complex),
+ * by Durand-Kerner then Newton polishing. */
+static void roots(const double complex *c, int d, double complex *z)
+{
+    double complex a[8];
+    for (int k = 0; k <= d; k++) a[k] = c[k] / c[0];
+    double R = 0;
+    for (int k = 1; k <= d; k++) R = fmax(R, pow(cabs(a[k]), 1.0 / k));
+    for (int k = 0; k < d; k++) z[k] = 2 * R * cexp(I * (0.4 + 2 * PI * k / d));
+    for (int it = 0; it < 2000; it++) {
+        double move = 0;
+        for (int k = 0; k < d; k++) {
+            double complex p = 1, q = 1;
+            for (int j = 1; j <= d; j++) p = p * z[k] + a[j];
+            for (int j = 0; j < d; j++)
+                if (j != k) q *= z[k] - z[j];
+            double complex dz = p / q;
+            z[k] -= dz;
+            move = fmax(move, cabs(dz) / (cabs(z[k]) + R * 1e-300));
+        }
+        if (move < 1e-15) break;
+    }
+    for (int k = 0; k < d; k++)
+        for (int it = 0; it < 3; it++) {
+            double complex p = 1, dp = 0;
+            for (int j = 1; j <= d; j++) dp = dp * z[k] + p, p = p * z[k] + a[j];
+            if (dp != 0) z[k] -= p / dp;
+        }
+}
+
+/* Multiply polynomials (coefficients highest first). */
+static int pmul(const double complex *a, int da, const double complex *b, int db, double complex *out)
+{
+    for (int k = 0; k <= da + db; k++) out[k] = 0;
+    for (int i = 0; i <= da; i++)
+        for (int j = 0; j <= db; j++) out[i + j] += a[i] * b[j];
+    return da + db;
+}
+
+/* The isotropic quartic: (Mh s^2 + Ch s + Kh)(I p^2 + Cz p + Kz + e S W^2)
+ * - (N/2) S^2 s^4 = 0, p = s - i W. Its 4 roots in z. */
+static void quartic(const iso_resonance_def *d, double Mh, double Kh, double Ch, double W, double complex *z)
+{
+    double S = d->blade_mass * d->cg_from_hinge, kz = d->lag_stiffness + d->hinge_offset * S * W * W;
+    double complex A[3] = {Mh, Ch, Kh};
+    /* I (s - iW)^2 + Cz (s - iW) + kz = I s^2 + (Cz - 2 i I W) s + (kz - I W^2 - i Cz W) */
+    double complex B[3] = {d->inertia, d->lag_damping - 2 * I * d->inertia * W,
+                           kz - d->inertia * W * W - I * d->lag_damping * W};
+    double complex P[5];
+    pmul(A, 2, B, 2, P);
+    P[0] -= 0.5 * d->blades * S * S;
+    roots(P, 4, z);
+}
+
+static double quartic_max_re(const iso_resonance_def *d, double Mh, double Kh, double Ch, double W)
+{
+    double complex z[4];
+    quartic(d, Mh, Kh, Ch, W, z);
+    double m = -INFINITY;
+    for (int k = 0; k < 4; k++) m = fmax(m, creal(z[k]));
+    return m;
+}
+
+/* ------------------------------------------------------------------------ */
+
+static void test_uncoupled(void)
+{
+    iso_resonance_def d = rotor();
+    d.lag_damping = 4000;
+    d.lag_stiffness = 2e4;
+    double M[4], K[4], C[4], Gh[4], Mh = 3000, Kh = 1.2e6, Ch = 5000;
+    hub2(Mh, Kh, Ch, M, K, C, Gh);
+    memset(Gh, 0, sizeof Gh); /* the hub does not move the blades */
+    iso_resonance *r = iso_resonance_create();
+    iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_OK, "uncoupled setup: %s", iso_resonance_message(r));
+    double W = 30, re[8], im[8];
+    iso_resonance_point pt;
+    st = iso_resonance_eigen(r, W, re, im, &pt);
+    tu_check(st == ISO_OK && iso_resonance_size(r) == 4, "uncoupled eigen: %s", iso_resonance_message(r));
+    double S = d.blade_mass * d.cg_from_hinge, nu2W2 = (d.lag_stiffness + d.hinge_offset * S * W * W) / d.inertia;
+    double sz = -d.lag_damping / (2 * d.inertia), wz = sqrt(nu2W2 - sz * sz);
+    double sh = -Ch / (2 * Mh), wh = sqrt(Kh / Mh - sh * sh);
+    double complex want[8] = {sh + I * wh, sh - I * wh, sh + I * wh, sh - I * wh,
+                              sz + I * (W + wz), sz - I * (W + wz), sz + I * (W - wz), sz - I * (W - wz)};
+    double err = match(re, im, want, 8, W);
+    tu_check(err < 1e-12, "uncoupled: eigenvalues against -C/2I + i(Omega +- w_zeta) and the hub's: "
+             "worst relative error %.3g, expected < 1e-12", err);
+    /* the regressing lag is the mode at Omega - w_zeta */
+    tu_close(pt.lag_freq, W - wz, 1e-12, 0, "uncoupled: regressing-lag frequency (rad/s)");
+    tu_close(pt.lag_zeta, -sz / cabs(sz + I * (W - wz)), 1e-12, 0, "uncoupled: regressing-lag damping ratio");
+    tu_check(!pt.unstable && pt.n_rigid == 0, "uncoupled: stable, no rigid modes (unstable %d, rigid %zu)",
+             pt.unstable, pt.n_rigid);
+    printf("INFO: uncoupled: worst eigenvalue error %.3g (relative to Omega)\n", err);
+    iso_resonance_destroy(r);
+}
+
+/* case01 with a vanishing blade: the structure's eigenvalues are the
+ * model's natural frequencies. */
+static void test_model_uncoupled(void)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_status st = iso_spec_load_file(sp, tu_path("problems/kaman1968/case01.yaml"), NULL);
+    tu_check(st == ISO_OK, "case01 loads: %s", iso_spec_message(sp));
+    iso_model *m = iso_model_create();
+    st = iso_model_build(m, iso_spec_model_def(sp));
+    tu_check(st == ISO_OK, "case01 builds: %s", iso_model_message(m));
+    iso_solver *sv = iso_solver_create(m, NULL, NULL, &st, NULL, 0);
+    tu_check(sv != NULL, "case01 solver");
+    if (!sv) return;
+    size_t n = iso_solver_n_modes(sv), nr = iso_solver_n_rigid(sv);
+    iso_resonance_def d = rotor();
+    d.blade_mass = 1e-9;
+    d.cg_from_hinge = 1;
+    d.inertia = 10;
+    d.lag_stiffness = 1e3;
+    iso_resonance *r = iso_resonance_create();
+    st = iso_resonance_setup(r, m, &d, NULL);
+    tu_check(st == ISO_OK && iso_resonance_size(r) == n + 2, "case01 resonance setup: %s", iso_resonance_message(r));
+    double W = 413 * 2 * PI / 60, re[64], im[64];
+    iso_resonance_point pt;
+    st = iso_resonance_eigen(r, W, re, im, &pt);
+    tu_check(st == ISO_OK, "case01 eigen: %s", iso_resonance_message(r));
+    tu_check(pt.n_rigid == 2 * nr, "case01 free-free: %zu rigid eigenvalues left out, expected %zu", pt.n_rigid,
+             2 * nr);
+    tu_check(!pt.unstable, "case01 undamped, uncoupled: not unstable (max Re %.3g)", pt.max_re);
+    /* each elastic omega_r appears as +- i omega_r */
+    double worst = 0, big = sqrt(iso_solver_eigenvalue(sv, n - 1));
+    for (size_t k = nr; k < n; k++) {
+        double w = sqrt(iso_solver_eigenvalue(sv, k)), best = INFINITY;
+        for (size_t j = 0; j < 2 * (n + 2); j++) best = fmin(best, cabs(re[j] + I * (im[j] - w)));
+        worst = fmax(worst, best / big);
+    }
+    tu_check(worst < 1e-9, "case01: structure eigenvalues against the model's natural frequencies: worst %.3g "
+             "(of the highest), expected < 1e-9", worst);
+    printf("INFO: case01 uncoupled: natural frequencies matched to %.3g\n", worst);
+    iso_resonance_destroy(r);
+    iso_solver_destroy(sv);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+static void test_isotropic(void)
+{
+    iso_resonance_def d = rotor();
+    double Mh = 3000, wh = 2 * PI * 3, Kh = Mh * wh * wh;
+    double M[4], K[4], C[4], Gh[4];
+    hub2(Mh, Kh, 0, M, K, C, Gh);
+    iso_resonance *r = iso_resonance_create();
+    iso_resonance_settings set;
+    iso_resonance_settings_default(&set);
+    iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &set);
+    tu_check(st == ISO_OK, "isotropic setup: %s", iso_resonance_message(r));
+    const double Ws[] = {10, 20, 25, 26, 27, 30, 40};
+    double worst = 0;
+    for (size_t k = 0; k < sizeof Ws / sizeof Ws[0]; k++) {
+        double W = Ws[k], re[8], im[8];
+        double complex z[4], want[8];
+        st = iso_resonance_eigen(r, W, re, im, NULL);
+        quartic(&d, Mh, Kh, 0, W, z);
+        for (int j = 0; j < 4; j++) want[2 * j] = z[j], want[2 * j + 1] = conj(z[j]);
+        double e = match(re, im, want, 8, W);
+        tu_check(st == ISO_OK && e < 1e-10, "isotropic, Omega = %g rad/s: eigenvalues against the quartic's roots "
+                 "and conjugates: worst %.3g (relative to Omega), expected < 1e-10", W, e);
+        worst = fmax(worst, e);
+    }
+    printf("INFO: isotropic undamped: eigenvalues = quartic roots to %.3g\n", worst);
+
+    /* The band: around the coincidence (1 - nu) Omega = w_h. */
+    double nu = sqrt(d.hinge_offset * d.blade_mass * d.cg_from_hinge / d.inertia), Wc = wh / (1 - nu);
+    iso_case c;
+    memset(&c, 0, sizeof c);
+    c.blades = d.blades;
+    c.rotor_omega = Wc;
+    iso_resonance_result res;
+    st = iso_resonance_sweep(r, &c, &res);
+    tu_check(st == ISO_OK && res.n_ranges == 1, "isotropic undamped sweep: one unstable range (got %zu): %s",
+             res.n_ranges, iso_resonance_message(r));
+    /* the quartic's edges by bisection (threshold: 1e-9 |lambda|, as the
+     * library's growth_tol) */
+    double edges[2];
+    for (int side = 0; side < 2; side++) {
+        double in = Wc, out = side ? 1.5 * Wc : 0.3 * Wc;
+        for (int it = 0; it < 200 && fabs(in - out) > 1e-12 * Wc; it++) {
+            double mid = 0.5 * (in + out);
+            if (quartic_max_re(&d, Mh, Kh, 0, mid) > 1e-9 * mid)
+                in = mid;
+            else
+                out = mid;
+        }
+        edges[side] = 0.5 * (in + out);
+    }
+    if (res.n_ranges >= 1) {
+        tu_close(res.range_lo[0], edges[0], 2e-7, 0, "isotropic band: lower edge (rad/s) against the quartic's");
+        tu_close(res.range_hi[0], edges[1], 2e-7, 0, "isotropic band: upper edge (rad/s) against the quartic's");
+        tu_check(res.range_lo[0] < Wc && res.range_hi[0] > Wc && !res.range_lo_open[0] && !res.range_hi_open[0],
+                 "isotropic band brackets the coincidence %g rad/s: %g to %g", Wc, res.range_lo[0], res.range_hi[0]);
+        tu_check(res.unstable_in_operating && res.margin_omega == 0,
+                 "isotropic band: the operating speed at coincidence is unstable (flag %d, margin %g)",
+                 res.unstable_in_operating, res.margin_omega);
+        printf("INFO: isotropic band %.9g to %.9g rad/s (quartic %.9g to %.9g), coincidence %.6g\n",
+               res.range_lo[0], res.range_hi[0], edges[0], edges[1], Wc);
+    }
+    iso_resonance_result_free(&res);
+    /* Operating well above the band: a margin, stable there. */
+    c.rotor_omega = 1.3 * edges[1];
+    c.speed_range[0] = 1.2 * edges[1];
+    c.speed_range[1] = 1.35 * edges[1];
+    set.from = 0.3;
+    set.to = 1.2;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &set);
+    st = st == ISO_OK ? iso_resonance_sweep(r, &c, &res) : st;
+    tu_check(st == ISO_OK && res.n_ranges == 1 && !res.unstable_in_operating,
+             "isotropic, operating above the band: one range, stable in the operating range (%zu, %d)",
+             res.n_ranges, res.unstable_in_operating);
+    tu_close(res.margin_omega, 1.2 * edges[1] - edges[1], 1e-6, 0, "isotropic: margin below the operating range (rad/s)");
+    tu_check(res.operating_lag_zeta > -1e-9 && res.operating_lag_zeta < 1e-9,
+             "isotropic undamped: regressing-lag damping 0 in the operating range: %.3g", res.operating_lag_zeta);
+    iso_resonance_result_free(&res);
+    iso_resonance_destroy(r);
+}
+
+/* RK4 of N_b individual blades in the rotating frame on the 2-DOF hub:
+ * Mh x'' + Ch x' + Kh x = F, F = -S sum d^2/dt^2 [zeta_k u'(psi_k)],
+ * I zeta_k'' + Cz zeta_k' + (Kz + e S W^2) zeta_k + S u'(psi_k) . h'' = 0.
+ * Returns the growth rate of |h| measured between 60 % and 100 % of T. */
+typedef struct {
+    const iso_resonance_def *d;
+    double Mh, Kh, Ch, W;
+} blades_sys;
+
+static void blades_rhs(const blades_sys *b, double t, const double *y, double *dy)
+{
+    int N = b->d->blades, n = 2 + N;
+    double S = b->d->blade_mass * b->d->cg_from_hinge, I0 = b->d->inertia;
+    double kz = b->d->lag_stiffness + b->d->hinge_offset * S * b->W * b->W;
+    double A[10][11];
+    memset(A, 0, sizeof A);
+    const double *q = y, *v = y + n;
+    A[0][0] = A[1][1] = b->Mh;
+    A[0][n] = -b->Ch * v[0] - b->Kh * q[0];
+    A[1][n] = -b->Ch * v[1] - b->Kh * q[1];
+    for (int k = 0; k < N; k++) {
+        double psi = b->W * t + 2 * PI * k / N, ux = cos(psi), uy = sin(psi), px = -uy, py = ux;
+        double z = q[2 + k], zd = v[2 + k];
+        /* hub: + S zeta_k'' u' on the left; S (2 W zeta' u + W^2 zeta u') on the right */
+        A[0][2 + k] = S * px;
+        A[1][2 + k] = S * py;
+        A[0][n] += S * (2 * b->W * zd * ux + b->W * b->W * z * px);
+        A[1][n] += S * (2 * b->W * zd * uy + b->W * b->W * z * py);
+        A[2 + k][2 + k] = I0;
+        A[2 + k][0] = S * px;
+        A[2 + k][1] = S * py;
+        A[2 + k][n] = -b->d->lag_damping * zd - kz * z;
+    }
+    for (int c = 0; c < n; c++) { /* Gauss with partial pivoting */
+        int p = c;
+        for (int i = c + 1; i < n; i++)
+            if (fabs(A[i][c]) > fabs(A[p][c])) p = i;
+        for (int j = 0; j <= n; j++) {
+            double tmp = A[c][j];
+            A[c][j] = A[p][j];
+            A[p][j] = tmp;
+        }
+        for (int i = c + 1; i < n; i++) {
+            double f = A[i][c] / A[c][c];
+            for (int j = c; j <= n; j++) A[i][j] -= f * A[c][j];
+        }
+    }
+    double acc[10];
+    for (int i = n - 1; i >= 0; i--) {
+        double s = A[i][n];
+        for (int j = i + 1; j < n; j++) s -= A[i][j] * acc[j];
+        acc[i] = s / A[i][i];
+    }
+    for (int i = 0; i < n; i++) dy[i] = v[i], dy[n + i] = acc[i];
+}
+
+static double blades_growth(const blades_sys *b, double T, double dt)
+{
+    int n = 2 + b->d->blades, ns = 2 * n;
+    double y[20] = {0}, k1[20], k2[20], k3[20], k4[20], tmp[20];
+    y[0] = 1e-3;
+    y[2] = 1e-3;
+    long steps = (long)(T / dt);
+    double a1 = 0, a2 = 0, t1 = 0.6 * T;
+    double win = 0.1 * T; /* envelope: the max |h| over the last window before t1 and T */
+    for (long s = 0; s < steps; s++) {
+        double t = s * dt;
+        blades_rhs(b, t, y, k1);
+        for (int i = 0; i < ns; i++) tmp[i] = y[i] + 0.5 * dt * k1[i];
+        blades_rhs(b, t + 0.5 * dt, tmp, k2);
+        for (int i = 0; i < ns; i++) tmp[i] = y[i] + 0.5 * dt * k2[i];
+        blades_rhs(b, t + 0.5 * dt, tmp, k3);
+        for (int i = 0; i < ns; i++) tmp[i] = y[i] + dt * k3[i];
+        blades_rhs(b, t + dt, tmp, k4);
+        for (int i = 0; i < ns; i++) y[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        double tn = t + dt, h = hypot(y[0], y[1]);
+        if (tn > t1 - win && tn <= t1) a1 = fmax(a1, h);
+        if (tn > T - win) a2 = fmax(a2, h);
+    }
+    return log(a2 / a1) / (T - t1);
+}
+
+static void test_damping(void)
+{
+    iso_resonance_def d = rotor();
+    double Mh = 3000, wh = 2 * PI * 3, Kh = Mh * wh * wh;
+    double nu = sqrt(d.hinge_offset * d.blade_mass * d.cg_from_hinge / d.inertia), Wc = wh / (1 - nu);
+    double M[4], K[4], C[4], Gh[4];
+    iso_case c;
+    memset(&c, 0, sizeof c);
+    c.blades = d.blades;
+    c.rotor_omega = Wc;
+    iso_resonance *r = iso_resonance_create();
+    iso_resonance_result res;
+
+    /* Light damping: still unstable at coincidence; its growth rate against
+     * the individual-blade integration. */
+    d.lag_damping = 500;
+    double Ch = 1000;
+    hub2(Mh, Kh, Ch, M, K, C, Gh);
+    iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    iso_resonance_point pt;
+    st = st == ISO_OK ? iso_resonance_eigen(r, Wc, NULL, NULL, &pt) : st;
+    tu_check(st == ISO_OK && pt.unstable, "lightly damped at coincidence: unstable (max Re %.4g 1/s)", pt.max_re);
+    double q = quartic_max_re(&d, Mh, Kh, Ch, Wc);
+    tu_close(pt.max_re, q, 1e-9, 0, "lightly damped: max Re lambda against the quartic's (1/s)");
+    blades_sys bs = {&d, Mh, Kh, Ch, Wc};
+    double T = 20.0 / pt.max_re; /* e^20 growth */
+    if (T > 60) T = 60;
+    double g = blades_growth(&bs, T, 2 * PI / Wc / 200);
+    tu_close(g, pt.max_re, 5e-3, 0, "lightly damped: growth rate of N_b = 4 blades integrated in the rotating frame "
+             "(RK4) against max Re lambda (1/s)");
+    printf("INFO: growth rate: eigenvalue %.6g 1/s, 4 individual blades (RK4) %.6g 1/s, relative %.2g\n", pt.max_re,
+           g, fabs(g / pt.max_re - 1));
+    /* the same with 3 and 5 blades (the cyclic coordinates hold for N >= 3) */
+    for (int nb = 3; nb <= 5; nb += 2) {
+        iso_resonance_def d2 = d;
+        d2.blades = nb;
+        hub2(Mh, Kh, Ch, M, K, C, Gh);
+        st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d2, NULL);
+        st = st == ISO_OK ? iso_resonance_eigen(r, Wc, NULL, NULL, &pt) : st;
+        if (st != ISO_OK || !pt.unstable) {
+            tu_check(st == ISO_OK, "%d blades: %s", nb, iso_resonance_message(r));
+            continue;
+        }
+        blades_sys b2 = {&d2, Mh, Kh, Ch, Wc};
+        T = fmin(60, 20.0 / pt.max_re);
+        g = blades_growth(&b2, T, 2 * PI / Wc / 200);
+        tu_close(g, pt.max_re, 5e-3, 0, "%d blades: integrated growth rate against max Re lambda (1/s)", nb);
+        printf("INFO: %d blades: eigenvalue %.6g 1/s, integrated %.6g 1/s\n", nb, pt.max_re, g);
+    }
+
+    /* Enough lag and hub damping: no band (the quartic agrees at each
+     * point). */
+    d.lag_damping = 2e4;
+    Ch = 4e4;
+    hub2(Mh, Kh, Ch, M, K, C, Gh);
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    st = st == ISO_OK ? iso_resonance_sweep(r, &c, &res) : st;
+    tu_check(st == ISO_OK && res.n_ranges == 0, "well damped: no unstable range (got %zu)", res.n_ranges);
+    double qmax = -INFINITY, emax = -INFINITY;
+    for (size_t i = 0; i < res.n_points; i++) {
+        qmax = fmax(qmax, quartic_max_re(&d, Mh, Kh, Ch, res.points[i].omega));
+        emax = fmax(emax, res.points[i].max_re);
+    }
+    tu_check(qmax < 0, "well damped: the quartic's roots are all stable too (max Re %.4g)", qmax);
+    tu_close(emax, qmax, 1e-8, 0, "well damped: the sweep's largest Re lambda against the quartic's (1/s)");
+    tu_check(res.operating_lag_zeta > 0.01, "well damped: regressing-lag damping ratio at coincidence %.4g > 0.01",
+             res.operating_lag_zeta);
+    printf("INFO: well damped: least regressing-lag damping ratio %.4g at %.4g rad/s\n", res.operating_lag_zeta,
+           res.operating_lag_zeta_omega);
+    /* the stable case integrated decays */
+    blades_sys bw = {&d, Mh, Kh, Ch, Wc};
+    g = blades_growth(&bw, 10, 2 * PI / Wc / 200);
+    tu_check(g < 0, "well damped: the integrated blades decay (rate %.4g 1/s)", g);
+    iso_resonance_result_free(&res);
+    iso_resonance_destroy(r);
+}
+
+static void test_refusals(void)
+{
+    iso_resonance *r = iso_resonance_create();
+    double M[4], K[4], C[4], Gh[4];
+    hub2(3000, 1e6, 0, M, K, C, Gh);
+    iso_resonance_def d = rotor();
+    d.blades = 2;
+    iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "at least 3"),
+             "2 blades refused: %s \"%s\"", iso_status_string(st), iso_resonance_message(r));
+    d = rotor();
+    d.inertia = 100; /* < m b^2 = 900 */
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "inertia"),
+             "inertia below m b^2 refused: \"%s\"", iso_resonance_message(r));
+    d = rotor();
+    iso_resonance_settings s;
+    iso_resonance_settings_default(&s);
+    s.to = 0.2;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &s);
+    tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "to"), "to <= from refused: \"%s\"",
+             iso_resonance_message(r));
+    tu_check(iso_resonance_eigen(r, 10, NULL, NULL, NULL) == ISO_ERR_INVALID, "eigen before a setup refused");
+    /* a hub lighter than the blades: the coupled mass is not positive definite */
+    hub2(10, 1e6, 0, M, K, C, Gh);
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_ERR_SINGULAR, "hub lighter than the blades: ISO_ERR_SINGULAR (%s: \"%s\")",
+             iso_status_string(st), iso_resonance_message(r));
+    iso_resonance_destroy(r);
+    iso_resonance_destroy(NULL);
+}
+
+/* case01 on the ground: gear at four points removes the rigid modes. */
+static void test_gear(void)
+{
+    iso_spec *sp = iso_spec_create();
+    iso_status st = iso_spec_load_file(sp, tu_path("problems/kaman1968/case01.yaml"), NULL);
+    iso_model *m = iso_model_create();
+    st = st == ISO_OK ? iso_model_build(m, iso_spec_model_def(sp)) : st;
+    tu_check(st == ISO_OK, "case01 for the gear");
+    const double *cF = iso_spec_model_def(sp)->lower.cg;
+    iso_gear g[3];
+    const double at[3][2] = {{2, 1.2}, {2, -1.2}, {-3, 0}};
+    for (int i = 0; i < 3; i++) {
+        g[i].point[0] = cF[0] + at[i][0];
+        g[i].point[1] = cF[1] + at[i][1];
+        g[i].point[2] = cF[2] - 1.5;
+        for (int k = 0; k < 3; k++) g[i].k[k] = 3e5, g[i].c[k] = 2e3;
+    }
+    iso_resonance_def d = rotor();
+    d.blade_mass = 10;
+    d.cg_from_hinge = 2;
+    d.inertia = 60;
+    d.n_gear = 3;
+    d.gear = g;
+    iso_resonance *r = iso_resonance_create();
+    st = iso_resonance_setup(r, m, &d, NULL);
+    iso_resonance_point pt;
+    st = st == ISO_OK ? iso_resonance_eigen(r, 43, NULL, NULL, &pt) : st;
+    tu_check(st == ISO_OK && pt.n_rigid == 0, "case01 on gear: no rigid eigenvalues left (%zu): %s", pt.n_rigid,
+             iso_resonance_message(r));
+    iso_resonance_destroy(r);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+int main(int argc, char **argv)
+{
+    tu_init(argc, argv);
+    test_uncoupled();
+    test_model_uncoupled();
+    test_isotropic();
+    test_damping();
+    test_refusals();
+    test_gear();
+    return tu_done();
+}
