@@ -86,6 +86,7 @@ lib_src = files(
   'src/spec_bench.c',
   'src/spec_published.c',
   'src/spec_transient.c',
+  'src/spec_resonance.c',
   'src/spec_design.c',
   'src/spec_study.c',
   'src/report.c',
@@ -107,6 +108,7 @@ lib_src = files(
   'src/pareto.c',
   'src/newac.c',
   'src/resonance.c',
+  'src/report_resonance.c',
 )
 
 # -fno-math-errno: the library never reads errno after a math call, and with
@@ -140,6 +142,7 @@ cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
 cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
 cli_src += files('src/cli/plot.c', 'src/cli/cmd_plot.c') # figures (docs/plots.md)
 cli_src += files('src/cli/cmd_new.c')
+cli_src += files('src/cli/cmd_resonance.c')
 # MPI only for the command (batch, pareto), never for the library; and only
 # its headers: src/cli/mpi.c loads libmpi (dlopen) when a launcher started the
 # process, so the other commands do not pay its dynamic linking (~5 ms).

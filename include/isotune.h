@@ -2439,6 +2439,7 @@ typedef struct {
     int present;           /**< rotor.blade given */
     iso_resonance_def def; /**< SI; gear owned by the spec */
     int damper_given;      /**< rotor.blade.lag_damper written */
+    int stiffness_given;   /**< rotor.blade.lag_stiffness written */
 } iso_spec_resonance;
 const iso_spec_resonance *iso_spec_resonance_section(const iso_spec *spec);
 

@@ -35,6 +35,8 @@ struct iso_spec {
     iso_pareto_settings pareto;
     iso_spec_transient transient; /* spec_transient.c */
     struct spec_units *units_tab; /* what the user wrote (spec_units.c) */
+    iso_spec_resonance resonance; /* spec_resonance.c: rotor.blade's lag inputs, landing_gear */
+    iso_gear *gear;
 };
 
 typedef struct {
@@ -189,6 +191,14 @@ void spec_point(spec_ctx *c, ynode *n, spec_frame fr, double out[3]);
 double spec_rev_frequency(spec_ctx *c, const ynode *n, double bare_f, char *label, size_t lsz);
 
 /* Section readers. */
+/* spec_resonance.c: rotor.blade's lag_stiffness and lag_damper (blade, in
+ * rotor.blade), the blade itself (m, a, b, I, SI), landing_gear (after the
+ * aircraft), the checks that need both (after the whole spec), the reset. */
+void spec_resonance_blade(spec_ctx *c, ynode *bl, const spec_keys *T, double m, double a, double b,
+                          double I);
+void spec_parse_landing_gear(spec_ctx *c, ynode *v);
+void spec_resonance_check(spec_ctx *c, ynode *root);
+void spec_resonance_reset(iso_spec *s);
 /* spec_study.c: the study: section (after design:) */
 void spec_parse_study(spec_ctx *c, ynode *n);
 /* spec_model.c */

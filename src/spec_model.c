@@ -58,6 +58,8 @@ static const spec_key blade_keys[] = {
     {"hinge_offset", 1, "the lag hinge's distance from the rotor axis (a length)"},
     {"cg_from_hinge", 1, "the blade cg's distance outboard of the hinge (a length)"},
     {"inertia", 1, "the blade's lag inertia about the hinge (slug ft^2, kg m^2)"},
+    {"lag_stiffness", 0, "the lag hinge's spring per blade (lbf ft/rad, N m/rad)"},
+    {"lag_damper", 0, "the lag damper per blade (lbf ft s/rad, N m s/rad)"},
 };
 
 /* rotor.blade: nu = Omega sqrt(a b m_b / I_b) (iso_lag_frequency_ratio). */
@@ -83,8 +85,12 @@ static double spec_blade_lag(spec_ctx *c, ynode *bl)
     }
     double r = iso_lag_frequency_ratio(a, b, m, I);
     if (!isfinite(r) || !(r > 0)) SPEC_FAIL(c, bl, "the blade gives no lag frequency");
+    spec_resonance_blade(c, bl, &T, m, a, b, I);
     spec_finish(c, bl, T);
-    return r * c->sp->cas.rotor_omega;
+    /* a lag spring K_zeta: nu^2 Omega^2 = (K_zeta + a m b Omega^2) / I */
+    double W = c->sp->cas.rotor_omega, kz = c->sp->resonance.def.lag_stiffness;
+    if (kz > 0) return sqrt((kz + a * m * b * W * W) / I);
+    return r * W;
 }
 
 void spec_rotor(spec_ctx *c, ynode *rot)

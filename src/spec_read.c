@@ -43,6 +43,7 @@ static void spec_reset(iso_spec *s)
     memset(&s->def, 0, sizeof s->def);
     memset(&s->cas, 0, sizeof s->cas);
     memset(&s->transient, 0, sizeof s->transient);
+    spec_resonance_reset(s);
     memset(&s->loc, 0, sizeof s->loc);
     s->msg[0] = 0;
     s->name[0] = 0;
@@ -773,6 +774,7 @@ static const spec_key aircraft_root_keys[] = {
     {"constraints", 0, "a list of constraints (with design)"},
     {"optimizer", 0, "optimizer settings (with design)"},
     {"study", 0, "trade-study settings {pareto} (with design)"},
+    {"landing_gear", 0, "a list of gear points {at, Kx, Ky, Kz, Cx, Cy, Cz} on the lower body"},
 };
 
 /* The model builder's checks with a location (issue 10): the sections
@@ -878,6 +880,9 @@ static void parse_root(spec_ctx *c, ynode *root)
         SPEC_WITH_KEY(c, "published", spec_parse_published(c, v));
     if (!is_bench && (v = spec_get(c, root, T, "transient")))
         SPEC_WITH_KEY(c, "transient", spec_parse_transient(c, v));
+    if (!is_bench && (v = spec_get(c, root, T, "landing_gear")))
+        SPEC_WITH_KEY(c, "landing_gear", spec_parse_landing_gear(c, v));
+    if (!is_bench) spec_resonance_check(c, root);
     ynode *dsn = spec_get(c, root, T, "design");
     if (dsn)
         spec_parse_design(c, root, dsn);

@@ -21,6 +21,7 @@ enum {
     EXIT_NOT_PROVEN = 8,  /* optimize: feasible, not proven optimal (result written) */
     EXIT_UNSUPPORTED = 9, /* the requested method does not apply to this model, or is not available */
     EXIT_PUBLISHED_DIFFERS = 10, /* solve: a published: figure is not reproduced (the report is written) */
+    EXIT_RESONANCE_UNSTABLE = 11, /* resonance: unstable in the operating range (the report is written) */
     EXIT_SIGNAL = 128     /* stopped by signal S, exit 128 + S (130 SIGINT, 143 SIGTERM) */
 };
 
@@ -198,6 +199,8 @@ int cmd_pareto(int argc, char **argv); extern const cli_command cli_pareto_cmd; 
 int cmd_transient(int argc, char **argv);
 int cmd_damping(int argc, char **argv);
 extern const cli_command cli_transient_cmd, cli_damping_cmd;
+int cmd_resonance(int argc, char **argv);
+extern const cli_command cli_resonance_cmd;
 int cmd_batch(int argc, char **argv);
 int cmd_collect(int argc, char **argv);
 int cmd_plot(int argc, char **argv); extern const cli_command cli_plot_cmd; /* cmd_plot.c */

@@ -20,6 +20,7 @@ static const struct {
     {"bench", NULL, &cli_bench_cmd, cmd_bench},
     {"transient", NULL, &cli_transient_cmd, cmd_transient},
     {"damping", NULL, &cli_damping_cmd, cmd_damping},
+    {"resonance", NULL, &cli_resonance_cmd, cmd_resonance},
     {"check", NULL, &cli_check_cmd, cmd_check},
     {"batch", NULL, &cli_batch_cmd, cmd_batch},
     {"collect", NULL, &cli_collect_cmd, cmd_collect},
