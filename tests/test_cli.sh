@@ -1203,5 +1203,58 @@ run sweep "$CASE01" --points=10 --points 20
 [ "$rc" = 1 ] && [[ $err == *"given twice"* ]]
 check "sweep --points=10 --points 20: given twice" $? "$rc ($err)" "1, given twice"
 
+# ------------------------------------------------------------------------
+# resonance (docs/resonance.md): the ground-resonance example on its gear:
+# stable over the default sweep (exit 0), with the JSON keys; --to 2.5 finds
+# the band of the undamped isolator modes (from 1.73 x operating, bisected);
+# a weak lag damper (20 lbf ft s/rad) is unstable at the operating speed:
+# exit 11 with the report written; a spec without rotor.blade exits 2.
+GR="$SRC/examples/ground-resonance.yaml"
+run resonance "$GR"
+[ "$rc" = 0 ] && [[ $out == *"Ground resonance"* ]] && [[ $out == *"none in the sweep"* ]]
+check "resonance example: exit 0, stable, no range in the default sweep" $? "$rc ($err)" "0"
+run resonance "$GR" --to 2.5 --points 121 --json
+if [ "$rc" = 0 ] && [ $have_python = 1 ]; then
+    printf '%s\n' "$out" >"$TMP/gr.json"
+    msg=$(py '
+need = ["isotune_version", "name", "analysis", "settings", "rotor", "landing_gear_points",
+        "unstable_ranges", "ranges_truncated", "operating", "points"]
+e = [k for k in need if k not in d]
+if d.get("analysis") != "ground_resonance": e.append("analysis %s" % d.get("analysis"))
+if d["landing_gear_points"] != 4: e.append("gear points %s" % d["landing_gear_points"])
+r = d["unstable_ranges"]
+if len(r) != 1: e.append("ranges %s" % r)
+else:
+    r = r[0]
+    if not (1.70 < r["from_fraction"] < 1.76) or r["from_is_sweep_end"]: e.append("lower edge %s" % r)
+    if not r["to_is_sweep_end"]: e.append("upper edge not the sweep end %s" % r)
+    if r["peak_growth_rate_per_s"] <= 0: e.append("peak %s" % r)
+op = d["operating"]
+if op["unstable"] or not (0.70 < op["margin_fraction"] < 0.76): e.append("operating %s" % op)
+if not (0.005 < op["least_lag_damping_ratio"] < 0.05): e.append("least damping %s" % op)
+rot = d["rotor"]
+if abs(rot["lag_damper_n_m_s_per_rad"] - 60 * 4.4482216152605 * 0.3048) > 1e-9: e.append("damper %s" % rot)
+if len(d["points"]) != 121: e.append("points %d" % len(d["points"]))
+for k in ["rotor_speed_rad_per_s", "max_real_per_s", "max_real_mode_hz", "unstable", "lag_damping_ratio", "lag_mode_hz", "lag_share"]:
+    if k not in d["points"][0]: e.append("point key %s" % k)
+if e: print("; ".join(e)); sys.exit(1)
+' "$TMP/gr.json")
+    [ -z "$msg" ]
+    check "resonance --to 2.5 --json: keys, one bisected range from 1.73 x operating, the margin" $? "$msg" "no complaint"
+else
+    [ "$rc" = 0 ]
+    check "resonance --to 2.5 --json exits 0" $? "$rc ($err)" 0
+fi
+sed 's|lag_damper: "60 lbf ft s/rad"|lag_damper: "20 lbf ft s/rad"|' "$GR" >"$TMP/gr-weak.yaml"
+run resonance "$TMP/gr-weak.yaml"
+[ "$rc" = 11 ] && [[ $out == *"UNSTABLE"* ]] && [[ $err == *"unstable in the operating range"* ]]
+check "resonance, weak lag damper: exit 11, UNSTABLE in the report, said on stderr" $? "$rc ($err)" "11"
+run resonance "$CASE01"
+[ "$rc" = 2 ] && [[ $err == *"needs rotor.blade"* ]]
+check "resonance on a spec without rotor.blade: exit 2" $? "$rc ($err)" "2, needs rotor.blade"
+run resonance "$GR" --from 0.9 --to "300 rpm"
+[ "$rc" = 1 ]
+check "resonance --to below --from: exit 1" $? "$rc ($err)" "1"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
