@@ -157,10 +157,10 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
     fprintf(out, "\nUnstable rotor-speed ranges (edges to %.2g rpm):\n", s->edge_tol * W / rpm);
     if (!r->n_ranges) fprintf(out, "  none in the sweep\n");
     for (size_t k = 0; k < r->n_ranges; k++)
-        fprintf(out, "  %s%.6g to %.6g%s rpm (%.4f to %.4f x operating), peak growth %.4g 1/s at %.6g rpm\n",
-                r->range_lo_open[k] ? "below " : "", r->range_lo[k] / rpm, r->range_hi[k] / rpm,
-                r->range_hi_open[k] ? " and above" : "", r->range_lo[k] / W, r->range_hi[k] / W, r->range_peak[k],
-                r->range_peak_omega[k] / rpm);
+        fprintf(out, "  %.6g%s to %.6g%s rpm (%.4f to %.4f x operating), peak growth %.4g 1/s at %.6g rpm\n",
+                r->range_lo[k] / rpm, r->range_lo_open[k] ? " (the sweep's start)" : "", r->range_hi[k] / rpm,
+                r->range_hi_open[k] ? " (the sweep's end)" : "", r->range_lo[k] / W, r->range_hi[k] / W,
+                r->range_peak[k], r->range_peak_omega[k] / rpm);
     if (r->ranges_truncated) fprintf(out, "  (more ranges than %d; the rest not listed)\n", ISO_RESONANCE_MAX_RANGES);
     fprintf(out, "\nOperating range:\n");
     fprintf(out, "  %s\n", r->unstable_in_operating ? "UNSTABLE: an unstable range meets the operating range"
@@ -174,6 +174,6 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
         fprintf(out, "  margin to the nearest unstable range: %.6g rpm (%.1f %% of the operating speed)\n",
                 r->margin_omega / rpm, 100 * r->margin_omega / W);
     else if (r->margin_range < 0)
-        fprintf(out, "  no unstable range in the sweep\n");
+        fprintf(out, "  margin: no unstable range in the sweep\n");
     return ferror(out) ? ISO_ERR_IO : ISO_OK;
 }

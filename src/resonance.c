@@ -1,4 +1,4 @@
-/* Ground resonance: the damped Coleman eigenproblem (docs/physics.md §12,
+/* Ground resonance: the damped Coleman eigenproblem (docs/physics.md §14,
  * docs/resonance.md).
  *
  * Unknowns x = (q, z): the structure's n DOF and the rotor's cyclic lag
