@@ -525,6 +525,83 @@ static void test_gear(void)
     iso_spec_destroy(sp);
 }
 
+/* The bundled example: its inputs in SI, its figures; without its gear the
+ * twelve rigid eigenvalues are left out at every speed; a lag spring enters
+ * the lag frequency. */
+static void test_example(void)
+{
+    const double FT = 0.3048, LBF = 4.4482216152605, SLUG = LBF / FT;
+    char *text = tu_read_file(tu_path("examples/ground-resonance.yaml"));
+    tu_check(text != NULL, "examples/ground-resonance.yaml read");
+    if (!text) return;
+    iso_spec *sp = iso_spec_create();
+    iso_status st = iso_spec_load_string(sp, text, strlen(text), "ground-resonance.yaml", NULL);
+    tu_check(st == ISO_OK, "example loads: %s", iso_spec_message(sp));
+    const iso_spec_resonance *sr = iso_spec_resonance_section(sp);
+    const iso_model_def *md = iso_spec_model_def(sp);
+    if (st != ISO_OK || !sr->present || !md) {
+        tu_check(0, "example: no resonance section");
+        free(text);
+        iso_spec_destroy(sp);
+        return;
+    }
+    tu_check(sr->def.blades == 3 && sr->def.n_gear == 4 && sr->damper_given, "example: 3 blades, 4 gear points, a damper");
+    tu_close(sr->def.blade_mass, 0.9 * SLUG, 1e-14, 0, "example: blade mass (kg)");
+    tu_close(sr->def.inertia, 48 * SLUG * FT * FT, 1e-14, 0, "example: blade inertia (kg m^2)");
+    tu_close(sr->def.lag_damping, 60 * LBF * FT, 1e-14, 0, "example: lag damper (N m s/rad)");
+    tu_close(sr->def.gear[0].point[1], md->lower.cg[1] - 3.5 * FT, 1e-14, 1e-15, "example: gear 0 y (m, relative_to lower_cg)");
+    tu_close(sr->def.gear[0].point[2], md->lower.cg[2] - 4 * FT, 1e-14, 0, "example: gear 0 z (m)");
+    tu_close(sr->def.gear[0].k[0], 1500 * LBF / FT, 1e-14, 0, "example: gear 0 Kx (N/m)");
+    tu_close(sr->def.gear[0].c[2], 30 * LBF / FT, 1e-14, 0, "example: gear 0 Cz (N s/m)");
+    iso_model *m = iso_model_create();
+    st = iso_model_build(m, md);
+    iso_resonance *r = iso_resonance_create();
+    iso_resonance_result res;
+    memset(&res, 0, sizeof res);
+    st = st == ISO_OK ? iso_resonance_setup(r, m, &sr->def, NULL) : st;
+    st = st == ISO_OK ? iso_resonance_sweep(r, iso_spec_case(sp), &res) : st;
+    tu_check(st == ISO_OK && res.n_ranges == 0 && !res.unstable_in_operating && res.ground,
+             "example: stable over 0.3 to 1.5 x operating on its gear (%zu ranges): %s", res.n_ranges,
+             iso_resonance_message(r));
+    tu_close(res.operating_lag_zeta, 0.01188, 1e-3, 0, "example: least regressing-lag damping ratio at 413 rpm");
+    size_t rig = 0;
+    for (size_t i = 0; i < res.n_points; i++) rig += res.points[i].n_rigid;
+    tu_check(rig == 0, "example on gear: no rigid eigenvalues (%zu)", rig);
+    iso_resonance_result_free(&res);
+    /* free-free: the gear cut */
+    char *cut = strstr(text, "landing_gear:");
+    if (cut) *cut = 0;
+    st = iso_spec_load_string(sp, text, strlen(text), "free.yaml", NULL);
+    iso_model_destroy(m);
+    m = iso_model_create();
+    st = st == ISO_OK ? iso_model_build(m, iso_spec_model_def(sp)) : st;
+    st = st == ISO_OK ? iso_resonance_setup(r, m, &iso_spec_resonance_section(sp)->def, NULL) : st;
+    st = st == ISO_OK ? iso_resonance_sweep(r, iso_spec_case(sp), &res) : st;
+    size_t bad = 0;
+    for (size_t i = 0; i < res.n_points; i++) bad += res.points[i].n_rigid != 12;
+    tu_check(st == ISO_OK && !res.ground && bad == 0 && res.n_ranges == 0,
+             "example free-free: 12 rigid eigenvalues left out at every speed (%zu speeds otherwise), no range "
+             "(%zu)", bad, res.n_ranges);
+    iso_resonance_result_free(&res);
+    /* a lag spring: nu^2 W^2 = (K + a m b W^2) / I */
+    char *t2 = tu_replace(text, "    lag_damper:", "    lag_stiffness: \"2000 lbf ft/rad\"\n    lag_damper:");
+    st = t2 ? iso_spec_load_string(sp, t2, strlen(t2), "spring.yaml", NULL) : ISO_ERR_NOMEM;
+    if (st == ISO_OK) {
+        const iso_resonance_def *d = &iso_spec_resonance_section(sp)->def;
+        double W = iso_spec_case(sp)->rotor_omega, K = 2000 * LBF * FT;
+        tu_close(d->lag_stiffness, K, 1e-14, 0, "lag_stiffness (N m/rad)");
+        tu_close(iso_spec_case(sp)->lag_omega,
+                 sqrt((K + d->hinge_offset * d->blade_mass * d->cg_from_hinge * W * W) / d->inertia), 1e-14, 0,
+                 "lag frequency with a lag spring (rad/s)");
+    } else
+        tu_check(0, "lag_stiffness spec: %s", iso_spec_message(sp));
+    free(t2);
+    iso_resonance_destroy(r);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+    free(text);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -534,5 +611,6 @@ int main(int argc, char **argv)
     test_damping();
     test_refusals();
     test_gear();
+    test_example();
     return tu_done();
 }
