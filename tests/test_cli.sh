@@ -1249,9 +1249,17 @@ sed 's|lag_damper: "60 lbf ft s/rad"|lag_damper: "20 lbf ft s/rad"|' "$GR" >"$TM
 run resonance "$TMP/gr-weak.yaml"
 [ "$rc" = 11 ] && [[ $out == *"UNSTABLE"* ]] && [[ $err == *"unstable in the operating range"* ]]
 check "resonance, weak lag damper: exit 11, UNSTABLE in the report, said on stderr" $? "$rc ($err)" "11"
+sed '/^landing_gear:/,$d' "$GR" >"$TMP/gr-free.yaml"
+run resonance "$TMP/gr-free.yaml" --json
+[ "$rc" = 0 ] && [[ $out == *'"analysis": "air_resonance_without_aerodynamics"'* ]] && [[ $out == *'"landing_gear_points": 0'* ]]
+check "resonance without landing_gear: free-free, an air resonance without aerodynamics" $? "$rc ($err)" "0"
 run resonance "$CASE01"
 [ "$rc" = 2 ] && [[ $err == *"needs rotor.blade"* ]]
 check "resonance on a spec without rotor.blade: exit 2" $? "$rc ($err)" "2, needs rotor.blade"
+sed 's/^rotor: {blades: 2, speed: "413 rpm"}/rotor: {blades: 2, speed: "413 rpm", blade: {mass: 0.9, hinge_offset: 0.5, cg_from_hinge: 6, inertia: 48}}/' "$CASE01" >"$TMP/two-blades.yaml"
+run resonance "$TMP/two-blades.yaml"
+[ "$rc" = 2 ] && [[ $err == *"rotor.blades: the ground-resonance check needs at least 3 blades (got 2)"* ]]
+check "resonance on a two-bladed rotor with a blade: exit 2, at least 3 blades" $? "$rc ($err)" "2"
 run resonance "$GR" --from 0.9 --to "300 rpm"
 [ "$rc" = 1 ]
 check "resonance --to below --from: exit 1" $? "$rc ($err)" "1"

@@ -21,6 +21,7 @@
  *
  * argv[1] is the source root. Ends with "N passed, N failed".
  */
+#include "internal.h" /* iso_alloc_fail_after */
 #include "isotune.h"
 #include "testutil.h"
 
@@ -602,6 +603,39 @@ static void test_example(void)
     free(text);
 }
 
+/* Out of memory at each allocation of create, setup and sweep: NULL or
+ * ISO_ERR_NOMEM "out of memory", never a crash; then a run that succeeds. */
+static void test_nomem(void)
+{
+    iso_resonance_def d = rotor();
+    double M[4], K[4], C[4], Gh[4];
+    hub2(3000, 1e6, 1000, M, K, C, Gh);
+    iso_case c;
+    memset(&c, 0, sizeof c);
+    c.blades = 4;
+    c.rotor_omega = 25;
+    int ok_all = 1, done = 0;
+    for (long n = 0; n < 20 && !done; n++) {
+        iso_alloc_fail_after(n);
+        iso_resonance *r = iso_resonance_create();
+        iso_status st = ISO_ERR_NOMEM;
+        iso_resonance_result res;
+        memset(&res, 0, sizeof res);
+        if (r) {
+            st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+            if (st == ISO_OK) st = iso_resonance_sweep(r, &c, &res);
+            if (st == ISO_ERR_NOMEM && strcmp(iso_resonance_message(r), "out of memory")) ok_all = 0;
+        }
+        iso_alloc_fail_after(-1);
+        if (st != ISO_OK && st != ISO_ERR_NOMEM) ok_all = 0;
+        done = st == ISO_OK;
+        iso_resonance_result_free(&res);
+        iso_resonance_destroy(r);
+    }
+    tu_check(ok_all && done, "out of memory at each allocation: ISO_ERR_NOMEM \"out of memory\" (all %d), then a "
+             "run that succeeds (%d)", ok_all, done);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -612,5 +646,6 @@ int main(int argc, char **argv)
     test_refusals();
     test_gear();
     test_example();
+    test_nomem();
     return tu_done();
 }
