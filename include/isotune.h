@@ -2366,7 +2366,8 @@ iso_status iso_resonance_setup(iso_resonance *r, const iso_model *m, const iso_r
 /**
  * The same for a structure given as matrices: n DOF, M, C, K (n x n,
  * column-major, M symmetric positive definite), G_h (2 x n, row-major: the
- * hub's x and y displacement rows). def's gear is ignored. No loss factors.
+ * hub's x and y displacement rows), n from 1 to 5000. def's gear is
+ * ignored. No loss factors.
  */
 iso_status iso_resonance_setup_system(iso_resonance *r, size_t n, const double *M,
                                       const double *C, const double *K, const double *Gh,
@@ -2380,7 +2381,7 @@ typedef struct {
     double omega;          /**< rotor speed, rad/s */
     double max_re;         /**< max Re lambda over the non-rigid modes, 1/s */
     double max_re_im;      /**< |Im lambda| of that mode, rad/s */
-    int unstable;          /**< max_re > growth_tol |lambda| */
+    int unstable;          /**< some mode has Re lambda > growth_tol |lambda| */
     double lag_zeta;       /**< least damping ratio -Re/|lambda| of the
                                 regressing-lag modes (NaN if none) */
     double lag_freq;       /**< Im lambda of that mode, rad/s */

@@ -348,9 +348,9 @@ iso_status iso_resonance_setup_system(iso_resonance *r, size_t n, const double *
                                       const iso_resonance_def *def, const iso_resonance_settings *s)
 {
     if (!r) return ISO_ERR_INVALID;
-    if (n == 0 || n > 100000 || !M || !K || !Gh) {
+    if (n == 0 || n > 5000 || !M || !K || !Gh) {
         r->ready = 0;
-        iso_fmt(r->msg, sizeof r->msg, "resonance: no structure (n = %zu, M, K, G_h needed)", n);
+        iso_fmt(r->msg, sizeof r->msg, "resonance: no structure (n = %zu: 1 to 5000, M, K, G_h needed)", n);
         return ISO_ERR_INVALID;
     }
     iso_status st = begin(r, def, s);
@@ -491,8 +491,9 @@ iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re
         if (re > pt->max_re) {
             pt->max_re = re;
             pt->max_re_im = fabs(im);
-            pt->unstable = re > r->set.growth_tol * mag;
         }
+        /* any mode: the test is relative to each mode's own |lambda| */
+        if (re > r->set.growth_tol * mag) pt->unstable = 1;
         /* the regressing-lag candidates: 0 < Im lambda < Omega (one of each
          * conjugate pair: dgeev puts Im > 0 first) */
         if (!(im > zero && im < omega)) continue;
