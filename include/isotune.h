@@ -9,7 +9,7 @@
  *
  * Data flow (the sections below follow it):
  *   spec (YAML, units) -> model definition -> model (M, K, C, K_I)
- *     -> analysis (solver, solution, transient, TR)
+ *     -> analysis (solver, solution, transient, TR, resonance)
  *     -> design problem (quantities, exact gradients) -> optimize
  *     -> reports (JSON, text, CSV)
  *
