@@ -18,6 +18,11 @@
  *     2-DOF hub: an independent check of the multiblade derivation.
  *  4. Refusals: N_b < 3, the blade out of range, settings; the gear adds
  *     its springs (a grounded model has no rigid modes left).
+ *  5. The bundled example (examples/ground-resonance.yaml): its inputs in SI
+ *     and figures; free-free, the rigid modes left out at every speed; and
+ *     at 1327 rpm (unstable) the growth rate against an RK4 integration of
+ *     the whole 12-DOF model with 3 individual blades, its hub rows written
+ *     in the test. Out of memory at every allocation.
  *
  * argv[1] is the source root. Ends with "N passed, N failed".
  */
@@ -636,6 +641,152 @@ static void test_nomem(void)
              "run that succeeds (%d)", ok_all, done);
 }
 
+/* The same for a whole model: structure M, K, C (n x n) from the built model
+ * (free-free), hub rows written here from the hub's offset p from the upper
+ * cg (x: [1 0 0 0 p_z -p_y], y: [0 1 0 -p_z 0 p_x]; not iso_G), and N
+ * individual blades. The force of the blades on the hub, F, enters as
+ * G_h^T F. */
+#define NMAX 24
+typedef struct {
+    const iso_resonance_def *d;
+    size_t n;
+    const double *M, *K, *C;
+    double gx[NMAX], gy[NMAX];
+    double W;
+} model_blades;
+
+static void model_rhs(const model_blades *b, double t, const double *y, double *dy)
+{
+    int N = b->d->blades, n = (int)b->n, nt = n + N;
+    double S = b->d->blade_mass * b->d->cg_from_hinge, I0 = b->d->inertia, W = b->W;
+    double kz = b->d->lag_stiffness + b->d->hinge_offset * S * W * W;
+    static double A[NMAX][NMAX + 1];
+    memset(A, 0, sizeof A);
+    const double *q = y, *v = y + nt;
+    for (int i = 0; i < n; i++) {
+        double f = 0;
+        for (int j = 0; j < n; j++) {
+            A[i][j] = b->M[i + n * j];
+            f -= b->K[i + n * j] * q[j] + b->C[i + n * j] * v[j];
+        }
+        A[i][nt] = f;
+    }
+    for (int k = 0; k < N; k++) {
+        double psi = W * t + 2 * PI * k / N, ux = cos(psi), uy = sin(psi), px = -uy, py = ux;
+        double z = q[n + k], zd = v[n + k];
+        /* F = -S sum [zeta'' u' - 2 W zeta' u - W^2 zeta u'] on the hub:
+         * G_h^T F on the structure's rows */
+        double Fx = S * (2 * W * zd * ux + W * W * z * px), Fy = S * (2 * W * zd * uy + W * W * z * py);
+        for (int i = 0; i < n; i++) {
+            A[i][n + k] = S * (b->gx[i] * px + b->gy[i] * py);
+            A[i][nt] += b->gx[i] * Fx + b->gy[i] * Fy;
+        }
+        /* blade: I zeta'' + S u' . (G_h q'') = -C zeta' - kz zeta */
+        A[n + k][n + k] = I0;
+        for (int j = 0; j < n; j++) A[n + k][j] = S * (px * b->gx[j] + py * b->gy[j]);
+        A[n + k][nt] = -b->d->lag_damping * zd - kz * z;
+    }
+    for (int c = 0; c < nt; c++) {
+        int p = c;
+        for (int i = c + 1; i < nt; i++)
+            if (fabs(A[i][c]) > fabs(A[p][c])) p = i;
+        for (int j = 0; j <= nt; j++) {
+            double tmp = A[c][j];
+            A[c][j] = A[p][j];
+            A[p][j] = tmp;
+        }
+        for (int i = c + 1; i < nt; i++) {
+            double f = A[i][c] / A[c][c];
+            for (int j = c; j <= nt; j++) A[i][j] -= f * A[c][j];
+        }
+    }
+    double acc[NMAX];
+    for (int i = nt - 1; i >= 0; i--) {
+        double sum = A[i][nt];
+        for (int j = i + 1; j < nt; j++) sum -= A[i][j] * acc[j];
+        acc[i] = sum / A[i][i];
+    }
+    for (int i = 0; i < nt; i++) dy[i] = v[i], dy[nt + i] = acc[i];
+}
+
+/* Growth rate of the hub's in-plane motion (from rest, one blade lagged),
+ * between 60 % and 100 % of T: T = 40 / sigma lets the other modes die out
+ * (20 / sigma left 1.2 % of them in the estimate). */
+static double model_growth(const model_blades *b, double T, double dt)
+{
+    int nt = (int)b->n + b->d->blades, ns = 2 * nt;
+    double y[2 * NMAX] = {0}, k1[2 * NMAX], k2[2 * NMAX], k3[2 * NMAX], k4[2 * NMAX], tmp[2 * NMAX];
+    y[b->n] = 1e-3;
+    long steps = (long)(T / dt);
+    double a1 = 0, a2 = 0, t1 = 0.6 * T, win = 0.1 * T;
+    for (long st = 0; st < steps; st++) {
+        double t = st * dt;
+        model_rhs(b, t, y, k1);
+        for (int i = 0; i < ns; i++) tmp[i] = y[i] + 0.5 * dt * k1[i];
+        model_rhs(b, t + 0.5 * dt, tmp, k2);
+        for (int i = 0; i < ns; i++) tmp[i] = y[i] + 0.5 * dt * k2[i];
+        model_rhs(b, t + 0.5 * dt, tmp, k3);
+        for (int i = 0; i < ns; i++) tmp[i] = y[i] + dt * k3[i];
+        model_rhs(b, t + dt, tmp, k4);
+        for (int i = 0; i < ns; i++) y[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        double hx = 0, hy = 0;
+        for (size_t i = 0; i < b->n; i++) hx += b->gx[i] * y[i], hy += b->gy[i] * y[i];
+        double h = hypot(hx, hy), tn = t + dt;
+        if (tn > t1 - win && tn <= t1) a1 = fmax(a1, h);
+        if (tn > T - win) a2 = fmax(a2, h);
+    }
+    return log(a2 / a1) / (T - t1);
+}
+
+/* The example without its gear (free-free) at 1327 rpm, where the regressing
+ * lag meets the isolators' undamped in-plane modes: the eigenvalue's growth
+ * rate against the whole model with 3 individual blades, integrated. */
+static void test_model_growth(void)
+{
+    char *text = tu_read_file(tu_path("examples/ground-resonance.yaml"));
+    if (!text) {
+        tu_check(0, "examples/ground-resonance.yaml read");
+        return;
+    }
+    char *cut = strstr(text, "landing_gear:");
+    if (cut) *cut = 0;
+    iso_spec *sp = iso_spec_create();
+    iso_status st = iso_spec_load_string(sp, text, strlen(text), "free.yaml", NULL);
+    iso_model *m = iso_model_create();
+    st = st == ISO_OK ? iso_model_build(m, iso_spec_model_def(sp)) : st;
+    const iso_resonance_def *d = &iso_spec_resonance_section(sp)->def;
+    iso_resonance *r = iso_resonance_create();
+    st = st == ISO_OK ? iso_resonance_setup(r, m, d, NULL) : st;
+    double W = 1327 * 2 * PI / 60;
+    iso_resonance_point pt;
+    st = st == ISO_OK ? iso_resonance_eigen(r, W, NULL, NULL, &pt) : st;
+    tu_check(st == ISO_OK && pt.unstable && m->n + d->blades <= NMAX,
+             "example free-free at 1327 rpm: unstable (max Re %.4g): %s", pt.max_re, iso_resonance_message(r));
+    if (st == ISO_OK && pt.unstable && m->n + d->blades <= NMAX) {
+        model_blades b;
+        memset(&b, 0, sizeof b);
+        b.d = d;
+        b.n = m->n;
+        b.M = m->M, b.K = m->K, b.C = m->C;
+        b.W = W;
+        const iso_model_def *md = iso_spec_model_def(sp);
+        double p[3];
+        for (int k = 0; k < 3; k++) p[k] = md->hub[k] - md->upper.cg[k];
+        b.gx[0] = 1, b.gx[4] = p[2], b.gx[5] = -p[1];
+        b.gy[1] = 1, b.gy[3] = -p[2], b.gy[5] = p[0];
+        double T = 40 / pt.max_re, wmax = 2 * PI * 300; /* above the model's highest mode, 267 Hz */
+        double g = model_growth(&b, T, 2 * PI / wmax / 40);
+        tu_close(g, pt.max_re, 5e-3, 0, "example free-free at 1327 rpm: growth rate of the whole model with 3 "
+                 "individual blades (RK4) against max Re lambda (1/s)");
+        printf("INFO: example free-free, 1327 rpm: eigenvalue %.6g 1/s, model + 3 blades integrated %.6g 1/s\n",
+               pt.max_re, g);
+    }
+    iso_resonance_destroy(r);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+    free(text);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -647,5 +798,6 @@ int main(int argc, char **argv)
     test_gear();
     test_example();
     test_nomem();
+    test_model_growth();
     return tu_done();
 }
