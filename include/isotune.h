@@ -1085,8 +1085,11 @@ const iso_spec_transient *iso_spec_transient_section(const iso_spec *spec);
  *   bottoms: 1 when required_m > allowed_m, 0 when clear, -1 when no
  *     allowed travel is given or the element is not in the retained model.
  * r must come from iso_transient_run on m with c; n != 0. ISO_ERR_INVALID
- * for bad arguments; ISO_ERR_SINGULAR when K_FF cannot be factored (a
- * mechanism of the lower body, which iso_solve refuses first).
+ * for bad arguments. K_FF may be singular where no isolator resists a
+ * motion (vertical isolators only, which the z,pitch model runs): such a
+ * motion deflects no isolator, and u is the least-norm solution.
+ * ISO_ERR_SINGULAR when the weight itself has a component along such a
+ * free motion (nothing holds the lower body up) or LAPACK fails.
  */
 typedef struct {
     double static_1g_m, envelope_m, gust_up_m, gust_down_m, required_m;

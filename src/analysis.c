@@ -252,20 +252,46 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
  * K_FF the lower block of K, and element i deflects d_i = t_i . q = -gb_i . u
  * (a = 0). Symmetric layouts give d_i = delta_s e_z,i with
  * delta_s = m_F g / sum_k k_k e_z,k^2; an offset cg or an uneven layout
- * splits the load, which the one delta_s did not resolve. 0 on a LAPACK
- * failure (K_FF singular: a mechanism, which the model's checks refuse
- * first). */
+ * splits the load, which the one delta_s did not resolve.
+ * K_FF is singular where no isolator resists a motion of the lower body:
+ * a layout of vertical isolators only, which the transient command's
+ * z,pitch (1968 plane) model runs, leaves x, y and yaw free. A motion v
+ * with K_FF v = 0 deflects no isolator (v^T K_FF v = sum k (gb . v)^2), so
+ * the deflections are those of the least-norm solution: K_FF is
+ * diagonally scaled (S K S with unit diagonal, S = diag(1/sqrt(K_jj))),
+ * split by dsyev and solved on the eigenvalues above 1e-10 (of at most
+ * 6). 0 when the weight itself has a component along a free motion (the
+ * lower body would fall: |P_null S f| > 1e-8 |S f|) or on a LAPACK
+ * failure. */
 static int static_share(const iso_model *m, double g, size_t i, double *d)
 {
     size_t n = m->n, o = ISO_BODY_DOF;
-    double A[36], u[6] = {0, 0, -m->def.lower.mass * g, 0, 0, 0};
+    double A[36], S[6], w[6], work[6 * 34], f[6] = {0, 0, -m->def.lower.mass * g, 0, 0, 0}, u[6] = {0};
+    for (size_t r = 0; r < 6; r++) {
+        double kd = m->K[(o + r) + n * (o + r)];
+        S[r] = kd > 0 ? 1 / sqrt(kd) : 1;
+    }
     for (size_t c = 0; c < 6; c++)
-        for (size_t r = 0; r < 6; r++) A[r + 6 * c] = m->K[(o + r) + n * (o + c)];
-    int six = 6, one = 1, ipiv[6], info = 0;
-    dgetrf_(&six, &six, A, &six, ipiv, &info);
+        for (size_t r = 0; r < 6; r++) A[r + 6 * c] = S[r] * m->K[(o + r) + n * (o + c)] * S[c];
+    int six = 6, lwork = 6 * 34, info = 0;
+    dsyev_("V", "U", &six, A, &six, w, work, &lwork, &info);
     if (info != 0) return 0;
-    dgetrs_("N", &six, &one, A, &six, ipiv, u, &six, &info);
-    if (info != 0) return 0;
+    double fs[6], fn = 0, fnull = 0;
+    for (int r = 0; r < 6; r++) {
+        fs[r] = S[r] * f[r];
+        fn += fs[r] * fs[r];
+    }
+    for (int k = 0; k < 6; k++) {
+        const double *v = A + 6 * k;
+        double c = 0;
+        for (int r = 0; r < 6; r++) c += v[r] * fs[r];
+        if (!(w[k] > 1e-10 * w[5])) {
+            fnull += c * c;
+            continue;
+        }
+        for (int r = 0; r < 6; r++) u[r] += S[r] * v[r] * c / w[k];
+    }
+    if (!(w[5] > 0) || fnull > 1e-16 * fn) return 0;
     double ga[6], gb[6];
     iso_element_rows(&m->el[i], m->def.upper.cg, m->def.lower.cg, ga, gb);
     double s = 0;

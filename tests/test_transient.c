@@ -1355,6 +1355,87 @@ out:
     iso_spec_destroy(sp);
 }
 
+/* The travel check on a layout of vertical isolators only, uneven rates and
+ * an offset lower cg: the z,pitch (1968 plane) model runs it, and K_FF with
+ * the upper body fixed is singular in x, y and yaw (no isolator resists
+ * them). The static shares are then the z, roll, pitch equilibrium's,
+ * solved here by Cramer's rule on the 3 x 3 system
+ *     sum_i k_i r_i r_i^T q = (-m_F g, 0, 0),  r_i = (1, y_i, -x_i),
+ * d_i = -r_i . q (x_i, y_i from the lower cg). The check was dropped
+ * silently (static_share's LU failed on the zero pivots) and a bottoming
+ * isolator read nothing. */
+static void test_travel_vertical_only(void)
+{
+    static const char *yaml =
+        "isotune: 1\nname: vertical only\nunits: imperial\ngravity: \"32.2 ft/s^2\"\n"
+        "rotor: {blades: 4, speed: \"300 rpm\"}\n"
+        "upper: {weight: \"1500 lbf\", inertia: {xx: 60, yy: 70, zz: 15}, cg: [0.2, 0, 2.2]}\n"
+        "lower: {weight: \"6000 lbf\", inertia: {xx: 1400, yy: 5200, zz: 4800, xz: 120}, cg: [0.9, 0.4, -0.3]}\n"
+        "hub: [0.3, 0, 4.0]\nresponse_point: [-4, 1.5, -1]\nexcitation: {force: [0, 0, 100]}\n"
+        "harmonics: [\"N/rev\"]\n"
+        "isolators:\n"
+        "  - {type: spring, name: s1, dir: z, relative_to: upper_cg, at: [1.5, 1.0, -1.0], K: \"40000 lbf/in\"}\n"
+        "  - {type: spring, name: s2, dir: z, relative_to: upper_cg, at: [1.2, -1.1, -1.2], K: \"25000 lbf/in\"}\n"
+        "  - {type: spring, name: s3, dir: z, relative_to: upper_cg, at: [-1.4, -0.9, -0.9], K: \"60000 lbf/in\"}\n"
+        "  - {type: spring, name: s4, dir: z, relative_to: upper_cg, at: [-1.0, 1.3, -1.0], K: \"30000 lbf/in\"}\n";
+    iso_spec *sp = iso_spec_create();
+    iso_model *m = iso_model_create();
+    iso_transient *t = iso_transient_create();
+    iso_transient_result r;
+    memset(&r, 0, sizeof r);
+    if (!tu_check(iso_spec_load_string(sp, yaml, strlen(yaml), "vertical only", NULL) == ISO_OK, "vertical only: %s",
+                  iso_spec_message(sp)) ||
+        !tu_check(iso_model_build(m, iso_spec_model_def(sp)) == ISO_OK, "vertical only: %s", iso_model_message(m)))
+        goto out;
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.duration_s = 0.1;
+    s.load_factor_g = 1;
+    s.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    if (run(t, m, iso_spec_case(sp), &s, &r, "vertical only") != ISO_OK) goto out;
+    const iso_model_def *d = iso_spec_model_def(sp);
+    double A[3][3] = {{0}}, rr[4][3], W = d->lower.mass * iso_spec_case(sp)->gravity;
+    for (size_t i = 0; i < 4; i++) {
+        const iso_element *e = iso_model_element(m, i);
+        rr[i][0] = 1;
+        rr[i][1] = e->point[1] - d->lower.cg[1];
+        rr[i][2] = -(e->point[0] - d->lower.cg[0]);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++) A[a][b] += e->k * rr[i][a] * rr[i][b];
+    }
+#define DET3(M) ((M)[0][0] * ((M)[1][1] * (M)[2][2] - (M)[1][2] * (M)[2][1]) - \
+                 (M)[0][1] * ((M)[1][0] * (M)[2][2] - (M)[1][2] * (M)[2][0]) + \
+                 (M)[0][2] * ((M)[1][0] * (M)[2][1] - (M)[1][1] * (M)[2][0]))
+    double det = DET3(A), q[3];
+    for (int c = 0; c < 3; c++) {
+        double B[3][3];
+        memcpy(B, A, sizeof B);
+        for (int a = 0; a < 3; a++) B[a][c] = a == 0 ? -W : 0;
+        q[c] = DET3(B) / det;
+    }
+#undef DET3
+    for (size_t i = 0; i < 4; i++) {
+        iso_travel_check tc;
+        iso_status st = iso_transient_travel(m, iso_spec_case(sp), &r, i, 0.05 * IN, &tc);
+        if (!tu_check(st == ISO_OK, "vertical only %s: the travel check runs (status %d)", iso_model_element(m, i)->name,
+                      (int)st))
+            continue;
+        double want = -(rr[i][0] * q[0] + rr[i][1] * q[1] + rr[i][2] * q[2]);
+        tu_close(tc.static_1g_m, want, 1e-12, 0, "vertical only %s: static share = the 3 x 3 z, roll, pitch solve",
+                 iso_model_element(m, i)->name);
+    }
+    /* s1 carries 0.0754 in at 1 g (0.1508 in at 2 g), over the 0.05 in allowed */
+    iso_travel_check tc;
+    if (tu_check(iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, &tc) == ISO_OK, "vertical only s1"))
+        tu_check(tc.bottoms == 1, "vertical only s1: bottoms at 2 g static %.6f in against 0.05 in",
+                 tc.envelope_m / IN);
+out:
+    iso_transient_result_free(&r);
+    iso_transient_destroy(t);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
 /* The ramp's quasi-static deflection at 1 g is the travel quantity's
  * delta_1 (docs/spec.md, "travel"; objective.c, iso_qv_travel), exactly:
  *     delta_1 = g (m_S / m_z) (m_F + sum_bars M rho e_z^2) / K_v,
@@ -1415,6 +1496,7 @@ int main(int argc, char **argv)
     test_settings_and_api();
     test_travel_and_reports();
     test_travel_sign();
+    test_travel_vertical_only();
     test_ramp_quasi_static();
     test_api_limits();
     return tu_done();
