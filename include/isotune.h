@@ -1836,8 +1836,13 @@ typedef struct {
                                    sweep's limit (iso_opt_sensitivities: dA* / dL
                                    with B = L where the limit binds); NAN unless
                                    the point is optimal with its limit active.
-                                   Over operating conditions A is the soft-max
-                                   the optimizer minimises */
+                                   Where A is a worst case over operating
+                                   conditions (the optimizer minimises its
+                                   soft-max, not the true worst of value[0]):
+                                   the central difference of the point
+                                   re-optimised at L (1 +- 1e-3) (backward
+                                   where the limit does not bind above), the
+                                   runs counted in the summary's evaluations */
 } iso_pareto_point;
 /** repaired_from of a point repaired from anchor k (0: A alone, 1: B alone). */
 #define ISO_PARETO_FROM_ANCHOR(k) ((size_t)-2 - (size_t)(k))

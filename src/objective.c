@@ -1963,6 +1963,13 @@ double iso_problem_var_unit_factor(const iso_problem *p, size_t k)
  * quantity, as the term stands; a worst-case term over conditions gives
  * the true worst, max_c sense v_c, where the term itself is the soft-max
  * above it (over_conditions). Aircraft problems only. */
+int iso_objective_term_softmax(const iso_problem *p, size_t t)
+{
+    if (!p || p->mode != PROBLEM_SPEC || t >= p->obj->d->n_obj || p->obj->bench_mode) return 0;
+    const design_item *it = p->obj->slot[t].it;
+    return it && it->nc > 1 && it->agg == COND_WORST;
+}
+
 iso_status iso_objective_term_worst(iso_problem *p, size_t t, double *value)
 {
     if (!p || p->mode != PROBLEM_SPEC || t >= p->obj->d->n_obj || p->obj->bench_mode) return ISO_ERR_INVALID;

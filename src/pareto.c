@@ -734,8 +734,43 @@ static iso_status repair(iso_pareto *pa)
 /* The front's slope at each optimal point whose limit binds: with A alone
  * the objective (f = A / scale) and B <= L the sweep's item, B = L there and
  *   dA/dB = dA* / dL = (A / f) sum over the item's scalars of df* / dL,
- * the envelope theorem's figure (iso_opt_sensitivities). Leaves the sweep's
- * limit where it was. */
+ * the envelope theorem's figure (iso_opt_sensitivities).
+ * Where A is a worst-case term over operating conditions, the optimizer
+ * minimises its soft-max F (over_conditions), which lies above the true
+ * worst A that the front reports (values_at), and dF* / dL is not dA/dL
+ * along the front: A = F - R(x), and R moves with the design (on
+ * tune-case01-robust.yaml with A static_deflection, B isolator_weight, the
+ * multiplier's figure read 2 % to 3.5 % off the reported column's central
+ * difference). The envelope theorem gives no dx* / dL, so there the slope is
+ * a central difference along the front itself: the point re-optimised from
+ * its own design at L (1 +- 1e-3) (a copy of the problem, runs counted in
+ * the summary's evaluations), dA/dB = (A+ - A-) / (B+ - B-) with the
+ * true worst A and B of each run; where the limit does not bind at
+ * L (1 + 1e-3) (an anchor's end of the front), the backward difference
+ * between L (1 - 1e-3) and the point. NAN unless each run is optimal.
+ * Leaves the sweep's limit where it was. */
+static double softmax_trade(iso_pareto *pa, iso_problem *c, const iso_pareto_point *q, size_t *evals)
+{
+    const double h = 1e-3;
+    double A[2], B[2];
+    for (int s = 0; s < 2; s++) {
+        iso_opt_result r;
+        if (run_at(pa, c, q->limit * (s ? 1 + h : 1 - h), q->x, &r) != ISO_OK) return NAN;
+        *evals += r.evaluations;
+        double v[2], gb;
+        int ok = r.outcome == ISO_OPT_OPTIMAL && values_at(pa, c, r.x, v, &gb) == ISO_OK;
+        iso_opt_result_free(&r);
+        if (!ok) return NAN;
+        if (s && gb < -pa->set.active_tol) {
+            v[0] = q->value[0];
+            v[1] = q->value[1];
+        }
+        A[s] = v[0];
+        B[s] = v[1];
+    }
+    return B[1] != B[0] ? (A[1] - A[0]) / (B[1] - B[0]) : NAN;
+}
+
 static iso_status trades(iso_pareto *pa)
 {
     iso_problem *p = pa->p;
@@ -743,15 +778,21 @@ static iso_status trades(iso_pareto *pa)
     for (size_t i = 0; i < pa->sum.n_points; i++) pa->pt[i].trade = NAN;
     if (!m) return ISO_OK;
     (void)iso_objective_constraint_item_worst(p, pa->con, NULL, NULL, &cnt);
+    int soft = iso_objective_term_softmax(p, pa->term[0]);
+    iso_problem *c = NULL;
+    iso_status st = ISO_OK;
+    if (soft && !(c = iso_problem_copy(p, &st))) return fail(pa, st, "pareto: cannot copy the problem");
     iso_opt_sensitivity *sv = malloc(m * sizeof *sv);
     double *gx = malloc(m * sizeof *gx);
     if (!sv || !gx) {
         free(sv);
         free(gx);
+        iso_problem_destroy(c);
         return fail(pa, ISO_ERR_NOMEM, "");
     }
     double L0 = iso_problem_constraint_limit(p, pa->con);
-    iso_status st = weights(pa, p, pa->term[0]);
+    st = weights(pa, p, pa->term[0]);
+    size_t extra = 0;
     for (size_t i = 0; st == ISO_OK && i < pa->sum.n_points; i++) {
         iso_pareto_point *q = &pa->pt[i];
         if (!q->ran || q->outcome != ISO_OPT_OPTIMAL || q->duplicate || !q->x) continue;
@@ -770,10 +811,15 @@ static iso_status trades(iso_pareto *pa)
         double d = 0;
         for (size_t k = pa->con; k < pa->con + cnt; k++) d += sv[k].d_objective;
         q->trade = isfinite(A) ? d * A / f : NAN;
+        /* The multiplier's figure is 0 where the limit does not bind: no
+         * runs needed there. */
+        if (soft && q->trade != 0 && isfinite(q->trade)) q->trade = softmax_trade(pa, c, q, &extra);
     }
     if (st == ISO_OK && isfinite(L0)) st = iso_problem_update_constraint_limit(p, pa->con, L0);
+    pa->sum.evaluations += extra;
     free(sv);
     free(gx);
+    iso_problem_destroy(c);
     return st == ISO_OK ? ISO_OK : fail(pa, st, iso_problem_message(p));
 }
 

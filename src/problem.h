@@ -60,6 +60,10 @@ double iso_problem_constraint_dg_dlnlimit(const iso_problem *p, size_t i, double
  * for a worst-case term over conditions the true worst, not its soft-max.
  * ISO_ERR_INVALID for bench and callback problems. */
 iso_status iso_objective_term_worst(iso_problem *p, size_t t, double *value);
+/* 1 when objective term t is a worst case over several operating conditions
+ * (the soft-max of over_conditions), 0 otherwise (bench and callback
+ * problems included). */
+int iso_objective_term_softmax(const iso_problem *p, size_t t);
 /* After an evaluation: the largest value (SI) and g over the scalars of the
  * constraint item that scalar s belongs to (its operating conditions), and
  * their count; ISO_ERR_INVALID for bench and callback problems. */

@@ -1040,6 +1040,42 @@ static void slope(void)
     close_sweep(&s);
 }
 
+/* The slope where A is a worst-case term over operating conditions:
+ * tune-case01-robust.yaml with A = static_deflection (worst over its 4
+ * conditions: the optimizer minimises a soft-max above the true worst the
+ * front reports) and B = isolator_weight. The multipliers' figure is the
+ * soft-max's dF* / dL, 1.9 % off the reported column's central difference
+ * at 6.01 lb and 3.5 % at 12.01 lb; the slope is now a central difference
+ * of re-optimised neighbours, and agrees with the sweep's own central
+ * difference of its outer points at L (1 +- 8.3e-4). */
+static void slope_worst_case(void)
+{
+    printf("slope dA/dB, A a worst case over conditions:\n");
+    for (int k = 0; k < 2; k++) {
+        const double L = (k ? 12.01 : 6.01) * 4.4482216152605, h = 0.01 / (k ? 12.01 : 6.01);
+        iso_pareto_settings set =
+            file_settings("problems/kaman1968/tune-case01-robust.yaml", L * (1 - h), L * (1 + h), 3);
+        snprintf(set.objectives[0], sizeof set.objectives[0], "static_deflection");
+        snprintf(set.objectives[1], sizeof set.objectives[1], "isolator_weight");
+        sweep s;
+        if (open_sweep(&s, "problems/kaman1968/tune-case01-robust.yaml", &set) &&
+            tu_check(iso_pareto_run(s.pa) == ISO_OK, "worst-case slope run: %s", iso_pareto_message(s.pa))) {
+            const iso_pareto_point *a = iso_pareto_point_at(s.pa, 0), *m = iso_pareto_point_at(s.pa, 1),
+                                   *b = iso_pareto_point_at(s.pa, 2);
+            if (tu_check(a->outcome == ISO_OPT_OPTIMAL && m->outcome == ISO_OPT_OPTIMAL &&
+                             b->outcome == ISO_OPT_OPTIMAL,
+                         "worst-case slope: three optimal points")) {
+                double fd = (b->value[0] - a->value[0]) / (b->value[1] - a->value[1]);
+                printf("  at %.6g N: slope %.9g m/N, central difference of the sweep %.9g m/N\n", m->limit, m->trade,
+                       fd);
+                tu_close(m->trade, fd, 1e-4, 0, "worst-case slope at %.4g lb: against the front's central difference",
+                         m->limit / 4.4482216152605);
+            }
+        }
+        close_sweep(&s);
+    }
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1049,6 +1085,7 @@ int main(int argc, char **argv)
     table9(W);
     closed_form();
     slope();
+    slope_worst_case();
     duplicates();
     duplicate_designs();
     hypervolume_knee();
