@@ -1840,8 +1840,8 @@ typedef struct {
                                    conditions (the optimizer minimises its
                                    soft-max, not the true worst of value[0]):
                                    the central difference of the point
-                                   re-optimised at L (1 +- 1e-3) (backward
-                                   where the limit does not bind above), the
+                                   re-optimised at L (1 +- 1e-3) (one-sided
+                                   at an end of the front), the
                                    runs counted in the summary's evaluations */
 } iso_pareto_point;
 /** repaired_from of a point repaired from anchor k (0: A alone, 1: B alone). */

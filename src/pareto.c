@@ -745,30 +745,38 @@ static iso_status repair(iso_pareto *pa)
  * a central difference along the front itself: the point re-optimised from
  * its own design at L (1 +- 1e-3) (a copy of the problem, runs counted in
  * the summary's evaluations), dA/dB = (A+ - A-) / (B+ - B-) with the
- * true worst A and B of each run; where the limit does not bind at
- * L (1 + 1e-3) (an anchor's end of the front), the backward difference
- * between L (1 - 1e-3) and the point. NAN unless each run is optimal.
+ * true worst A and B of each run; at an end of the front, where the
+ * limit does not bind at L (1 + 1e-3) or L (1 - 1e-3) is not optimal
+ * (nothing feasible below), the one-sided difference between the point
+ * and the other run. NAN unless at least one run is optimal.
  * Leaves the sweep's limit where it was. */
 static double softmax_trade(iso_pareto *pa, iso_problem *c, const iso_pareto_point *q, size_t *evals)
 {
     const double h = 1e-3;
     double A[2], B[2];
+    int ok[2];
     for (int s = 0; s < 2; s++) {
         iso_opt_result r;
+        ok[s] = 0;
         if (run_at(pa, c, q->limit * (s ? 1 + h : 1 - h), q->x, &r) != ISO_OK) return NAN;
         *evals += r.evaluations;
         double v[2], gb;
-        int ok = r.outcome == ISO_OPT_OPTIMAL && values_at(pa, c, r.x, v, &gb) == ISO_OK;
+        ok[s] = r.outcome == ISO_OPT_OPTIMAL && values_at(pa, c, r.x, v, &gb) == ISO_OK &&
+                !(s && gb < -pa->set.active_tol);
         iso_opt_result_free(&r);
-        if (!ok) return NAN;
-        if (s && gb < -pa->set.active_tol) {
-            v[0] = q->value[0];
-            v[1] = q->value[1];
-        }
         A[s] = v[0];
         B[s] = v[1];
     }
-    return B[1] != B[0] ? (A[1] - A[0]) / (B[1] - B[0]) : NAN;
+    /* One side lost (the limit no longer binds above, or nothing is
+     * feasible below: the ends of the front): the point itself stands in. */
+    if (ok[0] != ok[1])
+        for (int s = 0; s < 2; s++)
+            if (!ok[s]) {
+                A[s] = q->value[0];
+                B[s] = q->value[1];
+                ok[s] = 1;
+            }
+    return ok[0] && ok[1] && B[1] != B[0] ? (A[1] - A[0]) / (B[1] - B[0]) : NAN;
 }
 
 static iso_status trades(iso_pareto *pa)
