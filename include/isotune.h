@@ -2345,9 +2345,10 @@ typedef struct {
      *  (eta_omega in rad/s); 0 (default): they are left out, which can only
      *  lower the damping (conservative). */
     double eta_omega;
-    /** A mode is a regressing-lag mode when 0 < Im lambda < Omega and its
-     *  lag coordinates hold at least lag_share of its kinetic norm; default
-     *  0.2. */
+    /** A mode is a regressing-lag mode when 0 < Im lambda < max(Omega,
+     *  w_zeta) (w_zeta = nu Omega, the rotating lag frequency at that speed)
+     *  and its lag coordinates hold at least lag_share of its kinetic norm;
+     *  default 0.2. None: lag_zeta is NaN. */
     double lag_share;
 } iso_resonance_settings;
 
@@ -2410,7 +2411,9 @@ iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re
 /** A rotor-speed sweep: points, unstable ranges, the operating range. */
 typedef struct {
     size_t n_points;
-    iso_resonance_point *points;      /**< n_points, ascending omega */
+    /** n_points, ascending omega: the sweep's evenly spaced speeds and the
+     *  operating range's speeds (41, or the operating speed) inside it */
+    iso_resonance_point *points;
     size_t n_ranges;                  /**< unstable ranges (at most MAX) */
     int ranges_truncated;             /**< more ranges than kept */
     double range_lo[ISO_RESONANCE_MAX_RANGES], range_hi[ISO_RESONANCE_MAX_RANGES]; /**< rad/s */
@@ -2420,7 +2423,8 @@ typedef struct {
     double range_peak_omega[ISO_RESONANCE_MAX_RANGES]; /**< where, rad/s */
     double operating_omega;           /**< rad/s */
     double operating_lo, operating_hi; /**< the operating range, rad/s */
-    int unstable_in_operating;        /**< a range meets the operating range */
+    int unstable_in_operating;        /**< a range meets the operating range,
+                                           or an operating speed is unstable */
     /** The least regressing-lag damping ratio over the operating range and
      *  where (rad/s), with its mode's frequency (rad/s); NaN if none. */
     double operating_lag_zeta, operating_lag_zeta_omega, operating_lag_freq;
@@ -2429,6 +2433,10 @@ typedef struct {
      *  range's index (-1: none). */
     double margin_omega;
     long margin_range;
+    /** 1: that range's edge toward the operating range is the sweep's end
+     *  (an operating range outside the sweep), so margin_omega is only an
+     *  upper bound: the range may reach nearer outside the sweep */
+    int margin_upper_bound;
     double lag_nu;                    /**< nu at the operating speed (per rev) */
     int ground;                       /**< landing gear given */
     double eta_omega;                 /**< the setting used (see settings) */

@@ -107,6 +107,7 @@ iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_
     ADD(op, "margin_rad_per_s", isfinite(r->margin_omega) ? NUM(r->margin_omega) : NULL);
     ADD(op, "margin_fraction", isfinite(r->margin_omega) ? NUM(r->margin_omega / W) : NULL);
     ADD(op, "nearest_range", r->margin_range >= 0 ? INT64(r->margin_range) : NULL);
+    ADD(op, "margin_is_upper_bound", BOOL(r->margin_upper_bound));
     ADD(o, "operating", op);
     json_object *pts = ARR();
     for (size_t i = 0; i < r->n_points; i++) {
@@ -152,7 +153,7 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
     else
         fprintf(out, "left out (viscous damping only)\n");
     fprintf(out, "  sweep %.6g to %.6g rpm (%.3g to %.3g x operating), %zu points; unstable where "
-                 "max Re(lambda) > %.3g |lambda|\n",
+                 "a mode has Re(lambda) > %.3g |lambda|\n",
             s->from * W / rpm, s->to * W / rpm, s->from, s->to, s->points, s->growth_tol);
     fprintf(out, "\nUnstable rotor-speed ranges (edges to %.2g rpm):\n", s->edge_tol * W / rpm);
     if (!r->n_ranges) fprintf(out, "  none in the sweep\n");
@@ -163,17 +164,25 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
                 r->range_peak[k], r->range_peak_omega[k] / rpm);
     if (r->ranges_truncated) fprintf(out, "  (more ranges than %d; the rest not listed)\n", ISO_RESONANCE_MAX_RANGES);
     fprintf(out, "\nOperating range:\n");
-    fprintf(out, "  %s\n", r->unstable_in_operating ? "UNSTABLE: an unstable range meets the operating range"
-                                                      : "stable");
+    if (!r->unstable_in_operating)
+        fprintf(out, "  stable\n");
+    else if (r->margin_range >= 0)
+        fprintf(out, "  UNSTABLE: unstable range %ld (%.6g to %.6g rpm) meets the operating range\n",
+                r->margin_range + 1, r->range_lo[r->margin_range] / rpm, r->range_hi[r->margin_range] / rpm);
+    else
+        fprintf(out, "  UNSTABLE: an operating speed outside the listed ranges is unstable\n");
     if (isfinite(r->operating_lag_zeta))
         fprintf(out, "  least regressing-lag damping ratio %.4g at %.6g rpm (mode at %.4g Hz)\n",
                 r->operating_lag_zeta, r->operating_lag_zeta_omega / rpm, r->operating_lag_freq / ISO_HZ);
     else
         fprintf(out, "  no regressing-lag mode found\n");
-    if (r->margin_range >= 0 && !r->unstable_in_operating)
-        fprintf(out, "  margin to the nearest unstable range: %.6g rpm (%.1f %% of the operating speed)\n",
-                r->margin_omega / rpm, 100 * r->margin_omega / W);
-    else if (r->margin_range < 0)
+    if (r->unstable_in_operating)
+        fprintf(out, "  margin: none (0 rpm)\n");
+    else if (r->margin_range >= 0)
+        fprintf(out, "  margin to the nearest unstable range: %s%.6g rpm (%.1f %% of the operating speed)%s\n",
+                r->margin_upper_bound ? "at most " : "", r->margin_omega / rpm, 100 * r->margin_omega / W,
+                r->margin_upper_bound ? ": that range reaches the sweep's end toward the operating range" : "");
+    else
         fprintf(out, "  margin: no unstable range in the sweep\n");
     return ferror(out) ? ISO_ERR_IO : ISO_OK;
 }

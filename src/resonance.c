@@ -481,7 +481,13 @@ iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re
     pt->omega = omega;
     pt->max_re = -INFINITY;
     pt->lag_zeta = pt->lag_freq = pt->lag_share = NAN;
-    double best_share = -1, bs_zeta = NAN, bs_freq = NAN;
+    /* The regressing lag, uncoupled, is at |Omega - w_zeta| and the
+     * progressing at Omega + w_zeta (w_zeta = nu Omega at this speed):
+     * max(Omega, w_zeta) separates them for any nu (a stiff in-plane rotor,
+     * nu > 1 at this speed, has its regressing lag at (nu - 1) Omega, which is
+     * above Omega when nu > 2: the window Im < Omega missed it). */
+    double wz2 = (d->lag_stiffness + d->hinge_offset * S * W2) / d->inertia;
+    double lag_hi = fmax(omega, sqrt(fmax(wz2, 0)));
     for (size_t j = 0; j < N2; j++) {
         double re = r->wr[j], im = r->wi[j], mag = hypot(re, im);
         if (mag <= zero) {
@@ -494,23 +500,20 @@ iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re
         }
         /* any mode: the test is relative to each mode's own |lambda| */
         if (re > r->set.growth_tol * mag) pt->unstable = 1;
-        /* the regressing-lag candidates: 0 < Im lambda < Omega (one of each
-         * conjugate pair: dgeev puts Im > 0 first) */
-        if (!(im > zero && im < omega)) continue;
+        /* the regressing-lag candidates: 0 < Im lambda < max(Omega, w_zeta)
+         * (one of each conjugate pair: dgeev puts Im > 0 first) */
+        if (!(im > zero && im < lag_hi)) continue;
         double sh = lag_share(r, r->VR + N2 * j, r->VR + N2 * (j + 1));
         double z = -re / mag;
-        if (sh > best_share) best_share = sh, bs_zeta = z, bs_freq = im;
         if (sh >= r->set.lag_share && !(z >= pt->lag_zeta)) {
             pt->lag_zeta = z;
             pt->lag_freq = im;
             pt->lag_share = sh;
         }
     }
-    if (isnan(pt->lag_zeta) && best_share > 0) {
-        pt->lag_zeta = bs_zeta;
-        pt->lag_freq = bs_freq;
-        pt->lag_share = best_share;
-    }
+    /* No fallback: a mode below lag_share is a structural mode, and its
+     * damping is not the lag's (the mode of the largest share, however small,
+     * was reported: a gear mode of share 0.000 as the regressing lag). */
     if (pt->max_re == -INFINITY) pt->max_re = NAN;
     return ISO_OK;
 }
@@ -541,6 +544,12 @@ static iso_status edge(iso_resonance *r, double stable, double unstable, double 
 
 #define OP_POINTS 41
 
+/* The operating range's q-th speed of nop. */
+static double op_speed(double lo, double hi, size_t nop, size_t q)
+{
+    return nop == 1 ? lo : lo + (hi - lo) * (double)q / (double)(nop - 1);
+}
+
 iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonance_result *out)
 {
     if (!out) return ISO_ERR_INVALID;
@@ -554,68 +563,90 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
     const iso_resonance_def *d = &r->def;
     double W = c->rotor_omega;
     size_t P = s->points;
-    out->points = iso_calloc(P, sizeof *out->points);
+    out->operating_omega = W;
+    out->operating_lo = c->speed_range[0] > 0 ? c->speed_range[0] : W;
+    out->operating_hi = c->speed_range[1] > 0 ? c->speed_range[1] : W;
+    double lo = out->operating_lo, hi = out->operating_hi;
+    size_t nop = hi > lo ? OP_POINTS : 1;
+    /* The sweep's points and the operating range's inside the sweep, merged
+     * in ascending order: an unstable operating speed is then in a listed
+     * range (a band narrower than the sweep's spacing around the operating
+     * speed was reported unstable with no range and "no unstable range in
+     * the sweep"). */
+    out->points = iso_calloc(P + nop, sizeof *out->points);
     if (!out->points) {
         iso_fmt(r->msg, sizeof r->msg, "out of memory");
         return ISO_ERR_NOMEM;
     }
-    out->n_points = P;
-    out->operating_omega = W;
-    out->operating_lo = c->speed_range[0] > 0 ? c->speed_range[0] : W;
-    out->operating_hi = c->speed_range[1] > 0 ? c->speed_range[1] : W;
     out->margin_range = -1;
     out->margin_omega = INFINITY;
     out->operating_lag_zeta = out->operating_lag_zeta_omega = out->operating_lag_freq = NAN;
     double S = d->blade_mass * d->cg_from_hinge;
     out->lag_nu = sqrt((d->lag_stiffness + d->hinge_offset * S * W * W) / (d->inertia * W * W));
     out->eta_omega = s->eta_omega;
+    double w_first = W * s->from, w_last = W * s->to;
     iso_status st;
+    size_t n = 0, q = 0;
     for (size_t i = 0; i < P; i++) {
-        double w = W * (s->from + (s->to - s->from) * (double)i / (double)(P - 1));
-        if ((st = iso_resonance_eigen(r, w, NULL, NULL, &out->points[i])) != ISO_OK) return st;
+        double w = i == P - 1 ? w_last : W * (s->from + (s->to - s->from) * (double)i / (double)(P - 1));
+        /* operating speeds strictly between the previous sweep point and this one */
+        for (; q < nop; q++) {
+            double wo = op_speed(lo, hi, nop, q);
+            if (wo >= w * (1 - 1e-12)) break;
+            if (wo <= w_first) continue;
+            if ((st = iso_resonance_eigen(r, wo, NULL, NULL, &out->points[n])) != ISO_OK) return st;
+            n++;
+        }
+        /* an operating speed on the sweep point: the same speed once */
+        while (q < nop && fabs(op_speed(lo, hi, nop, q) - w) <= 1e-12 * w) q++;
+        if ((st = iso_resonance_eigen(r, w, NULL, NULL, &out->points[n])) != ISO_OK) return st;
+        n++;
     }
+    out->n_points = n;
     /* Unstable ranges: runs of unstable points, edges by bisection. */
     double tol = s->edge_tol * W;
-    for (size_t i = 0; i < P;) {
-        if (!out->points[i].unstable) {
+    const iso_resonance_point *pts = out->points;
+    for (size_t i = 0; i < n;) {
+        if (!pts[i].unstable) {
             i++;
             continue;
         }
         size_t j = i;
-        while (j + 1 < P && out->points[j + 1].unstable) j++;
+        while (j + 1 < n && pts[j + 1].unstable) j++;
         if (out->n_ranges == ISO_RESONANCE_MAX_RANGES) {
             out->ranges_truncated = 1;
             break;
         }
         size_t k = out->n_ranges++;
         double peak = -INFINITY, at = NAN;
-        for (size_t q = i; q <= j; q++)
-            if (out->points[q].max_re > peak) peak = out->points[q].max_re, at = out->points[q].omega;
+        for (size_t m = i; m <= j; m++)
+            if (pts[m].max_re > peak) peak = pts[m].max_re, at = pts[m].omega;
         out->range_peak[k] = peak;
         out->range_peak_omega[k] = at;
         if (i == 0) {
-            out->range_lo[k] = out->points[0].omega;
+            out->range_lo[k] = pts[0].omega;
             out->range_lo_open[k] = 1;
-        } else if ((st = edge(r, out->points[i - 1].omega, out->points[i].omega, tol, &out->range_lo[k])) != ISO_OK)
+        } else if ((st = edge(r, pts[i - 1].omega, pts[i].omega, tol, &out->range_lo[k])) != ISO_OK)
             return st;
-        if (j == P - 1) {
-            out->range_hi[k] = out->points[P - 1].omega;
+        if (j == n - 1) {
+            out->range_hi[k] = pts[n - 1].omega;
             out->range_hi_open[k] = 1;
-        } else if ((st = edge(r, out->points[j + 1].omega, out->points[j].omega, tol, &out->range_hi[k])) != ISO_OK)
+        } else if ((st = edge(r, pts[j + 1].omega, pts[j].omega, tol, &out->range_hi[k])) != ISO_OK)
             return st;
         i = j + 1;
     }
-    /* The operating range: least lag damping, unstable there, margin. */
-    double lo = out->operating_lo, hi = out->operating_hi;
-    size_t nop = hi > lo ? OP_POINTS : 1;
-    for (size_t q = 0; q < nop + P; q++) {
+    /* The operating range: least lag damping, unstable there, margin. Its
+     * speeds inside the sweep are among the points; those outside are
+     * solved here. */
+    for (size_t m = 0; m < n + nop; m++) {
         iso_resonance_point p;
-        if (q < nop) {
-            double w = nop == 1 ? lo : lo + (hi - lo) * (double)q / (double)(nop - 1);
-            if ((st = iso_resonance_eigen(r, w, NULL, NULL, &p)) != ISO_OK) return st;
+        if (m < n) {
+            p = pts[m];
+            if (p.omega < lo * (1 - 1e-12) || p.omega > hi * (1 + 1e-12)) continue;
         } else {
-            p = out->points[q - nop];
-            if (p.omega < lo || p.omega > hi) continue;
+            double w = op_speed(lo, hi, nop, m - n);
+            if (w >= w_first && w <= w_last) continue;
+            if ((st = iso_resonance_eigen(r, w, NULL, NULL, &p)) != ISO_OK) return st;
         }
         if (p.unstable) out->unstable_in_operating = 1;
         if (!isnan(p.lag_zeta) && !(p.lag_zeta >= out->operating_lag_zeta)) {
@@ -625,13 +656,30 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
         }
     }
     for (size_t k = 0; k < out->n_ranges; k++) {
-        double dist = out->range_hi[k] < lo ? lo - out->range_hi[k]
-                      : out->range_lo[k] > hi ? out->range_lo[k] - hi
-                                              : 0;
+        int below = out->range_hi[k] < lo, above = out->range_lo[k] > hi;
+        double dist = below ? lo - out->range_hi[k] : above ? out->range_lo[k] - hi : 0;
         if (dist == 0) out->unstable_in_operating = 1;
-        if (dist < out->margin_omega) out->margin_omega = dist, out->margin_range = (long)k;
+        if (dist < out->margin_omega) {
+            out->margin_omega = dist, out->margin_range = (long)k;
+            /* the range's edge toward the operating range is the sweep's end
+             * (an operating range outside the sweep): the range may reach
+             * nearer, so the distance is only an upper bound */
+            out->margin_upper_bound = (below && out->range_hi_open[k]) || (above && out->range_lo_open[k]);
+        }
     }
-    if (out->unstable_in_operating) out->margin_omega = 0;
+    if (out->unstable_in_operating) {
+        out->margin_omega = 0;
+        out->margin_upper_bound = 0;
+        /* the range that meets the operating range, if one is listed (none:
+         * the unstable operating speed is outside the sweep, or past the
+         * 16 listed ranges) */
+        out->margin_range = -1;
+        for (size_t k = 0; k < out->n_ranges; k++)
+            if (!(out->range_hi[k] < lo) && !(out->range_lo[k] > hi)) {
+                out->margin_range = (long)k;
+                break;
+            }
+    }
     out->ground = r->n_gear > 0;
     return ISO_OK;
 }
