@@ -787,6 +787,127 @@ static void test_model_growth(void)
     free(text);
 }
 
+/* The review's checks (2026-12-24).
+ *  a. A stiff in-plane rotor (nu = 2.5 at the speed, lag spring): uncoupled
+ *     (G_h = 0) the regressing lag is exactly -C/2I + i (w_d - Omega), above
+ *     Omega; it is the one reported, and the hub mode (lag share 0) is never
+ *     reported as the lag (it was, through the largest-share fallback).
+ *  b. The margin to a range whose near edge is the sweep's end is an upper
+ *     bound, and flagged; with the edge found it is exact (the quartic's).
+ *  c. A band around the operating speed between two stable sweep points:
+ *     the operating speed is merged into the points, so the band is a listed
+ *     range with the quartic's edges. */
+static void quartic_edges(const iso_resonance_def *d, double Mh, double Kh, double Wc, double edges[2])
+{
+    for (int side = 0; side < 2; side++) {
+        double in = Wc, out = side ? 1.5 * Wc : 0.3 * Wc;
+        for (int it = 0; it < 200 && fabs(in - out) > 1e-12 * Wc; it++) {
+            double mid = 0.5 * (in + out);
+            if (quartic_max_re(d, Mh, Kh, 0, mid) > 1e-9 * mid)
+                in = mid;
+            else
+                out = mid;
+        }
+        edges[side] = 0.5 * (in + out);
+    }
+}
+
+static void test_review(void)
+{
+    /* a. stiff in-plane, uncoupled */
+    iso_resonance_def d = rotor();
+    double W = 30, nu = 2.5;
+    d.lag_damping = 400;
+    d.lag_stiffness = d.inertia * nu * nu * W * W - d.hinge_offset * d.blade_mass * d.cg_from_hinge * W * W;
+    double Mh = 3000, wh = 2 * PI * 3, Kh = Mh * wh * wh, Ch = 2 * 0.3 * Mh * wh;
+    double M[4], K[4], C[4], Gh[4] = {0, 0, 0, 0};
+    hub2(Mh, Kh, Ch, M, K, C, Gh);
+    memset(Gh, 0, sizeof Gh);
+    iso_resonance *r = iso_resonance_create();
+    iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    iso_resonance_point pt;
+    st = st == ISO_OK ? iso_resonance_eigen(r, W, NULL, NULL, &pt) : st;
+    double a = d.lag_damping / (2 * d.inertia), wd = sqrt(nu * nu * W * W - a * a);
+    double want_f = wd - W, want_z = a / hypot(a, want_f);
+    tu_check(st == ISO_OK, "stiff in-plane rotor: eigen: %s", iso_resonance_message(r));
+    tu_close(pt.lag_freq, want_f, 1e-12, 0, "stiff in-plane rotor (nu = 2.5): regressing lag at w_d - Omega (rad/s)");
+    tu_close(pt.lag_zeta, want_z, 1e-12, 0, "stiff in-plane rotor: its damping ratio (C/2I)/|lambda|");
+    tu_close(pt.lag_share, 1, 0, 1e-12, "stiff in-plane rotor: its lag share");
+    /* coupled weakly (the hub at 0.3 damping, zeta 0.3 must not appear) */
+    Gh[0] = Gh[3] = 1;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    st = st == ISO_OK ? iso_resonance_eigen(r, W, NULL, NULL, &pt) : st;
+    tu_check(st == ISO_OK && pt.lag_share >= 0.2 && fabs(pt.lag_freq - want_f) < 0.05 * want_f,
+             "stiff in-plane rotor, coupled: the lag mode near %g rad/s with share >= 0.2 (got %g rad/s, share %g, "
+             "zeta %g)", want_f, pt.lag_freq, pt.lag_share, pt.lag_zeta);
+    /* a hub alone in the window with no lag mode there: none reported */
+    d = rotor();
+    d.lag_stiffness = d.inertia * 9 * W * W; /* nu > 3: the lag at (nu - 1) W and (nu + 1) W */
+    memset(Gh, 0, sizeof Gh);
+    iso_resonance_settings set;
+    iso_resonance_settings_default(&set);
+    set.lag_share = 0.2;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &set);
+    st = st == ISO_OK ? iso_resonance_eigen(r, W, NULL, NULL, &pt) : st;
+    double wz = sqrt((d.lag_stiffness + d.hinge_offset * d.blade_mass * d.cg_from_hinge * W * W) / d.inertia);
+    tu_close(pt.lag_freq, wz - W, 1e-12, 0, "nu > 3, uncoupled: the regressing lag at w_zeta - Omega (rad/s)");
+    tu_check(st == ISO_OK && pt.lag_share > 0.999,
+             "nu > 3: the hub mode (share 0, zeta 0.3) is not the lag (got share %g, zeta %g)", pt.lag_share,
+             pt.lag_zeta);
+
+    /* b, c: the isotropic undamped band of test_isotropic */
+    d = rotor();
+    Mh = 3000, wh = 2 * PI * 3, Kh = Mh * wh * wh;
+    hub2(Mh, Kh, 0, M, K, C, Gh);
+    nu = sqrt(d.hinge_offset * d.blade_mass * d.cg_from_hinge / d.inertia);
+    double Wc = wh / (1 - nu), edges[2];
+    quartic_edges(&d, Mh, Kh, Wc, edges);
+    iso_case c;
+    memset(&c, 0, sizeof c);
+    c.blades = d.blades;
+    c.rotor_omega = 0.5 * edges[0]; /* operating below the band */
+    iso_resonance_result res;
+    /* the sweep starts inside the band: its start is an open edge */
+    set.from = 0.5 * (edges[0] + edges[1]) / c.rotor_omega;
+    set.to = 1.05 * edges[1] / c.rotor_omega;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &set);
+    st = st == ISO_OK ? iso_resonance_sweep(r, &c, &res) : st;
+    tu_check(st == ISO_OK && res.n_ranges == 1 && res.range_lo_open[0] && !res.unstable_in_operating,
+             "sweep from inside the band: one range open at the sweep's start (%zu, %d)", res.n_ranges,
+             res.n_ranges ? res.range_lo_open[0] : -1);
+    tu_check(res.margin_upper_bound == 1, "margin to a range open toward the operating speed: flagged as an upper "
+             "bound (flag %d, margin %g rad/s, true %g)", res.margin_upper_bound, res.margin_omega,
+             edges[0] - c.rotor_omega);
+    tu_close(res.margin_omega, set.from * c.rotor_omega - c.rotor_omega, 1e-12, 0,
+             "margin (upper bound) = the sweep's start - the operating speed (rad/s)");
+    iso_resonance_result_free(&res);
+    set.from = 0.3;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &set);
+    st = st == ISO_OK ? iso_resonance_sweep(r, &c, &res) : st;
+    tu_check(st == ISO_OK && res.n_ranges == 1 && res.margin_upper_bound == 0,
+             "sweep through the band's lower edge: the margin is exact (ranges %zu, flag %d)", res.n_ranges,
+             res.margin_upper_bound);
+    tu_close(res.margin_omega, edges[0] - c.rotor_omega, 2e-7, 0, "margin against the quartic's lower edge (rad/s)");
+    iso_resonance_result_free(&res);
+    /* c: the operating speed inside the band, both sweep points stable */
+    c.rotor_omega = Wc;
+    set.from = 0.5 * edges[0] / Wc;
+    set.to = 1.5 * edges[1] / Wc;
+    set.points = 2;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &set);
+    st = st == ISO_OK ? iso_resonance_sweep(r, &c, &res) : st;
+    tu_check(st == ISO_OK && res.unstable_in_operating && res.n_ranges == 1 && res.margin_range == 0,
+             "band between two stable sweep points around the operating speed: listed (unstable %d, ranges %zu, "
+             "nearest %ld)", res.unstable_in_operating, res.n_ranges, res.margin_range);
+    if (res.n_ranges == 1) {
+        tu_close(res.range_lo[0], edges[0], 2e-7, 0, "merged band: lower edge against the quartic's (rad/s)");
+        tu_close(res.range_hi[0], edges[1], 2e-7, 0, "merged band: upper edge against the quartic's (rad/s)");
+    }
+    tu_check(res.n_points == 3, "2 sweep points and the operating speed: 3 points (got %zu)", res.n_points);
+    iso_resonance_result_free(&res);
+    iso_resonance_destroy(r);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -799,5 +920,6 @@ int main(int argc, char **argv)
     test_example();
     test_nomem();
     test_model_growth();
+    test_review();
     return tu_done();
 }
