@@ -306,6 +306,15 @@ iso_status iso_resonance_setup(iso_resonance *r, const iso_model *mdl, const iso
     }
     iso_status st = begin(r, def, s);
     if (st != ISO_OK) return st;
+    /* the blades are in the upper body (dpotrf only refuses an upper body
+     * lighter than about N m_b (m_b b^2 / I) / 2) */
+    if (mdl->def.upper.mass < def->blades * def->blade_mass * (1 - 1e-12)) {
+        iso_fmt(r->msg, sizeof r->msg,
+                "resonance: the blades' mass N m_b = %g kg is more than the upper body's, %g kg, which must "
+                "include it",
+                def->blades * def->blade_mass, mdl->def.upper.mass);
+        return ISO_ERR_INVALID;
+    }
     size_t n = mdl->n;
     if ((st = workspace(r, n)) != ISO_OK) return st;
     memcpy(r->Ms, mdl->M, n * n * sizeof *r->Ms);

@@ -4,6 +4,7 @@
  * and dampers in x, y and z. The refusals that need both (at least 3 blades,
  * a blade and not only a lag frequency) come after the whole spec. */
 #include "spec_internal.h"
+#include "spec_units.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -116,6 +117,21 @@ void spec_resonance_check(spec_ctx *c, ynode *root)
                    "lag coordinates hold for an isotropic rotor of 3 or more blades",
                    gear ? "landing_gear" : r->damper_given ? "rotor.blade.lag_damper" : "rotor.blade.lag_stiffness",
                    c->sp->cas.blades);
+    }
+    /* The blades' mass is part of the upper body (only their motion relative
+     * to the hub is added). The coupled mass matrix stays positive definite
+     * down to an upper body of about N m_b (m_b b^2 / I) / 2, so dpotrf alone
+     * let a model without its blades through (docs/resonance.md said it was
+     * refused). */
+    double mu = c->sp->def.upper.mass, nm = c->sp->cas.blades * r->def.blade_mass;
+    if (mu < nm * (1 - 1e-12)) {
+        ynode *vm = bl && bl->type == YN_MAP ? ymap_get(bl, "mass") : NULL;
+        char q0[96], q1[96];
+        SPEC_FAILK(c, vm ? vm : bl, "rotor.blade.mass",
+                   "the blades (%d x mass = %s) are heavier than the upper body (%s), which must include them "
+                   "(rotor + transmission)",
+                   c->sp->cas.blades, spec_fmt_qty(c, SU_MASS, nm, q0, sizeof q0),
+                   spec_fmt_qty(c, SU_MASS, mu, q1, sizeof q1));
     }
 }
 

@@ -3,7 +3,8 @@
 # numpy model written from docs/physics.md against solve, modes, sweep and
 # transient on the hand-written specs of tests/data/phys (inclined bars,
 # products of inertia, far hub and response point, dual bars, 3-8
-# isolators, mixed units, 3-7 blades). Skipped (77) without a Python that
+# isolators, mixed units, 3-7 blades), and the ground-resonance check on
+# tests/data/resonance (tools/indep_resonance.py). Skipped (77) without a Python that
 # has numpy, scipy and PyYAML.
 BIN=$1
 SRC=$2
@@ -37,5 +38,16 @@ for f in "$SRC"/tests/data/phys/*.yaml; do
         fi
     done
 done
+# ground resonance (tools/indep_resonance.py): the cyclic equations from a
+# one-blade Lagrangian, and the Floquet exponents of N individual blades in
+# the rotating frame, against isotune resonance's max Re lambda at each point
+for f in "$SRC"/examples/ground-resonance.yaml "$SRC"/tests/data/resonance/*.yaml; do
+    if "$PY" "$SRC/tools/indep_resonance.py" --check "$BIN" "$f"; then pass=$((pass + 1)); else fail=$((fail + 1)); fi
+done
+if "$PY" "$SRC/tools/indep_resonance.py" --check "$BIN" "$SRC/tests/data/resonance/dual_bars_gear.yaml" --eta-hz 20; then
+    pass=$((pass + 1))
+else
+    fail=$((fail + 1))
+fi
 echo "$pass passed, $fail failed"
 [ "$fail" = 0 ]

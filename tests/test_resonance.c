@@ -908,6 +908,86 @@ static void test_review(void)
     iso_resonance_destroy(r);
 }
 
+/* The same aircraft in imperial (examples/ground-resonance.yaml) and in SI
+ * (tests/data/resonance/ground-resonance-si.yaml, every value converted):
+ * the eigenvalues agree to 1e-12 of the largest at five speeds, and the
+ * sweep's figures too. Then the blades heavier than the upper body: refused
+ * by the library (dpotrf would have taken it). */
+static int load_model(const char *rel, iso_spec **sp, iso_model **m)
+{
+    char *text = tu_read_file(tu_path(rel));
+    *sp = iso_spec_create();
+    *m = iso_model_create();
+    iso_status st = text ? iso_spec_load_string(*sp, text, strlen(text), rel, NULL) : ISO_ERR_IO;
+    st = st == ISO_OK ? iso_model_build(*m, iso_spec_model_def(*sp)) : st;
+    tu_check(st == ISO_OK, "%s loads and builds: %s", rel, iso_spec_message(*sp));
+    free(text);
+    return st == ISO_OK;
+}
+
+static void test_units_and_mass(void)
+{
+    iso_spec *sp[2];
+    iso_model *m[2];
+    int ok = load_model("examples/ground-resonance.yaml", &sp[0], &m[0]);
+    ok &= load_model("tests/data/resonance/ground-resonance-si.yaml", &sp[1], &m[1]);
+    iso_resonance *r[2] = {iso_resonance_create(), iso_resonance_create()};
+    iso_resonance_result res[2];
+    memset(res, 0, sizeof res);
+    for (int k = 0; ok && k < 2; k++) {
+        iso_resonance_settings set;
+        iso_resonance_settings_default(&set);
+        set.to = 2.5;
+        set.points = 61;
+        iso_status st = iso_resonance_setup(r[k], m[k], &iso_spec_resonance_section(sp[k])->def, &set);
+        st = st == ISO_OK ? iso_resonance_sweep(r[k], iso_spec_case(sp[k]), &res[k]) : st;
+        tu_check(st == ISO_OK, "units %d: sweep: %s", k, iso_resonance_message(r[k]));
+        ok &= st == ISO_OK;
+    }
+    if (ok) {
+        size_t N2 = 2 * iso_resonance_size(r[0]);
+        double re[2][64], im[2][64], worst = 0;
+        const double fr[] = {0.3, 0.9, 1.0, 1.8, 2.4};
+        for (size_t q = 0; q < 5 && N2 <= 64; q++) {
+            double W = fr[q] * iso_spec_case(sp[0])->rotor_omega, big = 0;
+            for (int k = 0; k < 2; k++) iso_resonance_eigen(r[k], W, re[k], im[k], NULL);
+            for (size_t j = 0; j < N2; j++) big = fmax(big, hypot(re[0][j], im[0][j]));
+            /* the same eigenvalues (nearest of the other set) */
+            for (size_t j = 0; j < N2; j++) {
+                double e = INFINITY;
+                for (size_t i = 0; i < N2; i++) e = fmin(e, hypot(re[0][j] - re[1][i], im[0][j] - im[1][i]));
+                worst = fmax(worst, e / big);
+            }
+        }
+        tu_check(worst <= 1e-12, "imperial and SI: eigenvalues agree to %.3g of max|lambda| (expected <= 1e-12)",
+                 worst);
+        printf("INFO: imperial and SI eigenvalues agree to %.3g of max|lambda|\n", worst);
+        tu_check(res[0].n_ranges == 1 && res[1].n_ranges == 1, "imperial and SI: one range each (%zu, %zu)",
+                 res[0].n_ranges, res[1].n_ranges);
+        tu_close(res[1].range_lo[0], res[0].range_lo[0], 1e-12, 0, "SI against imperial: the range's lower edge");
+        tu_close(res[1].operating_lag_zeta, res[0].operating_lag_zeta, 1e-12, 0,
+                 "SI against imperial: least regressing-lag damping ratio");
+        tu_close(res[1].range_peak[0], res[0].range_peak[0], 1e-12, 0, "SI against imperial: peak growth (1/s)");
+        /* blades heavier than the upper body */
+        iso_resonance_def d = iso_spec_resonance_section(sp[1])->def;
+        d.blade_mass = 1.01 * iso_spec_model_def(sp[1])->upper.mass / d.blades;
+        d.inertia = 10 * d.blade_mass * d.cg_from_hinge * d.cg_from_hinge;
+        iso_status st = iso_resonance_setup(r[1], m[1], &d, NULL);
+        tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r[1]), "upper body"),
+                 "blades 1 %% heavier than the upper body: refused (status %d: %s)", (int)st,
+                 iso_resonance_message(r[1]));
+        d.blade_mass = 0.99 * iso_spec_model_def(sp[1])->upper.mass / d.blades;
+        st = iso_resonance_setup(r[1], m[1], &d, NULL);
+        tu_check(st == ISO_OK, "blades 1 %% lighter than the upper body: set up (%s)", iso_resonance_message(r[1]));
+    }
+    for (int k = 0; k < 2; k++) {
+        iso_resonance_result_free(&res[k]);
+        iso_resonance_destroy(r[k]);
+        iso_model_destroy(m[k]);
+        iso_spec_destroy(sp[k]);
+    }
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -921,5 +1001,6 @@ int main(int argc, char **argv)
     test_nomem();
     test_model_growth();
     test_review();
+    test_units_and_mass();
     return tu_done();
 }

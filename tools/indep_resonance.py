@@ -151,7 +151,65 @@ class Rotor:
         return np.log(np.abs(mu)) / T
 
 
+def check(binary, spec, rpm_lo, rpm_hi, points, floquet_every, tol, eta_hz=None):
+    """isotune resonance --json against both methods; 0 when every point agrees."""
+    import json
+    import subprocess
+    cmd = [binary, 'resonance', spec, '--json', '--from', '%r rpm' % rpm_lo, '--to', '%r rpm' % rpm_hi,
+           '--points', str(points)]
+    if eta_hz:
+        cmd += ['--eta-frequency', repr(eta_hz)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if not p.stdout:
+        print('FAIL %s: isotune gave no output (exit %d): %s' % (spec, p.returncode, p.stderr.strip()))
+        return 1
+    d = json.loads(p.stdout)
+    r = Rotor(spec, eta_hz)
+    bad = 0
+    worst_m = worst_f = 0.0
+    for i, pt in enumerate(d['points']):
+        W = pt['rotor_speed_rad_per_s']
+        lam = r.mbc(W)
+        big = np.max(np.abs(lam))
+        keep = lam[np.abs(lam) > 1e-7 * big]
+        mb = np.max(keep.real)
+        e = abs(pt['max_real_per_s'] - mb) / big
+        worst_m = max(worst_m, e)
+        unstable = bool(np.any(keep.real > 1e-9 * np.abs(keep)))
+        if e > tol or unstable != pt['unstable']:
+            bad += 1
+            print('FAIL %s at %.6g rad/s: max Re %.12g, mbc %.12g (%.2g of max|lambda|), unstable %s/%s'
+                  % (spec, W, pt['max_real_per_s'], mb, e, pt['unstable'], unstable))
+        if floquet_every and i % floquet_every == 0:
+            fl = np.max(r.floquet(W))
+            # the Floquet set also holds the collective (and differential)
+            # lag modes, at -C/2I: compare max(isotune, that)
+            want = max(pt['max_real_per_s'], -r.Cz / (2 * r.I))
+            if r.Cz == 0 or 'landing_gear' not in r.m.spec.y:
+                want = max(want, 0.0)
+            ef = abs(fl - want) / big
+            worst_f = max(worst_f, ef)
+            if ef > 100 * tol:
+                bad += 1
+                print('FAIL %s at %.6g rad/s: Floquet max Re %.12g, isotune %.12g (%.2g of max|lambda|)'
+                      % (spec, W, fl, want, ef))
+    print('%s %s: %d points, isotune - mbc <= %.2g, - Floquet <= %.2g (of max|lambda|), %d ranges'
+          % ('ok' if not bad else 'FAIL', spec, len(d['points']), worst_m, worst_f, len(d['unstable_ranges'])))
+    return 1 if bad else 0
+
+
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] == '--check':
+        ap = argparse.ArgumentParser()
+        ap.add_argument('--check', required=True, help='the isotune binary')
+        ap.add_argument('spec')
+        ap.add_argument('--range', type=float, nargs=2, default=(100, 1400), help='rpm')
+        ap.add_argument('--points', type=int, default=27)
+        ap.add_argument('--floquet-every', type=int, default=4)
+        ap.add_argument('--tol', type=float, default=1e-10)
+        ap.add_argument('--eta-hz', type=float)
+        a = ap.parse_args()
+        sys.exit(check(a.check, a.spec, a.range[0], a.range[1], a.points, a.floquet_every, a.tol, a.eta_hz))
     ap = argparse.ArgumentParser()
     ap.add_argument('spec')
     ap.add_argument('--rpm', type=float, nargs='+', required=True)
