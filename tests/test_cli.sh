@@ -1234,7 +1234,11 @@ if op["unstable"] or not (0.70 < op["margin_fraction"] < 0.76): e.append("operat
 if not (0.005 < op["least_lag_damping_ratio"] < 0.05): e.append("least damping %s" % op)
 rot = d["rotor"]
 if abs(rot["lag_damper_n_m_s_per_rad"] - 60 * 4.4482216152605 * 0.3048) > 1e-9: e.append("damper %s" % rot)
-if len(d["points"]) != 121: e.append("points %d" % len(d["points"]))
+# 121 sweep points and the operating speed (1.0 x, between two of them)
+if len(d["points"]) != 122: e.append("points %d" % len(d["points"]))
+w = [p["rotor_speed_rad_per_s"] for p in d["points"]]
+if any(b <= a for a, b in zip(w, w[1:])) or rot["operating_speed_rad_per_s"] not in w: e.append("points not ascending or no operating speed")
+if op["margin_is_upper_bound"]: e.append("margin flagged as a bound %s" % op)
 for k in ["rotor_speed_rad_per_s", "max_real_per_s", "max_real_mode_hz", "unstable", "lag_damping_ratio", "lag_mode_hz", "lag_share"]:
     if k not in d["points"][0]: e.append("point key %s" % k)
 if e: print("; ".join(e)); sys.exit(1)
@@ -1263,6 +1267,19 @@ check "resonance on a two-bladed rotor with a blade: exit 2, at least 3 blades" 
 run resonance "$GR" --from 0.9 --to "300 rpm"
 [ "$rc" = 1 ]
 check "resonance --to below --from: exit 1" $? "$rc ($err)" "1"
+# the review's: the operating speed below a sweep that starts inside the band
+# (from 2 x): the margin is only an upper bound, and says so (413 rpm, where
+# the band starts 300.7 rpm away); blades heavier than the upper body exit 2
+run resonance "$GR" --from 2 --to 2.5 --points 11
+[ "$rc" = 0 ] && [[ $out == *"margin to the nearest unstable range: at most 413 rpm"* ]]
+check "resonance --from 2: the margin to a range open at the sweep's start is 'at most'" $? "$rc ($out)" "0, at most 413 rpm"
+run resonance "$GR" --from 2 --to 2.5 --points 11 --json
+[ "$rc" = 0 ] && [[ $out == *'"margin_is_upper_bound": true'* ]]
+check "resonance --from 2 --json: margin_is_upper_bound" $? "$rc" "0, true"
+sed 's|mass: "0.9 slug"|mass: "4.5 slug"|; s|inertia: "48 slug ft^2"|inertia: "200 slug ft^2"|' "$GR" >"$TMP/gr-heavy.yaml"
+run resonance "$TMP/gr-heavy.yaml"
+[ "$rc" = 2 ] && [[ $err == *"rotor.blade.mass: the blades (3 x mass = 13.5 slug) are heavier than the upper body (12.42 slug)"* ]]
+check "resonance, blades heavier than the upper body: exit 2 at rotor.blade.mass" $? "$rc ($err)" "2"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
