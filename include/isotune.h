@@ -2430,7 +2430,8 @@ typedef struct {
     double operating_lag_zeta, operating_lag_zeta_omega, operating_lag_freq;
     /** The nearest unstable range's distance from the operating range,
      *  rad/s (0 when they meet; INFINITY when there is none), and that
-     *  range's index (-1: none). */
+     *  range's index (-1: none, or a range past the ISO_RESONANCE_MAX_RANGES
+     *  listed, which the margin also covers). */
     double margin_omega;
     long margin_range;
     /** 1: that range's edge toward the operating range is the sweep's end

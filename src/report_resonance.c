@@ -178,9 +178,10 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
         fprintf(out, "  no regressing-lag mode found\n");
     if (r->unstable_in_operating)
         fprintf(out, "  margin: none (0 rpm)\n");
-    else if (r->margin_range >= 0)
-        fprintf(out, "  margin to the nearest unstable range: %s%.6g rpm (%.1f %% of the operating speed)%s\n",
-                r->margin_upper_bound ? "at most " : "", r->margin_omega / rpm, 100 * r->margin_omega / W,
+    else if (isfinite(r->margin_omega))
+        fprintf(out, "  margin to the nearest unstable range%s: %s%.6g rpm (%.1f %% of the operating speed)%s\n",
+                r->margin_range >= 0 ? "" : " (not listed: past the first 16)", r->margin_upper_bound ? "at most " : "",
+                r->margin_omega / rpm, 100 * r->margin_omega / W,
                 r->margin_upper_bound ? ": that range reaches the sweep's end toward the operating range" : "");
     else
         fprintf(out, "  margin: no unstable range in the sweep\n");

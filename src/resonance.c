@@ -615,6 +615,8 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
     /* Unstable ranges: runs of unstable points, edges by bisection. */
     double tol = s->edge_tol * W;
     const iso_resonance_point *pts = out->points;
+    double unlisted_margin = INFINITY;
+    int unlisted_meets = 0, unlisted_bound = 0;
     for (size_t i = 0; i < n;) {
         if (!pts[i].unstable) {
             i++;
@@ -623,8 +625,21 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
         size_t j = i;
         while (j + 1 < n && pts[j + 1].unstable) j++;
         if (out->n_ranges == ISO_RESONANCE_MAX_RANGES) {
+            /* not listed, but the margin is taken over it too (the nearest
+             * range could be past the 16th: the margin read larger) */
             out->ranges_truncated = 1;
-            break;
+            double a = pts[i].omega, b = pts[j].omega;
+            if (i > 0 && (st = edge(r, pts[i - 1].omega, pts[i].omega, tol, &a)) != ISO_OK) return st;
+            if (j < n - 1 && (st = edge(r, pts[j + 1].omega, pts[j].omega, tol, &b)) != ISO_OK) return st;
+            int below = b < lo, above = a > hi;
+            double dist = below ? lo - b : above ? a - hi : 0;
+            if (dist == 0) unlisted_meets = 1;
+            if (dist < unlisted_margin) {
+                unlisted_margin = dist;
+                unlisted_bound = (below && j == n - 1) || (above && i == 0);
+            }
+            i = j + 1;
+            continue;
         }
         size_t k = out->n_ranges++;
         double peak = -INFINITY, at = NAN;
@@ -675,6 +690,13 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
              * nearer, so the distance is only an upper bound */
             out->margin_upper_bound = (below && out->range_hi_open[k]) || (above && out->range_lo_open[k]);
         }
+    }
+    if (unlisted_meets) out->unstable_in_operating = 1;
+    if (unlisted_margin < out->margin_omega) {
+        /* the nearest range is past the listed ones: margin_range -1 */
+        out->margin_omega = unlisted_margin;
+        out->margin_range = -1;
+        out->margin_upper_bound = unlisted_bound;
     }
     if (out->unstable_in_operating) {
         out->margin_omega = 0;

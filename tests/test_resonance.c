@@ -988,6 +988,71 @@ static void test_units_and_mass(void)
     }
 }
 
+/* More than 16 unstable ranges: 20 isotropic hub oscillators at 2..21 Hz
+ * (hub = their sum), lightly coupled, undamped: 20 narrow bands. The
+ * operating speed above them all: the margin is to the 20th band (not
+ * listed), not to the 16th. */
+static void test_truncated(void)
+{
+    enum { K = 20 };
+    size_t n = 2 * K;
+    double *M = calloc(n * n, sizeof *M), *Kx = calloc(n * n, sizeof *Kx), *Gh = calloc(2 * n, sizeof *Gh);
+    if (!M || !Kx || !Gh) {
+        tu_check(0, "truncated: out of memory");
+        free(M), free(Kx), free(Gh);
+        return;
+    }
+    iso_resonance_def d = rotor();
+    d.blade_mass = 1;
+    d.inertia = 1200;
+    double nu = sqrt(d.hinge_offset * d.blade_mass * d.cg_from_hinge / d.inertia);
+    for (size_t k = 0; k < K; k++) {
+        double w = 2 * PI * (2 + (double)k), mh = 5000;
+        for (int a = 0; a < 2; a++) {
+            size_t i = 2 * k + (size_t)a;
+            M[i + n * i] = mh;
+            Kx[i + n * i] = mh * w * w;
+            Gh[(size_t)a * n + i] = 1;
+        }
+    }
+    iso_resonance_settings set;
+    iso_resonance_settings_default(&set);
+    double Wlast = 2 * PI * 21 / (1 - nu); /* the 20th coincidence */
+    iso_case c;
+    memset(&c, 0, sizeof c);
+    c.blades = d.blades;
+    c.rotor_omega = 1.3 * Wlast;
+    set.from = 0.9 * 2 * PI * 2 / (1 - nu) / c.rotor_omega;
+    set.to = 1.1 * Wlast / c.rotor_omega;
+    set.points = 1201;
+    iso_resonance *r = iso_resonance_create();
+    iso_resonance_result res;
+    memset(&res, 0, sizeof res);
+    iso_status st = iso_resonance_setup_system(r, n, M, NULL, Kx, Gh, &d, &set);
+    st = st == ISO_OK ? iso_resonance_sweep(r, &c, &res) : st;
+    /* the 20th band's upper edge, by bisection here on the eigenvalues */
+    double in = Wlast, out = 1.1 * Wlast;
+    for (int it = 0; it < 200 && out - in > 1e-10 * Wlast; it++) {
+        double mid = 0.5 * (in + out);
+        iso_resonance_point p;
+        iso_resonance_eigen(r, mid, NULL, NULL, &p);
+        if (p.unstable)
+            in = mid;
+        else
+            out = mid;
+    }
+    double want = c.rotor_omega - 0.5 * (in + out);
+    tu_check(st == ISO_OK && res.ranges_truncated && res.n_ranges == ISO_RESONANCE_MAX_RANGES,
+             "20 bands: %d ranges listed, truncated (%zu, %d): %s", ISO_RESONANCE_MAX_RANGES, res.n_ranges,
+             res.ranges_truncated, iso_resonance_message(r));
+    tu_close(res.margin_omega, want, 1e-6, 0, "20 bands: the margin to the 20th (unlisted) band's upper edge (rad/s)");
+    tu_check(res.margin_range == -1 && !res.unstable_in_operating,
+             "20 bands: the nearest range is not listed (-1, got %ld), stable operating", res.margin_range);
+    iso_resonance_result_free(&res);
+    iso_resonance_destroy(r);
+    free(M), free(Kx), free(Gh);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1002,5 +1067,6 @@ int main(int argc, char **argv)
     test_model_growth();
     test_review();
     test_units_and_mass();
+    test_truncated();
     return tu_done();
 }
