@@ -73,6 +73,9 @@ static const char *dim_name(iso_dimension d)
         {1, 2, 0, "an inertia (mass*length^2)"},
         {0, 0, -1, "a frequency"},           {0, 1, -2, "an acceleration"},
         {1, 2, -2, "a moment (force*length)"},
+        /* rotor.blade.lag_damper: it read "expected a quantity of another
+         * dimension" */
+        {1, 2, -1, "a rotational damping rate (moment*time per radian: lbf ft s/rad, N m s/rad)"},
     };
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (names[i].m == d.m && names[i].l == d.l && names[i].t == d.t) return names[i].name;
