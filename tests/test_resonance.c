@@ -23,6 +23,13 @@
  *     at 1327 rpm (unstable) the growth rate against an RK4 integration of
  *     the whole 12-DOF model with 3 individual blades, its hub rows written
  *     in the test. Out of memory at every allocation.
+ *  6. The review's: a stiff in-plane rotor's regressing lag (nu = 2.5, > 3:
+ *     exact uncoupled values, never a structural mode in its place); the
+ *     margin to a range open at the sweep's end is flagged as an upper bound;
+ *     the operating speed merged into the sweep (a band between two stable
+ *     points is listed, with the quartic's edges); the example in imperial
+ *     and in SI to 1e-12; blades heavier than the upper body refused; past
+ *     16 ranges the margin still covers the unlisted ones (20 bands).
  *
  * argv[1] is the source root. Ends with "N passed, N failed".
  */
