@@ -1088,13 +1088,18 @@ const iso_spec_transient *iso_spec_transient_section(const iso_spec *spec);
  * for bad arguments. K_FF may be singular where no isolator resists a
  * motion (vertical isolators only, which the z,pitch model runs): such a
  * motion deflects no isolator, and u is the least-norm solution.
- * ISO_ERR_SINGULAR when the weight itself has a component along such a
- * free motion (nothing holds the lower body up) or LAPACK fails.
+ * When the weight itself has a component along such a free motion
+ * (nothing holds the lower body up: all vertical isolators on one line
+ * beside its cg) or LAPACK fails, static_unknown = 1: static_1g_m and
+ * envelope_m are NAN, required_m is the gusts' alone (a lower bound of
+ * what is required), and bottoms is 1 when the gusts exceed allowed_m,
+ * else -1 (never "clear").
  */
 typedef struct {
     double static_1g_m, envelope_m, gust_up_m, gust_down_m, required_m;
     double allowed_m, margin_m;
     int bottoms;
+    int static_unknown;
 } iso_travel_check;
 iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
                                 const iso_transient_result *r, size_t i, double allowed_m,

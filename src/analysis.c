@@ -315,7 +315,12 @@ iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
         !(r->gross_weight_n > 0) || r->load_n == 0 || !(allowed_m >= 0))
         return ISO_ERR_INVALID;
     double n_run = r->load_n / r->gross_weight_n;
-    if (!static_share(m, c->gravity, i, &out->static_1g_m)) return ISO_ERR_SINGULAR;
+    /* Without a static equilibrium of the lower body on the isolators the
+     * 0-2 g envelope has no value, but the run's gusts do: the check goes on
+     * with them as a lower bound of what is required (it can say bottoms,
+     * never clear). */
+    int have_static = static_share(m, c->gravity, i, &out->static_1g_m);
+    if (!have_static) out->static_1g_m = NAN;
     out->envelope_m = ISO_TRAVEL_ENVELOPE_G * out->static_1g_m;
     /* The signed extreme of the run, not the steady figure's sign times the
      * travel: the two differ where the largest lobe is the ringing's on the
@@ -324,11 +329,13 @@ iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
                                  : r->travel_m[i] * (r->steady_deflection_m[i] < 0 ? -1.0 : 1.0);
     out->gust_up_m = ISO_TRAVEL_GUST_UP_G / n_run * peak;
     out->gust_down_m = ISO_TRAVEL_GUST_DOWN_G / n_run * peak;
-    out->required_m = fmax(fabs(out->envelope_m), fmax(fabs(out->gust_up_m), fabs(out->gust_down_m)));
+    out->required_m = fmax(fabs(out->gust_up_m), fabs(out->gust_down_m));
+    if (have_static) out->required_m = fmax(fabs(out->envelope_m), out->required_m);
     out->allowed_m = allowed_m;
+    out->static_unknown = !have_static;
     if (r->in_model[i] && allowed_m > 0) {
         out->margin_m = allowed_m - out->required_m;
-        out->bottoms = out->required_m > allowed_m;
+        out->bottoms = out->required_m > allowed_m ? 1 : have_static ? 0 : -1;
     }
     return ISO_OK;
 }

@@ -698,7 +698,7 @@ iso_status iso_report_transient_json(FILE *out, const iso_spec *spec, const iso_
     ADD(o, "vibratory_pitch_deg", NUM(r->vibratory_pitch_rad * deg));
     ADD(o, "allowed_travel_m", allowed_travel_m > 0 ? NUM(allowed_travel_m) : NULL);
     json_object *isos = ARR();
-    int any_bottoms = 0, any_checked = 0;
+    int any_bottoms = 0, any_checked = 0, unchecked = 0;
     for (size_t i = 0; i < r->n_elements; i++) {
         const iso_element *e = iso_model_element(model, i);
         json_object *x = OBJ();
@@ -725,11 +725,16 @@ iso_status iso_report_transient_json(FILE *out, const iso_spec *spec, const iso_
             ADD(t, "status", tc.bottoms < 0 ? NULL : STR(tc.bottoms ? "bottoms" : "clear"));
             if (tc.bottoms >= 0) any_checked = 1;
             if (tc.bottoms > 0) any_bottoms = 1;
+            /* no static equilibrium of the lower body on the isolators:
+             * static_1g_m and envelope_2g_m null, required_m the gusts' */
+            ADD(t, "static_known", BOOL(!tc.static_unknown));
+            unchecked += tc.static_unknown;
             ADD(x, "travel_check", t);
         }
         PUSH(isos, x);
     }
     ADD(o, "isolators", isos);
+    ADD(o, "travel_static_unknown", INT(unchecked));
     ADD(o, "travel_status", any_checked ? STR(any_bottoms ? "bottoms" : "clear") : NULL);
     if (r->time_s) {
         json_object *h = OBJ();

@@ -625,7 +625,7 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
             r->steady_pitch_rad * deg, r->vibratory_pitch_rad * deg);
     fprintf(out, "  %-20s %11s %11s %11s %11s %11s %11s  (%s)\n", "isolator", "steady", "vibratory",
             "2 g static", "+3.0 g", "-0.5 g", "required", u.defl);
-    int dropped = 0;
+    int dropped = 0, unchecked = 0;
     for (size_t i = 0; i < r->n_elements; i++) {
         if (!r->in_model[i]) {
             dropped++;
@@ -634,11 +634,14 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
         iso_travel_check tc;
         int have = spec && iso_transient_travel(model, iso_spec_case(spec), r, i,
                                                 allowed_travel_m, &tc) == ISO_OK;
+        unchecked += have && tc.static_unknown;
         fprintf(out, "  %-20s %+11.6f %11.6f", iso_model_element(model, i)->name,
                 r->steady_deflection_m[i] / u.defl_f, r->vibratory_deflection_m[i] / u.defl_f);
         if (have) {
-            fprintf(out, " %+11.6f %+11.6f %+11.6f %11.6f", tc.envelope_m / u.defl_f,
-                    tc.gust_up_m / u.defl_f, tc.gust_down_m / u.defl_f, tc.required_m / u.defl_f);
+            if (tc.static_unknown) fprintf(out, " %11s", "-");
+            else fprintf(out, " %+11.6f", tc.envelope_m / u.defl_f);
+            fprintf(out, " %+11.6f %+11.6f %11.6f%s", tc.gust_up_m / u.defl_f, tc.gust_down_m / u.defl_f,
+                    tc.required_m / u.defl_f, tc.static_unknown ? "+" : "");
             if (tc.bottoms >= 0)
                 fprintf(out, "  %s (margin %+.4g %s)", tc.bottoms ? "BOTTOMS" : "clear",
                         tc.margin_m / u.defl_f, u.defl);
@@ -648,6 +651,11 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
     if (dropped)
         fprintf(out, "  (%d elements not in the %s model: in-plane members)\n", dropped,
                 r->dofs == ISO_TRANSIENT_DOF_Z_PITCH ? "z,pitch" : "retained");
+    if (unchecked)
+        fprintf(out, "  NO STATIC SHARE for %d isolator%s (-): the isolators do not hold the lower body's weight in "
+                     "static equilibrium (it has a free motion under its weight), so the 0-2 g envelope has no value;\n"
+                     "  required+ is the gusts' alone, a lower bound: BOTTOMS where they exceed the travel, never "
+                     "clear\n", unchecked, unchecked == 1 ? "" : "s");
     if (allowed_travel_m > 0)
         fprintf(out, "Allowed travel        %.6g %s either way from the unloaded position\n",
                 allowed_travel_m / u.defl_f, u.defl);

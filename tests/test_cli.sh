@@ -1064,6 +1064,31 @@ check "transient on a bench spec: exit 1, says it needs an aircraft" $? "$rc ($e
 run transient "$SRC/tests/data/cli/mechanism_bar.yaml" --input sin2 --duration 0.6 --load-g 3 --dofs all
 [ "$rc" = 3 ]
 check "transient on a model with a mechanism: exit 3" $? "$rc ($err)" 3
+# Two vertical springs on one line beside the lower cg: nothing holds the
+# lower body's weight in static equilibrium (it would roll), so the 0-2 g
+# envelope has no value. The check goes on with the gusts alone: 0.30 in at
+# +3 g against 0.2 in allowed bottoms (the check used to vanish, exit 0 and
+# no word of it).
+awk '/^isolators:/{exit} {print}' "$SRC/problems/kaman1968/case01.yaml" >"$TMP/line.yaml"
+cat >>"$TMP/line.yaml" <<'EOF2'
+isolators:
+  - {type: spring, name: S, dir: z, relative_to: upper_cg, at: [[-1, 1, -1], [1, 1, -1]], K: "95996.375 lbf/ft"}
+transient: {allowed_travel: "0.2 in"}
+EOF2
+run transient "$TMP/line.yaml" --input sin2 --duration 0.6 --load-g 3
+[ "$rc" = 0 ] && [[ $out == *"NO STATIC SHARE for 2 isolators"* ]] && [[ $out == *"0.300688+  BOTTOMS"* ]]
+check "transient: no static equilibrium: the gusts alone, bottoms, said" $? "$rc \"${out: -600}\"" "0, NO STATIC SHARE, BOTTOMS"
+if [ $have_python -eq 1 ]; then
+    run transient "$TMP/line.yaml" --input sin2 --duration 0.6 --load-g 3 --json
+    printf '%s\n' "$out" >"$TMP/line.json"
+    msg=$(py '
+t = d["isolators"][0]["travel_check"]
+if d["travel_static_unknown"] != 2 or d["travel_status"] != "bottoms": print("top", d["travel_static_unknown"], d["travel_status"]); sys.exit(1)
+if t["static_1g_m"] is not None or t["envelope_2g_m"] is not None or t["static_known"] or t["status"] != "bottoms": print("check", t); sys.exit(1)
+if abs(t["required_m"] - t["gust_plus_3g_m"]) > 1e-15: print("required", t); sys.exit(1)
+' "$TMP/line.json")
+    check "transient --json: no static share: nulls, the gusts alone, bottoms" $? "$rc \"$msg\"" "0 \"\""
+fi
 run transient --help
 [ "$rc" = 0 ] && [[ $out == *"usage: isotune transient SPEC --input sin2|ramp"* ]] && [[ $out == *"--dofs z,pitch (the 1968 plane model)"* ]]
 check "transient --help" $? "$rc \"${out:0:200}\"" "0, usage"
