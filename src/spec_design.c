@@ -450,7 +450,12 @@ static void design_variable(spec_ctx *c, ynode *it, design_var *v)
             SPEC_FAIL(c, bn, "the width of the bounds, %.6g - %.6g, overflows", hi, lo);
         if (v->log_scale && lo > 0 && !isfinite(log(hi / lo)))
             SPEC_FAIL(c, bn, "scale: log: log(high/low) of [%.6g, %.6g] is not finite", lo, hi);
-        if (!v->log_scale && v->v0 != 0 && width > 1e9 * fabs(v->v0))
+        /* A coordinate within a nanometre of its origin is at the origin
+         * (a symmetric optimum that a tuned spec writes as 7e-14 ft): the
+         * start is then resolved to far below anything physical, as a 0 is.
+         * The tuned-spec writer compares coordinates to 1e-12 m as well. */
+        int at_origin = (v->field == DV_X || v->field == DV_Y || v->field == DV_Z) && fabs(v->v0) <= 1e-9;
+        if (!v->log_scale && v->v0 != 0 && !at_origin && width > 1e9 * fabs(v->v0))
             SPEC_FAIL(c, bn, "the bounds are %.3g times wider than the start value %.6g%s%s: the optimizer "
                       "scales the variable to [0, 1] and could not resolve the start; narrow them%s",
                       width / fabs(v->v0), v->v0 / v->unit_factor, v->unit[0] ? " " : "", v->unit,

@@ -323,6 +323,15 @@ check "optimize a bench design: exit code 8 (feasible, not proven)" $? "$rc (std
 run solve "$TMP/dual.yaml"
 [ "$rc" = 0 ] && [[ $out == *"notch 2"* ]]
 check "tuned dual bench solves" $? "$rc \"${out:0:100}\"" "0 and two notches"
+# A coordinate whose optimum is at its origin to rounding (grad-dual-k3.yaml's
+# xI ends at 7.08e-14 ft): the tuned spec is written in place and reloads (the
+# bounds check refused its start as "1.69e+13 times wider than the start", and
+# the writer fell back to the full form, losing the source's layout).
+run optimize "$SRC/tests/data/design/grad-dual-k3.yaml" --out "$TMP/dualk3.yaml"
+[ "$rc" = 0 ] && ! grep -q "The full form" "$TMP/dualk3.yaml" && grep -q "Comments, units and structure are the" "$TMP/dualk3.yaml"
+check "optimize --out: a coordinate ending at its origin is written in place" $? "$rc $(grep -m1 'because' "$TMP/dualk3.yaml")" "0, in place"
+run solve "$TMP/dualk3.yaml"
+check "the in-place tuned spec with a coordinate at its origin solves" "$rc" "$rc (stderr: $err)" 0
 # A dual bar designed in an aircraft (grad-dual-weight.yaml: the Kaman case 1
 # DAVIs and a dual bar tuned by its notches to N/rev and 2N/rev): optimal;
 # the tuned spec re-solves within every constraint, to the optimum's weight,
