@@ -280,11 +280,14 @@ static void direction(spec_ctx *c, ynode *n, double e[3])
 {
     if (n->type == YN_SCALAR) {
         const char *s = n->str;
+        double sg = 1;
         e[0] = e[1] = e[2] = 0;
-        if (!strcmp(s, "x")) e[0] = 1;
-        else if (!strcmp(s, "y")) e[1] = 1;
-        else if (!strcmp(s, "z")) e[2] = 1;
-        else SPEC_FAIL(c, n, "expected x, y, z or a vector [ex, ey, ez], got \"%s\"", s);
+        /* -z is [0, 0, -1], as a user writes it; +z is z */
+        if ((s[0] == '-' || s[0] == '+') && s[1] && !s[2]) sg = *s++ == '-' ? -1 : 1;
+        if (!strcmp(s, "x")) e[0] = sg;
+        else if (!strcmp(s, "y")) e[1] = sg;
+        else if (!strcmp(s, "z")) e[2] = sg;
+        else SPEC_FAIL(c, n, "expected x, y, z (or -x, -y, -z) or a vector [ex, ey, ez], got \"%s\"", n->str);
         return;
     }
     spec_vec3(c, n, SPEC_D_NONE, e);
@@ -303,7 +306,7 @@ typedef struct {
 #define KEY_NAME {"name", 0, "a name"}
 #define KEY_AT {"at", 1, "a point [x, y, z] or a list of points"}
 #define KEY_RELTO {"relative_to", 0, "a frame: datum, aircraft_cg, upper_cg or lower_cg"}
-#define KEY_DIR {"dir", 1, "x, y, z or a vector [ex, ey, ez]"}
+#define KEY_DIR {"dir", 1, "x, y, z, -x, -y, -z or a vector [ex, ey, ez]"}
 #define KEY_K {"K", 1, "a stiffness (lbf/ft, lbf/in, N/m)"}
 #define KEY_C {"C", 0, "a damping rate (lbf*s/ft, N*s/m)"}
 #define KEY_ETA {"eta", 0, "a structural loss factor"}

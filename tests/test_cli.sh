@@ -1098,6 +1098,14 @@ if abs(t["required_m"] - t["gust_plus_3g_m"]) > 1e-15: print("required", t); sys
 ' "$TMP/line.json")
     check "transient --json: no static share: nulls, the gusts alone, bottoms" $? "$rc \"$msg\"" "0 \"\""
 fi
+# dir: -z reads as [0, 0, -1] (it was refused): the two specs solve alike.
+sed 's/^    dir: z$/    dir: -z/' "$SRC/problems/iris/yuh61a.yaml" >"$TMP/yuh-mz.yaml"
+sed 's/^    dir: z$/    dir: [0, 0, -1]/' "$SRC/problems/iris/yuh61a.yaml" >"$TMP/yuh-v.yaml"
+run solve "$TMP/yuh-mz.yaml" --json
+o1=$out r1=$rc
+run solve "$TMP/yuh-v.yaml" --json
+[ "$r1" = 0 ] && [ "$rc" = 0 ] && [ "$o1" = "$out" ] && grep -q "dir: -z$" "$TMP/yuh-mz.yaml"
+check "dir: -z is [0, 0, -1]" $? "$r1 $rc" "0 0, the same report"
 run transient --help
 [ "$rc" = 0 ] && [[ $out == *"usage: isotune transient SPEC --input sin2|ramp"* ]] && [[ $out == *"--dofs z,pitch (the 1968 plane model)"* ]]
 check "transient --help" $? "$rc \"${out:0:200}\"" "0, usage"

@@ -2,7 +2,7 @@
 # expect-exit: 2
 # expect-where: 24:10
 # expect-key: isolators[0].dir
-# expect-message: expected x, y, z or a vector
+# expect-message: expected x, y, z (or -x, -y, -z) or a vector
 # defect: direction "up"
 isotune: 1
 units: imperial
