@@ -1670,7 +1670,8 @@ typedef struct {
                                  L_i (iso_problem_constraint_limit) */
     double d_objective_si;  /**< d F* / d L_i with F the objective in SI
                                  (iso_problem_objective_si), when the
-                                 objective has one term; NAN otherwise */
+                                 objective has one term of non-zero weight;
+                                 NAN otherwise */
     double elasticity;      /**< (L_i / f*) d f* / d L_i: the fraction f*
                                  changes by per fraction L_i grows (-0.8: 1 %
                                  more L_i, 0.8 % less objective); NAN when

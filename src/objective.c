@@ -2087,6 +2087,14 @@ double iso_objective_size(const iso_problem *p)
     return s > 0 && isfinite(s) ? s : 1;
 }
 
+size_t iso_objective_active_terms(const iso_problem *p)
+{
+    size_t n = 0;
+    if (p && p->mode == PROBLEM_SPEC)
+        for (size_t i = 0; i < p->obj->d->n_obj; i++) n += p->obj->d->obj[i].weight != 0;
+    return n;
+}
+
 size_t iso_problem_find_objective_term(const iso_problem *p, const char *quantity)
 {
     const iso_quantity *qd = iso_quantity_find(quantity);

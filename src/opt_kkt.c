@@ -216,7 +216,10 @@ iso_status iso_opt_sensitivities(iso_problem *p, const iso_opt_result *r, iso_op
         return ISO_ERR_NOMEM;
     }
     double F = iso_problem_objective_si(p);
-    int one = iso_problem_n_objective_terms(p) == 1 && f != 0 && isfinite(F);
+    /* One term on (the others weighted 0, as a Pareto point's): F is that
+     * term times its weight, f the same over its fixed scale, so F/f is a
+     * constant and d F* / dL = (F/f) d f* / dL. */
+    int one = iso_objective_active_terms(p) == 1 && f != 0 && isfinite(F);
     for (size_t i = 0; i < m; i++) {
         double L = iso_problem_constraint_limit(p, i), c = iso_problem_constraint_dg_dlnlimit(p, i, g[i]);
         iso_opt_sensitivity *o = &out[i];

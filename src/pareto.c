@@ -791,10 +791,7 @@ static iso_status trades(iso_pareto *pa)
     iso_status st = ISO_OK;
     if (soft && !(c = iso_problem_copy(p, &st))) return fail(pa, st, "pareto: cannot copy the problem");
     iso_opt_sensitivity *sv = malloc(m * sizeof *sv);
-    double *gx = malloc(m * sizeof *gx);
-    if (!sv || !gx) {
-        free(sv);
-        free(gx);
+    if (!sv) {
         iso_problem_destroy(c);
         return fail(pa, ISO_ERR_NOMEM, "");
     }
@@ -805,20 +802,17 @@ static iso_status trades(iso_pareto *pa)
         iso_pareto_point *q = &pa->pt[i];
         if (!q->ran || q->outcome != ISO_OPT_OPTIMAL || q->duplicate || !q->x) continue;
         if ((st = iso_problem_update_constraint_limit(p, pa->con, q->limit)) != ISO_OK) break;
-        double f;
-        if (iso_problem_eval(p, q->x, &f, NULL, gx, NULL) != ISO_OK || !(f != 0)) continue;
-        double A = iso_problem_objective_si(p);
         iso_opt_result r;
         memset(&r, 0, sizeof r);
         r.outcome = ISO_OPT_OPTIMAL;
         r.n = n;
         r.m = m;
         r.x = q->x;
-        r.g = gx;
         if (iso_opt_sensitivities(p, &r, sv) != ISO_OK) continue;
+        /* A alone is on: d_objective_si is dA* / dL (NAN where f is 0) */
         double d = 0;
-        for (size_t k = pa->con; k < pa->con + cnt; k++) d += sv[k].d_objective;
-        q->trade = isfinite(A) ? d * A / f : NAN;
+        for (size_t k = pa->con; k < pa->con + cnt; k++) d += sv[k].d_objective_si;
+        q->trade = d;
         /* The multiplier's figure is 0 where the limit does not bind: no
          * runs needed there. */
         if (soft && q->trade != 0 && isfinite(q->trade)) q->trade = softmax_trade(pa, c, q, &extra);
@@ -826,7 +820,6 @@ static iso_status trades(iso_pareto *pa)
     if (st == ISO_OK && isfinite(L0)) st = iso_problem_update_constraint_limit(p, pa->con, L0);
     pa->sum.evaluations += extra;
     free(sv);
-    free(gx);
     iso_problem_destroy(c);
     return st == ISO_OK ? ISO_OK : fail(pa, st, iso_problem_message(p));
 }

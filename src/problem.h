@@ -53,6 +53,8 @@ void iso_objective_view(const iso_problem *p, iso_design_view *v);
  * scaled form: 1 at the start for weights, ln E for effectivities): the
  * KKT check's unit for the objective's gradient. 1 for callback problems. */
 double iso_objective_size(const iso_problem *p);
+/* The objective terms with a non-zero weight (0 for callback problems). */
+size_t iso_objective_active_terms(const iso_problem *p);
 /* Constraint i's L dg_i/dL_i at g_i = g (iso_quantity_dg_dlnlimit); NAN
  * without a limit (callback problems, the dual-bar reachability). */
 double iso_problem_constraint_dg_dlnlimit(const iso_problem *p, size_t i, double g);

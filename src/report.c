@@ -277,14 +277,16 @@ void iso_opt_view_free(iso_opt_view *v)
     memset(v, 0, sizeof *v);
 }
 
+const char *iso_pareto_unit_suffix(const char *q)
+{
+    const char *k = iso_quantity_json_key(q);
+    size_t n = strlen(q);
+    return k && !strncmp(k, q, n) && k[n] == '_' ? k + n + 1 : "";
+}
+
 void iso_pareto_slope_key(const iso_pareto_settings *set, char *buf, size_t size)
 {
-    const char *u[2];
-    for (int k = 0; k < 2; k++) {
-        const char *q = set->objectives[k], *jk = iso_quantity_json_key(q);
-        size_t n = strlen(q);
-        u[k] = jk && !strncmp(jk, q, n) && jk[n] == '_' ? jk + n + 1 : "";
-    }
-    if (!u[0][0] && !u[1][0]) iso_fmt(buf, size, "slope");
-    else iso_fmt(buf, size, "slope_%s_per_%s", u[0][0] ? u[0] : "1", u[1][0] ? u[1] : "1");
+    const char *a = iso_pareto_unit_suffix(set->objectives[0]), *b = iso_pareto_unit_suffix(set->objectives[1]);
+    if (!a[0] && !b[0]) iso_fmt(buf, size, "slope");
+    else iso_fmt(buf, size, "slope_%s_per_%s", a[0] ? a : "1", b[0] ? b : "1");
 }

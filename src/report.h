@@ -90,6 +90,9 @@ iso_status iso_opt_view_take(iso_opt_view *v, const iso_spec *spec, iso_problem 
                              const iso_opt_result *r);
 void iso_opt_view_free(iso_opt_view *v);
 
+/* The unit part of a quantity's solve key, "static_deflection_m" -> "m"
+ * ("" for a plain quantity): the Pareto reports' key and column suffixes. */
+const char *iso_pareto_unit_suffix(const char *q);
 /* The key of a Pareto point's slope dA/dB (iso_pareto_point.trade) in CSV
  * and JSON: "slope_<A's unit>_per_<B's unit>" from the quantities' SI keys
  * ("slope_n_per_m" for weight against deflection; a plain quantity's unit

@@ -5,50 +5,12 @@
  * (effectivity_notches, "notch": true). */
 #include "problem.h"
 #include "report.h"
+#include "json_build.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 
-/* json-c allocation failures are collected in *oom rather than checked at
- * every call: a renderer builds its whole document, then returns
- * ISO_ERR_NOMEM if any allocation failed. A NULL value is JSON null, and
- * only iso_json_num's non-finite numbers and the documented cases give it. */
-static json_object *num_(int *oom, double v)
-{
-    json_object *o = iso_json_num(v);
-    if (!o && isfinite(v)) *oom = 1;
-    return o;
-}
-static json_object *chk_(int *oom, json_object *o)
-{
-    if (!o) *oom = 1;
-    return o;
-}
-static void add_(int *oom, json_object *o, const char *k, json_object *v)
-{
-    if (!o || json_object_object_add(o, k, v) != 0) {
-        *oom = 1;
-        json_object_put(v);
-    }
-}
-static void push_(int *oom, json_object *a, json_object *v)
-{
-    if (!a || json_object_array_add(a, v) != 0) {
-        *oom = 1;
-        json_object_put(v);
-    }
-}
-#define NUM(v) num_(oom, (v))
-#define STR(s) chk_(oom, json_object_new_string(s))
-#define OBJ() chk_(oom, json_object_new_object())
-#define ARR() chk_(oom, json_object_new_array())
-#define ARRN(n) chk_(oom, json_object_new_array_ext((int)(n)))
-#define BOOL(b) chk_(oom, json_object_new_boolean(b))
-#define INT(i) chk_(oom, json_object_new_int(i))
-#define INT64(i) chk_(oom, json_object_new_int64(i))
-#define ADD(o, k, v) add_(oom, (o), (k), (v))
-#define PUSH(a, v) push_(oom, (a), (v))
 
 static const char *kind_name(iso_element_kind k)
 {
@@ -813,14 +775,6 @@ iso_status iso_report_damping_json(FILE *out, const iso_spec *spec, const iso_ca
 
 /* ---- Pareto front (isotune pareto --json) -------------------------------- */
 
-/* The unit part of a quantity's solve key: "static_deflection_m" -> "m". */
-static const char *pareto_unit_suffix(const char *q)
-{
-    const char *k = iso_quantity_json_key(q);
-    size_t n = strlen(q);
-    return k && !strncmp(k, q, n) && k[n] == '_' ? k + n + 1 : "";
-}
-
 static json_object *pareto_values(int *oom, json_object *o, const iso_pareto_settings *set, const double v[2])
 {
     for (int k = 0; k < 2; k++) {
@@ -858,9 +812,9 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
     }
     ADD(o, "objectives", obj);
     json_object *rg = OBJ();
-    snprintf(key, sizeof key, "lo_%s", pareto_unit_suffix(B));
+    snprintf(key, sizeof key, "lo_%s", iso_pareto_unit_suffix(B));
     ADD(rg, key, NUM(S->range[0]));
-    snprintf(key, sizeof key, "hi_%s", pareto_unit_suffix(B));
+    snprintf(key, sizeof key, "hi_%s", iso_pareto_unit_suffix(B));
     ADD(rg, key, NUM(S->range[1]));
     ADD(rg, "from", STR(S->range_from_anchors ? "anchors" : "given"));
     ADD(o, "range", rg);
@@ -876,7 +830,7 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
     if (S->replaced[0]) {
         json_object *r = OBJ();
         ADD(r, "name", STR(S->replaced));
-        snprintf(key, sizeof key, "limit_%s", pareto_unit_suffix(B));
+        snprintf(key, sizeof key, "limit_%s", iso_pareto_unit_suffix(B));
         ADD(r, key, NUM(S->replaced_limit));
         ADD(o, "replaced_constraint", r);
     } else {
@@ -921,7 +875,7 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
         json_object *e = OBJ();
         ADD(e, "index", INT((int)i));
         ADD(e, "status", STR(q->ran ? iso_opt_outcome_name(q->outcome) : "not run"));
-        snprintf(key, sizeof key, "limit_%s", pareto_unit_suffix(B));
+        snprintf(key, sizeof key, "limit_%s", iso_pareto_unit_suffix(B));
         ADD(e, key, NUM(q->limit));
         ADD(e, "on_front", BOOL(q->on_front));
         ADD(e, "duplicate", BOOL(q->duplicate));

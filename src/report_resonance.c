@@ -2,44 +2,12 @@
  * unit in each key (docs/json.md, "resonance"), text in the spec's units
  * (rotor speeds in rpm, frequencies in Hz, the blade in the spec's system). */
 #include "report.h"
+#include "json_build.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 
-static json_object *num_(int *oom, double v)
-{
-    json_object *o = iso_json_num(v);
-    if (!o && isfinite(v)) *oom = 1;
-    return o;
-}
-static json_object *chk_(int *oom, json_object *o)
-{
-    if (!o) *oom = 1;
-    return o;
-}
-static void add_(int *oom, json_object *o, const char *k, json_object *v)
-{
-    if (!o || json_object_object_add(o, k, v) != 0) {
-        *oom = 1;
-        json_object_put(v);
-    }
-}
-static void push_(int *oom, json_object *a, json_object *v)
-{
-    if (!a || json_object_array_add(a, v) != 0) {
-        *oom = 1;
-        json_object_put(v);
-    }
-}
-#define NUM(v) num_(oom, (v))
-#define STR(s) chk_(oom, json_object_new_string(s))
-#define OBJ() chk_(oom, json_object_new_object())
-#define ARR() chk_(oom, json_object_new_array())
-#define BOOL(b) chk_(oom, json_object_new_boolean(b))
-#define INT64(i) chk_(oom, json_object_new_int64(i))
-#define ADD(o, k, v) add_(oom, (o), (k), (v))
-#define PUSH(a, v) push_(oom, (a), (v))
 
 static const char *analysis_name(const iso_resonance_result *r)
 {

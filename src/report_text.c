@@ -740,19 +740,12 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
 
 /* ---- Pareto front (isotune pareto, --csv) ------------------------------- */
 
-static const char *pareto_suffix(const char *q)
-{
-    const char *k = iso_quantity_json_key(q);
-    size_t n = strlen(q);
-    return k && !strncmp(k, q, n) && k[n] == '_' ? k + n + 1 : "";
-}
-
 /* A quantity's display unit in the spec's system: deflections in in or mm,
  * forces in lb or N (the optimize report's). */
 static double pareto_disp(const iso_spec *spec, const char *q, const char **unit)
 {
     iso_disp_units u = iso_display_units(spec);
-    const char *s = pareto_suffix(q);
+    const char *s = iso_pareto_unit_suffix(q);
     if (!strcmp(s, "m")) {
         *unit = u.defl;
         return u.defl_f;
@@ -782,7 +775,7 @@ iso_status iso_report_pareto_csv(FILE *out, iso_pareto *pa, const char *const *s
     if (!out || !S || !set || !p) return ISO_ERR_INVALID;
     size_t n = iso_problem_n_vars(p);
     char key[96];
-    fprintf(out, "index,status,limit_%s,on_front,duplicate", pareto_suffix(set->objectives[1]));
+    fprintf(out, "index,status,limit_%s,on_front,duplicate", iso_pareto_unit_suffix(set->objectives[1]));
     for (int k = 0; k < 2; k++) {
         const char *jk = iso_quantity_json_key(set->objectives[k]);
         fprintf(out, ",%s", jk ? jk : set->objectives[k]);

@@ -72,6 +72,30 @@ def parse_unit(text):
     return fac, tuple(int(x) for x in dims)
 
 
+
+def add_element(el, ga, gb, iz, M, K, C, KI):
+    """One element's terms, with a = ga.q and b = gb.q: K += k t t^T (t = ga -
+    gb), C and K_I likewise; a bar's M ((1 - rho) a + rho b)^2 + M j (a - b)^2;
+    a dual bar's absorber M3 ((1 - lam) a + lam b + z3)^2 with K3 on z3 (DOF
+    iz). Returns True when the element used the absorber DOF iz."""
+    t = ga - gb
+    T = np.outer(t, t)
+    K += el['K'] * T
+    C += el['C'] * T
+    KI += el['eta'] * el['K'] * T
+    if el['kind'] in ('bar', 'dual'):
+        u = (1 - el['rho']) * ga + el['rho'] * gb
+        M += el['M'] * np.outer(u, u) + el['M'] * el['j'] * T
+    if el['kind'] != 'dual':
+        return False
+    v = (1 - el['lam']) * ga + el['lam'] * gb
+    v[iz] += 1
+    M += el['M3'] * np.outer(v, v)
+    K[iz, iz] += el['K3']
+    C[iz, iz] += el['C3']
+    KI[iz, iz] += el['eta3'] * el['K3']
+    return True
+
 class Spec:
     def __init__(self, path):
         with open(path) as fh:
@@ -267,22 +291,8 @@ class Model:
         idual = 12
         for el in self.elements:
             ga, gb = self.rows(el)
-            t = ga - gb
-            el['t'] = t
-            T = np.outer(t, t)
-            K += el['K'] * T
-            C += el['C'] * T
-            KI += el['eta'] * el['K'] * T
-            if el['kind'] in ('bar', 'dual'):
-                u = (1 - el['rho']) * ga + el['rho'] * gb
-                M += el['M'] * np.outer(u, u) + el['M'] * el['j'] * T
-            if el['kind'] == 'dual':
-                v = (1 - el['lam']) * ga + el['lam'] * gb
-                v[idual] += 1
-                M += el['M3'] * np.outer(v, v)
-                K[idual, idual] += el['K3']
-                C[idual, idual] += el['C3']
-                KI[idual, idual] += el['eta3'] * el['K3']
+            el['t'] = ga - gb
+            if add_element(el, ga, gb, idual, M, K, C, KI):
                 el['iz3'] = idual
                 idual += 1
         self.M, self.K, self.C, self.KI = M, K, C, KI
@@ -437,23 +447,9 @@ def plane_model(m, vertical_tol=1e-9):
         gb = np.zeros(n)
         ga[0:2] = ez * np.array([1.0, -(el['P'][0] - m.cR[0])])
         gb[2:4] = ez * np.array([1.0, -(el['P'][0] - m.cF[0])])
-        t = ga - gb
-        T = np.outer(t, t)
-        K += el['K'] * T
-        C += el['C'] * T
-        KI += el['eta'] * el['K'] * T
-        if el['kind'] in ('bar', 'dual'):
-            u = (1 - el['rho']) * ga + el['rho'] * gb
-            M += el['M'] * np.outer(u, u) + el['M'] * el['j'] * T
-        if el['kind'] == 'dual':
-            v = (1 - el['lam']) * ga + el['lam'] * gb
-            v[iz] += 1
-            M += el['M3'] * np.outer(v, v)
-            K[iz, iz] += el['K3']
-            C[iz, iz] += el['C3']
-            KI[iz, iz] += el['eta3'] * el['K3']
+        if add_element(el, ga, gb, iz, M, K, C, KI):
             iz += 1
-        rows[el['name']] = t
+        rows[el['name']] = ga - gb
     f = np.zeros(n)
     f[0] = 1.0
     f[1] = -(m.hub[0] - m.cR[0])
