@@ -34,6 +34,9 @@
 #include <string.h>
 
 
+void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda, double *b, const int *ldb,
+            int *info);
+
 /* d(element parameters)/dv: the bar's (k, c, eta, M, rho, j, point P) and
  * a dual bar's absorber (lambda, M3, K3, eta3; C3 is not a design field). */
 typedef struct {
@@ -133,6 +136,7 @@ struct iso_objective {
     double *dbw, *dtrn;    /* bench: bucket width and TR at notch, 2 x nv */
     double *dD, *bgr;      /* bench: reachability, an objective term */
     double *qtmp;          /* nv: one quantity's gradient (objective terms) */
+    double *trv;           /* travel (iso_qv_travel): 9 n + 5 nv + n^2 */
     /* This evaluation's shared figures, read by the quantity functions. */
     double delta, W;       /* static deflection (m), isolator weight (N) */
     double bw[2], trn[2];  /* bench: bucket width fraction and |TR| per notch */
@@ -181,6 +185,7 @@ static void obj_free(iso_objective *o)
     free(o->cond_h);
     free(o->cond);
     free(o->ddelta);
+    free(o->trv);
     free(o->btan);
     free(o->slot);
     free(o->dd.vars);
@@ -731,6 +736,7 @@ static size_t item_count(const iso_objective *o, const design_item *c, size_t n_
     case QC_MODES: return n_el_modes;
     case QC_BARS: return o->n_bars;
     case QC_NOTCHES: return c->notch ? 1 : (size_t)o->n_notch;
+    case QC_ELEMENTS: return o->ne;
     default: return 1;
     }
 }
@@ -897,7 +903,9 @@ static void name_constraints(iso_problem *p, const iso_objective *o)
             iso_fmt(p->cname[s], sizeof p->cname[s], "dual-bar targets reachable: 1 - 4 s1 s2 / B^2 >= 0.02");
             continue;
         }
-        const char *el = sl->qd->count == QC_BARS ? o->el0[o->bar_idx[sl->index]].name : NULL;
+        const char *el = sl->qd->count == QC_BARS       ? o->el0[o->bar_idx[sl->index]].name
+                         : sl->qd->count == QC_ELEMENTS ? o->el0[sl->index].name
+                                                        : NULL;
         iso_quantity_name(sl->qd, sl->it, sl->index, el, &nu, p->cname[s], sizeof p->cname[s]);
         if (!sl->it->over || o->bench_mode) continue;
         size_t len = strlen(p->cname[s]);
@@ -1275,6 +1283,9 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     }
     o->con_first[d->n_con] = m;
     if (alloc_functions(o, m) != ISO_OK) goto fail_nomem;
+    /* travel: 9 vectors of n, 5 gradients of nv, K_FF (n^2) */
+    o->trv = calloc(9 * n + 5 * o->nv + n * n + 1, sizeof *o->trv);
+    if (!o->trv) goto fail_nomem;
     /* The model variants beside the nominal: built now and every evaluation
      * (same elements); their rigid compliances depend on the bodies only. */
     o->var[0].def = o->def;
@@ -1565,26 +1576,46 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
         }
 }
 
-/* Isolator travel under the slot's condition (its model variant):
- *     travel = delta_1 (n_s + n_g DAF),
+/* Isolator travel of element i under the slot's condition (its model
+ * variant), per unit hub force F = m_S g:
+ *     travel_i = m_S g |n_s s_i + n_g DAF p_i|,
  * the quasi-static deflection at the static load factor n_s plus the peak
- * under a 1/2 sin^2 pulse of n_g g and duration T. delta_1 is the
- * quasi-static deflection per g under a hub load n GW on the free two
- * bodies (the transient module's load; a hover at n g loads the isolators
- * the same way): the system accelerates at a = n g m_S / m_z,
- * m_z = m_R + m_F + sum_bars M e_z^2 (a bar's mass moves along its axis),
- * and the lower body's equation under rigid acceleration,
- * (m_F + sum_bars M (rho^2 + rho (1 - rho)) e_z^2) a = K_v d, gives
- *     delta_1 = g (m_S / m_z) (m_F + sum_bars M rho e_z^2) / K_v,
- * K_v = sum k e_z^2 (the j terms cancel: t = 0 in a rigid motion). A dual
- * bar's absorber M3 moves (1 - lambda) a + lambda b + z3 and rides on K3 at
- * a constant z3 = -M3 a / K3 under a rigid acceleration, so it adds M3 e_z^2
- * to m_z and M3 lambda e_z^2 to the lower side B = m_F + sum M rho e_z^2
- * (the transient module's model holds the same absorbers). It
- * differs from static_deflection (m_F g / K_v, the 1968 figure) by the
- * bars' inertial reactions (-9.1 % for case 33's R/r = -8 bars).
+ * under a 1/2 sin^2 pulse of n_g g and duration T.
+ *
+ * The static part s_i is the trimmed aircraft's: in steady flight at n_s g
+ * the rotor's thrust and hub moment hold the aircraft in a uniform
+ * acceleration a = F / m_z (no rotation), m_z = R_z^T M R_z the mass moving
+ * with the uniform vertical translation R_z (bars and absorbers included).
+ * Measured from the upper body (q_R = 0), the lower side carries its own
+ * inertia,
+ *     K_FF q_F = -(M R_z)_F a,   s_i = t_F . q_F,
+ * K_FF the stiffness of the lower body and the absorbers with the upper
+ * body held (positive definite: the solver refuses mechanisms), t_F the
+ * element's deflection row there (-gb). An offset cg or an uneven layout
+ * splits the load (the 65/35 of a cg 0.3 of the half-spacing aft); a
+ * symmetric layout gives every vertical element
+ * delta_1 = (m_F + sum_bars M rho e_z^2) a / K_v, the bars' inertial
+ * reactions included (-9.1 % against m_F g / K_v for case 33's R/r = -8
+ * bars). With y_F = K_FF^-1 t_F, zero-padded y and q, and dA_form_re's
+ * form(l, q, w2) = l^T (dK - w2 dM) q (dK R_z = 0: a uniform translation
+ * deflects no element),
+ *     d s_i = dt_i . q - form(y, q + a R_z, 0) + a form(y, R_z, 1) - da y^T M R_z,
+ *     da = -a dm_z / m_z,   dm_z = form(R_z, R_z, 0) - form(R_z, R_z, 1).
+ *
+ * The pulse acts through the hub untrimmed, as in the 1968 transients (and
+ * the transient module): the free aircraft accelerates rigidly, pitching
+ * when the hub is not over the aircraft's cg, and the elastic part w of the
+ * motion carries the load less the rigid inertia,
+ *     K w = P f,   P = I - M Phi_r Phi_r^T   (Phi_r the M-normalised rigid modes),
+ * whose solution is the elastic modal sum (exact: every elastic mode)
+ *     w = sum_{r elastic} phi_r (phi_r^T f) / lambda_r,   p_i = t_i . w,
+ * f the unit vertical hub force. Its gradient by the adjoint v = G t_i
+ * (K v = t_i, Phi_r^T M v = 0): a rigid motion deflects no element for
+ * every design, so the rigid space is fixed and d(Phi_r Phi_r^T f) lies in
+ * it, orthogonal in M to v; with u_a = Phi_r Phi_r^T f,
+ *     d p_i = dt_i . w - form(v, w + u_a, 0) + form(v, u_a, 1).
  * The pulse's peak is that of the dominant vertical mode, the elastic mode
- * with the largest share (phi_r^T f_z)^2 / lambda_r of the hub's vertical
+ * with the largest share (phi_r^T f)^2 / lambda_r of the hub's vertical
  * static compliance, as an undamped single DOF from rest: with W = 2 pi / T
  * and r = W / w_r,
  *     x(t) / x_qs = 1/2 - cos(W t) / (2 (1 - r^2)) + r^2 cos(w_r t) / (2 (1 - r^2)),
@@ -1593,67 +1624,116 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
  * reached at t = T/2 when cos(w_r T / 2) = 1; the free vibration after the
  * pulse, r^2 |sin(pi f_r T)| / (1 - r^2), is below it. So DAF is the smooth
  * envelope of the pulse's peak over the phase f_r T, conservative by at
- * most r^2 / (1 - r^2) (2.9 % at f T = 6). With r^2 = W^2 / lambda_r,
- *     d DAF = -DAF^2 r^2 / lambda_r d lambda_r,
- *     d delta_1 / delta_1 = d m_S/m_S - d m_z / m_z + d B / B - d K_v / K_v.
+ * most r^2 / (1 - r^2) (2.9 % at f T = 6) for that mode. With
+ * r^2 = W^2 / lambda_r,
+ *     d DAF = -DAF^2 r^2 / lambda_r d lambda_r.
  * The dominant mode is chosen anew each evaluation (a switch is a kink of
- * size |DAF_a - DAF_b| n_g delta_1, small where f T >> 1). */
+ * size |DAF_a - DAF_b| n_g m_S g |p_i|, small where f T >> 1). The travel
+ * has a kink where n_s s_i + n_g DAF p_i = 0, where the constraint is slack. */
 void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
-    (void)index;
     const design_item *it = s->it;
     const iso_condition *cd = &o->cond[s->cond];
     const variant *va = &o->var[cd->var];
-    double mS = va->def.upper.mass + va->def.lower.mass, mz = mS, B = va->def.lower.mass, Kv = 0;
-    for (size_t e = 0; e < o->ne; e++) {
-        const iso_element *el = iso_model_element(o->model, e);
-        double ez2 = el->dir[2] * el->dir[2];
-        Kv += el->k * ez2;
-        if (el->kind == ISO_ELEMENT_SPRING) continue;
-        mz += el->mass * ez2;
-        B += el->mass * el->rho * ez2;
-        if (el->kind != ISO_ELEMENT_DUAL_BAR) continue;
-        mz += el->m3 * ez2;
-        B += el->m3 * el->lambda * ez2;
-    }
-    double d1 = o->gravity * (mS / mz) * B / Kv;
-    const double *fz = iso_model_hub_load(va->model, 2);
+    size_t n = o->n, nv = o->nv, ei = (size_t)index, nf = n - ISO_BODY_DOF;
+    /* The rows of this design (o->erows is cached for gradients only, and
+     * only for the elements a variable moves). */
+    double ga[6], gb[6];
+    iso_element_rows(iso_model_element(va->model, ei), va->def.upper.cg, va->def.lower.cg, ga, gb);
+    const double *fz = iso_model_hub_load(va->model, 2), *K = iso_model_stiffness_matrix(va->model),
+                 *M = iso_model_mass_matrix(va->model);
+    double *w = o->trv, *vv = w + n, *ua = vv + n, *wa = ua + n, *q = wa + n, *y = q + n, *Rz = y + n,
+           *qa = Rz + n, *MRz = qa + n, *g = MRz + n, *Kff = g + 5 * nv;
+    memset(w, 0, 9 * n * sizeof *w);
+    /* Gust: the elastic modal sums w and v, the rigid part u_a. */
     size_t best = ISO_BODY_DOF;
     double bc = -1;
-    for (size_t r = ISO_BODY_DOF; r < o->n; r++) {
+    for (size_t r = 0; r < n; r++) {
         const double *phi = iso_solver_mode_shape(va->solver, r);
         double pf = 0;
-        for (size_t i = 0; i < o->n; i++) pf += phi[i] * fz[i];
-        double c = pf * pf / iso_solver_eigenvalue(va->solver, r);
+        for (size_t i = 0; i < n; i++) pf += phi[i] * fz[i];
+        if (r < ISO_BODY_DOF) {
+            for (size_t i = 0; i < n; i++) ua[i] += phi[i] * pf;
+            continue;
+        }
+        double lam = iso_solver_eigenvalue(va->solver, r), pt = 0;
+        for (int k = 0; k < 6; k++) pt += ga[k] * phi[k] - gb[k] * phi[ISO_BODY_DOF + k];
+        for (size_t i = 0; i < n; i++) {
+            w[i] += phi[i] * pf / lam;
+            vv[i] += phi[i] * pt / lam;
+        }
+        double c = pf * pf / lam;
         if (c > bc) {
             bc = c;
             best = r;
         }
     }
+    double pd = 0;
+    for (int k = 0; k < 6; k++) pd += ga[k] * w[k] - gb[k] * w[ISO_BODY_DOF + k];
+    /* Static: the trimmed aircraft, K_FF [q_F y_F] = [-(M R_z)_F a, t_F]. */
+    for (size_t i = 0; i < n; i++) Rz[i] = i == 2 || i == ISO_BODY_DOF + 2;
+    double mz = 0;
+    for (size_t c = 0; c < n; c++)
+        for (size_t r = 0; r < n; r++) MRz[r] += M[r + n * c] * Rz[c];
+    for (size_t r = 0; r < n; r++) mz += Rz[r] * MRz[r];
+    double acc = 1 / mz;
+    for (size_t c = 0; c < nf; c++)
+        for (size_t r = 0; r < nf; r++) Kff[r + nf * c] = K[(ISO_BODY_DOF + r) + n * (ISO_BODY_DOF + c)];
+    double *qF = q + ISO_BODY_DOF, *yF = y + ISO_BODY_DOF;
+    for (size_t r = 0; r < nf; r++) {
+        qF[r] = -MRz[ISO_BODY_DOF + r] * acc;
+        yF[r] = r < 6 ? -gb[r] : 0;
+    }
+    int ni = (int)nf, two = 2, info = 0;
+    /* q and y are adjacent (y = q + n): one right-hand side block of
+     * leading dimension n, both solved on one factorisation. */
+    dposv_("L", &ni, &two, Kff, &ni, qF, (int[]){(int)n}, &info);
+    double sd = 0;
+    for (int k = 0; k < 6; k++) sd -= gb[k] * qF[k];
+    double mS = va->def.upper.mass + va->def.lower.mass, load = mS * o->gravity;
     double lam = iso_solver_eigenvalue(va->solver, best), W = ISO_HZ / it->duration; /* 2 pi / T */
-    double r2 = W * W / lam, daf = 1 / (1 - r2), nf = it->load_factor + it->gust * daf;
+    double r2 = W * W / lam, daf = 1 / (1 - r2);
+    double u = it->load_factor * sd + it->gust * daf * pd;
     /* Outside f T > 1 the envelope has no meaning: NaN (the setup refuses
      * a start there; docs/spec.md states the range). */
-    *v = r2 < 1 ? d1 * nf : NAN;
-    if (!dv) return;
+    *v = r2 < 1 && info == 0 ? load * fabs(u) : NAN;
+    if (!dv || !isfinite(*v)) return;
+    double yMRz = 0;
+    for (size_t i = 0; i < n; i++) {
+        wa[i] = w[i] + ua[i];
+        qa[i] = q[i] + acc * Rz[i];
+        yMRz += y[i] * MRz[i];
+    }
+    double *g1 = g, *g2 = g + nv, *g3 = g + 2 * nv, *g4 = g + 3 * nv, *g5 = g + 4 * nv;
+    const double *er = va->erows;
     const double *dl = mode_form(o, cd->var, best, lam);
-    for (size_t k = 0; k < o->nv; k++) {
-        double dmz = 0, dB = 0, dK = 0;
-        for (size_t e = 0; e < o->ne; e++) {
-            const iso_element *el = iso_model_element(o->model, e);
-            const dpar *t = &o->tan[k * o->ne + e];
-            double ez2 = el->dir[2] * el->dir[2];
-            dK += t->dk * ez2;
-            if (el->kind == ISO_ELEMENT_SPRING) continue;
-            dmz += t->dM * ez2;
-            dB += (t->dM * el->rho + el->mass * t->drho) * ez2;
-            if (el->kind != ISO_ELEMENT_DUAL_BAR) continue;
-            dmz += t->dm3 * ez2;
-            dB += (t->dm3 * el->lambda + el->m3 * t->dlam) * ez2;
+    dA_form_re(o, er, vv, 1, wa, 1, 0, g1);
+    dA_form_re(o, er, vv, 1, ua, 1, 1, g2);
+    for (size_t k = 0; k < nv; k++) {
+        double dp = g2[k] - g1[k];
+        const dpar *t = &o->tan[k * o->ne + ei];
+        if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
+            const double *rr = o->dpe + 3 * (ei * nv + k);
+            for (int a = 0; a < 3; a++) dp += rr[a] * (w[3 + a] - w[ISO_BODY_DOF + 3 + a]);
         }
-        double dd1 = d1 * (-dmz / mz + dB / B - dK / Kv) * o->dvdx[k];
-        double dlam = dl[k] * o->dvdx[k], ddaf = -daf * daf * r2 / lam * dlam;
-        dv[k] = dd1 * nf + d1 * it->gust * ddaf;
+        g2[k] = dp; /* d p_i */
+    }
+    dA_form_re(o, er, y, 1, qa, 1, 0, g1);
+    dA_form_re(o, er, y, 1, Rz, 1, 1, g3);
+    /* dm_z = form(R_z, R_z, 0) - form(R_z, R_z, 1) */
+    dA_form_re(o, er, Rz, 1, Rz, 1, 0, g4);
+    dA_form_re(o, er, Rz, 1, Rz, 1, 1, g5);
+    for (size_t k = 0; k < nv; k++) {
+        double dmz = g4[k] - g5[k], da = -acc * dmz / mz;
+        double ds = -g1[k] + acc * g3[k] - da * yMRz;
+        const dpar *t = &o->tan[k * o->ne + ei];
+        if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
+            const double *rr = o->dpe + 3 * (ei * nv + k);
+            for (int a = 0; a < 3; a++) ds -= rr[a] * q[ISO_BODY_DOF + 3 + a];
+        }
+        double ddaf = -daf * daf * r2 / lam * dl[k];
+        double du = it->load_factor * ds + it->gust * (ddaf * pd + daf * g2[k]);
+        dv[k] = load * (u < 0 ? -du : du) * o->dvdx[k];
     }
 }
 

@@ -47,11 +47,11 @@ static void name_stroke(const design_item *it, int index, const char *element, c
 static void name_travel(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
                         size_t size)
 {
-    (void)index, (void)element;
+    (void)index;
     const char *u;
     double dl = name_len(it->limit, nu, &u);
-    iso_fmt(buf, size, "travel at %g g + %g g pulse (%g s) <= %g %s", it->load_factor, it->gust, it->duration, dl,
-            u);
+    iso_fmt(buf, size, "travel%s%s at %g g + %g g pulse (%g s) <= %g %s", element ? " " : "", element ? element : "",
+            it->load_factor, it->gust, it->duration, dl, u);
 }
 
 static void name_instability(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,
@@ -102,10 +102,10 @@ static const iso_quantity table[] = {
     {.name = "min_effectivity", .label = "min E", .unit = QU_NONE, .obj_sense = -1, .obj_forms = AIR,
      .gform = QG_LOG_LOWER, .count = QC_ONE, .harmonics = 1, .keys = QK_AT_DIRECTION | QK_BAND,
      .value = iso_qv_min_effectivity},
-    /* Isolator travel: delta (n_s + n_g DAF) against an allowed stroke
-     * (objective.c, iso_qv_travel). */
+    /* Isolator travel: each element's quasi-static deflection per g times
+     * (n_s + n_g DAF), against an allowed stroke (objective.c, iso_qv_travel). */
     {.name = "travel", .label = "travel", .unit = QU_LENGTH, .con_forms = AIR, .gform = QG_UPPER,
-     .count = QC_ONE, .keys = QK_GUST | QK_MODES, .value = iso_qv_travel, .name_fn = name_travel,
+     .count = QC_ELEMENTS, .keys = QK_GUST | QK_MODES, .value = iso_qv_travel, .name_fn = name_travel,
      .cond_dep = QD_VARIANT},
     /* Center of mechanical instability above the operating range: one
      * scalar per elastic mode, in-plane modes only (iso_qv_instability). */

@@ -35,7 +35,8 @@ typedef enum {
     QC_ONE = 0,  /* one */
     QC_MODES,    /* one per elastic mode (n - 6) */
     QC_BARS,     /* one per counted bar */
-    QC_NOTCHES   /* one per notch of the bench unit, or the item's notch */
+    QC_NOTCHES,  /* one per notch of the bench unit, or the item's notch */
+    QC_ELEMENTS  /* one per element of the model (its isolators' springs and bars) */
 } qty_count;
 
 enum { QF_AIRCRAFT = 1, QF_BENCH = 2 };

@@ -14,6 +14,7 @@
  *  - Determinism: the same spec gives the same bits. */
 #include "isotune.h"
 #include "testutil.h"
+#include "internal.h" /* iso_element_rows */
 
 #include <dirent.h>
 #include <math.h>
@@ -703,12 +704,16 @@ static void dual_travel_inertia_relief(void)
         unload(&L);
         return;
     }
-    double x[8], f, g[1], value, limit;
+    double x[8], f, g[64], value[64], limit;
     int lower;
     iso_problem_start(L.p, x);
-    if (tu_check(iso_problem_eval(L.p, x, &f, NULL, g, NULL) == ISO_OK, "dual travel: eval")) {
-        iso_problem_constraint_report(L.p, 0, g, &value, &limit, &lower);
-        const iso_model *m = iso_problem_model(L.p);
+    size_t nc = iso_problem_n_constraints(L.p);
+    const iso_model *m = iso_problem_model(L.p);
+    /* One travel scalar per element (docs/physics.md, "Travel"). */
+    if (tu_check(nc == iso_model_n_elements(m) && nc <= 64, "dual travel: %zu scalars for %zu elements", nc,
+                 iso_model_n_elements(m)) &&
+        tu_check(iso_problem_eval(L.p, x, &f, NULL, g, NULL) == ISO_OK, "dual travel: eval")) {
+        for (size_t i = 0; i < nc; i++) iso_problem_constraint_report(L.p, i, g, &value[i], &limit, &lower);
         const iso_model_def *def = iso_spec_model_def(L.spec);
         iso_status st;
         char msg[256];
@@ -732,8 +737,19 @@ static void dual_travel_inertia_relief(void)
             }
             dgesv_(&n, &one, A, &n, ip, b, &n, &info);
             tu_check(info == 0, "dual travel: the relieved system solves (info %d)", info);
-            tu_close(value * 0.0254, b[2] - b[8], 1e-9, 0,
-                     "dual travel: delta_1 (gust 0) = the free model's quasi-static stretch (M3 included)");
+            /* Each element's stretch t_i . q, its rows about both cgs. */
+            for (size_t i = 0; i < nc; i++) {
+                const iso_element *el = iso_model_element(m, i);
+                double ga[6], gb[6], st = 0;
+                iso_element_rows(el, def->upper.cg, def->lower.cg, ga, gb);
+                for (int a = 0; a < 6; a++) st += ga[a] * b[a] - gb[a] * b[6 + a];
+                tu_close(value[i] * 0.0254, fabs(st), 1e-9, 1e-15,
+                         "dual travel: %s (gust 0) = the free model's quasi-static stretch (M3 included)",
+                         el->name);
+                if (fabs(el->dir[2]) == 1)
+                    tu_close(value[i] * 0.0254, fabs(b[2] - b[8]), 1e-9, 0,
+                             "dual travel: the vertical %s stretches by z_R - z_F", el->name);
+            }
         }
         iso_solver_destroy(sv);
         free(A);

@@ -743,6 +743,108 @@ static void spec_errors(void)
     free(base);
 }
 
+/* travel on an uneven layout, per element (docs/physics.md, "Travel").
+ * (a) Springs only, the lower cg 0.3 ft aft and 0.1 ft left of four equal
+ *     vertical springs at x, y = +-1 ft, the in-plane springs at the lower
+ *     cg's height (so pitch and roll stretch them not at all): the trimmed
+ *     static part is the lower body hanging on the springs, by the lever
+ *     rule d_i = m_F g / (4 k) (1 + 0.3 x_i - 0.1 y_i) (x_i, y_i in ft),
+ *     and the travel check's static share (iso_transient_travel, the upper
+ *     body held) is the same figure by another solve.
+ * (b) DAVIs on the same offset bodies (tests/data/design/grad-travel-offset.yaml):
+ *     the pulse's part, at a pulse long against every period (T = 100 s:
+ *     DAF - 1 < 1e-6), is the transient module's held ramp, element by
+ *     element (its quasi-static deflection of the held load). */
+static const char *offset_springs =
+    "isotune: 1\nname: offset springs\nunits: imperial\ngravity: \"32.2 ft/s^2\"\n"
+    "rotor: {blades: 2, speed: \"413 rpm\"}\n"
+    "upper: {mass: \"12.42 slug\", inertia: {xx: 3.56, yy: 3.6, zz: 0.13}, cg: [0, 0, 1.5]}\n"
+    "lower: {mass: \"49.69 slug\", inertia: {xx: 101.5, yy: 485.5, zz: 491.9}, cg: [0.3, -0.1, -0.375]}\n"
+    "hub: [0, 0, 2]\n"
+    "isolators:\n"
+    "  - {type: spring, name: V, dir: z, K: \"100000 lbf/ft\", at: [[-1, -1, 0.5], [1, -1, 0.5], [1, 1, 0.5], [-1, 1, 0.5]]}\n"
+    "  - {type: spring, name: X, dir: x, K: \"50000 lbf/ft\", at: [[0, 1, -0.375], [0, -1, -0.375]]}\n"
+    "  - {type: spring, name: Y, dir: y, K: \"50000 lbf/ft\", at: [[1, 0, -0.375], [-1, 0, -0.375]]}\n"
+    "design:\n  variables:\n    - {name: K, field: K, elements: [\"V-*\"], range: [0.5, 2], scale: log}\n"
+    "objective:\n  - {minimize: static_deflection}\n"
+    "constraints:\n  - {quantity: travel, load_factor: 1, gust: 0, duration: \"0.6 s\", max: \"1 in\"}\n";
+
+static void travel_offset_cg(void)
+{
+    loaded L;
+    double v[64];
+    size_t m = 0;
+    const double xs[4] = {-1, 1, 1, -1}, ys[4] = {-1, -1, 1, 1};
+    if (values_at_start(offset_springs, "offset springs", v, 64, &m, &L) &&
+        tu_check(m == 8, "offset springs: one travel scalar per element (%zu)", m)) {
+        const iso_model *mod = iso_problem_model(L.p);
+        const iso_case *c = iso_spec_case(L.spec);
+        double mF = 49.69 * 14.5939029372064, k = 100000 * 4.4482216152605 / 0.3048, g = 32.2 * 0.3048;
+        iso_transient *tr = iso_transient_create();
+        iso_transient_settings s;
+        iso_transient_settings_default(&s);
+        s.histories = 0;
+        iso_transient_result r;
+        memset(&r, 0, sizeof r);
+        int ran = tu_check(iso_transient_run(tr, mod, c, &s, &r) == ISO_OK, "offset springs: transient");
+        for (size_t i = 0; i < 4; i++) {
+            double lever = mF * g / (4 * k) * (1 + 0.3 * xs[i] - 0.1 * ys[i]);
+            tu_close(v[i] * IN, lever, 1e-10, 0, "offset springs: V-%zu static %.6f in = the lever rule", i + 1, v[i]);
+            iso_travel_check ck;
+            if (ran && iso_transient_travel(mod, c, &r, i, 0, &ck) == ISO_OK)
+                tu_close(v[i] * IN, fabs(ck.static_1g_m), 1e-10, 0, "offset springs: V-%zu = the check's static share",
+                         i + 1);
+        }
+        for (size_t i = 4; i < 8; i++)
+            tu_check(fabs(v[i]) * IN <= 1e-12 * mF * g / k, "offset springs: in-plane spring %zu unstretched (%g in)",
+                     i + 1, v[i]);
+        printf("  travel, offset springs (1 g, static): V %.6f %.6f %.6f %.6f in; even split %.6f in\n", v[0], v[1],
+               v[2], v[3], mF * g / (4 * k) / IN);
+        iso_transient_result_free(&r);
+        iso_transient_destroy(tr);
+        gradient_check_loaded(&L, "offset springs travel");
+    }
+    unload(&L);
+
+    char *t = tu_read_file(tu_path("tests/data/design/grad-travel-offset.yaml"));
+    if (!tu_check(t != NULL, "read grad-travel-offset.yaml")) return;
+    char *cut = strstr(t, "\nconstraints:");
+    if (!tu_check(cut != NULL, "grad-travel-offset.yaml has constraints")) {
+        free(t);
+        return;
+    }
+    strcpy(cut, "\nconstraints:\n  - {quantity: travel, load_factor: 0, gust: 2.0, duration: \"100 s\", max: \"1 in\"}\n");
+    if (values_at_start(t, "offset DAVIs", v, 64, &m, &L) &&
+        tu_check(m == 12, "offset DAVIs: one travel scalar per element (%zu)", m)) {
+        const iso_model *mod = iso_problem_model(L.p);
+        iso_transient *tr = iso_transient_create();
+        iso_transient_settings s;
+        iso_transient_settings_default(&s);
+        s.input = ISO_TRANSIENT_RAMP;
+        s.load_factor_g = 2.0;
+        s.histories = 0;
+        iso_transient_result r;
+        memset(&r, 0, sizeof r);
+        if (tu_check(iso_transient_run(tr, mod, iso_spec_case(L.spec), &s, &r) == ISO_OK, "offset DAVIs: ramp")) {
+            double vmax = 0, vmin = INFINITY;
+            for (size_t i = 0; i < m; i++) {
+                tu_close(v[i] * IN, fabs(r.steady_deflection_m[i]), 2e-6, 1e-15,
+                         "offset DAVIs: %s pulse part = the held ramp's quasi-static deflection",
+                         iso_model_element(mod, i)->name);
+                if (fabs(iso_model_element(mod, i)->dir[2]) == 1) {
+                    vmax = fmax(vmax, v[i]);
+                    vmin = fmin(vmin, v[i]);
+                }
+            }
+            printf("  travel, offset DAVIs (2 g held): vertical %.6f to %.6f in\n", vmin, vmax);
+        }
+        iso_transient_result_free(&r);
+        iso_transient_destroy(tr);
+    }
+    unload(&L);
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -756,6 +858,7 @@ int main(int argc, char **argv)
     robust_case01();
     compound_goal();
     travel_case33();
+    travel_offset_cg();
     instability_published();
     instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);

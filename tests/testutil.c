@@ -152,8 +152,12 @@ double tu_fd_component(iso_problem *p, double *x, size_t k, const double *gr, co
         for (size_t kk = 0; kk < n; kk++) rs = fmax(rs, fabs(jac[i * n + kk]));
         double fdg = (gp[0][i] - 8 * gp[1][i] + 8 * gp[2][i] - gp[3][i]) / (12 * h);
         /* A row whose exact gradient is zero compares the difference with
-         * its roundoff, which grows with |g_i| (eps |g_i| / h). */
-        double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-6 * fmax(1.0, fabs(g[i])));
+         * its roundoff, which grows with |g_i|: the stencil's is at most
+         * (1 + 8 + 8 + 1) eps |g_i| / (12 h) = 3.3e-12 |g_i|, so the floor
+         * 1e-5 |g_i| (1e-11 |g_i| at the 1e-6 tolerance) sits 3x above it
+         * (a row g = v / L - 1 with v at roundoff, such as the travel of a
+         * lateral spring on a symmetric layout, reaches 1.5e-12). */
+        double e = fabs(fdg - jac[i * n + k]) / fmax(rs, 1e-5 * fmax(1.0, fabs(g[i])));
         if (e > 1e-6)
             printf("  %s: d[%s]/d[%s]: exact %.10g, fd %.10g\n", label, iso_problem_constraint_name(p, i),
                    iso_problem_var_name(p, k), jac[i * n + k], fdg);
