@@ -1561,19 +1561,52 @@ void iso_qv_bar_length(iso_objective *o, const qty_slot *s, int index, double *v
 }
 
 /* The tuning mass moves (1 - rho) a + rho b: relative to the airframe
- * (1 - rho)(a - b), so |1 - rho| n delta at a load factor n. */
+ * (1 - rho)(a - b), so |1 - rho| n d_b at a load factor n, d_b the bar's own
+ * static deflection at 1 g: the lower body hanging under its weight from
+ * the upper body (held), the 1968 static deflection resolved per isolator
+ * (the travel check's static share, iso_transient_travel):
+ *     K_66 u = (0, 0, -m_F g, 0, 0, 0),   d_b = -gb . u,
+ * K_66 the lower body's block of K (positive definite: the solver refuses
+ * mechanisms; a dual bar's absorber spring acts on its own coordinate
+ * only). A symmetric layout gives d_b = delta_s e_z,b with
+ * delta_s = m_F g / K_v (static_deflection); an offset cg splits it by the
+ * lever rule. With y = K_66^-1 (-gb), zero-padded u and y on the lower
+ * slots and dA_form_re's form(l, q, 0) = l^T dK q,
+ *     d d_b = -(dP x e) . u_rot - form(y, u, 0). */
 void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
-    size_t e = o->bar_idx[index];
-    const iso_element *el = iso_model_element(o->model, e);
-    double a1 = fabs(1 - el->rho), n = s->it->load_factor, r;
-    double delta = cond_delta(o, s, &r);
-    *v = a1 * n * delta;
-    if (dv)
-        for (size_t k = 0; k < o->nv; k++) {
-            double da1 = -sgn(1 - el->rho) * o->tan[k * o->ne + e].drho * o->dvdx[k];
-            dv[k] = n * (da1 * delta + a1 * (r == 1 ? o->ddelta[k] : o->ddelta[k] * r));
+    size_t e = o->bar_idx[index], n = o->n, nv = o->nv, L0 = ISO_BODY_DOF;
+    int vi = o->cond ? o->cond[s->cond].var : 0;
+    const variant *va = &o->var[vi];
+    const iso_element *el = iso_model_element(va->model, e);
+    double ga[6], gb[6];
+    iso_element_rows(el, va->def.upper.cg, va->def.lower.cg, ga, gb);
+    const double *K = iso_model_stiffness_matrix(va->model);
+    double *u = o->trv, *y = u + n, *K66 = y + n, *g = K66 + 36;
+    memset(u, 0, 2 * n * sizeof *u);
+    for (size_t c = 0; c < 6; c++)
+        for (size_t r = 0; r < 6; r++) K66[r + 6 * c] = K[(L0 + r) + n * (L0 + c)];
+    u[L0 + 2] = -va->def.lower.mass * o->gravity;
+    for (int r = 0; r < 6; r++) y[L0 + r] = -gb[r];
+    int six = 6, two = 2, ldb = (int)n, info = 0;
+    dposv_("L", &six, &two, K66, &six, u + L0, &ldb, &info);
+    double d = 0;
+    for (int r = 0; r < 6; r++) d -= gb[r] * u[L0 + r];
+    double a1 = fabs(1 - el->rho), nl = s->it->load_factor;
+    *v = info == 0 ? a1 * nl * fabs(d) : NAN;
+    if (!dv || info != 0) return;
+    dA_form_re(o, va->erows, y, 1, u, 1, 0, g);
+    double sd = d < 0 ? -1.0 : 1.0;
+    for (size_t k = 0; k < nv; k++) {
+        const dpar *t = &o->tan[k * o->ne + e];
+        double dd = -g[k];
+        if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
+            const double *rr = o->dpe + 3 * (e * nv + k);
+            for (int a = 0; a < 3; a++) dd -= rr[a] * u[L0 + 3 + a];
         }
+        double da1 = -sgn(1 - el->rho) * t->drho;
+        dv[k] = nl * (da1 * fabs(d) + a1 * sd * dd) * o->dvdx[k];
+    }
 }
 
 /* Isolator travel of element i under the slot's condition (its model

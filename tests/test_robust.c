@@ -842,6 +842,39 @@ static void travel_offset_cg(void)
         iso_transient_destroy(tr);
     }
     unload(&L);
+    /* (c) Each bar's stroke, |1 - rho| n d_b, takes the bar's own hanging
+     * deflection: the travel check's static share of that element. */
+    strcpy(cut, "\nconstraints:\n  - {quantity: stroke, load_factor: 2.0, max: \"2 in\"}\n");
+    if (values_at_start(t, "offset strokes", v, 64, &m, &L) && tu_check(m == 4, "offset strokes: 4 bars (%zu)", m)) {
+        const iso_model *mod = iso_problem_model(L.p);
+        const iso_case *c = iso_spec_case(L.spec);
+        iso_transient *tr = iso_transient_create();
+        iso_transient_settings s;
+        iso_transient_settings_default(&s);
+        s.histories = 0;
+        iso_transient_result r;
+        memset(&r, 0, sizeof r);
+        if (tu_check(iso_transient_run(tr, mod, c, &s, &r) == ISO_OK, "offset strokes: transient")) {
+            size_t b = 0;
+            double lo = INFINITY, hi = 0;
+            for (size_t i = 0; i < iso_model_n_elements(mod) && b < m; i++) {
+                const iso_element *el = iso_model_element(mod, i);
+                if (el->kind == ISO_ELEMENT_SPRING || el->shares_mass_with >= 0) continue;
+                iso_travel_check ck;
+                if (tu_check(iso_transient_travel(mod, c, &r, i, 0, &ck) == ISO_OK, "offset strokes: check %s",
+                             el->name))
+                    tu_close(v[b] * IN, fabs(1 - el->rho) * 2.0 * fabs(ck.static_1g_m), 1e-10, 0,
+                             "offset strokes: %s = |1 - rho| 2 g x the check's static share", el->name);
+                lo = fmin(lo, v[b]);
+                hi = fmax(hi, v[b]);
+                b++;
+            }
+            printf("  stroke, offset DAVIs (2 g): %.5f to %.5f in\n", lo, hi);
+        }
+        iso_transient_result_free(&r);
+        iso_transient_destroy(tr);
+    }
+    unload(&L);
     free(t);
 }
 

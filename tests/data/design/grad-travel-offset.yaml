@@ -1,9 +1,10 @@
-# Gradient and value check of the travel quantity on an uneven layout:
+# Gradient and value check of the travel and stroke quantities on an
+# uneven layout:
 # the 1968 case 1 bodies with the lower cg 0.3 ft aft and 0.1 ft left of
 # the isolators' centre (explicit lower body), so the four DAVIs share the
 # load unevenly and the lower body pitches and rolls under the hub load.
-# Each element's travel is its own quasi-static deflection (docs/physics.md,
-# "Travel"); test_objective checks it against the transient module's held
+# Each element's travel and each bar's stroke take its own deflection
+# (docs/physics.md, "Design quantities"); test_objective checks it against the transient module's held
 # ramp, and every gradient against finite differences.
 isotune: 1
 name: "travel on an offset cg (gradient check)"
@@ -40,4 +41,5 @@ objective:
   - {minimize: isolator_weight}
 constraints:
   - {quantity: travel, load_factor: 1.0, gust: 3.0, duration: "0.6 s", max: "0.5 in"}
+  - {quantity: stroke, load_factor: 2.0, max: "2 in"}
 optimizer: {algorithm: "nlopt:LD_SLSQP"}
