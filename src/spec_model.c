@@ -359,7 +359,19 @@ static double req_pos(spec_ctx *c, ynode *item, spec_keys T, const char *key, is
     return x;
 }
 
-/* Bar parameters: rho, j | I0 + r, and one of mass / weight / tune. */
+/* The key node of the pair of map whose value is v (for an error at the key
+ * itself), or v when it is not found. */
+static const ynode *map_key_node(const ynode *map, const char *key, const ynode *v)
+{
+    for (size_t i = 0; map && map->type == YN_MAP && i < map->n; i++) {
+        const ynode *k = map->items[2 * i];
+        if (map->items[2 * i + 1] == v && k->type == YN_SCALAR && !strcmp(k->str, key)) return k;
+    }
+    return v;
+}
+
+/* Bar parameters: rho, j | I0 + r, and one of mass / weight / tune; r goes
+ * with I0 only (with j it would have no effect, so it is refused). */
 /* mass_mode: 1 = one of mass, weight, tune; 0 = mass or weight; 2 = none
  * (derived from the dual bar's notch targets). */
 static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int mass_mode)
@@ -393,6 +405,10 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
                        "tune is not available here (a dual bar is tuned by its notches)");
         SPEC_WITH_KEY(c, "tune", p->tune = spec_rev_frequency(c, t, ISO_HZ, NULL, 0));
     }
+    if (j && r)
+        SPEC_FAILK(c, map_key_node(item, "r", r), "r",
+                   "r (the pivot spacing) is used only with I0 and has no effect with j: remove "
+                   "it, or give I0 instead of j");
     if (j) SPEC_WITH_KEY(c, "j", p->j = spec_nonneg(c, j, SPEC_D_NONE));
     else if (i0) {
         if (!r) spec_missing_typo(c, item, T, "r");
@@ -409,7 +425,6 @@ static void bar_params(spec_ctx *c, ynode *item, spec_keys T, iso_params *p, int
         spec_missing_typo(c, item, T, "I0");
         SPEC_FAILK(c, item, "j", "missing required key \"j\" (or \"I0\" with \"r\")");
     }
-    if (r && !i0) SPEC_WITH_KEY(c, "r", (void)spec_positive(c, r, SPEC_D_LEN));
     double f = p->rho * (p->rho - 1) + p->j;
     if (!(f > 0))
         SPEC_FAILK(c, rho, "rho",

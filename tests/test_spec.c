@@ -1144,6 +1144,53 @@ static void test_dual_bar_limit(void)
     }
 }
 
+/* r (the pivot spacing) goes with I0 only: given with j it had no effect
+ * (validated, then ignored), and is now refused at the r: key itself, for a
+ * bar, a tuned bar and a dual bar (the davi2d case is
+ * tests/data/bad/r_with_j.yaml); with I0 it is still read. The extra item
+ * is line 23 of the text load_extra builds. */
+static void test_r_with_j(void)
+{
+    static const char *const T[] = {
+        "  - {type: bar, name: b, at: [0, 0, -1], dir: z, K: \"5000 lbf/in\", rho: -4, j: 0, r: \"0.1 ft\", "
+        "weight: \"2 lbf\"}\n",
+        "  - {type: bar, name: b, at: [0, 0, -1], dir: z, K: \"5000 lbf/in\", rho: -4, r: 0.1, j: 0, "
+        "tune: N/rev}\n",
+        "  - {type: dual_bar, name: iris, dir: z, relative_to: upper_cg, K: \"5000 lbf/in\", rho: -4, j: 0, "
+        "r: \"0.1 ft\", lambda: 3, weight3: \"2 lbf\", notches: [N/rev, 2N/rev], at: [0, 0, -1]}\n",
+    };
+    char msg[1024], key[256], where[64];
+    for (size_t i = 0; i < sizeof T / sizeof T[0]; i++) {
+        iso_status st = load_extra(T[i], msg, sizeof msg, key, sizeof key);
+        snprintf(where, sizeof where, "<extra>:23:%d: ", (int)(strstr(T[i], " r: ") - T[i]) + 2);
+        tu_check(st == ISO_ERR_SPEC && !strcmp(key, "isolators[1].r") && !strncmp(msg, where, strlen(where)) &&
+                     strstr(msg, "r (the pivot spacing) is used only with I0 and has no effect with j: remove it, "
+                                 "or give I0 instead of j"),
+                 "r with j (%zu): observed %s key \"%s\" \"%s\", expected ISO_ERR_SPEC at %sisolators[1].r, "
+                 "\"used only with I0\"", i, status_name(st), key, msg, where);
+    }
+    /* With I0, r is the pivot spacing: j = I0/(M r^2) = 0.5/(M 0.1^2). */
+    iso_status st = load_extra("  - {type: bar, name: b, at: [0, 0, -1], dir: z, K: \"5000 lbf/in\", rho: -4, "
+                               "I0: \"0.5 slug ft^2\", r: \"0.1 ft\", mass: \"2 slug\"}\n",
+                               msg, sizeof msg, key, sizeof key);
+    tu_check(st == ISO_OK, "r with I0: observed %s \"%s\", expected ISO_OK", status_name(st), msg);
+    /* Through a merge key: at the r: key in the anchored text, named. */
+    sbuf b = {0};
+    sb_add(&b, "%sx-base: &bb {rho: -4, r: 0.1}\n%s%s", HEAD, HUB, DAVI);
+    sb_add(&b, "  - {<<: *bb, type: bar, name: b, at: [0, 0, -1], dir: z, K: 5000, j: 0, mass: 2}\n");
+    iso_spec *sp = iso_spec_create();
+    st = iso_spec_load_string(sp, b.s, b.n, "<merge>", NULL);
+    const char *m = iso_spec_message(sp);
+    tu_check(st == ISO_ERR_SPEC && !strcmp(iso_spec_location_of_error(sp)->key, "isolators[1].r") &&
+                 !strncmp(m, "<merge>:12:23: ", 15) && strstr(m, "used only with I0") &&
+                 strstr(m, "(read through the merge key <<: *bb at 24:"),
+             "r with j through a merge key: observed %s key \"%s\" \"%s\", expected ISO_ERR_SPEC at "
+             "<merge>:12:23: isolators[1].r, read through the merge key <<: *bb at 24:",
+             status_name(st), iso_spec_location_of_error(sp)->key, m);
+    iso_spec_destroy(sp);
+    sb_free(&b);
+}
+
 static void test_typos(void)
 {
     static const struct {
@@ -1441,6 +1488,7 @@ int main(int argc, char **argv)
     test_dual_below();
     test_nomem();
     test_dual_bar_limit();
+    test_r_with_j();
     test_typos();
     test_error_units();
     test_merge_keys();
