@@ -1475,7 +1475,11 @@ typedef struct {
                                       is at most this, else "feasible" with the
                                       residual in the reason; (0, 1), default 1e-6
                                       (multistart's optima use multistart_kkt_tol;
-                                      derivative-free runs get no check) */
+                                      derivative-free runs get no check). Also the
+                                      bound on the violation's stationarity residual
+                                      that makes a broken-down run with no feasible
+                                      point "infeasible" rather than "failed"
+                                      (ISO_OPT_INFEASIBLE) */
     /* Result flags (iso_opt_result.vars, flat directions) */
     double bound_tol;            /**< a variable is "at" a bound when |x - bound| <=
                                       bound_tol (hi - lo) (scaled); [0, 1),
@@ -1510,8 +1514,15 @@ typedef enum {
     ISO_OPT_FEASIBLE,    /**< feasible, but stopped on a limit or without a proof
                               (including a convergence claim that fails the KKT
                               check) */
-    ISO_OPT_INFEASIBLE,  /**< no feasible point found */
-    ISO_OPT_FAILED,      /**< the optimizer failed (reason says why) */
+    ISO_OPT_INFEASIBLE,  /**< no feasible point found: whatever the algorithm,
+                              also where the optimizer broke down (roundoff)
+                              if the violation sum max(0, g_i)^2 is stationary
+                              over the bounds at x (residual within kkt_tol) */
+    ISO_OPT_FAILED,      /**< the optimizer failed (reason says why): it did
+                              not run properly, x cannot be evaluated, or it
+                              broke down with no feasible point seen where the
+                              violation is not stationary (infeasibility not
+                              established) */
     ISO_OPT_INTERRUPTED  /**< stopped by settings.interrupt (a signal): x is the
                               best point seen so far, certified (re-evaluated)
                               as for any other stop: the best feasible point,

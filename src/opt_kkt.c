@@ -173,6 +173,43 @@ out:
     return res;
 }
 
+/* Stationarity of the violation v(x) = sum_i max(0, g_i)^2 over the bounds
+ * (the feasibility phase's objective, margin 0): the KKT residual of
+ * grad v = sum_{g_i > 0} 2 g_i grad g_i with the active bounds only, in
+ * the size of its terms, sum_{g_i > 0} 2 g_i ||grad g_i||_inf, so that 0
+ * means no direction within the bounds lowers the violation to first order
+ * and 1 that nothing cancels. NAN out of memory or when g or jac is not
+ * finite. */
+double opt_violation_stationarity(size_t n, size_t m, const double *x, const double *lo, const double *hi,
+                                  const double *g, const double *jac)
+{
+    /* gv (n), and the bounds with an infinite one as NAN: opt_kkt_residual
+     * would take |x - inf| <= 1e-8 inf as active and drop that direction. */
+    double *gv = calloc(3 * (n ? n : 1), sizeof *gv);
+    if (!gv) return NAN;
+    double *blo = gv + n, *bhi = blo + n;
+    for (size_t k = 0; k < n; k++) {
+        blo[k] = isfinite(lo[k]) ? lo[k] : NAN;
+        bhi[k] = isfinite(hi[k]) ? hi[k] : NAN;
+    }
+    double size = 0;
+    int finite = 1;
+    for (size_t i = 0; i < m && finite; i++) {
+        if (!(g[i] > 0)) continue;
+        finite = isfinite(g[i]);
+        double jn = 0;
+        for (size_t k = 0; k < n; k++) {
+            finite = finite && isfinite(jac[i * n + k]);
+            gv[k] += 2 * g[i] * jac[i * n + k];
+            jn = fmax(jn, fabs(jac[i * n + k]));
+        }
+        size += 2 * g[i] * jn;
+    }
+    double res = NAN;
+    if (finite) res = size > 0 ? opt_kkt_residual(n, 0, x, blo, bhi, gv, NULL, NULL, size, NULL) : 0;
+    free(gv);
+    return res;
+}
 
 /* The envelope theorem at a KKT point: f*(L) = min f s.t. g(x, L) <= 0 has
  *   d f* / d L_i = d/dL_i [f + sum_j lambda_j g_j] = lambda_i dg_i / dL_i,

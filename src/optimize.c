@@ -911,7 +911,7 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
     const opt_alg_info *ra = alg->local_ok || alg->id == ALG_IPOPT ? alg : loc;
     const double *best;
     int optimizer_point, evaluated, feasible, not_kkt;
-    double f;
+    double f, viol_stat = NAN;
     iso_status est;
     iso_opt_outcome oc;
     for (int round = 0;; round++) {
@@ -938,8 +938,18 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
             oc = ISO_OPT_FAILED;
         else if (feasible)
             oc = cls == RC_CONVERGED ? ISO_OPT_OPTIMAL : ISO_OPT_FEASIBLE;
-        else
-            oc = cls == RC_BROKE ? ISO_OPT_FAILED : ISO_OPT_INFEASIBLE;
+        else if (cls != RC_BROKE || c.have_feas)
+            oc = ISO_OPT_INFEASIBLE;
+        else {
+            /* The optimizer broke down (SLSQP's roundoff-limited stop on an
+             * infeasible problem, where MMA and Ipopt converge) with no
+             * feasible point seen: infeasible when the violation is
+             * stationary at the reported point (no direction within the
+             * bounds lowers it to first order), else failed. The same
+             * whatever the algorithm and with or without the phase. */
+            viol_stat = opt_violation_stationarity(n, m, out->x, c.lo, c.hi, out->g, c.cjac);
+            oc = viol_stat <= set.kkt_tol ? ISO_OPT_INFEASIBLE : ISO_OPT_FAILED;
+        }
         /* An optimizer's convergence test is not a proof: MMA's xtol stop
          * and SLSQP's ftol stop on a slow path can end where grad f is not
          * balanced by the active constraints. "optimal" needs the
@@ -1018,6 +1028,14 @@ iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double 
         opt_reason_add(out->reason, sizeof out->reason,
                        "; no feasible point found (least max violation %.3g)",
                        out->max_violation);
+    if (evaluated && !c.interrupted && !feasible && !isnan(viol_stat))
+        opt_reason_add(out->reason, sizeof out->reason,
+                       viol_stat <= set.kkt_tol
+                           ? "; the optimizer broke down where the violation is stationary (residual %.3g <= "
+                             "kkt_tol %.3g): infeasible"
+                           : "; the optimizer broke down where the violation is not stationary (residual %.3g > "
+                             "kkt_tol %.3g): infeasibility not established",
+                       viol_stat, set.kkt_tol);
     if (not_kkt)
         opt_reason_add(out->reason, sizeof out->reason,
                        "; converged, but not a KKT point: residual %.3g > kkt_tol %.3g (feasible, not optimal)",

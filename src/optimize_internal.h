@@ -152,6 +152,16 @@ iso_status opt_multistart_run(iso_problem *p, const iso_opt_settings *s, iso_opt
 double opt_kkt_residual(size_t n, size_t m, const double *x, const double *lo, const double *hi,
                         const double *grad, const double *g, const double *jac, double fsize, double *lambda);
 
+/* opt_kkt.c: the stationarity residual of the violation sum_i max(0,
+ * g_i)^2 at x over the bounds (g, jac as above): the KKT residual of its
+ * gradient with the active bounds, over the size of its terms (0:
+ * stationary, 1: nothing cancels). A run that ends where no feasible point
+ * was seen and the optimizer broke down is infeasible when this is within
+ * kkt_tol (infeasibility established to first order), else failed. NAN out
+ * of memory or when g or jac is not finite. */
+double opt_violation_stationarity(size_t n, size_t m, const double *x, const double *lo, const double *hi,
+                                  const double *g, const double *jac);
+
 /* opt_multistart.c: point `index` (>= 1) of the scrambled Halton sequence
  * in [0, 1)^n for `seed`; primes holds the first n primes. No allocation. */
 void opt_halton(unsigned seed, const unsigned *primes, size_t n, uint64_t index, double *u);

@@ -408,6 +408,43 @@ fi
 run optimize "$TMP/uh60-nophase.yaml"
 [ "$rc" = 5 ] && [[ $out == *"nlopt:LD_SLSQP: infeasible"* ]]
 check "optimize uh60class, optimizer.feasibility_phase: 0: infeasible (exit 5)" $? "$rc \"${out:0:120}\" ($err)" "5, infeasible"
+# An unreachable static deflection (0.005 in; the stiffest K gives 0.0100 in)
+# with feasibility_phase: 0: SLSQP stops roundoff-limited where MMA and Ipopt
+# converge, and was "failed" (exit 6). The violation is stationary at its end
+# (K on its bound), so every algorithm reports infeasible (exit 5), at the
+# same least violation (1.0001, scaled). Ipopt only where it loads.
+INFEAS="$SRC/tests/data/design/infeasible-deflection.yaml"
+for alg in nlopt:LD_SLSQP nlopt:LD_MMA ipopt; do
+    run optimize "$INFEAS" --algorithm "$alg" --json
+    if [ "$alg" = ipopt ] && [ "$rc" != 5 ] && [[ $err == *"could not be loaded"* ]]; then
+        printf '  skipped: %s on the infeasible deflection problem (%s)\n' "$alg" "${err:0:160}"
+        continue
+    fi
+    [ "$rc" = 5 ]
+    check "optimize infeasible-deflection --algorithm $alg (feasibility_phase 0): exit 5" $? \
+        "$rc (stderr: ${err:0:200})" 5
+    if [ $have_python = 1 ]; then
+        msg=$(py '
+if d.get("status") != "infeasible": print("status", d.get("status"), d.get("reason")); sys.exit(1)
+if d["feasibility_phase"].get("used"): print("phase used", d["feasibility_phase"]); sys.exit(1)
+if abs(d["max_violation"] - 1.0000980245) > 1e-8: print("max_violation", d["max_violation"]); sys.exit(1)
+if "'"$alg"'" == "nlopt:LD_SLSQP" and not ("NLOPT_ROUNDOFF_LIMITED" in d["reason"] and "violation is stationary" in d["reason"]):
+    print("reason", d["reason"]); sys.exit(1)
+' "$TMP/out")
+        check "optimize infeasible-deflection --algorithm $alg --json: status infeasible, max_violation 1.0001" $? \
+            "\"$msg\"" "infeasible, phase not used, 1.0000980245"
+    fi
+done
+# The other side of the rule: a weight limit of 0.1 lbf instead, where SLSQP
+# also stops roundoff-limited but at a violation of 53.1 that is not
+# stationary (MMA reaches 14.6): infeasibility is not established, "failed".
+sed -e 's|{quantity: static_deflection, max: "0.005 in"}|{quantity: isolator_weight, max: "0.1 lbf"}|' \
+    "$INFEAS" >"$TMP/infeas-weight.yaml"
+run optimize "$TMP/infeas-weight.yaml"
+[ "$rc" = 6 ] && [[ $out == *"nlopt:LD_SLSQP: failed (NLOPT_ROUNDOFF_LIMITED"* ]] &&
+    [[ $out == *"violation is not stationary (residual "*" > kkt_tol 1e-06): infeasibility not established"* ]]
+check "optimize a weight limit of 0.1 lbf, SLSQP without the phase: failed, violation not stationary (exit 6)" $? \
+    "$rc \"${out:0:400}\" ($err)" "6, failed, not stationary"
 
 # multistart (issue 9): -j 2 spreads the starts over worker processes and
 # prints what -j 1 prints (but the seconds); no temporary file is left.

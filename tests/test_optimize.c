@@ -841,7 +841,8 @@ static void test_uh60class(void)
 /* 10b. A stall at the start: min x^2 + y^2 s.t. 1 - x^3 <= 0, x^3 - 8 <= 0,
  *     from (0, 0), where both constraint gradients vanish. SLSQP stops there
  *     after one evaluation (NLOPT_ROUNDOFF_LIMITED), MMA too (ftol); the
- *     violation is stationary there as well, so both local starts of the
+ *     violation is stationary there as well (without the phase both are
+ *     "infeasible", SLSQP's breakdown included), so both local starts of the
  *     phase fail and its DIRECT-L stage finds the feasible band 1 <= x <= 2;
  *     the restart reaches the optimum (1, 0), f = 1. */
 static int band_fn(void *user, const double *x, double *f, double *grad, double *g, double *jac)
@@ -885,10 +886,15 @@ static void test_stall(void)
                          "stall %s, phase %d: reported as a stall (stalled %d): %s", algs[a],
                          phase, r.stalled, r.reason);
                 if (!phase) {
-                    /* before the phase: "failed" (SLSQP) or "infeasible" (MMA) */
-                    tu_check(r.outcome == (a == 0 ? ISO_OPT_FAILED : ISO_OPT_INFEASIBLE),
-                             "stall %s, no phase: outcome %s", algs[a],
-                             iso_opt_outcome_name(r.outcome));
+                    /* before the phase: "infeasible" for both (SLSQP's
+                     * roundoff-limited stop was "failed", MMA's ftol stop
+                     * "infeasible", at the same point): the violation is
+                     * stationary at the start, so SLSQP's breakdown
+                     * establishes infeasibility to first order too. */
+                    tu_check(r.outcome == ISO_OPT_INFEASIBLE &&
+                                 (a == 1 || strstr(r.reason, "violation is stationary (residual 0 <= kkt_tol")),
+                             "stall %s, no phase: outcome %s, infeasible (%s)", algs[a],
+                             iso_opt_outcome_name(r.outcome), r.reason);
                     tu_check(r.x[0] == 0 && r.x[1] == 0 && r.evaluations == 2,
                              "stall %s, no phase: x is the start, 2 evaluations (%zu)", algs[a],
                              r.evaluations);
