@@ -938,6 +938,21 @@ typedef struct {
     /** Relative tolerance under which two elements' |steady| tie for the
      *  governing element (the first wins). Default 1e-9. */
     double tie_rel_tol;
+    /** The travel check's static share (iso_transient_travel): K_FF is
+     *  diagonally scaled to a unit diagonal and split into eigenpairs; an
+     *  eigenvalue at most travel_free_eig_tol times the largest is a free
+     *  motion of the lower body (no isolator resists it), left out of the
+     *  least-norm solution. Dimensionless, (0, 1); default 1e-10. Raised
+     *  above a real stiffness eigenvalue, that motion is taken as free too
+     *  (and the static share may become unknown). */
+    double travel_free_eig_tol;
+    /** ... and the static share is unknown (static_unknown) when the scaled
+     *  weight S f has more than this fraction of its norm along the free
+     *  motions, |P_free S f| > travel_free_load_tol |S f| (the lower body
+     *  would fall). Dimensionless, [0, 1]; default 1e-8. 1 never calls it
+     *  unknown (the least-norm share is taken whatever the free load); 0
+     *  calls any component along a free motion unknown. */
+    double travel_free_load_tol;
 } iso_transient_settings;
 
 void iso_transient_settings_default(iso_transient_settings *s);
@@ -1084,13 +1099,18 @@ const iso_spec_transient *iso_spec_transient_section(const iso_spec *spec);
  *   margin_m = allowed_m - required_m (NAN when allowed_m = 0);
  *   bottoms: 1 when required_m > allowed_m, 0 when clear, -1 when no
  *     allowed travel is given or the element is not in the retained model.
- * r must come from iso_transient_run on m with c; n != 0. ISO_ERR_INVALID
- * for bad arguments. K_FF may be singular where no isolator resists a
- * motion (vertical isolators only, which the z,pitch model runs): such a
- * motion deflects no isolator, and u is the least-norm solution.
- * When the weight itself has a component along such a free motion
- * (nothing holds the lower body up: all vertical isolators on one line
- * beside its cg) or LAPACK fails, static_unknown = 1: static_1g_m and
+ * r must come from iso_transient_run on m with c; n != 0. s: the run's
+ * settings (travel_free_eig_tol, travel_free_load_tol; NULL: the defaults).
+ * ISO_ERR_INVALID for bad arguments, settings that
+ * iso_transient_settings_validate refuses included. K_FF may be singular
+ * where no isolator resists a motion (vertical isolators only, which the
+ * z,pitch model runs; eigenvalues of the scaled K_FF up to
+ * travel_free_eig_tol of the largest): such a motion deflects no isolator,
+ * and u is the least-norm solution.
+ * When the weight itself has a component along such a free motion (more
+ * than travel_free_load_tol of the scaled weight's norm: nothing holds the
+ * lower body up, all vertical isolators on one line beside its cg) or
+ * LAPACK fails, static_unknown = 1: static_1g_m and
  * envelope_m are NAN, required_m is the gusts' alone (a lower bound of
  * what is required), and bottoms is 1 when the gusts exceed allowed_m,
  * else -1 (never "clear").
@@ -1103,7 +1123,7 @@ typedef struct {
 } iso_travel_check;
 iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
                                 const iso_transient_result *r, size_t i, double allowed_m,
-                                iso_travel_check *out);
+                                const iso_transient_settings *s, iso_travel_check *out);
 
 
 /* ------------------------------------------------------------------------ */

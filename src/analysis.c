@@ -259,11 +259,12 @@ iso_status iso_solve(const iso_model *model, const iso_case *c,
  * with K_FF v = 0 deflects no isolator (v^T K_FF v = sum k (gb . v)^2), so
  * the deflections are those of the least-norm solution: K_FF is
  * diagonally scaled (S K S with unit diagonal, S = diag(1/sqrt(K_jj))),
- * split by dsyev and solved on the eigenvalues above 1e-10 (of at most
- * 6). 0 when the weight itself has a component along a free motion (the
- * lower body would fall: |P_null S f| > 1e-8 |S f|) or on a LAPACK
- * failure. */
-static int static_share(const iso_model *m, double g, size_t i, double *d)
+ * split by dsyev and solved on the eigenvalues above eig_tol of the largest
+ * (of at most 6; settings travel_free_eig_tol). 0 when the weight itself
+ * has a component along a free motion (the lower body would fall:
+ * |P_null S f| > load_tol |S f|, settings travel_free_load_tol) or on a
+ * LAPACK failure. */
+static int static_share(const iso_model *m, double g, size_t i, double eig_tol, double load_tol, double *d)
 {
     size_t n = m->n, o = ISO_BODY_DOF;
     double A[36], S[6], w[6], work[6 * 34], f[6] = {0, 0, -m->def.lower.mass * g, 0, 0, 0}, u[6] = {0};
@@ -285,13 +286,13 @@ static int static_share(const iso_model *m, double g, size_t i, double *d)
         const double *v = A + 6 * k;
         double c = 0;
         for (int r = 0; r < 6; r++) c += v[r] * fs[r];
-        if (!(w[k] > 1e-10 * w[5])) {
+        if (!(w[k] > eig_tol * w[5])) {
             fnull += c * c;
             continue;
         }
         for (int r = 0; r < 6; r++) u[r] += S[r] * v[r] * c / w[k];
     }
-    if (!(w[5] > 0) || fnull > 1e-16 * fn) return 0;
+    if (!(w[5] > 0) || fnull > load_tol * load_tol * fn) return 0;
     double ga[6], gb[6];
     iso_element_rows(&m->el[i], m->def.upper.cg, m->def.lower.cg, ga, gb);
     double s = 0;
@@ -305,21 +306,28 @@ static int static_share(const iso_model *m, double g, size_t i, double *d)
  * scales to any load factor: d(n') = (n'/n) d(n). */
 iso_status iso_transient_travel(const iso_model *m, const iso_case *c,
                                 const iso_transient_result *r, size_t i, double allowed_m,
-                                iso_travel_check *out)
+                                const iso_transient_settings *s, iso_travel_check *out)
 {
     if (!out) return ISO_ERR_INVALID;
     memset(out, 0, sizeof *out);
     out->margin_m = NAN;
     out->bottoms = -1;
+    iso_transient_settings dflt;
+    if (!s) {
+        iso_transient_settings_default(&dflt);
+        s = &dflt;
+    }
     if (!m || !c || !r || m->n == 0 || i >= r->n_elements || i >= m->n_el || !r->in_model ||
-        !(r->gross_weight_n > 0) || r->load_n == 0 || !(allowed_m >= 0))
+        !(r->gross_weight_n > 0) || r->load_n == 0 || !(allowed_m >= 0) ||
+        iso_transient_settings_validate(s, NULL, 0) != ISO_OK)
         return ISO_ERR_INVALID;
     double n_run = r->load_n / r->gross_weight_n;
     /* Without a static equilibrium of the lower body on the isolators the
      * 0-2 g envelope has no value, but the run's gusts do: the check goes on
      * with them as a lower bound of what is required (it can say bottoms,
      * never clear). */
-    int have_static = static_share(m, c->gravity, i, &out->static_1g_m);
+    int have_static =
+        static_share(m, c->gravity, i, s->travel_free_eig_tol, s->travel_free_load_tol, &out->static_1g_m);
     if (!have_static) out->static_1g_m = NAN;
     out->envelope_m = ISO_TRAVEL_ENVELOPE_G * out->static_1g_m;
     /* The signed extreme of the run, not the steady figure's sign times the

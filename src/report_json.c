@@ -675,7 +675,7 @@ iso_status iso_report_transient_json(FILE *out, const iso_spec *spec, const iso_
         ADD(x, "excursion_m", NUM(r->excursion_m[i]));
         iso_travel_check tc;
         if (r->in_model[i] && spec &&
-            iso_transient_travel(model, iso_spec_case(spec), r, i, allowed_travel_m, &tc) == ISO_OK) {
+            iso_transient_travel(model, iso_spec_case(spec), r, i, allowed_travel_m, s, &tc) == ISO_OK) {
             json_object *t = OBJ();
             ADD(t, "static_1g_m", NUM(tc.static_1g_m));
             ADD(t, "envelope_2g_m", NUM(tc.envelope_m));

@@ -633,7 +633,7 @@ iso_status iso_report_transient_text(FILE *out, const iso_spec *spec, const iso_
         }
         iso_travel_check tc;
         int have = spec && iso_transient_travel(model, iso_spec_case(spec), r, i,
-                                                allowed_travel_m, &tc) == ISO_OK;
+                                                allowed_travel_m, s, &tc) == ISO_OK;
         unchecked += have && tc.static_unknown;
         fprintf(out, "  %-20s %+11.6f %11.6f", iso_model_element(model, i)->name,
                 r->steady_deflection_m[i] / u.defl_f, r->vibratory_deflection_m[i] / u.defl_f);

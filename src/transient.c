@@ -40,6 +40,8 @@ void iso_transient_settings_default(iso_transient_settings *s)
     s->resonance_tol = 1e-3;
     s->tie_rel_tol = 1e-9;
     s->peak_window = 0;
+    s->travel_free_eig_tol = 1e-10;
+    s->travel_free_load_tol = 1e-8;
 }
 
 iso_status iso_transient_settings_validate(const iso_transient_settings *s, char *msg, size_t ms)
@@ -82,6 +84,8 @@ iso_status iso_transient_settings_validate(const iso_transient_settings *s, char
         {"resonance_tol", s->resonance_tol, 0, 1, 0},
         {"tie_rel_tol", s->tie_rel_tol, 0, 1, 0},
         {"peak_window", s->peak_window, 0, 1, 0},
+        {"travel_free_eig_tol", s->travel_free_eig_tol, 0, 1 - 1e-16, 1},
+        {"travel_free_load_tol", s->travel_free_load_tol, 0, 1, 0},
     };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
         int ok = isfinite(f[i].v) || (f[i].hi == INFINITY && f[i].v == INFINITY);

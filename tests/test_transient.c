@@ -717,6 +717,9 @@ static void test_settings_and_api(void)
              msg);
     tu_check(s.steps_per_period == 20 && s.free_min_s == 0.5 && s.free_periods == 5,
              "defaults: 20 steps/period, T + max(0.5 s, 5 periods)");
+    tu_check(s.travel_free_eig_tol == 1e-10 && s.travel_free_load_tol == 1e-8,
+             "defaults: the travel check's free-motion cut 1e-10, free-load tolerance 1e-8 (%g, %g)",
+             s.travel_free_eig_tol, s.travel_free_load_tol);
     b = s;
     b.duration_s = 0;
     tu_check(iso_transient_settings_validate(&b, msg, sizeof msg) == ISO_ERR_INVALID &&
@@ -848,8 +851,8 @@ static void test_travel_and_reports(void)
         goto out3;
     iso_travel_check a, b;
     size_t g = r3.governing;
-    tu_check(iso_transient_travel(m, c, &r3, g, 0.1 * IN, &a) == ISO_OK &&
-                 iso_transient_travel(m, c, &r1, g, 0.2 * IN, &b) == ISO_OK,
+    tu_check(iso_transient_travel(m, c, &r3, g, 0.1 * IN, NULL, &a) == ISO_OK &&
+                 iso_transient_travel(m, c, &r1, g, 0.2 * IN, NULL, &b) == ISO_OK,
              "travel check runs");
     /* The stated load factors do not depend on the run's: linear in n. */
     tu_close(a.gust_up_m, r3.steady_deflection_m[g], 1e-15, 0, "gust +3 g = the run at 3 g");
@@ -867,10 +870,10 @@ static void test_travel_and_reports(void)
     tu_check(b.bottoms == 0 && b.margin_m > 0, "0.2 in allowed: clear (margin %g in)",
              b.margin_m / IN);
     iso_travel_check z;
-    tu_check(iso_transient_travel(m, c, &r3, g, 0, &z) == ISO_OK && z.bottoms == -1 &&
+    tu_check(iso_transient_travel(m, c, &r3, g, 0, NULL, &z) == ISO_OK && z.bottoms == -1 &&
                  isnan(z.margin_m),
              "no allowed travel: no status");
-    tu_check(iso_transient_travel(m, c, &r3, r3.n_elements, 0, &z) == ISO_ERR_INVALID,
+    tu_check(iso_transient_travel(m, c, &r3, r3.n_elements, 0, NULL, &z) == ISO_ERR_INVALID,
              "element out of range refused");
     /* The JSON report carries the library's figures exactly (shortest
      * round-trip numbers). */
@@ -986,7 +989,7 @@ static void test_pitch_sign(void)
             const iso_element *e = iso_model_element(m, i);
             iso_travel_check tc;
             if (!r.in_model[i]) continue;
-            ok = iso_transient_travel(m, c, &r, i, 0, &tc) == ISO_OK;
+            ok = iso_transient_travel(m, c, &r, i, 0, NULL, &tc) == ISO_OK;
             double ga[6], gb[6];
             iso_element_rows(e, m->def.upper.cg, m->def.lower.cg, ga, gb);
             for (int k = 0; k < 6; k++) F[k] -= e->k * tc.static_1g_m * gb[k];
@@ -1332,7 +1335,7 @@ static void test_travel_sign(void)
                          "(sampled %.4e, %.4e)", lbl, iso_model_element(m, i)->name, ex, hi, lo);
             if ((ex < 0) != (r.steady_deflection_m[i] < 0)) opposite++;
             iso_travel_check tc;
-            if (tu_check(iso_transient_travel(m, c, &r, i, 0, &tc) == ISO_OK, "travel check")) {
+            if (tu_check(iso_transient_travel(m, c, &r, i, 0, NULL, &tc) == ISO_OK, "travel check")) {
                 tu_close(tc.gust_up_m, ex, 1e-15, 0, "%s %s: +3.0 g gust = the excursion at +3 g", lbl,
                          iso_model_element(m, i)->name);
                 tu_close(tc.gust_down_m, -ex / 6, 1e-15, 0, "%s %s: -0.5 g gust = -1/6 of it", lbl,
@@ -1416,7 +1419,7 @@ static void test_travel_vertical_only(void)
 #undef DET3
     for (size_t i = 0; i < 4; i++) {
         iso_travel_check tc;
-        iso_status st = iso_transient_travel(m, iso_spec_case(sp), &r, i, 0.05 * IN, &tc);
+        iso_status st = iso_transient_travel(m, iso_spec_case(sp), &r, i, 0.05 * IN, NULL, &tc);
         if (!tu_check(st == ISO_OK, "vertical only %s: the travel check runs (status %d)", iso_model_element(m, i)->name,
                       (int)st))
             continue;
@@ -1426,9 +1429,64 @@ static void test_travel_vertical_only(void)
     }
     /* s1 carries 0.0754 in at 1 g (0.1508 in at 2 g), over the 0.05 in allowed */
     iso_travel_check tc;
-    if (tu_check(iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, &tc) == ISO_OK, "vertical only s1"))
+    if (tu_check(iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, NULL, &tc) == ISO_OK, "vertical only s1"))
         tu_check(tc.bottoms == 1, "vertical only s1: bottoms at 2 g static %.6f in against 0.05 in",
                  tc.envelope_m / IN);
+    /* The static share's two thresholds are settings (travel_free_eig_tol,
+     * travel_free_load_tol). The run's own settings (the defaults) give the
+     * bits of NULL. K_FF has three free motions here (x, y, yaw) and three
+     * stiff ones (z, roll, pitch): a cut of 0.999 of the largest scaled
+     * eigenvalue takes the two smaller stiff ones as free too, the weight
+     * has a component along them, and the share is unknown (the gusts
+     * alone, never clear); a free-load tolerance of 1 then takes the
+     * least-norm share on the one motion kept, a finite value that differs
+     * from the 3 x 3 solve's. */
+    iso_travel_check t0, t1, t2, t3;
+    iso_transient_settings ts = s;
+    if (tu_check(iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, NULL, &t0) == ISO_OK &&
+                     iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, &ts, &t1) == ISO_OK,
+                 "vertical only s1: the travel check with the run's settings")) {
+        tu_check(memcmp(&t0, &t1, sizeof t0) == 0 && !t1.static_unknown,
+                 "vertical only s1: the run's settings (the defaults) give NULL's check (static %.9g vs %.9g in)",
+                 t1.static_1g_m / IN, t0.static_1g_m / IN);
+        ts.travel_free_eig_tol = 0.999;
+        if (tu_check(iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, &ts, &t2) == ISO_OK,
+                     "vertical only s1, travel_free_eig_tol 0.999"))
+            tu_check(t2.static_unknown == 1 && isnan(t2.static_1g_m) && isnan(t2.envelope_m) &&
+                         t2.required_m == fmax(fabs(t2.gust_up_m), fabs(t2.gust_down_m)) && t2.bottoms != 0,
+                     "vertical only s1, travel_free_eig_tol 0.999: static unknown (unknown %d, static %g, required "
+                     "%g in, bottoms %d)",
+                     t2.static_unknown, t2.static_1g_m, t2.required_m / IN, t2.bottoms);
+        ts.travel_free_load_tol = 1;
+        if (tu_check(iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, &ts, &t3) == ISO_OK,
+                     "vertical only s1, travel_free_eig_tol 0.999, travel_free_load_tol 1"))
+            tu_check(!t3.static_unknown && isfinite(t3.static_1g_m) &&
+                         fabs(t3.static_1g_m - t0.static_1g_m) > 1e-3 * fabs(t0.static_1g_m),
+                     "vertical only s1, free-load tolerance 1: a share again, on the one motion kept (%.9g in, "
+                     "the 3 x 3 solve %.9g in)",
+                     t3.static_1g_m / IN, t0.static_1g_m / IN);
+        printf("INFO: vertical only s1: static share %.9g in (defaults), unknown %d (cut 0.999), %.9g in (cut "
+               "0.999, free load 1)\n",
+               t0.static_1g_m / IN, t2.static_unknown, t3.static_1g_m / IN);
+    }
+    /* Out of range: refused by the validator, and by the check. */
+    const struct {
+        double eig, load;
+        const char *field;
+    } bad[] = {{0, 1e-8, "travel_free_eig_tol"}, {1, 1e-8, "travel_free_eig_tol"},
+               {NAN, 1e-8, "travel_free_eig_tol"}, {1e-10, -1e-9, "travel_free_load_tol"},
+               {1e-10, 1.5, "travel_free_load_tol"}};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        char msg[256];
+        iso_transient_settings b = s;
+        b.travel_free_eig_tol = bad[k].eig;
+        b.travel_free_load_tol = bad[k].load;
+        iso_travel_check tb;
+        tu_check(iso_transient_settings_validate(&b, msg, sizeof msg) == ISO_ERR_INVALID &&
+                     strstr(msg, bad[k].field) &&
+                     iso_transient_travel(m, iso_spec_case(sp), &r, 0, 0.05 * IN, &b, &tb) == ISO_ERR_INVALID,
+                 "%s = %g / %g refused: %s", bad[k].field, bad[k].eig, bad[k].load, msg);
+    }
 out:
     iso_transient_result_free(&r);
     iso_transient_destroy(t);
