@@ -791,7 +791,7 @@ static void travel_offset_cg(void)
             double lever = mF * g / (4 * k) * (1 + 0.3 * xs[i] - 0.1 * ys[i]);
             tu_close(v[i] * IN, lever, 1e-10, 0, "offset springs: V-%zu static %.6f in = the lever rule", i + 1, v[i]);
             iso_travel_check ck;
-            if (ran && iso_transient_travel(mod, c, &r, i, 0, &ck) == ISO_OK)
+            if (ran && iso_transient_travel(mod, c, &r, i, 0, NULL, &ck) == ISO_OK)
                 tu_close(v[i] * IN, fabs(ck.static_1g_m), 1e-10, 0, "offset springs: V-%zu = the check's static share",
                          i + 1);
         }
@@ -861,7 +861,7 @@ static void travel_offset_cg(void)
                 const iso_element *el = iso_model_element(mod, i);
                 if (el->kind == ISO_ELEMENT_SPRING || el->shares_mass_with >= 0) continue;
                 iso_travel_check ck;
-                if (tu_check(iso_transient_travel(mod, c, &r, i, 0, &ck) == ISO_OK, "offset strokes: check %s",
+                if (tu_check(iso_transient_travel(mod, c, &r, i, 0, NULL, &ck) == ISO_OK, "offset strokes: check %s",
                              el->name))
                     tu_close(v[b] * IN, fabs(1 - el->rho) * 2.0 * fabs(ck.static_1g_m), 1e-10, 0,
                              "offset strokes: %s = |1 - rho| 2 g x the check's static share", el->name);
