@@ -776,8 +776,8 @@ check "pareto text: exit 0, the replaced constraint named, hypervolume and knee;
 "$BIN" pareto "$T9" --json --out "$TMP/pareto-t9" >"$TMP/t9.json" 2>"$TMP/err"
 rc=$?
 check "pareto --json --out: exit 0" "$rc" "$rc ($(cat "$TMP/err"))" 0
-left=$(find "$TMP/pareto-t9" -name '.*' | wc -l | tr -d ' ')
-check "pareto --out: no work directory or temporary file left" "$left" "$left left" 0
+left=$(find "$TMP/pareto-t9" -name '.*' ! -name .pareto-done ! -path '*/.pareto-done/chain-*.txt' | wc -l | tr -d ' ')
+check "pareto --out: no work directory or temporary file left (only .pareto-done's chains)" "$left" "$left left" 0
 if [ $have_python = 1 ]; then
     msg=$(py '
 lb = 4.4482216152605
@@ -821,6 +821,34 @@ EOF2
 else
     echo "SKIP: python3 not found; pareto JSON not checked"
 fi
+# Resume (--out DIR): a rerun reads the finished chains from DIR/.pareto-done
+# and prints the same bytes; a missing or damaged chain runs again; other
+# settings (--points) or another spec resume nothing.
+PR="$TMP/pareto-resume"
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >"$TMP/pr1.txt" 2>"$TMP/err1"
+r1=$?
+nk=$(ls "$PR/.pareto-done" 2>/dev/null | grep -c '^chain-[0-9]*\.txt$')
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >"$TMP/pr2.txt" 2>"$TMP/err2"
+r2=$?
+[ "$r1" = 0 ] && [ "$r2" = 0 ] && [ "$nk" = 4 ] && cmp -s "$TMP/pr1.txt" "$TMP/pr2.txt" &&
+    grep -q "resumed 4 of 4 chains" "$TMP/err2" && ! grep -q resumed "$TMP/err1"
+check "pareto --out: 4 chains kept; a rerun resumes 4 of 4, same bytes" $? \
+    "exit $r1/$r2, $nk kept, $(cat "$TMP/err2")" "0/0, 4, resumed 4 of 4"
+rm "$PR/.pareto-done/chain-0002.txt"
+printf 'isotune-pareto-done 1 0123456789abcdef\n' >"$PR/.pareto-done/chain-0001.txt" # another run's key
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >"$TMP/pr3.txt" 2>"$TMP/err3"
+r3=$?
+head -c 300 "$PR/.pareto-done/chain-0000.txt" | sed 's/0x1/0x2/' >"$TMP/trunc" && mv "$TMP/trunc" "$PR/.pareto-done/chain-0000.txt"
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >"$TMP/pr4.txt" 2>"$TMP/err4"
+r4=$?
+[ "$r3" = 0 ] && [ "$r4" = 0 ] && cmp -s "$TMP/pr1.txt" "$TMP/pr3.txt" && cmp -s "$TMP/pr1.txt" "$TMP/pr4.txt" &&
+    grep -q "resumed 2 of 4 chains" "$TMP/err3" && grep -q "resumed 3 of 4 chains" "$TMP/err4"
+check "pareto resume: a missing chain and one of another run run again (2 of 4), a damaged one too (3 of 4); same bytes" $? \
+    "exit $r3/$r4, $(cat "$TMP/err3") / $(cat "$TMP/err4")" "0/0, resumed 2 of 4 / 3 of 4"
+"$BIN" pareto "$FREE" --points 9 --chain 2 --out "$PR" >/dev/null 2>"$TMP/err5"
+r5=$?
+[ "$r5" = 0 ] && ! grep -q resumed "$TMP/err5"
+check "pareto resume: other settings (--points 9) resume nothing" $? "exit $r5, $(cat "$TMP/err5")" "0, no resume"
 # -j 1 and -j 2: byte-identical JSON (11 points in chains of 3).
 "$BIN" pareto "$FREE" --points 11 --chain 3 --json -j 1 >"$TMP/j1.json" 2>"$TMP/err1"
 r1=$?

@@ -180,6 +180,40 @@ st=$?
 check "pareto -j 2, SIGINT: exit 130, status interrupted, finished points equal the full run's" $? \
     "$rc, $msg, \"$(head -c 200 "$TMP/err")\"" "130, equal"
 
+# ---- pareto --out: interrupt, resume ---------------------------------------
+# The chains that finished before SIGINT are kept in DIR/.pareto-done, none
+# with an interrupted point; the rerun resumes exactly those and its points
+# equal the uninterrupted run's.
+PD="$TMP/pareto-dir"
+slow_start 60000 pareto "$PARETO" --points 21 --chain 4 -j 2 --json --out "$PD"
+# a chain takes about 1.3 s at 60 ms per evaluation: some are done, not all
+sleep 2
+kill -INT "$pid"
+finish
+r1=$rc
+nk=$(ls "$PD/.pareto-done" 2>/dev/null | grep -c '^chain-[0-9]*\.txt$')
+"$BIN" pareto "$PARETO" --points 21 --chain 4 --json --out "$PD" >"$TMP/pareto-res.json" 2>"$TMP/err2"
+r2=$?
+"$BIN" pareto "$PARETO" --points 21 --chain 4 --json >"$TMP/pareto-full4.json" 2>/dev/null
+msg=""
+if [ $have_python = 1 ]; then
+    msg=$(python3 - "$TMP/pareto-res.json" "$TMP/pareto-full4.json" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1])); f = json.load(open(sys.argv[2]))
+assert d["status"] == "complete", d["status"]
+for p, q in zip(d["points"], f["points"]):
+    assert p["status"] == q["status"] and p["design"] == q["design"] and p["limit_m"] == q["limit_m"], p["index"]
+print("ok")
+EOF
+)
+fi
+st=$?
+if [ "$nk" -gt 0 ]; then grep -q "resumed $nk of 6 chains" "$TMP/err2"; else ! grep -q resumed "$TMP/err2"; fi
+rs=$?
+[ "$r1" = 130 ] && [ "$r2" = 0 ] && [ $st = 0 ] && [ $rs = 0 ] && [ "$nk" -lt 6 ]
+check "pareto --out, SIGINT then rerun: the $nk finished chains resumed, the rest run, points equal the full run's" $? \
+    "$r1/$r2, $msg, $nk kept, \"$(head -c 200 "$TMP/err2")\"" "130/0, ok, resumed $nk of 6"
+
 # ---- batch -j 2: interrupt, resume ----------------------------------------
 TUNE=("$SRC/problems/kaman1968/tune-case04.yaml" "$SRC/problems/kaman1968/tune-case08.yaml"
     "$SRC/problems/kaman1968/tune-case12.yaml" "$SRC/problems/kaman1968/tune-case27-band.yaml"

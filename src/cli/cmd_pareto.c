@@ -4,7 +4,16 @@
  * (exact hexadecimal floats) into the run's work directory, written to a
  * temporary name and renamed; this process reads them back and finishes.
  * Chains are fixed by the settings, not by -j, so -j 1 and -j N print the
- * same bytes. */
+ * same bytes.
+ *
+ * Resume (--out DIR): a worker whose chain finished with no point
+ * interrupted also keeps it as DIR/.pareto-done/chain-NNNN.txt (atomic),
+ * headed by the run's key: a hash of the spec's bytes, the sweep's
+ * settings and the version. A rerun into DIR reads every chain whose file
+ * carries today's key and reads back whole (iso_pareto_chain_read checks
+ * the chain against today's anchors and sweep), and runs the others; the
+ * anchors always run again (two optimizations, deterministic). */
+#include "batch.h" /* batch_spec_hash, batch_fnv1a: the resume key */
 #include "cli.h"
 #include "plot.h"
 #include "mpi.h"
@@ -22,6 +31,8 @@
 #include <unistd.h>
 
 static const char *objectives_s, *range_s, *outdir, *plot;
+static uint64_t resume_key;      /* the run's key (resume); 0: no resume */
+static unsigned char *resumed;   /* per chain: read from DIR/.pareto-done, not run */
 static long points = -1, jobs = 1, chain = -1;
 static int json, csv;
 static const cli_opt opts[] = {
@@ -79,6 +90,74 @@ static int write_spec(iso_pareto *pa, size_t i)
     return cli_out_finish(&o, "pareto", st);
 }
 
+static void done_path(char *buf, size_t size, size_t c, int tmp)
+{
+    snprintf(buf, size, "%s/.pareto-done/chain-%04zu.txt%s", outdir, c, tmp ? ".tmp" : "");
+}
+
+/* The resume key: the spec's bytes, the version (batch_spec_hash), and the
+ * sweep's settings that the spec's bytes do not fix (the command line's). */
+static int run_key(const char *spec, const iso_pareto_settings *s, uint64_t *key)
+{
+    uint64_t h;
+    if (batch_spec_hash(spec, "pareto", &h) != 0) return -1;
+    char buf[512];
+    int n = snprintf(buf, sizeof buf, "%s\n%s\n%d\n%d\n%a %a\n%a %a\n%a\n%d\n%d", s->objectives[0],
+                     s->objectives[1], s->points, s->chain, s->range[0], s->range[1], s->reference[0],
+                     s->reference[1], s->active_tol, s->repair_passes, (int)s->chain_start);
+    h = batch_fnv1a(h, buf, (size_t)n < sizeof buf ? (size_t)n : sizeof buf);
+    *key = h ? h : 1;
+    return 0;
+}
+
+/* In the worker, after chain c finished with no point interrupted: keep it
+ * for a rerun (temporary file, fsync, rename: a crash leaves the old file
+ * or the new one). A chain that cannot be kept is only not resumable. */
+static int keep_chain(iso_pareto *pa, size_t c)
+{
+    size_t first, count;
+    iso_pareto_chain_span(pa, c, &first, &count);
+    for (size_t i = first; i < first + count; i++) {
+        const iso_pareto_point *pt = iso_pareto_point_at(pa, i);
+        if (!pt->ran || pt->outcome == ISO_OPT_INTERRUPTED) return 0;
+    }
+    char dir[PATH_MAX], tmp[PATH_MAX], fin[PATH_MAX];
+    snprintf(dir, sizeof dir, "%s/.pareto-done", outdir);
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) return 0;
+    done_path(tmp, sizeof tmp, c, 1);
+    done_path(fin, sizeof fin, c, 0);
+    FILE *f = fopen(tmp, "w");
+    if (!f) return 0;
+    fprintf(f, "isotune-pareto-done 1 %016llx\n", (unsigned long long)resume_key);
+    int bad = iso_pareto_chain_write(pa, c, f) != ISO_OK;
+    bad |= fflush(f) != 0 || fsync(fileno(f)) != 0;
+    bad |= fclose(f) != 0;
+    if (bad || rename(tmp, fin) != 0) remove(tmp);
+    return 0;
+}
+
+/* Before the pool: chain c from DIR/.pareto-done when its key is today's
+ * and it reads back whole against today's anchors; 1 if read. */
+static int resume_chain(iso_pareto *pa, size_t c)
+{
+    char path[PATH_MAX], magic[32];
+    done_path(path, sizeof path, c, 0);
+    FILE *f = fopen(path, "r");
+    if (!f) return 0;
+    unsigned version = 0;
+    unsigned long long key = 0;
+    int ok = fscanf(f, "%31s %u %llx", magic, &version, &key) == 3 && !strcmp(magic, "isotune-pareto-done") &&
+             version == 1 && key == (unsigned long long)resume_key;
+    ok = ok && iso_pareto_chain_read(pa, c, f) == ISO_OK;
+    fclose(f);
+    if (!ok) return 0;
+    size_t first, count;
+    iso_pareto_chain_span(pa, c, &first, &count);
+    for (size_t i = first; i < first + count; i++)
+        if (iso_pareto_point_at(pa, i)->outcome == ISO_OPT_INTERRUPTED) return 0;
+    return 1;
+}
+
 /* In the worker: run chain c, write its points' tuned specs (--out: the
  * fsyncs of the workers overlap), and leave its points in the work
  * directory, complete or not at all (temporary file, rename). */
@@ -86,10 +165,14 @@ static int run_chain_task(size_t c, void *user)
 {
     run_ctx *r = user;
     /* The pool forwards a stop as SIGTERM: the point in flight stops at its
-     * next evaluation and the chain is written up to it. */
-    cli_signals_begin(CLI_SIG_TASK);
-    iso_status st = iso_pareto_run_chain(r->pa, c);
-    cli_signals_end();
+     * next evaluation and the chain is written up to it. A resumed chain's
+     * points are already in r->pa (read before the pool). */
+    iso_status st = ISO_OK;
+    if (!(resumed && resumed[c])) {
+        cli_signals_begin(CLI_SIG_TASK);
+        st = iso_pareto_run_chain(r->pa, c);
+        cli_signals_end();
+    }
     if (st != ISO_OK) {
         fprintf(stderr, "isotune pareto: chain %zu: %s\n", c, iso_pareto_message(r->pa));
         return cli_exit_code(st);
@@ -120,7 +203,7 @@ static int run_chain_task(size_t c, void *user)
         remove(tmp);
         return EXIT_OUTPUT;
     }
-    return 0;
+    return outdir && resume_key && !(resumed && resumed[c]) ? keep_chain(r->pa, c) : 0;
 }
 
 static void progress(size_t task, int rc, size_t done, size_t total, void *user)
@@ -317,7 +400,19 @@ int cmd_pareto(int argc, char **argv)
     }
     run_ctx ctx = {pa, work};
     int *trc = calloc(n_chains, sizeof *trc);
-    if (!trc) {
+    resumed = calloc(n_chains ? n_chains : 1, 1);
+    if (outdir && run_key(path, &set, &resume_key) != 0) resume_key = 0;
+    if (trc && resumed && outdir && resume_key) {
+        size_t nr = 0;
+        for (size_t c = 0; c < n_chains; c++) nr += (resumed[c] = (unsigned char)resume_chain(pa, c));
+        /* A chain that did not read back whole may have left part of it in
+         * pa: it runs again from its start, which overwrites every point. */
+        if (nr)
+            fprintf(stderr, "isotune pareto: resumed %zu of %zu chains from %s/.pareto-done\n", nr, n_chains,
+                    outdir);
+    }
+    if (!trc || !resumed) {
+        free(trc);
         fprintf(stderr, "isotune pareto: out of memory\n");
         rc = EXIT_OUTPUT;
         goto done;
@@ -413,6 +508,8 @@ int cmd_pareto(int argc, char **argv)
     }
 done:
     cli_signals_end();
+    free(resumed);
+    resumed = NULL;
     if (work[0]) remove_work(work, n_chains);
     if (paths)
         for (size_t i = 0; i < iso_pareto_n_points(pa); i++) free(paths[i]);
