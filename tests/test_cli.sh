@@ -690,6 +690,27 @@ check "transient z,pitch without longitudinal springs: runs, case 33's figures" 
 run transient "$SRC/tests/data/cli/case33_no_longitudinal.yaml" --input sin2 --duration 0.6 --load-g 3 --dofs all
 [ "$rc" = 3 ] && [[ $err == *"case33_no_longitudinal.yaml:"*": isolators: the model has 1 mechanism"* ]]
 check "transient all DOF without longitudinal springs: exit 3 at the isolators" $? "$rc ($err)" "3, mechanism"
+# The plane model on an aircraft that rolls under the vertical load: a
+# warning names the isolator and both models' held 1 g deflections, which
+# are each model's own (V-4: the lever rule's roll share is left out, -4.6 %);
+# case 33 (symmetric) and --dofs all say nothing.
+OFFS="$SRC/tests/data/cli/offset-springs.yaml"
+run transient "$OFFS" --input sin2 --duration 0.6 --load-g 3
+w1=$err
+run transient "$OFFS" --input ramp --duration 0.6 --load-g 1 --dofs all --json
+printf '%s\n' "$out" >"$TMP/offa.json"
+da=$(py 'print("%+.6g" % [e for e in d["isolators"] if e["name"] == "V-4"][0]["steady_deflection_m"])' "$TMP/offa.json")
+run transient "$OFFS" --input ramp --duration 0.6 --load-g 1 --json
+printf '%s\n' "$out" >"$TMP/offp.json"
+dp=$(py 'print("%+.6g" % [e for e in d["isolators"] if e["name"] == "V-4"][0]["steady_deflection_m"])' "$TMP/offp.json")
+run transient "$OFFS" --input sin2 --duration 0.6 --load-g 3 --dofs all
+w2=$err
+run transient "$SRC/problems/kaman1968/case33.yaml" --input sin2 --duration 0.6 --load-g 3
+w3=$err
+[[ $w1 == *"warning: the z,pitch (1968 plane) model is 4.6 % of the largest deflection off the full model at V-4 (held 1 g: $da m on all DOF, $dp m on z,pitch)"* ]] &&
+    [ -n "$da" ] && [ -z "$w2" ] && [ -z "$w3" ]
+check "transient z,pitch on a lateral cg offset: warns at V-4 with both models' held deflections; all DOF and case 33 quiet" $? \
+    "'$w1' (all DOF $da, z,pitch $dp) / '$w2' / '$w3'" "the warning, then nothing"
 # transmissibility's frequency column is the grid asked for, --to exactly
 # (it was 2 pi f / 2 pi: 21.999999999999996, 29.999999999999996).
 run tr "$CASE01" --from 2 --to 30 --points 15 --csv
@@ -1066,8 +1087,10 @@ run transient "$PHYS" --input sin2 --duration 0.3 --load-g 2
 check "transient: Newmark's phase lag on the z/pitch model is warned, with the steps that remove it" $? "$rc ($err)" \
     "0, the warning"
 run transient "$PHYS" --input sin2 --duration 0.3 --load-g 2 --steps-per-period 177
-[ "$rc" = 0 ] && [ -z "$err" ]
-check "transient: no Newmark warning at the suggested steps per period" $? "$rc ($err)" "0, no warning"
+# (the plane-model warning stays: inclined isolators, 103 % off at lat-1)
+[ "$rc" = 0 ] && [[ $err != *"Newmark"* ]] && [[ $err == *"z,pitch (1968 plane) model is 103.2 % "*"at lat-1"* ]]
+check "transient: no Newmark warning at the suggested steps per period (the plane-model one stays)" $? "$rc ($err)" \
+    "0, no Newmark warning"
 run transient "$PHYS" --input sin2 --duration 0.3 --load-g 2 --dofs all
 [ "$rc" = 0 ] && [ -z "$err" ]
 check "transient --dofs all: a step fine enough for the lowest mode, no Newmark warning" $? "$rc ($err)" "0, no warning"

@@ -37,6 +37,60 @@ const cli_command cli_transient_cmd = {
     "      rest, and these flags override it",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
+/* The plane (z, pitch) model leaves out roll, lateral motion and the
+ * in-plane members. When the aircraft couples them with the vertical load
+ * (a lateral cg offset, an uneven lateral layout, inclined isolators) its
+ * figures are not the aircraft's, and nothing in them shows it. Compare
+ * the two models' quasi-static deflections under the held load (a ramp's
+ * steady figure): more than TRANSIENT_PLANE_TOL of the largest apart at an
+ * isolator, say so. A full model that cannot run (mechanisms that only
+ * the plane model is free of) gives no comparison. */
+#define TRANSIENT_PLANE_TOL 0.01
+static void plane_check(const iso_model *model, const iso_case *c, const iso_transient_settings *s0)
+{
+    iso_transient_settings q = *s0;
+    q.input = ISO_TRANSIENT_RAMP;
+    q.load_factor_g = 1;
+    q.histories = 0;
+    iso_transient *t = iso_transient_create();
+    iso_transient_result ra, rp;
+    memset(&ra, 0, sizeof ra);
+    memset(&rp, 0, sizeof rp);
+    int ok = t != NULL;
+    q.dofs = ISO_TRANSIENT_DOF_ALL;
+    ok = ok && iso_transient_run(t, model, c, &q, &ra) == ISO_OK;
+    q.dofs = ISO_TRANSIENT_DOF_Z_PITCH;
+    ok = ok && iso_transient_run(t, model, c, &q, &rp) == ISO_OK && ra.n_elements == rp.n_elements;
+    if (ok) {
+        double ref = 0, worst = 0;
+        size_t wi = 0;
+        /* The isolators the plane model reports (the in-plane members it
+         * drops are not its figures; what they change is in these). */
+        for (size_t i = 0; i < ra.n_elements; i++) {
+            if (!rp.in_model[i]) continue;
+            double da = ra.steady_deflection_m[i], dp = rp.steady_deflection_m[i];
+            ref = fmax(ref, fabs(da));
+            if (fabs(da - dp) > worst) {
+                worst = fabs(da - dp);
+                wi = i;
+            }
+        }
+        if (ref > 0 && worst > TRANSIENT_PLANE_TOL * ref) {
+            const iso_element *el = iso_model_element(model, wi);
+            fprintf(stderr,
+                    "isotune transient: warning: the z,pitch (1968 plane) model is %.1f %% of the largest "
+                    "deflection off the full model at %s (held 1 g: %+.6g m on all DOF, %+.6g m on z,pitch): "
+                    "this aircraft couples roll, lateral motion or in-plane members with the vertical load "
+                    "(a lateral cg offset, an uneven layout, inclined isolators); --dofs all includes them "
+                    "(docs/transient.md)\n",
+                    100 * worst / ref, el->name, ra.steady_deflection_m[wi], rp.steady_deflection_m[wi]);
+        }
+    }
+    iso_transient_result_free(&ra);
+    iso_transient_result_free(&rp);
+    iso_transient_destroy(t);
+}
+
 int cmd_transient(int argc, char **argv)
 {
     const char *path;
@@ -116,6 +170,7 @@ int cmd_transient(int argc, char **argv)
         rc = cli_exit_code(st);
         goto done;
     }
+    if (s.dofs == ISO_TRANSIENT_DOF_Z_PITCH) plane_check(model, iso_spec_case(spec), &s);
     if (r.method == ISO_TRANSIENT_MODAL && s.refine_peaks && s.steps_per_period < 5)
         fprintf(stderr, "isotune transient: warning: %g steps per period: below 5, a peak of the response "
                         "can fall between samples, and the figures can be off by up to 20 %% (docs/transient.md)\n",
