@@ -818,10 +818,20 @@ static iso_status build_conditions(iso_objective *o)
                 if (!((it->over >> k) & 1u)) continue;
                 iso_condition c = o->dd.conds[k];
                 c.var = cvar[k];
+                /* A condition that gives the item's quantity the same value
+                 * as an earlier one is dropped from the item, and its weight
+                 * goes to that one: the weighted mean sum w_c v_c / sum w_c
+                 * is then unchanged (dropping the weight with it moved the
+                 * mean toward the other conditions: a 1 + 3 + 1 weighting of
+                 * nominal, a speed condition of the nominal variant and a
+                 * heavier one read (d_0 + d_h)/2 for the static deflection
+                 * instead of (4 d_0 + d_h)/5). */
                 int dup = 0;
-                for (size_t j = it->c0; j < it->c0 + it->nc && !dup; j++)
+                for (size_t j = it->c0; j < it->c0 + it->nc && !dup; j++) {
                     dup = (!(dep & QD_SPEED) || o->cond[j].speed_factor == c.speed_factor) &&
                           (!(dep & QD_VARIANT) || o->cond[j].var == c.var);
+                    if (dup) o->cond[j].weight += c.weight;
+                }
                 if (dup) continue;
                 o->cond[o->n_cond++] = c;
                 it->nc++;

@@ -878,6 +878,50 @@ static void travel_offset_cg(void)
     free(t);
 }
 
+/* A condition dropped from an item as a duplicate (a speed condition shares
+ * the nominal variant, so its static deflection is the nominal one) gives
+ * its weight to the one kept: the weighted mean with weights 1 (nominal),
+ * 3 (slow) and 1 (heavy) is (4 d_0 + d_h) / 5. Before the fix the slow
+ * condition's weight was dropped with it and the item read (d_0 + d_h) / 2
+ * (2.52497 against 2.40843 mm on an SI layout). */
+static void weighted_duplicate(void)
+{
+    char *base = case_text("problems/kaman1968/case01.yaml");
+    if (!tu_check(base != NULL, "case 1")) return;
+    const char *tail =
+        "design:\n"
+        "  conditions:\n"
+        "    - {name: nominal}\n"
+        "    - {name: slow, speed: 0.9, weight: 3}\n"
+        "    - {name: heavy, lower_mass: \"8 slug\"}\n"
+        "  variables:\n"
+        "    - {name: K, field: K, elements: [\"DAVI-* vert\", \"DAVI-* lat\"], range: [0.5, 2], scale: log}\n"
+        "objective: isolator_weight\n"
+        "constraints:\n"
+        "  - {quantity: static_deflection, max: \"1 in\", over: all, aggregate: weighted}\n"
+        "  - {quantity: static_deflection, max: \"1 in\"}\n"
+        "  - {quantity: static_deflection, max: \"1 in\", over: heavy}\n"
+        "  - {quantity: stroke, load_factor: 1, max: \"9 in\", over: all, aggregate: weighted}\n"
+        "  - {quantity: stroke, load_factor: 1, max: \"9 in\"}\n"
+        "  - {quantity: stroke, load_factor: 1, max: \"9 in\", over: heavy}\n";
+    size_t len = strlen(base) + strlen(tail) + 1;
+    char *t = malloc(len);
+    snprintf(t, len, "%s%s", base, tail);
+    loaded L;
+    double v[64];
+    size_t m = 0;
+    if (values_at_start(t, "weighted duplicate", v, 64, &m, &L) &&
+        tu_check(m == 15, "weighted duplicate: %zu constraints (3 + 3 x 4 bars)", m)) {
+        tu_close(v[0], (4 * v[1] + v[2]) / 5, 1e-12, 0,
+                 "static deflection weighted 1/3/1 over nominal, slow (nominal variant), heavy");
+        for (size_t b = 0; b < 4; b++)
+            tu_close(v[3 + b], (4 * v[7 + b] + v[11 + b]) / 5, 1e-12, 0, "stroke of bar %zu weighted 1/3/1", b);
+    }
+    unload(&L);
+    free(t);
+    free(base);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -892,6 +936,7 @@ int main(int argc, char **argv)
     compound_goal();
     travel_case33();
     travel_offset_cg();
+    weighted_duplicate();
     instability_published();
     instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);
