@@ -1621,7 +1621,7 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
 
 /* Isolator travel of element i under the slot's condition (its model
  * variant), per unit hub force F = m_S g:
- *     travel_i = m_S g |n_s s_i + n_g DAF p_i|,
+ *     travel_i = m_S g max(|n_s s_i + n_g DAF p_i|, |n_s s_i - n_g (DAF - 1) p_i|),
  * the quasi-static deflection at the static load factor n_s plus the peak
  * under a 1/2 sin^2 pulse of n_g g and duration T.
  *
@@ -1671,8 +1671,10 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
  * r^2 = W^2 / lambda_r,
  *     d DAF = -DAF^2 r^2 / lambda_r d lambda_r.
  * The dominant mode is chosen anew each evaluation (a switch is a kink of
- * size |DAF_a - DAF_b| n_g m_S g |p_i|, small where f T >> 1). The travel
- * has a kink where n_s s_i + n_g DAF p_i = 0, where the constraint is slack. */
+ * size |DAF_a - DAF_b| n_g m_S g |p_i|, small where f T >> 1). With s_i and
+ * p_i of opposite signs the travel is the larger of |n_s s_i + n_g DAF p_i|
+ * and |n_s s_i - n_g (DAF - 1) p_i| (below), with a kink where they are
+ * equal. */
 void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
     const design_item *it = s->it;
@@ -1736,10 +1738,23 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     double mS = va->def.upper.mass + va->def.lower.mass, load = mS * o->gravity;
     double lam = iso_solver_eigenvalue(va->solver, best), W = ISO_HZ / it->duration; /* 2 pi / T */
     double r2 = W * W / lam, daf = 1 / (1 - r2);
+    /* The element starts the pulse at n_s s_i and moves by n_g p_i h(t),
+     * h the dominant mode's response over its quasi-static one, which the
+     * SDOF form above keeps within [-(DAF - 1), DAF] (during the pulse
+     * h >= 1/2 - (1 + r^2) / (2 (1 - r^2)) = -r^2 / (1 - r^2), after it
+     * the free vibration's amplitude r^2 |sin(pi f T)| / (1 - r^2)). The
+     * travel is the larger |.| of the two ends, u at the peak and ur at
+     * the far end: the same as |u| when s_i and p_i have one sign, but
+     * where the pulse unloads a preloaded element (opposite signs) |u|
+     * alone fell below the static deflection it starts from (a lateral
+     * spring at 1 g + 0.1 g read 0.00040 in against its 0.00085 in at
+     * 1 g). A kink where |u| = |ur|, as at u = 0 before. */
     double u = it->load_factor * sd + it->gust * daf * pd;
+    double ur = it->load_factor * sd - it->gust * (daf - 1) * pd;
+    int far = fabs(ur) > fabs(u);
     /* Outside f T > 1 the envelope has no meaning: NaN (the setup refuses
      * a start there; docs/spec.md states the range). */
-    *v = r2 < 1 && info == 0 ? load * fabs(u) : NAN;
+    *v = r2 < 1 && info == 0 ? load * fmax(fabs(u), fabs(ur)) : NAN;
     if (!dv || !isfinite(*v)) return;
     double yMRz = 0;
     for (size_t i = 0; i < n; i++) {
@@ -1775,8 +1790,9 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
             for (int a = 0; a < 3; a++) ds -= rr[a] * q[ISO_BODY_DOF + 3 + a];
         }
         double ddaf = -daf * daf * r2 / lam * dl[k];
-        double du = it->load_factor * ds + it->gust * (ddaf * pd + daf * g2[k]);
-        dv[k] = load * (u < 0 ? -du : du) * o->dvdx[k];
+        double du = far ? it->load_factor * ds - it->gust * (ddaf * pd + (daf - 1) * g2[k])
+                        : it->load_factor * ds + it->gust * (ddaf * pd + daf * g2[k]);
+        dv[k] = load * ((far ? ur : u) < 0 ? -du : du) * o->dvdx[k];
     }
 }
 

@@ -922,6 +922,40 @@ static void weighted_duplicate(void)
     free(base);
 }
 
+/* The travel where the pulse unloads a preloaded element
+ * (tests/data/design/travel-opposite.yaml): per element the static part s
+ * = |n_s s_i| alone, the pulse alone at 0.4 s and 0.6 s (g4, g6 =
+ * 0.1 DAF(T) |p_i|, DAF = 1/(1 - a/T^2), so a = (g4 - g6)/(g4/0.16 -
+ * g6/0.36)), and both, c. With one sign c = s + g4; with opposite signs
+ * c = max(|s - g4|, s + g4 (DAF - 1)/DAF), never below s. Before the fix c
+ * was |s - g4|: 0.00040 in for LAT-1 against s = 0.00085 in. */
+static void travel_opposite(void)
+{
+    char *t = case_text("tests/data/design/travel-opposite.yaml");
+    if (!tu_check(t != NULL, "travel-opposite.yaml")) return;
+    loaded L;
+    double v[64];
+    size_t m = 0;
+    if (values_at_start(t, "travel-opposite", v, 64, &m, &L) && tu_check(m == 40, "travel-opposite: %zu constraints", m)) {
+        size_t ne = 10, nopp = 0;
+        for (size_t i = 0; i < ne; i++) {
+            double s = v[i], g4 = v[ne + i], g6 = v[2 * ne + i], c = v[3 * ne + i];
+            double a = (g4 - g6) / (g4 / 0.16 - g6 / 0.36), daf = 1 / (1 - a / 0.16);
+            double same = s + g4, opp = fmax(fabs(s - g4), s + g4 * (daf - 1) / daf);
+            int o = fabs(c - opp) < fabs(c - same);
+            nopp += (size_t)o;
+            tu_check(c >= s * (1 - 1e-12), "travel element %zu at 1 g + 0.1 g: %.9g in, not below its 1 g %.9g in", i,
+                     c, s);
+            tu_close(c, o ? opp : same, 1e-9, 0, "travel element %zu at 1 g + 0.1 g (%s signs, DAF %.6f)", i,
+                     o ? "opposite" : "one", daf);
+        }
+        tu_check(nopp >= 2, "travel-opposite: %zu elements with opposite static and pulse signs", nopp);
+        gradient_check_loaded(&L, "travel-opposite");
+    }
+    unload(&L);
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -937,6 +971,7 @@ int main(int argc, char **argv)
     travel_case33();
     travel_offset_cg();
     weighted_duplicate();
+    travel_opposite();
     instability_published();
     instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);
