@@ -136,7 +136,7 @@ struct iso_objective {
     double *dbw, *dtrn;    /* bench: bucket width and TR at notch, 2 x nv */
     double *dD, *bgr;      /* bench: reachability, an objective term */
     double *qtmp;          /* nv: one quantity's gradient (objective terms) */
-    double *trv;           /* travel (iso_qv_travel): 9 n + 5 nv + n^2 */
+    double *trv;           /* travel (iso_qv_travel): 11 n + 6 nv + n^2 */
     /* This evaluation's shared figures, read by the quantity functions. */
     double delta, W;       /* static deflection (m), isolator weight (N) */
     double bw[2], trn[2];  /* bench: bucket width fraction and |TR| per notch */
@@ -1293,8 +1293,8 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     }
     o->con_first[d->n_con] = m;
     if (alloc_functions(o, m) != ISO_OK) goto fail_nomem;
-    /* travel: 9 vectors of n, 5 gradients of nv, K_FF (n^2) */
-    o->trv = calloc(9 * n + 5 * o->nv + n * n + 1, sizeof *o->trv);
+    /* travel: 11 vectors of n, 6 gradients of nv, K_FF (n^2) */
+    o->trv = calloc(11 * n + 6 * o->nv + n * n + 1, sizeof *o->trv);
     if (!o->trv) goto fail_nomem;
     /* The model variants beside the nominal: built now and every evaluation
      * (same elements); their rigid compliances depend on the bodies only. */
@@ -1621,22 +1621,21 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
 
 /* Isolator travel of element i under the slot's condition (its model
  * variant), per unit hub force F = m_S g:
- *     travel_i = m_S g max(|n_s s_i + n_g DAF p_i|, |n_s s_i - n_g (DAF - 1) p_i|),
- * the quasi-static deflection at the static load factor n_s plus the peak
- * under a 1/2 sin^2 pulse of n_g g and duration T.
+ *     travel_i = m_S g max(|n_s s_i + n_g P_i|, |n_s s_i - n_g (P_i - p_i)|, |n_s s_i|),
+ * the deflection at the static load factor n_s plus the pulse's peak, or
+ * its far end, under a 1/2 sin^2 pulse of n_g g and duration T.
  *
  * The static part s_i is the trimmed aircraft's: in steady flight at n_s g
- * the rotor's thrust and hub moment hold the aircraft in a uniform
- * acceleration a = F / m_z (no rotation), m_z = R_z^T M R_z the mass moving
- * with the uniform vertical translation R_z (bars and absorbers included).
- * Measured from the upper body (q_R = 0), the lower side carries its own
- * inertia,
+ * the rotor's thrust and hub moment give the whole aircraft one uniform
+ * acceleration a = F / m_z (no rotation), m_z = R_z^T M R_z the mass that
+ * moves with the uniform vertical translation R_z (bars and absorbers
+ * included). Measured from the upper body (q_R = 0), the lower side
+ * carries its own inertia,
  *     K_FF q_F = -(M R_z)_F a,   s_i = t_F . q_F,
  * K_FF the stiffness of the lower body and the absorbers with the upper
  * body held (positive definite: the solver refuses mechanisms), t_F the
- * element's deflection row there (-gb). An offset cg or an uneven layout
- * splits the load (the 65/35 of a cg 0.3 of the half-spacing aft); a
- * symmetric layout gives every vertical element
+ * element's deflection row there (-gb). An offset cg splits the load by the
+ * lever rule; a symmetric layout gives every vertical element
  * delta_1 = (m_F + sum_bars M rho e_z^2) a / K_v, the bars' inertial
  * reactions included (-9.1 % against m_F g / K_v for case 33's R/r = -8
  * bars). With y_F = K_FF^-1 t_F, zero-padded y and q, and dA_form_re's
@@ -1647,34 +1646,36 @@ void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, do
  *
  * The pulse acts through the hub untrimmed, as in the 1968 transients (and
  * the transient module): the free aircraft accelerates rigidly, pitching
- * when the hub is not over the aircraft's cg, and the elastic part w of the
- * motion carries the load less the rigid inertia,
- *     K w = P f,   P = I - M Phi_r Phi_r^T   (Phi_r the M-normalised rigid modes),
- * whose solution is the elastic modal sum (exact: every elastic mode)
- *     w = sum_{r elastic} phi_r (phi_r^T f) / lambda_r,   p_i = t_i . w,
- * f the unit vertical hub force. Its gradient by the adjoint v = G t_i
- * (K v = t_i, Phi_r^T M v = 0): a rigid motion deflects no element for
- * every design, so the rigid space is fixed and d(Phi_r Phi_r^T f) lies in
- * it, orthogonal in M to v; with u_a = Phi_r Phi_r^T f,
- *     d p_i = dt_i . w - form(v, w + u_a, 0) + form(v, u_a, 1).
- * The pulse's peak is that of the dominant vertical mode, the elastic mode
- * with the largest share (phi_r^T f)^2 / lambda_r of the hub's vertical
- * static compliance, as an undamped single DOF from rest: with W = 2 pi / T
- * and r = W / w_r,
- *     x(t) / x_qs = 1/2 - cos(W t) / (2 (1 - r^2)) + r^2 cos(w_r t) / (2 (1 - r^2)),
- * whose peak is at most the sum of the amplitudes,
- *     DAF = 1 / (1 - r^2)     (r < 1: f_r T > 1),
- * reached at t = T/2 when cos(w_r T / 2) = 1; the free vibration after the
- * pulse, r^2 |sin(pi f_r T)| / (1 - r^2), is below it. So DAF is the smooth
- * envelope of the pulse's peak over the phase f_r T, conservative by at
- * most r^2 / (1 - r^2) (2.9 % at f T = 6) for that mode. With
- * r^2 = W^2 / lambda_r,
- *     d DAF = -DAF^2 r^2 / lambda_r d lambda_r.
- * The dominant mode is chosen anew each evaluation (a switch is a kink of
- * size |DAF_a - DAF_b| n_g m_S g |p_i|, small where f T >> 1). With s_i and
- * p_i of opposite signs the travel is the larger of |n_s s_i + n_g DAF p_i|
- * and |n_s s_i - n_g (DAF - 1) p_i| (below), with a kink where they are
- * equal. */
+ * when the hub is not over its cg. Its response at element i is
+ *     d_i(t) = n_g sum_{r elastic} c_ir h_r(t),   c_ir = (t_i . phi_r)(phi_r^T f) / lambda_r,
+ * f the unit vertical hub force, h_r each mode's response over its
+ * quasi-static one as an undamped single DOF from rest: with W = 2 pi / T
+ * and r_r^2 = W^2 / lambda_r,
+ *     h_r(t) = 1/2 - cos(W t) / (2 (1 - r^2)) + r^2 cos(w_r t) / (2 (1 - r^2)),
+ * within [-(DAF_r - 1), DAF_r], DAF_r = 1 / (1 - r_r^2) (r_r < 1: f_r T > 1
+ * for every elastic mode), the peak reached at t = T/2 when
+ * cos(w_r T / 2) = 1; after the pulse the free vibration's amplitude
+ * r^2 |sin(pi f_r T)| / (1 - r^2) is below DAF_r. The envelope takes every
+ * mode at the same end of its range:
+ *     p_i = sum c_ir = t_i . P f   (P f: the elastic quasi-static response),
+ *     P_i = sum c_ir DAF_r = t_i . (K - W^2 M)^-1 f,
+ * the second because sum_all phi_r phi_r^T / (lambda_r - W^2) is
+ * (K - W^2 M)^-1 and a rigid mode deflects no element. P_i is smooth in
+ * the design (no mode is picked), exact where one mode carries the
+ * element, and above its peak by at most r^2 / (1 - r^2) of it then (2.9 %
+ * at f T = 6); where modes of opposite contributions c_ir share an
+ * element it is an estimate, not a bound. The far end matters where the
+ * pulse unloads a preloaded element (s_i and p_i of opposite signs): the
+ * peak form alone fell below the static deflection it starts from.
+ * Gradients: p_i by the adjoint v = G t_i of the elastic flexibility G
+ * (K v = t_i, Phi_r^T M v = 0; the rigid space is fixed, so
+ * d(Phi_r Phi_r^T f) lies in it, orthogonal in M to v), u_a = Phi_r Phi_r^T f:
+ *     d p_i = dt_i . w - form(v, w + u_a, 0) + form(v, u_a, 1);
+ * P_i by the adjoint v_W = (K - W^2 M)^-1 t_i:
+ *     d P_i = dt_i . w_W - form(v_W, w_W, W^2),   w_W = (K - W^2 M)^-1 f.
+ * The element starts the pulse at n_s s_i, so the travel is at least
+ * m_S g |n_s s_i| (where mixed modes put both ends on its near side). It
+ * has kinks where the largest |.| switches, or changes sign. */
 void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
     const design_item *it = s->it;
@@ -1688,11 +1689,11 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     const double *fz = iso_model_hub_load(va->model, 2), *K = iso_model_stiffness_matrix(va->model),
                  *M = iso_model_mass_matrix(va->model);
     double *w = o->trv, *vv = w + n, *ua = vv + n, *wa = ua + n, *q = wa + n, *y = q + n, *Rz = y + n,
-           *qa = Rz + n, *MRz = qa + n, *g = MRz + n, *Kff = g + 5 * nv;
-    memset(w, 0, 9 * n * sizeof *w);
-    /* Gust: the elastic modal sums w and v, the rigid part u_a. */
-    size_t best = ISO_BODY_DOF;
-    double bc = -1;
+           *qa = Rz + n, *MRz = qa + n, *wW = MRz + n, *vW = wW + n, *g = vW + n, *Kff = g + 6 * nv;
+    memset(w, 0, 11 * n * sizeof *w);
+    double W = ISO_HZ / it->duration, W2 = W * W, lam1 = INFINITY; /* W = 2 pi / T */
+    /* Pulse: the modal sums w, v (quasi-static) and w_W, v_W (at W; their
+     * elastic parts), the rigid part u_a. */
     for (size_t r = 0; r < n; r++) {
         const double *phi = iso_solver_mode_shape(va->solver, r);
         double pf = 0;
@@ -1702,19 +1703,20 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
             continue;
         }
         double lam = iso_solver_eigenvalue(va->solver, r), pt = 0;
+        lam1 = fmin(lam1, lam);
         for (int k = 0; k < 6; k++) pt += ga[k] * phi[k] - gb[k] * phi[ISO_BODY_DOF + k];
         for (size_t i = 0; i < n; i++) {
             w[i] += phi[i] * pf / lam;
             vv[i] += phi[i] * pt / lam;
-        }
-        double c = pf * pf / lam;
-        if (c > bc) {
-            bc = c;
-            best = r;
+            wW[i] += phi[i] * pf / (lam - W2);
+            vW[i] += phi[i] * pt / (lam - W2);
         }
     }
-    double pd = 0;
-    for (int k = 0; k < 6; k++) pd += ga[k] * w[k] - gb[k] * w[ISO_BODY_DOF + k];
+    double pd = 0, PW = 0;
+    for (int k = 0; k < 6; k++) {
+        pd += ga[k] * w[k] - gb[k] * w[ISO_BODY_DOF + k];
+        PW += ga[k] * wW[k] - gb[k] * wW[ISO_BODY_DOF + k];
+    }
     /* Static: the trimmed aircraft, K_FF [q_F y_F] = [-(M R_z)_F a, t_F]. */
     for (size_t i = 0; i < n; i++) Rz[i] = i == 2 || i == ISO_BODY_DOF + 2;
     double mz = 0;
@@ -1736,25 +1738,16 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     double sd = 0;
     for (int k = 0; k < 6; k++) sd -= gb[k] * qF[k];
     double mS = va->def.upper.mass + va->def.lower.mass, load = mS * o->gravity;
-    double lam = iso_solver_eigenvalue(va->solver, best), W = ISO_HZ / it->duration; /* 2 pi / T */
-    double r2 = W * W / lam, daf = 1 / (1 - r2);
-    /* The element starts the pulse at n_s s_i and moves by n_g p_i h(t),
-     * h the dominant mode's response over its quasi-static one, which the
-     * SDOF form above keeps within [-(DAF - 1), DAF] (during the pulse
-     * h >= 1/2 - (1 + r^2) / (2 (1 - r^2)) = -r^2 / (1 - r^2), after it
-     * the free vibration's amplitude r^2 |sin(pi f T)| / (1 - r^2)). The
-     * travel is the larger |.| of the two ends, u at the peak and ur at
-     * the far end: the same as |u| when s_i and p_i have one sign, but
-     * where the pulse unloads a preloaded element (opposite signs) |u|
-     * alone fell below the static deflection it starts from (a lateral
-     * spring at 1 g + 0.1 g read 0.00040 in against its 0.00085 in at
-     * 1 g). A kink where |u| = |ur|, as at u = 0 before. */
-    double u = it->load_factor * sd + it->gust * daf * pd;
-    double ur = it->load_factor * sd - it->gust * (daf - 1) * pd;
-    int far = fabs(ur) > fabs(u);
-    /* Outside f T > 1 the envelope has no meaning: NaN (the setup refuses
-     * a start there; docs/spec.md states the range). */
-    *v = r2 < 1 && info == 0 ? load * fmax(fabs(u), fabs(ur)) : NAN;
+    double u0 = it->load_factor * sd, u = u0 + it->gust * PW, ur = u0 - it->gust * (PW - pd);
+    /* The element starts the pulse at u0 (every h_r(0) = 0): the travel is
+     * never below it, also where mixed modes put both ends of the envelope
+     * on its near side. 0: u, 1: ur, 2: u0. */
+    int end = fabs(ur) > fabs(u) ? 1 : 0;
+    if (fabs(u0) > fabs(end ? ur : u)) end = 2;
+    double ue = end == 0 ? u : end == 1 ? ur : u0;
+    /* Outside f T > 1 for the lowest elastic mode the envelope has no
+     * meaning: NaN (docs/spec.md states the range). */
+    *v = W2 < lam1 && info == 0 ? load * fabs(ue) : NAN;
     if (!dv || !isfinite(*v)) return;
     double yMRz = 0;
     for (size_t i = 0; i < n; i++) {
@@ -1762,19 +1755,27 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
         qa[i] = q[i] + acc * Rz[i];
         yMRz += y[i] * MRz[i];
     }
-    double *g1 = g, *g2 = g + nv, *g3 = g + 2 * nv, *g4 = g + 3 * nv, *g5 = g + 4 * nv;
+    double *g1 = g, *g2 = g + nv, *g3 = g + 2 * nv, *g4 = g + 3 * nv, *g5 = g + 4 * nv, *g6 = g + 5 * nv;
     const double *er = va->erows;
-    const double *dl = mode_form(o, cd->var, best, lam);
     dA_form_re(o, er, vv, 1, wa, 1, 0, g1);
     dA_form_re(o, er, vv, 1, ua, 1, 1, g2);
+    /* (K - W^2 M)^-1 f whole: its rigid part -u_a / W^2 deflects no element
+     * (so P_i takes the elastic w_W alone: the rigid part, 1/W^2 against
+     * 1/lambda, would only add its roundoff), but dA moves it. */
+    for (size_t i = 0; i < n; i++) wa[i] = wW[i] - ua[i] / W2;
+    dA_form_re(o, er, vW, 1, wa, 1, W2, g6);
     for (size_t k = 0; k < nv; k++) {
-        double dp = g2[k] - g1[k];
+        double dp = g2[k] - g1[k], dP = -g6[k];
         const dpar *t = &o->tan[k * o->ne + ei];
         if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
             const double *rr = o->dpe + 3 * (ei * nv + k);
-            for (int a = 0; a < 3; a++) dp += rr[a] * (w[3 + a] - w[ISO_BODY_DOF + 3 + a]);
+            for (int a = 0; a < 3; a++) {
+                dp += rr[a] * (w[3 + a] - w[ISO_BODY_DOF + 3 + a]);
+                dP += rr[a] * (wW[3 + a] - wW[ISO_BODY_DOF + 3 + a]);
+            }
         }
         g2[k] = dp; /* d p_i */
+        g6[k] = dP; /* d P_i */
     }
     dA_form_re(o, er, y, 1, qa, 1, 0, g1);
     dA_form_re(o, er, y, 1, Rz, 1, 1, g3);
@@ -1789,10 +1790,10 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
             const double *rr = o->dpe + 3 * (ei * nv + k);
             for (int a = 0; a < 3; a++) ds -= rr[a] * q[ISO_BODY_DOF + 3 + a];
         }
-        double ddaf = -daf * daf * r2 / lam * dl[k];
-        double du = far ? it->load_factor * ds - it->gust * (ddaf * pd + (daf - 1) * g2[k])
-                        : it->load_factor * ds + it->gust * (ddaf * pd + daf * g2[k]);
-        dv[k] = load * ((far ? ur : u) < 0 ? -du : du) * o->dvdx[k];
+        double du = it->load_factor * ds;
+        if (end == 0) du += it->gust * g6[k];
+        else if (end == 1) du -= it->gust * (g6[k] - g2[k]);
+        dv[k] = load * (ue < 0 ? -du : du) * o->dvdx[k];
     }
 }
 

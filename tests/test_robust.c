@@ -20,6 +20,7 @@
  *    rows for cases 1-3 (in-plane 1.745, 2.310, 2.670 /rev; center + 0.200). */
 #include "isotune.h"
 #include "testutil.h"
+#include "internal.h" /* iso_element_rows */
 
 #include <math.h>
 #include <stdio.h>
@@ -929,6 +930,15 @@ static void weighted_duplicate(void)
  * g6/0.36)), and both, c. With one sign c = s + g4; with opposite signs
  * c = max(|s - g4|, s + g4 (DAF - 1)/DAF), never below s. Before the fix c
  * was |s - g4|: 0.00040 in for LAT-1 against s = 0.00085 in. */
+/* Where the pulse unloads a preloaded element (tests/data/design/travel-opposite.yaml),
+ * each element's travel at 1 g + 0.1 g (0.4 s) against its parts computed
+ * by other means: s the static part (the quantity with gust 0, checked by
+ * the lever rule above), p the pulse's quasi-static part (the transient
+ * module's held ramp), P = t_i . (K - W^2 M)^-1 f by a direct LAPACK solve
+ * (the quantity sums the modes):
+ *     travel = m_S g max(|n_s s + n_g P|, |n_s s - n_g (P - p)|, |n_s s|),
+ * never below the static deflection the element starts the pulse from. */
+void dgesv_(int *n, int *nrhs, double *a, int *lda, int *ipiv, double *b, int *ldb, int *info);
 static void travel_opposite(void)
 {
     char *t = case_text("tests/data/design/travel-opposite.yaml");
@@ -937,19 +947,61 @@ static void travel_opposite(void)
     double v[64];
     size_t m = 0;
     if (values_at_start(t, "travel-opposite", v, 64, &m, &L) && tu_check(m == 40, "travel-opposite: %zu constraints", m)) {
-        size_t ne = 10, nopp = 0;
-        for (size_t i = 0; i < ne; i++) {
-            double s = v[i], g4 = v[ne + i], g6 = v[2 * ne + i], c = v[3 * ne + i];
-            double a = (g4 - g6) / (g4 / 0.16 - g6 / 0.36), daf = 1 / (1 - a / 0.16);
-            double same = s + g4, opp = fmax(fabs(s - g4), s + g4 * (daf - 1) / daf);
-            int o = fabs(c - opp) < fabs(c - same);
-            nopp += (size_t)o;
-            tu_check(c >= s * (1 - 1e-12), "travel element %zu at 1 g + 0.1 g: %.9g in, not below its 1 g %.9g in", i,
-                     c, s);
-            tu_close(c, o ? opp : same, 1e-9, 0, "travel element %zu at 1 g + 0.1 g (%s signs, DAF %.6f)", i,
-                     o ? "opposite" : "one", daf);
+        const iso_model *mod = iso_problem_model(L.p);
+        const iso_model_def *def = iso_spec_model_def(L.spec);
+        const iso_case *c = iso_spec_case(L.spec);
+        size_t ne = 10, nopp = 0, nfar = 0;
+        int n = (int)iso_model_ndof(mod), one = 1, info = -1, ip[ISO_MAX_DOF];
+        const double *M = iso_model_mass_matrix(mod), *K = iso_model_stiffness_matrix(mod), *f = iso_model_hub_load(mod, 2);
+        double A[ISO_MAX_DOF * ISO_MAX_DOF], w[ISO_MAX_DOF], W = 6.283185307179586 / 0.4;
+        for (int k = 0; k < n * n; k++) A[k] = K[k] - W * W * M[k];
+        for (int k = 0; k < n; k++) w[k] = f[k];
+        dgesv_(&n, &one, A, &n, ip, w, &n, &info);
+        iso_transient *tr = iso_transient_create();
+        iso_transient_settings ts;
+        iso_transient_settings_default(&ts);
+        ts.input = ISO_TRANSIENT_RAMP;
+        ts.histories = 0;
+        iso_transient_result r;
+        memset(&r, 0, sizeof r);
+        double load = (def->upper.mass + def->lower.mass) * c->gravity / IN; /* in per (m per N) */
+        if (tu_check(info == 0, "travel-opposite: (K - W^2 M) w = f solves (info %d)", info) &&
+            tu_check(iso_transient_run(tr, mod, c, &ts, &r) == ISO_OK, "travel-opposite: held ramp")) {
+            for (size_t i = 0; i < ne; i++) {
+                double ga[6], gb[6], P = 0;
+                iso_element_rows(iso_model_element(mod, i), def->upper.cg, def->lower.cg, ga, gb);
+                for (int k = 0; k < 6; k++) P += ga[k] * w[k] - gb[k] * w[6 + k];
+                double p = r.steady_deflection_m[i] / r.load_n; /* per unit hub force */
+                double sg = v[i] / load; /* |s| per unit hub force */
+                /* s's sign: the static part and the pulse's share it where
+                 * the pulse loads the element further (the quantity at 1 g
+                 * + 0.1 g is then above both alone). Try both signs: the
+                 * formula with the right one is the quantity's. */
+                double best = INFINITY, val = NAN;
+                int far = 0, opp = 0;
+                for (int sign = -1; sign <= 1; sign += 2) {
+                    double s = sign * sg, u = s + 0.1 * P, ur = s - 0.1 * (P - p);
+                    double e = load * fmax(fmax(fabs(u), fabs(ur)), fabs(s));
+                    if (fabs(e - v[3 * ne + i]) < best) {
+                        best = fabs(e - v[3 * ne + i]);
+                        val = e;
+                        far = fabs(ur) > fabs(u);
+                        opp = s * p < 0;
+                    }
+                }
+                nfar += (size_t)far;
+                nopp += (size_t)opp;
+                tu_check(v[3 * ne + i] >= v[i] * (1 - 1e-12), "travel element %zu at 1 g + 0.1 g: %.9g in, not below its 1 g %.9g in",
+                         i, v[3 * ne + i], v[i]);
+                tu_close(v[3 * ne + i], val, 1e-8, 1e-15, "travel element %zu at 1 g + 0.1 g against s, p and P by other means", i);
+                tu_close(v[ne + i], load * 0.1 * fmax(fabs(P), fabs(P - p)), 1e-8, 1e-15,
+                         "travel element %zu, the pulse alone (0.4 s): max(|P|, |P - p|)", i);
+            }
         }
-        tu_check(nopp >= 2, "travel-opposite: %zu elements with opposite static and pulse signs", nopp);
+        iso_transient_result_free(&r);
+        iso_transient_destroy(tr);
+        tu_check(nopp >= 2 && nfar >= 1, "travel-opposite: %zu elements with opposite static and pulse signs, %zu at the far end",
+                 nopp, nfar);
         gradient_check_loaded(&L, "travel-opposite");
     }
     unload(&L);
