@@ -231,6 +231,17 @@ static iso_status start_finite(iso_problem *p, const iso_objective *o)
             return spec_fail(p, o->spec, d->line, 0, "design", "the dual bar's reachability is %g at the start",
                              o->fv[d->n_obj + s]);
         const design_item *c = &d->con[o->con_item[s]];
+        /* travel's envelope needs the pulse longer than the lowest elastic
+         * mode's period (f T > 1): say which, with the period. */
+        if (!strcmp(c->qd->name, "travel")) {
+            const variant *va = &o->var[o->cond[o->slot[d->n_obj + s].cond].var];
+            double f1 = sqrt(fmax(iso_solver_eigenvalue(va->solver, ISO_BODY_DOF), 0)) / ISO_HZ;
+            if (f1 * c->duration <= 1)
+                return spec_fail(p, o->spec, c->line, c->col, c->key,
+                                 "%s: the pulse (duration %g s) must be longer than the lowest elastic mode's "
+                                 "period, 1/f = %.4g s (f = %.4g Hz at the start design): the envelope needs f T > 1",
+                                 p->cname[s], c->duration, 1 / f1, f1);
+        }
         return spec_fail(p, o->spec, c->line, c->col, c->key, "%s is %g at the start design", p->cname[s],
                          o->fv[d->n_obj + s]);
     }

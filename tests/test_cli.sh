@@ -711,6 +711,12 @@ w3=$err
     [ -n "$da" ] && [ -z "$w2" ] && [ -z "$w3" ]
 check "transient z,pitch on a lateral cg offset: warns at V-4 with both models' held deflections; all DOF and case 33 quiet" $? \
     "'$w1' (all DOF $da, z,pitch $dp) / '$w2' / '$w3'" "the warning, then nothing"
+# A travel pulse shorter than the lowest elastic period: check refuses it
+# at the constraint, saying why and the period.
+run check "$SRC/tests/data/cli/travel_short_pulse.yaml"
+[ "$rc" = 2 ] && [[ $err == *"travel_short_pulse.yaml:72:5: constraints[5]: travel DAVI-1 vert"*"the pulse (duration 0.05 s) must be longer than the lowest elastic mode's period, 1/f = 0.08372 s (f = 11.95 Hz"* ]]
+check "check: a travel pulse shorter than the lowest elastic period is refused at the constraint" $? "$rc ($err)" \
+    "2, the period"
 # transmissibility's frequency column is the grid asked for, --to exactly
 # (it was 2 pi f / 2 pi: 21.999999999999996, 29.999999999999996).
 run tr "$CASE01" --from 2 --to 30 --points 15 --csv
