@@ -1008,6 +1008,50 @@ static void travel_opposite(void)
     free(t);
 }
 
+/* The pulse's envelope against the transient module on a layout with
+ * several modes (tests/data/design/travel-heavy6.yaml): every vertical
+ * mount, which one mode carries, is at or above the computed peak, by at
+ * most 3 % (r^2 / (1 - r^2) of its mode: 0.8 to 0.95 % measured; the
+ * damping of eta 0.05 only lowers the peak). The longitudinal springs, where
+ * modes of opposite shares meet, are printed, not asserted (0.65, 0.67). */
+static void travel_heavy6(void)
+{
+    char *t = case_text("tests/data/design/travel-heavy6.yaml");
+    if (!tu_check(t != NULL, "travel-heavy6.yaml")) return;
+    loaded L;
+    double v[64];
+    size_t m = 0;
+    if (values_at_start(t, "travel-heavy6", v, 64, &m, &L) && tu_check(m == 10, "travel-heavy6: %zu scalars", m)) {
+        const iso_model *mod = iso_problem_model(L.p);
+        iso_transient *tr = iso_transient_create();
+        iso_transient_settings ts;
+        iso_transient_settings_default(&ts);
+        ts.duration_s = 0.4;
+        ts.load_factor_g = 1;
+        ts.steps_per_period = 200;
+        ts.histories = 0;
+        iso_transient_result r;
+        memset(&r, 0, sizeof r);
+        if (tu_check(iso_transient_run(tr, mod, iso_spec_case(L.spec), &ts, &r) == ISO_OK, "travel-heavy6: transient")) {
+            for (size_t i = 0; i < m; i++) {
+                const iso_element *el = iso_model_element(mod, i);
+                double peak = r.travel_m[i] / IN, ratio = v[i] / peak;
+                printf("  travel-heavy6 %-6s 0.4 s: envelope %.6g in, transient %.6g in, ratio %.4f\n", el->name, v[i],
+                       peak, ratio);
+                if (fabs(el->dir[2]) == 1)
+                    tu_check(ratio >= 1 - 1e-6 && ratio <= 1.03,
+                             "travel-heavy6: %s envelope %.6g in vs the transient peak %.6g in (ratio %.4f, in [1, 1.03])",
+                             el->name, v[i], peak, ratio);
+            }
+        }
+        iso_transient_result_free(&r);
+        iso_transient_destroy(tr);
+        gradient_check_loaded(&L, "travel-heavy6");
+    }
+    unload(&L);
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1024,6 +1068,7 @@ int main(int argc, char **argv)
     travel_offset_cg();
     weighted_duplicate();
     travel_opposite();
+    travel_heavy6();
     instability_published();
     instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);
