@@ -233,7 +233,7 @@ static iso_status start_finite(iso_problem *p, const iso_objective *o)
         const design_item *c = &d->con[o->con_item[s]];
         /* travel's envelope needs the pulse longer than the lowest elastic
          * mode's period (f T > 1): say which, with the period. */
-        if (!strcmp(c->qd->name, "travel")) {
+        if (!strcmp(c->qd->name, "travel") && c->gust != 0) {
             const variant *va = &o->var[o->cond[o->slot[d->n_obj + s].cond].var];
             double f1 = sqrt(fmax(iso_solver_eigenvalue(va->solver, ISO_BODY_DOF), 0)) / ISO_HZ;
             if (f1 * c->duration <= 1)
@@ -1702,7 +1702,9 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     double *w = o->trv, *vv = w + n, *ua = vv + n, *wa = ua + n, *q = wa + n, *y = q + n, *Rz = y + n,
            *qa = Rz + n, *MRz = qa + n, *wW = MRz + n, *vW = wW + n, *g = vW + n, *Kff = g + 6 * nv;
     memset(w, 0, 11 * n * sizeof *w);
-    double W = ISO_HZ / it->duration, W2 = W * W, lam1 = INFINITY; /* W = 2 pi / T */
+    /* W = 2 pi / T; no pulse (gust 0): W = 0, P_i = p_i */
+    int pulse = it->gust != 0 && it->duration > 0;
+    double W = pulse ? ISO_HZ / it->duration : 0, W2 = W * W, lam1 = INFINITY;
     /* Pulse: the modal sums w, v (quasi-static) and w_W, v_W (at W; their
      * elastic parts), the rigid part u_a. */
     for (size_t r = 0; r < n; r++) {
@@ -1758,7 +1760,7 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     double ue = end == 0 ? u : end == 1 ? ur : u0;
     /* Outside f T > 1 for the lowest elastic mode the envelope has no
      * meaning: NaN (docs/spec.md states the range). */
-    *v = W2 < lam1 && info == 0 ? load * fabs(ue) : NAN;
+    *v = (!pulse || W2 < lam1) && info == 0 ? load * fabs(ue) : NAN;
     if (!dv || !isfinite(*v)) return;
     double yMRz = 0;
     for (size_t i = 0; i < n; i++) {
@@ -1773,8 +1775,11 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     /* (K - W^2 M)^-1 f whole: its rigid part -u_a / W^2 deflects no element
      * (so P_i takes the elastic w_W alone: the rigid part, 1/W^2 against
      * 1/lambda, would only add its roundoff), but dA moves it. */
-    for (size_t i = 0; i < n; i++) wa[i] = wW[i] - ua[i] / W2;
-    dA_form_re(o, er, vW, 1, wa, 1, W2, g6);
+    if (pulse) {
+        for (size_t i = 0; i < n; i++) wa[i] = wW[i] - ua[i] / W2;
+        dA_form_re(o, er, vW, 1, wa, 1, W2, g6);
+    } else
+        memset(g6, 0, nv * sizeof *g6); /* P_i = p_i below; n_g = 0 */
     for (size_t k = 0; k < nv; k++) {
         double dp = g2[k] - g1[k], dP = -g6[k];
         const dpar *t = &o->tan[k * o->ne + ei];

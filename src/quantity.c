@@ -50,8 +50,12 @@ static void name_travel(const design_item *it, int index, const char *element, c
     (void)index;
     const char *u;
     double dl = name_len(it->limit, nu, &u);
-    iso_fmt(buf, size, "travel%s%s at %g g + %g g pulse (%g s) <= %g %s", element ? " " : "", element ? element : "",
-            it->load_factor, it->gust, it->duration, dl, u);
+    if (it->gust == 0)
+        iso_fmt(buf, size, "travel%s%s at %g g <= %g %s", element ? " " : "", element ? element : "", it->load_factor,
+                dl, u);
+    else
+        iso_fmt(buf, size, "travel%s%s at %g g + %g g pulse (%g s) <= %g %s", element ? " " : "",
+                element ? element : "", it->load_factor, it->gust, it->duration, dl, u);
 }
 
 static void name_instability(const design_item *it, int index, const char *element, const iso_name_units *nu, char *buf,

@@ -733,8 +733,13 @@ static void design_constraints(spec_ctx *c, ynode *list, design_desc *d)
             if ((v = ymap_get(it, "load_factor"))) SPEC_WITH_KEY(c, "load_factor", ci->load_factor = spec_nonneg(c, v, SPEC_D_NONE));
             v = spec_req(c, it, "gust");
             SPEC_WITH_KEY(c, "gust", ci->gust = spec_nonneg(c, v, SPEC_D_NONE));
-            v = spec_req(c, it, "duration");
-            SPEC_WITH_KEY(c, "duration", ci->duration = spec_positive(c, v, (iso_dimension){0, 0, 1}));
+            /* The pulse's length matters only with a pulse: gust: 0 takes
+             * none (0: no pulse; the static part alone). */
+            ci->duration = 0;
+            if (ci->gust != 0 || (v = ymap_get(it, "duration"))) {
+                v = spec_req(c, it, "duration");
+                SPEC_WITH_KEY(c, "duration", ci->duration = spec_positive(c, v, (iso_dimension){0, 0, 1}));
+            }
         }
         if (keys & QK_LAG) {
             /* instability_margin: the blade lag frequency per rev (the rotor's

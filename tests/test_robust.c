@@ -768,7 +768,7 @@ static const char *offset_springs =
     "  - {type: spring, name: Y, dir: y, K: \"50000 lbf/ft\", at: [[1, 0, -0.375], [-1, 0, -0.375]]}\n"
     "design:\n  variables:\n    - {name: K, field: K, elements: [\"V-*\"], range: [0.5, 2], scale: log}\n"
     "objective:\n  - {minimize: static_deflection}\n"
-    "constraints:\n  - {quantity: travel, load_factor: 1, gust: 0, duration: \"0.6 s\", max: \"1 in\"}\n";
+    "constraints:\n  - {quantity: travel, load_factor: 1, gust: 0, max: \"1 in\"}\n"; /* no pulse: no duration */
 
 static void travel_offset_cg(void)
 {
