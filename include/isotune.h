@@ -2433,7 +2433,20 @@ typedef struct {
     double lag_freq;       /**< Im lambda of that mode, rad/s */
     double lag_share;      /**< its lag share */
     size_t n_rigid;        /**< eigenvalues left out as rigid */
+    /** In a sweep's points: how many modes iso_resonance_result.modes holds
+     *  for this speed (0 from iso_resonance_eigen) */
+    size_t n_modes;
 } iso_resonance_point;
+
+/** One mode at a rotor speed (fixed frame): one entry per conjugate pair
+ *  (the eigenvalue of positive imaginary part) and one per real root; the
+ *  rigid-body eigenvalues (zero_tol) are left out. */
+typedef struct {
+    double freq;      /**< Im lambda, rad/s, >= 0 (0: a real root) */
+    double re;        /**< Re lambda, 1/s (> 0: growing) */
+    double zeta;      /**< damping ratio -Re lambda / |lambda| */
+    double lag_share; /**< the cyclic lag coordinates' share of its kinetic norm */
+} iso_resonance_mode;
 
 /**
  * Eigenvalues at rotor speed omega (rad/s, > 0): lambda_re, lambda_im (each
@@ -2442,6 +2455,14 @@ typedef struct {
  */
 iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re,
                                double *lambda_im, iso_resonance_point *pt);
+/**
+ * The same, with every mode at omega into modes (cap >= 2 (n + 2), the
+ * eigenvalue count; else ISO_ERR_INVALID), ascending by frequency (then by
+ * Re lambda), their number in *n_modes (may be NULL) and in pt->n_modes.
+ * Allocates nothing.
+ */
+iso_status iso_resonance_modes(iso_resonance *r, double omega, iso_resonance_mode *modes, size_t cap,
+                               size_t *n_modes, iso_resonance_point *pt);
 
 #define ISO_RESONANCE_MAX_RANGES 16
 
@@ -2451,6 +2472,10 @@ typedef struct {
     /** n_points, ascending omega: the sweep's evenly spaced speeds and the
      *  operating range's speeds (41, or the operating speed) inside it */
     iso_resonance_point *points;
+    /** Every mode at each of the points: point i's points[i].n_modes modes
+     *  start at modes + i * mode_stride (iso_resonance_modes' order) */
+    iso_resonance_mode *modes;
+    size_t mode_stride;
     size_t n_ranges;                  /**< unstable ranges (at most MAX) */
     int ranges_truncated;             /**< more ranges than kept */
     double range_lo[ISO_RESONANCE_MAX_RANGES], range_hi[ISO_RESONANCE_MAX_RANGES]; /**< rad/s */

@@ -88,6 +88,18 @@ iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_
         ADD(x, "lag_damping_ratio", NUM(p->lag_zeta));
         ADD(x, "lag_mode_hz", NUM(p->lag_freq / ISO_HZ));
         ADD(x, "lag_share", NUM(p->lag_share));
+        /* every mode at this speed (the Coleman diagram's), ascending */
+        json_object *ms = ARR();
+        for (size_t k = 0; r->modes && k < p->n_modes; k++) {
+            const iso_resonance_mode *md = &r->modes[i * r->mode_stride + k];
+            json_object *y = OBJ();
+            ADD(y, "frequency_hz", NUM(md->freq / ISO_HZ));
+            ADD(y, "damping_ratio", NUM(md->zeta));
+            ADD(y, "real_per_s", NUM(md->re));
+            ADD(y, "lag_share", NUM(md->lag_share));
+            PUSH(ms, y);
+        }
+        ADD(x, "modes", ms);
         PUSH(pts, x);
     }
     ADD(o, "points", pts);

@@ -429,8 +429,64 @@ static int eigen(iso_resonance *r)
     return info;
 }
 
+/* Modes a before b: ascending frequency, then Re lambda. */
+static int mode_before(const iso_resonance_mode *a, const iso_resonance_mode *b)
+{
+    return a->freq < b->freq || (a->freq == b->freq && a->re < b->re);
+}
+
+/* Every non-rigid mode of the last eigensolve into modes (room for N2):
+ * one per conjugate pair (Im > 0, dgeev's first of the two) and one per
+ * real root, sorted. Returns how many. */
+static size_t fill_modes(const iso_resonance *r, double zero, iso_resonance_mode *modes)
+{
+    size_t N2 = r->N2, k = 0;
+    for (size_t j = 0; j < N2; j++) {
+        double re = r->wr[j], im = r->wi[j], mag = hypot(re, im);
+        if (mag <= zero || im < 0) continue;
+        iso_resonance_mode *md = &modes[k++];
+        md->freq = im;
+        md->re = re;
+        md->zeta = -re / mag;
+        md->lag_share = lag_share(r, r->VR + N2 * j, im > 0 ? r->VR + N2 * (j + 1) : NULL);
+    }
+    for (size_t i = 1; i < k; i++)
+        for (size_t j = i; j > 0 && mode_before(&modes[j], &modes[j - 1]); j--) {
+            iso_resonance_mode t = modes[j];
+            modes[j] = modes[j - 1];
+            modes[j - 1] = t;
+        }
+    return k;
+}
+
+static iso_status eigen_at(iso_resonance *r, double omega, double *lambda_re, double *lambda_im,
+                           iso_resonance_point *pt, iso_resonance_mode *modes, size_t *n_modes);
+
 iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re, double *lambda_im,
                                iso_resonance_point *pt)
+{
+    return eigen_at(r, omega, lambda_re, lambda_im, pt, NULL, NULL);
+}
+
+iso_status iso_resonance_modes(iso_resonance *r, double omega, iso_resonance_mode *modes, size_t cap,
+                               size_t *n_modes, iso_resonance_point *pt)
+{
+    if (n_modes) *n_modes = 0;
+    if (!r) return ISO_ERR_INVALID;
+    if (!modes || (r->ready && cap < r->N2)) {
+        iso_fmt(r->msg, sizeof r->msg, "resonance: room for %zu modes, %zu needed (2 (n + 2))", modes ? cap : 0,
+                r->ready ? r->N2 : 0);
+        return ISO_ERR_INVALID;
+    }
+    size_t k = 0;
+    iso_resonance_point p;
+    iso_status st = eigen_at(r, omega, NULL, NULL, pt ? pt : &p, modes, &k);
+    if (st == ISO_OK && n_modes) *n_modes = k;
+    return st;
+}
+
+static iso_status eigen_at(iso_resonance *r, double omega, double *lambda_re, double *lambda_im,
+                           iso_resonance_point *pt, iso_resonance_mode *modes, size_t *n_modes)
 {
     if (!r) return ISO_ERR_INVALID;
     if (!r->ready) {
@@ -524,6 +580,10 @@ iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re
      * damping is not the lag's (the mode of the largest share, however small,
      * was reported: a gear mode of share 0.000 as the regressing lag). */
     if (pt->max_re == -INFINITY) pt->max_re = NAN;
+    if (modes) {
+        pt->n_modes = fill_modes(r, zero, modes);
+        if (n_modes) *n_modes = pt->n_modes;
+    }
     return ISO_OK;
 }
 
@@ -531,6 +591,7 @@ void iso_resonance_result_free(iso_resonance_result *out)
 {
     if (!out) return;
     free(out->points);
+    free(out->modes);
     memset(out, 0, sizeof *out);
 }
 
@@ -583,7 +644,9 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
      * speed was reported unstable with no range and "no unstable range in
      * the sweep"). */
     out->points = iso_calloc(P + nop, sizeof *out->points);
-    if (!out->points) {
+    out->mode_stride = r->N2;
+    out->modes = out->points ? iso_calloc((P + nop) * r->N2, sizeof *out->modes) : NULL;
+    if (!out->points || !out->modes) {
         iso_fmt(r->msg, sizeof r->msg, "out of memory");
         return ISO_ERR_NOMEM;
     }
@@ -603,12 +666,13 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
             double wo = op_speed(lo, hi, nop, q);
             if (wo >= w * (1 - 1e-12)) break;
             if (wo <= w_first) continue;
-            if ((st = iso_resonance_eigen(r, wo, NULL, NULL, &out->points[n])) != ISO_OK) return st;
+            if ((st = eigen_at(r, wo, NULL, NULL, &out->points[n], out->modes + n * r->N2, NULL)) != ISO_OK)
+                return st;
             n++;
         }
         /* an operating speed on the sweep point: the same speed once */
         while (q < nop && fabs(op_speed(lo, hi, nop, q) - w) <= 1e-12 * w) q++;
-        if ((st = iso_resonance_eigen(r, w, NULL, NULL, &out->points[n])) != ISO_OK) return st;
+        if ((st = eigen_at(r, w, NULL, NULL, &out->points[n], out->modes + n * r->N2, NULL)) != ISO_OK) return st;
         n++;
     }
     out->n_points = n;

@@ -38,6 +38,7 @@
 #include "testutil.h"
 
 #include <complex.h>
+#include <json-c/json.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -185,6 +186,41 @@ static void test_uncoupled(void)
     tu_check(!pt.unstable && pt.n_rigid == 0, "uncoupled: stable, no rigid modes (unstable %d, rigid %zu)",
              pt.unstable, pt.n_rigid);
     printf("INFO: uncoupled: worst eigenvalue error %.3g (relative to Omega)\n", err);
+    /* Every mode, one per conjugate pair, ascending: the hub's two at w_h
+     * (lag share 0), the regressing lag at Omega - w_zeta and the
+     * progressing at Omega + w_zeta (share 1), with the exact damping
+     * ratios -Re/|lambda|. */
+    iso_resonance_mode md[8];
+    size_t nm = 99;
+    st = iso_resonance_modes(r, W, md, 7, &nm, NULL);
+    tu_check(st == ISO_ERR_INVALID && nm == 0, "modes: room for 7 of 8 refused (%d, %zu)", st, nm);
+    st = iso_resonance_modes(r, W, md, 8, &nm, &pt);
+    tu_check(st == ISO_OK && nm == 4 && pt.n_modes == 4, "uncoupled: 4 modes (%zu): %s", nm, iso_resonance_message(r));
+    double wf[4] = {wh, wh, W - wz, W + wz}, ws[4] = {sh, sh, sz, sz}, wl[4] = {0, 0, 1, 1};
+    if (W - wz < wh) { /* not at W = 30: w_h 19.98, Omega - w_zeta 20.83 rad/s */
+        wf[0] = W - wz, ws[0] = sz, wl[0] = 1;
+        wf[2] = wh, ws[2] = sh, wl[2] = 0;
+    }
+    for (size_t k = 0; k < 4 && nm == 4; k++) {
+        tu_close(md[k].freq, wf[k], 1e-12, 0, "uncoupled mode %zu: frequency (rad/s)", k);
+        tu_close(md[k].re, ws[k], 1e-10, 0, "uncoupled mode %zu: Re lambda (1/s)", k);
+        tu_close(md[k].zeta, -ws[k] / cabs(ws[k] + I * wf[k]), 1e-10, 0, "uncoupled mode %zu: damping ratio", k);
+        tu_close(md[k].lag_share, wl[k], 0, 1e-12, "uncoupled mode %zu: lag share", k);
+    }
+    /* the sweep keeps them per point: at the operating speed the same */
+    iso_case c;
+    memset(&c, 0, sizeof c);
+    c.rotor_omega = W;
+    iso_resonance_result res;
+    st = iso_resonance_sweep(r, &c, &res);
+    const iso_resonance_point *op = NULL;
+    for (size_t i = 0; st == ISO_OK && i < res.n_points; i++)
+        if (res.points[i].omega == W) op = &res.points[i];
+    tu_check(st == ISO_OK && op && op->n_modes == 4 && res.mode_stride == 8, "uncoupled sweep: 4 modes at Omega");
+    for (size_t k = 0; op && op->n_modes == 4 && k < 4; k++)
+        tu_close(res.modes[(size_t)(op - res.points) * res.mode_stride + k].freq, wf[k], 1e-12, 0,
+                 "uncoupled sweep, mode %zu at Omega: frequency (rad/s)", k);
+    iso_resonance_result_free(&res);
     iso_resonance_destroy(r);
 }
 
@@ -538,6 +574,85 @@ static void test_gear(void)
     iso_spec_destroy(sp);
 }
 
+/* The example's modes at the operating speed W: the eigenvalues of an
+ * eigensolve there (each pair once, the real roots), the least-damped
+ * regressing-lag entry (lag share >= lag_share, 0 < f < max(Omega, w_zeta))
+ * is the point's lag_zeta and lag_freq, and the JSON report's points carry
+ * them (frequency_hz = Im/2 pi, damping_ratio, real_per_s, lag_share). */
+static void example_modes(iso_resonance *r, const iso_spec_resonance *sr, double W, const iso_resonance_result *res)
+{
+    const iso_resonance_point *op = NULL;
+    for (size_t i = 0; i < res->n_points; i++)
+        if (res->points[i].omega == W) op = &res->points[i];
+    if (!op) {
+        tu_check(0, "example: no point at the operating speed");
+        return;
+    }
+    const iso_resonance_mode *md = res->modes + (size_t)(op - res->points) * res->mode_stride;
+    size_t N2 = 2 * iso_resonance_size(r), nm = op->n_modes;
+    double re[64], im[64];
+    tu_check(N2 <= 64 && iso_resonance_eigen(r, W, re, im, NULL) == ISO_OK, "example: eigensolve at W");
+    /* each eigenvalue with Im >= 0 (not rigid: none on the gear) is one entry */
+    size_t want = 0, matched = 0;
+    for (size_t j = 0; j < N2 && N2 <= 64; j++) {
+        if (im[j] < 0) continue;
+        want++;
+        for (size_t k = 0; k < nm; k++)
+            if (fabs(md[k].freq - im[j]) <= 1e-12 * W && fabs(md[k].re - re[j]) <= 1e-12 * W) {
+                matched++;
+                break;
+            }
+    }
+    tu_check(nm == want && matched == want && nm == 15,
+             "example at W: %zu modes, %zu eigenvalues with Im >= 0, %zu matched (expected 15: 13 pairs, 2 real)", nm,
+             want, matched);
+    for (size_t k = 1; k < nm; k++)
+        tu_check(md[k].freq >= md[k - 1].freq, "example modes ascending at %zu", k);
+    const iso_resonance_def *d = &sr->def;
+    double S = d->blade_mass * d->cg_from_hinge, hi = fmax(W, sqrt((d->lag_stiffness + d->hinge_offset * S * W * W) / d->inertia));
+    const iso_resonance_mode *lag = NULL;
+    for (size_t k = 0; k < nm; k++)
+        if (md[k].lag_share >= 0.2 && md[k].freq > 0 && md[k].freq < hi && (!lag || md[k].zeta < lag->zeta)) lag = &md[k];
+    tu_check(lag && lag->zeta == op->lag_zeta && lag->freq == op->lag_freq && lag->lag_share == op->lag_share,
+             "example at W: the least-damped regressing-lag mode is the point's (zeta %.6g at %.6g Hz)",
+             lag ? lag->zeta : NAN, lag ? lag->freq / (2 * PI) : NAN);
+    tu_close(op->lag_freq / (2 * PI), 5.098, 1e-3, 0, "example at W: regressing lag at 5.098 Hz (docs/resonance.md)");
+    /* the JSON */
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    iso_resonance_settings s;
+    iso_resonance_settings_default(&s);
+    iso_status st = f ? iso_report_resonance_json(f, NULL, d, &s, res) : ISO_ERR_NOMEM;
+    if (f) fclose(f);
+    json_object *o = st == ISO_OK ? json_tokener_parse(buf) : NULL, *pts = NULL, *pj = NULL, *ms = NULL, *v;
+    if (o && json_object_object_get_ex(o, "points", &pts))
+        pj = json_object_array_get_idx(pts, (size_t)(op - res->points));
+    if (pj) json_object_object_get_ex(pj, "modes", &ms);
+    tu_check(ms && json_object_array_length(ms) == nm, "example JSON: the point at W has %zu modes", nm);
+    size_t bad = 0, lagk = nm;
+    for (size_t k = 0; ms && k < nm && k < json_object_array_length(ms); k++) {
+        json_object *e = json_object_array_get_idx(ms, k);
+        double fz = json_object_object_get_ex(e, "frequency_hz", &v) ? json_object_get_double(v) : NAN;
+        double z = json_object_object_get_ex(e, "damping_ratio", &v) ? json_object_get_double(v) : NAN;
+        double rr = json_object_object_get_ex(e, "real_per_s", &v) ? json_object_get_double(v) : NAN;
+        double ls = json_object_object_get_ex(e, "lag_share", &v) ? json_object_get_double(v) : NAN;
+        bad += !(fz >= 0) || fz != md[k].freq / (2 * PI) || z != md[k].zeta || rr != md[k].re || ls != md[k].lag_share;
+        if (&md[k] == lag) lagk = k;
+    }
+    double jz = pj && json_object_object_get_ex(pj, "lag_damping_ratio", &v) ? json_object_get_double(v) : NAN;
+    double jf = pj && json_object_object_get_ex(pj, "lag_mode_hz", &v) ? json_object_get_double(v) : NAN;
+    json_object *le = ms && lagk < nm ? json_object_array_get_idx(ms, lagk) : NULL;
+    double lz = le && json_object_object_get_ex(le, "damping_ratio", &v) ? json_object_get_double(v) : NAN;
+    double lf = le && json_object_object_get_ex(le, "frequency_hz", &v) ? json_object_get_double(v) : NAN;
+    tu_check(bad == 0 && lz == jz && lf == jf,
+             "example JSON at W: modes as the library's (%zu differ); the regressing-lag entry %.6g at %.6g Hz is the "
+             "point's lag_damping_ratio %.6g, lag_mode_hz %.6g", bad, lz, lf, jz, jf);
+    printf("INFO: example at 413 rpm: %zu modes; regressing lag %.6g Hz, zeta %.6g (entry %zu)\n", nm, lf, lz, lagk);
+    json_object_put(o);
+    free(buf);
+}
+
 /* The bundled example: its inputs in SI, its figures; without its gear the
  * twelve rigid eigenvalues are left out at every speed; a lag spring enters
  * the lag frequency. */
@@ -580,6 +695,7 @@ static void test_example(void)
     size_t rig = 0;
     for (size_t i = 0; i < res.n_points; i++) rig += res.points[i].n_rigid;
     tu_check(rig == 0, "example on gear: no rigid eigenvalues (%zu)", rig);
+    example_modes(r, sr, iso_spec_case(sp)->rotor_omega, &res);
     iso_resonance_result_free(&res);
     /* free-free: the gear cut */
     char *cut = strstr(text, "landing_gear:");
