@@ -226,6 +226,82 @@ svg "plot pareto.json: SI by default" "$TMP/r-pareto-si.svg" --series 3 --text '
 "$BIN" "${TRANS[@]}" --json >"$TMP/r-tran.json"
 run plot "$TMP/r-tran.json" --spec "$CASE01"
 svg "plot transient.json --spec: in" "$TMP/r-tran.svg" --series 4 --text 'isolator deflection (in, + extension)'
+# resonance --json: the Coleman diagram. Its data are the JSON's numbers:
+# every mode at each speed (rpm = rad/s x 60/2 pi), the lag modes (lag
+# share >= the setting), the regressing lag of each point, the least lag
+# damping; the operating range and each unstable range shaded; --units
+# changes nothing (rpm, Hz, ratios).
+GR="$SRC/examples/ground-resonance.yaml"
+"$BIN" resonance "$GR" --json >"$TMP/r-res.json"
+run plot "$TMP/r-res.json"
+[ "$rc" = 0 ] && [ -s "$TMP/r-res.svg" ]
+check "plot resonance.json: exit 0, r-res.svg" $? "$rc ($err)" 0
+svg "plot resonance.json: the Coleman diagram's two panels, series and labels" "$TMP/r-res.svg" \
+    --text 'rotor speed (rpm)' --text 'mode frequency (Hz, fixed frame)' --text 'damping ratio -Re/|lambda|' \
+    --text 'regressing lag' --text 'lag modes (lag share >= 0.2)' --text 'least lag damping 0.0119' --text operating
+sed 's|lag_damper: "60 lbf ft s/rad"|lag_damper: "20 lbf ft s/rad"|' "$GR" >"$TMP/gr-weak.yaml"
+"$BIN" resonance "$TMP/gr-weak.yaml" --json >"$TMP/r-resw.json" 2>/dev/null
+run plot "$TMP/r-resw.json" --units imperial
+[ "$rc" = 0 ]
+check "plot resonance.json of the weak damper (unstable): exit 0" $? "$rc ($err)" 0
+"$BIN" plot "$TMP/r-resw.json" --out "$TMP/r-resw-si.svg" >/dev/null 2>&1
+cmp -s <(grep -v '^# isotune' "$TMP/r-resw.dat") <(grep -v '^# isotune' "$TMP/r-resw-si.dat")
+check "plot resonance.json: --units imperial and SI give the same data (rpm, Hz)" $? "differ" same
+for f in r-res r-resw; do
+    msg=$(python3 - "$TMP/$f.json" "$TMP/$f.dat" "$TMP/$f.gp" <<'EOF2'
+import json, math, re, sys
+d = json.load(open(sys.argv[1]))
+blocks, cur = [], None
+for line in open(sys.argv[2]):
+    if line.startswith("# index"):
+        cur = []
+        blocks.append(cur)
+    elif line.strip() and not line.startswith("#"):
+        cur.append([float("nan") if x == "?" else float(x) for x in line.split()])
+rpm = 2 * math.pi / 60
+share = d["settings"]["lag_share"]
+def num(x): return float("nan") if x is None else float(x)
+want = [[], [], [], []]
+for p in d["points"]:
+    w = p["rotor_speed_rad_per_s"] / rpm
+    for m in p["modes"]:
+        want[0].append([w, m["frequency_hz"], m["damping_ratio"], m["real_per_s"], m["lag_share"]])
+        if m["lag_share"] >= share: want[1].append([w, m["frequency_hz"], m["damping_ratio"]])
+    want[2].append([w, num(p["lag_mode_hz"]), num(p["lag_damping_ratio"])])
+op = d["operating"]
+want[3].append([op["least_lag_damping_at_rad_per_s"] / rpm, op["lag_mode_frequency_hz"], op["least_lag_damping_ratio"]])
+e = []
+if len(blocks) != 4: e.append("%d blocks" % len(blocks))
+def same(a, b):
+    if math.isnan(a) or math.isnan(b): return math.isnan(a) and math.isnan(b)
+    return abs(a - b) <= 1e-9 * max(abs(b), 1e-300) or abs(a - b) < 1e-300
+for k in range(min(4, len(blocks))):
+    if len(blocks[k]) != len(want[k]): e.append("block %d: %d rows, JSON %d" % (k, len(blocks[k]), len(want[k]))); continue
+    bad = sum(1 for r, w in zip(blocks[k], want[k]) if len(r) != len(w) or not all(same(a, b) for a, b in zip(r, w)))
+    if bad: e.append("block %d: %d rows differ from the JSON" % (k, bad))
+if len(want[0]) != 15 * len(d["points"]): e.append("modes %d" % len(want[0]))
+gp = open(sys.argv[3]).read()
+red = re.findall(r"set object rect from ([-0-9.e+]+), graph 0 to ([-0-9.e+]+), graph 1 fc rgb '#d62728'", gp)
+ur = d["unstable_ranges"]
+w0, w1 = d["points"][0]["rotor_speed_rad_per_s"] / rpm, d["points"][-1]["rotor_speed_rad_per_s"] / rpm
+if len(red) != len(ur): e.append("%d red bands, %d ranges" % (len(red), len(ur)))
+for (a, b), u in zip(red, ur):
+    if not (same(float(a), max(u["from_rad_per_s"] / rpm, w0)) and same(float(b), min(u["to_rad_per_s"] / rpm, w1))): e.append("band %s %s vs %s" % (a, b, u))
+lo, hi = d["rotor"]["operating_range_rad_per_s"]
+if lo == hi and not re.search(r"set arrow from %.10g, graph 0" % (lo / rpm), gp): e.append("no operating line at %.10g rpm" % (lo / rpm))
+if e: print("; ".join(e)); sys.exit(1)
+print("%d modes, %d lag, %d red" % (len(want[0]), len(want[1]), len(red)))
+EOF2
+)
+    rc=$?
+    check "plot $f.json: every .dat column is the JSON's number, the bands its ranges ($msg)" $rc "$msg" "no complaint"
+done
+n=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["unstable_ranges"]))' "$TMP/r-resw.json")
+[ "$n" = 2 ]
+check "the weak damper: two unstable ranges (the sweep's start, and one over 413 rpm), shaded" $? "$n" 2
+run plot "$TMP/r-res.json" --out "$TMP/r-res.png"
+[ "$rc" = 0 ] && [ "$(head -c 4 "$TMP/r-res.png" | tr -dc 'A-Za-z')" = PNG ]
+check "plot resonance.json --out .png" $? "$rc ($err)" "0, PNG"
 run plot "$TMP/b" --units imperial
 [ "$rc" = 0 ]
 check "plot BATCH_DIR: exit 0" $? "$rc ($err)" 0

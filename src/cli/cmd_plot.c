@@ -1,5 +1,5 @@
 /* isotune plot: the figure of a saved JSON result (solve, sweep,
- * transmissibility, pareto, transient --json; a batch's `collect --json` or
+ * transmissibility, pareto, transient, resonance --json; a batch's `collect --json` or
  * its directory), so that a long run can be drawn again (plot.h). */
 #include "plot.h"
 
@@ -19,7 +19,8 @@ static const cli_opt opts[] = {
 const cli_command cli_plot_cmd = {
     "plot", "RESULT.json|BATCH_DIR [--out FILE.svg|.png|.pdf] [--spec SPEC] [--units si|imperial]",
     "draw the figure of a saved result (the JSON of solve, sweep, transmissibility, pareto,\n"
-    "      transient, or a batch directory / its collect --json) with gnuplot; FILE.gp and FILE.dat\n"
+    "      transient, resonance (its Coleman diagram), or a batch directory / its collect --json)\n"
+    "      with gnuplot; FILE.gp and FILE.dat\n"
     "      go beside it (default: RESULT.svg). --spec adds what the JSON lacks (a solve's\n"
     "      effectivity curve, a sweep's harmonics) and its units; default units SI",
     opts, sizeof opts / sizeof opts[0], 1, 1};

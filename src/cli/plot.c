@@ -746,6 +746,138 @@ static int draw_transient(const char *cmd, const char *path, json_object *res, c
     return fig_close(&F, 1);
 }
 
+/* ---- Ground resonance: the Coleman diagram ------------------------------------ */
+
+/* `isotune resonance --json`: top, every mode's frequency against rotor
+ * speed, the lag modes (lag share at least the report's lag_share setting)
+ * highlighted and the regressing lag (the point's lag_mode_hz) as a line;
+ * bottom, the damping ratios, the zero line and the least regressing-lag
+ * damping of the operating range marked. Both panels shade the operating
+ * range and the unstable ranges (red). Rotor speed in rpm, frequency in Hz,
+ * whatever the units. */
+static int draw_resonance(const char *cmd, const char *path, json_object *res)
+{
+    json_object *pts = jarr(res, "points"), *rot = jget(res, "rotor"), *op = jget(res, "operating");
+    json_object *orng = jarr(rot, "operating_range_rad_per_s"), *ur = jarr(res, "unstable_ranges");
+    double share = jnum(jget(res, "settings"), "lag_share");
+    size_t np = jlen(pts), nmodes = 0;
+    for (size_t i = 0; i < np; i++) nmodes += jlen(jarr(json_object_array_get_idx(pts, i), "modes"));
+    if (!np || !nmodes) {
+        fprintf(stderr, "isotune %s: %s: the result has no modes to draw (isotune resonance --json writes them at "
+                        "each rotor speed)\n", cmd, path);
+        return EXIT_INPUT;
+    }
+    if (!isfinite(share)) share = 0.2; /* iso_resonance_settings_default's */
+    fig F;
+    int rc = fig_open(&F, cmd, path, "Coleman diagram (ground resonance)", jstr(res, "name"));
+    if (rc) return rc;
+    FILE *g = F.gp.f, *d = F.dat.f;
+    const double rpm = ISO_RPM;
+    double x0 = INFINITY, x1 = -INFINITY, flag = 0, zmin = 0, zlag = 0;
+    int ia = fig_block(&F, "rotor_speed_rpm frequency_hz damping_ratio real_per_s lag_share (every mode at each "
+                           "speed: points[].modes)");
+    for (size_t i = 0; i < np; i++) {
+        json_object *p = json_object_array_get_idx(pts, i), *ms = jarr(p, "modes");
+        double w = jnum(p, "rotor_speed_rad_per_s") / rpm;
+        if (isfinite(w)) x0 = fmin(x0, w), x1 = fmax(x1, w);
+        for (size_t k = 0; k < jlen(ms); k++) {
+            json_object *m = json_object_array_get_idx(ms, k);
+            double z = jnum(m, "damping_ratio");
+            dat_num(d, w);
+            dat_num(d, jnum(m, "frequency_hz"));
+            dat_num(d, z);
+            dat_num(d, jnum(m, "real_per_s"));
+            dat_num(d, jnum(m, "lag_share"));
+            fputc('\n', d);
+            if (isfinite(z)) zmin = fmin(zmin, z);
+        }
+    }
+    char head[160];
+    snprintf(head, sizeof head, "rotor_speed_rpm frequency_hz damping_ratio (the lag modes: lag_share >= %g)", share);
+    int il = fig_block(&F, head);
+    for (size_t i = 0; i < np; i++) {
+        json_object *p = json_object_array_get_idx(pts, i), *ms = jarr(p, "modes");
+        double w = jnum(p, "rotor_speed_rad_per_s") / rpm;
+        for (size_t k = 0; k < jlen(ms); k++) {
+            json_object *m = json_object_array_get_idx(ms, k);
+            double f = jnum(m, "frequency_hz");
+            if (!(jnum(m, "lag_share") >= share)) continue;
+            dat_num(d, w);
+            dat_num(d, f);
+            dat_num(d, jnum(m, "damping_ratio"));
+            fputc('\n', d);
+            if (isfinite(f)) flag = fmax(flag, f);
+        }
+    }
+    int ir = fig_block(&F, "rotor_speed_rpm lag_mode_hz lag_damping_ratio (the regressing lag at each speed; ? none)");
+    for (size_t i = 0; i < np; i++) {
+        json_object *p = json_object_array_get_idx(pts, i);
+        double z = jnum(p, "lag_damping_ratio");
+        dat_num(d, jnum(p, "rotor_speed_rad_per_s") / rpm);
+        dat_num(d, jnum(p, "lag_mode_hz"));
+        dat_num(d, z);
+        fputc('\n', d);
+        if (isfinite(z)) zlag = fmax(zlag, z);
+    }
+    int iz = -1;
+    double zl = jnum(op, "least_lag_damping_ratio"), wl = jnum(op, "least_lag_damping_at_rad_per_s") / rpm;
+    double fl = jnum(op, "lag_mode_frequency_hz");
+    if (isfinite(zl) && isfinite(wl)) {
+        iz = fig_block(&F, "rotor_speed_rpm lag_mode_frequency_hz least_lag_damping_ratio (the operating range's "
+                           "least regressing-lag damping)");
+        dat_num(d, wl);
+        dat_num(d, fl);
+        dat_num(d, zl);
+        fputc('\n', d);
+    }
+    if (!(x1 > x0)) x0 = x0 * 0.9, x1 = x1 * 1.1 + 1;
+    /* the shading, in both panels: the operating range and the unstable
+     * ranges */
+    double lo = jat(orng, 0) / rpm, hi = jat(orng, 1) / rpm;
+    fprintf(g, "set xrange [%.10g:%.10g]\nset key outside right top\nset lmargin 10\nset rmargin 34\n", x0, x1);
+    if (isfinite(lo) && isfinite(hi) && hi > lo)
+        fprintf(g, "set object rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#1f77b4' fs transparent solid 0.15 "
+                   "noborder behind\n", lo, hi);
+    else if (isfinite(lo))
+        fprintf(g, "set arrow from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 1.5 lc rgb '#1f77b4' back\n", lo, lo);
+    for (size_t k = 0; k < jlen(ur); k++) {
+        json_object *u = json_object_array_get_idx(ur, k);
+        double a = jnum(u, "from_rad_per_s") / rpm, b = jnum(u, "to_rad_per_s") / rpm;
+        if (!isfinite(a) || !isfinite(b)) continue;
+        fprintf(g, "set object rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#d62728' fs transparent solid 0.18 "
+                   "noborder behind\n", fmax(a, x0), fmin(b, x1));
+    }
+    fprintf(g, "set multiplot layout 2,1\n");
+    /* top: frequencies; the axis ends a tenth above the highest lag mode
+     * (modes above it are in the data, clipped here) */
+    if (isfinite(lo))
+        fprintf(g, "set label 'operating' at %.10g, graph 1 center offset 0, char 0.6 tc rgb '#1f77b4'\n",
+                hi > lo ? 0.5 * (lo + hi) : lo);
+    fprintf(g, "set format x ''\nset ylabel 'mode frequency (Hz, fixed frame)'\n");
+    if (flag > 0) fprintf(g, "set yrange [0:%.10g]\n", 1.1 * flag);
+    else fprintf(g, "set yrange [0:*]\n");
+    fprintf(g, "plot \\\n  dat index %d using 1:2 with points pt 7 ps 0.3 lc rgb '#9a9a9a' title 'modes', \\\n"
+               "  dat index %d using 1:2 with points pt 7 ps 0.45 lc rgb '#ff7f0e' title 'lag modes (lag share >= %g)', "
+               "\\\n  dat index %d using 1:2 with lines lw 2 lc rgb '#d62728' title 'regressing lag'\n",
+            ia, il, share, ir);
+    /* bottom: damping ratios, from below the least (an unstable mode's is
+     * negative) to half again the regressing lag's largest */
+    double ztop = fmin(fmax(0.05, 1.5 * zlag), 1.05), zbot = fmin(-0.01, 1.1 * zmin);
+    fprintf(g, "unset title\nunset label\nset format x '%%g'\nset xlabel 'rotor speed (rpm)'\n"
+               "set ylabel 'damping ratio -Re/|lambda|'\nset yrange [%.10g:%.10g]\n"
+               "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 1.2 lc rgb '#555555' front\n",
+            zbot, ztop);
+    fprintf(g, "plot \\\n  dat index %d using 1:3 with points pt 7 ps 0.3 lc rgb '#9a9a9a' title 'modes', \\\n"
+               "  dat index %d using 1:3 with points pt 7 ps 0.45 lc rgb '#ff7f0e' title 'lag modes', \\\n"
+               "  dat index %d using 1:3 with lines lw 2 lc rgb '#d62728' title 'regressing lag'",
+            ia, il, ir);
+    if (iz >= 0)
+        fprintf(g, ", \\\n  dat index %d using 1:3 with points pt 6 ps 2.4 lw 2 lc rgb '#000000' title "
+                   "'least lag damping %.3g'", iz, zl);
+    fprintf(g, "\nunset multiplot\n");
+    return fig_close(&F, 1);
+}
+
 /* ---- Batch summary ---------------------------------------------------------- */
 
 /* A case's label: "case07" -> "7", else the stem. */
@@ -837,6 +969,9 @@ int cli_plot_json(const char *cmd, const char *path, json_object *res, iso_unit_
         return EXIT_INPUT;
     }
     if ((c && !strcmp(c, "batch")) || jarr(res, "cases")) return draw_batch(cmd, path, jarr(res, "cases"), &u);
+    const char *an = jstr(res, "analysis");
+    if ((c && !strcmp(c, "resonance")) || (an && strstr(an, "resonance") && jarr(res, "unstable_ranges")))
+        return draw_resonance(cmd, path, res);
     if ((c && !strcmp(c, "pareto")) || (jarr(res, "points") && jarr(res, "objectives")))
         return draw_pareto(cmd, path, res, &u);
     if ((c && !strcmp(c, "transient")) || jget(res, "history") || jget(res, "travel_status"))
@@ -847,8 +982,8 @@ int cli_plot_json(const char *cmd, const char *path, json_object *res, iso_unit_
         return draw_effectivity(cmd, path, res, 0);
     if ((c && !strcmp(c, "solve")) || (jget(res, "harmonics_hz") && jget(res, "effectivity")))
         return draw_effectivity(cmd, path, res, 1);
-    fprintf(stderr, "isotune %s: not a result of solve, sweep, transmissibility, pareto, transient or batch "
-                    "(no keys it knows)\n", cmd);
+    fprintf(stderr, "isotune %s: not a result of solve, sweep, transmissibility, pareto, transient, resonance or "
+                    "batch (no keys it knows)\n", cmd);
     return EXIT_INPUT;
 }
 
