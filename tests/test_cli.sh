@@ -1417,5 +1417,75 @@ run resonance "$TMP/gr-heavy.yaml"
 [ "$rc" = 2 ] && [[ $err == *"rotor.blade.mass: the blades (3 x mass = 13.5 slug) are heavier than the upper body (12.42 slug)"* ]]
 check "resonance, blades heavier than the upper body: exit 2 at rotor.blade.mass" $? "$rc ($err)" "2"
 
+# batch --task resonance (docs/batch.md): the example (stable), the lag
+# damper cut to a third (unstable: a finished case, its result written, no
+# error file) and case01 (no rotor.blade: an error file with the command's
+# message). Each result is what `isotune resonance SPEC --json` prints, the
+# summary's figures are that JSON's, a failure makes the batch exit 7 and
+# unstable cases alone 11; a rerun skips every case and rewrites no file.
+"$BIN" resonance "$GR" --json >"$TMP/grb-ok.json" 2>/dev/null
+"$BIN" resonance "$TMP/gr-weak.yaml" --json >"$TMP/grb-weak.json" 2>"$TMP/grb-weak.err"
+"$BIN" resonance "$CASE01" --json >/dev/null 2>"$TMP/grb-c1.err"
+run batch "$GR" "$TMP/gr-weak.yaml" "$CASE01" --task resonance --out "$TMP/grb"
+B="$TMP/grb"
+[ "$rc" = 7 ] && cmp -s "$B/ground-resonance.json" "$TMP/grb-ok.json" && cmp -s "$B/gr-weak.json" "$TMP/grb-weak.json" \
+    && [ ! -e "$B/ground-resonance.error.json" ] && [ ! -e "$B/gr-weak.error.json" ] && [ ! -e "$B/case01.json" ] \
+    && [ -s "$B/case01.error.json" ] && [ -s "$B/gr-weak.done" ]
+check "batch --task resonance: exit 7 (case01 failed), the two results as the command prints them, case01's error file" \
+    $? "$rc ($err; $(ls "$B" | tr '\n' ' '))" "7, identical results"
+if [ $have_python = 1 ]; then
+    msg=$(python3 - "$B" "$TMP/grb-ok.json" "$TMP/grb-weak.json" "$TMP/grb-c1.err" "$TMP/grb-weak.err" <<'EOF2'
+import csv, json, math, sys
+B = sys.argv[1]
+rows = {r["case"]: r for r in csv.DictReader(open(B + "/summary.csv"))}
+e = []
+if sorted(rows) != ["case01", "gr-weak", "ground-resonance"]: e.append("cases %s" % sorted(rows))
+rpm = 60 / (2 * math.pi)
+for stem, path, status, code in (("ground-resonance", sys.argv[2], "ok", "0"), ("gr-weak", sys.argv[3], "unstable", "11")):
+    r, d = rows.get(stem, {}), json.load(open(path))
+    op, ur = d["operating"], d["unstable_ranges"]
+    if r.get("status") != status or r.get("exit_code") != code or r.get("result") != stem + ".json": e.append("%s: %s %s %s" % (stem, r.get("status"), r.get("exit_code"), r.get("result")))
+    if r.get("unstable_in_operating") != ("true" if op["unstable"] else "false"): e.append("%s unstable %s" % (stem, r.get("unstable_in_operating")))
+    if float(r["least_lag_damping_ratio"]) != op["least_lag_damping_ratio"]: e.append("%s zeta %s" % (stem, r["least_lag_damping_ratio"]))
+    if abs(float(r["least_lag_damping_at_rpm"]) - op["least_lag_damping_at_rad_per_s"] * rpm) > 1e-12 * 413: e.append("%s at" % stem)
+    mf = op["margin_fraction"]
+    if (r["margin_fraction"] == "") != (mf is None) or (mf is not None and float(r["margin_fraction"]) != mf): e.append("%s margin %s vs %s" % (stem, r["margin_fraction"], mf))
+    if r["unstable_ranges"] != str(len(ur)): e.append("%s ranges %s" % (stem, r["unstable_ranges"]))
+    for k, key in (("first_unstable_from_rpm", "from_rad_per_s"), ("first_unstable_to_rpm", "to_rad_per_s")):
+        if not ur:
+            if r[k] != "": e.append("%s %s %s" % (stem, k, r[k]))
+        elif abs(float(r[k]) - ur[0][key] * rpm) > 1e-13 * ur[0][key] * rpm: e.append("%s %s %s vs %r" % (stem, k, r[k], ur[0][key] * rpm))
+g = json.load(open(sys.argv[2]))
+if g["operating"]["unstable"] or g["unstable_ranges"]: e.append("the example is not stable")
+w = json.load(open(sys.argv[3]))
+if not w["operating"]["unstable"] or w["operating"]["margin_fraction"] != 0: e.append("the weak damper is not unstable")
+if rows["gr-weak"]["message"] != open(sys.argv[5]).read().strip(): e.append("gr-weak message %r" % rows["gr-weak"]["message"])
+c1 = rows.get("case01", {})
+err = json.load(open(B + "/case01.error.json"))
+want = open(sys.argv[4]).read().strip()
+if c1.get("status") != "invalid_input" or c1.get("exit_code") != "2" or err["exit_code"] != 2 or err["task"] != "resonance": e.append("case01 %s" % c1)
+if err["message"] != want or c1.get("message") != want or "needs rotor.blade" not in want: e.append("case01 message %r vs %r" % (err["message"], want))
+if any(c1.get(k) for k in ("unstable_in_operating", "least_lag_damping_ratio", "margin_fraction")): e.append("case01 has figures")
+if e: print("; ".join(e)); sys.exit(1)
+EOF2
+)
+    [ -z "$msg" ]
+    check "batch --task resonance: summary rows = the command's JSON (unstable, damping, margin, first range in rpm), case01's message the command's" $? "$msg" "no complaint"
+fi
+ino() { stat -c '%i %Y' "$B"/*.json "$B"/*.done 2>/dev/null | tr '\n' ' '; }
+before=$(ino)
+sleep 1
+run batch "$GR" "$TMP/gr-weak.yaml" "$CASE01" --task resonance --out "$B"
+[ "$rc" = 7 ] && [ "$(ino)" = "$before" ] && [ "$(grep -c ',resonance,' "$B/summary.csv")" = 3 ]
+check "batch --task resonance rerun: every case skipped (no result, record or error file rewritten), exit 7 again" $? \
+    "$rc ($err)" "7, files unchanged"
+run batch "$GR" "$TMP/gr-weak.yaml" --task resonance --out "$TMP/grb2"
+[ "$rc" = 11 ] && grep -q '^gr-weak,.*,resonance,unstable,11,gr-weak.json,' "$TMP/grb2/summary.csv" \
+    && grep -q '^ground-resonance,.*,resonance,ok,0,' "$TMP/grb2/summary.csv"
+check "batch --task resonance without a failure: exit 11 when a case is unstable" $? "$rc ($err)" 11
+run batch "$GR" --task resonance --out "$TMP/grb3"
+[ "$rc" = 0 ]
+check "batch --task resonance, the stable example alone: exit 0" $? "$rc ($err)" 0
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -4,7 +4,8 @@
  *
  * A batch directory DIR holds, per case <stem>:
  *   <stem>.json        what `isotune TASK SPEC --json` prints (the command
- *                      exited 0, or optimize exited 5/6 with its report)
+ *                      exited 0, 8, 10 or 11 (resonance unstable), or
+ *                      optimize exited 5/6 with its report)
  *   <stem>.error.json  a failed, timed-out, crashed or interrupted case:
  *                      case (= stem), spec, path, status, exit code, message
  *   <stem>.done        the case record, written last: a case is finished
@@ -95,7 +96,7 @@ int batch_row_from_dir(const char *dir, batch_row *r, unsigned tasks_mask, const
 void batch_row_free(batch_row *r);
 
 /* The CSV header and rows: fixed columns, then the headline figures of
- * every task in tasks_mask (1 solve, 2 optimize, 4 pareto). */
+ * every task in tasks_mask (1 solve, 2 optimize, 4 pareto, 8 resonance). */
 int batch_task_bit(const char *task);
 void batch_csv_header(FILE *f, unsigned tasks_mask);
 void batch_csv_row(FILE *f, const batch_row *r, unsigned tasks_mask);

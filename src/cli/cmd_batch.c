@@ -26,9 +26,9 @@ int cmd_pareto(int argc, char **argv);
 static const char *task_name, *outdir, *shard_arg, *plot;
 static long jobs = 1;
 static double case_timeout;
-static const char *const task_choices[] = {"solve", "optimize", "pareto", NULL};
+static const char *const task_choices[] = {"solve", "optimize", "pareto", "resonance", NULL};
 static const cli_opt opts[] = {
-    {"--task", CLI_CHOICE, &task_name, 0, 0, 0, task_choices, "solve, optimize or pareto"},
+    {"--task", CLI_CHOICE, &task_name, 0, 0, 0, task_choices, "solve, optimize, pareto or resonance"},
     {"--out", CLI_STRING, &outdir, 0, 0, 0, NULL, NULL},
     {"-j", CLI_INT, &jobs, 1, 1024, 0, NULL, NULL},
     {"--case-timeout", CLI_DOUBLE, &case_timeout, 0, 1e9, 1, NULL, "a time in seconds > 0"},
@@ -36,7 +36,7 @@ static const cli_opt opts[] = {
     {"--plot", CLI_STRING, &plot, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_batch_cmd = {
-    "batch", "SPEC... --task solve|optimize|pareto --out DIR [-j N] [--case-timeout S] [--shard I/N]\n"
+    "batch", "SPEC... --task solve|optimize|pareto|resonance --out DIR [-j N] [--case-timeout S] [--shard I/N]\n"
              "             [--plot FILE.svg]",
     "run one command over many specs: DIR/<stem>.json is what `isotune TASK SPEC --json`\n"
     "      prints, a failed case writes DIR/<stem>.error.json, DIR/summary.csv has a row per\n"
@@ -540,7 +540,16 @@ static int write_error(const batch *B, const bcase *c, const char *status, int e
 static int final_code(int rc)
 {
     return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_INPUT || rc == EXIT_UNSOLVABLE ||
-           rc == EXIT_UNSUPPORTED || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED;
+           rc == EXIT_UNSUPPORTED || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED || rc == EXIT_RESONANCE_UNSTABLE;
+}
+
+/* Done, with the command's report and no error file: a success, and the
+ * outcomes that are results rather than failures (8: feasible, not proven
+ * optimal; 10: a published figure not reproduced; 11: resonance unstable
+ * in the operating range, which the batch's exit code reports). */
+static int done_code(int rc)
+{
+    return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_RESONANCE_UNSTABLE;
 }
 
 /* What a command says for an exit code when it printed nothing on stderr. */
@@ -632,7 +641,7 @@ static int run_case(size_t t, void *user)
      * outcomes, which print it too. It must be one JSON object: a command
      * that exits 0 with an empty or broken report (a rank that printed
      * nothing) is a crash, never a success. */
-    int success = rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS;
+    int success = done_code(rc);
     int have_report = 0;
     if (success || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED) {
         json_object *rep = json_object_from_file(otmp);
@@ -668,7 +677,7 @@ static int run_case(size_t t, void *user)
         /* The command stopped on the batch's own stop (pareto's chains catch
          * it): not finished, nothing recorded; the pool sees the worker die
          * by that signal and a resume computes the case again. */
-    } else if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS) {
+    } else if (!done_code(rc)) {
         if (write_error(B, c, batch_status_name(rc), rc == BATCH_RC_CRASHED ? INT_MIN : rc,
                         msg && *msg ? msg : default_message(rc))) {
             free(msg);
@@ -678,7 +687,7 @@ static int run_case(size_t t, void *user)
     /* 8 and 10 are done, with no error file: the line on stderr that says
      * why goes into the record (one line), for the message column. */
     char why[4200] = "";
-    if ((rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS) && msg) {
+    if ((rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_RESONANCE_UNSTABLE) && msg) {
         size_t k = 0;
         for (const char *q = msg; *q && k + 3 < sizeof why; q++) {
             if (*q == '\n') {
@@ -804,7 +813,7 @@ static void on_done(size_t t, int rc, size_t n_done, size_t n_total, void *user)
     }
     /* A feasible optimum without a proof is done, not failed: its report
      * is the result, and summary.csv gives its status. */
-    if (rc != EXIT_OK && rc != EXIT_NOT_PROVEN && rc != EXIT_PUBLISHED_DIFFERS && !interrupted_rc(rc)) B->n_failed++;
+    if (!done_code(rc) && !interrupted_rc(rc)) B->n_failed++;
     refresh_row(B, c);
     write_summary(B, 0);
     progress(B, n_done, n_total);
@@ -862,7 +871,7 @@ int cmd_batch(int argc, char **argv)
     }
     long shard_i, shard_n;
     int sh = get_shard(&shard_i, &shard_n);
-    if (!task_name) rc = cli_usage_error(&cmd, "--task solve|optimize|pareto is required");
+    if (!task_name) rc = cli_usage_error(&cmd, "--task solve|optimize|pareto|resonance is required");
     else if (!outdir) rc = cli_usage_error(&cmd, "--out DIR is required");
     else if (plot && cli_plot_check(&cmd, plot)) rc = EXIT_USAGE;
     /* Refused before any case runs: the figure is of solve's gross weight
@@ -887,7 +896,10 @@ int cmd_batch(int argc, char **argv)
     B.task = task_name;
     B.pid = getpid();
     B.mask = (unsigned)batch_task_bit(task_name);
-    B.run = !strcmp(task_name, "solve") ? cmd_solve : !strcmp(task_name, "optimize") ? cmd_optimize : cmd_pareto;
+    B.run = !strcmp(task_name, "solve")       ? cmd_solve
+            : !strcmp(task_name, "optimize")  ? cmd_optimize
+            : !strcmp(task_name, "resonance") ? cmd_resonance
+                                              : cmd_pareto;
 
     /* The cases: the specs given, each once, in sorted order. */
     size_t np = 0;
@@ -994,8 +1006,7 @@ int cmd_batch(int argc, char **argv)
             struct stat sb;
             case_path(res, sizeof res, B.dir, c->stem, ".json");
             int finished = c->hash_ok && batch_read_done(B.dir, c->stem, &d) == 0 && d.hash == c->hash &&
-                           (!(d.exit_code == EXIT_OK || d.exit_code == EXIT_NOT_PROVEN || d.exit_code == EXIT_PUBLISHED_DIFFERS ||
-                              d.exit_code == EXIT_INFEASIBLE || d.exit_code == EXIT_FAILED) ||
+                           (!(done_code(d.exit_code) || d.exit_code == EXIT_INFEASIBLE || d.exit_code == EXIT_FAILED) ||
                             stat(res, &sb) == 0);
             if (c->mine && !finished) {
                 /* To be computed: what an earlier run left of it goes now,
@@ -1061,13 +1072,15 @@ int cmd_batch(int argc, char **argv)
     }
     /* The final summary: every case as the directory has it now (another
      * shard may have finished some). */
-    size_t n_bad = 0;
+    size_t n_bad = 0, n_unstable = 0;
     for (size_t i = 0; i < B.n; i++) {
         bcase *c = &B.cases[i];
         refresh_row(&B, c);
-        /* not_proven: done, with its report (a feasible optimum without a proof) */
+        /* not_proven: done, with its report (a feasible optimum without a
+         * proof); unstable (resonance): done, and the exit code says so */
         const char *st = c->row.status ? c->row.status : c->status;
-        if (c->mine && strcmp(st, "ok") && strcmp(st, "not_proven") && strcmp(st, "published_differs")) n_bad++;
+        if (c->mine && !strcmp(st, "unstable")) n_unstable++;
+        else if (c->mine && strcmp(st, "ok") && strcmp(st, "not_proven") && strcmp(st, "published_differs")) n_bad++;
     }
     rc = write_summary(&B, 1);
     if (B.progress && B.n_todo && stop) fputc('\n', stderr);
@@ -1077,6 +1090,10 @@ int cmd_batch(int argc, char **argv)
         rc = EXIT_SIGNAL + stop;
     } else if (!rc && n_bad) {
         rc = EXIT_SOME_FAILED;
+    } else if (!rc && n_unstable) {
+        /* every case done, and some resonance case unstable in its
+         * operating range: the command's own code (failures take 7) */
+        rc = EXIT_RESONANCE_UNSTABLE;
     }
     if (plot && !stop && rc != EXIT_OUTPUT) { /* the summary figure over every case (plot.h) */
         json_object *rows = json_object_new_array();

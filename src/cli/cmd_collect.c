@@ -4,6 +4,7 @@
 #define _XOPEN_SOURCE 700
 #include "batch.h"
 #include "cli.h"
+#include "../dtoa.h" /* the library's number writer (private, linked in) */
 
 #include <dirent.h>
 #include <errno.h>
@@ -114,6 +115,7 @@ const char *batch_status_name(int rc)
     case EXIT_NOT_PROVEN: return "not_proven";
     case EXIT_PUBLISHED_DIFFERS: return "published_differs";
     case EXIT_UNSUPPORTED: return "unsupported";
+    case EXIT_RESONANCE_UNSTABLE: return "unstable";
     case -1: return "pending";
     case -2: return "killed";
     case -3: return "timeout";
@@ -130,37 +132,48 @@ const char *batch_status_name(int rc)
 typedef struct {
     unsigned task;
     const char *name, *path;
+    double scale; /* 0: the number as written; else times this (rad/s to rpm) */
 } figure;
 
+#define RAD_S_TO_RPM (60 / (2 * ISO_PI))
+
 static const figure figures[] = {
-    {1, "static_deflection_m", "static_deflection_m"},
-    {1, "vertical_rate_n_per_m", "vertical_rate_n_per_m"},
-    {1, "isolator_weight_n", "isolator_weight_n"},
-    {1, "isolator_weight_fraction", "isolator_weight_fraction"},
-    {1, "gross_weight_n", "gross_weight_n"},
-    {1, "f1_hz", "natural_frequencies_hz.0"},
-    {1, "notch_hz", "notch_frequencies_hz.0"},
-    {1, "E_x_Nrev_ratio", "effectivity.N/rev.x"},
-    {1, "E_y_Nrev_ratio", "effectivity.N/rev.y"},
-    {1, "E_z_Nrev_ratio", "effectivity.N/rev.z"},
-    {1, "E_roll_Nrev_ratio", "effectivity.N/rev.roll"},
-    {1, "E_pitch_Nrev_ratio", "effectivity.N/rev.pitch"},
-    {1, "E_z_1rev_ratio", "effectivity.1/rev.z"},
-    {2, "outcome", "status"},
-    {2, "algorithm", "algorithm"},
-    {2, "objective_value", "objective_value"},
-    {2, "objective_value_start", "objective_value_start"},
+    {1, "static_deflection_m", "static_deflection_m", 0},
+    {1, "vertical_rate_n_per_m", "vertical_rate_n_per_m", 0},
+    {1, "isolator_weight_n", "isolator_weight_n", 0},
+    {1, "isolator_weight_fraction", "isolator_weight_fraction", 0},
+    {1, "gross_weight_n", "gross_weight_n", 0},
+    {1, "f1_hz", "natural_frequencies_hz.0", 0},
+    {1, "notch_hz", "notch_frequencies_hz.0", 0},
+    {1, "E_x_Nrev_ratio", "effectivity.N/rev.x", 0},
+    {1, "E_y_Nrev_ratio", "effectivity.N/rev.y", 0},
+    {1, "E_z_Nrev_ratio", "effectivity.N/rev.z", 0},
+    {1, "E_roll_Nrev_ratio", "effectivity.N/rev.roll", 0},
+    {1, "E_pitch_Nrev_ratio", "effectivity.N/rev.pitch", 0},
+    {1, "E_z_1rev_ratio", "effectivity.1/rev.z", 0},
+    {2, "outcome", "status", 0},
+    {2, "algorithm", "algorithm", 0},
+    {2, "objective_value", "objective_value", 0},
+    {2, "objective_value_start", "objective_value_start", 0},
     /* the two objective columns are in the objective's own unit (N, m, or
      * none for a ratio): a column of mixed units needs its unit beside it */
-    {2, "objective_unit", "objective_unit"},
-    {2, "opt_isolator_weight_n", "isolator_weight_n"},
-    {2, "opt_static_deflection_m", "static_deflection_m"},
-    {2, "max_violation", "max_violation"},
-    {2, "evaluations", "evaluations"},
-    {2, "opt_E_z_Nrev_ratio", "effectivity.N/rev.z"},
-    {4, "hypervolume", "hypervolume"},
-    {4, "points", "#points"},
-    {4, "points_on_front", "#points.on_front"},
+    {2, "objective_unit", "objective_unit", 0},
+    {2, "opt_isolator_weight_n", "isolator_weight_n", 0},
+    {2, "opt_static_deflection_m", "static_deflection_m", 0},
+    {2, "max_violation", "max_violation", 0},
+    {2, "evaluations", "evaluations", 0},
+    {2, "opt_E_z_Nrev_ratio", "effectivity.N/rev.z", 0},
+    {4, "hypervolume", "hypervolume", 0},
+    {4, "points", "#points", 0},
+    {4, "points_on_front", "#points.on_front", 0},
+    /* resonance: the operating range's verdict and the first unstable range */
+    {8, "unstable_in_operating", "operating.unstable", 0},
+    {8, "least_lag_damping_ratio", "operating.least_lag_damping_ratio", 0},
+    {8, "least_lag_damping_at_rpm", "operating.least_lag_damping_at_rad_per_s", RAD_S_TO_RPM},
+    {8, "margin_fraction", "operating.margin_fraction", 0},
+    {8, "unstable_ranges", "#unstable_ranges", 0},
+    {8, "first_unstable_from_rpm", "unstable_ranges.0.from_rad_per_s", RAD_S_TO_RPM},
+    {8, "first_unstable_to_rpm", "unstable_ranges.0.to_rad_per_s", RAD_S_TO_RPM},
 };
 #define N_FIGURES (sizeof figures / sizeof figures[0])
 
@@ -169,6 +182,7 @@ int batch_task_bit(const char *task)
     if (!strcmp(task, "solve")) return 1;
     if (!strcmp(task, "optimize")) return 2;
     if (!strcmp(task, "pareto")) return 4;
+    if (!strcmp(task, "resonance")) return 8;
     return 0;
 }
 
@@ -266,7 +280,7 @@ static int is_notch(json_object *root, const char *path, const char *label)
     return 0;
 }
 
-static void cell_of(json_object *root, const char *path, batch_cell *c)
+static void cell_of(json_object *root, const char *path, double scale, batch_cell *c)
 {
     c->text = NULL;
     c->is_string = 0;
@@ -303,6 +317,15 @@ static void cell_of(json_object *root, const char *path, batch_cell *c)
         break;
     case json_type_int:
     case json_type_double:
+        if (scale != 0) {
+            /* another unit: the scaled number's shortest round-trip
+             * decimal, as the commands write numbers */
+            char num[ISO_DTOA_BUFSIZE];
+            iso_dtoa_shortest(num, json_object_get_double(v) * scale);
+            c->text = strdup(num);
+            break;
+        }
+        /* fall through */
     case json_type_boolean:
         /* The number as the command wrote it (json-c keeps the text). */
         c->text = strdup(json_object_to_json_string_ext(v, JSON_C_TO_STRING_PLAIN));
@@ -361,7 +384,7 @@ static const char *own(batch_row *r, int k, const char *s)
 static int has_report(int code)
 {
     return code == EXIT_OK || code == EXIT_NOT_PROVEN || code == EXIT_PUBLISHED_DIFFERS || code == EXIT_INFEASIBLE ||
-           code == EXIT_FAILED;
+           code == EXIT_FAILED || code == EXIT_RESONANCE_UNSTABLE;
 }
 
 int batch_row_from_dir(const char *dir, batch_row *r, unsigned mask, const uint64_t *hash)
@@ -426,7 +449,7 @@ int batch_row_from_dir(const char *dir, batch_row *r, unsigned mask, const uint6
         unsigned own_bit = r->task ? (unsigned)batch_task_bit(r->task) : 0;
         if (!own_bit) own_bit = mask;
         for (size_t i = 0; i < N_FIGURES && r->cells; i++)
-            if (figures[i].task & mask & own_bit) cell_of(root, figures[i].path, &r->cells[i]);
+            if (figures[i].task & mask & own_bit) cell_of(root, figures[i].path, figures[i].scale, &r->cells[i]);
         json_object_put(root);
     }
     return told;

@@ -34,7 +34,7 @@ const char cli_exit_help[] =
     "  10 solve: a figure of the spec's published: list is not reproduced (the report,\n"
     "     with DIFFERS on that row, is written)\n"
     "  11 resonance: unstable in the operating range (ground resonance; the report is\n"
-    "     written)\n"
+    "     written); batch --task resonance: no case failed and some case is unstable\n"
     "  130, 143  stopped by SIGINT, SIGTERM (128 + signal). optimize, pareto: the best point\n"
     "     so far (pareto: the points done so far) printed with status interrupted; batch:\n"
     "     the finished cases kept, a rerun resumes. A second signal exits at once\n";
