@@ -1417,6 +1417,33 @@ run resonance "$TMP/gr-heavy.yaml"
 [ "$rc" = 2 ] && [[ $err == *"rotor.blade.mass: the blades (3 x mass = 13.5 slug) are heavier than the upper body (12.42 slug)"* ]]
 check "resonance, blades heavier than the upper body: exit 2 at rotor.blade.mass" $? "$rc ($err)" "2"
 
+# check on ground-resonance inputs refuses what resonance refuses, with its
+# exit code and message: blades heavier than the upper body given without a
+# lag damper or gear (the spec reader lets that through, as solve does; the
+# analyser's setup refuses it). The example checks with its coupled system;
+# a two-bladed rotor whose blade only gives the lag frequency stays ok
+# (solve takes it; only resonance refuses it).
+sed -e '/lag_damper:/d' -e '/^landing_gear:/,$d' -e 's|mass: "0.9 slug"|mass: "4.5 slug"|; s|inertia: "48 slug ft^2"|inertia: "200 slug ft^2"|' \
+    "$GR" >"$TMP/gr-heavy-blade-only.yaml"
+run resonance "$TMP/gr-heavy-blade-only.yaml"
+rrc=$rc rerr=$err
+run check "$TMP/gr-heavy-blade-only.yaml"
+[ "$rrc" = 2 ] && [ "$rc" = 2 ] && [ "$err" = "$rerr" ] && [ -z "$out" ] \
+    && [[ $err == *"resonance: the blades' mass N m_b = 197.018 kg is more than the upper body's, 181.256 kg"* ]]
+check "check, blades heavier than the upper body (no damper, no gear): exit 2 with resonance's message" $? \
+    "check $rc ($err), resonance $rrc ($rerr)" "2 and 2, the same message"
+"$BIN" solve "$TMP/gr-heavy-blade-only.yaml" >/dev/null 2>&1
+check "solve still takes that spec (the blade gives its lag frequency)" $? "exit $?" 0
+run check "$GR"
+[ "$rc" = 0 ] && [[ $out == *"ok (12 elements, 12 DOF; ground resonance: 14 coupled DOF)"* ]]
+check "check on the ground-resonance example: ok, with its 14 coupled DOF" $? "$rc ($out$err)" "0, 14 coupled DOF"
+run check "$TMP/gr-weak.yaml"
+[ "$rc" = 0 ]
+check "check on the weak damper: ok (unstable is resonance's verdict, exit 11, not an input error)" $? "$rc ($err)" 0
+run check "$TMP/two-blades.yaml"
+[ "$rc" = 0 ] && [[ $out != *"ground resonance"* ]]
+check "check on a two-bladed rotor with a blade only for its lag frequency: ok, no resonance set up" $? "$rc ($out$err)" 0
+
 # batch --task resonance (docs/batch.md): the example (stable), the lag
 # damper cut to a third (unstable: a finished case, its result written, no
 # error file) and case01 (no rotor.blade: an error file with the command's

@@ -200,6 +200,15 @@ int cmd_transient(int argc, char **argv);
 int cmd_damping(int argc, char **argv);
 extern const cli_command cli_transient_cmd, cli_damping_cmd;
 int cmd_resonance(int argc, char **argv);
+/* What `isotune resonance` refuses in a spec before it computes (shared
+ * with check, so that both say the same): no rotor.blade, fewer than 3
+ * blades. 0 or EXIT_INPUT, the message printed. */
+int cli_resonance_inputs(const char *path, const iso_spec *spec);
+/* The analyser of spec's model with settings s (NULL: the defaults), set
+ * up as `isotune resonance` does; 0 with *out (iso_resonance_destroy it),
+ * else the exit code, the message printed. */
+int cli_resonance_setup(const char *path, const iso_spec *spec, const iso_model *model,
+                        const iso_resonance_settings *s, iso_resonance **out);
 extern const cli_command cli_resonance_cmd;
 int cmd_batch(int argc, char **argv);
 int cmd_collect(int argc, char **argv);

@@ -1,13 +1,15 @@
-/* isotune check: validate a spec, and a design problem as optimize would. */
+/* isotune check: validate a spec, a design problem as optimize would, and
+ * ground-resonance inputs as resonance would. */
 #include "cli.h"
 
 #include <stdio.h>
 
 const cli_command cli_check_cmd = {
     "check", "SPEC",
-    "validate a spec only: read it, build its model and its modes, and for a design problem\n"
-    "      set it up and evaluate its start (what solve or optimize would refuse, check refuses\n"
-    "      with the same exit code)",
+    "validate a spec only: read it, build its model and its modes, for a design problem\n"
+    "      set it up and evaluate its start, and for ground-resonance inputs (rotor.blade,\n"
+    "      landing_gear) set up the resonance analysis and solve it at the operating speed (what\n"
+    "      solve, optimize or resonance would refuse, check refuses with the same exit code)",
     NULL, 0, 1, 1};
 
 /* What optimize does before it runs: problem setup (which evaluates the
@@ -52,6 +54,40 @@ static int check_model(const char *path, const iso_spec *spec, const iso_model *
     return cli_exit_code(st);
 }
 
+/* A spec with ground-resonance inputs: what `isotune resonance` would
+ * refuse before and at its first speeds, with its message and exit code:
+ * the inputs (at least 3 blades), the analyser's setup (the blades in the
+ * upper body, the coupled mass matrix) and the eigensolve at the operating
+ * speed and the operating range's ends. Not a two-bladed rotor whose blade
+ * only gives the lag frequency (no lag_stiffness, lag_damper or
+ * landing_gear): solve takes it, and only resonance refuses it. *coupled:
+ * the coupled system's size (0: not set up). */
+static int check_resonance(const char *path, const iso_spec *spec, const iso_model *model, size_t *coupled)
+{
+    const iso_spec_resonance *sr = iso_spec_resonance_section(spec);
+    *coupled = 0;
+    if (!model || !sr || !sr->present) return EXIT_OK;
+    int asked = sr->def.n_gear || sr->damper_given || sr->stiffness_given;
+    if (sr->def.blades < 3 && !asked) return EXIT_OK;
+    int rc = cli_resonance_inputs(path, spec);
+    iso_resonance *r = NULL;
+    if (!rc) rc = cli_resonance_setup(path, spec, model, NULL, &r);
+    if (rc) return rc;
+    const iso_case *c = iso_spec_case(spec);
+    double w[3] = {c->rotor_omega, c->speed_range[0], c->speed_range[1]};
+    for (int k = 0; k < 3 && !rc; k++) {
+        if (!(w[k] > 0) || (k && w[k] == w[0])) continue;
+        iso_status st = iso_resonance_eigen(r, w[k], NULL, NULL, NULL);
+        if (st != ISO_OK) {
+            fprintf(stderr, "isotune: %s: %s\n", path, iso_resonance_message(r));
+            rc = cli_exit_code(st);
+        }
+    }
+    if (!rc) *coupled = iso_resonance_size(r);
+    iso_resonance_destroy(r);
+    return rc;
+}
+
 int cmd_check(int argc, char **argv)
 {
     const char *path;
@@ -60,16 +96,18 @@ int cmd_check(int argc, char **argv)
     iso_spec *spec;
     iso_model *model;
     if ((rc = cli_load(path, &spec, &model))) return rc;
-    size_t n = 0, m = 0;
+    size_t n = 0, m = 0, coupled = 0;
     int design = iso_spec_has_design(spec);
     rc = check_model(path, spec, model);
     if (!rc && design) rc = check_design(path, spec, &n, &m);
+    if (!rc) rc = check_resonance(path, spec, model, &coupled);
     if (!rc) {
         if (model)
             printf("%s: ok (%zu elements, %zu DOF", path, iso_model_n_elements(model), iso_model_ndof(model));
         else
             printf("%s: ok (bench rig", path);
         if (design) printf("; design problem: %zu variables, %zu constraints", n, m);
+        if (coupled) printf("; ground resonance: %zu coupled DOF", coupled);
         printf(")\n");
         rc = cli_flush_stdout("check");
     }

@@ -46,6 +46,42 @@ static double fraction(const char *t, double W)
     return -1;
 }
 
+int cli_resonance_inputs(const char *path, const iso_spec *spec)
+{
+    const iso_spec_resonance *sr = iso_spec_resonance_section(spec);
+    if (!sr || !sr->present) {
+        fprintf(stderr, "isotune: %s: rotor: the ground-resonance check needs rotor.blade {mass, hinge_offset, "
+                        "cg_from_hinge, inertia, lag_damper}: a lag frequency alone gives neither the blade's first "
+                        "moment nor its inertia\n", path);
+        return EXIT_INPUT;
+    }
+    if (sr->def.blades < 3) {
+        fprintf(stderr, "isotune: %s: rotor.blades: the ground-resonance check needs at least 3 blades (got %d): "
+                        "the cyclic lag coordinates hold for an isotropic rotor\n", path, sr->def.blades);
+        return EXIT_INPUT;
+    }
+    return EXIT_OK;
+}
+
+int cli_resonance_setup(const char *path, const iso_spec *spec, const iso_model *model,
+                        const iso_resonance_settings *s, iso_resonance **out)
+{
+    *out = NULL;
+    iso_resonance *r = iso_resonance_create();
+    if (!r) {
+        fprintf(stderr, "isotune: out of memory\n");
+        return EXIT_OUTPUT;
+    }
+    iso_status st = iso_resonance_setup(r, model, &iso_spec_resonance_section(spec)->def, s);
+    if (st != ISO_OK) {
+        fprintf(stderr, "isotune: %s: %s\n", path, iso_resonance_message(r));
+        iso_resonance_destroy(r);
+        return cli_exit_code(st);
+    }
+    *out = r;
+    return EXIT_OK;
+}
+
 int cmd_resonance(int argc, char **argv)
 {
     const char *path;
@@ -64,19 +100,7 @@ int cmd_resonance(int argc, char **argv)
     }
     const iso_case *c = iso_spec_case(spec);
     const iso_spec_resonance *sr = iso_spec_resonance_section(spec);
-    if (!sr->present) {
-        fprintf(stderr, "isotune: %s: rotor: the ground-resonance check needs rotor.blade {mass, hinge_offset, "
-                        "cg_from_hinge, inertia, lag_damper}: a lag frequency alone gives neither the blade's first "
-                        "moment nor its inertia\n", path);
-        rc = EXIT_INPUT;
-        goto done;
-    }
-    if (sr->def.blades < 3) {
-        fprintf(stderr, "isotune: %s: rotor.blades: the ground-resonance check needs at least 3 blades (got %d): "
-                        "the cyclic lag coordinates hold for an isotropic rotor\n", path, sr->def.blades);
-        rc = EXIT_INPUT;
-        goto done;
-    }
+    if ((rc = cli_resonance_inputs(path, spec))) goto done;
     iso_resonance_settings s;
     iso_resonance_settings_default(&s);
     double W = c->rotor_omega;
@@ -102,13 +126,8 @@ int cmd_resonance(int argc, char **argv)
         rc = cli_usage_error(&cli_resonance_cmd, "%s", msg);
         goto done;
     }
-    if (!(r = iso_resonance_create())) {
-        fprintf(stderr, "isotune: out of memory\n");
-        rc = EXIT_OUTPUT;
-        goto done;
-    }
-    iso_status st = iso_resonance_setup(r, model, &sr->def, &s);
-    if (st == ISO_OK) st = iso_resonance_sweep(r, c, &res);
+    if ((rc = cli_resonance_setup(path, spec, model, &s, &r))) goto done;
+    iso_status st = iso_resonance_sweep(r, c, &res);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune: %s: %s\n", path, iso_resonance_message(r));
         rc = cli_exit_code(st);
