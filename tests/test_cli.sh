@@ -35,7 +35,7 @@ if command -v python3 >/dev/null 2>&1; then have_python=1; fi
 # py SCRIPT FILE: run a python check on a JSON file; prints its complaint.
 py() {
     python3 - "$2" <<EOF
-import json, sys
+import json, math, sys
 try:
     d = json.load(open(sys.argv[1]))
 except Exception as e:
@@ -1375,8 +1375,15 @@ if len(d["points"]) != 122: e.append("points %d" % len(d["points"]))
 w = [p["rotor_speed_rad_per_s"] for p in d["points"]]
 if any(b <= a for a, b in zip(w, w[1:])) or rot["operating_speed_rad_per_s"] not in w: e.append("points not ascending or no operating speed")
 if op["margin_is_upper_bound"]: e.append("margin flagged as a bound %s" % op)
-for k in ["rotor_speed_rad_per_s", "max_real_per_s", "max_real_mode_hz", "unstable", "lag_damping_ratio", "lag_mode_hz", "lag_share"]:
+for k in ["rotor_speed_rad_per_s", "max_real_per_s", "max_real_mode_hz", "unstable", "lag_damping_ratio", "lag_mode_hz", "lag_share", "modes"]:
     if k not in d["points"][0]: e.append("point key %s" % k)
+# every point: 15 modes (13 pairs, 2 real roots), frequencies >= 0 ascending, ratios -Re/|lambda|
+for p in d["points"]:
+    m = p.get("modes", [])
+    f = [x["frequency_hz"] for x in m]
+    if len(m) != 15 or min(f) < 0 or f != sorted(f): e.append("modes at %s: %d" % (p["rotor_speed_rad_per_s"], len(m))); break
+    z = [abs(x["damping_ratio"] + x["real_per_s"] / math.hypot(x["real_per_s"], 2 * math.pi * x["frequency_hz"])) for x in m]
+    if max(z) > 1e-12: e.append("damping ratio not -Re/|lambda| at %s" % p["rotor_speed_rad_per_s"]); break
 if e: print("; ".join(e)); sys.exit(1)
 ' "$TMP/gr.json")
     [ -z "$msg" ]

@@ -299,6 +299,13 @@ done
 n=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["unstable_ranges"]))' "$TMP/r-resw.json")
 [ "$n" = 2 ]
 check "the weak damper: two unstable ranges (the sweep's start, and one over 413 rpm), shaded" $? "$n" 2
+python3 -c 'import json, sys
+d = json.load(open(sys.argv[1]))
+for p in d["points"]: del p["modes"]
+json.dump(d, open(sys.argv[2], "w"))' "$TMP/r-res.json" "$TMP/r-res-old.json"
+run plot "$TMP/r-res-old.json"
+[ "$rc" = 2 ] && [[ $err == *"no modes to draw"* ]] && [ ! -e "$TMP/r-res-old.gp" ]
+check "plot of a resonance.json without points[].modes: exit 2, no script" $? "$rc ($err)" 2
 run plot "$TMP/r-res.json" --out "$TMP/r-res.png"
 [ "$rc" = 0 ] && [ "$(head -c 4 "$TMP/r-res.png" | tr -dc 'A-Za-z')" = PNG ]
 check "plot resonance.json --out .png" $? "$rc ($err)" "0, PNG"
