@@ -314,6 +314,28 @@ static double inplane_hz(const iso_solution *s)
     return f;
 }
 
+/* One all-DOF transient run of model m (histories off): input, duration
+ * T (s), load factor n (g), steps per period (0: the default). r is
+ * cleared first and owned by the caller (iso_transient_result_free); 1
+ * when it ran. */
+static int run_pulse(const iso_model *m, const iso_case *c, iso_transient_input input, double T, double n, double spp,
+                     iso_transient_result *r, const char *what)
+{
+    iso_transient *tr = iso_transient_create();
+    iso_transient_settings s;
+    iso_transient_settings_default(&s);
+    s.input = input;
+    s.duration_s = T;
+    s.load_factor_g = n;
+    if (spp > 0) s.steps_per_period = spp;
+    s.histories = 0;
+    memset(r, 0, sizeof *r);
+    int ok = tu_check(tr && iso_transient_run(tr, m, c, &s, r) == ISO_OK, "%s: transient: %s", what,
+                      tr ? iso_transient_message(tr) : "out of memory");
+    iso_transient_destroy(tr);
+    return ok;
+}
+
 /* The largest |deflection| of a vertical element under the pulse, plus the
  * static 1 g part (m). */
 static double transient_travel(const iso_model *m, const iso_case *c, double static_g, double gust, double T,
@@ -781,13 +803,8 @@ static void travel_offset_cg(void)
         const iso_model *mod = iso_problem_model(L.p);
         const iso_case *c = iso_spec_case(L.spec);
         double mF = 49.69 * 14.5939029372064, k = 100000 * 4.4482216152605 / 0.3048, g = 32.2 * 0.3048;
-        iso_transient *tr = iso_transient_create();
-        iso_transient_settings s;
-        iso_transient_settings_default(&s);
-        s.histories = 0;
         iso_transient_result r;
-        memset(&r, 0, sizeof r);
-        int ran = tu_check(iso_transient_run(tr, mod, c, &s, &r) == ISO_OK, "offset springs: transient");
+        int ran = run_pulse(mod, c, ISO_TRANSIENT_SIN2, 0.6, 1, 0, &r, "offset springs");
         for (size_t i = 0; i < 4; i++) {
             double lever = mF * g / (4 * k) * (1 + 0.3 * xs[i] - 0.1 * ys[i]);
             tu_close(v[i] * IN, lever, 1e-10, 0, "offset springs: V-%zu static %.6f in = the lever rule", i + 1, v[i]);
@@ -802,7 +819,6 @@ static void travel_offset_cg(void)
         printf("  travel, offset springs (1 g, static): V %.6f %.6f %.6f %.6f in; even split %.6f in\n", v[0], v[1],
                v[2], v[3], mF * g / (4 * k) / IN);
         iso_transient_result_free(&r);
-        iso_transient_destroy(tr);
         gradient_check_loaded(&L, "offset springs travel");
     }
     unload(&L);
@@ -818,15 +834,8 @@ static void travel_offset_cg(void)
     if (values_at_start(t, "offset DAVIs", v, 64, &m, &L) &&
         tu_check(m == 12, "offset DAVIs: one travel scalar per element (%zu)", m)) {
         const iso_model *mod = iso_problem_model(L.p);
-        iso_transient *tr = iso_transient_create();
-        iso_transient_settings s;
-        iso_transient_settings_default(&s);
-        s.input = ISO_TRANSIENT_RAMP;
-        s.load_factor_g = 2.0;
-        s.histories = 0;
         iso_transient_result r;
-        memset(&r, 0, sizeof r);
-        if (tu_check(iso_transient_run(tr, mod, iso_spec_case(L.spec), &s, &r) == ISO_OK, "offset DAVIs: ramp")) {
+        if (run_pulse(mod, iso_spec_case(L.spec), ISO_TRANSIENT_RAMP, 0.6, 2.0, 0, &r, "offset DAVIs, ramp")) {
             double vmax = 0, vmin = INFINITY;
             for (size_t i = 0; i < m; i++) {
                 tu_close(v[i] * IN, fabs(r.steady_deflection_m[i]), 2e-6, 1e-15,
@@ -840,7 +849,6 @@ static void travel_offset_cg(void)
             printf("  travel, offset DAVIs (2 g held): vertical %.6f to %.6f in\n", vmin, vmax);
         }
         iso_transient_result_free(&r);
-        iso_transient_destroy(tr);
     }
     unload(&L);
     /* (c) Each bar's stroke, |1 - rho| n d_b, takes the bar's own hanging
@@ -849,13 +857,8 @@ static void travel_offset_cg(void)
     if (values_at_start(t, "offset strokes", v, 64, &m, &L) && tu_check(m == 4, "offset strokes: 4 bars (%zu)", m)) {
         const iso_model *mod = iso_problem_model(L.p);
         const iso_case *c = iso_spec_case(L.spec);
-        iso_transient *tr = iso_transient_create();
-        iso_transient_settings s;
-        iso_transient_settings_default(&s);
-        s.histories = 0;
         iso_transient_result r;
-        memset(&r, 0, sizeof r);
-        if (tu_check(iso_transient_run(tr, mod, c, &s, &r) == ISO_OK, "offset strokes: transient")) {
+        if (run_pulse(mod, c, ISO_TRANSIENT_SIN2, 0.6, 1, 0, &r, "offset strokes")) {
             size_t b = 0;
             double lo = INFINITY, hi = 0;
             for (size_t i = 0; i < iso_model_n_elements(mod) && b < m; i++) {
@@ -873,7 +876,6 @@ static void travel_offset_cg(void)
             printf("  stroke, offset DAVIs (2 g): %.5f to %.5f in\n", lo, hi);
         }
         iso_transient_result_free(&r);
-        iso_transient_destroy(tr);
     }
     unload(&L);
     free(t);
@@ -957,16 +959,10 @@ static void travel_opposite(void)
         for (int k = 0; k < n * n; k++) A[k] = K[k] - W * W * M[k];
         for (int k = 0; k < n; k++) w[k] = f[k];
         dgesv_(&n, &one, A, &n, ip, w, &n, &info);
-        iso_transient *tr = iso_transient_create();
-        iso_transient_settings ts;
-        iso_transient_settings_default(&ts);
-        ts.input = ISO_TRANSIENT_RAMP;
-        ts.histories = 0;
         iso_transient_result r;
-        memset(&r, 0, sizeof r);
         double load = (def->upper.mass + def->lower.mass) * c->gravity / IN; /* in per (m per N) */
         if (tu_check(info == 0, "travel-opposite: (K - W^2 M) w = f solves (info %d)", info) &&
-            tu_check(iso_transient_run(tr, mod, c, &ts, &r) == ISO_OK, "travel-opposite: held ramp")) {
+            run_pulse(mod, c, ISO_TRANSIENT_RAMP, 0.6, 1, 0, &r, "travel-opposite, held ramp")) {
             for (size_t i = 0; i < ne; i++) {
                 double ga[6], gb[6], P = 0;
                 iso_element_rows(iso_model_element(mod, i), def->upper.cg, def->lower.cg, ga, gb);
@@ -999,7 +995,6 @@ static void travel_opposite(void)
             }
         }
         iso_transient_result_free(&r);
-        iso_transient_destroy(tr);
         tu_check(nopp >= 2 && nfar >= 1, "travel-opposite: %zu elements with opposite static and pulse signs, %zu at the far end",
                  nopp, nfar);
         gradient_check_loaded(&L, "travel-opposite");
@@ -1023,16 +1018,8 @@ static void travel_heavy6(void)
     size_t m = 0;
     if (values_at_start(t, "travel-heavy6", v, 64, &m, &L) && tu_check(m == 10, "travel-heavy6: %zu scalars", m)) {
         const iso_model *mod = iso_problem_model(L.p);
-        iso_transient *tr = iso_transient_create();
-        iso_transient_settings ts;
-        iso_transient_settings_default(&ts);
-        ts.duration_s = 0.4;
-        ts.load_factor_g = 1;
-        ts.steps_per_period = 200;
-        ts.histories = 0;
         iso_transient_result r;
-        memset(&r, 0, sizeof r);
-        if (tu_check(iso_transient_run(tr, mod, iso_spec_case(L.spec), &ts, &r) == ISO_OK, "travel-heavy6: transient")) {
+        if (run_pulse(mod, iso_spec_case(L.spec), ISO_TRANSIENT_SIN2, 0.4, 1, 200, &r, "travel-heavy6")) {
             for (size_t i = 0; i < m; i++) {
                 const iso_element *el = iso_model_element(mod, i);
                 double peak = r.travel_m[i] / IN, ratio = v[i] / peak;
@@ -1045,7 +1032,6 @@ static void travel_heavy6(void)
             }
         }
         iso_transient_result_free(&r);
-        iso_transient_destroy(tr);
         gradient_check_loaded(&L, "travel-heavy6");
     }
     unload(&L);
