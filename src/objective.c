@@ -72,6 +72,8 @@ typedef struct {
     double rig_h[3][ISO_NDIR];
     double m_lower, delta; /* lower mass (kg); static deflection (m) this evaluation */
     int modes_used;        /* some item that reads modes takes a condition on it (else they are not solved) */
+    double *dmz;           /* travel: d m_z / dv (nv), this evaluation's once dmz_ok */
+    int dmz_ok;
 } variant;
 
 struct iso_objective {
@@ -177,7 +179,9 @@ static void obj_free(iso_objective *o)
         iso_model_destroy(o->var[v].model);
         iso_solver_destroy(o->var[v].solver);
         free(o->var[v].erows);
+        free(o->var[v].dmz);
     }
+    if (o->var) free(o->var[0].dmz); /* the nominal's own (its other pointers are copies) */
     free(o->var);
     free(o->con_cond);
     free(o->agg_s);
@@ -1307,6 +1311,8 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     /* travel: 11 vectors of n, 6 gradients of nv, K_FF (n^2) */
     o->trv = calloc(11 * n + 6 * o->nv + n * n + 1, sizeof *o->trv);
     if (!o->trv) goto fail_nomem;
+    for (size_t v = 0; v < o->n_var; v++)
+        if (!(o->var[v].dmz = calloc(o->nv + 1, sizeof *o->var[v].dmz))) goto fail_nomem;
     /* The model variants beside the nominal: built now and every evaluation
      * (same elements); their rigid compliances depend on the bodies only. */
     o->var[0].def = o->def;
@@ -1795,11 +1801,18 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     }
     dA_form_re(o, er, y, 1, qa, 1, 0, g1);
     dA_form_re(o, er, y, 1, Rz, 1, 1, g3);
-    /* dm_z = form(R_z, R_z, 0) - form(R_z, R_z, 1) */
-    dA_form_re(o, er, Rz, 1, Rz, 1, 0, g4);
-    dA_form_re(o, er, Rz, 1, Rz, 1, 1, g5);
+    /* dm_z = form(R_z, R_z, 0) - form(R_z, R_z, 1) = -form(R_z, R_z, 1)
+     * (a uniform translation deflects no element: the first is 0), the same
+     * for every element of the variant: once per evaluation. */
+    variant *vm = &o->var[cd->var];
+    if (!vm->dmz_ok) {
+        dA_form_re(o, er, Rz, 1, Rz, 1, 1, g5);
+        for (size_t k = 0; k < nv; k++) vm->dmz[k] = -g5[k];
+        vm->dmz_ok = 1;
+    }
+    (void)g4;
     for (size_t k = 0; k < nv; k++) {
-        double dmz = g4[k] - g5[k], da = -acc * dmz / mz;
+        double dmz = vm->dmz[k], da = -acc * dmz / mz;
         double ds = -g1[k] + acc * g3[k] - da * yMRz;
         const dpar *t = &o->tan[k * o->ne + ei];
         if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
@@ -2075,6 +2088,7 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
         }
     }
     /* Modes for frequency constraints (their gradients formed on demand). */
+    for (size_t v = 0; v < o->n_var; v++) o->var[v].dmz_ok = 0;
     if (o->need_modes) {
         memset(o->mgrad_ok, 0, o->n_var * o->n);
         if (o->var[0].modes_used && (st = iso_solver_refresh(o->solver)) != ISO_OK) {
