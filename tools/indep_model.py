@@ -211,6 +211,8 @@ class Model:
             I0 = s.q(it['I0'], 'inertia')
             j = None
         else:
+            if 'r' in it:  # as isotune: r is read only with I0
+                raise ValueError("%s: r (the pivot spacing) is used only with I0" % it.get('name', 'bar'))
             j = float(it.get('j', 0))
         if 'mass' in it:
             M = s.q(it['mass'], 'mass')
