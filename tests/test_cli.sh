@@ -872,6 +872,18 @@ r4=$?
     grep -q "resumed 2 of 4 chains" "$TMP/err3" && grep -q "resumed 3 of 4 chains" "$TMP/err4"
 check "pareto resume: a missing chain and one of another run run again (2 of 4), a damaged one too (3 of 4); same bytes" $? \
     "exit $r3/$r4, $(cat "$TMP/err3") / $(cat "$TMP/err4")" "0/0, resumed 2 of 4 / 3 of 4"
+# A kept chain with today's key but an interrupted point (outcome 4) or one
+# that did not run: keep_chain writes neither, so it runs again, and the rerun
+# is complete (it read the interrupted point first and exited 130, status
+# interrupted, with every chain run).
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >/dev/null 2>&1
+sed 's/^3 1 0 /3 1 4 /' "$PR/.pareto-done/chain-0001.txt" >"$TMP/c1" && mv "$TMP/c1" "$PR/.pareto-done/chain-0001.txt"
+sed 's/^5 1 0 /5 0 0 /' "$PR/.pareto-done/chain-0002.txt" >"$TMP/c2" && mv "$TMP/c2" "$PR/.pareto-done/chain-0002.txt"
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >"$TMP/pr6.txt" 2>"$TMP/err6"
+r6=$?
+[ "$r6" = 0 ] && cmp -s "$TMP/pr1.txt" "$TMP/pr6.txt" && grep -q "resumed 2 of 4 chains" "$TMP/err6"
+check "pareto resume: a kept chain with an interrupted or unrun point runs again; complete, same bytes" $? \
+    "exit $r6, $(cat "$TMP/err6")" "0, resumed 2 of 4"
 "$BIN" pareto "$FREE" --points 9 --chain 2 --out "$PR" >/dev/null 2>"$TMP/err5"
 r5=$?
 [ "$r5" = 0 ] && ! grep -q resumed "$TMP/err5"

@@ -148,6 +148,22 @@ static int resume_chain(iso_pareto *pa, size_t c)
     unsigned long long key = 0;
     int ok = fscanf(f, "%31s %u %llx", magic, &version, &key) == 3 && !strcmp(magic, "isotune-pareto-done") &&
              version == 1 && key == (unsigned long long)resume_key;
+    /* Every point line must have run and not be interrupted (keep_chain
+     * writes no other) before iso_pareto_chain_read sees it: reading an
+     * interrupted point marks the whole sweep interrupted (as it must for a
+     * chain the pool brings back after a signal), which a rejected chain
+     * cannot undo, so the rerun ran every chain and still exited 130 with
+     * status interrupted; a point that had not run was resumed as done. */
+    long start = ok ? ftell(f) : -1;
+    char line[256];
+    while (ok && start >= 0 && fgets(line, sizeof line, f)) {
+        size_t idx;
+        int ran, oc;
+        if (line[0] < '0' || line[0] > '9') continue; /* the chain's header, "end" */
+        ok = sscanf(line, "%zu %d %d", &idx, &ran, &oc) == 3 && ran == 1 && oc != (int)ISO_OPT_INTERRUPTED;
+        while (!strchr(line, '\n') && fgets(line, sizeof line, f)) {} /* the rest of a long line */
+    }
+    ok = ok && start >= 0 && fseek(f, start, SEEK_SET) == 0;
     ok = ok && iso_pareto_chain_read(pa, c, f) == ISO_OK;
     fclose(f);
     if (!ok) return 0;
