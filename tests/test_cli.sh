@@ -884,6 +884,24 @@ r6=$?
 [ "$r6" = 0 ] && cmp -s "$TMP/pr1.txt" "$TMP/pr6.txt" && grep -q "resumed 2 of 4 chains" "$TMP/err6"
 check "pareto resume: a kept chain with an interrupted or unrun point runs again; complete, same bytes" $? \
     "exit $r6, $(cat "$TMP/err6")" "0, resumed 2 of 4"
+# The spec edited while the run computes (here: during the anchors, under
+# gdb): the key was hashed from the file after the anchors, i.e. from the
+# edited bytes, so a rerun of the edited spec resumed the chains computed
+# from the old one. Now the run keeps nothing and the rerun resumes nothing.
+if command -v gdb >/dev/null 2>&1; then
+    cp "$FREE" "$TMP/edit.yaml"
+    rm -rf "$TMP/pr-edit"
+    gdb -q -batch -ex 'break iso_pareto_anchors' \
+        -ex "run pareto $TMP/edit.yaml --points 7 --chain 2 --out $TMP/pr-edit >/dev/null 2>&1" \
+        -ex "shell sed -i 's/directions: \\[pitch, x\\], min: 1.0/directions: [pitch, x], min: 0.5/' $TMP/edit.yaml" \
+        -ex continue "$BIN" >/dev/null 2>&1
+    "$BIN" pareto "$TMP/edit.yaml" --points 7 --chain 2 --out "$TMP/pr-edit" >/dev/null 2>"$TMP/err7"
+    r7=$?
+    [ "$r7" = 0 ] && grep -q 'min: 0.5' "$TMP/edit.yaml" && ! grep -q resumed "$TMP/err7"
+    check "pareto resume: a spec edited during the run resumes nothing" $? "exit $r7, $(cat "$TMP/err7")" "0, no resume"
+else
+    echo "SKIP: gdb not found; pareto resume after an edit during the run not checked"
+fi
 "$BIN" pareto "$FREE" --points 9 --chain 2 --out "$PR" >/dev/null 2>"$TMP/err5"
 r5=$?
 [ "$r5" = 0 ] && ! grep -q resumed "$TMP/err5"

@@ -97,10 +97,17 @@ static void done_path(char *buf, size_t size, size_t c, int tmp)
 
 /* The resume key: the spec's bytes, the version (batch_spec_hash), and the
  * sweep's settings that the spec's bytes do not fix (the command line's). */
+static uint64_t spec_key0; /* the spec's hash taken before it was loaded */
+static int spec_key0_ok;
 static int run_key(const char *spec, const iso_pareto_settings *s, uint64_t *key)
 {
     uint64_t h;
     if (batch_spec_hash(spec, "pareto", &h) != 0) return -1;
+    /* The file is hashed again here, after the anchors (minutes on a large
+     * spec): if it was edited since it was loaded, its bytes are not the
+     * ones this run computed from, and a rerun with them would resume this
+     * run's chains. No key then: nothing is kept or resumed. */
+    if (!spec_key0_ok || h != spec_key0) return -1;
     char buf[512];
     int n = snprintf(buf, sizeof buf, "%s\n%s\n%d\n%d\n%a %a\n%a %a\n%a\n%d\n%d", s->objectives[0],
                      s->objectives[1], s->points, s->chain, s->range[0], s->range[1], s->reference[0],
@@ -342,6 +349,7 @@ int cmd_pareto(int argc, char **argv)
     if (json && csv) return cli_usage_error(&cli_pareto_cmd, "give --json or --csv, not both");
     iso_spec *spec;
     iso_model *model;
+    spec_key0_ok = outdir && batch_spec_hash(path, "pareto", &spec_key0) == 0;
     if ((rc = cli_load(path, &spec, &model))) return rc;
     iso_problem *p = NULL;
     iso_pareto *pa = NULL;
