@@ -711,6 +711,22 @@ w3=$err
     [ -n "$da" ] && [ -z "$w2" ] && [ -z "$w3" ]
 check "transient z,pitch on a lateral cg offset: warns at V-4 with both models' held deflections; all DOF and case 33 quiet" $? \
     "'$w1' (all DOF $da, z,pitch $dp) / '$w2' / '$w3'" "the warning, then nothing"
+# Mounts inclined all the same way on a symmetric aircraft: the plane model's
+# mounts agree with the full model's, but the lateral and longitudinal springs
+# it leaves out (figures 0) deflect more than the mounts under the vertical
+# load (lon-1 -0.001524 m, 150.5 % of the mounts' 0.0010125 m); the warning
+# compared the kept isolators only and said nothing. The same layout with
+# vertical mounts stays quiet.
+INCL="$SRC/tests/data/cli/inclined-uniform.yaml"
+run transient "$INCL" --input sin2 --duration 0.4 --load-g 1
+w1=$err
+sed 's/\[0.3, 0.2, 1\]/z/' "$INCL" >"$TMP/incl-vert.yaml"
+run transient "$TMP/incl-vert.yaml" --input sin2 --duration 0.4 --load-g 1
+w2=$err
+[[ $w1 == *"warning: lon-1, which the z,pitch (1968 plane) model leaves out (its figures are 0), deflects -0.001524 m under the held 1 g on all DOF, 150.5 % of the largest"* ]] &&
+    [ -z "$w2" ]
+check "transient z,pitch on uniformly inclined mounts: warns at the dropped lon-1; vertical mounts quiet" $? \
+    "'$w1' / '$w2'" "the warning, then nothing"
 # A travel pulse shorter than the lowest elastic period: check refuses it
 # at the constraint, saying why and the period.
 run check "$SRC/tests/data/cli/travel_short_pulse.yaml"

@@ -75,6 +75,29 @@ static void plane_check(const iso_model *model, const iso_case *c, const iso_tra
                 wi = i;
             }
         }
+        /* A member the plane model drops (lateral, longitudinal) reads 0
+         * there, so its full-model deflection is what the plane figures
+         * miss: inclined vertical isolators push the upper body sideways
+         * under the vertical load, the lateral and longitudinal springs
+         * then deflect more than the verticals (1.5 mm against 0.94 mm)
+         * while the verticals agree to 0.3 %, and comparing the kept ones
+         * alone said nothing. On a symmetric aircraft they do not deflect
+         * under the vertical load (0 to roundoff). */
+        double dworst = 0;
+        size_t di = 0;
+        for (size_t i = 0; i < ra.n_elements; i++)
+            if (!rp.in_model[i] && fabs(ra.steady_deflection_m[i]) > dworst) {
+                dworst = fabs(ra.steady_deflection_m[i]);
+                di = i;
+            }
+        if (ref > 0 && worst <= TRANSIENT_PLANE_TOL * ref && dworst > TRANSIENT_PLANE_TOL * ref)
+            fprintf(stderr,
+                    "isotune transient: warning: %s, which the z,pitch (1968 plane) model leaves out (its figures "
+                    "are 0), deflects %+.6g m under the held 1 g on all DOF, %.1f %% of the largest deflection "
+                    "the plane model keeps: this aircraft couples lateral or longitudinal motion with the "
+                    "vertical load (inclined isolators, an uneven layout); --dofs all includes them "
+                    "(docs/transient.md)\n",
+                    iso_model_element(model, di)->name, ra.steady_deflection_m[di], 100 * dworst / ref);
         if (ref > 0 && worst > TRANSIENT_PLANE_TOL * ref) {
             const iso_element *el = iso_model_element(model, wi);
             fprintf(stderr,
