@@ -34,8 +34,9 @@
 #include <string.h>
 
 
-void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda, double *b, const int *ldb,
-            int *info);
+void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a, const int *lda, double *b,
+             const int *ldb, int *info);
 
 /* d(element parameters)/dv: the bar's (k, c, eta, M, rho, j, point P) and
  * a dual bar's absorber (lambda, M3, K3, eta3; C3 is not a design field). */
@@ -72,8 +73,13 @@ typedef struct {
     double rig_h[3][ISO_NDIR];
     double m_lower, delta; /* lower mass (kg); static deflection (m) this evaluation */
     int modes_used;        /* some item that reads modes takes a condition on it (else they are not solved) */
-    double *dmz;           /* travel: d m_z / dv (nv), this evaluation's once dmz_ok */
-    int dmz_ok;
+    /* travel and stroke (lower_statics): this evaluation's shared parts,
+     * each valid once its flag is set (cleared every evaluation). Lff: the
+     * Cholesky factor of K_FF (nf^2, nf = n - 6); then n each: q, M R_z,
+     * R_z, q + a R_z, w, u_a, w + u_a, w_W, w_W - u_a / W^2, u_66; dmz (nv). */
+    double *tc;
+    int tc_base, tc_modal, tc_wW, tc_u66, tc_dmz, tc_info;
+    double tc_mz, tc_W2;
 } variant;
 
 struct iso_objective {
@@ -138,7 +144,7 @@ struct iso_objective {
     double *dbw, *dtrn;    /* bench: bucket width and TR at notch, 2 x nv */
     double *dD, *bgr;      /* bench: reachability, an objective term */
     double *qtmp;          /* nv: one quantity's gradient (objective terms) */
-    double *trv;           /* travel (iso_qv_travel): 11 n + 6 nv + n^2 */
+    double *trv;           /* travel and stroke, per call: 3 n + 5 nv */
     /* This evaluation's shared figures, read by the quantity functions. */
     double delta, W;       /* static deflection (m), isolator weight (N) */
     double bw[2], trn[2];  /* bench: bucket width fraction and |TR| per notch */
@@ -179,9 +185,9 @@ static void obj_free(iso_objective *o)
         iso_model_destroy(o->var[v].model);
         iso_solver_destroy(o->var[v].solver);
         free(o->var[v].erows);
-        free(o->var[v].dmz);
+        free(o->var[v].tc);
     }
-    if (o->var) free(o->var[0].dmz); /* the nominal's own (its other pointers are copies) */
+    if (o->var) free(o->var[0].tc); /* the nominal's own (its other pointers are copies) */
     free(o->var);
     free(o->con_cond);
     free(o->agg_s);
@@ -1308,11 +1314,13 @@ static iso_status problem_setup(iso_problem *p, const iso_spec *spec, const desi
     }
     o->con_first[d->n_con] = m;
     if (alloc_functions(o, m) != ISO_OK) goto fail_nomem;
-    /* travel: 11 vectors of n, 6 gradients of nv, K_FF (n^2) */
-    o->trv = calloc(11 * n + 6 * o->nv + n * n + 1, sizeof *o->trv);
+    /* travel and stroke: per call 3 vectors of n and 5 gradients of nv;
+     * per variant its shared parts (variant.tc) */
+    o->trv = calloc(3 * n + 5 * o->nv + 1, sizeof *o->trv);
     if (!o->trv) goto fail_nomem;
     for (size_t v = 0; v < o->n_var; v++)
-        if (!(o->var[v].dmz = calloc(o->nv + 1, sizeof *o->var[v].dmz))) goto fail_nomem;
+        if (!(o->var[v].tc = calloc((n - ISO_BODY_DOF) * (n - ISO_BODY_DOF) + 10 * n + o->nv + 1, sizeof(double))))
+            goto fail_nomem;
     /* The model variants beside the nominal: built now and every evaluation
      * (same elements); their rigid compliances depend on the bodies only. */
     o->var[0].def = o->def;
@@ -1587,6 +1595,78 @@ void iso_qv_bar_length(iso_objective *o, const qty_slot *s, int index, double *v
         for (size_t k = 0; k < o->nv; k++) dv[k] = dl * o->tan[k * o->ne + e].drho * o->dvdx[k];
 }
 
+/* The parts of travel and stroke that every element of a variant shares,
+ * once per evaluation (variant.tc). Base: K_FF's Cholesky factor, M R_z,
+ * m_z and the trimmed static q (K_FF q_F = -(M R_z)_F / m_z per unit hub
+ * force). K_66, the lower body's block, leads K_FF, so its factor is the
+ * leading 6 x 6 block of K_FF's (stroke solves on it). 0 if K_FF is not
+ * positive definite. */
+static int lower_statics(iso_objective *o, variant *va)
+{
+    size_t n = o->n, nf = n - ISO_BODY_DOF, L0 = ISO_BODY_DOF;
+    double *Lff = va->tc, *q = Lff + nf * nf, *MRz = q + n, *Rz = MRz + n, *qa = Rz + n;
+    if (va->tc_base) return va->tc_info == 0;
+    const double *K = iso_model_stiffness_matrix(va->model), *M = iso_model_mass_matrix(va->model);
+    double mz = 0;
+    for (size_t i = 0; i < n; i++) Rz[i] = i == 2 || i == L0 + 2;
+    for (size_t r = 0; r < n; r++) {
+        MRz[r] = M[r + n * 2] + M[r + n * (L0 + 2)];
+        mz += Rz[r] * MRz[r];
+    }
+    for (size_t c = 0; c < nf; c++)
+        for (size_t r = 0; r < nf; r++) Lff[r + nf * c] = K[(L0 + r) + n * (L0 + c)];
+    memset(q, 0, n * sizeof *q);
+    for (size_t r = 0; r < nf; r++) q[L0 + r] = -MRz[L0 + r] / mz;
+    int ni = (int)nf, one = 1, info = 0;
+    dpotrf_("L", &ni, Lff, &ni, &info);
+    if (info == 0) dpotrs_("L", &ni, &one, Lff, &ni, q + L0, &ni, &info);
+    for (size_t i = 0; i < n; i++) qa[i] = q[i] + Rz[i] / mz;
+    va->tc_mz = mz;
+    va->tc_info = info;
+    va->tc_base = 1;
+    return info == 0;
+}
+
+/* The pulse's shared modal sums (variant.tc after the base): the elastic
+ * quasi-static w = sum phi_r (phi_r^T f) / lambda_r, the rigid u_a =
+ * Phi_r Phi_r^T f, w + u_a; with W2 > 0 also w_W = sum phi_r (phi_r^T f) /
+ * (lambda_r - W^2) and w_W - u_a / W^2 (kept for the last W2). */
+static void pulse_sums(iso_objective *o, variant *va, double W2)
+{
+    size_t n = o->n, nf = n - ISO_BODY_DOF;
+    double *w = va->tc + nf * nf + 4 * n, *ua = w + n, *wa = ua + n, *wW = wa + n, *wWa = wW + n;
+    int modal = !va->tc_modal, dyn = W2 > 0 && (!va->tc_wW || va->tc_W2 != W2);
+    if (!modal && !dyn) return;
+    const double *fz = iso_model_hub_load(va->model, 2);
+    if (modal) memset(w, 0, 3 * n * sizeof *w);
+    if (dyn) memset(wW, 0, 2 * n * sizeof *wW);
+    for (size_t r = 0; r < n; r++) {
+        const double *phi = iso_solver_mode_shape(va->solver, r);
+        double pf = 0;
+        for (size_t i = 0; i < n; i++) pf += phi[i] * fz[i];
+        if (r < ISO_BODY_DOF) {
+            if (modal)
+                for (size_t i = 0; i < n; i++) ua[i] += phi[i] * pf;
+            continue;
+        }
+        double lam = iso_solver_eigenvalue(va->solver, r);
+        for (size_t i = 0; modal && i < n; i++) w[i] += phi[i] * pf / lam;
+        for (size_t i = 0; dyn && i < n; i++) wW[i] += phi[i] * pf / (lam - W2);
+    }
+    if (modal)
+        for (size_t i = 0; i < n; i++) wa[i] = w[i] + ua[i];
+    /* (K - W^2 M)^-1 f whole: its rigid part -u_a / W^2 deflects no element
+     * (so P_i takes the elastic w_W alone: the rigid part, 1/W^2 against
+     * 1/lambda, would only add its roundoff), but dA moves it. */
+    if (dyn)
+        for (size_t i = 0; i < n; i++) wWa[i] = wW[i] - ua[i] / W2;
+    va->tc_modal = 1;
+    if (dyn) {
+        va->tc_wW = 1;
+        va->tc_W2 = W2;
+    }
+}
+
 /* The tuning mass moves (1 - rho) a + rho b: relative to the airframe
  * (1 - rho)(a - b), so |1 - rho| n d_b at a load factor n, d_b the bar's own
  * static deflection at 1 g: the lower body hanging under its weight from
@@ -1602,26 +1682,32 @@ void iso_qv_bar_length(iso_objective *o, const qty_slot *s, int index, double *v
  *     d d_b = -(dP x e) . u_rot - form(y, u, 0). */
 void iso_qv_stroke(iso_objective *o, const qty_slot *s, int index, double *v, double *dv)
 {
-    size_t e = o->bar_idx[index], n = o->n, nv = o->nv, L0 = ISO_BODY_DOF;
+    size_t e = o->bar_idx[index], n = o->n, nv = o->nv, nf = n - ISO_BODY_DOF, L0 = ISO_BODY_DOF;
     int vi = o->cond ? o->cond[s->cond].var : 0;
-    const variant *va = &o->var[vi];
+    variant *va = &o->var[vi];
     const iso_element *el = iso_model_element(va->model, e);
     double ga[6], gb[6];
     iso_element_rows(el, va->def.upper.cg, va->def.lower.cg, ga, gb);
-    const double *K = iso_model_stiffness_matrix(va->model);
-    double *u = o->trv, *y = u + n, *K66 = y + n, *g = K66 + 36;
-    memset(u, 0, 2 * n * sizeof *u);
-    for (size_t c = 0; c < 6; c++)
-        for (size_t r = 0; r < 6; r++) K66[r + 6 * c] = K[(L0 + r) + n * (L0 + c)];
-    u[L0 + 2] = -va->def.lower.mass * o->gravity;
-    for (int r = 0; r < 6; r++) y[L0 + r] = -gb[r];
-    int six = 6, two = 2, ldb = (int)n, info = 0;
-    dposv_("L", &six, &two, K66, &six, u + L0, &ldb, &info);
+    if (!lower_statics(o, va)) {
+        *v = NAN;
+        return;
+    }
+    double *Lff = va->tc, *u = Lff + nf * nf + 9 * n, *y = o->trv, *g = y + n;
+    int six = 6, one = 1, lf = (int)nf, info = 0;
+    if (!va->tc_u66) {
+        memset(u, 0, n * sizeof *u);
+        u[L0 + 2] = -va->def.lower.mass * o->gravity;
+        dpotrs_("L", &six, &one, Lff, &lf, u + L0, &six, &info);
+        va->tc_u66 = 1;
+    }
     double d = 0;
     for (int r = 0; r < 6; r++) d -= gb[r] * u[L0 + r];
     double a1 = fabs(1 - el->rho), nl = s->it->load_factor;
-    *v = info == 0 ? a1 * nl * fabs(d) : NAN;
-    if (!dv || info != 0) return;
+    *v = a1 * nl * fabs(d);
+    if (!dv) return;
+    memset(y, 0, n * sizeof *y);
+    for (int r = 0; r < 6; r++) y[L0 + r] = -gb[r];
+    dpotrs_("L", &six, &one, Lff, &lf, y + L0, &six, &info);
     dA_form_re(o, va->erows, y, 1, u, 1, 0, g);
     double sd = d < 0 ? -1.0 : 1.0;
     for (size_t k = 0; k < nv; k++) {
@@ -1697,65 +1783,43 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
 {
     const design_item *it = s->it;
     const iso_condition *cd = &o->cond[s->cond];
-    const variant *va = &o->var[cd->var];
-    size_t n = o->n, nv = o->nv, ei = (size_t)index, nf = n - ISO_BODY_DOF;
+    variant *va = &o->var[cd->var];
+    size_t n = o->n, nv = o->nv, ei = (size_t)index, nf = n - ISO_BODY_DOF, L0 = ISO_BODY_DOF;
     /* The rows of this design (o->erows is cached for gradients only, and
      * only for the elements a variable moves). */
     double ga[6], gb[6];
     iso_element_rows(iso_model_element(va->model, ei), va->def.upper.cg, va->def.lower.cg, ga, gb);
-    const double *fz = iso_model_hub_load(va->model, 2), *K = iso_model_stiffness_matrix(va->model),
-                 *M = iso_model_mass_matrix(va->model);
-    double *w = o->trv, *vv = w + n, *ua = vv + n, *wa = ua + n, *q = wa + n, *y = q + n, *Rz = y + n,
-           *qa = Rz + n, *MRz = qa + n, *wW = MRz + n, *vW = wW + n, *g = vW + n, *Kff = g + 6 * nv;
-    memset(w, 0, 11 * n * sizeof *w);
     /* W = 2 pi / T; no pulse (gust 0): W = 0, P_i = p_i */
     int pulse = it->gust != 0 && it->duration > 0;
-    double W = pulse ? ISO_HZ / it->duration : 0, W2 = W * W, lam1 = INFINITY;
-    /* Pulse: the modal sums w, v (quasi-static) and w_W, v_W (at W; their
-     * elastic parts), the rigid part u_a. */
-    for (size_t r = 0; r < n; r++) {
+    double W = pulse ? ISO_HZ / it->duration : 0, W2 = W * W;
+    double lam1 = iso_solver_eigenvalue(va->solver, L0); /* the lowest elastic mode */
+    if (!lower_statics(o, va) || (pulse && !(W2 < lam1))) {
+        /* Outside f T > 1 for the lowest elastic mode the envelope has no
+         * meaning: NaN (docs/spec.md states the range). */
+        *v = NAN;
+        return;
+    }
+    pulse_sums(o, va, W2);
+    double *Lff = va->tc, *q = Lff + nf * nf, *MRz = q + n, *Rz = MRz + n, *qa = Rz + n, *w = qa + n,
+           *ua = w + n, *wa = ua + n, *wW = pulse ? wa + n : w, *wWa = wa + 2 * n;
+    /* The element's adjoints: v and v_W by the modes, y on K_FF. */
+    double *vv = o->trv, *vW = vv + n, *y = vW + n;
+    memset(vv, 0, 3 * n * sizeof *vv);
+    for (size_t r = L0; r < n; r++) {
         const double *phi = iso_solver_mode_shape(va->solver, r);
-        double pf = 0;
-        for (size_t i = 0; i < n; i++) pf += phi[i] * fz[i];
-        if (r < ISO_BODY_DOF) {
-            for (size_t i = 0; i < n; i++) ua[i] += phi[i] * pf;
-            continue;
-        }
         double lam = iso_solver_eigenvalue(va->solver, r), pt = 0;
-        lam1 = fmin(lam1, lam);
-        for (int k = 0; k < 6; k++) pt += ga[k] * phi[k] - gb[k] * phi[ISO_BODY_DOF + k];
+        for (int k = 0; k < 6; k++) pt += ga[k] * phi[k] - gb[k] * phi[L0 + k];
         for (size_t i = 0; i < n; i++) {
-            w[i] += phi[i] * pf / lam;
             vv[i] += phi[i] * pt / lam;
-            wW[i] += phi[i] * pf / (lam - W2);
             vW[i] += phi[i] * pt / (lam - W2);
         }
     }
-    double pd = 0, PW = 0;
+    double pd = 0, PW = 0, sd = 0;
     for (int k = 0; k < 6; k++) {
-        pd += ga[k] * w[k] - gb[k] * w[ISO_BODY_DOF + k];
-        PW += ga[k] * wW[k] - gb[k] * wW[ISO_BODY_DOF + k];
+        pd += ga[k] * w[k] - gb[k] * w[L0 + k];
+        PW += ga[k] * wW[k] - gb[k] * wW[L0 + k];
+        sd -= gb[k] * q[L0 + k];
     }
-    /* Static: the trimmed aircraft, K_FF [q_F y_F] = [-(M R_z)_F a, t_F]. */
-    for (size_t i = 0; i < n; i++) Rz[i] = i == 2 || i == ISO_BODY_DOF + 2;
-    double mz = 0;
-    for (size_t c = 0; c < n; c++)
-        for (size_t r = 0; r < n; r++) MRz[r] += M[r + n * c] * Rz[c];
-    for (size_t r = 0; r < n; r++) mz += Rz[r] * MRz[r];
-    double acc = 1 / mz;
-    for (size_t c = 0; c < nf; c++)
-        for (size_t r = 0; r < nf; r++) Kff[r + nf * c] = K[(ISO_BODY_DOF + r) + n * (ISO_BODY_DOF + c)];
-    double *qF = q + ISO_BODY_DOF, *yF = y + ISO_BODY_DOF;
-    for (size_t r = 0; r < nf; r++) {
-        qF[r] = -MRz[ISO_BODY_DOF + r] * acc;
-        yF[r] = r < 6 ? -gb[r] : 0;
-    }
-    int ni = (int)nf, two = 2, info = 0;
-    /* q and y are adjacent (y = q + n): one right-hand side block of
-     * leading dimension n, both solved on one factorisation. */
-    dposv_("L", &ni, &two, Kff, &ni, qF, (int[]){(int)n}, &info);
-    double sd = 0;
-    for (int k = 0; k < 6; k++) sd -= gb[k] * qF[k];
     double mS = va->def.upper.mass + va->def.lower.mass, load = mS * o->gravity;
     double u0 = it->load_factor * sd, u = u0 + it->gust * PW, ur = u0 - it->gust * (PW - pd);
     /* The element starts the pulse at u0 (every h_r(0) = 0): the travel is
@@ -1764,27 +1828,20 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     int end = fabs(ur) > fabs(u) ? 1 : 0;
     if (fabs(u0) > fabs(end ? ur : u)) end = 2;
     double ue = end == 0 ? u : end == 1 ? ur : u0;
-    /* Outside f T > 1 for the lowest elastic mode the envelope has no
-     * meaning: NaN (docs/spec.md states the range). */
-    *v = (!pulse || W2 < lam1) && info == 0 ? load * fabs(ue) : NAN;
-    if (!dv || !isfinite(*v)) return;
-    double yMRz = 0;
-    for (size_t i = 0; i < n; i++) {
-        wa[i] = w[i] + ua[i];
-        qa[i] = q[i] + acc * Rz[i];
-        yMRz += y[i] * MRz[i];
-    }
-    double *g1 = g, *g2 = g + nv, *g3 = g + 2 * nv, *g4 = g + 3 * nv, *g5 = g + 4 * nv, *g6 = g + 5 * nv;
+    *v = load * fabs(ue);
+    if (!dv) return;
+    int ni = (int)nf, one = 1, info = 0;
+    for (int r = 0; r < 6; r++) y[L0 + r] = -gb[r];
+    dpotrs_("L", &ni, &one, Lff, &ni, y + L0, &ni, &info);
+    double mz = va->tc_mz, acc = 1 / mz, yMRz = 0;
+    for (size_t i = 0; i < n; i++) yMRz += y[i] * MRz[i];
+    double *g1 = y + n, *g2 = g1 + nv, *g3 = g2 + nv, *g5 = g3 + nv, *g6 = g5 + nv;
     const double *er = va->erows;
     dA_form_re(o, er, vv, 1, wa, 1, 0, g1);
     dA_form_re(o, er, vv, 1, ua, 1, 1, g2);
-    /* (K - W^2 M)^-1 f whole: its rigid part -u_a / W^2 deflects no element
-     * (so P_i takes the elastic w_W alone: the rigid part, 1/W^2 against
-     * 1/lambda, would only add its roundoff), but dA moves it. */
-    if (pulse) {
-        for (size_t i = 0; i < n; i++) wa[i] = wW[i] - ua[i] / W2;
-        dA_form_re(o, er, vW, 1, wa, 1, W2, g6);
-    } else
+    if (pulse)
+        dA_form_re(o, er, vW, 1, wWa, 1, W2, g6);
+    else
         memset(g6, 0, nv * sizeof *g6); /* P_i = p_i below; n_g = 0 */
     for (size_t k = 0; k < nv; k++) {
         double dp = g2[k] - g1[k], dP = -g6[k];
@@ -1792,8 +1849,8 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
         if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
             const double *rr = o->dpe + 3 * (ei * nv + k);
             for (int a = 0; a < 3; a++) {
-                dp += rr[a] * (w[3 + a] - w[ISO_BODY_DOF + 3 + a]);
-                dP += rr[a] * (wW[3 + a] - wW[ISO_BODY_DOF + 3 + a]);
+                dp += rr[a] * (w[3 + a] - w[L0 + 3 + a]);
+                dP += rr[a] * (wW[3 + a] - wW[L0 + 3 + a]);
             }
         }
         g2[k] = dp; /* d p_i */
@@ -1804,20 +1861,19 @@ void iso_qv_travel(iso_objective *o, const qty_slot *s, int index, double *v, do
     /* dm_z = form(R_z, R_z, 0) - form(R_z, R_z, 1) = -form(R_z, R_z, 1)
      * (a uniform translation deflects no element: the first is 0), the same
      * for every element of the variant: once per evaluation. */
-    variant *vm = &o->var[cd->var];
-    if (!vm->dmz_ok) {
+    double *dmz = wa + 4 * n;
+    if (!va->tc_dmz) {
         dA_form_re(o, er, Rz, 1, Rz, 1, 1, g5);
-        for (size_t k = 0; k < nv; k++) vm->dmz[k] = -g5[k];
-        vm->dmz_ok = 1;
+        for (size_t k = 0; k < nv; k++) dmz[k] = -g5[k];
+        va->tc_dmz = 1;
     }
-    (void)g4;
     for (size_t k = 0; k < nv; k++) {
-        double dmz = vm->dmz[k], da = -acc * dmz / mz;
+        double da = -acc * dmz[k] / mz;
         double ds = -g1[k] + acc * g3[k] - da * yMRz;
         const dpar *t = &o->tan[k * o->ne + ei];
         if (t->dP[0] != 0 || t->dP[1] != 0 || t->dP[2] != 0) {
             const double *rr = o->dpe + 3 * (ei * nv + k);
-            for (int a = 0; a < 3; a++) ds -= rr[a] * q[ISO_BODY_DOF + 3 + a];
+            for (int a = 0; a < 3; a++) ds -= rr[a] * q[L0 + 3 + a];
         }
         double du = it->load_factor * ds;
         if (end == 0) du += it->gust * g6[k];
@@ -2088,7 +2144,10 @@ iso_status iso_objective_eval(iso_problem *p, const double *x, double *f, double
         }
     }
     /* Modes for frequency constraints (their gradients formed on demand). */
-    for (size_t v = 0; v < o->n_var; v++) o->var[v].dmz_ok = 0;
+    for (size_t v = 0; v < o->n_var; v++) {
+        variant *va = &o->var[v];
+        va->tc_base = va->tc_modal = va->tc_wW = va->tc_u66 = va->tc_dmz = 0;
+    }
     if (o->need_modes) {
         memset(o->mgrad_ok, 0, o->n_var * o->n);
         if (o->var[0].modes_used && (st = iso_solver_refresh(o->solver)) != ISO_OK) {
