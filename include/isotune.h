@@ -1647,7 +1647,35 @@ typedef struct {
                                    and the active constraints are the same (f within
                                    1e-9 relative, g within constraint_tol) at both of
                                    its bounds: any value in [lo, hi] is optimal */
+    /* The travel constraints' figures by time integration at x: filled by
+     * iso_opt_result_travel (NULL / 0 until then; freed by
+     * iso_opt_result_free). */
+    size_t n_travel;          /**< travel constraint scalars (rows of travel) */
+    struct iso_opt_travel *travel; /**< n_travel rows, in constraint order */
+    size_t travel_exceeds;    /**< rows whose integrated figure exceeds the limit */
+    double travel_steps_per_period; /**< the integration's step rule (see
+                                         iso_opt_result_travel) */
 } iso_opt_result;
+
+/** One `travel` constraint scalar at the reported design, checked by time
+ *  integration. The constraint's value is a closed-form envelope, exact
+ *  where one mode carries the element and an estimate where modes of
+ *  opposite shares meet in it (docs/spec.md, `travel`); this is the same
+ *  figure, m_S g max_t |n_s s_i + n_g d_i(t)/F|, with d_i(t) the element's
+ *  deflection in the transient module's response to the 1/2 sin^2 pulse
+ *  (every DOF, the model's damping: what `isotune transient --dofs all`
+ *  computes, per unit hub force F) under the scalar's condition, taken at
+ *  the integration's samples over its simulated time. */
+typedef struct iso_opt_travel {
+    size_t constraint;    /**< the scalar constraint (iso_problem_constraint_name) */
+    double envelope_m;    /**< the constraint's value: the closed-form envelope, m */
+    double integrated_m;  /**< the same figure by time integration, m
+                               (aggregate: weighted: the conditions' weighted mean) */
+    double at_s;          /**< when it peaks, s from the pulse's start (0: at the
+                               start, the static part; NAN for a weighted mean) */
+    double limit_m;       /**< the constraint's limit, m */
+    int exceeds;          /**< integrated_m > limit_m (1 + constraint_tol) */
+} iso_opt_travel;
 
 /** Run the optimizer from the problem's start (settings NULL: defaults).
  *  out must be freed with iso_opt_result_free (also after a failure). The
@@ -1690,6 +1718,23 @@ void iso_opt_result_free(iso_opt_result *r);
  *  (the fields stay NULL). A sample that cannot be evaluated or a LAPACK
  *  failure only leaves n_flat = 0. */
 iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *r);
+
+/** Check r's design against each `travel` constraint by time integration
+ *  (iso_opt_travel): fills r->n_travel, r->travel, r->travel_exceeds and
+ *  r->travel_steps_per_period. ts: the transient settings (NULL: the
+ *  defaults with steps_per_period = ISO_OPT_TRAVEL_STEPS); its input,
+ *  duration, load factor, DOF set and histories are each constraint's own
+ *  (sin2, the item's duration, 1 g scaled by the item's gust, all DOF).
+ *  settings: constraint_tol is the tolerance of `exceeds` (NULL: the
+ *  defaults). One transient run per (travel item, model variant). A problem
+ *  with no travel constraint (or a bench or callback problem) gives
+ *  n_travel = 0 and ISO_OK. Leaves p's model at r->x.
+ *  Errors: ISO_ERR_INVALID (r not p's, settings invalid), the transient
+ *  run's status (ISO_ERR_SINGULAR, ISO_ERR_LAPACK, ...; iso_problem_message
+ *  says which constraint), ISO_ERR_NOMEM; the fields then stay empty. */
+#define ISO_OPT_TRAVEL_STEPS 100.0
+iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *settings,
+                                 const iso_transient_settings *ts, iso_opt_result *r);
 
 /** How a certified optimum moves with each constraint's limit. */
 typedef struct {

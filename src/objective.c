@@ -2618,3 +2618,123 @@ done:
     if (st) *st = s;
     return c;
 }
+
+/* ------------------------------------------------------------------------ */
+/* travel, verified by time integration (iso_opt_result_travel)            */
+
+/* The travel scalar's figure by time integration under its condition c:
+ *     m_S g max_k |n_s s_i + n_g d_i(t_k) / F|,
+ * d_i(t) the element's deflection in the transient module's response to
+ * the 1/2 sin^2 pulse of 1 g (the hub force F = GW at its peak), every DOF
+ * and the model's damping (what `isotune transient --dofs all` computes),
+ * sampled at its steps; s_i the same trimmed static part as the envelope
+ * (iso_qv_travel). The pulse's response is linear in n_g, so one run per
+ * variant serves every element. *at: the time of the largest sample. */
+static iso_status travel_integrated(iso_objective *o, iso_transient *tr, const iso_transient_settings *ts,
+                                    iso_transient_result *res, const design_item **res_it, const design_item *it,
+                                    size_t cond, size_t ei, double *value, double *at, char *msg, size_t ms)
+{
+    size_t vi = (size_t)o->cond[cond].var, n = o->n, L0 = ISO_BODY_DOF;
+    variant *va = &o->var[vi];
+    double ga[6], gb[6];
+    iso_element_rows(iso_model_element(va->model, ei), va->def.upper.cg, va->def.lower.cg, ga, gb);
+    if (!lower_statics(o, va)) {
+        iso_fmt(msg, ms, "the lower body's stiffness K_FF is not positive definite");
+        return ISO_ERR_SINGULAR;
+    }
+    const double *q = va->tc + (n - L0) * (n - L0);
+    double sd = 0;
+    for (int k = 0; k < 6; k++) sd -= gb[k] * q[L0 + k];
+    double load = (va->def.upper.mass + va->def.lower.mass) * o->gravity, u0 = it->load_factor * sd;
+    *at = 0;
+    if (!(it->gust != 0 && it->duration > 0)) { /* no pulse: the static part alone, as the envelope */
+        *value = load * fabs(u0);
+        return ISO_OK;
+    }
+    iso_transient_result *r = &res[vi];
+    if (res_it[vi] != it) {
+        iso_transient_result_free(r);
+        res_it[vi] = NULL;
+        iso_transient_settings s = *ts;
+        s.input = ISO_TRANSIENT_SIN2;
+        s.duration_s = it->duration;
+        s.load_factor_g = 1;
+        s.dofs = ISO_TRANSIENT_DOF_ALL;
+        s.histories = 1;
+        iso_status st = iso_transient_run(tr, va->model, o->cas, &s, r);
+        if (st != ISO_OK) {
+            iso_fmt(msg, ms, "transient: %s", iso_transient_message(tr));
+            return st;
+        }
+        res_it[vi] = it;
+    }
+    const double *d = r->deflection_m + ei * r->n_steps;
+    double best = fabs(u0), F = r->load_n;
+    for (size_t k = 0; k < r->n_steps; k++) {
+        double u = fabs(u0 + it->gust * d[k] / F);
+        if (u > best) {
+            best = u;
+            *at = r->time_s[k];
+        }
+    }
+    *value = load * best;
+    return ISO_OK;
+}
+
+iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const iso_transient_settings *ts, double tol,
+                                       iso_opt_travel *rows, size_t cap, size_t *n_rows)
+{
+    *n_rows = 0;
+    if (!p || p->mode != PROBLEM_SPEC || p->obj->bench_mode) return ISO_OK;
+    iso_objective *o = p->obj;
+    size_t cnt = 0;
+    for (size_t s = 0; s < p->m; s++) cnt += !strcmp(o->slot[o->d->n_obj + s].qd->name, "travel");
+    if (!cnt) return ISO_OK;
+    double f;
+    iso_status st = iso_objective_eval(p, x, &f, NULL, NULL, NULL);
+    if (st != ISO_OK) return st;
+    iso_transient *tr = iso_transient_create();
+    iso_transient_result *res = calloc(o->n_var, sizeof *res);
+    const design_item **res_it = calloc(o->n_var, sizeof *res_it);
+    if (!tr || !res || !res_it) {
+        iso_transient_destroy(tr);
+        free(res);
+        free(res_it);
+        iso_fmt(p->msg, sizeof p->msg, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
+    for (size_t s = 0; s < p->m && st == ISO_OK; s++) {
+        const qty_slot *sl = &o->slot[o->d->n_obj + s];
+        if (strcmp(sl->qd->name, "travel")) continue;
+        const design_item *it = sl->it;
+        iso_opt_travel t;
+        t.constraint = s;
+        t.limit_m = it->limit;
+        if (sl->weighted) weighted_value(o, sl, sl->index, &t.envelope_m, NULL);
+        else sl->qd->value(o, sl, sl->index, &t.envelope_m, NULL);
+        /* aggregate: weighted bounds the conditions' weighted mean: the
+         * integrated figure is the same mean (and has no one time). */
+        size_t c0 = sl->weighted ? it->c0 : sl->cond, nc = sl->weighted ? it->nc : 1;
+        double W = 0, acc = 0, at = 0;
+        for (size_t j = 0; j < nc; j++) W += o->cond[c0 + j].weight;
+        for (size_t j = 0; j < nc && st == ISO_OK; j++) {
+            double v = NAN;
+            char m[ISO_MSG_MAX - 96];
+            st = travel_integrated(o, tr, ts, res, res_it, it, c0 + j, (size_t)sl->index, &v, &at, m, sizeof m);
+            if (st != ISO_OK)
+                iso_fmt(p->msg, sizeof p->msg, "travel by time integration (%s): %s",
+                        iso_problem_constraint_name(p, s), m);
+            acc += (nc > 1 ? o->cond[c0 + j].weight / W : 1) * v;
+        }
+        t.integrated_m = acc;
+        t.at_s = nc > 1 ? NAN : at;
+        t.exceeds = t.integrated_m > t.limit_m * (1 + tol);
+        if (rows && *n_rows < cap) rows[*n_rows] = t;
+        ++*n_rows;
+    }
+    for (size_t v = 0; v < o->n_var; v++) iso_transient_result_free(&res[v]);
+    free(res);
+    free(res_it);
+    iso_transient_destroy(tr);
+    return st;
+}

@@ -240,6 +240,9 @@ void iso_opt_result_free(iso_opt_result *r)
     r->at_bound = r->fixed = r->flat_whole_range = NULL;
     r->flat = NULL;
     r->n_flat = 0;
+    free(r->travel);
+    r->travel = NULL;
+    r->n_travel = r->travel_exceeds = 0;
     for (size_t i = 0; r->optima && i < r->n_optima; i++) free(r->optima[i].x);
     free(r->optima);
     r->optima = NULL;
@@ -805,6 +808,50 @@ iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings
     r->n_flat = 0;
     result_flags(p, &set, r);
     return r->at_bound && r->fixed ? ISO_OK : isfinite(r->f) ? ISO_ERR_NOMEM : ISO_ERR_INVALID;
+}
+
+iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *settings,
+                                 const iso_transient_settings *ts, iso_opt_result *r)
+{
+    iso_opt_settings set;
+    if (settings)
+        set = *settings;
+    else
+        iso_opt_settings_default(&set);
+    if (!p || !r || !r->x || p->mode == PROBLEM_NONE || r->n != p->n || r->m != p->m)
+        return ISO_ERR_INVALID;
+    char msg[256];
+    if (iso_opt_settings_validate(&set, msg, sizeof msg) != ISO_OK) {
+        iso_fmt(p->msg, sizeof p->msg, "%s", msg);
+        return ISO_ERR_INVALID;
+    }
+    iso_transient_settings s;
+    if (ts)
+        s = *ts;
+    else {
+        iso_transient_settings_default(&s);
+        s.steps_per_period = ISO_OPT_TRAVEL_STEPS;
+    }
+    free(r->travel);
+    r->travel = NULL;
+    r->n_travel = r->travel_exceeds = 0;
+    r->travel_steps_per_period = s.steps_per_period;
+    if (p->mode != PROBLEM_SPEC || p->m == 0) return ISO_OK;
+    iso_opt_travel *rows = malloc(p->m * sizeof *rows);
+    if (!rows) {
+        iso_fmt(p->msg, sizeof p->msg, "out of memory");
+        return ISO_ERR_NOMEM;
+    }
+    size_t nr = 0;
+    iso_status st = iso_objective_travel_verify(p, r->x, &s, set.constraint_tol, rows, p->m, &nr);
+    if (st != ISO_OK || nr == 0) {
+        free(rows);
+        return st;
+    }
+    r->travel = rows;
+    r->n_travel = nr;
+    for (size_t i = 0; i < nr; i++) r->travel_exceeds += rows[i].exceeds != 0;
+    return ISO_OK;
 }
 
 iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double *x_start,

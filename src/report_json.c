@@ -531,6 +531,28 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         PUSH(cs, c);
     }
     ADD(o, "constraints", cs);
+    /* The travel constraints by time integration (iso_opt_result_travel;
+     * null when not checked or there are none). */
+    if (r->n_travel && r->travel) {
+        json_object *tv = OBJ(), *ta = ARRN(r->n_travel);
+        ADD(tv, "steps_per_period", NUM(r->travel_steps_per_period));
+        ADD(tv, "exceeds", INT64((int64_t)r->travel_exceeds));
+        for (size_t i = 0; i < r->n_travel; i++) {
+            const iso_opt_travel *t = &r->travel[i];
+            json_object *e = OBJ();
+            ADD(e, "name", STR(iso_problem_constraint_name(p, t->constraint)));
+            ADD(e, "envelope_m", NUM(t->envelope_m));
+            ADD(e, "integrated_m", NUM(t->integrated_m));
+            ADD(e, "limit_m", NUM(t->limit_m));
+            ADD(e, "at_s", NUM(t->at_s));
+            ADD(e, "exceeds", BOOL(t->exceeds));
+            PUSH(ta, e);
+        }
+        ADD(tv, "constraints", ta);
+        ADD(o, "travel_verification", tv);
+    } else {
+        ADD(o, "travel_verification", NULL);
+    }
     ADD(o, "max_violation", NUM(r->max_violation));
     ADD(o, "kkt_residual", NUM(r->kkt_residual));
     /* How the layer got there: a local method's stall, and the feasibility

@@ -465,6 +465,29 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
     if (n_sens)
         fprintf(out, "  (%%/%%: the optimum objective's change in %% per 1 %% rise of the limit, from the KKT\n"
                      "   multipliers: first order, while the same constraints stay active)\n");
+    if (r->n_travel && r->travel) {
+        /* The travel constraints' closed-form envelope against the same
+         * figure by time integration (iso_opt_result_travel). */
+        fprintf(out, "\n  travel by time integration at this design (every DOF, the model's damping, %.4g steps per\n"
+                     "  shortest period; the constraint's value is a closed-form envelope; %s)\n",
+                r->travel_steps_per_period, cu.defl);
+        int w = 10;
+        for (size_t i = 0; i < r->n_travel; i++) {
+            size_t l = strlen(iso_problem_constraint_name(p, r->travel[i].constraint));
+            if ((int)l > w) w = (int)l;
+        }
+        fprintf(out, "  %-*s %12s %12s %12s %9s\n", w, "constraint", "envelope", "integrated", "limit", "at, s");
+        for (size_t i = 0; i < r->n_travel; i++) {
+            const iso_opt_travel *t = &r->travel[i];
+            fprintf(out, "  %-*s %12.6g %12.6g %12.6g %9.4g%s\n", w, iso_problem_constraint_name(p, t->constraint),
+                    t->envelope_m / cu.defl_f, t->integrated_m / cu.defl_f, t->limit_m / cu.defl_f, t->at_s,
+                    t->exceeds ? "  EXCEEDS" : "");
+        }
+        if (r->travel_exceeds)
+            fprintf(out, "  %zu of %zu travel figures exceed their limit by time integration: the envelope "
+                         "understates them\n",
+                    r->travel_exceeds, r->n_travel);
+    }
     if (v.before_ok && v.after_ok) {
         const iso_solution *b = &v.before, *a = &v.after;
         fprintf(out, "\n  %-26s", "natural frequencies, Hz");
@@ -543,6 +566,9 @@ iso_status iso_report_optimize_header(FILE *out, iso_problem *p, const iso_opt_r
     fprintf(out, "#   objective %.17g (SI; scaled %.17g), max violation %.3g, %zu evaluations, %.3f s\n",
             obj, r->f, r->max_violation, r->evaluations, r->seconds);
     fprintf(out, "#   reason: %s\n", r->reason);
+    if (r->travel_exceeds)
+        fprintf(out, "#   travel: %zu of %zu travel figures exceed their limit by time integration\n",
+                r->travel_exceeds, r->n_travel);
     return iso_report_status(out);
 }
 

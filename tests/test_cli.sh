@@ -1567,5 +1567,56 @@ run batch "$GR" --task resonance --out "$TMP/grb3"
 [ "$rc" = 0 ]
 check "batch --task resonance, the stable example alone: exit 0" $? "$rc ($err)" 0
 
+# ------------------------------------------------------------------------
+# travel, checked by time integration at the optimum (exit 12). The spec's
+# envelope on VF-2 is 0.5 % under its limit, and its undamped peak by time
+# integration is above it: optimize says optimal, then 12, with the report
+# and --out written. The integrated figure (sampled, 100 steps per shortest
+# period) must equal the transient command's refined peak of the same pulse
+# (golden section between samples) at every element, to 1e-4 (measured: 4e-6).
+TE="$SRC/tests/data/cli/travel-exceeds.yaml"
+run optimize "$TE" --json --out "$TMP/te-tuned.yaml"
+cp "$TMP/out" "$TMP/te-opt.json"
+[ "$rc" = 12 ] && [[ $err == *"1 of 10 travel figures exceed their limit by time integration (first: travel VF-2"* ]] &&
+    [ -s "$TMP/te-tuned.yaml" ] && grep -q "^#   travel: 1 of 10 travel figures exceed" "$TMP/te-tuned.yaml"
+check "optimize, travel beyond its limit by time integration: exit 12, the first named, --out written" $? \
+    "$rc ($err)" "12 and VF-2"
+run transient "$TE" --input sin2 --duration 0.2 --load-g 1 --dofs all --json
+if [ $have_python = 1 ] && [ "$rc" = 0 ]; then
+    msg=$(python3 - "$TMP/te-opt.json" "$TMP/out" <<'EOF2'
+import json, sys
+o = json.load(open(sys.argv[1]))
+t = json.load(open(sys.argv[2]))
+fail = []
+tv = o["travel_verification"]
+if o["status"] != "optimal": fail.append("status %r" % o["status"])
+if tv["exceeds"] != 1 or tv["steps_per_period"] != 100: fail.append("exceeds %r, steps %r" % (tv["exceeds"], tv["steps_per_period"]))
+peak = {i["name"]: abs(i["travel_m"]) for i in t["isolators"]}
+for r in tv["constraints"]:
+    el = r["name"].split()[1]
+    if abs(r["integrated_m"] - peak[el]) > 1e-4 * peak[el]: fail.append("%s integrated %r, transient %r" % (el, r["integrated_m"], peak[el]))
+    want = r["integrated_m"] > r["limit_m"] * (1 + 1e-4)
+    if r["exceeds"] != want: fail.append("%s exceeds %r" % (el, r["exceeds"]))
+    if r["envelope_m"] > r["limit_m"]: fail.append("%s envelope %r over the limit" % (el, r["envelope_m"]))
+vf2 = [r for r in tv["constraints"] if r["name"].split()[1] == "VF-2"][0]
+if not (vf2["exceeds"] and 1.01 < vf2["integrated_m"] / vf2["envelope_m"] < 1.02): fail.append("VF-2 %r" % vf2)
+print("; ".join(fail))
+EOF2
+)
+    [ -z "$msg" ]
+    check "optimize --json travel_verification: each row = the transient command's peak (1e-4), VF-2 1-2 % over the envelope" $? "\"$msg\"" "no complaint"
+fi
+# The bundled robust problem: every travel figure clear, exit 0.
+run optimize "$SRC/problems/kaman1968/tune-case01-robust.yaml"
+[ "$rc" = 0 ] && [[ $out == *"travel by time integration at this design"* ]] && [[ $out != *EXCEEDS* ]]
+check "optimize tune-case01-robust: travel checked by time integration, none exceeds, exit 0" $? "$rc ($err)" 0
+# In a batch: done (a result, no error file), status travel_exceeds, exit 12.
+mkdir -p "$TMP/te-specs"
+cp "$TE" "$SRC/problems/kaman1968/tune-case01.yaml" "$TMP/te-specs/"
+run batch --task optimize --out "$TMP/te-batch" "$TMP/te-specs/travel-exceeds.yaml" "$TMP/te-specs/tune-case01.yaml"
+[ "$rc" = 12 ] && grep -q "^travel-exceeds,.*,optimize,travel_exceeds,12,travel-exceeds.json," "$TMP/te-batch/summary.csv" &&
+    grep -q "^tune-case01,.*,optimize,ok,0," "$TMP/te-batch/summary.csv" && [ ! -e "$TMP/te-batch/travel-exceeds.error.json" ]
+check "batch --task optimize: a case whose travel exceeds is done (travel_exceeds), batch exit 12" $? "$rc ($err)" 12
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1038,6 +1038,86 @@ static void travel_heavy6(void)
     free(t);
 }
 
+/* iso_opt_result_travel: each travel scalar by time integration at a
+ * design. (a) With no static part, the figure is the element's largest
+ * |deflection| under the pulse: the transient module's peak at the same
+ * step rule (Newmark here: the loss factors are not proportional; the CLI
+ * test compares a modal run's refined peaks), to 1e-10. (b) The short pulse (0.12 s,
+ * f T = 1.2 for the lowest mode) on travel-heavy6: the envelope understates
+ * the aft mounts V-5 and V-6, whose heave and pitch shares have opposite
+ * signs, by more than a third (measured 1.76x and 2.15x undamped). (c) With
+ * gust 0 the figure is the static part alone: the envelope, exactly. */
+static void travel_integrated(void)
+{
+    char *t = case_text("tests/data/design/travel-heavy6.yaml");
+    if (!tu_check(t != NULL, "travel-heavy6.yaml")) return;
+    char *cut = strstr(t, "\nconstraints:");
+    if (!tu_check(cut != NULL, "travel-heavy6.yaml has constraints")) {
+        free(t);
+        return;
+    }
+    static const char *const items[2] = {
+        "\nconstraints:\n  - {quantity: travel, load_factor: 0, gust: 1, duration: \"0.12 s\", max: \"0.1 in\"}\n",
+        "\nconstraints:\n  - {quantity: travel, load_factor: 2, gust: 0, max: \"0.1 in\"}\n"};
+    for (int k = 0; k < 2; k++) {
+        strcpy(cut, items[k]);
+        loaded L;
+        double v[64];
+        size_t m = 0;
+        if (!values_at_start(t, k ? "heavy6 static" : "heavy6 0.12 s", v, 64, &m, &L)) {
+            unload(&L);
+            continue;
+        }
+        iso_opt_result r;
+        memset(&r, 0, sizeof r);
+        r.n = iso_problem_n_vars(L.p);
+        r.m = m;
+        r.x = malloc(r.n * sizeof *r.x);
+        iso_problem_start(L.p, r.x);
+        /* 200 steps per period, as run_pulse below: the V mounts' loss
+         * factor makes the damping non-proportional (Newmark, whose figures
+         * are its samples), so the two agree to rounding. */
+        iso_transient_settings ts;
+        iso_transient_settings_default(&ts);
+        ts.steps_per_period = 200;
+        iso_status st = iso_opt_result_travel(L.p, NULL, &ts, &r);
+        if (tu_check(st == ISO_OK && r.n_travel == m && r.travel, "travel verify: %d, %zu rows: %s", (int)st,
+                     r.n_travel, iso_problem_message(L.p))) {
+            const iso_model *mod = iso_problem_model(L.p);
+            iso_transient_result tr;
+            int ran = k == 0 && run_pulse(mod, iso_spec_case(L.spec), ISO_TRANSIENT_SIN2, 0.12, 1, 200, &tr, "heavy6 0.12 s");
+            size_t over = 0;
+            for (size_t i = 0; i < m; i++) {
+                const iso_opt_travel *q = &r.travel[i];
+                const iso_element *el = iso_model_element(mod, i);
+                tu_close(q->envelope_m / IN, v[i], 1e-12, 0, "travel verify: %s envelope = the constraint's value", el->name);
+                tu_check(q->exceeds == (q->integrated_m > q->limit_m * (1 + 1e-4)), "travel verify: %s exceeds flag",
+                         el->name);
+                if (k == 1) {
+                    tu_close(q->integrated_m, q->envelope_m, 1e-14, 0, "travel verify, gust 0: %s = the static envelope",
+                             el->name);
+                    tu_check(q->at_s == 0, "travel verify, gust 0: %s at t = 0 (%g)", el->name, q->at_s);
+                    continue;
+                }
+                if (ran)
+                    tu_close(q->integrated_m, fabs(tr.travel_m[i]), 1e-10, 0,
+                             "travel verify: %s = the transient module's refined peak", el->name);
+                double ratio = q->integrated_m / q->envelope_m;
+                printf("  travel verify, heavy6 0.12 s: %-6s envelope %.6g in, integrated %.6g in (%.3fx) at %.4f s\n",
+                       el->name, q->envelope_m / IN, q->integrated_m / IN, ratio, q->at_s);
+                if (!strcmp(el->name, "V-5") || !strcmp(el->name, "V-6"))
+                    tu_check(ratio > 1.5, "travel verify: %s understated by the envelope (%.3fx)", el->name, ratio);
+                over += q->exceeds != 0;
+            }
+            if (k == 0) tu_check(over == r.travel_exceeds, "travel verify: exceeds count %zu = %zu", r.travel_exceeds, over);
+            if (ran) iso_transient_result_free(&tr);
+        }
+        iso_opt_result_free(&r);
+        unload(&L);
+    }
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1055,6 +1135,7 @@ int main(int argc, char **argv)
     weighted_duplicate();
     travel_opposite();
     travel_heavy6();
+    travel_integrated();
     instability_published();
     instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);

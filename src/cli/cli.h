@@ -22,6 +22,7 @@ enum {
     EXIT_UNSUPPORTED = 9, /* the requested method does not apply to this model, or is not available */
     EXIT_PUBLISHED_DIFFERS = 10, /* solve: a published: figure is not reproduced (the report is written) */
     EXIT_RESONANCE_UNSTABLE = 11, /* resonance: unstable in the operating range (the report is written) */
+    EXIT_TRAVEL_EXCEEDS = 12, /* optimize: optimal or feasible, but a travel figure by time integration exceeds its limit */
     EXIT_SIGNAL = 128     /* stopped by signal S, exit 128 + S (130 SIGINT, 143 SIGTERM) */
 };
 

@@ -540,16 +540,19 @@ static int write_error(const batch *B, const bcase *c, const char *status, int e
 static int final_code(int rc)
 {
     return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_INPUT || rc == EXIT_UNSOLVABLE ||
-           rc == EXIT_UNSUPPORTED || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED || rc == EXIT_RESONANCE_UNSTABLE;
+           rc == EXIT_UNSUPPORTED || rc == EXIT_INFEASIBLE || rc == EXIT_FAILED || rc == EXIT_RESONANCE_UNSTABLE ||
+           rc == EXIT_TRAVEL_EXCEEDS;
 }
 
 /* Done, with the command's report and no error file: a success, and the
  * outcomes that are results rather than failures (8: feasible, not proven
  * optimal; 10: a published figure not reproduced; 11: resonance unstable
- * in the operating range, which the batch's exit code reports). */
+ * in the operating range, and 12: a travel figure beyond its limit by
+ * time integration, which the batch's exit code reports). */
 static int done_code(int rc)
 {
-    return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_RESONANCE_UNSTABLE;
+    return rc == EXIT_OK || rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_RESONANCE_UNSTABLE ||
+           rc == EXIT_TRAVEL_EXCEEDS;
 }
 
 /* What a command says for an exit code when it printed nothing on stderr. */
@@ -687,7 +690,8 @@ static int run_case(size_t t, void *user)
     /* 8 and 10 are done, with no error file: the line on stderr that says
      * why goes into the record (one line), for the message column. */
     char why[4200] = "";
-    if ((rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_RESONANCE_UNSTABLE) && msg) {
+    if ((rc == EXIT_NOT_PROVEN || rc == EXIT_PUBLISHED_DIFFERS || rc == EXIT_RESONANCE_UNSTABLE ||
+         rc == EXIT_TRAVEL_EXCEEDS) && msg) {
         size_t k = 0;
         for (const char *q = msg; *q && k + 3 < sizeof why; q++) {
             if (*q == '\n') {
@@ -1072,7 +1076,7 @@ int cmd_batch(int argc, char **argv)
     }
     /* The final summary: every case as the directory has it now (another
      * shard may have finished some). */
-    size_t n_bad = 0, n_unstable = 0;
+    size_t n_bad = 0, n_unstable = 0, n_travel = 0;
     for (size_t i = 0; i < B.n; i++) {
         bcase *c = &B.cases[i];
         refresh_row(&B, c);
@@ -1080,6 +1084,7 @@ int cmd_batch(int argc, char **argv)
          * proof); unstable (resonance): done, and the exit code says so */
         const char *st = c->row.status ? c->row.status : c->status;
         if (c->mine && !strcmp(st, "unstable")) n_unstable++;
+        else if (c->mine && !strcmp(st, "travel_exceeds")) n_travel++;
         else if (c->mine && strcmp(st, "ok") && strcmp(st, "not_proven") && strcmp(st, "published_differs")) n_bad++;
     }
     rc = write_summary(&B, 1);
@@ -1094,6 +1099,10 @@ int cmd_batch(int argc, char **argv)
         /* every case done, and some resonance case unstable in its
          * operating range: the command's own code (failures take 7) */
         rc = EXIT_RESONANCE_UNSTABLE;
+    } else if (!rc && n_travel) {
+        /* every case done, and some optimum's travel beyond its limit by
+         * time integration: optimize's own code (failures take 7) */
+        rc = EXIT_TRAVEL_EXCEEDS;
     }
     if (plot && !stop && rc != EXIT_OUTPUT) { /* the summary figure over every case (plot.h) */
         json_object *rows = json_object_new_array();

@@ -116,6 +116,7 @@ const char *batch_status_name(int rc)
     case EXIT_PUBLISHED_DIFFERS: return "published_differs";
     case EXIT_UNSUPPORTED: return "unsupported";
     case EXIT_RESONANCE_UNSTABLE: return "unstable";
+    case EXIT_TRAVEL_EXCEEDS: return "travel_exceeds";
     case -1: return "pending";
     case -2: return "killed";
     case -3: return "timeout";
@@ -384,7 +385,7 @@ static const char *own(batch_row *r, int k, const char *s)
 static int has_report(int code)
 {
     return code == EXIT_OK || code == EXIT_NOT_PROVEN || code == EXIT_PUBLISHED_DIFFERS || code == EXIT_INFEASIBLE ||
-           code == EXIT_FAILED || code == EXIT_RESONANCE_UNSTABLE;
+           code == EXIT_FAILED || code == EXIT_RESONANCE_UNSTABLE || code == EXIT_TRAVEL_EXCEEDS;
 }
 
 int batch_row_from_dir(const char *dir, batch_row *r, unsigned mask, const uint64_t *hash)

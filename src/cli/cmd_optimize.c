@@ -282,6 +282,13 @@ int cmd_optimize(int argc, char **argv)
     /* The flags of the reported point (bounds, fixed, flat directions);
      * without them the report simply has none. */
     if (r.outcome != ISO_OPT_FAILED) (void)iso_opt_result_flags(p, &set, &r);
+    /* The travel constraints' envelope, checked by time integration at a
+     * design worth reporting (an estimate where modes of opposite shares
+     * meet: a design that meets it can still exceed the limit). */
+    int designed = r.outcome == ISO_OPT_OPTIMAL || r.outcome == ISO_OPT_FEASIBLE;
+    if (designed && (st = iso_opt_result_travel(p, &set, NULL, &r)) != ISO_OK)
+        fprintf(stderr, "isotune optimize: %s: warning: the travel constraints are not checked by time integration: %s\n",
+                path, iso_problem_message(p));
     cli_out out;
     if ((rc = cli_out_open(&out, "optimize", NULL))) goto done;
     st = json ? iso_report_optimize_json(out.f, spec, p, &r) : iso_report_optimize_text(out.f, spec, p, &r);
@@ -297,8 +304,23 @@ int cmd_optimize(int argc, char **argv)
         fprintf(stderr, "isotune optimize: interrupted by signal %d: the best point so far is reported (%s)\n",
                 cli_signal_pending(), r.reason);
         rc = EXIT_SIGNAL + (cli_signal_pending() ? cli_signal_pending() : SIGINT);
-    } else
+    } else {
         rc = cli_outcome_exit(r.outcome, r.reason);
+        if (designed && r.travel_exceeds) {
+            for (size_t i = 0; i < r.n_travel; i++) {
+                const iso_opt_travel *t = &r.travel[i];
+                if (!t->exceeds) continue;
+                fprintf(stderr,
+                        "isotune optimize: %s: %zu of %zu travel figures exceed their limit by time integration "
+                        "(first: %s: the time integration is %.4g %% over the limit, %.4g %% above the "
+                        "envelope the optimizer met)\n",
+                        path, r.travel_exceeds, r.n_travel, iso_problem_constraint_name(p, t->constraint),
+                        100 * (t->integrated_m / t->limit_m - 1), 100 * (t->integrated_m / t->envelope_m - 1));
+                break;
+            }
+            rc = EXIT_TRAVEL_EXCEEDS;
+        }
+    }
 done:
     cli_signals_end();
     iso_opt_result_free(&r);
