@@ -1925,6 +1925,12 @@ typedef struct {
                                    re-optimised at L (1 +- 1e-3) (one-sided
                                    at an end of the front), the
                                    runs counted in the summary's evaluations */
+    /** The spec's `travel` constraints checked by time integration at the
+     *  point's design (iso_opt_travel, 100 steps per shortest period,
+     *  constraint_tol of the sweep's optimizer settings): the number of
+     *  travel scalars beyond their limit there; -1 when not checked (no
+     *  travel constraint, not on the front, or the check could not run) */
+    long travel_exceeds;
 } iso_pareto_point;
 /** repaired_from of a point repaired from anchor k (0: A alone, 1: B alone). */
 #define ISO_PARETO_FROM_ANCHOR(k) ((size_t)-2 - (size_t)(k))
@@ -1967,6 +1973,7 @@ typedef struct {
                                     outcome ISO_OPT_INTERRUPTED and ran = 1, the
                                     later points of its chain and the later
                                     chains of iso_pareto_run did not run) */
+    size_t n_front_travel_exceeds; /**< front points with travel_exceeds > 0 */
 } iso_pareto_summary;
 
 

@@ -824,6 +824,33 @@ static iso_status trades(iso_pareto *pa)
     return st == ISO_OK ? ISO_OK : fail(pa, st, iso_problem_message(p));
 }
 
+/* The front's designs against the spec's travel constraints by time
+ * integration (iso_opt_result_travel's rule): the optimizer met their
+ * closed-form envelope, which can understate them. A check that cannot run
+ * leaves the point unchecked (-1). */
+static void travel_check(iso_pareto *pa)
+{
+    iso_pareto_summary *S = &pa->sum;
+    S->n_front_travel_exceeds = 0;
+    iso_opt_travel *rows = malloc((pa->m ? pa->m : 1) * sizeof *rows);
+    iso_transient_settings ts;
+    iso_transient_settings_default(&ts);
+    ts.steps_per_period = ISO_OPT_TRAVEL_STEPS;
+    for (size_t i = 0; i < S->n_points; i++) {
+        iso_pareto_point *q = &pa->pt[i];
+        q->travel_exceeds = -1;
+        size_t nr = 0;
+        if (!rows || !q->on_front || !q->x ||
+            iso_objective_travel_verify(pa->p, q->x, &ts, pa->set.opt.constraint_tol, rows, pa->m, &nr) != ISO_OK ||
+            nr == 0)
+            continue;
+        q->travel_exceeds = 0;
+        for (size_t k = 0; k < nr; k++) q->travel_exceeds += rows[k].exceeds != 0;
+        S->n_front_travel_exceeds += q->travel_exceeds > 0;
+    }
+    free(rows);
+}
+
 iso_status iso_pareto_finish(iso_pareto *pa)
 {
     if (!pa) return ISO_ERR_INVALID;
@@ -940,6 +967,7 @@ iso_status iso_pareto_finish(iso_pareto *pa)
             }
     }
     free(f);
+    travel_check(pa);
     S->evaluations = pa->anchor_evals;
     for (size_t i = 0; i < np; i++) S->evaluations += P[i].evaluations;
     return trades(pa);

@@ -890,6 +890,8 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
     ADD(o, "n_repaired", INT((int)S->n_repaired));
     ADD(o, "repair_runs", INT((int)S->repair_runs));
     ADD(o, "evaluations", INT64((int64_t)S->evaluations));
+    /* front points whose travel exceeds a limit by time integration */
+    ADD(o, "n_front_travel_exceeds", INT((int)S->n_front_travel_exceeds));
     size_t n = iso_problem_n_vars(p);
     json_object *pts = ARRN(S->n_points);
     for (size_t i = 0; i < S->n_points; i++) {
@@ -905,6 +907,7 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
         iso_pareto_slope_key(set, key, sizeof key);
         ADD(e, key, NUM(q->trade));
         ADD(e, "g_limit", NUM(q->g_limit));
+        ADD(e, "travel_exceeds", q->travel_exceeds < 0 ? NULL : INT((int)q->travel_exceeds));
         ADD(e, "repaired", BOOL(q->repaired));
         if (!q->repaired) ADD(e, "repaired_from", NULL);
         else if (q->repaired_from == ISO_PARETO_FROM_ANCHOR(0)) ADD(e, "repaired_from", STR("anchor_a"));

@@ -907,6 +907,17 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
         fprintf(out, "  interrupted: the points computed so far, as their chains left them (the repair did not run, so "
                      "the front need not be monotone); the point marked interrupted is the best of its run so far, not "
                      "an optimum, and the points marked not run were not computed\n");
+    if (S->n_front_travel_exceeds) {
+        fprintf(out, "  travel: %zu front point%s exceed%s a travel limit by time integration (the optimizer met the "
+                     "closed-form envelope): point%s",
+                S->n_front_travel_exceeds, S->n_front_travel_exceeds == 1 ? "" : "s",
+                S->n_front_travel_exceeds == 1 ? "s" : "", S->n_front_travel_exceeds == 1 ? "" : "s");
+        for (size_t i = 0, k = 0; i < S->n_points; i++) {
+            const iso_pareto_point *q = iso_pareto_point_at(pa, i);
+            if (q->travel_exceeds > 0) fprintf(out, "%s %zu (%ld)", k++ ? "," : "", i, q->travel_exceeds);
+        }
+        fprintf(out, "\n");
+    }
     if (isfinite(S->hypervolume))
         fprintf(out, "  hypervolume %.9g %s x %s against the reference point (%.6g %s, %.6g %s): %s\n",
                 S->hypervolume / (fa * fb), ua, ub, S->reference[0] / fa, ua, S->reference[1] / fb, ub,

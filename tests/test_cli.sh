@@ -1618,5 +1618,42 @@ run batch --task optimize --out "$TMP/te-batch" "$TMP/te-specs/travel-exceeds.ya
     grep -q "^tune-case01,.*,optimize,ok,0," "$TMP/te-batch/summary.csv" && [ ! -e "$TMP/te-batch/travel-exceeds.error.json" ]
 check "batch --task optimize: a case whose travel exceeds is done (travel_exceeds), batch exit 12" $? "$rc ($err)" 12
 
+# pareto: each front point's design checked the same way. The softest
+# point's envelope is within the limit (0.023 in) and its time integration
+# is not: exit 12, the point named; the transient command on that point's
+# tuned spec (refined peaks, all DOF) confirms it, and clears the point
+# before it.
+PTE="$SRC/tests/data/cli/pareto-travel-exceeds.yaml"
+run pareto "$PTE" --points 5 --out "$TMP/pte"
+[ "$rc" = 12 ] && [[ $err == *"1 front point exceeds a travel limit by time integration (exit 12)"* ]] &&
+    [[ $out == *"travel: 1 front point exceeds a travel limit by time integration"*"point 4 (1)"* ]]
+check "pareto: a front point whose travel exceeds by time integration: exit 12, point 4 named" $? "$rc ($err)" 12
+if [ $have_python = 1 ]; then
+    msg=""
+    for i in 3 4; do
+        run transient "$TMP/pte/point-00$i.yaml" --input sin2 --duration 0.2 --load-g 1 --dofs all --json
+        msg+=$(python3 - "$TMP/out" "$i" <<'EOF2'
+import json, sys
+d = json.load(open(sys.argv[1]))
+peak = max(abs(x["travel_m"]) for x in d["isolators"])
+lim = 0.023 * 0.0254
+over = peak > lim * (1 + 1e-4)
+if over != (sys.argv[2] == "4"): print("point %s: transient peak %r m against the limit %r m" % (sys.argv[2], peak, lim))
+EOF2
+)
+    done
+    [ -z "$msg" ]
+    check "pareto travel check: the transient command agrees (point 4 over 0.023 in, point 3 within)" $? "\"$msg\"" "no complaint"
+    run pareto "$PTE" --points 5 --json
+    msg=$(py '
+pts = d["points"]
+f = []
+if d["n_front_travel_exceeds"] != 1: f.append("n_front_travel_exceeds %r" % d["n_front_travel_exceeds"])
+if [p["travel_exceeds"] for p in pts] != [0, 0, 0, 0, 1]: f.append("travel_exceeds %r" % [p["travel_exceeds"] for p in pts])
+print("; ".join(f))' "$TMP/out")
+    [ -z "$msg" ] && [ "$rc" = 12 ]
+    check "pareto --json: travel_exceeds per point, n_front_travel_exceeds" $? "\"$msg\" rc $rc" "no complaint, 12"
+fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

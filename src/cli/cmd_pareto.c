@@ -524,6 +524,12 @@ int cmd_pareto(int argc, char **argv)
                 path, np, EXIT_INFEASIBLE);
         rc = EXIT_INFEASIBLE;
     }
+    if (!rc && !sig && !iso_pareto_summary_of(pa)->interrupted && iso_pareto_summary_of(pa)->n_front_travel_exceeds) {
+        size_t k = iso_pareto_summary_of(pa)->n_front_travel_exceeds;
+        fprintf(stderr, "isotune pareto: %s: %zu front point%s exceed%s a travel limit by time integration (exit %d)\n",
+                path, k, k == 1 ? "" : "s", k == 1 ? "s" : "", EXIT_TRAVEL_EXCEEDS);
+        rc = EXIT_TRAVEL_EXCEEDS;
+    }
     if (!rc && (sig || iso_pareto_summary_of(pa)->interrupted)) {
         int sg = sig ? sig : cli_signal_pending() ? cli_signal_pending() : SIGINT;
         fprintf(stderr, "isotune pareto: interrupted by signal %d: the points computed so far are reported "

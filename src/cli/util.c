@@ -38,7 +38,7 @@ const char cli_exit_help[] =
     "  12 optimize: optimal or feasible, but a travel constraint's figure by time\n"
     "     integration at the design exceeds its limit (the envelope the optimizer met\n"
     "     understates it; the report and --out are written); batch: no case failed and\n"
-    "     some case's travel exceeds\n"
+    "     some case's travel exceeds; pareto: some front point's travel exceeds\n"
     "  130, 143  stopped by SIGINT, SIGTERM (128 + signal). optimize, pareto: the best point\n"
     "     so far (pareto: the points done so far) printed with status interrupted; batch:\n"
     "     the finished cases kept, a rerun resumes. A second signal exits at once\n";
