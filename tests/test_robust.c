@@ -1059,12 +1059,19 @@ static void travel_integrated(void)
     static const char *const items[2] = {
         "\nconstraints:\n  - {quantity: travel, load_factor: 0, gust: 1, duration: \"0.12 s\", max: \"0.1 in\"}\n",
         "\nconstraints:\n  - {quantity: travel, load_factor: 2, gust: 0, max: \"0.1 in\"}\n"};
+    *cut = 0; /* the text up to its constraints, then each item in its own buffer */
+    size_t head = strlen(t);
     for (int k = 0; k < 2; k++) {
-        strcpy(cut, items[k]);
+        char *text = malloc(head + strlen(items[k]) + 1);
+        if (!tu_check(text != NULL, "out of memory")) break;
+        memcpy(text, t, head);
+        strcpy(text + head, items[k]);
         loaded L;
         double v[64];
         size_t m = 0;
-        if (!values_at_start(t, k ? "heavy6 static" : "heavy6 0.12 s", v, 64, &m, &L)) {
+        int got = values_at_start(text, k ? "heavy6 static" : "heavy6 0.12 s", v, 64, &m, &L);
+        free(text);
+        if (!got) {
             unload(&L);
             continue;
         }
