@@ -922,6 +922,17 @@ fi
 r5=$?
 [ "$r5" = 0 ] && ! grep -q resumed "$TMP/err5"
 check "pareto resume: other settings (--points 9) resume nothing" $? "exit $r5, $(cat "$TMP/err5")" "0, no resume"
+# A rerun into the same DIR with fewer points: the 9-point run's
+# point-007.yaml and point-008.yaml stayed beside the 7-point run's specs and
+# read as its tuned specs ("point 8 of 9" in a 7-point sweep's DIR).
+ls "$PR"/point-008.yaml >/dev/null 2>&1 && n9=ok || n9=missing
+"$BIN" pareto "$FREE" --points 7 --chain 2 --out "$PR" >/dev/null 2>"$TMP/err8"
+r8=$?
+left=$(ls "$PR" | grep -c '^point-[0-9]*\.yaml$')
+[ "$r8" = 0 ] && [ "$n9" = ok ] && [ "$left" = 7 ] && [ ! -e "$PR/point-007.yaml" ] &&
+    grep -q 'point 6 of 7' "$PR/point-006.yaml"
+check "pareto --out: a rerun with fewer points (9, then 7) leaves only its own 7 point specs" $? \
+    "exit $r8, 9-point spec $n9, $left point specs left" "0, ok, 7"
 # -j 1 and -j 2: byte-identical JSON (11 points in chains of 3).
 "$BIN" pareto "$FREE" --points 11 --chain 3 --json -j 1 >"$TMP/j1.json" 2>"$TMP/err1"
 r1=$?

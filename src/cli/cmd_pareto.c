@@ -20,6 +20,7 @@
 #include "pool.h"
 #include "signals.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <limits.h>
 #include <signal.h>
@@ -141,6 +142,35 @@ static int keep_chain(iso_pareto *pa, size_t c)
     bad |= fclose(f) != 0;
     if (bad || rename(tmp, fin) != 0) remove(tmp);
     return 0;
+}
+
+/* After the run (rank 0): DIR/point-NNN.yaml files that are not this run's
+ * point specs, i.e. an earlier run's: an index past this run's points (it
+ * had more), or a point of this run with no design (interrupted, or its
+ * chain did not come back). They read as this sweep's tuned specs
+ * ("point 6 of 9" beside a 5-point run's 0 to 4). */
+static void remove_stale_specs(iso_pareto *pa)
+{
+    DIR *d = opendir(outdir);
+    if (!d) return;
+    size_t np = iso_pareto_n_points(pa);
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *nm = e->d_name;
+        if (strncmp(nm, "point-", 6)) continue;
+        size_t nd = strspn(nm + 6, "0123456789");
+        if (nd < 3 || strcmp(nm + 6 + nd, ".yaml")) continue;
+        char *end;
+        unsigned long long i = strtoull(nm + 6, &end, 10);
+        char want[PATH_MAX], have[PATH_MAX];
+        spec_path(want, sizeof want, (size_t)i);
+        snprintf(have, sizeof have, "%s/%s", outdir, nm);
+        if (*end != '.' || strcmp(want, have)) continue; /* a name pareto does not write (point-0007.yaml) */
+        const iso_pareto_point *pt = i < np ? iso_pareto_point_at(pa, (size_t)i) : NULL;
+        if (pt && pt->ran && pt->outcome != ISO_OPT_INTERRUPTED) continue;
+        unlink(have);
+    }
+    closedir(d);
 }
 
 /* Before the pool: chain c from DIR/.pareto-done when its key is today's
@@ -493,6 +523,7 @@ int cmd_pareto(int argc, char **argv)
     for (size_t i = 0; outdir && i < np && !rc; i++)
         if (iso_pareto_point_at(pa, i)->repaired) rc = write_spec(pa, i);
     if (rc) goto done;
+    if (outdir) remove_stale_specs(pa);
     if (outdir) {
         paths = calloc(np, sizeof *paths);
         if (!paths) {
