@@ -299,6 +299,33 @@ done
 n=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["unstable_ranges"]))' "$TMP/r-resw.json")
 [ "$n" = 2 ]
 check "the weak damper: two unstable ranges (the sweep's start, and one over 413 rpm), shaded" $? "$n" 2
+# A stiff in-plane rotor (lag spring 200000 lbf ft/rad: nu 1.51/rev at
+# 413 rpm, 1 near 620 rpm) to 2.2 x operating: no regressing-lag mode at
+# 571.83 and 696.08 rpm (lag_mode_hz null). gnuplot joins the points on
+# either side of a '?' row, so the regressing lag was drawn as one line
+# across both speeds (2 path starts in the damping panel: the key's sample
+# and the line); it is 3 lines, one per run of speeds that have the mode.
+sed 's|lag_damper: "60 lbf ft s/rad"|lag_damper: "60 lbf ft s/rad"\n    lag_stiffness: "200000 lbf ft/rad"|' "$GR" >"$TMP/gr-stiff.yaml"
+"$BIN" resonance "$TMP/gr-stiff.yaml" --to 2.2 --json >"$TMP/r-stiff.json" 2>/dev/null
+run plot "$TMP/r-stiff.json"
+msg=$(python3 - "$TMP/r-stiff.json" "$TMP/r-stiff.svg" <<'EOF2'
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+runs, prev = 0, False
+for p in d["points"]:
+    have = p["lag_mode_hz"] is not None
+    runs += have and not prev
+    prev = have
+t = open(sys.argv[2]).read()
+starts = []
+for m in re.finditer(r"<title>regressing lag</title>", t):
+    end = t.find("<g id=", m.end())
+    starts.append(sum(x.count("M") for x in re.findall(r"d='([^']*)'", t[m.end():end if end > 0 else len(t)])))
+print(runs, starts[-1] - 1 if starts else -1)
+EOF2
+)
+[ "$rc" = 0 ] && [ "$msg" = "3 3" ]
+check "plot resonance.json: the regressing lag breaks where a speed has none (runs, damping-panel lines)" $? "$rc, $msg" "0, 3 3"
 python3 -c 'import json, sys
 d = json.load(open(sys.argv[1]))
 for p in d["points"]: del p["modes"]

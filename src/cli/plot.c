@@ -813,10 +813,15 @@ static int draw_resonance(const char *cmd, const char *path, json_object *res)
     for (size_t i = 0; i < np; i++) {
         json_object *p = json_object_array_get_idx(pts, i);
         double z = jnum(p, "lag_damping_ratio");
+        double f = jnum(p, "lag_mode_hz");
         dat_num(d, jnum(p, "rotor_speed_rad_per_s") / rpm);
-        dat_num(d, jnum(p, "lag_mode_hz"));
+        dat_num(d, f);
         dat_num(d, z);
         fputc('\n', d);
+        /* no regressing-lag mode here: a blank line ends the line there
+         * (gnuplot joins the points on either side of a '?' row, a mode
+         * drawn across speeds that have none) */
+        if (!(isfinite(f) && isfinite(z)) && i + 1 < np) fputc('\n', d);
         if (isfinite(z)) zlag = fmax(zlag, z);
     }
     int iz = -1;
