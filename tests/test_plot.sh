@@ -299,6 +299,16 @@ done
 n=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["unstable_ranges"]))' "$TMP/r-resw.json")
 [ "$n" = 2 ]
 check "the weak damper: two unstable ranges (the sweep's start, and one over 413 rpm), shaded" $? "$n" 2
+# A sweep above the operating speed (--from 1.3 --to 2: 536.9 to 826 rpm):
+# the operating speed's dashed line at 413 rpm and its least-damping circle
+# (solved there) were outside the axis (set xrange [536.9:826]): the
+# diagram showed no operating speed at all.
+"$BIN" resonance "$GR" --from 1.3 --to 2 --json >"$TMP/r-above.json" 2>/dev/null
+run plot "$TMP/r-above.json"
+xr=$(sed -n 's/^set xrange \[\(.*\)\]$/\1/p' "$TMP/r-above.gp")
+awk -v r="$xr" 'BEGIN { split(r, a, ":"); exit !(a[1] <= 413 && 413 <= a[2] && a[2] >= 826) }' &&
+    grep -q '^set arrow from 413, graph 0' "$TMP/r-above.gp"
+check "plot resonance.json --from 1.3: the axis takes the operating speed (413 rpm) in" $? "$rc, xrange [$xr]" "[x0 <= 413 : 826]"
 # A stiff in-plane rotor (lag spring 200000 lbf ft/rad: nu 1.51/rev at
 # 413 rpm, 1 near 620 rpm) to 2.2 x operating: no regressing-lag mode at
 # 571.83 and 696.08 rpm (lag_mode_hz null). gnuplot joins the points on

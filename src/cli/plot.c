@@ -835,10 +835,15 @@ static int draw_resonance(const char *cmd, const char *path, json_object *res)
         dat_num(d, zl);
         fputc('\n', d);
     }
-    if (!(x1 > x0)) x0 = x0 * 0.9, x1 = x1 * 1.1 + 1;
     /* the shading, in both panels: the operating range and the unstable
      * ranges */
     double lo = jat(orng, 0) / rpm, hi = jat(orng, 1) / rpm;
+    /* an operating range outside the sweep (--from 1.3) and its least
+     * damping, solved there, are on the axis too: clipped away, the
+     * diagram showed no operating range and no circle */
+    if (isfinite(lo)) x0 = fmin(x0, lo), x1 = fmax(x1, lo);
+    if (isfinite(hi)) x0 = fmin(x0, hi), x1 = fmax(x1, hi);
+    if (!(x1 > x0)) x0 = x0 * 0.9, x1 = x1 * 1.1 + 1;
     fprintf(g, "set xrange [%.10g:%.10g]\nset key outside right top\nset lmargin 10\nset rmargin 34\n", x0, x1);
     if (isfinite(lo) && isfinite(hi) && hi > lo)
         fprintf(g, "set object rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#1f77b4' fs transparent solid 0.15 "
