@@ -1546,10 +1546,16 @@ for stem, path, status, code in (("ground-resonance", sys.argv[2], "ok", "0"), (
         if not ur:
             if r[k] != "": e.append("%s %s %s" % (stem, k, r[k]))
         elif abs(float(r[k]) - ur[0][key] * rpm) > 1e-13 * ur[0][key] * rpm: e.append("%s %s %s vs %r" % (stem, k, r[k], ur[0][key] * rpm))
+    # the first range's edges that are the sweep's ends (the range may reach
+    # past them): the weak damper's 123.9 rpm is the sweep's start
+    for k, key in (("first_unstable_from_is_sweep_end", "from_is_sweep_end"), ("first_unstable_to_is_sweep_end", "to_is_sweep_end")):
+        want = "" if not ur else ("true" if ur[0][key] else "false")
+        if r.get(k) != want: e.append("%s %s %r vs %r" % (stem, k, r.get(k), want))
 g = json.load(open(sys.argv[2]))
 if g["operating"]["unstable"] or g["unstable_ranges"]: e.append("the example is not stable")
 w = json.load(open(sys.argv[3]))
 if not w["operating"]["unstable"] or w["operating"]["margin_fraction"] != 0: e.append("the weak damper is not unstable")
+if rows["gr-weak"].get("first_unstable_from_is_sweep_end") != "true" or rows["gr-weak"].get("first_unstable_to_is_sweep_end") != "false": e.append("gr-weak's first range: %r %r, the sweep's start and a found edge" % (rows["gr-weak"].get("first_unstable_from_is_sweep_end"), rows["gr-weak"].get("first_unstable_to_is_sweep_end")))
 if rows["gr-weak"]["message"] != open(sys.argv[5]).read().strip(): e.append("gr-weak message %r" % rows["gr-weak"]["message"])
 c1 = rows.get("case01", {})
 err = json.load(open(B + "/case01.error.json"))

@@ -175,6 +175,10 @@ static const figure figures[] = {
     {8, "unstable_ranges", "#unstable_ranges", 0},
     {8, "first_unstable_from_rpm", "unstable_ranges.0.from_rad_per_s", RAD_S_TO_RPM},
     {8, "first_unstable_to_rpm", "unstable_ranges.0.to_rad_per_s", RAD_S_TO_RPM},
+    /* whether those edges are the sweep's ends, not found edges: the range
+     * may reach past them (the weak damper's 123.9 rpm, the sweep's start) */
+    {8, "first_unstable_from_is_sweep_end", "unstable_ranges.0.from_is_sweep_end", 0},
+    {8, "first_unstable_to_is_sweep_end", "unstable_ranges.0.to_is_sweep_end", 0},
 };
 #define N_FIGURES (sizeof figures / sizeof figures[0])
 
