@@ -214,6 +214,40 @@ rs=$?
 check "pareto --out, SIGINT then rerun: the $nk finished chains resumed, the rest run, points equal the full run's" $? \
     "$r1/$r2, $msg, $nk kept, \"$(head -c 200 "$TMP/err2")\"" "130/0, ok, resumed $nk of 6"
 
+# ---- pareto --csv --out: interrupted, into a DIR of an earlier run ----------
+# A point with no design (interrupted, or its chain not back) has no spec:
+# the CSV named DIR/point-NNN.yaml for it all the same (the JSON gives
+# null), which was the earlier run's file (--chain 3 there: nothing of it
+# resumes). Now its spec cell is empty, and each named spec is this run's.
+PC="$TMP/pareto-csv"
+"$BIN" pareto "$PARETO" --points 21 --chain 3 --out "$PC" >/dev/null 2>&1
+slow_start 60000 pareto "$PARETO" --points 21 --chain 4 -j 2 --csv --out "$PC"
+sleep 2
+kill -INT "$pid"
+finish
+msg=$(python3 - "$TMP/out" "$PC" <<'EOF'
+import csv, os, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+e, nodesign, named = [], 0, 0
+for r in rows:
+    if r["status"] in ("not run", "interrupted"):
+        nodesign += 1
+        if r["spec"]: e.append("point %s (%s) names %s" % (r["index"], r["status"], r["spec"]))
+    elif not r["spec"] or not os.path.exists(r["spec"]):
+        e.append("point %s: spec %r" % (r["index"], r["spec"]))
+    else:
+        named += 1
+        if "of 21" not in open(r["spec"]).readline(): e.append("point %s: %s" % (r["index"], r["spec"]))
+files = sum(1 for f in os.listdir(sys.argv[2]) if f.startswith("point-") and f.endswith(".yaml"))
+if len(rows) != 21 or nodesign == 0: e.append("%d rows, %d without a design" % (len(rows), nodesign))
+if files != named: e.append("%d point specs in DIR, %d named" % (files, named))
+print("; ".join(e[:3]) if e else "ok %d without a design" % nodesign)
+EOF
+)
+[ "$rc" = 130 ] && [[ $msg == ok* ]]
+check "pareto --csv --out, SIGINT: no spec named for a point without a design, every named spec this run's" $? \
+    "$rc, $msg" "130, ok"
+
 # ---- batch -j 2: interrupt, resume ----------------------------------------
 TUNE=("$SRC/problems/kaman1968/tune-case04.yaml" "$SRC/problems/kaman1968/tune-case08.yaml"
     "$SRC/problems/kaman1968/tune-case12.yaml" "$SRC/problems/kaman1968/tune-case27-band.yaml"

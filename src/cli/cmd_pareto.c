@@ -532,6 +532,10 @@ int cmd_pareto(int argc, char **argv)
             goto done;
         }
         for (size_t i = 0; i < np; i++) {
+            /* a point with no design has no spec (none written, an earlier
+             * run's removed): no path in any report, as the JSON's null */
+            const iso_pareto_point *pt = iso_pareto_point_at(pa, i);
+            if (!pt->ran || pt->outcome == ISO_OPT_INTERRUPTED) continue;
             if (!(paths[i] = malloc(PATH_MAX))) {
                 fprintf(stderr, "isotune pareto: out of memory\n");
                 rc = EXIT_OUTPUT;
