@@ -232,6 +232,80 @@ static int survey(const char *root)
     return 0;
 }
 
+/* The bundled robust problem (tune-case01-robust.yaml: the bar weight and a
+ * worst-case static deflection term; static deflection, E(1/rev), E(N/rev),
+ * a weighted E(2N/rev), the modes, travel and the instability margin over
+ * five conditions) as written, and the same problem at one condition:
+ * every item's `over:` (and `aggregate:`) set to that condition alone
+ * (`over: [name]`), or, for the nominal, removed with the conditions
+ * themselves. NULL if the text is not the expected one. */
+static char *one_condition_text(const char *s, const char *name)
+{
+    char *r = malloc(strlen(s) + 64 * 16 + 1), *w = r;
+    int in_conds = 0;
+    for (const char *p = s; *p;) {
+        const char *e = strchr(p, '\n');
+        size_t n = e ? (size_t)(e - p) : strlen(p);
+        if (!strncmp(p, "  conditions:", 13)) {
+            in_conds = 1;
+        } else if (in_conds && !strncmp(p, "    - {name:", 12)) {
+            /* the conditions' list: kept unless the nominal alone */
+        } else {
+            in_conds = 0;
+        }
+        const char *ov = NULL;
+        for (const char *q = p; q + 7 <= p + n && !ov; q++)
+            if (!strncmp(q, ", over:", 7)) ov = q;
+        if (in_conds && !name) {
+            /* dropped */
+        } else if (ov) {
+            memcpy(w, p, (size_t)(ov - p));
+            w += ov - p;
+            if (name) w += sprintf(w, ", over: [%s]", name);
+            *w++ = '}';
+            *w++ = '\n';
+        } else {
+            memcpy(w, p, n);
+            w += n;
+            *w++ = '\n';
+        }
+        p += n + (e != NULL);
+    }
+    *w = 0;
+    return r;
+}
+
+static void robust_example(const char *root)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/problems/kaman1968/tune-case01-robust.yaml", root);
+    char *t = tu_read_file(path);
+    if (!t) return;
+    static const char *names[5] = {"nominal", "rpm95", "fuel", "aft_cg", "payload"};
+    figures five, alone[5];
+    int rc = bench(t, "case01-robust (5 conditions)", &five);
+    double max_ms = 0;
+    size_t imax = 0;
+    for (int k = 0; k < 5 && !rc; k++) {
+        char *tk = one_condition_text(t, k ? names[k] : NULL), label[64];
+        snprintf(label, sizeof label, "case01-robust (%s alone)", names[k]);
+        rc |= bench(tk, label, &alone[k]);
+        free(tk);
+        if (alone[k].opt_ms > max_ms) {
+            max_ms = alone[k].opt_ms;
+            imax = (size_t)k;
+        }
+    }
+    if (!rc) {
+        printf("bundled robust problem, 5 conditions / the same problem at its nominal condition: iso_optimize %.2fx "
+               "(target <= 5x), per evaluation %.2fx, evaluations %zu / %zu; / the costliest one-condition "
+               "tuning (%s alone): %.2fx\n",
+               five.opt_ms / alone[0].opt_ms, five.eval_ms / alone[0].eval_ms, five.evals, alone[0].evals,
+               names[imax], five.opt_ms / max_ms);
+    }
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     char path[4096];
@@ -289,6 +363,7 @@ int main(int argc, char **argv)
     if (!rc)
         printf("compound problem, 5 conditions / 1 condition: iso_optimize %.2fx, per evaluation %.2fx\n",
                k5.opt_ms / k1.opt_ms, k5.eval_ms / k1.eval_ms);
+    if (!rc) robust_example(root);
     if (!rc) rc = survey(root);
     free(t);
     free(rt);

@@ -1219,8 +1219,8 @@ for args in "--input square --duration 0.6 --load-g 3" "--input sin2 --duration 
     check "transient $args: exit 1 with a message" $? "$rc ($err)" 1
 done
 run transient "$SRC/problems/iris/bo105-bench.yaml" --input sin2 --duration 0.6 --load-g 3
-[ "$rc" = 1 ] && [[ $err == *"bench rig"*"aircraft spec"* ]]
-check "transient on a bench spec: exit 1, says it needs an aircraft" $? "$rc ($err)" "1, bench rig ... aircraft spec"
+[ "$rc" = 2 ] && [[ $err == *"bench rig"*"aircraft spec"* ]]
+check "transient on a bench spec: exit 2 (input: the spec is not an aircraft), says it needs an aircraft" $? "$rc ($err)" "2, bench rig ... aircraft spec"
 run transient "$SRC/tests/data/cli/mechanism_bar.yaml" --input sin2 --duration 0.6 --load-g 3 --dofs all
 [ "$rc" = 3 ]
 check "transient on a model with a mechanism: exit 3" $? "$rc ($err)" 3
@@ -1343,9 +1343,16 @@ for args in "" "--eta 0,-1" "--eta a" "--eta 0 --c 1" "--eta 0 --from 5" "--eta 
     [ "$rc" = 1 ] && [ -n "$err" ]
     check "damping $args: exit 1 with a message" $? "$rc ($err)" 1
 done
+# A bench rig given to a command that needs an aircraft is an input error
+# (2, final in a batch), not a bad command line (1, which a batch retries).
 run damping "$SRC/problems/iris/bo105-bench.yaml" --eta 0
-[ "$rc" = 1 ] && [[ $err == *"bench rig"* ]]
-check "damping on a bench spec: exit 1" $? "$rc ($err)" 1
+[ "$rc" = 2 ] && [[ $err == *"bench rig"* ]]
+check "damping on a bench spec: exit 2" $? "$rc ($err)" 2
+for cmd in modes sweep resonance; do
+    run $cmd "$SRC/problems/iris/bo105-bench.yaml"
+    [ "$rc" = 2 ] && [[ $err == *"is a bench rig"* ]]
+    check "$cmd on a bench spec: exit 2, says it is a bench rig" $? "$rc ($err)" 2
+done
 # The figure is E at N/rev (or --at F), named so: case 11 with its bars
 # tuned to 15 Hz (N/rev 20.65 Hz) has its notch at 15 Hz, not at N/rev. The
 # column read "E at notch" and gave E at N/rev (2.2063 at eta 0.01); now it

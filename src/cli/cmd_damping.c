@@ -87,7 +87,7 @@ int cmd_damping(int argc, char **argv)
         fprintf(stderr, "isotune damping: %s is a bench rig; the damping trade needs an aircraft "
                         "spec (use transmissibility for one unit)\n", path);
         iso_spec_destroy(spec);
-        return EXIT_USAGE;
+        return EXIT_INPUT;
     }
     iso_model_destroy(model);
     double at_hz = 0;

@@ -21,7 +21,7 @@ int cmd_modes(int argc, char **argv)
     if (iso_spec_bench(spec)) {
         fprintf(stderr, "isotune modes: %s is a bench rig; use solve or transmissibility\n", path);
         iso_spec_destroy(spec);
-        return EXIT_USAGE;
+        return EXIT_INPUT;
     }
     iso_solution sol;
     char msg[1024];

@@ -95,7 +95,7 @@ int cmd_resonance(int argc, char **argv)
     memset(&res, 0, sizeof res);
     if (iso_spec_bench(spec)) {
         fprintf(stderr, "isotune resonance: %s is a bench rig; the ground-resonance check needs an aircraft\n", path);
-        rc = EXIT_USAGE;
+        rc = EXIT_INPUT;
         goto done;
     }
     const iso_case *c = iso_spec_case(spec);

@@ -404,7 +404,7 @@ int cmd_sweep(int argc, char **argv)
     if (!model) {
         fprintf(stderr, "isotune sweep: %s is a bench rig; use transmissibility\n", path);
         iso_spec_destroy(spec);
-        return EXIT_USAGE;
+        return EXIT_INPUT;
     }
     iso_status st;
     char msg[1024];

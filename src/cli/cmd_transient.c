@@ -129,7 +129,7 @@ int cmd_transient(int argc, char **argv)
         fprintf(stderr, "isotune transient: %s is a bench rig; a transient needs an aircraft spec "
                         "(two bodies and their isolators)\n", path);
         iso_spec_destroy(spec);
-        return EXIT_USAGE;
+        return EXIT_INPUT;
     }
     const iso_spec_transient *st_spec = iso_spec_transient_section(spec);
     iso_transient_settings s;
