@@ -1,5 +1,8 @@
 /* Benchmark: a robust tuning over 5 conditions against the same tuning over
- * one (issue 9 target: <= 5x). The problem is tune-case01.yaml (SLSQP, the
+ * one (issue 9 target: <= 5x). First the bundled robust problem,
+ * tune-case01-robust.yaml, against the same problem at its nominal
+ * condition alone and at each of the others (one_condition_text): the
+ * target figure. Then tune-case01.yaml (SLSQP, the
  * 1968 criteria: 23 constraints over 5 harmonics and the modes); the robust
  * variant takes every constraint over five conditions, each its own model:
  * the nominal, 95 % rpm, the lower body 15 % lighter, its cg 0.3 ft aft, and
@@ -275,12 +278,15 @@ static char *one_condition_text(const char *s, const char *name)
     return r;
 }
 
-static void robust_example(const char *root)
+static int robust_example(const char *root)
 {
     char path[4096];
     snprintf(path, sizeof path, "%s/problems/kaman1968/tune-case01-robust.yaml", root);
     char *t = tu_read_file(path);
-    if (!t) return;
+    if (!t) {
+        fprintf(stderr, "bench_robust: cannot read %s\n", path);
+        return 1;
+    }
     static const char *names[5] = {"nominal", "rpm95", "fuel", "aft_cg", "payload"};
     figures five, alone[5];
     int rc = bench(t, "case01-robust (5 conditions)", &five);
@@ -304,6 +310,7 @@ static void robust_example(const char *root)
                names[imax], five.opt_ms / max_ms);
     }
     free(t);
+    return rc;
 }
 
 int main(int argc, char **argv)
@@ -324,10 +331,11 @@ int main(int argc, char **argv)
         return 1;
     }
     figures one, five, k1, k5, single[5];
-    int rc = bench(t, "tune-case01 (1 condition)", &one) | bench(rt, "tune-case01 (5 conditions)", &five);
+    int rc = robust_example(root);
+    rc |= bench(t, "tune-case01 (1 condition)", &one) | bench(rt, "tune-case01 (5 conditions)", &five);
     if (!rc)
-        printf("robust tuning over 5 conditions / 1 condition: iso_optimize %.2fx (target <= 5x), "
-               "per evaluation %.2fx\n", five.opt_ms / one.opt_ms, five.eval_ms / one.eval_ms);
+        printf("tune-case01's constraints alone, 5 conditions / its nominal (symmetric: SLSQP leaves Kx at its "
+               "start): iso_optimize %.2fx, per evaluation %.2fx\n", five.opt_ms / one.opt_ms, five.eval_ms / one.eval_ms);
     /* The same constraints under each condition alone: how much of the ratio
      * is the path (evaluations) that the conditions' own optima take, and how
      * much the evaluation (docs/robust.md). The cg-shifted conditions couple
@@ -363,7 +371,6 @@ int main(int argc, char **argv)
     if (!rc)
         printf("compound problem, 5 conditions / 1 condition: iso_optimize %.2fx, per evaluation %.2fx\n",
                k5.opt_ms / k1.opt_ms, k5.eval_ms / k1.eval_ms);
-    if (!rc) robust_example(root);
     if (!rc) rc = survey(root);
     free(t);
     free(rt);

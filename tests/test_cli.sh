@@ -273,8 +273,8 @@ usage_case "transmissibility: bad --load" transmissibility "$DUAL" --from 5 --to
 usage_case "transmissibility: no --points" transmissibility "$DUAL" --from 5 --to 40
 
 run modes "$DUAL"
-[ "$rc" = 1 ]
-check "modes on a bench spec: usage exit" $? "$rc" 1
+[ "$rc" = 2 ]
+check "modes on a bench spec: input exit (2)" $? "$rc" 2
 
 # ------------------------------------------------------------------------
 # optimize
