@@ -118,7 +118,28 @@ lib_src = files(
 if static_lapack
   lib_src += files('src/xerbla.c')
 endif
-libisotune = library('isotune', lib_src,
+# The command-line tool's sources (its executable is defined below).
+cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
+  'src/cli/cmd_modes.c', 'src/cli/cmd_sweep.c', 'src/cli/cmd_tr.c', 'src/cli/cmd_check.c',
+  'src/cli/cmd_optimize.c', 'src/cli/cmd_bench.c', 'src/cli/cmd_pareto.c', 'src/cli/pool.c',
+  'src/cli/signals.c',
+  'src/cli/mpi.c', 'src/cli/cmd_batch.c', 'src/cli/cmd_collect.c')
+cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
+cli_src += files('src/cli/plot.c', 'src/cli/cmd_plot.c') # figures (docs/plots.md)
+cli_src += files('src/cli/cmd_new.c')
+cli_src += files('src/cli/cmd_resonance.c')
+
+# The sources' hash (iso_build_id: the resume keys of batch and pareto).
+lib_headers = files('include/isotune.h', 'src/design.h', 'src/dtoa.h', 'src/dtoa_table.h', 'src/frf.h',
+  'src/internal.h', 'src/json_build.h', 'src/lapack.h', 'src/newac_table.h', 'src/optimize_internal.h',
+  'src/problem.h', 'src/quantity.h', 'src/report.h', 'src/spec_internal.h', 'src/spec_units.h',
+  'src/transient_internal.h', 'src/yamltree.h', 'src/cli/batch.h', 'src/cli/cli.h', 'src/cli/mpi.h',
+  'src/cli/plot.h', 'src/cli/pool.h', 'src/cli/signals.h')
+build_id_h = custom_target('build_id',
+  input : lib_src + lib_headers + cli_src,
+  output : 'build_id.h',
+  command : [find_program('python3'), files('scripts/build_id.py'), '@OUTPUT@', '@INPUT@'])
+libisotune = library('isotune', lib_src + [build_id_h],
   include_directories : inc,
   c_args : ['-fno-math-errno'],
   link_args : static_lapack ? ['-Wl,--exclude-libs,ALL'] : [],
@@ -134,15 +155,6 @@ pkg = import('pkgconfig')
 pkg.generate(libisotune, description : 'Helicopter rotor-isolation design and tuning',
   name : 'isotune')
 
-cli_src = files('src/cli/main.c', 'src/cli/util.c', 'src/cli/cmd_solve.c',
-  'src/cli/cmd_modes.c', 'src/cli/cmd_sweep.c', 'src/cli/cmd_tr.c', 'src/cli/cmd_check.c',
-  'src/cli/cmd_optimize.c', 'src/cli/cmd_bench.c', 'src/cli/cmd_pareto.c', 'src/cli/pool.c',
-  'src/cli/signals.c',
-  'src/cli/mpi.c', 'src/cli/cmd_batch.c', 'src/cli/cmd_collect.c')
-cli_src += files('src/cli/cmd_transient.c', 'src/cli/cmd_damping.c')
-cli_src += files('src/cli/plot.c', 'src/cli/cmd_plot.c') # figures (docs/plots.md)
-cli_src += files('src/cli/cmd_new.c')
-cli_src += files('src/cli/cmd_resonance.c')
 # MPI only for the command (batch, pareto), never for the library; and only
 # its headers: src/cli/mpi.c loads libmpi (dlopen) when a launcher started the
 # process, so the other commands do not pay its dynamic linking (~5 ms).

@@ -84,6 +84,11 @@ const char *iso_status_string(iso_status status);
 
 /** Library version, e.g. "0.1.0". */
 const char *iso_version(void);
+/** The version and a hash of the sources it was built from ("0.1.0+"
+ *  16 hex digits; static storage): equal for two builds of the same
+ *  sources, different when the code differs. The resume keys of `batch`
+ *  and `pareto --out` take it. */
+const char *iso_build_id(void);
 
 /** The handles, one per concept, in the order of the data flow; each
  *  section below has its create/destroy pair (destroy accepts NULL) and a

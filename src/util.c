@@ -1,5 +1,6 @@
 /* Status text, formatting and small geometry helpers. */
 #include "internal.h"
+#include "build_id.h" /* generated: scripts/build_id.py */
 
 #include <math.h>
 #include <stdio.h>
@@ -25,6 +26,8 @@ const char *iso_status_string(iso_status status)
 }
 
 const char *iso_version(void) { return ISOTUNE_VERSION_STRING; }
+
+const char *iso_build_id(void) { return ISOTUNE_VERSION_STRING "+" ISOTUNE_BUILD_ID; }
 
 const char *iso_direction_name(int d)
 {

@@ -1679,5 +1679,15 @@ print("; ".join(f))' "$TMP/out")
     check "pareto --json: travel_exceeds per point, n_front_travel_exceeds" $? "\"$msg\" rc $rc" "no complaint, 12"
 fi
 
+# The resume keys' source hash (scripts/build_id.py) takes every header:
+# meson.build's lib_headers lists each src/*.h and src/cli/*.h.
+missing=""
+for h in "$SRC"/src/*.h "$SRC"/src/cli/*.h; do
+    rel=${h#"$SRC"/}
+    grep -q "'$rel'" "$SRC/meson.build" || missing+=" $rel"
+done
+[ -z "$missing" ]
+check "meson.build: the build id hashes every header" $? "missing:$missing" "none missing"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

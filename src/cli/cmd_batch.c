@@ -710,7 +710,7 @@ static int run_case(size_t t, void *user)
         snprintf(rec, sizeof rec,
                  "isotune-batch 1\nhash %016llx\ntask %s\nversion %s\nstatus %s\nexit_code %d\nspec %s\npath %s\n"
                  "ran_on %s rank %d pid %ld\n%s%s%s",
-                 (unsigned long long)h, B->task, iso_version(), batch_status_name(rc), rc, c->spec, c->id, host,
+                 (unsigned long long)h, B->task, iso_build_id(), batch_status_name(rc), rc, c->spec, c->id, host,
                  cli_mpi_rank(), (long)B->pid, why[0] ? "message " : "", why, why[0] ? "\n" : "");
         /* One fsync per case, the report's (before its rename: a report
          * is never partial). The record is renamed without one: lost or

@@ -28,7 +28,7 @@ uint64_t batch_fnv1a(uint64_t h, const void *p, size_t n)
 
 int batch_spec_hash(const char *spec, const char *task, uint64_t *out)
 {
-    return batch_spec_hash_version(spec, task, iso_version(), out);
+    return batch_spec_hash_version(spec, task, iso_build_id(), out);
 }
 
 void batch_spec_id(const char *spec, char *buf, size_t n)
