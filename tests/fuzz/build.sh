@@ -21,11 +21,13 @@ if [ ${#need[@]} -gt 0 ]; then
 fi
 
 mkdir -p "$out"
+# util.c's build id (meson.build makes it the same way)
+python3 scripts/build_id.py "$out/build_id.h" src/*.c src/*.h src/cli/*.c src/cli/*.h include/isotune.h
 # The library sources: every src/*.c (the lib_src list of meson.build).
 srcs=$(ls src/*.c)
 flags=(-std=c11 -D_POSIX_C_SOURCE=200809L -O1 -g -fno-omit-frame-pointer
        -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-       -Iinclude -Isrc $(pkg-config --cflags yaml-0.1 json-c nlopt)
+       -Iinclude -Isrc -I"$out" $(pkg-config --cflags yaml-0.1 json-c nlopt)
        $(pkg-config --cflags ipopt 2>/dev/null || true))
 libs=($(pkg-config --libs yaml-0.1 json-c nlopt) -llapack -lblas -lm -ldl -lpthread)
 # shellcheck disable=SC2086
