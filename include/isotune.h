@@ -958,6 +958,12 @@ typedef struct {
      *  unknown (the least-norm share is taken whatever the free load); 0
      *  calls any component along a free motion unknown. */
     double travel_free_load_tol;
+    /** `isotune transient --dofs z,pitch` compares the plane and the full
+     *  model's quasi-static deflections under the held 1 g and warns when
+     *  they differ (or a member the plane leaves out deflects) by more than
+     *  this fraction of the largest kept deflection. Dimensionless, [0, 1];
+     *  default 0.01. The analysis itself does not read it. */
+    double plane_check_tol;
 } iso_transient_settings;
 
 void iso_transient_settings_default(iso_transient_settings *s);

@@ -42,6 +42,7 @@ void iso_transient_settings_default(iso_transient_settings *s)
     s->peak_window = 0;
     s->travel_free_eig_tol = 1e-10;
     s->travel_free_load_tol = 1e-8;
+    s->plane_check_tol = 0.01;
 }
 
 iso_status iso_transient_settings_validate(const iso_transient_settings *s, char *msg, size_t ms)
@@ -86,6 +87,7 @@ iso_status iso_transient_settings_validate(const iso_transient_settings *s, char
         {"peak_window", s->peak_window, 0, 1, 0},
         {"travel_free_eig_tol", s->travel_free_eig_tol, 0, 1 - 1e-16, 1},
         {"travel_free_load_tol", s->travel_free_load_tol, 0, 1, 0},
+        {"plane_check_tol", s->plane_check_tol, 0, 1, 0},
     };
     for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
         int ok = isfinite(f[i].v) || (f[i].hi == INFINITY && f[i].v == INFINITY);

@@ -42,10 +42,9 @@ const cli_command cli_transient_cmd = {
  * (a lateral cg offset, an uneven lateral layout, inclined isolators) its
  * figures are not the aircraft's, and nothing in them shows it. Compare
  * the two models' quasi-static deflections under the held load (a ramp's
- * steady figure): more than TRANSIENT_PLANE_TOL of the largest apart at an
+ * steady figure): more than plane_check_tol (a setting) of the largest apart at an
  * isolator, say so. A full model that cannot run (mechanisms that only
  * the plane model is free of) gives no comparison. */
-#define TRANSIENT_PLANE_TOL 0.01
 static void plane_check(const iso_model *model, const iso_case *c, const iso_transient_settings *s0)
 {
     iso_transient_settings q = *s0;
@@ -90,7 +89,7 @@ static void plane_check(const iso_model *model, const iso_case *c, const iso_tra
                 dworst = fabs(ra.steady_deflection_m[i]);
                 di = i;
             }
-        if (ref > 0 && worst <= TRANSIENT_PLANE_TOL * ref && dworst > TRANSIENT_PLANE_TOL * ref)
+        if (ref > 0 && worst <= s0->plane_check_tol * ref && dworst > s0->plane_check_tol * ref)
             fprintf(stderr,
                     "isotune transient: warning: %s, which the z,pitch (1968 plane) model leaves out (its figures "
                     "are 0), deflects %+.6g m under the held 1 g on all DOF, %.1f %% of the largest deflection "
@@ -98,7 +97,7 @@ static void plane_check(const iso_model *model, const iso_case *c, const iso_tra
                     "vertical load (inclined isolators, an uneven layout); --dofs all includes them "
                     "(docs/transient.md)\n",
                     iso_model_element(model, di)->name, ra.steady_deflection_m[di], 100 * dworst / ref);
-        if (ref > 0 && worst > TRANSIENT_PLANE_TOL * ref) {
+        if (ref > 0 && worst > s0->plane_check_tol * ref) {
             const iso_element *el = iso_model_element(model, wi);
             fprintf(stderr,
                     "isotune transient: warning: the z,pitch (1968 plane) model is %.1f %% of the largest "
