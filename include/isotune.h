@@ -2400,7 +2400,8 @@ iso_status iso_report_damping_text(FILE *out, const iso_spec *spec, const iso_ca
 iso_status iso_report_optimize_header(FILE *out, iso_problem *p, const iso_opt_result *r);
 
 /* ------------------------------------------------------------------------ */
-/* Ground resonance: the damped Coleman eigenproblem (docs/resonance.md)    */
+/* Ground resonance: the damped Coleman eigenproblem (N >= 3) or Floquet's  */
+/* monodromy of individual blades (N = 2) (docs/resonance.md)               */
 /* ------------------------------------------------------------------------ */
 
 typedef struct iso_resonance iso_resonance; /**< ground-resonance analyser */
@@ -2417,7 +2418,7 @@ typedef struct {
  *  model. Blades per blade: first moment S = blade_mass cg_from_hinge,
  *  inertia I about the lag hinge, lag spring and damper at the hinge. */
 typedef struct {
-    int blades;            /**< N_b >= 3 */
+    int blades;            /**< N_b >= 2 (2: Floquet; 1 is refused) */
     double blade_mass;     /**< m_b, kg, > 0 */
     double hinge_offset;   /**< e, m, >= 0 */
     double cg_from_hinge;  /**< b, m, > 0 */
@@ -2427,6 +2428,16 @@ typedef struct {
     size_t n_gear;         /**< 0: free-free (in flight) */
     const iso_gear *gear;  /**< copied by iso_resonance_setup */
 } iso_resonance_def;
+
+/** How the rotor enters: the cyclic (Coleman) coordinates, constant
+ *  coefficients, N >= 3; or N individual blades in the rotating frame,
+ *  periodic coefficients, solved by Floquet's monodromy over one revolution
+ *  (any N >= 2). AUTO: Coleman for N >= 3, Floquet for N = 2. */
+typedef enum {
+    ISO_RESONANCE_AUTO = 0,
+    ISO_RESONANCE_COLEMAN = 1,
+    ISO_RESONANCE_FLOQUET = 2
+} iso_resonance_method;
 
 typedef struct {
     /** Rotor speeds of the sweep, as fractions of the operating speed:
@@ -2450,6 +2461,13 @@ typedef struct {
      *  and its lag coordinates hold at least lag_share of its kinetic norm;
      *  default 0.2. None: lag_zeta is NaN. */
     double lag_share;
+    /** iso_resonance_method; default AUTO */
+    int method;
+    /** Floquet: fixed steps per revolution of the monodromy matrix's
+     *  integrator (4th-order Magnus at the 2 Gauss-Legendre nodes, each step a
+     *  matrix exponential: exact for constant coefficients); 16 to 1e6,
+     *  default 128 */
+    size_t floquet_steps;
 } iso_resonance_settings;
 
 void iso_resonance_settings_default(iso_resonance_settings *s);
@@ -2466,7 +2484,9 @@ const char *iso_resonance_message(const iso_resonance *r);
  * M, C, K of the model plus the gear's ground springs and dampers on the
  * lower body, the hub's in-plane rows, and the rotor def. Allocates once;
  * iso_resonance_eigen and iso_resonance_sweep then allocate nothing per
- * speed. Errors: ISO_ERR_INVALID (arguments, N_b < 3, blade out of range,
+ * speed. N_b >= 3: the cyclic (Coleman) system; N_b = 2 (or the setting
+ * method FLOQUET): N_b individual blades, Floquet. Errors: ISO_ERR_INVALID
+ * (arguments, N_b < 2, N_b < 3 with method COLEMAN, blade out of range,
  * settings), ISO_ERR_SINGULAR (the coupled mass matrix is not positive
  * definite: the blades' N m_b must be in the upper body), ISO_ERR_NOMEM.
  */
@@ -2482,17 +2502,23 @@ iso_status iso_resonance_setup_system(iso_resonance *r, size_t n, const double *
                                       const double *C, const double *K, const double *Gh,
                                       const iso_resonance_def *def,
                                       const iso_resonance_settings *s);
-/** The size of the coupled system, n + 2 (0 before a setup). */
+/** The size of the coupled system: n + 2 (Coleman), n + N_b (Floquet); 0
+ *  before a setup. The eigenvalue count is twice that. */
 size_t iso_resonance_size(const iso_resonance *r);
+/** 1 when the setup chose Floquet (individual blades), 0 for Coleman. */
+int iso_resonance_is_floquet(const iso_resonance *r);
 
 /** One rotor speed's eigen-summary. */
 typedef struct {
     double omega;          /**< rotor speed, rad/s */
     double max_re;         /**< max Re lambda over the non-rigid modes, 1/s */
-    double max_re_im;      /**< |Im lambda| of that mode, rad/s */
+    double max_re_im;      /**< |Im lambda| of that mode, rad/s (Floquet:
+                                the principal value, in [0, Omega/2], rotating
+                                frame, defined only modulo Omega) */
     int unstable;          /**< some mode has Re lambda > growth_tol |lambda| */
     double lag_zeta;       /**< least damping ratio -Re/|lambda| of the
-                                regressing-lag modes (NaN if none) */
+                                regressing-lag modes (NaN if none; always NaN
+                                for Floquet, see docs/resonance.md) */
     double lag_freq;       /**< Im lambda of that mode, rad/s */
     double lag_share;      /**< its lag share */
     size_t n_rigid;        /**< eigenvalues left out as rigid */
@@ -2503,24 +2529,31 @@ typedef struct {
 
 /** One mode at a rotor speed (fixed frame): one entry per conjugate pair
  *  (the eigenvalue of positive imaginary part) and one per real root; the
- *  rigid-body eigenvalues (zero_tol) are left out. */
+ *  rigid-body eigenvalues (zero_tol) are left out. Floquet: one entry per
+ *  Floquet exponent lambda = ln(mu) / T of Im lambda >= 0 (principal
+ *  logarithm: Im lambda in [0, Omega/2], rotating frame, defined modulo
+ *  Omega), zeta and lag_share NaN. */
 typedef struct {
     double freq;      /**< Im lambda, rad/s, >= 0 (0: a real root) */
     double re;        /**< Re lambda, 1/s (> 0: growing) */
-    double zeta;      /**< damping ratio -Re lambda / |lambda| */
-    double lag_share; /**< the cyclic lag coordinates' share of its kinetic norm */
+    double zeta;      /**< damping ratio -Re lambda / |lambda| (Floquet: NaN) */
+    double lag_share; /**< the cyclic lag coordinates' share of its kinetic norm (Floquet: NaN) */
 } iso_resonance_mode;
 
 /**
  * Eigenvalues at rotor speed omega (rad/s, > 0): lambda_re, lambda_im (each
- * 2 (n + 2), may be NULL) and the summary pt (may be NULL). LAPACK dgeev on
- * the first-order form. Errors: ISO_ERR_INVALID, ISO_ERR_LAPACK.
+ * 2 iso_resonance_size(r), may be NULL) and the summary pt (may be NULL).
+ * LAPACK dgeev's steps on the first-order form (Coleman), or on the
+ * monodromy matrix, whose eigenvalues mu give the Floquet exponents
+ * lambda = ln(mu) / T, T = 2 pi / omega, Im lambda the principal value in
+ * (-omega/2, omega/2]. Errors: ISO_ERR_INVALID, ISO_ERR_LAPACK,
+ * ISO_ERR_SINGULAR (Floquet: the mass matrix at some azimuth).
  */
 iso_status iso_resonance_eigen(iso_resonance *r, double omega, double *lambda_re,
                                double *lambda_im, iso_resonance_point *pt);
 /**
- * The same, with every mode at omega into modes (cap >= 2 (n + 2), the
- * eigenvalue count; else ISO_ERR_INVALID), ascending by frequency (then by
+ * The same, with every mode at omega into modes (cap >= 2
+ * iso_resonance_size(r), the eigenvalue count; else ISO_ERR_INVALID), ascending by frequency (then by
  * Re lambda), their number in *n_modes (may be NULL) and in pt->n_modes.
  * Allocates nothing.
  */
@@ -2551,8 +2584,14 @@ typedef struct {
     int unstable_in_operating;        /**< a range meets the operating range,
                                            or an operating speed is unstable */
     /** The least regressing-lag damping ratio over the operating range and
-     *  where (rad/s), with its mode's frequency (rad/s); NaN if none. */
+     *  where (rad/s), with its mode's frequency (rad/s); NaN if none (always
+     *  for Floquet). */
     double operating_lag_zeta, operating_lag_zeta_omega, operating_lag_freq;
+    /** The largest max Re lambda over the operating range (1/s: minus the
+     *  least decay rate) and where (rad/s): both methods */
+    double operating_max_re, operating_max_re_omega;
+    int floquet;                      /**< 1: Floquet (individual blades) */
+    size_t floquet_steps;             /**< the setting used (Floquet) */
     /** The nearest unstable range's distance from the operating range,
      *  rad/s (0 when they meet; INFINITY when there is none), and that
      *  range's index (-1: none, or a range past the ISO_RESONANCE_MAX_RANGES

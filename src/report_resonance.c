@@ -25,6 +25,9 @@ iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_
     ADD(o, "isotune_version", STR(iso_version()));
     if (spec && iso_spec_name(spec)[0]) ADD(o, "name", STR(iso_spec_name(spec)));
     ADD(o, "analysis", STR(analysis_name(r)));
+    /* coleman: cyclic lag coordinates, fixed-frame eigenvalues; floquet:
+     * individual blades, exponents ln(mu)/T (Im defined modulo Omega) */
+    ADD(o, "method", STR(r->floquet ? "floquet" : "coleman"));
     json_object *set = OBJ();
     ADD(set, "from_fraction", NUM(s->from));
     ADD(set, "to_fraction", NUM(s->to));
@@ -35,6 +38,7 @@ iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_
     ADD(set, "lag_share", NUM(s->lag_share));
     ADD(set, "loss_factors", STR(s->eta_omega > 0 ? "viscous" : "left_out"));
     ADD(set, "eta_frequency_hz", s->eta_omega > 0 ? NUM(s->eta_omega / ISO_HZ) : NULL);
+    ADD(set, "floquet_steps_per_revolution", r->floquet ? INT64((int64_t)r->floquet_steps) : NULL);
     ADD(o, "settings", set);
     json_object *rot = OBJ();
     ADD(rot, "blades", INT64(d->blades));
@@ -72,6 +76,11 @@ iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_
     ADD(op, "least_lag_damping_ratio", NUM(r->operating_lag_zeta));
     ADD(op, "least_lag_damping_at_rad_per_s", NUM(r->operating_lag_zeta_omega));
     ADD(op, "lag_mode_frequency_hz", NUM(r->operating_lag_freq / ISO_HZ));
+    /* both methods: the largest Re lambda over the operating range (minus
+     * the least decay rate; Floquet's defensible figure in place of the
+     * regressing-lag damping ratio, which is null there) */
+    ADD(op, "max_real_per_s", NUM(r->operating_max_re));
+    ADD(op, "max_real_at_rad_per_s", NUM(r->operating_max_re_omega));
     ADD(op, "margin_rad_per_s", isfinite(r->margin_omega) ? NUM(r->margin_omega) : NULL);
     ADD(op, "margin_fraction", isfinite(r->margin_omega) ? NUM(r->margin_omega / W) : NULL);
     ADD(op, "nearest_range", r->margin_range >= 0 ? INT64(r->margin_range) : NULL);
@@ -83,20 +92,33 @@ iso_status iso_report_resonance_json(FILE *out, const iso_spec *spec, const iso_
         json_object *x = OBJ();
         ADD(x, "rotor_speed_rad_per_s", NUM(p->omega));
         ADD(x, "max_real_per_s", NUM(p->max_re));
-        ADD(x, "max_real_mode_hz", NUM(p->max_re_im / ISO_HZ));
-        ADD(x, "unstable", BOOL(p->unstable));
-        ADD(x, "lag_damping_ratio", NUM(p->lag_zeta));
-        ADD(x, "lag_mode_hz", NUM(p->lag_freq / ISO_HZ));
-        ADD(x, "lag_share", NUM(p->lag_share));
-        /* every mode at this speed (the Coleman diagram's), ascending */
+        if (r->floquet) {
+            /* the principal frequency, rotating frame, in [0, Omega/2]: not
+             * the fixed-frame frequency of the Coleman keys */
+            ADD(x, "max_real_floquet_frequency_hz", NUM(p->max_re_im / ISO_HZ));
+            ADD(x, "unstable", BOOL(p->unstable));
+        } else {
+            ADD(x, "max_real_mode_hz", NUM(p->max_re_im / ISO_HZ));
+            ADD(x, "unstable", BOOL(p->unstable));
+            ADD(x, "lag_damping_ratio", NUM(p->lag_zeta));
+            ADD(x, "lag_mode_hz", NUM(p->lag_freq / ISO_HZ));
+            ADD(x, "lag_share", NUM(p->lag_share));
+        }
+        /* every mode at this speed (the Coleman diagram's), ascending; Floquet:
+         * every exponent, its principal frequency and Re only */
         json_object *ms = ARR();
         for (size_t k = 0; r->modes && k < p->n_modes; k++) {
             const iso_resonance_mode *md = &r->modes[i * r->mode_stride + k];
             json_object *y = OBJ();
-            ADD(y, "frequency_hz", NUM(md->freq / ISO_HZ));
-            ADD(y, "damping_ratio", NUM(md->zeta));
-            ADD(y, "real_per_s", NUM(md->re));
-            ADD(y, "lag_share", NUM(md->lag_share));
+            if (r->floquet) {
+                ADD(y, "floquet_frequency_hz", NUM(md->freq / ISO_HZ));
+                ADD(y, "real_per_s", NUM(md->re));
+            } else {
+                ADD(y, "frequency_hz", NUM(md->freq / ISO_HZ));
+                ADD(y, "damping_ratio", NUM(md->zeta));
+                ADD(y, "real_per_s", NUM(md->re));
+                ADD(y, "lag_share", NUM(md->lag_share));
+            }
             PUSH(ms, y);
         }
         ADD(x, "modes", ms);
@@ -116,8 +138,9 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
     double mf = imp ? ISO_LBF * ISO_FT : 1;
     double W = r->operating_omega, rpm = ISO_RPM;
     if (spec && iso_spec_name(spec)[0]) fprintf(out, "%s\n", iso_spec_name(spec));
-    fprintf(out, "%s (Coleman, damped complex eigenvalues)\n",
-            r->ground ? "Ground resonance" : "Air resonance without aerodynamics (no landing gear: free-free)");
+    fprintf(out, "%s (%s)\n",
+            r->ground ? "Ground resonance" : "Air resonance without aerodynamics (no landing gear: free-free)",
+            r->floquet ? "Floquet: individual blades, monodromy over a revolution" : "Coleman, damped complex eigenvalues");
     fprintf(out, "  rotor: %d blades at %.6g rpm", d->blades, W / rpm);
     if (r->operating_hi > r->operating_lo)
         fprintf(out, " (operating %.6g to %.6g rpm)", r->operating_lo / rpm, r->operating_hi / rpm);
@@ -135,6 +158,10 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
     fprintf(out, "  sweep %.6g to %.6g rpm (%.3g to %.3g x operating), %zu points; unstable where "
                  "a mode has Re(lambda) > %.3g |lambda|\n",
             s->from * W / rpm, s->to * W / rpm, s->from, s->to, s->points, s->growth_tol);
+    if (r->floquet)
+        fprintf(out, "  Floquet exponents lambda = ln(mu)/T of the monodromy matrix (%zu steps per revolution); "
+                     "Im lambda is defined only modulo the rotor speed\n",
+                r->floquet_steps);
     fprintf(out, "\nUnstable rotor-speed ranges (edges to %.2g rpm):\n", s->edge_tol * W / rpm);
     if (!r->n_ranges) fprintf(out, "  none in the sweep\n");
     for (size_t k = 0; k < r->n_ranges; k++)
@@ -151,7 +178,13 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
                 r->margin_range + 1, r->range_lo[r->margin_range] / rpm, r->range_hi[r->margin_range] / rpm);
     else
         fprintf(out, "  UNSTABLE: an operating speed outside the listed ranges is unstable\n");
-    if (isfinite(r->operating_lag_zeta))
+    if (r->floquet) {
+        if (isfinite(r->operating_max_re))
+            fprintf(out, "  %s %.4g 1/s (max Re lambda %.4g 1/s) at %.6g rpm; no regressing-lag "
+                         "damping ratio (Floquet: the modes' frequencies are defined only modulo the rotor speed)\n",
+                    r->operating_max_re > 0 ? "largest growth rate" : "least decay rate", fabs(r->operating_max_re),
+                    r->operating_max_re, r->operating_max_re_omega / rpm);
+    } else if (isfinite(r->operating_lag_zeta))
         fprintf(out, "  least regressing-lag damping ratio %.4g at %.6g rpm (mode at %.4g Hz)\n",
                 r->operating_lag_zeta, r->operating_lag_zeta_omega / rpm, r->operating_lag_freq / ISO_HZ);
     else

@@ -27,9 +27,42 @@
  * of size 2 (n + 2) goes to LAPACK's nonsymmetric eigensolver, dgeev's steps
  * (right eigenvectors, for each mode's lag share). Eigenvalues with |lambda| <= zero_tol max |lambda| are
  * the rigid-body modes of a free-free aircraft (lambda = 0, twice each) and
- * are left out. */
+ * are left out.
+ *
+ * Floquet (N = 2, or any N >= 2 with the setting method FLOQUET): unknowns
+ * x = (q, zeta_1 .. zeta_N), each blade's own lag angle in the rotating
+ * frame, blade k at azimuth psi_k = Omega t + 2 pi k / N (k = 0 .. N-1),
+ * u_k = (cos psi_k, sin psi_k) and u'_k = (-sin psi_k, cos psi_k) its radial
+ * and lag (in-plane tangential) directions. Blade k's cg is at (e + b) u_k +
+ * b zeta_k u'_k from the hub (linear in zeta), so its in-plane reaction on
+ * the hub is -m_b times the acceleration of that point, and the one-blade
+ * Lagrangian's lag equation gains the hub acceleration along u'_k:
+ *
+ *   M q'' + C q' + K q
+ *     + S G_h^T sum_k (zeta_k'' u'_k - 2 Omega zeta_k' u_k - Omega^2 zeta_k u'_k) = 0
+ *   S u'_k^T G_h q'' + I zeta_k'' + C_zeta zeta_k'
+ *     + (K_zeta + e S Omega^2) zeta_k                                            = 0
+ *
+ * (the blades' m_b G_h q'' is in the upper body's mass, as for Coleman). The
+ * coefficients are periodic with T = 2 pi / Omega; the mass matrix
+ *
+ *   M_t(psi) = [ M                S G_h^T U'(psi) ]    U' = [u'_0 .. u'_N-1]
+ *              [ S U'^T G_h       I 1_N           ]
+ *
+ * is symmetric and factored at every node. The monodromy matrix Phi(T) of
+ * y' = A(t) y, y = (x, x'), is integrated from Phi(0) = 1 by the 4th-order
+ * Magnus method at the 2 Gauss-Legendre nodes of each of floquet_steps fixed
+ * steps per revolution (monodromy, below). The
+ * eigenvalues mu of Phi give the Floquet exponents lambda = ln(mu) / T:
+ * Re lambda = ln|mu| / T exactly; Im lambda = arg(mu) / T, the principal
+ * value in (-Omega/2, Omega/2] (rotating frame; any k Omega may be added).
+ * For N >= 3 the exponents are the Coleman eigenvalues (modulo i Omega)
+ * plus the N - 2 reactionless (collective, differential) lag modes of an
+ * isolated blade. For N = 1 the centrifugal force is an unbalanced rotating
+ * load and the hub is not at rest in equilibrium: refused. */
 #include "internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +89,12 @@ void dtrevc_(const char *side, const char *howmny, int *select, const int *n, co
              const int *mm, int *m, double *work, int *info);
 void dgebak_(const char *job, const char *side, const int *n, const int *ilo, const int *ihi,
              const double *scale, const int *m, double *v, const int *ldv, int *info);
+void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a, const int *lda,
+             const int *ipiv, double *b, const int *ldb, int *info);
+void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
+            const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
+            const int *ldc);
 
 struct iso_resonance {
     char msg[ISO_MSG_MAX];
@@ -71,6 +110,13 @@ struct iso_resonance {
     int lwork;
     int ready;
     size_t n_gear;
+    /* Floquet: m = n + N; Phi and the step's propagator (N2 x N2), the
+     * stage system (2 N2 x 2 N2) and its right sides (2 N2 x N2), the mass
+     * matrix at a stage (m x m), [K_t C_t] (m x 2m) */
+    int floq;
+    double *Phi, *Pst, *Tmp, *Lst, *Kst, *Mt, *Ft;
+    int *ipiv;
+    size_t ipcap;
 };
 
 void iso_resonance_settings_default(iso_resonance_settings *s)
@@ -85,6 +131,8 @@ void iso_resonance_settings_default(iso_resonance_settings *s)
     s->edge_tol = 1e-7;
     s->eta_omega = 0;
     s->lag_share = 0.2;
+    s->method = ISO_RESONANCE_AUTO;
+    s->floquet_steps = 128;
 }
 
 iso_status iso_resonance_settings_validate(const iso_resonance_settings *s, char *msg, size_t ms)
@@ -122,6 +170,15 @@ iso_status iso_resonance_settings_validate(const iso_resonance_settings *s, char
         iso_fmt(msg, ms, "setting points = %zu: expected 2 to 1000000", s->points);
         return ISO_ERR_INVALID;
     }
+    if (s->method != ISO_RESONANCE_AUTO && s->method != ISO_RESONANCE_COLEMAN && s->method != ISO_RESONANCE_FLOQUET) {
+        iso_fmt(msg, ms, "setting method = %d: expected AUTO (0), COLEMAN (1) or FLOQUET (2)", s->method);
+        return ISO_ERR_INVALID;
+    }
+    if (s->floquet_steps < 16 || s->floquet_steps > 1000000) {
+        iso_fmt(msg, ms, "setting floquet_steps = %zu: expected 16 to 1000000 (steps per revolution)",
+                s->floquet_steps);
+        return ISO_ERR_INVALID;
+    }
     return ISO_OK;
 }
 
@@ -131,6 +188,7 @@ void iso_resonance_destroy(iso_resonance *r)
 {
     if (!r) return;
     free(r->buf);
+    free(r->ipiv);
     free(r);
 }
 
@@ -138,12 +196,24 @@ const char *iso_resonance_message(const iso_resonance *r) { return r ? r->msg : 
 
 size_t iso_resonance_size(const iso_resonance *r) { return r && r->ready ? r->m : 0; }
 
-static iso_status def_check(iso_resonance *r, const iso_resonance_def *d)
+int iso_resonance_is_floquet(const iso_resonance *r) { return r && r->ready ? r->floq : 0; }
+
+static iso_status def_check(iso_resonance *r, const iso_resonance_def *d, int method)
 {
-    if (d->blades < 3) {
+    if (d->blades < 2 || d->blades > 1000) {
+        iso_fmt(r->msg, sizeof r->msg,
+                d->blades == 1
+                    ? "resonance: 1 blade: a one-bladed rotor's centrifugal force is an unbalanced rotating "
+                      "load, so the hub is not at rest in equilibrium and the analysis about rest does not hold "
+                      "(2 to 1000 blades)"
+                    : "resonance: %d blades: expected 2 to 1000",
+                d->blades);
+        return ISO_ERR_INVALID;
+    }
+    if (d->blades < 3 && method == ISO_RESONANCE_COLEMAN) {
         iso_fmt(r->msg, sizeof r->msg,
                 "resonance: %d blades: the cyclic lag coordinates (Coleman) need at least 3 "
-                "(a one- or two-bladed rotor is not isotropic)",
+                "(a two-bladed rotor is not isotropic: use the Floquet method)",
                 d->blades);
         return ISO_ERR_INVALID;
     }
@@ -190,10 +260,20 @@ static iso_status def_check(iso_resonance *r, const iso_resonance_def *d)
 /* Workspace for n structure DOF; 0 on success. */
 static iso_status workspace(iso_resonance *r, size_t n)
 {
-    size_t m = n + 2, N2 = 2 * m;
+    size_t m = n + (r->floq ? (size_t)r->def.blades : 2), N2 = 2 * m;
     /* dgehrd and dorghr: blocked with 64 N2; dtrevc: 3 N2 */
     size_t lwork = 64 * N2 + 64;
-    size_t need = 3 * n * n + 2 * n + m * m + 2 * m * m + 2 * N2 * N2 + 4 * N2 + lwork;
+    size_t fl = r->floq ? 3 * N2 * N2 + 5 * N2 * N2 + 2 * N2 * N2 + m * m + 2 * m * m : 0;
+    size_t need = 3 * n * n + 2 * n + m * m + 2 * m * m + 2 * N2 * N2 + 4 * N2 + lwork + fl;
+    if (r->floq && N2 > r->ipcap) {
+        int *ip = iso_realloc(r->ipiv, N2 * sizeof *ip);
+        if (!ip) {
+            iso_fmt(r->msg, sizeof r->msg, "out of memory");
+            return ISO_ERR_NOMEM;
+        }
+        r->ipiv = ip;
+        r->ipcap = N2;
+    }
     if (need > r->cap) {
         double *b = iso_realloc(r->buf, need * sizeof *b);
         if (!b) {
@@ -217,6 +297,16 @@ static iso_status workspace(iso_resonance *r, size_t n)
     r->wi = p, p += N2;
     r->tau = p, p += N2;
     r->scale = p, p += N2;
+    r->Phi = r->Pst = r->Tmp = r->Lst = r->Kst = r->Mt = r->Ft = NULL;
+    if (r->floq) {
+        r->Phi = p, p += N2 * N2;
+        r->Pst = p, p += N2 * N2;
+        r->Tmp = p, p += N2 * N2;
+        r->Lst = p, p += 5 * N2 * N2;
+        r->Kst = p, p += 2 * N2 * N2;
+        r->Mt = p, p += m * m;
+        r->Ft = p, p += 2 * m * m;
+    }
     r->work = p;
     r->lwork = (int)lwork;
     r->n = n;
@@ -225,9 +315,21 @@ static iso_status workspace(iso_resonance *r, size_t n)
     return ISO_OK;
 }
 
+static iso_status floq_mass(iso_resonance *r, double psi);
+
 /* The coupled mass matrix, factored (structure matrices and G_h in place). */
 static iso_status finish_setup(iso_resonance *r)
 {
+    if (r->floq) {
+        /* M_t(psi) at 64 azimuths over a revolution: positive definite (each
+         * stage factors it again and checks) */
+        for (int k = 0; k < 64; k++) {
+            iso_status st = floq_mass(r, 2 * ISO_PI * k / 64.0);
+            if (st != ISO_OK) return st;
+        }
+        r->ready = 1;
+        return ISO_OK;
+    }
     size_t n = r->n, m = r->m;
     const iso_resonance_def *d = &r->def;
     double h = 0.5 * d->blades, S = d->blade_mass * d->cg_from_hinge;
@@ -276,8 +378,9 @@ static iso_status begin(iso_resonance *r, const iso_resonance_def *def, const is
         iso_fmt(r->msg, sizeof r->msg, "resonance: %s", m);
         return ISO_ERR_INVALID;
     }
-    iso_status st = def_check(r, def);
+    iso_status st = def_check(r, def, s->method);
     if (st != ISO_OK) return st;
+    r->floq = s->method == ISO_RESONANCE_FLOQUET || (s->method == ISO_RESONANCE_AUTO && def->blades < 3);
     r->def = *def;
     r->n_gear = def->n_gear;
     r->def.gear = NULL; /* the gear is in K and C after setup */
@@ -429,6 +532,178 @@ static int eigen(iso_resonance *r)
     return info;
 }
 
+/* Floquet: the mass matrix M_t(psi) into r->Mt, Cholesky-factored. */
+static iso_status floq_mass(iso_resonance *r, double psi)
+{
+    size_t n = r->n, m = r->m, N = (size_t)r->def.blades;
+    const iso_resonance_def *d = &r->def;
+    double S = d->blade_mass * d->cg_from_hinge, *Mt = r->Mt;
+    const double *Gx = r->Gh, *Gy = r->Gh + n;
+    memset(Mt, 0, m * m * sizeof *Mt);
+    for (size_t c = 0; c < n; c++)
+        for (size_t i = 0; i < n; i++) Mt[i + m * c] = r->Ms[i + n * c];
+    for (size_t k = 0; k < N; k++) {
+        double pk = psi + 2 * ISO_PI * (double)k / (double)N, sk = sin(pk), ck = cos(pk);
+        size_t z = n + k;
+        /* S G_h^T u'_k, u'_k = (-sin, cos) */
+        for (size_t i = 0; i < n; i++) Mt[i + m * z] = Mt[z + m * i] = S * (-sk * Gx[i] + ck * Gy[i]);
+        Mt[z + m * z] = d->inertia;
+    }
+    int mi = (int)m, info = 0;
+    dpotrf_("L", &mi, Mt, &mi, &info);
+    if (info != 0) {
+        iso_fmt(r->msg, sizeof r->msg,
+                "resonance: the coupled mass matrix (structure and individual blades, Floquet) is not "
+                "positive definite at azimuth %.4g rad (dpotrf info %d): the upper body's mass must include "
+                "the blades' N m_b = %g kg",
+                psi, info, d->blades * d->blade_mass);
+        return info > 0 ? ISO_ERR_SINGULAR : ISO_ERR_LAPACK;
+    }
+    return ISO_OK;
+}
+
+/* Floquet: A(psi) of y' = A y at rotor speed W into A (N2 x N2). */
+static iso_status floq_A(iso_resonance *r, double psi, double W, double *A)
+{
+    iso_status st = floq_mass(r, psi);
+    if (st != ISO_OK) return st;
+    size_t n = r->n, m = r->m, N2 = r->N2, N = (size_t)r->def.blades;
+    const iso_resonance_def *d = &r->def;
+    double S = d->blade_mass * d->cg_from_hinge;
+    const double *Gx = r->Gh, *Gy = r->Gh + n;
+    /* Ft = [K_t C_t] (m x 2m) */
+    double *Kt = r->Ft, *Ct = r->Ft + m * m;
+    memset(r->Ft, 0, 2 * m * m * sizeof *r->Ft);
+    for (size_t c = 0; c < n; c++)
+        for (size_t i = 0; i < n; i++) {
+            Kt[i + m * c] = r->Ks[i + n * c];
+            Ct[i + m * c] = r->Cs[i + n * c];
+        }
+    for (size_t k = 0; k < N; k++) {
+        double pk = psi + 2 * ISO_PI * (double)k / (double)N, sk = sin(pk), ck = cos(pk);
+        size_t z = n + k;
+        for (size_t i = 0; i < n; i++) {
+            /* - W^2 S G_h^T u'_k and - 2 W S G_h^T u_k */
+            Kt[i + m * z] = -W * W * S * (-sk * Gx[i] + ck * Gy[i]);
+            Ct[i + m * z] = -2 * W * S * (ck * Gx[i] + sk * Gy[i]);
+        }
+        Kt[z + m * z] = d->lag_stiffness + d->hinge_offset * S * W * W;
+        Ct[z + m * z] = d->lag_damping;
+    }
+    int mi = (int)m, nrhs = (int)(2 * m), info = 0;
+    dpotrs_("L", &mi, &nrhs, r->Mt, &mi, r->Ft, &mi, &info);
+    if (info != 0) {
+        iso_fmt(r->msg, sizeof r->msg, "resonance: dpotrs info %d", info);
+        return ISO_ERR_LAPACK;
+    }
+    memset(A, 0, N2 * N2 * sizeof *A);
+    for (size_t i = 0; i < m; i++) A[i + N2 * (m + i)] = 1;
+    for (size_t c = 0; c < 2 * m; c++)
+        for (size_t i = 0; i < m; i++) A[m + i + N2 * c] = -r->Ft[i + m * c];
+    return ISO_OK;
+}
+
+/* C = A B (k x k, column-major). */
+static void mm(size_t k, const double *A, const double *B, double *C)
+{
+    int ki = (int)k;
+    double one = 1, zero = 0;
+    dgemm_("N", "N", &ki, &ki, &ki, &one, A, &ki, B, &ki, &zero, C, &ki);
+}
+
+/* P = exp(X) (k x k; X is destroyed) by scaling and squaring with the
+ * (6, 6) Pade approximant at ||X||_1 <= 1/2 (truncation below 1e-16);
+ * w holds 5 k x k scratch matrices. 0, or a dgetrf/dgetrs info. */
+static int expm(size_t k, double *X, double *P, double *w, int *ipiv)
+{
+    static const double c[7] = {1, 1.0 / 2, 5.0 / 44, 1.0 / 66, 1.0 / 792, 1.0 / 15840, 1.0 / 665280};
+    size_t kk = k * k;
+    double nrm = 0;
+    for (size_t j = 0; j < k; j++) {
+        double t = 0;
+        for (size_t i = 0; i < k; i++) t += fabs(X[i + k * j]);
+        nrm = fmax(nrm, t);
+    }
+    int sq = 0;
+    while (nrm > 0.5 && sq < 200) nrm *= 0.5, sq++;
+    double f = ldexp(1.0, -sq);
+    for (size_t i = 0; i < kk; i++) X[i] *= f;
+    double *X2 = w, *X4 = w + kk, *X6 = w + 2 * kk, *U = w + 3 * kk, *V = w + 4 * kk;
+    mm(k, X, X, X2);
+    mm(k, X2, X2, X4);
+    mm(k, X4, X2, X6);
+    for (size_t i = 0; i < kk; i++) {
+        V[i] = c[3] * X2[i] + c[5] * X4[i]; /* U = X (c1 + c3 X^2 + c5 X^4) */
+    }
+    for (size_t i = 0; i < k; i++) V[i + k * i] += c[1];
+    mm(k, X, V, U);
+    for (size_t i = 0; i < kk; i++) V[i] = c[2] * X2[i] + c[4] * X4[i] + c[6] * X6[i];
+    for (size_t i = 0; i < k; i++) V[i + k * i] += c[0];
+    /* P = (V - U)^-1 (V + U) */
+    for (size_t i = 0; i < kk; i++) {
+        P[i] = V[i] + U[i];
+        X2[i] = V[i] - U[i];
+    }
+    int ki = (int)k, info = 0;
+    dgetrf_(&ki, &ki, X2, &ki, ipiv, &info);
+    if (info) return info;
+    dgetrs_("N", &ki, &ki, X2, &ki, ipiv, P, &ki, &info);
+    if (info) return info;
+    for (int q = 0; q < sq; q++) {
+        mm(k, P, P, X4);
+        memcpy(P, X4, kk * sizeof *P);
+    }
+    return 0;
+}
+
+/* Floquet: the monodromy matrix Phi(T) at rotor speed W into r->Phi, by
+ * floquet_steps fixed steps of the 4th-order Magnus integrator at the
+ * 2-point Gauss-Legendre nodes: a step from t is y_1 = exp(Om) y_0,
+ *
+ *   Om = (h/2) (A_1 + A_2) + (sqrt(3)/12) h^2 (A_2 A_1 - A_1 A_2),
+ *   A_i = A(t + c_i h),  c = 1/2 -+ sqrt(3)/6,
+ *
+ * exact for constant coefficients, so a stiff structural mode (an isolator
+ * of 1000 rad/s against a revolution of 0.5 s) keeps its exact decay rate
+ * however long the step; the error comes from the coefficients' variation
+ * with azimuth only. */
+static iso_status monodromy(iso_resonance *r, double W)
+{
+    size_t N2 = r->N2, kk = N2 * N2, s = r->set.floquet_steps;
+    double T = 2 * ISO_PI / W, h = T / (double)s, r3 = sqrt(3.0) / 6;
+    const double c[2] = {0.5 - r3, 0.5 + r3};
+    double *Phi = r->Phi, *Tmp = r->Tmp, *P = r->Pst, *A1 = r->A, *A2 = r->VR, *Om = r->Kst;
+    double *C1 = r->Kst + kk, *w = r->Lst;
+    memset(Phi, 0, kk * sizeof *Phi);
+    for (size_t i = 0; i < N2; i++) Phi[i + N2 * i] = 1;
+    for (size_t j = 0; j < s; j++) {
+        iso_status e = floq_A(r, 2 * ISO_PI * ((double)j + c[0]) / (double)s, W, A1);
+        if (e == ISO_OK) e = floq_A(r, 2 * ISO_PI * ((double)j + c[1]) / (double)s, W, A2);
+        if (e != ISO_OK) return e;
+        mm(N2, A2, A1, Om);
+        mm(N2, A1, A2, C1);
+        double g = 0.5 * r3 * h * h; /* sqrt(3)/12 h^2 */
+        for (size_t i = 0; i < kk; i++) Om[i] = 0.5 * h * (A1[i] + A2[i]) + g * (Om[i] - C1[i]);
+        int info = expm(N2, Om, P, w, r->ipiv);
+        if (info != 0) {
+            iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: the step's matrix exponential failed "
+                    "(dgetrf/dgetrs info %d) at %g rad/s", info, W);
+            return info > 0 ? ISO_ERR_SINGULAR : ISO_ERR_LAPACK;
+        }
+        mm(N2, P, Phi, Tmp);
+        double *t = Phi;
+        Phi = Tmp;
+        Tmp = t;
+    }
+    if (Phi != r->Phi) memcpy(r->Phi, Phi, kk * sizeof *Phi);
+    for (size_t i = 0; i < kk; i++)
+        if (!isfinite(r->Phi[i])) {
+            iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: the monodromy matrix at %g rad/s is not finite", W);
+            return ISO_ERR_LAPACK;
+        }
+    return ISO_OK;
+}
+
 /* Modes a before b: ascending frequency, then Re lambda. */
 static int mode_before(const iso_resonance_mode *a, const iso_resonance_mode *b)
 {
@@ -447,6 +722,12 @@ static size_t fill_modes(const iso_resonance *r, double zero, iso_resonance_mode
         iso_resonance_mode *md = &modes[k++];
         md->freq = im;
         md->re = re;
+        if (r->floq) {
+            /* the principal frequency is defined modulo Omega: no damping
+             * ratio, and the blades' coordinates are not the cyclic ones */
+            md->zeta = md->lag_share = NAN;
+            continue;
+        }
         md->zeta = -re / mag;
         md->lag_share = lag_share(r, r->VR + N2 * j, im > 0 ? r->VR + N2 * (j + 1) : NULL);
     }
@@ -474,7 +755,7 @@ iso_status iso_resonance_modes(iso_resonance *r, double omega, iso_resonance_mod
     if (n_modes) *n_modes = 0;
     if (!r) return ISO_ERR_INVALID;
     if (!modes || (r->ready && cap < r->N2)) {
-        iso_fmt(r->msg, sizeof r->msg, "resonance: room for %zu modes, %zu needed (2 (n + 2))", modes ? cap : 0,
+        iso_fmt(r->msg, sizeof r->msg, "resonance: room for %zu modes, %zu needed (twice the coupled size)", modes ? cap : 0,
                 r->ready ? r->N2 : 0);
         return ISO_ERR_INVALID;
     }
@@ -483,6 +764,62 @@ iso_status iso_resonance_modes(iso_resonance *r, double omega, iso_resonance_mod
     iso_status st = eigen_at(r, omega, NULL, NULL, pt ? pt : &p, modes, &k);
     if (st == ISO_OK && n_modes) *n_modes = k;
     return st;
+}
+
+/* Floquet: the exponents at omega (ready, omega checked) and the summary:
+ * max Re lambda, unstable by the same growth_tol and zero_tol rules as
+ * Coleman on the principal exponents (|lambda| with |Im| <= Omega/2: the
+ * test is at least as strict), no regressing-lag damping ratio. zero_tol is
+ * relative to max(max |lambda|, Omega): the principal values have no
+ * structural frequencies to scale it. */
+static iso_status floquet_at(iso_resonance *r, double omega, double *lambda_re, double *lambda_im,
+                             iso_resonance_point *pt, iso_resonance_mode *modes, size_t *n_modes)
+{
+    size_t N2 = r->N2;
+    iso_status st = monodromy(r, omega);
+    if (st != ISO_OK) return st;
+    memcpy(r->A, r->Phi, N2 * N2 * sizeof *r->A);
+    int info;
+    if ((info = eigen(r)) != 0) {
+        iso_fmt(r->msg, sizeof r->msg, "resonance: the monodromy matrix's eigensolve failed at %g rad/s (%s)", omega,
+                info > 0 ? "dlahqr: the QR algorithm did not converge" : "LAPACK refused an argument");
+        return ISO_ERR_LAPACK;
+    }
+    double T = 2 * ISO_PI / omega;
+    for (size_t j = 0; j < N2; j++) {
+        double a = r->wr[j], b = r->wi[j], mu = fmax(hypot(a, b), DBL_MIN);
+        r->wr[j] = log(mu) / T;
+        /* principal argument; a real negative mu at +Omega/2 (atan2 of -0 is -pi) */
+        r->wi[j] = b == 0 ? (a < 0 ? ISO_PI / T : 0) : atan2(b, a) / T;
+        if (lambda_re) lambda_re[j] = r->wr[j];
+        if (lambda_im) lambda_im[j] = r->wi[j];
+    }
+    if (!pt) return ISO_OK;
+    double big = omega;
+    for (size_t j = 0; j < N2; j++) big = fmax(big, hypot(r->wr[j], r->wi[j]));
+    double zero = r->set.zero_tol * big;
+    memset(pt, 0, sizeof *pt);
+    pt->omega = omega;
+    pt->max_re = -INFINITY;
+    pt->lag_zeta = pt->lag_freq = pt->lag_share = NAN;
+    for (size_t j = 0; j < N2; j++) {
+        double re = r->wr[j], im = r->wi[j], mag = hypot(re, im);
+        if (mag <= zero) {
+            pt->n_rigid++;
+            continue;
+        }
+        if (re > pt->max_re) {
+            pt->max_re = re;
+            pt->max_re_im = fabs(im);
+        }
+        if (re > r->set.growth_tol * mag) pt->unstable = 1;
+    }
+    if (pt->max_re == -INFINITY) pt->max_re = NAN;
+    if (modes) {
+        pt->n_modes = fill_modes(r, zero, modes);
+        if (n_modes) *n_modes = pt->n_modes;
+    }
+    return ISO_OK;
 }
 
 static iso_status eigen_at(iso_resonance *r, double omega, double *lambda_re, double *lambda_im,
@@ -497,6 +834,7 @@ static iso_status eigen_at(iso_resonance *r, double omega, double *lambda_re, do
         iso_fmt(r->msg, sizeof r->msg, "resonance: rotor speed %g rad/s: expected a positive value", omega);
         return ISO_ERR_INVALID;
     }
+    if (r->floq) return floquet_at(r, omega, lambda_re, lambda_im, pt, modes, n_modes);
     size_t n = r->n, m = r->m, N2 = r->N2;
     const iso_resonance_def *d = &r->def;
     double h = 0.5 * d->blades, W2 = omega * omega, S = d->blade_mass * d->cg_from_hinge;
@@ -653,6 +991,9 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
     out->margin_range = -1;
     out->margin_omega = INFINITY;
     out->operating_lag_zeta = out->operating_lag_zeta_omega = out->operating_lag_freq = NAN;
+    out->operating_max_re = out->operating_max_re_omega = NAN;
+    out->floquet = r->floq;
+    out->floquet_steps = s->floquet_steps;
     double S = d->blade_mass * d->cg_from_hinge;
     out->lag_nu = sqrt((d->lag_stiffness + d->hinge_offset * S * W * W) / (d->inertia * W * W));
     out->eta_omega = s->eta_omega;
@@ -737,6 +1078,10 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
             if ((st = iso_resonance_eigen(r, w, NULL, NULL, &p)) != ISO_OK) return st;
         }
         if (p.unstable) out->unstable_in_operating = 1;
+        if (!isnan(p.max_re) && !(p.max_re <= out->operating_max_re)) {
+            out->operating_max_re = p.max_re;
+            out->operating_max_re_omega = p.omega;
+        }
         if (!isnan(p.lag_zeta) && !(p.lag_zeta >= out->operating_lag_zeta)) {
             out->operating_lag_zeta = p.lag_zeta;
             out->operating_lag_zeta_omega = p.omega;

@@ -1,8 +1,9 @@
 /* The ground-resonance inputs of a spec (docs/spec.md, "landing_gear" and
  * "rotor.blade"): the blade's lag spring and damper, read with the blade, and
  * the landing gear, a list of points on the lower body with ground springs
- * and dampers in x, y and z. The refusals that need both (at least 3 blades,
- * a blade and not only a lag frequency) come after the whole spec. */
+ * and dampers in x, y and z. The refusals that need both (at least 2 blades:
+ * 2 by Floquet, 3 or more by Coleman; a blade and not only a lag frequency)
+ * come after the whole spec. */
 #include "spec_internal.h"
 #include "spec_units.h"
 
@@ -110,11 +111,11 @@ void spec_resonance_check(spec_ctx *c, ynode *root)
                    "the ground-resonance analysis needs rotor.blade {mass, hinge_offset, "
                    "cg_from_hinge, inertia} (the blade's first moment and inertia)");
     }
-    if (c->sp->cas.blades < 3) {
+    if (c->sp->cas.blades < 2) {
         ynode *b = rot && rot->type == YN_MAP ? ymap_get(rot, "blades") : NULL;
         SPEC_FAILK(c, b ? b : bl, "rotor.blades",
-                   "the ground-resonance inputs (%s) need at least 3 blades (got %d): the cyclic "
-                   "lag coordinates hold for an isotropic rotor of 3 or more blades",
+                   "the ground-resonance inputs (%s) need at least 2 blades (got %d): a one-bladed rotor's "
+                   "centrifugal force is an unbalanced rotating load, so the hub is not at rest in equilibrium",
                    gear ? "landing_gear" : r->damper_given ? "rotor.blade.lag_damper" : "rotor.blade.lag_stiffness",
                    c->sp->cas.blades);
     }

@@ -1468,9 +1468,27 @@ run resonance "$CASE01"
 [ "$rc" = 2 ] && [[ $err == *"needs rotor.blade"* ]]
 check "resonance on a spec without rotor.blade: exit 2" $? "$rc ($err)" "2, needs rotor.blade"
 sed 's/^rotor: {blades: 2, speed: "413 rpm"}/rotor: {blades: 2, speed: "413 rpm", blade: {mass: 0.9, hinge_offset: 0.5, cg_from_hinge: 6, inertia: 48}}/' "$CASE01" >"$TMP/two-blades.yaml"
-run resonance "$TMP/two-blades.yaml"
-[ "$rc" = 2 ] && [[ $err == *"rotor.blades: the ground-resonance check needs at least 3 blades (got 2)"* ]]
-check "resonance on a two-bladed rotor with a blade: exit 2, at least 3 blades" $? "$rc ($err)" "2"
+run resonance "$TMP/two-blades.yaml" --points 5 --json
+[ "$rc" = 0 ] && [[ $out == *'"method": "floquet"'* ]] && [[ $out == *'"floquet_steps_per_revolution": 128'* ]] \
+    && [[ $out == *'"least_lag_damping_ratio": null'* ]] && [[ $out != *'"max_real_mode_hz"'* ]]
+check "resonance on a two-bladed rotor with a blade: Floquet, no regressing-lag damping ratio" $? "$rc ($err)" "0, floquet"
+sed 's/^rotor: {blades: 2, speed: "413 rpm"}/rotor: {blades: 1, speed: "413 rpm", blade: {mass: 0.9, hinge_offset: 0.5, cg_from_hinge: 6, inertia: 48}}/' "$CASE01" >"$TMP/one-blade.yaml"
+run resonance "$TMP/one-blade.yaml"
+[ "$rc" = 2 ] && [[ $err == *"rotor.blades: the ground-resonance check needs at least 2 blades (got 1)"* ]]
+check "resonance on a one-bladed rotor with a blade: exit 2, at least 2 blades" $? "$rc ($err)" "2"
+GR2="$SRC/examples/ground-resonance-two-blades.yaml"
+run resonance "$GR2" --points 9
+[ "$rc" = 0 ] && [[ $out == *"Floquet: individual blades"* ]] && [[ $out == *"least decay rate 0.01077 1/s"* ]] \
+    && [[ $out == *"none in the sweep"* ]] && [[ $out != *"regressing-lag damping ratio 0"* ]]
+check "resonance on the two-bladed example: Floquet, stable, least decay rate 0.01077 1/s" $? "$rc ($out$err)" "0"
+run resonance "$GR2" --from 1.5 --to 1.7 --points 3 --floquet-steps 64
+[ "$rc" = 0 ] && [[ $out == *"(64 steps per revolution)"* ]] && [[ $out == *"1.5325"* ]]
+check "resonance --floquet-steps 64 on the two-bladed example: the band from 1.5325 x operating" $? "$rc ($out$err)" "0"
+# a weak damper (5 lbf ft s/rad: unstable from 552.8 rpm) run at 600 rpm
+sed 's|lag_damper: "60 lbf ft s/rad"|lag_damper: "5 lbf ft s/rad"|; s|speed: "413 rpm"|speed: "600 rpm"|' "$GR2" >"$TMP/gr2-weak.yaml"
+run resonance "$TMP/gr2-weak.yaml" --points 5
+[ "$rc" = 11 ] && [[ $out == *"UNSTABLE"* ]] && [[ $err == *"unstable in the operating range"* ]]
+check "resonance, two blades, weak lag damper: exit 11" $? "$rc ($out$err)" "11"
 run resonance "$GR" --from 0.9 --to "300 rpm"
 [ "$rc" = 1 ]
 check "resonance --to below --from: exit 1" $? "$rc ($err)" "1"
@@ -1512,8 +1530,14 @@ run check "$TMP/gr-weak.yaml"
 [ "$rc" = 0 ]
 check "check on the weak damper: ok (unstable is resonance's verdict, exit 11, not an input error)" $? "$rc ($err)" 0
 run check "$TMP/two-blades.yaml"
+[ "$rc" = 0 ] && [[ $out == *"ground resonance: 14 coupled DOF"* ]]
+check "check on a two-bladed rotor with a blade: ok, resonance set up (Floquet, 12 + 2 DOF)" $? "$rc ($out$err)" 0
+run check "$TMP/one-blade.yaml"
 [ "$rc" = 0 ] && [[ $out != *"ground resonance"* ]]
-check "check on a two-bladed rotor with a blade only for its lag frequency: ok, no resonance set up" $? "$rc ($out$err)" 0
+check "check on a one-bladed rotor with a blade only for its lag frequency: ok, no resonance set up" $? "$rc ($out$err)" 0
+run check "$GR2"
+[ "$rc" = 0 ] && [[ $out == *"ground resonance: 14 coupled DOF"* ]]
+check "check on the two-bladed example: ok, 14 coupled DOF" $? "$rc ($out$err)" 0
 
 # batch --task resonance (docs/batch.md): the example (stable), the lag
 # damper cut to a third (unstable: a finished case, its result written, no

@@ -514,10 +514,34 @@ static void test_refusals(void)
     double M[4], K[4], C[4], Gh[4];
     hub2(3000, 1e6, 0, M, K, C, Gh);
     iso_resonance_def d = rotor();
-    d.blades = 2;
+    d.blades = 1;
     iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
-    tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "at least 3"),
-             "2 blades refused: %s \"%s\"", iso_status_string(st), iso_resonance_message(r));
+    tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "one-bladed"),
+             "1 blade refused: %s \"%s\"", iso_status_string(st), iso_resonance_message(r));
+    /* 2 blades: Floquet by default, refused by Coleman */
+    d.blades = 2;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_OK && iso_resonance_is_floquet(r) && iso_resonance_size(r) == 4,
+             "2 blades: Floquet, 2 + 2 DOF (%s \"%s\", size %zu)", iso_status_string(st), iso_resonance_message(r),
+             iso_resonance_size(r));
+    {
+        iso_resonance_settings sc;
+        iso_resonance_settings_default(&sc);
+        sc.method = ISO_RESONANCE_COLEMAN;
+        st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &sc);
+        tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "at least 3"),
+                 "2 blades by Coleman refused: %s \"%s\"", iso_status_string(st), iso_resonance_message(r));
+        iso_resonance_settings_default(&sc);
+        sc.floquet_steps = 8;
+        st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &sc);
+        tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "floquet_steps"),
+                 "floquet_steps = 8 refused: \"%s\"", iso_resonance_message(r));
+        iso_resonance_settings_default(&sc);
+        sc.method = 7;
+        st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &sc);
+        tu_check(st == ISO_ERR_INVALID && strstr(iso_resonance_message(r), "method"), "method = 7 refused: \"%s\"",
+                 iso_resonance_message(r));
+    }
     d = rotor();
     d.inertia = 100; /* < m b^2 = 900 */
     st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
@@ -536,6 +560,11 @@ static void test_refusals(void)
     st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
     tu_check(st == ISO_ERR_SINGULAR, "hub lighter than the blades: ISO_ERR_SINGULAR (%s: \"%s\")",
              iso_status_string(st), iso_resonance_message(r));
+    d.blades = 2;
+    st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_ERR_SINGULAR && strstr(iso_resonance_message(r), "Floquet"),
+             "2 blades, hub lighter than the blades: ISO_ERR_SINGULAR (%s: \"%s\")", iso_status_string(st),
+             iso_resonance_message(r));
     iso_resonance_destroy(r);
     iso_resonance_destroy(NULL);
 }

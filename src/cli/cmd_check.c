@@ -56,11 +56,12 @@ static int check_model(const char *path, const iso_spec *spec, const iso_model *
 
 /* A spec with ground-resonance inputs: what `isotune resonance` would
  * refuse before and at its first speeds, with its message and exit code:
- * the inputs (at least 3 blades), the analyser's setup (the blades in the
- * upper body, the coupled mass matrix) and the eigensolve at the operating
- * speed and the operating range's ends. Not a two-bladed rotor whose blade
- * only gives the lag frequency (no lag_stiffness, lag_damper or
- * landing_gear): solve takes it, and only resonance refuses it. *coupled:
+ * the inputs (at least 2 blades), the analyser's setup (the blades in the
+ * upper body, the coupled mass matrix; Floquet for 2 blades) and the
+ * eigensolve at the operating speed and the operating range's ends. Not a
+ * one-bladed rotor whose blade only gives the lag frequency (no
+ * lag_stiffness, lag_damper or landing_gear): solve takes it, and only
+ * resonance refuses it. *coupled:
  * the coupled system's size (0: not set up). */
 static int check_resonance(const char *path, const iso_spec *spec, const iso_model *model, size_t *coupled)
 {
@@ -68,7 +69,7 @@ static int check_resonance(const char *path, const iso_spec *spec, const iso_mod
     *coupled = 0;
     if (!model || !sr || !sr->present) return EXIT_OK;
     int asked = sr->def.n_gear || sr->damper_given || sr->stiffness_given;
-    if (sr->def.blades < 3 && !asked) return EXIT_OK;
+    if (sr->def.blades < 2 && !asked) return EXIT_OK;
     int rc = cli_resonance_inputs(path, spec);
     iso_resonance *r = NULL;
     if (!rc) rc = cli_resonance_setup(path, spec, model, NULL, &r);

@@ -1,4 +1,5 @@
-/* isotune resonance: the damped Coleman ground-resonance check
+/* isotune resonance: the damped Coleman ground-resonance check (N >= 3
+ * blades; Floquet's monodromy of individual blades for N = 2)
  * (docs/resonance.md) over a sweep of rotor speeds. A thin layer: the
  * analysis is iso_resonance_* (src/resonance.c), the reports
  * iso_report_resonance_* (src/report_resonance.c). */
@@ -11,7 +12,7 @@
 #include <string.h>
 
 static const char *from_text, *to_text, *opath;
-static long npoints;
+static long npoints, fsteps;
 static double eta_hz;
 static int json;
 static const cli_opt opts[] = {
@@ -19,18 +20,21 @@ static const cli_opt opts[] = {
     {"--to", CLI_STRING, &to_text, 0, 0, 0, NULL, NULL},
     {"--points", CLI_INT, &npoints, 2, 1e6, 0, NULL, "an integer from 2 to 1000000"},
     {"--eta-frequency", CLI_DOUBLE, &eta_hz, 0, 1e9, 1, NULL, "a frequency in Hz > 0"},
+    {"--floquet-steps", CLI_INT, &fsteps, 16, 1e6, 0, NULL, "an integer from 16 to 1000000"},
     {"--json", CLI_FLAG, &json, 0, 0, 0, NULL, NULL},
     {"-o", CLI_STRING, &opath, 0, 0, 0, NULL, NULL},
 };
 const cli_command cli_resonance_cmd = {
-    "resonance", "SPEC [--from F] [--to F] [--points N] [--eta-frequency HZ] [--json] [-o FILE]",
+    "resonance", "SPEC [--from F] [--to F] [--points N] [--eta-frequency HZ] [--floquet-steps N] [--json] [-o FILE]",
     "ground resonance (Coleman): damped complex eigenvalues of the structure, the landing gear\n"
     "      and the rotor's cyclic lag modes over rotor speeds --from to --to (fractions of the\n"
     "      operating speed, or rpm: \"150 rpm\"; default 0.3 to 1.5, 241 points); the unstable\n"
     "      ranges, the least regressing-lag damping ratio in the operating range and the margin.\n"
-    "      Needs rotor.blade (a lag_damper) and, on the ground, landing_gear. Loss factors are\n"
-    "      left out, or viscous K_I/omega at --eta-frequency. Exit 11 when unstable in the\n"
-    "      operating range (the report is written)",
+    "      A two-bladed rotor (not isotropic) by Floquet: the monodromy matrix of the individual\n"
+    "      blades over a revolution (--floquet-steps per revolution, default 128), the least decay\n"
+    "      rate instead of a damping ratio. Needs rotor.blade (a lag_damper) and, on the ground,\n"
+    "      landing_gear. Loss factors are left out, or viscous K_I/omega at --eta-frequency.\n"
+    "      Exit 11 when unstable in the operating range (the report is written)",
     opts, sizeof opts / sizeof opts[0], 1, 1};
 
 /* "0.3" (a fraction) or "150 rpm" over the operating speed W; -1 if bad. */
@@ -55,9 +59,10 @@ int cli_resonance_inputs(const char *path, const iso_spec *spec)
                         "moment nor its inertia\n", path);
         return EXIT_INPUT;
     }
-    if (sr->def.blades < 3) {
-        fprintf(stderr, "isotune: %s: rotor.blades: the ground-resonance check needs at least 3 blades (got %d): "
-                        "the cyclic lag coordinates hold for an isotropic rotor\n", path, sr->def.blades);
+    if (sr->def.blades < 2) {
+        fprintf(stderr, "isotune: %s: rotor.blades: the ground-resonance check needs at least 2 blades (got %d): "
+                        "a one-bladed rotor's centrifugal force is an unbalanced rotating load, so the hub is not at "
+                        "rest in equilibrium\n", path, sr->def.blades);
         return EXIT_INPUT;
     }
     return EXIT_OK;
@@ -121,6 +126,7 @@ int cmd_resonance(int argc, char **argv)
     }
     if (npoints) s.points = (size_t)npoints;
     if (eta_hz > 0) s.eta_omega = eta_hz * ISO_HZ;
+    if (fsteps) s.floquet_steps = (size_t)fsteps;
     char msg[512];
     if (iso_resonance_settings_validate(&s, msg, sizeof msg) != ISO_OK) {
         rc = cli_usage_error(&cli_resonance_cmd, "%s", msg);

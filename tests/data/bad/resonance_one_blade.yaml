@@ -2,11 +2,11 @@
 # expect-exit: 2
 # expect-where: 9:11
 # expect-key: rotor.blades
-# expect-message: need at least 3 blades (got 2)
-# defect: a lag damper (ground-resonance input) on a two-bladed rotor
+# expect-message: need at least 2 blades (got 1)
+# defect: a lag damper (ground-resonance input) on a one-bladed rotor (two blades: Floquet)
 isotune: 1
 rotor:
-  blades: 2
+  blades: 1
   speed: "413 rpm"
   blade: {mass: "0.9 slug", hinge_offset: "0.5 ft", cg_from_hinge: "6 ft", inertia: "48 slug ft^2", lag_damper: "60 lbf ft s/rad"}
 units: imperial
