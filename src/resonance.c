@@ -92,6 +92,13 @@ void dgebak_(const char *job, const char *side, const int *n, const int *ilo, co
 void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a, const int *lda,
              const int *ipiv, double *b, const int *ldb, int *info);
+void dsygv_(const int *itype, const char *jobz, const char *uplo, const int *n, double *a, const int *lda,
+            double *b, const int *ldb, double *w, double *work, const int *lwork, int *info);
+void dgeqrf_(const int *m, const int *n, double *a, const int *lda, double *tau, double *work, const int *lwork,
+             int *info);
+/* dorm2r, unblocked: dormqr's string concatenation needs the Fortran run time */
+void dorm2r_(const char *side, const char *trans, const int *m, const int *n, const int *k, const double *a,
+             const int *lda, const double *tau, double *c, const int *ldc, double *work, int *info);
 void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
             const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
             const int *ldc);
@@ -115,6 +122,9 @@ struct iso_resonance {
      * matrix at a stage (m x m), [K_t C_t] (m x 2m) */
     int floq;
     double *Phi, *Pst, *Tmp, *Lst, *Kst, *Mt, *Ft;
+    /* the rigid-body subspace (N2 x nb, Householder QR by dgeqrf) */
+    double *Rb, *Rtau;
+    size_t nb;
     int *ipiv;
     size_t ipcap;
 };
@@ -263,7 +273,7 @@ static iso_status workspace(iso_resonance *r, size_t n)
     size_t m = n + (r->floq ? (size_t)r->def.blades : 2), N2 = 2 * m;
     /* dgehrd and dorghr: blocked with 64 N2; dtrevc: 3 N2 */
     size_t lwork = 64 * N2 + 64;
-    size_t fl = r->floq ? 3 * N2 * N2 + 5 * N2 * N2 + 2 * N2 * N2 + m * m + 2 * m * m : 0;
+    size_t fl = r->floq ? 3 * N2 * N2 + 5 * N2 * N2 + 2 * N2 * N2 + m * m + 2 * m * m + 2 * n * N2 + 2 * n : 0;
     size_t need = 3 * n * n + 2 * n + m * m + 2 * m * m + 2 * N2 * N2 + 4 * N2 + lwork + fl;
     if (r->floq && N2 > r->ipcap) {
         int *ip = iso_realloc(r->ipiv, N2 * sizeof *ip);
@@ -297,7 +307,7 @@ static iso_status workspace(iso_resonance *r, size_t n)
     r->wi = p, p += N2;
     r->tau = p, p += N2;
     r->scale = p, p += N2;
-    r->Phi = r->Pst = r->Tmp = r->Lst = r->Kst = r->Mt = r->Ft = NULL;
+    r->Phi = r->Pst = r->Tmp = r->Lst = r->Kst = r->Mt = r->Ft = r->Rb = r->Rtau = NULL;
     if (r->floq) {
         r->Phi = p, p += N2 * N2;
         r->Pst = p, p += N2 * N2;
@@ -306,7 +316,10 @@ static iso_status workspace(iso_resonance *r, size_t n)
         r->Kst = p, p += 2 * N2 * N2;
         r->Mt = p, p += m * m;
         r->Ft = p, p += 2 * m * m;
+        r->Rb = p, p += 2 * n * N2;
+        r->Rtau = p, p += 2 * n;
     }
+    r->nb = 0;
     r->work = p;
     r->lwork = (int)lwork;
     r->n = n;
@@ -317,10 +330,61 @@ static iso_status workspace(iso_resonance *r, size_t n)
 
 static iso_status floq_mass(iso_resonance *r, double psi);
 
+/* Floquet: the structure's rigid-body modes r (K r = 0: omega <= zero_tol
+ * omega_max of K r = omega^2 M r) give exact solutions y = (r, 0) and, when
+ * C r = 0 too, y = (r t, r), with the blades at rest (a hub at rest or in
+ * uniform motion does not move them): an invariant subspace of Phi whose
+ * eigenvalues are exactly 1, in Jordan blocks. Left in, the integration's
+ * errors split each block by their square root (1e-5 1/s on a free-free
+ * aircraft, read as growth); so the subspace is factored out (its
+ * orthonormal basis by QR) and Phi's eigenvalues taken on the complement. */
+static iso_status floq_rigid(iso_resonance *r)
+{
+    size_t n = r->n, m = r->m, N2 = r->N2;
+    double *Kc = r->X, *Mc = r->X + n * n, *w = r->wr;
+    memcpy(Kc, r->Ks, n * n * sizeof *Kc);
+    memcpy(Mc, r->Ms, n * n * sizeof *Mc);
+    int ni = (int)n, one = 1, info = 0;
+    dsygv_(&one, "V", "L", &ni, Kc, &ni, Mc, &ni, w, r->work, &r->lwork, &info);
+    if (info != 0) {
+        iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: the structure's eigensolve (dsygv) failed, info %d", info);
+        return ISO_ERR_LAPACK;
+    }
+    double wmax = fmax(fabs(w[0]), fabs(w[n - 1])), cmax = 0;
+    for (size_t i = 0; i < n * n; i++) cmax = fmax(cmax, fabs(r->Cs[i]));
+    double z = r->set.zero_tol;
+    size_t nb = 0;
+    memset(r->Rb, 0, 2 * n * N2 * sizeof *r->Rb);
+    for (size_t k = 0; k < n; k++) {
+        if (!(fabs(w[k]) <= z * z * wmax)) continue;
+        const double *v = Kc + n * k;
+        double vn = 0, cr = 0;
+        for (size_t i = 0; i < n; i++) vn += fabs(v[i]);
+        for (size_t i = 0; i < n; i++) {
+            double t = 0;
+            for (size_t j = 0; j < n; j++) t += r->Cs[i + n * j] * v[j];
+            cr = fmax(cr, fabs(t));
+        }
+        memcpy(r->Rb + N2 * nb++, v, n * sizeof *v); /* (r, 0) */
+        if (cr <= z * cmax * vn) memcpy(r->Rb + N2 * nb++ + m, v, n * sizeof *v); /* (0, r) */
+    }
+    r->nb = nb;
+    if (!nb) return ISO_OK;
+    int Ni = (int)N2, bi = (int)nb;
+    dgeqrf_(&Ni, &bi, r->Rb, &Ni, r->Rtau, r->work, &r->lwork, &info);
+    if (info != 0) {
+        iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: dgeqrf info %d", info);
+        return ISO_ERR_LAPACK;
+    }
+    return ISO_OK;
+}
+
 /* The coupled mass matrix, factored (structure matrices and G_h in place). */
 static iso_status finish_setup(iso_resonance *r)
 {
     if (r->floq) {
+        iso_status st = floq_rigid(r);
+        if (st != ISO_OK) return st;
         /* M_t(psi) at 64 azimuths over a revolution: positive definite (each
          * stage factors it again and checks) */
         for (int k = 0; k < 64; k++) {
@@ -504,9 +568,9 @@ static double lag_share(const iso_resonance *r, const double *re, const double *
 /* Eigenvalues (wr, wi) and right eigenvectors (VR, dgeev's layout: a
  * complex pair's columns j, j + 1 hold Re and Im) of A, which is destroyed.
  * dgeev's steps; 0, or a LAPACK info (> 0: no convergence). */
-static int eigen(iso_resonance *r)
+static int eigen_n(iso_resonance *r, size_t size)
 {
-    int N = (int)r->N2, ilo = 1, ihi = N, info = 0, one = 1, mm = N, mout = 0;
+    int N = (int)size, ilo = 1, ihi = N, info = 0, one = 1, mm = N, mout = 0;
     double *A = r->A, *Z = r->VR;
     dgebal_("B", &N, A, &N, &ilo, &ihi, r->scale, &info);
     if (info) return info;
@@ -704,6 +768,8 @@ static iso_status monodromy(iso_resonance *r, double W)
     return ISO_OK;
 }
 
+static int eigen(iso_resonance *r) { return eigen_n(r, r->N2); }
+
 /* Modes a before b: ascending frequency, then Re lambda. */
 static int mode_before(const iso_resonance_mode *a, const iso_resonance_mode *b)
 {
@@ -778,9 +844,26 @@ static iso_status floquet_at(iso_resonance *r, double omega, double *lambda_re, 
     size_t N2 = r->N2;
     iso_status st = monodromy(r, omega);
     if (st != ISO_OK) return st;
-    memcpy(r->A, r->Phi, N2 * N2 * sizeof *r->A);
-    int info;
-    if ((info = eigen(r)) != 0) {
+    /* the rigid subspace's exact eigenvalues 1; the rest from Q^T Phi Q's
+     * trailing block (Q = [basis, complement], orthogonal) */
+    size_t nb = r->nb, nr = N2 - nb;
+    int info = 0;
+    if (nb) {
+        int Ni = (int)N2, bi = (int)nb;
+        memcpy(r->Tmp, r->Phi, N2 * N2 * sizeof *r->Tmp);
+        dorm2r_("L", "T", &Ni, &Ni, &bi, r->Rb, &Ni, r->Rtau, r->Tmp, &Ni, r->work, &info);
+        if (info == 0) dorm2r_("R", "N", &Ni, &Ni, &bi, r->Rb, &Ni, r->Rtau, r->Tmp, &Ni, r->work, &info);
+        if (info != 0) {
+            iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: dorm2r info %d", info);
+            return ISO_ERR_LAPACK;
+        }
+        for (size_t c = 0; c < nr; c++)
+            for (size_t i = 0; i < nr; i++) r->A[i + nr * c] = r->Tmp[nb + i + N2 * (nb + c)];
+    } else
+        memcpy(r->A, r->Phi, N2 * N2 * sizeof *r->A);
+    if ((info = eigen_n(r, nr)) == 0)
+        for (size_t j = nr; j < N2; j++) r->wr[j] = 1, r->wi[j] = 0;
+    if (info != 0) {
         iso_fmt(r->msg, sizeof r->msg, "resonance: the monodromy matrix's eigensolve failed at %g rad/s (%s)", omega,
                 info > 0 ? "dlahqr: the QR algorithm did not converge" : "LAPACK refused an argument");
         return ISO_ERR_LAPACK;

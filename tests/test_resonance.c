@@ -1205,6 +1205,274 @@ static void test_truncated(void)
     free(M), free(Kx), free(Gh);
 }
 
+/* ---- Floquet (individual blades, monodromy) --------------------------------- */
+
+/* A spec's model and rotor: 0 on success. */
+static int load_spec(const char *rel, iso_spec **sp, iso_model **m)
+{
+    *sp = NULL, *m = NULL;
+    char *text = tu_read_file(tu_path(rel));
+    if (!text) {
+        tu_check(0, "%s read", rel);
+        return -1;
+    }
+    *sp = iso_spec_create();
+    iso_status st = iso_spec_load_string(*sp, text, strlen(text), rel, NULL);
+    free(text);
+    tu_check(st == ISO_OK, "%s loads: %s", rel, iso_spec_message(*sp));
+    if (st != ISO_OK || !iso_spec_resonance_section(*sp)->present) return -1;
+    *m = iso_model_create();
+    st = iso_model_build(*m, iso_spec_model_def(*sp));
+    tu_check(st == ISO_OK, "%s builds", rel);
+    return st == ISO_OK ? 0 : -1;
+}
+
+/* The reactionless (collective, differential) lag modes of N >= 3 blades,
+ * which Floquet's individual blades hold and the cyclic coordinates do not:
+ * I s^2 + C_zeta s + K_zeta + e S W^2 = 0; the larger Re s. */
+static double reactionless_re(const iso_resonance_def *d, double W)
+{
+    double Kb = d->lag_stiffness + d->hinge_offset * d->blade_mass * d->cg_from_hinge * W * W;
+    double disc = d->lag_damping * d->lag_damping - 4 * d->inertia * Kb;
+    return disc < 0 ? -d->lag_damping / (2 * d->inertia) : (-d->lag_damping + sqrt(disc)) / (2 * d->inertia);
+}
+
+/* 1 and 2: for N >= 3, Floquet's max Re lambda is the Coleman eigenvalues'
+ * (or the reactionless lag modes', when larger) at 0.5, 1 and 1.4 x the
+ * operating speed and at each unstable range's peak in 0.3 to 4 x; the
+ * unstable flags agree; doubling the steps changes max Re lambda by a
+ * sixteenth as much each time (4th order). */
+static void test_floquet_coleman(void)
+{
+    static const char *const specs[] = {
+        "examples/ground-resonance.yaml",         "tests/data/resonance/four_blades.yaml",
+        "tests/data/resonance/seven_blades.yaml", "tests/data/resonance/free_free.yaml",
+        "tests/data/resonance/no_lag_damper.yaml", "tests/data/resonance/stiff_inplane.yaml",
+        "tests/data/resonance/dual_bars_gear.yaml", "tests/data/resonance/hub_far_asym_gear.yaml",
+        "tests/data/resonance/ground-resonance-si.yaml",
+    };
+    double worst = 0;
+    size_t compared = 0;
+    for (size_t f = 0; f < sizeof specs / sizeof specs[0]; f++) {
+        iso_spec *sp;
+        iso_model *m;
+        if (load_spec(specs[f], &sp, &m)) {
+            iso_model_destroy(m);
+            iso_spec_destroy(sp);
+            continue;
+        }
+        const iso_resonance_def *d = &iso_spec_resonance_section(sp)->def;
+        const iso_case *c = iso_spec_case(sp);
+        double W0 = c->rotor_omega;
+        iso_resonance_settings sc, sf;
+        iso_resonance_settings_default(&sc);
+        sc.from = 0.3, sc.to = 4, sc.points = 75;
+        sf = sc;
+        sf.method = ISO_RESONANCE_FLOQUET;
+        sf.floquet_steps = 1024;
+        iso_resonance *rc = iso_resonance_create(), *rf = iso_resonance_create();
+        iso_resonance_result res;
+        memset(&res, 0, sizeof res);
+        iso_status st = iso_resonance_setup(rc, m, d, &sc);
+        st = st == ISO_OK ? iso_resonance_sweep(rc, c, &res) : st;
+        iso_status sf_st = iso_resonance_setup(rf, m, d, &sf);
+        tu_check(st == ISO_OK && sf_st == ISO_OK && iso_resonance_is_floquet(rf) &&
+                     iso_resonance_size(rf) == iso_resonance_size(rc) + (size_t)d->blades - 2,
+                 "%s: Coleman and Floquet set up (%s; %s)", specs[f], iso_resonance_message(rc),
+                 iso_resonance_message(rf));
+        double speeds[3 + ISO_RESONANCE_MAX_RANGES];
+        size_t ns = 0;
+        speeds[ns++] = 0.5 * W0, speeds[ns++] = W0, speeds[ns++] = 1.4 * W0;
+        for (size_t k = 0; st == ISO_OK && k < res.n_ranges && k < 4; k++) speeds[ns++] = res.range_peak_omega[k];
+        for (size_t k = 0; st == ISO_OK && sf_st == ISO_OK && k < ns; k++) {
+            iso_resonance_point pc, pf;
+            iso_status a = iso_resonance_eigen(rc, speeds[k], NULL, NULL, &pc);
+            iso_status b = iso_resonance_eigen(rf, speeds[k], NULL, NULL, &pf);
+            double want = fmax(pc.max_re, reactionless_re(d, speeds[k]));
+            int neutral = d->lag_damping == 0 || d->n_gear == 0; /* rigid or undamped lag: Re 0 */
+            if (neutral) want = fmax(want, 0);
+            double err = fabs(pf.max_re - want), tol = 2e-6 * fabs(want) + 2e-7;
+            int unst_want = pc.unstable || want > 0;
+            tu_check(a == ISO_OK && b == ISO_OK && err <= tol && (neutral || pf.unstable == unst_want),
+                     "%s at %.6g rad/s: Floquet max Re %.12g, Coleman %.12g (reactionless %.6g): |diff| %.3g > %.3g "
+                     "or unstable %d, expected %d",
+                     specs[f], speeds[k], pf.max_re, pc.max_re, reactionless_re(d, speeds[k]), err, tol, pf.unstable,
+                     unst_want);
+            if (fabs(want) > 1e-6) worst = fmax(worst, err / fabs(want));
+            compared++;
+        }
+        /* 2. convergence at the first range's peak (else the operating speed) */
+        if (f == 0 || f == 1) {
+            double W = res.n_ranges ? res.range_peak_omega[0] : W0, v[4], want;
+            iso_resonance_point pc;
+            iso_resonance_eigen(rc, W, NULL, NULL, &pc);
+            want = pc.max_re;
+            for (int q = 0; q < 4; q++) {
+                sf.floquet_steps = (size_t)32 << q;
+                iso_resonance_point pf;
+                st = iso_resonance_setup(rf, m, d, &sf);
+                st = st == ISO_OK ? iso_resonance_eigen(rf, W, NULL, NULL, &pf) : st;
+                v[q] = st == ISO_OK ? pf.max_re : NAN;
+            }
+            double e[4];
+            for (int q = 0; q < 4; q++) e[q] = fabs(v[q] - want);
+            printf("INFO: %s at %.6g rad/s: Floquet max Re with 32, 64, 128, 256 steps: %.12g %.12g %.12g %.12g "
+                   "(Coleman %.12g; errors %.3g %.3g %.3g %.3g)\n",
+                   specs[f], W, v[0], v[1], v[2], v[3], want, e[0], e[1], e[2], e[3]);
+            for (int q = 1; q < 4; q++)
+                tu_check(e[q] < e[q - 1] / 8 || e[q] < 1e-9 * fabs(want),
+                         "%s: doubling the steps to %d divides the error by more than 8 (4th order): %.3g -> %.3g",
+                         specs[f], 32 << q, e[q - 1], e[q]);
+            tu_check(fabs(v[3] - v[2]) < 1e-6 * fabs(want), "%s: 128 -> 256 steps changes max Re by %.3g (< 1e-6 of %.6g)",
+                     specs[f], fabs(v[3] - v[2]), want);
+        }
+        iso_resonance_result_free(&res);
+        iso_resonance_destroy(rc);
+        iso_resonance_destroy(rf);
+        iso_model_destroy(m);
+        iso_spec_destroy(sp);
+    }
+    printf("INFO: Floquet (1024 steps) against Coleman, N >= 3: %zu speeds, worst relative max Re difference %.3g\n",
+           compared, worst);
+}
+
+/* 3. Two blades against tools/indep_resonance.py's Floquet exponents
+ * (scipy DOP853, rtol 1e-12, written independently of src/resonance.c):
+ *
+ *   import sys; sys.path.insert(0, 'tools'); import indep_resonance as ir, math, numpy as np
+ *   r = ir.Rotor('examples/ground-resonance-two-blades.yaml')
+ *   np.max(r.floquet(rpm * 2 * math.pi / 60, rtol=1e-12))    # rtol=1e-13 agrees to 1e-14
+ *
+ * isotune at its default 128 steps per revolution to 1e-6 relative, 1024
+ * steps to 2e-9. The example: stable over its default sweep, exit 0. */
+static void test_floquet_two_blades(void)
+{
+    static const struct {
+        double rpm, max_re;
+    } want[] = {
+        {413, -0.010766813728478}, /* the operating speed: stable */
+        {681.45, 2.4246599906590642}, /* the first band's peak */
+        {1115.1, 4.721643916904549},  /* the second band's peak */
+    };
+    iso_spec *sp;
+    iso_model *m;
+    if (load_spec("examples/ground-resonance-two-blades.yaml", &sp, &m)) {
+        iso_model_destroy(m);
+        iso_spec_destroy(sp);
+        return;
+    }
+    const iso_resonance_def *d = &iso_spec_resonance_section(sp)->def;
+    tu_check(d->blades == 2 && d->n_gear == 4, "two-bladed example: 2 blades, 4 gear points");
+    iso_resonance *r = iso_resonance_create();
+    iso_resonance_settings s;
+    iso_resonance_settings_default(&s);
+    for (int pass = 0; pass < 2; pass++) {
+        s.floquet_steps = pass ? 1024 : 128;
+        iso_status st = iso_resonance_setup(r, m, d, &s);
+        tu_check(st == ISO_OK && iso_resonance_is_floquet(r) && iso_resonance_size(r) == 14,
+                 "two-bladed example: Floquet set up, 12 + 2 DOF: %s", iso_resonance_message(r));
+        for (size_t k = 0; st == ISO_OK && k < sizeof want / sizeof want[0]; k++) {
+            iso_resonance_point p;
+            double lr[28], li[28];
+            st = iso_resonance_eigen(r, want[k].rpm * ISO_RPM, lr, li, &p);
+            double tol = pass ? (k ? 2e-9 : 2e-7) : (k ? 5e-6 : 2e-7); /* 413 rpm: a floor near 1e-7 */
+            tu_close(p.max_re, want[k].max_re, tol, 0, "two blades, %d steps, %.6g rpm: max Re lambda against "
+                     "indep_resonance.py", (int)s.floquet_steps, want[k].rpm);
+            tu_check(p.unstable == (want[k].max_re > 0) && isnan(p.lag_zeta), "two blades at %.6g rpm: unstable %d",
+                     want[k].rpm, p.unstable);
+            /* principal exponents: |Im| <= Omega/2 */
+            double worst = 0;
+            for (int j = 0; j < 28; j++) worst = fmax(worst, fabs(li[j]) / (0.5 * want[k].rpm * ISO_RPM));
+            tu_check(worst <= 1 + 1e-12, "two blades at %.6g rpm: |Im lambda| <= Omega/2 (%.15g)", want[k].rpm, worst);
+        }
+    }
+    iso_resonance_result res;
+    memset(&res, 0, sizeof res);
+    iso_resonance_settings_default(&s);
+    s.points = 25;
+    iso_status st = iso_resonance_setup(r, m, d, &s);
+    st = st == ISO_OK ? iso_resonance_sweep(r, iso_spec_case(sp), &res) : st;
+    tu_check(st == ISO_OK && res.floquet && res.n_ranges == 0 && !res.unstable_in_operating &&
+                 isnan(res.operating_lag_zeta) && isinf(res.margin_omega),
+             "two-bladed example: stable over 0.3 to 1.5 x, no lag damping ratio (%zu ranges): %s", res.n_ranges,
+             iso_resonance_message(r));
+    tu_close(res.operating_max_re, -0.01076681373, 2e-7, 0, "two-bladed example: max Re in the operating range");
+    printf("INFO: two-bladed example: stable, least decay rate %.6g 1/s at %.6g rpm\n", -res.operating_max_re,
+           res.operating_max_re_omega / ISO_RPM);
+    iso_resonance_result_free(&res);
+    /* its bands: 0.3 to 4 x */
+    s.to = 4, s.points = 75;
+    st = iso_resonance_setup(r, m, d, &s);
+    st = st == ISO_OK ? iso_resonance_sweep(r, iso_spec_case(sp), &res) : st;
+    tu_check(st == ISO_OK && res.n_ranges == 2, "two-bladed example, 0.3 to 4 x: two unstable ranges (%zu)", res.n_ranges);
+    if (res.n_ranges == 2) {
+        printf("INFO: two-bladed example: unstable %.6f to %.6f and %.6f to %.6f rpm\n", res.range_lo[0] / ISO_RPM,
+               res.range_hi[0] / ISO_RPM, res.range_lo[1] / ISO_RPM, res.range_hi[1] / ISO_RPM);
+        tu_close(res.range_lo[0] / ISO_RPM, 632.922, 1e-5, 0, "two-bladed example: first band's lower edge (rpm)");
+        tu_close(res.margin_omega / ISO_RPM, 632.922 - 413, 1e-4, 0, "two-bladed example: margin (rpm)");
+    }
+    iso_resonance_result_free(&res);
+    iso_resonance_destroy(r);
+    iso_model_destroy(m);
+    iso_spec_destroy(sp);
+}
+
+/* Principal value of w in (-W/2, W/2]. */
+static double principal(double w, double W)
+{
+    double v = fmod(w, W);
+    if (v > 0.5 * W) v -= W;
+    if (v <= -0.5 * W) v += W;
+    return v;
+}
+
+/* 4. The uncoupled two-bladed limit: G_h = 0 (a rigid hub for the blades).
+ * The exponents are exact: the hub's -c/2m +- i w_d (x and y) and each
+ * blade's -C_zeta/2I +- i w_zeta, w_zeta = sqrt(K_b/I - (C_zeta/2I)^2),
+ * K_b = K_zeta + e S Omega^2 (rotating frame), their imaginary parts taken
+ * modulo Omega into (-Omega/2, Omega/2]. */
+static void test_floquet_uncoupled(void)
+{
+    double M[4], K[4], C[4], Gh[4] = {0, 0, 0, 0};
+    double Mh = 3000, Kh = 2e6, Ch = 4000;
+    hub2(Mh, Kh, Ch, M, K, C, Gh);
+    Gh[0] = Gh[3] = 0;
+    iso_resonance_def d = rotor();
+    d.blades = 2;
+    d.lag_stiffness = 2e4;
+    d.lag_damping = 900;
+    iso_resonance *r = iso_resonance_create();
+    iso_status st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
+    tu_check(st == ISO_OK, "uncoupled two blades: setup: %s", iso_resonance_message(r));
+    double worst = 0;
+    for (double W = 10; st == ISO_OK && W < 60; W += 12.5) {
+        double S = d.blade_mass * d.cg_from_hinge, Kb = d.lag_stiffness + d.hinge_offset * S * W * W;
+        double sh = -Ch / (2 * Mh), wh = sqrt(Kh / Mh - sh * sh);
+        double sz = -d.lag_damping / (2 * d.inertia), wz = sqrt(Kb / d.inertia - sz * sz);
+        double complex w[8];
+        for (int k = 0; k < 2; k++) {
+            w[2 * k] = sh + I * principal(wh, W);
+            w[2 * k + 1] = sh - I * principal(wh, W);
+            w[4 + 2 * k] = sz + I * principal(wz, W);
+            w[4 + 2 * k + 1] = sz - I * principal(wz, W);
+        }
+        double re[8], im[8];
+        iso_resonance_point p;
+        st = iso_resonance_eigen(r, W, re, im, &p);
+        /* a principal value at +-Omega/2 is ambiguous in sign: compare |Im| */
+        for (int j = 0; j < 8; j++) im[j] = fabs(im[j]);
+        double complex wa[8];
+        for (int j = 0; j < 8; j++) wa[j] = creal(w[j]) + I * fabs(cimag(w[j]));
+        double e = match(re, im, wa, 8, W);
+        worst = fmax(worst, e);
+        tu_check(st == ISO_OK && e < 1e-9, "uncoupled two blades at %g rad/s: exponents against the exact values to "
+                 "%.3g of Omega (> 1e-9)", W, e);
+        tu_close(p.max_re, fmax(sh, sz), 1e-9, 0, "uncoupled two blades at %g rad/s: max Re", W);
+    }
+    printf("INFO: uncoupled two blades: exponents = exact values to %.3g of Omega\n", worst);
+    iso_resonance_destroy(r);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1220,5 +1488,8 @@ int main(int argc, char **argv)
     test_review();
     test_units_and_mass();
     test_truncated();
+    test_floquet_coleman();
+    test_floquet_two_blades();
+    test_floquet_uncoupled();
     return tu_done();
 }
