@@ -618,8 +618,8 @@ static iso_status floq_mass(iso_resonance *r, double psi)
     if (info != 0) {
         iso_fmt(r->msg, sizeof r->msg,
                 "resonance: the coupled mass matrix (structure and individual blades, Floquet) is not "
-                "positive definite at azimuth %.4g rad (dpotrf info %d): the upper body's mass must include "
-                "the blades' N m_b = %g kg",
+                "positive definite at azimuth %.4g rad (dpotrf info %d): the upper body's mass and its inertia "
+                "about the hub must include the blades' (N m_b = %g kg at the hub)",
                 psi, info, d->blades * d->blade_mass);
         return info > 0 ? ISO_ERR_SINGULAR : ISO_ERR_LAPACK;
     }

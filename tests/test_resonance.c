@@ -791,6 +791,33 @@ static void test_nomem(void)
     }
     tu_check(ok_all && done, "out of memory at each allocation: ISO_ERR_NOMEM \"out of memory\" (all %d), then a "
              "run that succeeds (%d)", ok_all, done);
+    /* Floquet (two blades): the same, a short sweep */
+    d.blades = 2;
+    c.blades = 2;
+    iso_resonance_settings s;
+    iso_resonance_settings_default(&s);
+    s.points = 5;
+    s.floquet_steps = 16;
+    ok_all = 1, done = 0;
+    for (long n = 0; n < 20 && !done; n++) {
+        iso_alloc_fail_after(n);
+        iso_resonance *r = iso_resonance_create();
+        iso_status st = ISO_ERR_NOMEM;
+        iso_resonance_result res;
+        memset(&res, 0, sizeof res);
+        if (r) {
+            st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &s);
+            if (st == ISO_OK) st = iso_resonance_sweep(r, &c, &res);
+            if (st == ISO_ERR_NOMEM && strcmp(iso_resonance_message(r), "out of memory")) ok_all = 0;
+        }
+        iso_alloc_fail_after(-1);
+        if (st != ISO_OK && st != ISO_ERR_NOMEM) ok_all = 0;
+        done = st == ISO_OK && res.floquet;
+        iso_resonance_result_free(&res);
+        iso_resonance_destroy(r);
+    }
+    tu_check(ok_all && done, "Floquet: out of memory at each allocation: ISO_ERR_NOMEM \"out of memory\" (all %d), "
+             "then a run that succeeds (%d)", ok_all, done);
 }
 
 /* The same for a whole model: structure M, K, C (n x n) from the built model

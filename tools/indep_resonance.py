@@ -10,7 +10,9 @@ two methods at each rotor speed:
   floquet: N individual blades in the rotating frame (no cyclic
            coordinates, time-periodic coefficients), the monodromy matrix
            over one revolution integrated by scipy's DOP853; the Floquet
-           exponents' real parts are ln|mu| / T.
+           exponents' real parts are ln|mu| / T. The only method for a
+           two-bladed rotor (--check then compares isotune's Floquet path,
+           src/resonance.c, with it).
 
 usage: indep_resonance.py SPEC [--rpm R ...] [--dir -1] [--eta-hz F]
 prints, per speed, max Re lambda of each method (1/s).
@@ -159,12 +161,18 @@ def check(binary, spec, rpm_lo, rpm_hi, points, floquet_every, tol, eta_hz=None)
            '--points', str(points)]
     if eta_hz:
         cmd += ['--eta-frequency', repr(eta_hz)]
+    if int(yaml.safe_load(open(spec))['rotor']['blades']) < 3:
+        # Floquet: 512 steps per revolution (the default 128 is 1e-4 at 100 rpm
+        # against stiff isolators, 4th order in the steps)
+        cmd += ['--floquet-steps', '512']
     p = subprocess.run(cmd, capture_output=True, text=True)
     if not p.stdout:
         print('FAIL %s: isotune gave no output (exit %d): %s' % (spec, p.returncode, p.stderr.strip()))
         return 1
     d = json.loads(p.stdout)
     r = Rotor(spec, eta_hz)
+    if r.N < 3:
+        return check_floquet(spec, d, r, floquet_every, tol)
     bad = 0
     worst_m = worst_f = 0.0
     for i, pt in enumerate(d['points']):
@@ -195,6 +203,35 @@ def check(binary, spec, rpm_lo, rpm_hi, points, floquet_every, tol, eta_hz=None)
                       % (spec, W, fl, want, ef))
     print('%s %s: %d points, isotune - mbc <= %.2g, - Floquet <= %.2g (of max|lambda|), %d ranges'
           % ('ok' if not bad else 'FAIL', spec, len(d['points']), worst_m, worst_f, len(d['unstable_ranges'])))
+    return 1 if bad else 0
+
+
+def check_floquet(spec, d, r, every, tol):
+    """A two-bladed rotor: isotune's Floquet (d['method'] 'floquet') against
+    this file's at every every-th point: max Re lambda to 1e4 tol of the
+    largest |Re| (isotune at its default steps per revolution, DOP853 here),
+    and the unstable flags where |max Re| is clear of that."""
+    bad = 0
+    worst = 0.0
+    if d.get('method') != 'floquet':
+        print('FAIL %s: %d blades, method %r (expected floquet)' % (spec, r.N, d.get('method')))
+        return 1
+    for i, pt in enumerate(d['points']):
+        if every and i % every:
+            continue
+        W = pt['rotor_speed_rad_per_s']
+        fl = r.floquet(W, rtol=1e-12)
+        mf = np.max(fl)
+        scale = max(np.max(np.abs(fl[np.abs(fl) < 1e3])), 1e-300)
+        e = abs(pt['max_real_per_s'] - mf) / max(abs(mf), 1e-3 * scale)
+        worst = max(worst, e)
+        clear = abs(mf) > 1e4 * tol * scale
+        if e > 1e4 * tol or (clear and pt['unstable'] != bool(mf > 0)):
+            bad += 1
+            print('FAIL %s at %.6g rad/s: Floquet max Re %.12g, isotune %.12g (%.2g relative), unstable %s'
+                  % (spec, W, mf, pt['max_real_per_s'], e, pt['unstable']))
+    print('%s %s: %d points, %d blades (Floquet), isotune - Floquet <= %.2g (relative), %d ranges'
+          % ('ok' if not bad else 'FAIL', spec, len(d['points']), r.N, worst, len(d['unstable_ranges'])))
     return 1 if bad else 0
 
 
