@@ -343,6 +343,11 @@ json.dump(d, open(sys.argv[2], "w"))' "$TMP/r-res.json" "$TMP/r-res-old.json"
 run plot "$TMP/r-res-old.json"
 [ "$rc" = 2 ] && [[ $err == *"no modes to draw"* ]] && [ ! -e "$TMP/r-res-old.gp" ]
 check "plot of a resonance.json without points[].modes: exit 2, no script" $? "$rc ($err)" 2
+# a two-bladed rotor's Floquet result: no Coleman diagram (frequencies modulo Omega)
+"$BIN" resonance "$SRC/examples/ground-resonance-two-blades.yaml" --points 3 --json >"$TMP/r-res2.json"
+run plot "$TMP/r-res2.json"
+[ "$rc" = 2 ] && [[ $err == *"a Floquet result"* ]] && [ ! -e "$TMP/r-res2.gp" ]
+check "plot of a Floquet resonance.json (two blades): exit 2, no script" $? "$rc ($err)" 2
 run plot "$TMP/r-res.json" --out "$TMP/r-res.png"
 [ "$rc" = 0 ] && [ "$(head -c 4 "$TMP/r-res.png" | tr -dc 'A-Za-z')" = PNG ]
 check "plot resonance.json --out .png" $? "$rc ($err)" "0, PNG"

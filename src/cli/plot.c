@@ -761,6 +761,15 @@ static int draw_resonance(const char *cmd, const char *path, json_object *res)
     json_object *orng = jarr(rot, "operating_range_rad_per_s"), *ur = jarr(res, "unstable_ranges");
     double share = jnum(jget(res, "settings"), "lag_share");
     size_t np = jlen(pts), nmodes = 0;
+    const char *method = jstr(res, "method");
+    if (method && !strcmp(method, "floquet")) {
+        /* Floquet's frequencies are defined only modulo the rotor speed and
+         * it has no damping ratios: no Coleman diagram to draw */
+        fprintf(stderr, "isotune %s: %s: a Floquet result (a two-bladed rotor): its exponents' frequencies are "
+                        "defined only modulo the rotor speed, so there is no Coleman diagram to draw (read "
+                        "points[].max_real_per_s)\n", cmd, path);
+        return EXIT_INPUT;
+    }
     for (size_t i = 0; i < np; i++) nmodes += jlen(jarr(json_object_array_get_idx(pts, i), "modes"));
     if (!np || !nmodes) {
         fprintf(stderr, "isotune %s: %s: the result has no modes to draw (isotune resonance --json writes them at "
