@@ -210,14 +210,18 @@ int iso_resonance_is_floquet(const iso_resonance *r) { return r && r->ready ? r-
 
 static iso_status def_check(iso_resonance *r, const iso_resonance_def *d, int method)
 {
-    if (d->blades < 2 || d->blades > 1000) {
+    if (d->blades < 2) {
         iso_fmt(r->msg, sizeof r->msg,
                 d->blades == 1
                     ? "resonance: 1 blade: a one-bladed rotor's centrifugal force is an unbalanced rotating "
                       "load, so the hub is not at rest in equilibrium and the analysis about rest does not hold "
-                      "(2 to 1000 blades)"
-                    : "resonance: %d blades: expected 2 to 1000",
+                      "(at least 2 blades)"
+                    : "resonance: %d blades: expected at least 2",
                 d->blades);
+        return ISO_ERR_INVALID;
+    }
+    if (d->blades > 1000 && method == ISO_RESONANCE_FLOQUET) {
+        iso_fmt(r->msg, sizeof r->msg, "resonance: %d blades: Floquet takes 2 to 1000 (one lag DOF each)", d->blades);
         return ISO_ERR_INVALID;
     }
     if (d->blades < 3 && method == ISO_RESONANCE_COLEMAN) {
@@ -347,8 +351,9 @@ static iso_status floq_rigid(iso_resonance *r)
     int ni = (int)n, one = 1, info = 0;
     dsygv_(&one, "V", "L", &ni, Kc, &ni, Mc, &ni, w, r->work, &r->lwork, &info);
     if (info != 0) {
-        iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: the structure's eigensolve (dsygv) failed, info %d", info);
-        return ISO_ERR_LAPACK;
+        iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: the structure's eigensolve (dsygv) failed, info %d%s", info,
+                info > ni ? ": the mass matrix is not positive definite" : "");
+        return info > ni ? ISO_ERR_SINGULAR : ISO_ERR_LAPACK;
     }
     double wmax = fmax(fabs(w[0]), fabs(w[n - 1])), cmax = 0;
     for (size_t i = 0; i < n * n; i++) cmax = fmax(cmax, fabs(r->Cs[i]));
