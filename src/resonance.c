@@ -50,9 +50,10 @@
  *              [ S U'^T G_h       I 1_N           ]
  *
  * is symmetric and factored at every node. The monodromy matrix Phi(T) of
- * y' = A(t) y, y = (x, x'), is integrated from Phi(0) = 1 by the 4th-order
- * Magnus method at the 2 Gauss-Legendre nodes of each of floquet_steps fixed
- * steps per revolution (monodromy, below). The
+ * y' = A(t) y, y = (x, x'), Phi(0) = 1, is (Q Phi(T/N))^N with Q the blades'
+ * permutation (blade k + 1 is blade k a 1/N revolution later); Phi(T/N) is
+ * integrated by the 4th-order Magnus method at the 2 Gauss-Legendre nodes of
+ * each fixed step, floquet_steps per revolution (monodromy, below). The
  * eigenvalues mu of Phi give the Floquet exponents lambda = ln(mu) / T:
  * Re lambda = ln|mu| / T exactly; Im lambda = arg(mu) / T, the principal
  * value in (-Omega/2, Omega/2] (rotating frame; any k Omega may be added).
@@ -725,9 +726,13 @@ static int expm(size_t k, double *X, double *P, double *w, int *ipiv)
     return 0;
 }
 
-/* Floquet: the monodromy matrix Phi(T) at rotor speed W into r->Phi, by
- * floquet_steps fixed steps of the 4th-order Magnus integrator at the
- * 2-point Gauss-Legendre nodes: a step from t is y_1 = exp(Om) y_0,
+/* Floquet: the monodromy matrix at rotor speed W, by its N-th root: blade
+ * k + 1 is blade k a 1/N revolution later, so A(t + T/N) = Q^T A(t) Q with Q
+ * the permutation taking blade k's coordinates (and rates) to blade k + 1's,
+ * and Phi(T) = (Q Phi(T/N))^N. r->Phi receives Q Phi(T/N), whose
+ * eigenvalues' N-th powers are the multipliers; Phi(T/N) takes
+ * ceil(floquet_steps / N) fixed steps of the 4th-order Magnus integrator at
+ * the 2-point Gauss-Legendre nodes: a step from t is y_1 = exp(Om) y_0,
  *
  *   Om = (h/2) (A_1 + A_2) + (sqrt(3)/12) h^2 (A_2 A_1 - A_1 A_2),
  *   A_i = A(t + c_i h),  c = 1/2 -+ sqrt(3)/6,
@@ -738,16 +743,16 @@ static int expm(size_t k, double *X, double *P, double *w, int *ipiv)
  * with azimuth only. */
 static iso_status monodromy(iso_resonance *r, double W)
 {
-    size_t N2 = r->N2, kk = N2 * N2, s = r->set.floquet_steps;
-    double T = 2 * ISO_PI / W, h = T / (double)s, r3 = sqrt(3.0) / 6;
+    size_t N2 = r->N2, kk = N2 * N2, N = (size_t)r->def.blades, s = (r->set.floquet_steps + N - 1) / N;
+    double T = 2 * ISO_PI / W, h = T / (double)(N * s), r3 = sqrt(3.0) / 6;
     const double c[2] = {0.5 - r3, 0.5 + r3};
     double *Phi = r->Phi, *Tmp = r->Tmp, *P = r->Pst, *A1 = r->A, *A2 = r->VR, *Om = r->Kst;
     double *C1 = r->Kst + kk, *w = r->Lst;
     memset(Phi, 0, kk * sizeof *Phi);
     for (size_t i = 0; i < N2; i++) Phi[i + N2 * i] = 1;
     for (size_t j = 0; j < s; j++) {
-        iso_status e = floq_A(r, 2 * ISO_PI * ((double)j + c[0]) / (double)s, W, A1);
-        if (e == ISO_OK) e = floq_A(r, 2 * ISO_PI * ((double)j + c[1]) / (double)s, W, A2);
+        iso_status e = floq_A(r, 2 * ISO_PI * ((double)j + c[0]) / (double)(N * s), W, A1);
+        if (e == ISO_OK) e = floq_A(r, 2 * ISO_PI * ((double)j + c[1]) / (double)(N * s), W, A2);
         if (e != ISO_OK) return e;
         mm(N2, A2, A1, Om);
         mm(N2, A1, A2, C1);
@@ -764,7 +769,15 @@ static iso_status monodromy(iso_resonance *r, double W)
         Phi = Tmp;
         Tmp = t;
     }
-    if (Phi != r->Phi) memcpy(r->Phi, Phi, kk * sizeof *Phi);
+    /* r->Phi = Q Phi(T/N): blade k's rows to blade k + 1's (mod N), q's kept */
+    size_t n = r->n, m = r->m;
+    for (size_t cc = 0; cc < N2; cc++)
+        for (size_t i = 0; i < N2; i++) {
+            size_t o = i % m, dst = i;
+            if (o >= n) dst = i - o + n + (o - n + 1) % N;
+            Tmp[dst + N2 * cc] = Phi[i + N2 * cc];
+        }
+    if (Tmp != r->Phi) memcpy(r->Phi, Tmp, kk * sizeof *Tmp);
     for (size_t i = 0; i < kk; i++)
         if (!isfinite(r->Phi[i])) {
             iso_fmt(r->msg, sizeof r->msg, "resonance: Floquet: the monodromy matrix at %g rad/s is not finite", W);
@@ -873,12 +886,17 @@ static iso_status floquet_at(iso_resonance *r, double omega, double *lambda_re, 
                 info > 0 ? "dlahqr: the QR algorithm did not converge" : "LAPACK refused an argument");
         return ISO_ERR_LAPACK;
     }
-    double T = 2 * ISO_PI / omega;
+    /* mu = mu_1^N, mu_1 an eigenvalue of Q Phi(T/N): lambda = N ln(mu_1) / T,
+     * Im reduced to the principal value in (-Omega/2, Omega/2] */
+    double T = 2 * ISO_PI / omega, Nb = (double)r->def.blades;
     for (size_t j = 0; j < N2; j++) {
         double a = r->wr[j], b = r->wi[j], mu = fmax(hypot(a, b), DBL_MIN);
-        r->wr[j] = log(mu) / T;
-        /* principal argument; a real negative mu at +Omega/2 (atan2 of -0 is -pi) */
-        r->wi[j] = b == 0 ? (a < 0 ? ISO_PI / T : 0) : atan2(b, a) / T;
+        r->wr[j] = Nb * log(mu) / T;
+        /* a real negative mu_1: arg pi (atan2 of -0 would give -pi) */
+        double arg = b == 0 ? (a < 0 ? ISO_PI : 0) : atan2(b, a), ph = fmod(Nb * arg, 2 * ISO_PI);
+        if (ph > ISO_PI) ph -= 2 * ISO_PI;
+        if (ph <= -ISO_PI) ph += 2 * ISO_PI;
+        r->wi[j] = ph / T;
         if (lambda_re) lambda_re[j] = r->wr[j];
         if (lambda_im) lambda_im[j] = r->wi[j];
     }
