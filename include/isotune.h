@@ -2467,7 +2467,7 @@ typedef struct {
      *  integrator (4th-order Magnus at the 2 Gauss-Legendre nodes, each step a
      *  matrix exponential: exact for constant coefficients; rounded up to a
      *  multiple of N_b, as only 1/N_b of a revolution is integrated); 16 to
-     *  1e6, default 128 */
+     *  1e6, default 256 */
     size_t floquet_steps;
 } iso_resonance_settings;
 

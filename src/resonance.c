@@ -143,7 +143,7 @@ void iso_resonance_settings_default(iso_resonance_settings *s)
     s->eta_omega = 0;
     s->lag_share = 0.2;
     s->method = ISO_RESONANCE_AUTO;
-    s->floquet_steps = 128;
+    s->floquet_steps = 256;
 }
 
 iso_status iso_resonance_settings_validate(const iso_resonance_settings *s, char *msg, size_t ms)

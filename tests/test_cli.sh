@@ -1469,7 +1469,7 @@ run resonance "$CASE01"
 check "resonance on a spec without rotor.blade: exit 2" $? "$rc ($err)" "2, needs rotor.blade"
 sed 's/^rotor: {blades: 2, speed: "413 rpm"}/rotor: {blades: 2, speed: "413 rpm", blade: {mass: 0.9, hinge_offset: 0.5, cg_from_hinge: 6, inertia: 48}}/' "$CASE01" >"$TMP/two-blades.yaml"
 run resonance "$TMP/two-blades.yaml" --points 5 --json
-[ "$rc" = 0 ] && [[ $out == *'"method": "floquet"'* ]] && [[ $out == *'"floquet_steps_per_revolution": 128'* ]] \
+[ "$rc" = 0 ] && [[ $out == *'"method": "floquet"'* ]] && [[ $out == *'"floquet_steps_per_revolution": 256'* ]] \
     && [[ $out == *'"least_lag_damping_ratio": null'* ]] && [[ $out != *'"max_real_mode_hz"'* ]]
 check "resonance on a two-bladed rotor with a blade: Floquet, no regressing-lag damping ratio" $? "$rc ($err)" "0, floquet"
 sed 's/^rotor: {blades: 2, speed: "413 rpm"}/rotor: {blades: 1, speed: "413 rpm", blade: {mass: 0.9, hinge_offset: 0.5, cg_from_hinge: 6, inertia: 48}}/' "$CASE01" >"$TMP/one-blade.yaml"

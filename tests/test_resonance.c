@@ -1370,8 +1370,10 @@ static void test_floquet_coleman(void)
  *   r = ir.Rotor('examples/ground-resonance-two-blades.yaml')
  *   np.max(r.floquet(rpm * 2 * math.pi / 60, rtol=1e-12))    # rtol=1e-13 agrees to 1e-14
  *
- * isotune at its default 128 steps per revolution to 1e-6 relative, 1024
- * steps to 2e-9. The example: stable over its default sweep, exit 0. */
+ * isotune at its default 256 steps per revolution to 3e-7 relative (2.1e-7
+ * at 681.45 rpm, 1.8e-8 at 1115.1), 1024 steps to 2e-9; the stable 413 rpm
+ * figure has a floor near 1e-7 (1e-9 1/s) at any step count. The example:
+ * stable over its default sweep, exit 0. */
 static void test_floquet_two_blades(void)
 {
     static const struct {
@@ -1394,7 +1396,7 @@ static void test_floquet_two_blades(void)
     iso_resonance_settings s;
     iso_resonance_settings_default(&s);
     for (int pass = 0; pass < 2; pass++) {
-        s.floquet_steps = pass ? 1024 : 128;
+        s.floquet_steps = pass ? 1024 : 256;
         iso_status st = iso_resonance_setup(r, m, d, &s);
         tu_check(st == ISO_OK && iso_resonance_is_floquet(r) && iso_resonance_size(r) == 14,
                  "two-bladed example: Floquet set up, 12 + 2 DOF: %s", iso_resonance_message(r));
@@ -1402,7 +1404,7 @@ static void test_floquet_two_blades(void)
             iso_resonance_point p;
             double lr[28], li[28];
             st = iso_resonance_eigen(r, want[k].rpm * ISO_RPM, lr, li, &p);
-            double tol = pass ? (k ? 2e-9 : 2e-7) : (k ? 5e-6 : 2e-7); /* 413 rpm: a floor near 1e-7 */
+            double tol = pass ? (k ? 2e-9 : 2e-7) : (k ? 3e-7 : 2e-7); /* 413 rpm: a floor near 1e-7 */
             tu_close(p.max_re, want[k].max_re, tol, 0, "two blades, %d steps, %.6g rpm: max Re lambda against "
                      "indep_resonance.py", (int)s.floquet_steps, want[k].rpm);
             tu_check(p.unstable == (want[k].max_re > 0) && isnan(p.lag_zeta), "two blades at %.6g rpm: unstable %d",

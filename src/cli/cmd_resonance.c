@@ -31,7 +31,7 @@ const cli_command cli_resonance_cmd = {
     "      operating speed, or rpm: \"150 rpm\"; default 0.3 to 1.5, 241 points); the unstable\n"
     "      ranges, the least regressing-lag damping ratio in the operating range and the margin.\n"
     "      A two-bladed rotor (not isotropic) by Floquet: the monodromy matrix of the individual\n"
-    "      blades over a revolution (--floquet-steps per revolution, default 128), the least decay\n"
+    "      blades over a revolution (--floquet-steps per revolution, default 256), the least decay\n"
     "      rate instead of a damping ratio. Needs rotor.blade (a lag_damper) and, on the ground,\n"
     "      landing_gear. Loss factors are left out, or viscous K_I/omega at --eta-frequency.\n"
     "      Exit 11 when unstable in the operating range (the report is written)",
