@@ -30,7 +30,7 @@
  * are left out.
  *
  * Floquet (N = 2, or any N >= 2 with the setting method FLOQUET): unknowns
- * x = (q, zeta_1 .. zeta_N), each blade's own lag angle in the rotating
+ * x = (q, zeta_0 .. zeta_N-1), each blade's own lag angle in the rotating
  * frame, blade k at azimuth psi_k = Omega t + 2 pi k / N (k = 0 .. N-1),
  * u_k = (cos psi_k, sin psi_k) and u'_k = (-sin psi_k, cos psi_k) its radial
  * and lag (in-plane tangential) directions. Blade k's cg is at (e + b) u_k +
@@ -118,9 +118,10 @@ struct iso_resonance {
     int lwork;
     int ready;
     size_t n_gear;
-    /* Floquet: m = n + N; Phi and the step's propagator (N2 x N2), the
-     * stage system (2 N2 x 2 N2) and its right sides (2 N2 x N2), the mass
-     * matrix at a stage (m x m), [K_t C_t] (m x 2m) */
+    /* Floquet: m = n + N; Phi, the step's propagator and a product (N2 x N2
+     * each), the matrix exponential's scratch (5 N2 x N2), the step's Magnus
+     * exponent and a commutator (2 N2 x N2), the mass matrix at a node
+     * (m x m), [K_t C_t] (m x 2m) */
     int floq;
     double *Phi, *Pst, *Tmp, *Lst, *Kst, *Mt, *Ft;
     /* the rigid-body subspace (N2 x nb, Householder QR by dgeqrf) */
