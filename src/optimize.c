@@ -788,17 +788,30 @@ iso_status iso_optimize(iso_problem *p, const iso_opt_settings *settings, iso_op
     return opt_run_from(p, &set, NULL, out, msg, ms);
 }
 
-iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *r)
+/* The settings (NULL: the defaults) and result that the iso_opt_result_*
+ * post-processors take: ISO_ERR_INVALID when r is not p's or the settings
+ * are invalid (their message in p's buffer). */
+static iso_status post_settings(iso_problem *p, const iso_opt_settings *settings, const iso_opt_result *r,
+                                iso_opt_settings *set)
 {
-    iso_opt_settings set;
     if (settings)
-        set = *settings;
+        *set = *settings;
     else
-        iso_opt_settings_default(&set);
+        iso_opt_settings_default(set);
     if (!p || !r || !r->x || p->mode == PROBLEM_NONE || r->n != p->n || r->m != p->m)
         return ISO_ERR_INVALID;
     char msg[256];
-    if (iso_opt_settings_validate(&set, msg, sizeof msg) != ISO_OK) return ISO_ERR_INVALID;
+    if (iso_opt_settings_validate(set, msg, sizeof msg) != ISO_OK) {
+        iso_fmt(p->msg, sizeof p->msg, "%s", msg);
+        return ISO_ERR_INVALID;
+    }
+    return ISO_OK;
+}
+
+iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings, iso_opt_result *r)
+{
+    iso_opt_settings set;
+    if (post_settings(p, settings, r, &set) != ISO_OK) return ISO_ERR_INVALID;
     free(r->at_bound);
     free(r->fixed);
     free(r->flat);
@@ -814,17 +827,7 @@ iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *setting
                                  const iso_transient_settings *ts, iso_opt_result *r)
 {
     iso_opt_settings set;
-    if (settings)
-        set = *settings;
-    else
-        iso_opt_settings_default(&set);
-    if (!p || !r || !r->x || p->mode == PROBLEM_NONE || r->n != p->n || r->m != p->m)
-        return ISO_ERR_INVALID;
-    char msg[256];
-    if (iso_opt_settings_validate(&set, msg, sizeof msg) != ISO_OK) {
-        iso_fmt(p->msg, sizeof p->msg, "%s", msg);
-        return ISO_ERR_INVALID;
-    }
+    if (post_settings(p, settings, r, &set) != ISO_OK) return ISO_ERR_INVALID;
     iso_transient_settings s;
     if (ts)
         s = *ts;

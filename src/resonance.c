@@ -851,6 +851,39 @@ iso_status iso_resonance_modes(iso_resonance *r, double omega, iso_resonance_mod
     return st;
 }
 
+/* A speed's figures from its eigenvalues (Coleman's, or Floquet's
+ * exponents): pt cleared for omega, and the zero threshold zero_tol x the
+ * largest |lambda| (at least big0): eigenvalues at or under it are the
+ * rigid-body modes. */
+static double point_init(const iso_resonance *r, double omega, double big0, iso_resonance_point *pt)
+{
+    double big = big0;
+    for (size_t j = 0; j < r->N2; j++) big = fmax(big, hypot(r->wr[j], r->wi[j]));
+    memset(pt, 0, sizeof *pt);
+    pt->omega = omega;
+    pt->max_re = -INFINITY;
+    pt->lag_zeta = pt->lag_freq = pt->lag_share = NAN;
+    return r->set.zero_tol * big;
+}
+
+/* One eigenvalue into pt: 0 for a rigid-body mode (counted), else 1 with
+ * max_re and the stability test updated (relative to each mode's own
+ * |lambda|). */
+static int point_mode(const iso_resonance *r, iso_resonance_point *pt, double re, double im, double zero)
+{
+    double mag = hypot(re, im);
+    if (mag <= zero) {
+        pt->n_rigid++;
+        return 0;
+    }
+    if (re > pt->max_re) {
+        pt->max_re = re;
+        pt->max_re_im = fabs(im);
+    }
+    if (re > r->set.growth_tol * mag) pt->unstable = 1;
+    return 1;
+}
+
 /* Floquet: the exponents at omega (ready, omega checked) and the summary:
  * max Re lambda, unstable by the same growth_tol and zero_tol rules as
  * Coleman on the principal exponents (|lambda| with |Im| <= Omega/2: the
@@ -902,25 +935,8 @@ static iso_status floquet_at(iso_resonance *r, double omega, double *lambda_re, 
         if (lambda_im) lambda_im[j] = r->wi[j];
     }
     if (!pt) return ISO_OK;
-    double big = omega;
-    for (size_t j = 0; j < N2; j++) big = fmax(big, hypot(r->wr[j], r->wi[j]));
-    double zero = r->set.zero_tol * big;
-    memset(pt, 0, sizeof *pt);
-    pt->omega = omega;
-    pt->max_re = -INFINITY;
-    pt->lag_zeta = pt->lag_freq = pt->lag_share = NAN;
-    for (size_t j = 0; j < N2; j++) {
-        double re = r->wr[j], im = r->wi[j], mag = hypot(re, im);
-        if (mag <= zero) {
-            pt->n_rigid++;
-            continue;
-        }
-        if (re > pt->max_re) {
-            pt->max_re = re;
-            pt->max_re_im = fabs(im);
-        }
-        if (re > r->set.growth_tol * mag) pt->unstable = 1;
-    }
+    double zero = point_init(r, omega, omega, pt);
+    for (size_t j = 0; j < N2; j++) (void)point_mode(r, pt, r->wr[j], r->wi[j], zero);
     if (pt->max_re == -INFINITY) pt->max_re = NAN;
     if (modes) {
         pt->n_modes = fill_modes(r, zero, modes);
@@ -984,13 +1000,7 @@ static iso_status eigen_at(iso_resonance *r, double omega, double *lambda_re, do
         if (lambda_im) lambda_im[j] = r->wi[j];
     }
     if (!pt) return ISO_OK;
-    double big = 0;
-    for (size_t j = 0; j < N2; j++) big = fmax(big, hypot(r->wr[j], r->wi[j]));
-    double zero = r->set.zero_tol * big;
-    memset(pt, 0, sizeof *pt);
-    pt->omega = omega;
-    pt->max_re = -INFINITY;
-    pt->lag_zeta = pt->lag_freq = pt->lag_share = NAN;
+    double zero = point_init(r, omega, 0, pt);
     /* The regressing lag, uncoupled, is at |Omega - w_zeta| and the
      * progressing at Omega + w_zeta (w_zeta = nu Omega at this speed):
      * max(Omega, w_zeta) separates them for any nu (a stiff in-plane rotor,
@@ -999,22 +1009,13 @@ static iso_status eigen_at(iso_resonance *r, double omega, double *lambda_re, do
     double wz2 = (d->lag_stiffness + d->hinge_offset * S * W2) / d->inertia;
     double lag_hi = fmax(omega, sqrt(fmax(wz2, 0)));
     for (size_t j = 0; j < N2; j++) {
-        double re = r->wr[j], im = r->wi[j], mag = hypot(re, im);
-        if (mag <= zero) {
-            pt->n_rigid++;
-            continue;
-        }
-        if (re > pt->max_re) {
-            pt->max_re = re;
-            pt->max_re_im = fabs(im);
-        }
-        /* any mode: the test is relative to each mode's own |lambda| */
-        if (re > r->set.growth_tol * mag) pt->unstable = 1;
+        double re = r->wr[j], im = r->wi[j];
+        if (!point_mode(r, pt, re, im, zero)) continue;
         /* the regressing-lag candidates: 0 < Im lambda < max(Omega, w_zeta)
          * (one of each conjugate pair: dgeev puts Im > 0 first) */
         if (!(im > zero && im < lag_hi)) continue;
         double sh = lag_share(r, r->VR + N2 * j, r->VR + N2 * (j + 1));
-        double z = -re / mag;
+        double z = -re / hypot(re, im);
         if (sh >= r->set.lag_share && !(z >= pt->lag_zeta)) {
             pt->lag_zeta = z;
             pt->lag_freq = im;
