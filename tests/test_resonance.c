@@ -760,6 +760,34 @@ static void test_example(void)
     free(text);
 }
 
+/* Out of memory at each allocation of create, setup and sweep (s: the
+ * settings, NULL the defaults): every failure ISO_ERR_NOMEM "out of memory",
+ * never a crash (*ok_all), then a run that succeeds (*done, with
+ * floquet set as want_floquet says). */
+static void nomem_runs(const double *M, const double *C, const double *K, const double *Gh, const iso_resonance_def *d,
+                       const iso_resonance_settings *s, const iso_case *c, int want_floquet, int *ok_all, int *done)
+{
+    *ok_all = 1;
+    *done = 0;
+    for (long n = 0; n < 20 && !*done; n++) {
+        iso_alloc_fail_after(n);
+        iso_resonance *r = iso_resonance_create();
+        iso_status st = ISO_ERR_NOMEM;
+        iso_resonance_result res;
+        memset(&res, 0, sizeof res);
+        if (r) {
+            st = iso_resonance_setup_system(r, 2, M, C, K, Gh, d, s);
+            if (st == ISO_OK) st = iso_resonance_sweep(r, c, &res);
+            if (st == ISO_ERR_NOMEM && strcmp(iso_resonance_message(r), "out of memory")) *ok_all = 0;
+        }
+        iso_alloc_fail_after(-1);
+        if (st != ISO_OK && st != ISO_ERR_NOMEM) *ok_all = 0;
+        *done = st == ISO_OK && res.floquet == want_floquet;
+        iso_resonance_result_free(&res);
+        iso_resonance_destroy(r);
+    }
+}
+
 /* Out of memory at each allocation of create, setup and sweep: NULL or
  * ISO_ERR_NOMEM "out of memory", never a crash; then a run that succeeds. */
 static void test_nomem(void)
@@ -771,24 +799,8 @@ static void test_nomem(void)
     memset(&c, 0, sizeof c);
     c.blades = 4;
     c.rotor_omega = 25;
-    int ok_all = 1, done = 0;
-    for (long n = 0; n < 20 && !done; n++) {
-        iso_alloc_fail_after(n);
-        iso_resonance *r = iso_resonance_create();
-        iso_status st = ISO_ERR_NOMEM;
-        iso_resonance_result res;
-        memset(&res, 0, sizeof res);
-        if (r) {
-            st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, NULL);
-            if (st == ISO_OK) st = iso_resonance_sweep(r, &c, &res);
-            if (st == ISO_ERR_NOMEM && strcmp(iso_resonance_message(r), "out of memory")) ok_all = 0;
-        }
-        iso_alloc_fail_after(-1);
-        if (st != ISO_OK && st != ISO_ERR_NOMEM) ok_all = 0;
-        done = st == ISO_OK;
-        iso_resonance_result_free(&res);
-        iso_resonance_destroy(r);
-    }
+    int ok_all, done;
+    nomem_runs(M, C, K, Gh, &d, NULL, &c, 0, &ok_all, &done);
     tu_check(ok_all && done, "out of memory at each allocation: ISO_ERR_NOMEM \"out of memory\" (all %d), then a "
              "run that succeeds (%d)", ok_all, done);
     /* Floquet (two blades): the same, a short sweep */
@@ -798,24 +810,7 @@ static void test_nomem(void)
     iso_resonance_settings_default(&s);
     s.points = 5;
     s.floquet_steps = 16;
-    ok_all = 1, done = 0;
-    for (long n = 0; n < 20 && !done; n++) {
-        iso_alloc_fail_after(n);
-        iso_resonance *r = iso_resonance_create();
-        iso_status st = ISO_ERR_NOMEM;
-        iso_resonance_result res;
-        memset(&res, 0, sizeof res);
-        if (r) {
-            st = iso_resonance_setup_system(r, 2, M, C, K, Gh, &d, &s);
-            if (st == ISO_OK) st = iso_resonance_sweep(r, &c, &res);
-            if (st == ISO_ERR_NOMEM && strcmp(iso_resonance_message(r), "out of memory")) ok_all = 0;
-        }
-        iso_alloc_fail_after(-1);
-        if (st != ISO_OK && st != ISO_ERR_NOMEM) ok_all = 0;
-        done = st == ISO_OK && res.floquet;
-        iso_resonance_result_free(&res);
-        iso_resonance_destroy(r);
-    }
+    nomem_runs(M, C, K, Gh, &d, &s, &c, 1, &ok_all, &done);
     tu_check(ok_all && done, "Floquet: out of memory at each allocation: ISO_ERR_NOMEM \"out of memory\" (all %d), "
              "then a run that succeeds (%d)", ok_all, done);
 }
