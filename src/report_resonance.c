@@ -195,7 +195,8 @@ iso_status iso_report_resonance_text(FILE *out, const iso_spec *spec, const iso_
         fprintf(out, "  margin to the nearest unstable range%s: %s%.6g rpm (%.1f %% of the operating speed)%s\n",
                 r->margin_range >= 0 ? "" : " (not listed: past the first 16)", r->margin_upper_bound ? "at most " : "",
                 r->margin_omega / rpm, 100 * r->margin_omega / W,
-                r->margin_upper_bound ? ": that range reaches the sweep's end toward the operating range" : "");
+                r->margin_upper_bound ? ": that range reaches the sweep's end toward the operating range, or the operating "
+                                        "range lies past the sweep's end and the speeds between were not swept" : "");
     else
         fprintf(out, "  margin: no unstable range in the sweep\n");
     return ferror(out) ? ISO_ERR_IO : ISO_OK;

@@ -1130,6 +1130,10 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
     const iso_resonance_point *pts = out->points;
     double unlisted_margin = INFINITY;
     int unlisted_meets = 0, unlisted_bound = 0;
+    /* The operating range wholly past an end of the sweep: between the two
+     * nothing was swept, so a range found on that side may have a nearer
+     * one in the gap, and its distance is only an upper bound. */
+    int gap_below = w_last < lo * (1 - 1e-12), gap_above = w_first > hi * (1 + 1e-12);
     for (size_t i = 0; i < n;) {
         if (!pts[i].unstable) {
             i++;
@@ -1149,7 +1153,7 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
             if (dist == 0) unlisted_meets = 1;
             if (dist < unlisted_margin) {
                 unlisted_margin = dist;
-                unlisted_bound = (below && j == n - 1) || (above && i == 0);
+                unlisted_bound = (below && (j == n - 1 || gap_below)) || (above && (i == 0 || gap_above));
             }
             i = j + 1;
             continue;
@@ -1205,7 +1209,8 @@ iso_status iso_resonance_sweep(iso_resonance *r, const iso_case *c, iso_resonanc
             /* the range's edge toward the operating range is the sweep's end
              * (an operating range outside the sweep): the range may reach
              * nearer, so the distance is only an upper bound */
-            out->margin_upper_bound = (below && out->range_hi_open[k]) || (above && out->range_lo_open[k]);
+            out->margin_upper_bound = (below && (out->range_hi_open[k] || gap_below)) ||
+                                      (above && (out->range_lo_open[k] || gap_above));
         }
     }
     if (unlisted_meets) out->unstable_in_operating = 1;

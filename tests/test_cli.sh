@@ -1501,6 +1501,12 @@ check "resonance --from 2: the margin to a range open at the sweep's start is 'a
 run resonance "$GR" --from 2 --to 2.5 --points 11 --json
 [ "$rc" = 0 ] && [[ $out == *'"margin_is_upper_bound": true'* ]]
 check "resonance --from 2 --json: margin_is_upper_bound" $? "$rc" "0, true"
+# The operating speed below a sweep whose range has a found edge (from 1.3 x:
+# 536.9 rpm; the band from 713.7 rpm): 413 to 536.9 rpm was not swept, so
+# the 300.7 rpm margin is an upper bound too (it read as exact before).
+run resonance "$GR" --from 1.3 --to 2
+[ "$rc" = 0 ] && [[ $out == *"margin to the nearest unstable range: at most 300.7"*"the speeds between were not swept"* ]]
+check "resonance --from 1.3: a found edge past an unswept gap is 'at most'" $? "$rc ($out)" "0, at most 300.7 rpm"
 sed 's|mass: "0.9 slug"|mass: "4.5 slug"|; s|inertia: "48 slug ft^2"|inertia: "200 slug ft^2"|' "$GR" >"$TMP/gr-heavy.yaml"
 run resonance "$TMP/gr-heavy.yaml"
 [ "$rc" = 2 ] && [[ $err == *"rotor.blade.mass: the blades (3 x mass = 13.5 slug) are heavier than the upper body (12.42 slug)"* ]]
