@@ -380,5 +380,23 @@ run plot --help
 [ "$rc" = 0 ] && [[ $out == *"usage: isotune plot RESULT.json|BATCH_DIR"* ]]
 check "plot --help" $? "$rc" 0
 
+# More unstable ranges than the report lists (ranges_truncated): the ones
+# past the list looked stable in the diagram. The weak damper's JSON with
+# its last range dropped from the list and the flag set stands for it: that
+# range is shaded again from the points' unstable flags (edges at sweep
+# points), and a label says so.
+python3 - "$TMP/r-resw.json" "$TMP/r-trunc.json" <<'EOF2'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["ranges_truncated"] = True
+d["unstable_ranges"] = d["unstable_ranges"][:-1]
+json.dump(d, open(sys.argv[2], "w"))
+EOF2
+run plot "$TMP/r-trunc.json"
+n0=$(grep -c "^set object rect .*#d62728" "$TMP/r-resw.gp")
+n1=$(grep -c "^set object rect .*#d62728" "$TMP/r-trunc.gp")
+[ "$rc" = 0 ] && [ "$n1" = "$n0" ] && grep -q "more unstable ranges than the report lists: 1 more shaded" "$TMP/r-trunc.gp"
+check "plot resonance.json, ranges truncated: the unlisted range shaded from the points, and labelled" $? \
+    "$rc, $n1 red rects (untruncated $n0)" "$n0 and the label"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

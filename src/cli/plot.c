@@ -866,6 +866,36 @@ static int draw_resonance(const char *cmd, const char *path, json_object *res)
         fprintf(g, "set object rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#d62728' fs transparent solid 0.18 "
                    "noborder behind\n", fmax(a, x0), fmin(b, x1));
     }
+    /* More ranges than the JSON lists (ranges_truncated): the rest would
+     * look stable. Shade them from the points' own unstable flags, past the
+     * last listed range (their edges are the sweep's points, not bisected),
+     * and say so. */
+    json_object *tr = jget(res, "ranges_truncated");
+    if (tr && json_object_get_boolean(tr) && pts) {
+        double last = -INFINITY, a = NAN, b = NAN;
+        for (size_t k = 0; k < jlen(ur); k++)
+            last = fmax(last, jnum(json_object_array_get_idx(ur, k), "to_rad_per_s") / rpm);
+        size_t extra = 0;
+        for (size_t k = 0; k <= jlen(pts); k++) {
+            json_object *q = k < jlen(pts) ? json_object_array_get_idx(pts, k) : NULL;
+            json_object *un = q ? jget(q, "unstable") : NULL;
+            double w = q ? jnum(q, "rotor_speed_rad_per_s") / rpm : NAN;
+            int bad = un && json_object_get_boolean(un) && w > last;
+            if (bad) {
+                if (isnan(a)) a = w;
+                b = w;
+                continue;
+            }
+            if (!isnan(a)) {
+                fprintf(g, "set object rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#d62728' fs transparent "
+                           "solid 0.18 noborder behind\n", fmax(a, x0), fmin(b, x1));
+                extra++;
+            }
+            a = b = NAN;
+        }
+        fprintf(g, "set label 'more unstable ranges than the report lists: %zu more shaded from the sweep points "
+                   "(edges not bisected)' at graph 0.01, graph 0.97 left front tc rgb '#d62728'\n", extra);
+    }
     fprintf(g, "set multiplot layout 2,1\n");
     /* top: frequencies; the axis ends a tenth above the highest lag mode
      * (modes above it are in the data, clipped here) */
