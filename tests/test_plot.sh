@@ -398,5 +398,17 @@ n1=$(grep -c "^set object rect .*#d62728" "$TMP/r-trunc.gp")
 [ "$rc" = 0 ] && [ "$n1" = "$n0" ] && grep -q "more unstable ranges than the report lists: 1 more shaded" "$TMP/r-trunc.gp"
 check "plot resonance.json, ranges truncated: the unlisted range shaded from the points, and labelled" $? \
     "$rc, $n1 red rects (untruncated $n0)" "$n0 and the label"
+# An exact notch at a sweep point (tune-case01 is tuned to N/rev exactly;
+# 5 points from 0.5 to 1.5 N/rev put one on it): E is infinite in y, z and
+# roll there, and gnuplot joined 10.3 Hz (E_z 0.69) to 17.2 Hz (1.69)
+# across the '?', drawing no notch at all. The line now ends at the row (a
+# blank line follows it) and a dashed line in each direction's colour marks
+# 13.7667 Hz.
+run sweep "$SRC/problems/kaman1968/tune-case01.yaml" --from 0.5N/rev --to 1.5N/rev --points 5 --plot "$TMP/sw-notch.svg"
+na=$(grep -c "^set arrow from 13.76666667, graph 0 to 13.76666667, graph 1 nohead dt 2 lw 2" "$TMP/sw-notch.gp")
+gap=$(awk '/^ 13.76666667 / { getline nx; print (nx == "" ? "blank" : "joined") }' "$TMP/sw-notch.dat")
+[ "$rc" = 0 ] && [ "$na" = 3 ] && [ "$gap" = blank ] && grep -q "an exact notch at a sweep point" "$TMP/sw-notch.gp"
+check "sweep --plot through an exact notch: the lines end there, a dashed marker per direction (y, z, roll)" $? \
+    "$rc, $na markers, $gap" "0, 3 markers, blank"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -417,7 +417,8 @@ static void top_margin(FILE *g, int harmonics)
 /* ---- Effectivity (solve, sweep) ------------------------------------------- */
 
 /* A notch is the cap (effectivity_max) in JSON, listed in effectivity_notches:
- * drawn as a gap, since a point there would only stretch the axis. */
+ * drawn as a gap in the line (a point there would only stretch the axis)
+ * and a dashed vertical line (effectivity_block). */
 static double effectivity_cap(void)
 {
     iso_analysis_settings as;
@@ -448,15 +449,33 @@ static int effectivity_block(fig *F, json_object *sw, int cols[ISO_NDIR], double
     if (!any || !arr_range(fr, 1, f0, f1)) return -1;
     int ix = fig_block(F, head);
     const double cap = effectivity_cap();
+    size_t notches = 0;
     for (size_t k = 0; k < jlen(fr); k++) {
-        dat_num(F->dat.f, jat(fr, k));
+        double f = jat(fr, k);
+        int gap = 0;
+        dat_num(F->dat.f, f);
         for (int d = 0; d < ISO_NDIR; d++)
             if (cols[d]) {
                 double e = jat(E[d], k);
                 dat_num(F->dat.f, e >= cap ? INFINITY : e);
+                if (e >= cap && isfinite(f)) {
+                    /* An exact notch (E infinite) at a sweep point: gnuplot
+                     * would join its neighbours across the '?' and draw no
+                     * notch at all. The line ends there (the blank line
+                     * below), and a dashed line in the direction's colour
+                     * marks the notch, up through the whole plot. */
+                    fprintf(F->gp.f, "set arrow from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 2 lc rgb '%s' "
+                                     "front\n", f, f, dir_colors[d]);
+                    notches++;
+                }
+                gap |= !(e < cap) || !isfinite(e);
             }
         fputc('\n', F->dat.f);
+        if (gap) fputc('\n', F->dat.f);
     }
+    if (notches)
+        fprintf(F->gp.f, "set label 'dashed, in its colour: an exact notch at a sweep point (E infinite)' at graph 0.01, graph 0.03 "
+                         "left front tc rgb '#444444'\n");
     return ix;
 }
 
