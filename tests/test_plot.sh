@@ -401,14 +401,32 @@ check "plot resonance.json, ranges truncated: the unlisted range shaded from the
 # An exact notch at a sweep point (tune-case01 is tuned to N/rev exactly;
 # 5 points from 0.5 to 1.5 N/rev put one on it): E is infinite in y, z and
 # roll there, and gnuplot joined 10.3 Hz (E_z 0.69) to 17.2 Hz (1.69)
-# across the '?', drawing no notch at all. The line now ends at the row (a
-# blank line follows it) and a dashed line in each direction's colour marks
-# 13.7667 Hz.
+# across the '?', drawing no notch at all. Those three values are NaN now,
+# which ends each of their lines there (x and pitch stay whole: 4 segments
+# each against 2 + 2 for y, z and roll in the SVG), and a dashed line in each
+# direction's colour marks 13.7667 Hz.
 run sweep "$SRC/problems/kaman1968/tune-case01.yaml" --from 0.5N/rev --to 1.5N/rev --points 5 --plot "$TMP/sw-notch.svg"
 na=$(grep -c "^set arrow from 13.76666667, graph 0 to 13.76666667, graph 1 nohead dt 2 lw 2" "$TMP/sw-notch.gp")
-gap=$(awk '/^ 13.76666667 / { getline nx; print (nx == "" ? "blank" : "joined") }' "$TMP/sw-notch.dat")
-[ "$rc" = 0 ] && [ "$na" = 3 ] && [ "$gap" = blank ] && grep -q "an exact notch at a sweep point" "$TMP/sw-notch.gp"
-check "sweep --plot through an exact notch: the lines end there, a dashed marker per direction (y, z, roll)" $? \
-    "$rc, $na markers, $gap" "0, 3 markers, blank"
+row=$(grep "^ 13.76666667 " "$TMP/sw-notch.dat")
+[ "$rc" = 0 ] && [ "$na" = 3 ] && [[ $row == " 13.76666667 8.611903648 NaN NaN NaN 23.36792244" ]] &&
+    grep -q "an exact notch at a sweep point" "$TMP/sw-notch.gp"
+check "sweep --plot through an exact notch: NaN in the notched directions, a dashed marker each (y, z, roll)" $? \
+    "$rc, $na markers, row '$row'" "0, 3 markers, NaN NaN NaN"
+msg=$(python3 - "$TMP/sw-notch.svg" <<'EOF2'
+import re, sys
+svg = open(sys.argv[1]).read()
+# each curve is one path of 'M x,y L x,y ...' in its colour: count the moves
+cols = {"x": "rgb( 31, 119, 180)", "y": "rgb(255, 127,  14)", "z": "rgb( 44, 160,  44)"}
+out = []
+for k, c in cols.items():
+    ps = [m.group(1) for m in re.finditer(r"<path stroke='%s'\s+d='([^']*)'" % re.escape(c), svg)]
+    curve = max(ps, key=lambda p: p.count("L"), default="")
+    out.append("%s:%d" % (k, curve.count("M")))
+print(" ".join(out))
+EOF2
+)
+# (each colour's path starts with the key's sample: one move more)
+[ "$msg" = "x:2 y:3 z:3" ]
+check "sweep --plot through an exact notch: x's curve whole, y's and z's broken at the notch (SVG moves)" $? "$msg" "x:2 y:3 z:3"
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -452,30 +452,31 @@ static int effectivity_block(fig *F, json_object *sw, int cols[ISO_NDIR], double
     size_t notches = 0;
     for (size_t k = 0; k < jlen(fr); k++) {
         double f = jat(fr, k);
-        int gap = 0;
         dat_num(F->dat.f, f);
         for (int d = 0; d < ISO_NDIR; d++)
             if (cols[d]) {
                 double e = jat(E[d], k);
-                dat_num(F->dat.f, e >= cap ? INFINITY : e);
-                if (e >= cap && isfinite(f)) {
-                    /* An exact notch (E infinite) at a sweep point: gnuplot
-                     * would join its neighbours across the '?' and draw no
-                     * notch at all. The line ends there (the blank line
-                     * below), and a dashed line in the direction's colour
-                     * marks the notch, up through the whole plot. */
+                if (!(e >= cap)) {
+                    dat_num(F->dat.f, e);
+                    continue;
+                }
+                /* An exact notch (E infinite) at a sweep point. As '?'
+                 * (missing) gnuplot joined its neighbours across it and drew
+                 * no notch at all; NaN (undefined) ends this direction's line
+                 * there and leaves the others whole. A dashed line in the
+                 * direction's colour marks the notch, up through the plot. */
+                fprintf(F->dat.f, " NaN");
+                if (isfinite(f)) {
                     fprintf(F->gp.f, "set arrow from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 2 lc rgb '%s' "
                                      "front\n", f, f, dir_colors[d]);
                     notches++;
                 }
-                gap |= !(e < cap) || !isfinite(e);
             }
         fputc('\n', F->dat.f);
-        if (gap) fputc('\n', F->dat.f);
     }
     if (notches)
-        fprintf(F->gp.f, "set label 'dashed, in its colour: an exact notch at a sweep point (E infinite)' at graph 0.01, graph 0.03 "
-                         "left front tc rgb '#444444'\n");
+        fprintf(F->gp.f, "set label 'dashed, in its colour: an exact notch at a sweep point (E infinite)' at graph 0.01, "
+                         "graph 0.03 left front tc rgb '#444444'\n");
     return ix;
 }
 
