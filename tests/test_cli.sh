@@ -1671,6 +1671,17 @@ run batch --task optimize --out "$TMP/te-batch" "$TMP/te-specs/travel-exceeds.ya
 [ "$rc" = 12 ] && grep -q "^travel-exceeds,.*,optimize,travel_exceeds,12,travel-exceeds.json," "$TMP/te-batch/summary.csv" &&
     grep -q "^tune-case01,.*,optimize,ok,0," "$TMP/te-batch/summary.csv" && [ ! -e "$TMP/te-batch/travel-exceeds.error.json" ]
 check "batch --task optimize: a case whose travel exceeds is done (travel_exceeds), batch exit 12" $? "$rc ($err)" 12
+if [ $have_python = 1 ]; then
+    msg=$(python3 - "$TMP/te-batch/summary.csv" <<'EOF2'
+import csv, sys
+r = {x["case"]: x for x in csv.DictReader(open(sys.argv[1]))}
+got = (r["travel-exceeds"]["travel_exceeds"], r["tune-case01"]["travel_exceeds"])
+print("" if got == ("1", "") else "travel_exceeds column %r" % (got,))
+EOF2
+)
+    [ -z "$msg" ]
+    check "batch summary.csv: travel_exceeds 1 for the exceeding case, empty without travel constraints" $? "$msg" "1, empty"
+fi
 
 # pareto: each front point's design checked the same way. The softest
 # point's envelope is within the limit (0.023 in) and its time integration

@@ -179,6 +179,12 @@ static const figure figures[] = {
      * may reach past them (the weak damper's 123.9 rpm, the sweep's start) */
     {8, "first_unstable_from_is_sweep_end", "unstable_ranges.0.from_is_sweep_end", 0},
     {8, "first_unstable_to_is_sweep_end", "unstable_ranges.0.to_is_sweep_end", 0},
+    /* the travel constraints checked by time integration (exit 12): how
+     * many travel figures exceed their limit at the optimum, and how many
+     * front points have one that does; last, so the earlier columns keep
+     * their places */
+    {2, "travel_exceeds", "travel_verification.exceeds", 0},
+    {4, "front_travel_exceeds", "n_front_travel_exceeds", 0},
 };
 #define N_FIGURES (sizeof figures / sizeof figures[0])
 
