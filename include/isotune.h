@@ -1666,6 +1666,8 @@ typedef struct {
     size_t travel_exceeds;    /**< rows whose integrated figure exceeds the limit */
     double travel_steps_per_period; /**< the integration's step rule (see
                                          iso_opt_result_travel) */
+    size_t travel_rounds;     /**< iso_optimize_travel: the re-runs made with
+                                   the travel scalars calibrated (0: none needed) */
 } iso_opt_result;
 
 /** One `travel` constraint scalar at the reported design, checked by time
@@ -1686,6 +1688,9 @@ typedef struct iso_opt_travel {
                                start, the static part; NAN for a weighted mean) */
     double limit_m;       /**< the constraint's limit, m */
     int exceeds;          /**< integrated_m > limit_m (1 + constraint_tol) */
+    double kappa;         /**< the calibration the optimizer's last run held
+                               the scalar to, kappa x envelope_m <= limit_m
+                               (iso_optimize_travel; 1: none) */
 } iso_opt_travel;
 
 /** Run the optimizer from the problem's start (settings NULL: defaults).
@@ -1744,6 +1749,27 @@ iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings
  *  run's status (ISO_ERR_SINGULAR, ISO_ERR_LAPACK, ...; iso_problem_message
  *  says which constraint), ISO_ERR_NOMEM; the fields then stay empty. */
 #define ISO_OPT_TRAVEL_STEPS 100.0
+
+/** iso_optimize, then the travel constraints checked at the result
+ *  (iso_opt_result_travel) and, while some figure exceeds its limit by time
+ *  integration, calibrated and run again: each exceeding scalar's value
+ *  becomes kappa x its envelope, kappa = max(kappa, (1 + max(2 constraint_tol,
+ *  ISO_OPT_TRAVEL_MARGIN)) integrated / envelope) (never below 1: an envelope above the integrated
+ *  figure stays as it is), and the local method restarts from the last
+ *  result, at most ISO_OPT_TRAVEL_ROUNDS times. The result is the last run's
+ *  (evaluations and seconds summed over the runs; travel_rounds says how
+ *  many re-runs; reason says so), certified for the calibrated problem; its
+ *  travel check is filled, and travel_exceeds > 0 only when the rounds ran
+ *  out or the re-run ended neither optimal nor feasible. The calibration
+ *  stays on p (later evaluations see it). "multistart" is only checked,
+ *  not calibrated. A problem without travel constraints is iso_optimize.
+ *  Errors: as iso_optimize; a check that cannot run leaves the result
+ *  unchecked (travel NULL, iso_problem_message says why) with ISO_OK. */
+#define ISO_OPT_TRAVEL_ROUNDS 4
+#define ISO_OPT_TRAVEL_MARGIN 1e-4
+iso_status iso_optimize_travel(iso_problem *p, const iso_opt_settings *settings,
+                               const iso_transient_settings *ts, iso_opt_result *out, char *msg,
+                               size_t msg_size);
 iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *settings,
                                  const iso_transient_settings *ts, iso_opt_result *r);
 

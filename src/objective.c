@@ -145,6 +145,8 @@ struct iso_objective {
     double *dD, *bgr;      /* bench: reachability, an objective term */
     double *qtmp;          /* nv: one quantity's gradient (objective terms) */
     double *trv;           /* travel and stroke, per call: 3 n + 5 nv */
+    double *tkappa;        /* per scalar constraint: the travel calibration factor
+                              (iso_objective_travel_calibrate; NULL: all 1) */
     /* This evaluation's shared figures, read by the quantity functions. */
     double delta, W;       /* static deflection (m), isolator weight (N) */
     double bw[2], trn[2];  /* bench: bucket width fraction and |TR| per notch */
@@ -196,6 +198,7 @@ static void obj_free(iso_objective *o)
     free(o->cond);
     free(o->ddelta);
     free(o->trv);
+    free(o->tkappa);
     free(o->btan);
     free(o->slot);
     free(o->dd.vars);
@@ -2058,6 +2061,12 @@ static void eval_functions(iso_problem *p, iso_objective *o, int want_grad, doub
         double v;
         if (sl->weighted) weighted_value(o, sl, sl->index, &v, want_grad ? gr : NULL);
         else sl->qd->value(o, sl, sl->index, &v, want_grad ? gr : NULL);
+        /* A travel scalar calibrated to its time integration: kappa x the
+         * envelope (kappa held constant within a run). */
+        if (o->tkappa && o->tkappa[s] != 1) {
+            v *= o->tkappa[s];
+            for (size_t k = 0; want_grad && k < nv; k++) gr[k] *= o->tkappa[s];
+        }
         o->fv[fi] = iso_quantity_g(sl->qd, sl->it->limit, v, want_grad ? gr : NULL, gr, nv, o->dvdx);
     }
     if (g)
@@ -2729,6 +2738,7 @@ iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const is
         t.integrated_m = acc;
         t.at_s = nc > 1 ? NAN : at;
         t.exceeds = t.integrated_m > t.limit_m * (1 + tol);
+        t.kappa = iso_objective_travel_kappa(p, s);
         if (rows && *n_rows < cap) rows[*n_rows] = t;
         ++*n_rows;
     }
@@ -2737,4 +2747,24 @@ iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const is
     free(res_it);
     iso_transient_destroy(tr);
     return st;
+}
+
+double iso_objective_travel_kappa(const iso_problem *p, size_t s)
+{
+    if (!p || p->mode != PROBLEM_SPEC || s >= p->m || !p->obj->tkappa) return 1;
+    return p->obj->tkappa[s];
+}
+
+iso_status iso_objective_travel_calibrate(iso_problem *p, size_t s, double kappa)
+{
+    if (!p || p->mode != PROBLEM_SPEC || p->obj->bench_mode || s >= p->m || !(kappa >= 1) || !isfinite(kappa) ||
+        strcmp(p->obj->slot[p->obj->d->n_obj + s].qd->name, "travel"))
+        return ISO_ERR_INVALID;
+    iso_objective *o = p->obj;
+    if (!o->tkappa) {
+        if (!(o->tkappa = malloc(p->m * sizeof *o->tkappa))) return ISO_ERR_NOMEM;
+        for (size_t i = 0; i < p->m; i++) o->tkappa[i] = 1;
+    }
+    o->tkappa[s] = kappa;
+    return ISO_OK;
 }

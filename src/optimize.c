@@ -857,6 +857,54 @@ iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *setting
     return ISO_OK;
 }
 
+iso_status iso_optimize_travel(iso_problem *p, const iso_opt_settings *settings,
+                               const iso_transient_settings *ts, iso_opt_result *out, char *msg, size_t ms)
+{
+    iso_status st = iso_optimize(p, settings, out, msg, ms);
+    if (st != ISO_OK || p->mode != PROBLEM_SPEC) return st;
+    iso_opt_settings set;
+    if (settings)
+        set = *settings;
+    else
+        iso_opt_settings_default(&set);
+    int multistart = opt_alg_find(set.algorithm, sizeof set.algorithm)->id == ALG_MULTISTART;
+    for (size_t round = 0;; round++) {
+        if (out->outcome != ISO_OPT_OPTIMAL && out->outcome != ISO_OPT_FEASIBLE) {
+            /* after a calibration: the check of the point it ended at,
+             * for the report (why the calibrated problem is infeasible) */
+            if (round && out->x) (void)iso_opt_result_travel(p, &set, ts, out);
+            return ISO_OK;
+        }
+        if (iso_opt_result_travel(p, &set, ts, out) != ISO_OK) return ISO_OK; /* unchecked: p says why */
+        if (!out->travel_exceeds || multistart || round == ISO_OPT_TRAVEL_ROUNDS) return ISO_OK;
+        for (size_t i = 0; i < out->n_travel; i++) {
+            const iso_opt_travel *t = &out->travel[i];
+            if (!t->exceeds || !(t->envelope_m > 0)) continue;
+            /* The ratio moves with the design a little: a margin of 1e-4
+             * (at least 2 constraint_tol) lands the next optimum inside. */
+            double k = fmax(t->kappa, (1 + fmax(2 * set.constraint_tol, ISO_OPT_TRAVEL_MARGIN)) * t->integrated_m /
+                                          t->envelope_m);
+            if (iso_objective_travel_calibrate(p, t->constraint, fmax(k, 1)) != ISO_OK) return ISO_OK;
+        }
+        iso_opt_result next;
+        memset(&next, 0, sizeof next);
+        st = opt_run_from(p, &set, out->x, &next, msg, ms);
+        if (st != ISO_OK) {
+            iso_opt_result_free(&next);
+            return st;
+        }
+        next.evaluations += out->evaluations;
+        next.seconds += out->seconds;
+        next.travel_rounds = round + 1;
+        size_t len = strlen(next.reason);
+        iso_fmt(next.reason + len, sizeof next.reason - len,
+                "; the travel constraints calibrated to their time integration, %zu re-run%s", round + 1,
+                round ? "s" : "");
+        iso_opt_result_free(out);
+        *out = next;
+    }
+}
+
 iso_status opt_run_from(iso_problem *p, const iso_opt_settings *s, const double *x_start,
                         iso_opt_result *out, char *msg, size_t ms)
 {

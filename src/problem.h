@@ -76,6 +76,12 @@ iso_status iso_objective_constraint_item_worst(iso_problem *p, size_t s, double 
  * scalars (0 for bench and callback problems). Evaluates p at x. */
 iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const iso_transient_settings *ts, double tol,
                                        iso_opt_travel *rows, size_t cap, size_t *n_rows);
+/* The travel calibration (iso_optimize_travel): travel scalar s's value is
+ * kappa (>= 1, finite) x its envelope from the next evaluation on
+ * (ISO_ERR_INVALID for another quantity or a bad kappa); _kappa reads it
+ * (1 when none was set). */
+iso_status iso_objective_travel_calibrate(iso_problem *p, size_t s, double kappa);
+double iso_objective_travel_kappa(const iso_problem *p, size_t s);
 void iso_objective_constraint_report(const iso_problem *p, size_t i, const double *g,
                                      double *value, double *limit, int *is_lower);
 

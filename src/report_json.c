@@ -537,6 +537,7 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
         json_object *tv = OBJ(), *ta = ARRN(r->n_travel);
         ADD(tv, "steps_per_period", NUM(r->travel_steps_per_period));
         ADD(tv, "exceeds", INT64((int64_t)r->travel_exceeds));
+        ADD(tv, "calibration_reruns", INT64((int64_t)r->travel_rounds));
         for (size_t i = 0; i < r->n_travel; i++) {
             const iso_opt_travel *t = &r->travel[i];
             json_object *e = OBJ();
@@ -546,6 +547,7 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
             ADD(e, "limit_m", NUM(t->limit_m));
             ADD(e, "at_s", NUM(t->at_s));
             ADD(e, "exceeds", BOOL(t->exceeds));
+            ADD(e, "calibration", NUM(t->kappa));
             PUSH(ta, e);
         }
         ADD(tv, "constraints", ta);

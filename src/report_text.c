@@ -476,13 +476,20 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
             size_t l = strlen(iso_problem_constraint_name(p, r->travel[i].constraint));
             if ((int)l > w) w = (int)l;
         }
-        fprintf(out, "  %-*s %12s %12s %12s %9s\n", w, "constraint", "envelope", "integrated", "limit", "at, s");
+        fprintf(out, "  %-*s %12s %12s %12s %9s %11s\n", w, "constraint", "envelope", "integrated", "limit", "at, s",
+                "calibrated");
         for (size_t i = 0; i < r->n_travel; i++) {
             const iso_opt_travel *t = &r->travel[i];
-            fprintf(out, "  %-*s %12.6g %12.6g %12.6g %9.4g%s\n", w, iso_problem_constraint_name(p, t->constraint),
-                    t->envelope_m / cu.defl_f, t->integrated_m / cu.defl_f, t->limit_m / cu.defl_f, t->at_s,
+            char kb[24] = "";
+            if (t->kappa != 1) snprintf(kb, sizeof kb, "x%.6f", t->kappa);
+            fprintf(out, "  %-*s %12.6g %12.6g %12.6g %9.4g %11s%s\n", w, iso_problem_constraint_name(p, t->constraint),
+                    t->envelope_m / cu.defl_f, t->integrated_m / cu.defl_f, t->limit_m / cu.defl_f, t->at_s, kb,
                     t->exceeds ? "  EXCEEDS" : "");
         }
+        if (r->travel_rounds)
+            fprintf(out, "  the optimizer met the envelope, calibrated to the time integration where it understated "
+                         "it (the constraint's value is the calibrated x the envelope), in %zu re-run%s\n",
+                    r->travel_rounds, r->travel_rounds == 1 ? "" : "s");
         if (r->travel_exceeds)
             fprintf(out, "  %zu of %zu travel figures exceed their limit by time integration: the envelope "
                          "understates them\n",

@@ -1622,51 +1622,71 @@ run batch "$GR" --task resonance --out "$TMP/grb3"
 check "batch --task resonance, the stable example alone: exit 0" $? "$rc ($err)" 0
 
 # ------------------------------------------------------------------------
-# travel, checked by time integration at the optimum (exit 12). The spec's
-# envelope on VF-2 is 0.5 % under its limit, and its undamped peak by time
-# integration is above it: optimize says optimal, then 12, with the report
-# and --out written. The integrated figure (sampled, 100 steps per shortest
-# period) must equal the transient command's refined peak of the same pulse
-# (golden section between samples) at every element, to 1e-4 (measured: 4e-6).
-TE="$SRC/tests/data/cli/travel-exceeds.yaml"
-run optimize "$TE" --json --out "$TMP/te-tuned.yaml"
-cp "$TMP/out" "$TMP/te-opt.json"
-[ "$rc" = 12 ] && [[ $err == *"1 of 10 travel figures exceed their limit by time integration (first: travel VF-2"* ]] &&
-    [ -s "$TMP/te-tuned.yaml" ] && grep -q "^#   travel: 1 of 10 travel figures exceed" "$TMP/te-tuned.yaml"
-check "optimize, travel beyond its limit by time integration: exit 12, the first named, --out written" $? \
-    "$rc ($err)" "12 and VF-2"
-run transient "$TE" --input sin2 --duration 0.2 --load-g 1 --dofs all --json
+# travel, checked by time integration at the optimum and calibrated.
+# pareto-travel-exceeds.yaml's weight optimum meets VF-2's envelope and
+# exceeds its 0.023 in by time integration: optimize calibrates VF-2 to
+# its integration (x1.0257) and re-runs until it is within: optimal, exit 0,
+# 3 re-runs. The transient command on the tuned spec (refined peaks, all
+# DOF) confirms every row to 1e-4 and VF-2 within the limit.
+PTE="$SRC/tests/data/cli/pareto-travel-exceeds.yaml"
+run optimize "$PTE" --json --out "$TMP/pte-tuned.yaml"
+cp "$TMP/out" "$TMP/pte-opt.json"
+[ "$rc" = 0 ] && [ -s "$TMP/pte-tuned.yaml" ]
+check "optimize, a travel figure over its limit by time integration: calibrated and re-run, optimal, exit 0" $? "$rc ($err)" 0
+run transient "$TMP/pte-tuned.yaml" --input sin2 --duration 0.2 --load-g 1 --dofs all --json
 if [ $have_python = 1 ] && [ "$rc" = 0 ]; then
-    msg=$(python3 - "$TMP/te-opt.json" "$TMP/out" <<'EOF2'
+    msg=$(python3 - "$TMP/pte-opt.json" "$TMP/out" <<'EOF2'
 import json, sys
 o = json.load(open(sys.argv[1]))
 t = json.load(open(sys.argv[2]))
 fail = []
 tv = o["travel_verification"]
 if o["status"] != "optimal": fail.append("status %r" % o["status"])
-if tv["exceeds"] != 1 or tv["steps_per_period"] != 100: fail.append("exceeds %r, steps %r" % (tv["exceeds"], tv["steps_per_period"]))
+if tv["exceeds"] != 0 or tv["calibration_reruns"] != 3: fail.append("exceeds %r, re-runs %r" % (tv["exceeds"], tv["calibration_reruns"]))
 peak = {i["name"]: abs(i["travel_m"]) for i in t["isolators"]}
+lim = 0.023 * 0.0254
 for r in tv["constraints"]:
     el = r["name"].split()[1]
+    if r["name"].split()[2] in ("vert", "lat", "long"): el += " " + r["name"].split()[2]
     if abs(r["integrated_m"] - peak[el]) > 1e-4 * peak[el]: fail.append("%s integrated %r, transient %r" % (el, r["integrated_m"], peak[el]))
-    want = r["integrated_m"] > r["limit_m"] * (1 + 1e-4)
-    if r["exceeds"] != want: fail.append("%s exceeds %r" % (el, r["exceeds"]))
-    if r["envelope_m"] > r["limit_m"]: fail.append("%s envelope %r over the limit" % (el, r["envelope_m"]))
+    if peak[el] > lim * (1 + 1e-4): fail.append("%s transient %r over the limit" % (el, peak[el]))
 vf2 = [r for r in tv["constraints"] if r["name"].split()[1] == "VF-2"][0]
-if not (vf2["exceeds"] and 1.01 < vf2["integrated_m"] / vf2["envelope_m"] < 1.02): fail.append("VF-2 %r" % vf2)
+if not (1.02 < vf2["calibration"] < 1.03 and vf2["integrated_m"] <= lim and vf2["envelope_m"] * vf2["calibration"] <= lim * (1 + 1e-6)):
+    fail.append("VF-2 %r" % vf2)
 print("; ".join(fail))
 EOF2
 )
     [ -z "$msg" ]
-    check "optimize --json travel_verification: each row = the transient command's peak (1e-4), VF-2 1-2 % over the envelope" $? "\"$msg\"" "no complaint"
+    check "optimize travel calibration: rows = the transient command's peaks on the tuned spec (1e-4), VF-2 x1.02-1.03 and within" $? "\"$msg\"" "no complaint"
 fi
+# travel-exceeds.yaml: VF-2's envelope is 0.5 % under its 0.0228 in, its
+# integration 0.92 % over, and no value of the one variable (the lateral
+# springs) changes that: calibrated, the problem is infeasible (exit 5),
+# and the report shows the check of the point it ended at.
+TE="$SRC/tests/data/cli/travel-exceeds.yaml"
+run optimize "$TE" --json
+[ "$rc" = 5 ] && [[ $out == *'"status": "infeasible"'* ]] && [[ $out == *'"calibration_reruns": 1'* ]] &&
+    [[ $out == *'"calibration": 1.0146'* ]]
+check "optimize, travel over its limit that no design fixes: calibrated, infeasible (5), the check reported" $? \
+    "$rc ($err)" 5
+# multistart is checked, not calibrated: optimal, then exit 12, with the
+# report and --out written and the first figure named.
+sed 's/^objective: {minimize: static_deflection}/objective: {minimize: static_deflection}\noptimizer: {algorithm: multistart, multistart_max_starts: 4}/' \
+    "$TE" >"$TMP/te-ms.yaml"
+run optimize "$TMP/te-ms.yaml" --out "$TMP/te-tuned.yaml"
+[ "$rc" = 12 ] && [[ $err == *"1 of 10 travel figures exceed their limit by time integration (first: travel VF-2"* ]] &&
+    [ -s "$TMP/te-tuned.yaml" ] && grep -q "^#   travel: 1 of 10 travel figures exceed" "$TMP/te-tuned.yaml" &&
+    [[ $out == *"EXCEEDS"* ]]
+check "optimize multistart, travel beyond its limit by time integration: exit 12, the first named, --out written" $? \
+    "$rc ($err)" "12 and VF-2"
 # The bundled robust problem: every travel figure clear, exit 0.
 run optimize "$SRC/problems/kaman1968/tune-case01-robust.yaml"
 [ "$rc" = 0 ] && [[ $out == *"travel by time integration at this design"* ]] && [[ $out != *EXCEEDS* ]]
 check "optimize tune-case01-robust: travel checked by time integration, none exceeds, exit 0" $? "$rc ($err)" 0
 # In a batch: done (a result, no error file), status travel_exceeds, exit 12.
 mkdir -p "$TMP/te-specs"
-cp "$TE" "$SRC/problems/kaman1968/tune-case01.yaml" "$TMP/te-specs/"
+cp "$TMP/te-ms.yaml" "$TMP/te-specs/travel-exceeds.yaml"
+cp "$SRC/problems/kaman1968/tune-case01.yaml" "$TMP/te-specs/"
 run batch --task optimize --out "$TMP/te-batch" "$TMP/te-specs/travel-exceeds.yaml" "$TMP/te-specs/tune-case01.yaml"
 [ "$rc" = 12 ] && grep -q "^travel-exceeds,.*,optimize,travel_exceeds,12,travel-exceeds.json," "$TMP/te-batch/summary.csv" &&
     grep -q "^tune-case01,.*,optimize,ok,0," "$TMP/te-batch/summary.csv" && [ ! -e "$TMP/te-batch/travel-exceeds.error.json" ]

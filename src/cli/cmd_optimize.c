@@ -269,10 +269,13 @@ int cmd_optimize(int argc, char **argv)
     /* From here SIGINT/SIGTERM stop the optimizer (signals.h); not in a
      * batch case, which dies by the signal and is recomputed. */
     cli_signals_begin(CLI_SIG_TOP);
-    if (jobs > 1 && strcmp(set.algorithm, "multistart") == 0)
+    /* The travel constraints: checked by time integration at the result,
+     * and (one process) calibrated and re-run while one exceeds. */
+    int ms_jobs = jobs > 1 && strcmp(set.algorithm, "multistart") == 0;
+    if (ms_jobs)
         st = multistart_jobs(p, &set, &r, msg, sizeof msg);
     else
-        st = iso_optimize(p, &set, &r, msg, sizeof msg);
+        st = iso_optimize_travel(p, &set, NULL, &r, msg, sizeof msg);
     if (st != ISO_OK) {
         fprintf(stderr, "isotune optimize: %s: %s\n", path, msg);
         rc = cli_signal_pending() ? EXIT_SIGNAL + cli_signal_pending() : cli_exit_code(st);
@@ -286,7 +289,8 @@ int cmd_optimize(int argc, char **argv)
      * design worth reporting (an estimate where modes of opposite shares
      * meet: a design that meets it can still exceed the limit). */
     int designed = r.outcome == ISO_OPT_OPTIMAL || r.outcome == ISO_OPT_FEASIBLE;
-    if (designed && (st = iso_opt_result_travel(p, &set, NULL, &r)) != ISO_OK)
+    if (designed && (ms_jobs || !r.travel) && iso_problem_n_constraints(p) &&
+        (st = iso_opt_result_travel(p, &set, NULL, &r)) != ISO_OK)
         fprintf(stderr, "isotune optimize: %s: warning: the travel constraints are not checked by time integration: %s\n",
                 path, iso_problem_message(p));
     cli_out out;
