@@ -21,6 +21,7 @@
 #include "isotune.h"
 #include "testutil.h"
 #include "internal.h" /* iso_element_rows */
+#include "problem.h"  /* iso_objective_travel_calibrate */
 
 #include <math.h>
 #include <stdio.h>
@@ -1125,6 +1126,84 @@ static void travel_integrated(void)
     free(t);
 }
 
+/* The travel calibration (iso_optimize_travel). (a) A calibrated scalar's
+ * g is kappa (g + 1) - 1 (g = v / L - 1) and its Jacobian row kappa times
+ * the row; the others do not move; a kappa below 1 or on another quantity
+ * is refused. (b) pareto-travel-exceeds.yaml's weight optimum exceeds by
+ * time integration: iso_optimize_travel ends optimal, every integrated
+ * figure within its limit, with the re-runs counted. */
+static void travel_calibration(void)
+{
+    char *t = case_text("tests/data/cli/pareto-travel-exceeds.yaml");
+    if (!tu_check(t != NULL, "pareto-travel-exceeds.yaml")) return;
+    loaded L;
+    if (load_text(t, "pareto-travel-exceeds", &L)) {
+        size_t n = iso_problem_n_vars(L.p), m = iso_problem_n_constraints(L.p);
+        double *x = malloc(n * sizeof *x), *g0 = malloc(m * sizeof *g0), *g1 = malloc(m * sizeof *g1),
+               *j0 = malloc(m * n * sizeof *j0), *j1 = malloc(m * n * sizeof *j1), f, gr[8];
+        iso_problem_start(L.p, x);
+        size_t vf2 = m;
+        for (size_t i = 0; i < m; i++)
+            if (strstr(iso_problem_constraint_name(L.p, i), "travel VF-2 ")) vf2 = i;
+        if (tu_check(vf2 < m && n <= 8, "VF-2's travel scalar (%zu of %zu)", vf2, m) &&
+            iso_problem_eval(L.p, x, &f, gr, g0, j0) == ISO_OK) {
+            tu_check(iso_objective_travel_calibrate(L.p, vf2, 0.9) == ISO_ERR_INVALID &&
+                         iso_objective_travel_calibrate(L.p, vf2, NAN) == ISO_ERR_INVALID,
+                     "calibration below 1 or NaN refused");
+            tu_check(iso_objective_travel_calibrate(L.p, vf2, 1.1) == ISO_OK, "calibrate VF-2 by 1.1");
+            iso_problem_eval(L.p, x, &f, gr, g1, j1);
+            for (size_t i = 0; i < m; i++) {
+                double want = i == vf2 ? 1.1 * (g0[i] + 1) - 1 : g0[i];
+                tu_close(g1[i], want, 1e-14, 1e-15, "calibrated g of %s", iso_problem_constraint_name(L.p, i));
+                for (size_t k = 0; k < n; k++)
+                    tu_close(j1[i * n + k], (i == vf2 ? 1.1 : 1.0) * j0[i * n + k], 1e-14, 1e-300,
+                             "calibrated Jacobian of %s, variable %zu", iso_problem_constraint_name(L.p, i), k);
+            }
+        }
+        free(x);
+        free(g0);
+        free(g1);
+        free(j0);
+        free(j1);
+    }
+    unload(&L);
+    if (load_text(t, "pareto-travel-exceeds", &L)) {
+        iso_opt_settings s;
+        iso_spec_optimizer_settings(L.spec, &s);
+        iso_opt_result r0, r;
+        memset(&r0, 0, sizeof r0);
+        memset(&r, 0, sizeof r);
+        char msg[256];
+        iso_status st = iso_optimize(L.p, &s, &r0, msg, sizeof msg);
+        int before = st == ISO_OK && iso_opt_result_travel(L.p, &s, NULL, &r0) == ISO_OK ? (int)r0.travel_exceeds : -1;
+        tu_check(before == 1, "the uncalibrated optimum exceeds at one figure (%d)", before);
+        iso_opt_result_free(&r0);
+        unload(&L);
+        if (!load_text(t, "pareto-travel-exceeds", &L)) {
+            free(t);
+            return;
+        }
+        st = iso_optimize_travel(L.p, &s, NULL, &r, msg, sizeof msg);
+        if (tu_check(st == ISO_OK && r.outcome == ISO_OPT_OPTIMAL && r.travel, "iso_optimize_travel: %s, %s", msg,
+                     iso_opt_outcome_name(r.outcome))) {
+            tu_check(r.travel_exceeds == 0 && r.travel_rounds >= 1 && r.travel_rounds <= ISO_OPT_TRAVEL_ROUNDS,
+                     "calibrated: %zu exceed after %zu re-runs", r.travel_exceeds, r.travel_rounds);
+            for (size_t i = 0; i < r.n_travel; i++) {
+                const iso_opt_travel *q = &r.travel[i];
+                tu_check(q->integrated_m <= q->limit_m * (1 + 1e-4) && q->kappa >= 1 &&
+                             q->kappa * q->envelope_m <= q->limit_m * (1 + 1e-6),
+                         "%s: integrated %.9g m, kappa %.6f x envelope %.9g m, limit %.9g m",
+                         iso_problem_constraint_name(L.p, q->constraint), q->integrated_m, q->kappa, q->envelope_m,
+                         q->limit_m);
+            }
+            printf("  travel calibration: %zu re-runs, %zu evaluations\n", r.travel_rounds, r.evaluations);
+        }
+        iso_opt_result_free(&r);
+    }
+    unload(&L);
+    free(t);
+}
+
 int main(int argc, char **argv)
 {
     tu_init(argc, argv);
@@ -1143,6 +1222,7 @@ int main(int argc, char **argv)
     travel_opposite();
     travel_heavy6();
     travel_integrated();
+    travel_calibration();
     instability_published();
     instability_rotor_lag();
     printf("robust: gradients vs finite differences, worst relative %.3g\n", worst_grad);
