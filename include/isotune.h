@@ -1756,7 +1756,9 @@ iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings
  *  becomes kappa x its envelope, kappa = max(kappa, (1 + max(2 constraint_tol,
  *  ISO_OPT_TRAVEL_MARGIN)) integrated / envelope) (never below 1: an envelope above the integrated
  *  figure stays as it is), and the local method restarts from the last
- *  result, at most ISO_OPT_TRAVEL_ROUNDS times. The result is the last run's
+ *  result (a global algorithm's re-runs are its local_algorithm's, not
+ *  the global search again; the result keeps the algorithm's name and its
+ *  reason says so), at most ISO_OPT_TRAVEL_ROUNDS times. The result is the last run's
  *  (evaluations and seconds summed over the runs; travel_rounds says how
  *  many re-runs; reason says so), certified for the calibrated problem; its
  *  travel check is filled, and travel_exceeds > 0 only when the rounds ran

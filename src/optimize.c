@@ -867,7 +867,13 @@ iso_status iso_optimize_travel(iso_problem *p, const iso_opt_settings *settings,
         set = *settings;
     else
         iso_opt_settings_default(&set);
-    int multistart = opt_alg_find(set.algorithm, sizeof set.algorithm)->id == ALG_MULTISTART;
+    const opt_alg_info *alg = opt_alg_find(set.algorithm, sizeof set.algorithm);
+    int multistart = alg->id == ALG_MULTISTART;
+    /* The re-runs are the local method's from the last design: a global
+     * method (DIRECT-L, ISRES, MLSL) would search the whole box again from
+     * scratch each time, its start only a first evaluation. */
+    iso_opt_settings rs = set;
+    if (alg->global) iso_fmt(rs.algorithm, sizeof rs.algorithm, "%s", set.local_algorithm);
     for (size_t round = 0;; round++) {
         if (out->outcome != ISO_OPT_OPTIMAL && out->outcome != ISO_OPT_FEASIBLE) {
             /* after a calibration: the check of the point it ended at,
@@ -888,7 +894,7 @@ iso_status iso_optimize_travel(iso_problem *p, const iso_opt_settings *settings,
         }
         iso_opt_result next;
         memset(&next, 0, sizeof next);
-        st = opt_run_from(p, &set, out->x, &next, msg, ms);
+        st = opt_run_from(p, &rs, out->x, &next, msg, ms);
         if (st != ISO_OK) {
             iso_opt_result_free(&next);
             return st;
@@ -896,10 +902,11 @@ iso_status iso_optimize_travel(iso_problem *p, const iso_opt_settings *settings,
         next.evaluations += out->evaluations;
         next.seconds += out->seconds;
         next.travel_rounds = round + 1;
+        iso_fmt(next.algorithm, sizeof next.algorithm, "%s", out->algorithm);
         size_t len = strlen(next.reason);
         iso_fmt(next.reason + len, sizeof next.reason - len,
-                "; the travel constraints calibrated to their time integration, %zu re-run%s", round + 1,
-                round ? "s" : "");
+                "; the travel constraints calibrated to their time integration, %zu re-run%s%s%s", round + 1,
+                round ? "s" : "", alg->global ? " by the local method " : "", alg->global ? rs.algorithm : "");
         iso_opt_result_free(out);
         *out = next;
     }

@@ -1659,6 +1659,35 @@ EOF2
     [ -z "$msg" ]
     check "optimize travel calibration: rows = the transient command's peaks on the tuned spec (1e-4), VF-2 x1.02-1.03 and within" $? "\"$msg\"" "no complaint"
 fi
+# A global method's re-runs are the local method's from the design: with
+# max 0.021 in, DIRECT-L ends at SLSQP's optimum after 2 calibration
+# re-runs. Each re-run was a whole DIRECT-L search again (4247 evaluations
+# against SLSQP's 34, the same optimum), not the local restart documented.
+sed 's/max: "0.023 in"/max: "0.021 in"/' "$PTE" >"$TMP/pte-021.yaml"
+run optimize "$TMP/pte-021.yaml" --json
+cp "$TMP/out" "$TMP/pte-021-local.json"
+run optimize "$TMP/pte-021.yaml" --json --algorithm nlopt:GN_DIRECT_L
+if [ $have_python = 1 ] && [ "$rc" = 0 ]; then
+    msg=$(python3 - "$TMP/pte-021-local.json" "$TMP/out" <<'EOF2'
+import json, sys
+a = json.load(open(sys.argv[1]))
+g = json.load(open(sys.argv[2]))
+f = []
+for d in (a, g):
+    tv = d["travel_verification"]
+    if d["status"] != "optimal" or tv["exceeds"] != 0 or tv["calibration_reruns"] != 2:
+        f.append("%s: %r %r %r" % (d["algorithm"], d["status"], tv["exceeds"], tv["calibration_reruns"]))
+if abs(g["objective_value"] / a["objective_value"] - 1) > 1e-9: f.append("objective %r against %r" % (g["objective_value"], a["objective_value"]))
+if not g["reason"].endswith("2 re-runs by the local method nlopt:LD_SLSQP"): f.append("reason %r" % g["reason"][-120:])
+if g["algorithm"] != "nlopt:GN_DIRECT_L": f.append("algorithm %r" % g["algorithm"])
+if g["evaluations"] > 2500: f.append("%d evaluations" % g["evaluations"])
+print("; ".join(f))
+EOF2
+)
+    [ -z "$msg" ]
+    check "optimize DIRECT-L, travel calibrated: the re-runs are the local method's (SLSQP's optimum, < 2500 evaluations)" $? \
+        "\"$msg\"" "no complaint"
+fi
 # travel-exceeds.yaml: VF-2's envelope is 0.5 % under its 0.0228 in, its
 # integration 0.92 % over, and no value of the one variable (the lateral
 # springs) changes that: calibrated, the problem is infeasible (exit 5),
