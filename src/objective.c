@@ -2672,7 +2672,9 @@ static iso_status travel_integrated(iso_objective *o, iso_transient *tr, const i
         s.histories = 1;
         iso_status st = iso_transient_run(tr, va->model, o->cas, &s, r);
         if (st != ISO_OK) {
-            iso_fmt(msg, ms, "transient: %s", iso_transient_message(tr));
+            /* its messages mostly say "transient: " already */
+            const char *tm = iso_transient_message(tr);
+            iso_fmt(msg, ms, "%s%s", strncmp(tm, "transient: ", 11) ? "transient: " : "", tm);
             return st;
         }
         res_it[vi] = it;

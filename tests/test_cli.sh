@@ -1688,6 +1688,17 @@ EOF2
     check "optimize DIRECT-L, travel calibrated: the re-runs are the local method's (SLSQP's optimum, < 2500 evaluations)" $? \
         "\"$msg\"" "no complaint"
 fi
+# A travel check that cannot run (a 3000 s pulse: 14.4 million steps over
+# max_steps) leaves the design unchecked: exit 0, travel_verification
+# null, and the warning says why once ("transient: transient: 14380334
+# steps" before).
+sed -e 's/duration: "0.2 s"/duration: "3000 s"/' -e 's/max: "0.0228 in"/max: "1 in"/' \
+    "$SRC/tests/data/cli/travel-exceeds.yaml" >"$TMP/te-long.yaml"
+run optimize "$TMP/te-long.yaml" --json
+[ "$rc" = 0 ] && [[ $out == *'"travel_verification": null'* ]] &&
+    [[ $err == *"warning: the travel constraints are not checked by time integration: travel by time integration (travel VF-1 at 0 g + 1 g pulse (3000 s) <= 1 in): transient: 14380334 steps"*"exceed max_steps = 10000000"* ]] &&
+    [[ $err != *"transient: transient:"* ]]
+check "optimize, a travel check that cannot run: exit 0, null, the warning says why once" $? "$rc ($err)" 0
 # travel-exceeds.yaml: VF-2's envelope is 0.5 % under its 0.0228 in, its
 # integration 0.92 % over, and no value of the one variable (the lateral
 # springs) changes that: calibrated, the problem is infeasible (exit 5),
