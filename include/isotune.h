@@ -2013,6 +2013,11 @@ typedef struct {
                                     later points of its chain and the later
                                     chains of iso_pareto_run did not run) */
     size_t n_front_travel_exceeds; /**< front points with travel_exceeds > 0 */
+    /** front points whose travel check could not run (the transient failed:
+     *  travel_exceeds -1 as for a spec without travel constraints), and
+     *  the first one's reason ("" when none) */
+    size_t n_front_travel_unchecked;
+    char travel_unchecked_why[512];
 } iso_pareto_summary;
 
 

@@ -831,7 +831,8 @@ static iso_status trades(iso_pareto *pa)
 static void travel_check(iso_pareto *pa)
 {
     iso_pareto_summary *S = &pa->sum;
-    S->n_front_travel_exceeds = 0;
+    S->n_front_travel_exceeds = S->n_front_travel_unchecked = 0;
+    S->travel_unchecked_why[0] = 0;
     iso_opt_travel *rows = malloc((pa->m ? pa->m : 1) * sizeof *rows);
     iso_transient_settings ts;
     iso_transient_settings_default(&ts);
@@ -840,10 +841,18 @@ static void travel_check(iso_pareto *pa)
         iso_pareto_point *q = &pa->pt[i];
         q->travel_exceeds = -1;
         size_t nr = 0;
-        if (!rows || !q->on_front || !q->x ||
-            iso_objective_travel_verify(pa->p, q->x, &ts, pa->set.opt.constraint_tol, rows, pa->m, &nr) != ISO_OK ||
-            nr == 0)
+        if (!q->on_front || !q->x) continue;
+        iso_status st = rows ? iso_objective_travel_verify(pa->p, q->x, &ts, pa->set.opt.constraint_tol, rows,
+                                                           pa->m, &nr)
+                             : ISO_ERR_NOMEM;
+        if (st != ISO_OK) {
+            /* not the same as no travel constraint: counted, and why */
+            if (!S->n_front_travel_unchecked++)
+                iso_fmt(S->travel_unchecked_why, sizeof S->travel_unchecked_why, "%s",
+                        rows ? iso_problem_message(pa->p) : "out of memory");
             continue;
+        }
+        if (nr == 0) continue;
         q->travel_exceeds = 0;
         for (size_t k = 0; k < nr; k++) q->travel_exceeds += rows[k].exceeds != 0;
         S->n_front_travel_exceeds += q->travel_exceeds > 0;

@@ -894,6 +894,8 @@ iso_status iso_report_pareto_json(FILE *out, const iso_spec *spec, iso_pareto *p
     ADD(o, "evaluations", INT64((int64_t)S->evaluations));
     /* front points whose travel exceeds a limit by time integration */
     ADD(o, "n_front_travel_exceeds", INT((int)S->n_front_travel_exceeds));
+    /* front points whose travel check could not run (travel_exceeds null) */
+    ADD(o, "n_front_travel_unchecked", INT((int)S->n_front_travel_unchecked));
     size_t n = iso_problem_n_vars(p);
     json_object *pts = ARRN(S->n_points);
     for (size_t i = 0; i < S->n_points; i++) {

@@ -914,6 +914,9 @@ iso_status iso_report_pareto_text(FILE *out, const iso_spec *spec, iso_pareto *p
         fprintf(out, "  interrupted: the points computed so far, as their chains left them (the repair did not run, so "
                      "the front need not be monotone); the point marked interrupted is the best of its run so far, not "
                      "an optimum, and the points marked not run were not computed\n");
+    if (S->n_front_travel_unchecked)
+        fprintf(out, "  travel: %zu front point%s not checked by time integration (%s)\n", S->n_front_travel_unchecked,
+                S->n_front_travel_unchecked == 1 ? "" : "s", S->travel_unchecked_why);
     if (S->n_front_travel_exceeds) {
         fprintf(out, "  travel: %zu front point%s exceed%s a travel limit by time integration (the optimizer met the "
                      "closed-form envelope): point%s",

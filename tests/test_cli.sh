@@ -1778,6 +1778,18 @@ if [p["travel_exceeds"] for p in pts] != [0, 0, 0, 0, 1]: f.append("travel_excee
 print("; ".join(f))' "$TMP/out")
     [ -z "$msg" ] && [ "$rc" = 12 ]
     check "pareto --json: travel_exceeds per point, n_front_travel_exceeds" $? "\"$msg\" rc $rc" "no complaint, 12"
+    # a front whose travel check cannot run (a 3000 s pulse, over
+    # max_steps): counted as unchecked and warned, not silent as if the
+    # spec had no travel constraint
+    sed -e 's/duration: "0.2 s"/duration: "3000 s"/' -e 's/max: "0.023 in"/max: "1 in"/' "$PTE" >"$TMP/pte-long.yaml"
+    run pareto "$TMP/pte-long.yaml" --points 5 --json
+    msg=$(py '
+f = []
+if d["n_front_travel_unchecked"] != d["n_front"] or d["n_front"] < 1: f.append("unchecked %r of %r" % (d["n_front_travel_unchecked"], d["n_front"]))
+if d["n_front_travel_exceeds"] != 0 or any(p["travel_exceeds"] is not None for p in d["points"]): f.append("travel_exceeds %r" % [p["travel_exceeds"] for p in d["points"]])
+print("; ".join(f))' "$TMP/out")
+    [ -z "$msg" ] && [ "$rc" = 0 ] && [[ $err == *"warning: the travel constraints of "*" front point"*" are not checked by time integration: travel by time integration (travel VF-1 at 0 g + 1 g pulse (3000 s) <= 1 in): transient: "*"exceed max_steps"* ]]
+    check "pareto: a front whose travel check cannot run: n_front_travel_unchecked, the warning says why, exit 0" $? "\"$msg\" rc $rc ($err)" "no complaint, 0"
 fi
 
 # The resume keys' source hash (scripts/build_id.py) takes every header:

@@ -559,6 +559,13 @@ int cmd_pareto(int argc, char **argv)
                 path, np, EXIT_INFEASIBLE);
         rc = EXIT_INFEASIBLE;
     }
+    if (!rc && iso_pareto_summary_of(pa)->n_front_travel_unchecked) {
+        /* as optimize warns: an unchecked design is not one without travel */
+        size_t k = iso_pareto_summary_of(pa)->n_front_travel_unchecked;
+        fprintf(stderr, "isotune pareto: %s: warning: the travel constraints of %zu front point%s are not checked by "
+                        "time integration: %s\n", path, k, k == 1 ? "" : "s",
+                iso_pareto_summary_of(pa)->travel_unchecked_why);
+    }
     if (!rc && !sig && !iso_pareto_summary_of(pa)->interrupted && iso_pareto_summary_of(pa)->n_front_travel_exceeds) {
         size_t k = iso_pareto_summary_of(pa)->n_front_travel_exceeds;
         fprintf(stderr, "isotune pareto: %s: %zu front point%s exceed%s a travel limit by time integration (exit %d)\n",
