@@ -398,6 +398,32 @@ n1=$(grep -c "^set object rect .*#d62728" "$TMP/r-trunc.gp")
 [ "$rc" = 0 ] && [ "$n1" = "$n0" ] && grep -q "more unstable ranges than the report lists: 1 more shaded" "$TMP/r-trunc.gp"
 check "plot resonance.json, ranges truncated: the unlisted range shaded from the points, and labelled" $? \
     "$rc, $n1 red rects (untruncated $n0)" "$n0 and the label"
+# An unlisted range of one sweep point (common where there are more than
+# 16): its shading was a rect from that speed to itself, drawn as nothing.
+# Its edges are now half-way to the stable points on either side.
+python3 - "$TMP/r-trunc.json" "$TMP/r-trunc1.json" <<'EOF2'
+import json, sys
+d = json.load(open(sys.argv[1]))
+last = max(r["to_rad_per_s"] for r in d["unstable_ranges"])
+pts = d["points"]
+bad = [i for i, p in enumerate(pts) if p["unstable"] and p["rotor_speed_rad_per_s"] > last]
+for i in bad[1:]: pts[i]["unstable"] = False
+k = bad[0]
+print(pts[k - 1]["rotor_speed_rad_per_s"], pts[k]["rotor_speed_rad_per_s"], pts[k + 1]["rotor_speed_rad_per_s"], file=open(sys.argv[2] + ".w", "w"))
+json.dump(d, open(sys.argv[2], "w"))
+EOF2
+run plot "$TMP/r-trunc1.json"
+msg=$(python3 - "$TMP/r-trunc1.gp" "$TMP/r-trunc1.json.w" <<'EOF2'
+import math, re, sys
+w0, w1, w2 = [float(x) * 60 / (2 * math.pi) for x in open(sys.argv[2]).read().split()]
+rects = [tuple(map(float, m.groups())) for m in re.finditer(r"set object rect from ([-0-9.e+]+), graph 0 to ([-0-9.e+]+), graph 1 fc rgb '#d62728'", open(sys.argv[1]).read())]
+want = (0.5 * (w0 + w1), 0.5 * (w1 + w2))
+print("" if any(abs(a - want[0]) < 1e-6 * w1 and abs(b - want[1]) < 1e-6 * w1 for a, b in rects) else "rects %r, want %r" % (rects, want))
+EOF2
+)
+[ "$rc" = 0 ] && [ -z "$msg" ] && grep -q "more unstable ranges than the report lists: 1 more shaded" "$TMP/r-trunc1.gp"
+check "plot resonance.json, an unlisted range of one sweep point: shaded half-way to its neighbours (not zero width)" $? \
+    "$rc, \"$msg\"" "a rect of the neighbours' midpoints"
 # An exact notch at a sweep point (tune-case01 is tuned to N/rev exactly;
 # 5 points from 0.5 to 1.5 N/rev put one on it): E is infinite in y, z and
 # roll there, and gnuplot joined 10.3 Hz (E_z 0.69) to 17.2 Hz (1.69)

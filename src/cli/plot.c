@@ -888,24 +888,31 @@ static int draw_resonance(const char *cmd, const char *path, json_object *res)
     }
     /* More ranges than the JSON lists (ranges_truncated): the rest would
      * look stable. Shade them from the points' own unstable flags, past the
-     * last listed range (their edges are the sweep's points, not bisected),
-     * and say so. */
+     * last listed range (each edge half-way between the sweep points on
+     * either side of it, not bisected), and say so. */
     json_object *tr = jget(res, "ranges_truncated");
     if (tr && json_object_get_boolean(tr) && pts) {
         double last = -INFINITY, a = NAN, b = NAN;
         for (size_t k = 0; k < jlen(ur); k++)
             last = fmax(last, jnum(json_object_array_get_idx(ur, k), "to_rad_per_s") / rpm);
         size_t extra = 0;
+        double prev = NAN; /* the point before, stable */
         for (size_t k = 0; k <= jlen(pts); k++) {
             json_object *q = k < jlen(pts) ? json_object_array_get_idx(pts, k) : NULL;
             json_object *un = q ? jget(q, "unstable") : NULL;
             double w = q ? jnum(q, "rotor_speed_rad_per_s") / rpm : NAN;
             int bad = un && json_object_get_boolean(un) && w > last;
             if (bad) {
-                if (isnan(a)) a = w;
+                /* each edge half-way to the stable neighbour (the range
+                 * ends between the two): a range of one sweep point, the
+                 * common case among more than 16, had zero width, drawn as
+                 * nothing */
+                if (isnan(a)) a = isnan(prev) ? w : 0.5 * (prev + w);
                 b = w;
                 continue;
             }
+            if (!isnan(a) && isfinite(w)) b = 0.5 * (b + w);
+            prev = w;
             if (!isnan(a)) {
                 fprintf(g, "set object rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#d62728' fs transparent "
                            "solid 0.18 noborder behind\n", fmax(a, x0), fmin(b, x1));
