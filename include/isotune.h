@@ -1758,7 +1758,10 @@ iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings
  *  figure stays as it is), and the local method restarts from the last
  *  result (a global algorithm's re-runs are its local_algorithm's, not
  *  the global search again; the result keeps the algorithm's name and its
- *  reason says so), at most ISO_OPT_TRAVEL_ROUNDS times. The result is the last run's
+ *  reason says so), at most ISO_OPT_TRAVEL_ROUNDS times and within the
+ *  settings' budget for the whole: a given max_evaluations and max_seconds
+ *  bound the runs together (each re-run has what is left; none left: the
+ *  last result stands, its reason says so). The result is the last run's
  *  (evaluations and seconds summed over the runs; travel_rounds says how
  *  many re-runs; reason says so), certified for the calibrated problem; its
  *  travel check is filled, and travel_exceeds > 0 only when the rounds ran

@@ -892,6 +892,19 @@ iso_status iso_optimize_travel(iso_problem *p, const iso_opt_settings *settings,
                                           t->envelope_m);
             if (iso_objective_travel_calibrate(p, t->constraint, fmax(k, 1)) != ISO_OK) return ISO_OK;
         }
+        /* The budget is the whole run's: a given max_evaluations ("restarts
+         * included") and max_seconds bound the re-runs too (each had them
+         * afresh: --max-evaluations 6 reported 18 evaluations). */
+        int spent = set.max_evaluations > 0 && out->evaluations >= (size_t)set.max_evaluations;
+        rs.max_evaluations = set.max_evaluations > 0 && !spent ? set.max_evaluations - (int)out->evaluations : 0;
+        rs.max_seconds = set.max_seconds - out->seconds;
+        if (spent || !(rs.max_seconds > 0)) {
+            size_t len = strlen(out->reason);
+            iso_fmt(out->reason + len, sizeof out->reason - len,
+                    "; a travel figure exceeds its limit by time integration and %s left for a calibration re-run",
+                    spent ? "no evaluations are" : "no time is");
+            return ISO_OK;
+        }
         iso_opt_result next;
         memset(&next, 0, sizeof next);
         st = opt_run_from(p, &rs, out->x, &next, msg, ms);

@@ -1659,6 +1659,14 @@ EOF2
     [ -z "$msg" ]
     check "optimize travel calibration: rows = the transient command's peaks on the tuned spec (1e-4), VF-2 x1.02-1.03 and within" $? "\"$msg\"" "no complaint"
 fi
+# The budget is the whole run's: with --max-evaluations 6 the re-runs had
+# 6 each afresh (18 evaluations, optimal after 3 re-runs); now what is left,
+# and the travel figure still over its limit says so (exit 12).
+run optimize "$PTE" --json --max-evaluations 6
+ev=$(printf '%s\n' "$out" | sed -n 's/^  "evaluations": \([0-9]*\),$/\1/p')
+[ "$rc" = 12 ] && [[ $out == *"no evaluations are left for a calibration re-run"* ]] && [ -n "$ev" ] && [ "$ev" -le 12 ]
+check "optimize --max-evaluations 6, travel calibration: the re-runs within the budget (<= 12 evaluations), exit 12" $? \
+    "$rc, ${ev:-?} evaluations ($err)" "12, <= 12"
 # A global method's re-runs are the local method's from the design: with
 # max 0.021 in, DIRECT-L ends at SLSQP's optimum after 2 calibration
 # re-runs. Each re-run was a whole DIRECT-L search again (4247 evaluations
