@@ -1740,7 +1740,9 @@ iso_status iso_opt_result_flags(iso_problem *p, const iso_opt_settings *settings
  *  r->travel_steps_per_period. ts: the transient settings (NULL: the
  *  defaults with steps_per_period = ISO_OPT_TRAVEL_STEPS); its input,
  *  duration, load factor, DOF set and histories are each constraint's own
- *  (sin2, the item's duration, 1 g scaled by the item's gust, all DOF).
+ *  (sin2, the item's duration, 1 g scaled by the item's gust, all DOF);
+ *  an eta_omega of 0 takes the spec's transient.eta_frequency when it
+ *  gives one (as `isotune transient` does).
  *  settings: constraint_tol is the tolerance of `exceeds` (NULL: the
  *  defaults). One transient run per (travel item, model variant). A problem
  *  with no travel constraint (or a bench or callback problem) gives

@@ -2670,6 +2670,12 @@ static iso_status travel_integrated(iso_objective *o, iso_transient *tr, const i
         s.load_factor_g = 1;
         s.dofs = ISO_TRANSIENT_DOF_ALL;
         s.histories = 1;
+        /* The spec's transient.eta_frequency, as `isotune transient` takes
+         * it, unless the caller gave one: the loss factors' equivalent
+         * viscous damping (without it the check read VF-1 +3.9 % against
+         * the transient command at eta 0.2, eta_frequency 3 Hz). */
+        const iso_spec_transient *sp = o->spec ? iso_spec_transient_section(o->spec) : NULL;
+        if (!(s.eta_omega > 0) && sp && sp->eta_omega > 0) s.eta_omega = sp->eta_omega;
         iso_status st = iso_transient_run(tr, va->model, o->cas, &s, r);
         if (st != ISO_OK) {
             /* its messages mostly say "transient: " already */

@@ -1659,6 +1659,36 @@ EOF2
     [ -z "$msg" ]
     check "optimize travel calibration: rows = the transient command's peaks on the tuned spec (1e-4), VF-2 x1.02-1.03 and within" $? "\"$msg\"" "no complaint"
 fi
+# The spec's transient.eta_frequency is the check's too, as the transient
+# command takes it: with a loss factor 0.2 on VF and eta_frequency 3 Hz the
+# check read VF-1 +3.9 % over the transient command on the tuned spec (the
+# default equivalent frequency); now within 5e-4.
+sed -e 's/K: "200000 lbf\/in"}/K: "200000 lbf\/in", eta: 0.2}/' -e 's/^design:/transient: {eta_frequency: "3 Hz"}\ndesign:/' \
+    "$PTE" >"$TMP/pte-eta.yaml"
+run optimize "$TMP/pte-eta.yaml" --json --out "$TMP/pte-eta-tuned.yaml"
+cp "$TMP/out" "$TMP/pte-eta.json"
+orc=$rc
+run transient "$TMP/pte-eta-tuned.yaml" --input sin2 --duration 0.2 --load-g 1 --dofs all --json
+if [ $have_python = 1 ] && [ "$orc" = 0 ] && [ "$rc" = 0 ]; then
+    msg=$(python3 - "$TMP/pte-eta.json" "$TMP/out" <<'EOF2'
+import json, sys
+o = json.load(open(sys.argv[1]))
+t = json.load(open(sys.argv[2]))
+peak = {i["name"]: abs(i["travel_m"]) for i in t["isolators"]}
+f = []
+for r in o["travel_verification"]["constraints"]:
+    el = r["name"].split()[1]
+    if el in ("VF-1", "VF-2") and abs(r["integrated_m"] / peak[el] - 1) > 5e-4:
+        f.append("%s integrated %r, transient %r" % (el, r["integrated_m"], peak[el]))
+print("; ".join(f))
+EOF2
+)
+    [ -z "$msg" ]
+    check "optimize travel check with transient.eta_frequency: the transient command's damping (VF within 5e-4)" $? \
+        "\"$msg\"" "no complaint"
+else
+    check "optimize travel check with transient.eta_frequency: both runs" 1 "optimize $orc, transient $rc" "0, 0"
+fi
 # The budget is the whole run's: with --max-evaluations 6 the re-runs had
 # 6 each afresh (18 evaluations, optimal after 3 re-runs); now what is left,
 # and the travel figure still over its limit says so (exit 12).
