@@ -1668,6 +1668,9 @@ typedef struct {
                                          iso_opt_result_travel) */
     size_t travel_rounds;     /**< iso_optimize_travel: the re-runs made with
                                    the travel scalars calibrated (0: none needed) */
+    int travel_unchecked;     /**< 1: the problem has travel constraints and
+                                   their check could not run (travel NULL) */
+    char travel_unchecked_why[256]; /**< ... and why */
 } iso_opt_result;
 
 /** One `travel` constraint scalar at the reported design, checked by time

@@ -838,6 +838,8 @@ iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *setting
     free(r->travel);
     r->travel = NULL;
     r->n_travel = r->travel_exceeds = 0;
+    r->travel_unchecked = 0;
+    r->travel_unchecked_why[0] = 0;
     r->travel_steps_per_period = s.steps_per_period;
     if (p->mode != PROBLEM_SPEC || p->m == 0) return ISO_OK;
     iso_opt_travel *rows = malloc(p->m * sizeof *rows);
@@ -849,6 +851,13 @@ iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *setting
     iso_status st = iso_objective_travel_verify(p, r->x, &s, set.constraint_tol, rows, p->m, &nr);
     if (st != ISO_OK || nr == 0) {
         free(rows);
+        /* travel constraints that could not be checked: said in the
+         * result, not only in p's message (a result without any looks the
+         * same otherwise) */
+        if (st != ISO_OK) {
+            r->travel_unchecked = 1;
+            iso_fmt(r->travel_unchecked_why, sizeof r->travel_unchecked_why, "%s", p->msg);
+        }
         return st;
     }
     r->travel = rows;

@@ -535,6 +535,7 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
      * null when not checked or there are none). */
     if (r->n_travel && r->travel) {
         json_object *tv = OBJ(), *ta = ARRN(r->n_travel);
+        ADD(tv, "checked", BOOL(1));
         ADD(tv, "steps_per_period", NUM(r->travel_steps_per_period));
         ADD(tv, "exceeds", INT64((int64_t)r->travel_exceeds));
         ADD(tv, "calibration_reruns", INT64((int64_t)r->travel_rounds));
@@ -551,6 +552,13 @@ iso_status iso_report_optimize_json(FILE *out, const iso_spec *spec, iso_problem
             PUSH(ta, e);
         }
         ADD(tv, "constraints", ta);
+        ADD(o, "travel_verification", tv);
+    } else if (r->travel_unchecked) {
+        /* travel constraints whose check could not run: not the null of a
+         * problem without any */
+        json_object *tv = OBJ();
+        ADD(tv, "checked", BOOL(0));
+        ADD(tv, "reason", STR(r->travel_unchecked_why));
         ADD(o, "travel_verification", tv);
     } else {
         ADD(o, "travel_verification", NULL);

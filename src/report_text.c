@@ -465,6 +465,8 @@ iso_status iso_report_optimize_text(FILE *out, const iso_spec *spec, iso_problem
     if (n_sens)
         fprintf(out, "  (%%/%%: the optimum objective's change in %% per 1 %% rise of the limit, from the KKT\n"
                      "   multipliers: first order, while the same constraints stay active)\n");
+    if (r->travel_unchecked)
+        fprintf(out, "\n  travel: not checked by time integration at this design (%s)\n", r->travel_unchecked_why);
     if (r->n_travel && r->travel) {
         /* The travel constraints' closed-form envelope against the same
          * figure by time integration (iso_opt_result_travel). */

@@ -1728,15 +1728,19 @@ EOF2
 fi
 # A travel check that cannot run (a 3000 s pulse: 14.4 million steps over
 # max_steps) leaves the design unchecked: exit 0, travel_verification
-# null, and the warning says why once ("transient: transient: 14380334
-# steps" before).
+# {checked: false, reason} (it was null, as for a spec without travel
+# constraints), and the warning says why once ("transient: transient:
+# 14380334 steps" before).
 sed -e 's/duration: "0.2 s"/duration: "3000 s"/' -e 's/max: "0.0228 in"/max: "1 in"/' \
     "$SRC/tests/data/cli/travel-exceeds.yaml" >"$TMP/te-long.yaml"
 run optimize "$TMP/te-long.yaml" --json
-[ "$rc" = 0 ] && [[ $out == *'"travel_verification": null'* ]] &&
+[ "$rc" = 0 ] && [[ $out == *'"travel_verification": {'*'"checked": false'*'"reason": "travel by time integration (travel VF-1'* ]] &&
     [[ $err == *"warning: the travel constraints are not checked by time integration: travel by time integration (travel VF-1 at 0 g + 1 g pulse (3000 s) <= 1 in): transient: 14380334 steps"*"exceed max_steps = 10000000"* ]] &&
     [[ $err != *"transient: transient:"* ]]
-check "optimize, a travel check that cannot run: exit 0, null, the warning says why once" $? "$rc ($err)" 0
+check "optimize, a travel check that cannot run: exit 0, checked false with the reason, the warning says why once" $? "$rc ($err)" 0
+run optimize "$TMP/te-long.yaml"
+[[ $out == *"travel: not checked by time integration at this design (travel by time integration (travel VF-1"* ]]
+check "optimize text report: a travel check that cannot run says so" $? "${out:0:300}" "travel: not checked"
 # travel-exceeds.yaml: VF-2's envelope is 0.5 % under its 0.0228 in, its
 # integration 0.92 % over, and no value of the one variable (the lateral
 # springs) changes that: calibrated, the problem is infeasible (exit 5),

@@ -289,10 +289,10 @@ int cmd_optimize(int argc, char **argv)
      * design worth reporting (an estimate where modes of opposite shares
      * meet: a design that meets it can still exceed the limit). */
     int designed = r.outcome == ISO_OPT_OPTIMAL || r.outcome == ISO_OPT_FEASIBLE;
-    if (designed && (ms_jobs || !r.travel) && iso_problem_n_constraints(p) &&
-        (st = iso_opt_result_travel(p, &set, NULL, &r)) != ISO_OK)
+    if (designed && ms_jobs && iso_problem_n_constraints(p)) (void)iso_opt_result_travel(p, &set, NULL, &r);
+    if (designed && r.travel_unchecked)
         fprintf(stderr, "isotune optimize: %s: warning: the travel constraints are not checked by time integration: %s\n",
-                path, iso_problem_message(p));
+                path, r.travel_unchecked_why);
     cli_out out;
     if ((rc = cli_out_open(&out, "optimize", NULL))) goto done;
     st = json ? iso_report_optimize_json(out.f, spec, p, &r) : iso_report_optimize_text(out.f, spec, p, &r);
