@@ -2698,9 +2698,21 @@ static iso_status travel_integrated(iso_objective *o, iso_transient *tr, const i
     return ISO_OK;
 }
 
-iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const iso_transient_settings *ts, double tol,
+void iso_objective_travel_settings(const iso_transient_settings *ts, iso_transient_settings *s)
+{
+    if (ts) {
+        *s = *ts;
+        return;
+    }
+    iso_transient_settings_default(s);
+    s->steps_per_period = ISO_OPT_TRAVEL_STEPS;
+}
+
+iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const iso_transient_settings *ts_in, double tol,
                                        iso_opt_travel *rows, size_t cap, size_t *n_rows)
 {
+    iso_transient_settings ts0, *ts = &ts0;
+    iso_objective_travel_settings(ts_in, &ts0);
     *n_rows = 0;
     if (!p || p->mode != PROBLEM_SPEC || p->obj->bench_mode) return ISO_OK;
     iso_objective *o = p->obj;

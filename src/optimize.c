@@ -829,12 +829,7 @@ iso_status iso_opt_result_travel(iso_problem *p, const iso_opt_settings *setting
     iso_opt_settings set;
     if (post_settings(p, settings, r, &set) != ISO_OK) return ISO_ERR_INVALID;
     iso_transient_settings s;
-    if (ts)
-        s = *ts;
-    else {
-        iso_transient_settings_default(&s);
-        s.steps_per_period = ISO_OPT_TRAVEL_STEPS;
-    }
+    iso_objective_travel_settings(ts, &s);
     free(r->travel);
     r->travel = NULL;
     r->n_travel = r->travel_exceeds = 0;

@@ -834,15 +834,12 @@ static void travel_check(iso_pareto *pa)
     S->n_front_travel_exceeds = S->n_front_travel_unchecked = 0;
     S->travel_unchecked_why[0] = 0;
     iso_opt_travel *rows = malloc((pa->m ? pa->m : 1) * sizeof *rows);
-    iso_transient_settings ts;
-    iso_transient_settings_default(&ts);
-    ts.steps_per_period = ISO_OPT_TRAVEL_STEPS;
     for (size_t i = 0; i < S->n_points; i++) {
         iso_pareto_point *q = &pa->pt[i];
         q->travel_exceeds = -1;
         size_t nr = 0;
         if (!q->on_front || !q->x) continue;
-        iso_status st = rows ? iso_objective_travel_verify(pa->p, q->x, &ts, pa->set.opt.constraint_tol, rows,
+        iso_status st = rows ? iso_objective_travel_verify(pa->p, q->x, NULL, pa->set.opt.constraint_tol, rows,
                                                            pa->m, &nr)
                              : ISO_ERR_NOMEM;
         if (st != ISO_OK) {

@@ -71,9 +71,13 @@ int iso_objective_term_softmax(const iso_problem *p, size_t t);
  * their count; ISO_ERR_INVALID for bench and callback problems. */
 iso_status iso_objective_constraint_item_worst(iso_problem *p, size_t s, double *value, double *gmax,
                                                size_t *count);
+/* The check's transient settings: *ts, or (NULL) the defaults with
+ * ISO_OPT_TRAVEL_STEPS steps per period (optimize's and pareto's rule). */
+void iso_objective_travel_settings(const iso_transient_settings *ts, iso_transient_settings *s);
 /* Each travel constraint scalar at x by time integration (objective.c;
  * iso_opt_result_travel): rows up to cap, *n_rows the count of travel
- * scalars (0 for bench and callback problems). Evaluates p at x. */
+ * scalars (0 for bench and callback problems); ts as above. Evaluates p at
+ * x. */
 iso_status iso_objective_travel_verify(iso_problem *p, const double *x, const iso_transient_settings *ts, double tol,
                                        iso_opt_travel *rows, size_t cap, size_t *n_rows);
 /* The travel calibration (iso_optimize_travel): travel scalar s's value is
